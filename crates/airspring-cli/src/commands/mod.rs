@@ -1,0 +1,39 @@
+//! One module per subcommand; each turns parsed arguments into library calls.
+
+mod init;
+mod simulate;
+
+use std::path::Path;
+
+use crate::cli::{Cli, Command};
+use crate::input::bad;
+
+/// Runs the parsed command.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Simulate(a) => simulate::run(&a),
+        Command::Init(a) => init::run(&a),
+    }
+}
+
+/// Fails early (before a long run) if an output file's folder does not exist.
+pub fn check_output_path(flag: &str, path: &Path) -> anyhow::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(bad(format!(
+            "{flag} {}: the folder {} does not exist",
+            path.display(),
+            dir.display()
+        )));
+    }
+    if path.is_dir() {
+        return Err(bad(format!(
+            "{flag} {}: is a folder, not a file",
+            path.display()
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,104 @@
+//! `airspring simulate`: one run, its measurement, optionally its time history.
+
+use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
+use airspring::simulation::{simulate, RunReport, Sample};
+use airspring::units::M_PER_IN;
+use serde_json::json;
+
+use crate::cli::SimulateArgs;
+use crate::input::{self, Scenario};
+use crate::output::write_atomic;
+
+pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&a.scenario)?;
+    for (flag, path) in [("--out", &a.out), ("--thesis-out", &a.thesis_out)] {
+        if let Some(p) = path {
+            super::check_output_path(flag, p)?;
+        }
+    }
+    let mut samples: Vec<Sample> = Vec::new();
+    let report = simulate(&scenario.params, &mut samples)?;
+    if let Some(path) = &a.out {
+        write_atomic(path, |w| CsvOutput.write(&samples, w))?;
+    }
+    if let Some(path) = &a.thesis_out {
+        write_atomic(path, |w| ThesisOutput.write(&samples, w))?;
+    }
+    if let Some(t) = report.stroke_exceeded_at_s {
+        eprintln!(
+            "warning: the spring left the volume law's stroke at t = {t:.4} s; the thesis clamps the volume there, so the results past it are the clamped model's"
+        );
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&to_json(&scenario, &report))?
+        );
+    } else {
+        print_table(&scenario, &report);
+    }
+    Ok(())
+}
+
+fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
+    let m = &r.measurement;
+    json!({
+        "transmissibility": m.transmissibility,
+        "transmissibility_maxmin": m.transmissibility_maxmin,
+        "sprung_response_hz": m.sprung_response_hz,
+        "tire_response_hz": m.tire_response_hz,
+        "sprung_amplitude_m": m.sprung_amplitude_m,
+        "tire_amplitude_m": m.tire_amplitude_m,
+        "air_mass_drift_rel": r.air_mass_drift_rel,
+        "stroke_exceeded": r.stroke_exceeded_at_s.is_some(),
+        "stroke_exceeded_at_s": r.stroke_exceeded_at_s,
+        "steps": r.steps,
+        "rhs_evaluations": r.rhs_evaluations,
+        "end_time_s": r.end_time_s,
+        "source": s.source.to_string(),
+        "law": s.params.control.law.name(),
+        "integrator": s.params.solver.integrator.name(),
+        "pressure_lag": s.params.solver.uses_pressure_lag(),
+        "parameters": s.params,
+    })
+}
+
+fn print_table(s: &Scenario, r: &RunReport) {
+    let p = &s.params;
+    let m = &r.measurement;
+    let hz = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{f:.4} Hz"));
+    println!(
+        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, h = {} s",
+        s.source,
+        p.control.law.name(),
+        p.orifice.open_diameter_m / M_PER_IN,
+        p.terrain.omega_rad_s,
+        p.terrain.omega_rad_s / std::f64::consts::TAU,
+        p.solver.integrator.name(),
+        p.run.step_s,
+    );
+    println!(
+        "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
+        m.transmissibility
+    );
+    println!(
+        "  transmissibility (max/min after {} s)        {:.6}",
+        p.run.settle_time_s, m.transmissibility_maxmin
+    );
+    println!(
+        "  sprung-mass response                        {}",
+        hz(m.sprung_response_hz)
+    );
+    println!(
+        "  tire-mass response                          {}",
+        hz(m.tire_response_hz)
+    );
+    println!(
+        "  air mass drift (relative)                   {:.2e}",
+        r.air_mass_drift_rel
+    );
+    println!(
+        "  steps / rhs evaluations                     {} / {}",
+        r.steps, r.rhs_evaluations
+    );
+}

@@ -1,0 +1,130 @@
+//! Typed errors. The library never prints or exits; the binary decides how to
+//! tell a person.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// One bad parameter value: which key, what it was, what it must be.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Dotted key, as in the TOML config (`vehicle.sprung_mass_kg`).
+    pub key: String,
+    /// The offending value (SI).
+    pub value: f64,
+    /// What the value must satisfy.
+    pub requirement: String,
+}
+
+/// A parameter set that failed validation; lists every problem found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub struct InvalidParameters {
+    /// All problems, in the order the checks ran.
+    pub problems: Vec<Problem>,
+}
+
+impl fmt::Display for InvalidParameters {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid parameters:")?;
+        for p in &self.problems {
+            write!(f, "\n  {} = {}: {}", p.key, p.value, p.requirement)?;
+        }
+        Ok(())
+    }
+}
+
+/// A simulation that cannot go on: the time and the quantity that went wrong.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// A state or derived quantity is NaN or infinite.
+    #[error("the run went non-finite at t = {time_s} s: {quantity} = {value}")]
+    NonFinite {
+        /// Simulated time of the failed evaluation.
+        time_s: f64,
+        /// Which quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// An absolute pressure (or the air mass behind it) fell to zero or below.
+    #[error("the {quantity} fell to {value} at t = {time_s} s (it must stay > 0)")]
+    NonPositive {
+        /// Simulated time of the failed evaluation.
+        time_s: f64,
+        /// Which quantity (`spring pressure (Pa)`, `accumulator air mass (kg)`, …).
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The orifice flow formula left its domain: the thesis's ratio of gauge
+    /// pressures `r` is negative when the downstream side is below atmosphere.
+    #[error("the orifice flow is undefined at t = {time_s} s: gauge-pressure ratio r = {ratio} < 0 (the downstream side fell below atmospheric pressure)")]
+    FlowOutOfDomain {
+        /// Simulated time of the failed evaluation.
+        time_s: f64,
+        /// The ratio `r = 1 − |Δp|/p₁` (gauge).
+        ratio: f64,
+    },
+    /// An adaptive integrator could not meet its tolerance.
+    #[error("the step size fell to {step_s} s at t = {time_s} s")]
+    StepSizeTooSmall {
+        /// Simulated time.
+        time_s: f64,
+        /// The rejected step.
+        step_s: f64,
+    },
+}
+
+/// A value in a thesis input file that could not be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("line {line}, field `{field}` ({meaning}): {reason}: {text:?}")]
+pub struct ThesisInputError {
+    /// 1-based line number in the file.
+    pub line: usize,
+    /// The thesis's name for the field (`ms`, `tw`, …).
+    pub field: &'static str,
+    /// What the field means.
+    pub meaning: &'static str,
+    /// The text found on the line (or `""` past the end of the file).
+    pub text: String,
+    /// What is wrong with it.
+    pub reason: String,
+}
+
+/// A TOML configuration that could not be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct ConfigError {
+    /// The parser's message, with the key and the line where it knows them.
+    pub message: String,
+}
+
+/// Everything the library can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Bad parameter values.
+    #[error(transparent)]
+    InvalidParameters(#[from] InvalidParameters),
+    /// A run that cannot go on.
+    #[error(transparent)]
+    Simulation(#[from] SimError),
+    /// A bad thesis input file.
+    #[error(transparent)]
+    ThesisInput(#[from] ThesisInputError),
+    /// A bad TOML config.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// A bad CSV file or value.
+    #[error("{0}")]
+    Data(String),
+    /// A file that could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What the OS said.
+        source: std::io::Error,
+    },
+}
+
+/// The library's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,115 @@
+//! The TOML config: the [`Parameters`] in SI, one table per group, units in
+//! every key. Missing keys take the thesis defaults; an unknown key is an error
+//! that names it.
+
+use crate::error::ConfigError;
+use crate::params::Parameters;
+
+/// Every key with the one-line documentation that `airspring init` writes above it.
+pub const KEY_DOCS: &[(&str, &str, &str)] = &[
+    ("vehicle", "sprung_mass_kg", "Sprung (body) mass. Thesis ms = 4.6 slug."),
+    ("vehicle", "tire_mass_kg", "Tire/axle mass. Thesis mt = 1.0 slug."),
+    ("vehicle", "tire_frequency_rad_s", "Natural frequency of the tire mass on the tire, k_t = m_t w_t^2. Thesis wt = 70."),
+    ("vehicle", "tire_damping_ratio", "Tire damping ratio, c_t = 2 zeta_t w_t m_t. Thesis zt = 0.15."),
+    ("vehicle", "spring_damping_n_s_m", "Viscous loss of the air spring c_s (friction, bag wall). Thesis cs = 11 lbf s/ft (tuned 9-16)."),
+    ("vehicle", "gravity_m_s2", "Acceleration of gravity. Thesis g = 32.17 ft/s^2."),
+    ("air_spring", "piston_diameter_m", "Effective piston diameter; force = gauge pressure x pi d^2/4. Thesis pd = 2.35 in."),
+    ("air_spring", "volume_slope_m2", "Slope of the volume law V(h) = slope h + intercept. Thesis 0.06 ft^3/ft."),
+    ("air_spring", "volume_intercept_m3", "Intercept of the volume law. Thesis -0.015 ft^3."),
+    ("air_spring", "stroke_min_m", "Lower end of the stroke; the volume law clamps below it. Listing bagvol: 0.625 ft."),
+    ("air_spring", "stroke_max_m", "Upper end of the stroke; the volume law clamps above it. Listing bagvol: 1.08333 ft."),
+    ("air_spring", "design_height_m", "Design (static) height of the spring. Thesis dh = 10.5 in."),
+    ("air_spring", "accumulator_volume_m3", "Accumulator volume. Thesis av = 0.08 ft^3."),
+    ("air_spring", "heat_capacity_ratio", "Isentropic exponent gamma. Thesis 1.4."),
+    ("air_spring", "ambient_pressure_pa", "Reference (atmospheric) pressure of the gas law p = p0 (rho/rho0)^gamma. Listing po = 2116.2 psf."),
+    ("air_spring", "ambient_density_kg_m3", "Reference density of the gas law. Listing deno = 0.0023769 slug/ft^3."),
+    ("orifice", "open_diameter_m", "Orifice diameter when open (the passive law keeps it there; 0 = non-accumulated spring). Thesis bo = 0 in."),
+    ("orifice", "upstream_diameter_m", "Duct diameter upstream of the orifice, D in beta = d/D. Thesis ud = 1.0 in."),
+    ("orifice", "discharge_coefficient", "Discharge coefficient C, in (0, 1]. Thesis dc = 0.6."),
+    ("orifice", "dead_band", "No flow while |1 - p_s/p_a| is below this (the thesis's modified simulation). Listing 0.015."),
+    ("terrain", "omega_rad_s", "Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."),
+    ("terrain", "amplitude_m", "Terrain amplitude a. Thesis ta = 0.0416667 ft (0.5 in)."),
+    ("run", "step_s", "Fixed step of the fixed-step integrators. Thesis h = 0.0002 s."),
+    ("run", "start_time_s", "Start time. Thesis x = 0."),
+    ("run", "duration_s", "Length of the run. Thesis endva = 12 s."),
+    ("run", "output_interval_s", "Interval of output rows (a row when t >= t_next, then t_next = t + interval). Thesis xout = 0.01 s."),
+    ("run", "settle_time_s", "Amplitudes are measured after this time. Listing compt: 7 s."),
+    ("run", "min_crossing_interval_s", "Zero crossings closer than this to the previous one do not count. Listing compt: 0.05 s."),
+    ("run", "initial_sprung_displacement_m", "Initial sprung-mass displacement from equilibrium (up +)."),
+    ("run", "initial_sprung_velocity_m_s", "Initial sprung-mass velocity."),
+    ("run", "initial_tire_displacement_m", "Initial tire-mass displacement."),
+    ("run", "initial_tire_velocity_m_s", "Initial tire-mass velocity."),
+    ("control", "law", "Orifice control: \"passive\", \"position\" (law 1), \"approach\" (law 2), \"approach-cutoff\"."),
+    ("control", "cutoff_rad_s", "Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."),
+    ("solver", "integrator", "\"thesis\" (Runge-Kutta-Gill start, the listing's predictor-corrector) or \"rk4\"."),
+    ("solver", "pressure_lag", "Force from the previous evaluation's pressure, as the thesis program. Unset: on with the thesis integrator only."),
+    ("solver", "flow_model", "\"thesis\" (the listing's formula) or \"compressible\" (absolute pressures, choked flow)."),
+];
+
+/// Parses a TOML config; missing keys take the thesis defaults. Does not validate.
+pub fn parse(text: &str) -> Result<Parameters, ConfigError> {
+    toml::from_str(text).map_err(|e| ConfigError {
+        message: e.to_string().trim_end().to_string(),
+    })
+}
+
+/// Serialises a parameter set as TOML with a comment above every key.
+pub fn to_commented_toml(p: &Parameters) -> String {
+    let value = toml::Table::try_from(p).expect("parameters serialise to a TOML table");
+    let mut out = String::from(
+        "# airspring configuration: SI units, the unit in every key.\n\
+         # Every key is optional; a missing key takes the thesis default shown here.\n",
+    );
+    let mut section = "";
+    for (sec, key, doc) in KEY_DOCS {
+        if *sec != section {
+            section = sec;
+            out.push_str(&format!("\n[{sec}]\n"));
+        }
+        out.push_str(&format!("# {doc}\n"));
+        match value.get(*sec).and_then(|t| t.get(*key)) {
+            Some(v) => out.push_str(&format!("{key} = {v}\n")),
+            None => out.push_str(&format!("# {key} = true\n")),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_commented_default_parses_back_to_the_default() {
+        let text = to_commented_toml(&Parameters::thesis());
+        assert_eq!(parse(&text).unwrap(), Parameters::thesis());
+    }
+
+    #[test]
+    fn every_serialised_key_is_documented() {
+        let value = toml::Table::try_from(Parameters::thesis()).unwrap();
+        for (sec, table) in &value {
+            for key in table.as_table().unwrap().keys() {
+                assert!(
+                    KEY_DOCS.iter().any(|(s, k, _)| s == sec && k == key),
+                    "{sec}.{key} has no documentation"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn unknown_keys_are_named() {
+        let e = parse("[vehicle]\nsprung_mass = 60.0\n").unwrap_err();
+        assert!(e.message.contains("sprung_mass"), "{e}");
+        let e = parse("[vehicles]\n").unwrap_err();
+        assert!(e.message.contains("vehicles"), "{e}");
+    }
+
+    #[test]
+    fn missing_keys_take_defaults() {
+        let p = parse("[terrain]\nomega_rad_s = 6.0\n").unwrap();
+        assert_eq!(p.terrain.omega_rad_s, 6.0);
+        assert_eq!(p.vehicle, Parameters::thesis().vehicle);
+    }
+}

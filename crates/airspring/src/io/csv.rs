@@ -1,0 +1,60 @@
+//! A modern CSV of a run's samples: SI, one header row with units in every name.
+
+use std::io::Write;
+
+use super::Exporter;
+use crate::simulation::Sample;
+
+/// The CSV columns, units in the names.
+pub const COLUMNS: [&str; 15] = [
+    "t_s",
+    "sprung_displacement_m",
+    "sprung_velocity_m_s",
+    "tire_displacement_m",
+    "tire_velocity_m_s",
+    "sprung_acceleration_m_s2",
+    "tire_acceleration_m_s2",
+    "terrain_m",
+    "spring_air_kg",
+    "spring_pressure_pa",
+    "accumulator_pressure_pa",
+    "mass_flow_kg_s",
+    "orifice_diameter_m",
+    "spring_height_m",
+    "transmissibility_so_far",
+];
+
+/// Writes samples as CSV (the `csv` crate does the quoting and number formatting).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CsvOutput;
+
+impl Exporter for CsvOutput {
+    fn write(&self, samples: &[Sample], out: &mut dyn Write) -> std::io::Result<()> {
+        let mut w = csv::Writer::from_writer(out);
+        w.write_record(COLUMNS)?;
+        for s in samples {
+            let e = &s.evaluation;
+            // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
+            let row = [
+                s.t_s,
+                s.state[0],
+                s.state[1],
+                s.state[2],
+                s.state[3],
+                s.derivative[1],
+                s.derivative[3],
+                e.z_m,
+                s.state[4],
+                e.spring_pressure_pa,
+                e.accumulator_pressure_pa,
+                e.mass_flow_kg_s + 0.0,
+                e.orifice_diameter_m,
+                e.height_m,
+                s.transmissibility_so_far,
+            ];
+            w.write_record(row.iter().map(|v| v.to_string()))?;
+        }
+        w.flush()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,20 @@
+//! Input and output at the edges: the TOML config, the thesis's input and
+//! output files, CSV. Units are converted here and nowhere else.
+
+use std::io::Write;
+
+use crate::simulation::Sample;
+
+pub mod config;
+pub mod csv;
+pub mod thesis_input;
+pub mod thesis_output;
+
+/// Writes a run's samples in one format. One required method.
+pub trait Exporter {
+    /// Writes all samples to `out`.
+    fn write(&self, samples: &[Sample], out: &mut dyn Write) -> std::io::Result<()>;
+}
+
+/// The thesis input file, embedded (`shared/data/thesis-input.dat`).
+pub const THESIS_INPUT: &str = include_str!("thesis-input.dat");

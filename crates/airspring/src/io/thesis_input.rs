@@ -1,0 +1,308 @@
+//! The thesis's `input.dat` (MODEL.md "The thesis input"; listing `input`).
+//!
+//! One value a line, in the listing's fixed order, read `f10.0` (text after the
+//! value is a comment); lines of asterisks separate the groups (`read(4,*)`).
+//! Units are the thesis's: ft, slug, lbf, s; diameters and the design height in
+//! inches. The reader converts to SI at once.
+
+use crate::error::ThesisInputError;
+use crate::integrators::IntegratorKind;
+use crate::params::Parameters;
+use crate::units::{KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT, M_PER_IN, NS_M_PER_LBFS_FT};
+
+/// One item of the layout: a value (name, meaning, SI factor) or a separator.
+#[derive(Debug, Clone, Copy)]
+enum Item {
+    Value(&'static str, &'static str),
+    Separator,
+}
+use Item::{Separator as SEP, Value as V};
+
+/// The listing's `read` order.
+const LAYOUT: [Item; 38] = [
+    V("n", "number of equations, must be 5"),
+    V("endno", "number of steps (0 = use h and endva)"),
+    V("h", "step size (s)"),
+    V("endva", "end time (s)"),
+    V("x", "start time (s)"),
+    V("xout", "output interval (s)"),
+    SEP,
+    V("ms", "sprung mass (slug)"),
+    V("mt", "tire mass (slug)"),
+    SEP,
+    V("xs", "initial sprung displacement (ft)"),
+    V("vs", "initial sprung velocity (ft/s)"),
+    V("xt", "initial tire displacement (ft)"),
+    V("vt", "initial tire velocity (ft/s)"),
+    SEP,
+    V("tw", "terrain frequency (rad/s)"),
+    V("ta", "terrain amplitude (ft)"),
+    SEP,
+    V("wt", "tire natural frequency (rad/s)"),
+    V("zt", "tire damping ratio"),
+    V("cs", "air spring damping (lbf·s/ft)"),
+    V("slope", "volume law slope (ft³/ft)"),
+    V("yint", "volume law intercept (ft³)"),
+    SEP,
+    V("bo", "big orifice diameter (in)"),
+    V("lo", "little orifice diameter (in, unused)"),
+    SEP,
+    V("pd", "piston diameter (in)"),
+    V("ud", "upstream diameter (in)"),
+    SEP,
+    V("sd", "spring diameter (in, unused)"),
+    V("dh", "design height (in)"),
+    V("av", "accumulator volume (ft³)"),
+    V("dc", "discharge coefficient"),
+    V("temp", "temperature (°R, unused)"),
+    V("gamma", "specific heat ratio"),
+    V("sac", "specific air constant (unused)"),
+    V("g", "gravity (ft/s²)"),
+];
+
+/// The raw values of a thesis input file, in thesis units, by name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThesisInput {
+    values: Vec<(&'static str, f64)>,
+}
+
+impl ThesisInput {
+    /// The value of a field by its thesis name (`ms`, `tw`, …).
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| *v)
+    }
+
+    fn req(&self, name: &str) -> f64 {
+        self.get(name).expect("every layout field is read")
+    }
+
+    /// Converts to an SI parameter set for the thesis program: thesis integrator,
+    /// pressure lag, thesis flow, passive law (the file does not name a law).
+    pub fn to_parameters(&self) -> Parameters {
+        let mut p = Parameters::thesis();
+        let v = |n| self.req(n);
+        let (x0, endva, endno) = (v("x"), v("endva"), v("endno"));
+        p.run.step_s = if endno > 0.0 {
+            (endva - x0) / endno
+        } else {
+            v("h")
+        };
+        p.run.start_time_s = x0;
+        p.run.duration_s = endva - x0;
+        p.run.output_interval_s = v("xout");
+        p.vehicle.sprung_mass_kg = v("ms") * KG_PER_SLUG;
+        p.vehicle.tire_mass_kg = v("mt") * KG_PER_SLUG;
+        p.run.initial_sprung_displacement_m = v("xs") * M_PER_FT;
+        p.run.initial_sprung_velocity_m_s = v("vs") * M_PER_FT;
+        p.run.initial_tire_displacement_m = v("xt") * M_PER_FT;
+        p.run.initial_tire_velocity_m_s = v("vt") * M_PER_FT;
+        p.terrain.omega_rad_s = v("tw");
+        p.terrain.amplitude_m = v("ta") * M_PER_FT;
+        p.vehicle.tire_frequency_rad_s = v("wt");
+        p.vehicle.tire_damping_ratio = v("zt");
+        p.vehicle.spring_damping_n_s_m = v("cs") * NS_M_PER_LBFS_FT;
+        p.air_spring.volume_slope_m2 = v("slope") * M2_PER_FT2;
+        p.air_spring.volume_intercept_m3 = v("yint") * M3_PER_FT3;
+        p.orifice.open_diameter_m = v("bo") * M_PER_IN;
+        p.air_spring.piston_diameter_m = v("pd") * M_PER_IN;
+        p.orifice.upstream_diameter_m = v("ud") * M_PER_IN;
+        p.air_spring.design_height_m = v("dh") * M_PER_IN;
+        p.air_spring.accumulator_volume_m3 = v("av") * M3_PER_FT3;
+        p.orifice.discharge_coefficient = v("dc");
+        p.air_spring.heat_capacity_ratio = v("gamma");
+        p.vehicle.gravity_m_s2 = v("g") * M_PER_FT;
+        p.solver.integrator = IntegratorKind::Thesis;
+        p.solver.pressure_lag = Some(true);
+        p
+    }
+}
+
+/// Whether a text looks like a thesis input file rather than a TOML config: its
+/// first non-blank line starts with a number and has no `=` or `[`.
+pub fn looks_like_thesis_input(text: &str) -> bool {
+    text.lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())
+        .is_some_and(|l| {
+            !l.contains('=')
+                && !l.starts_with('[')
+                && l.split_whitespace()
+                    .next()
+                    .is_some_and(|tok| parse_fortran_real(tok).is_some())
+        })
+}
+
+/// Reads a Fortran real as `f10.0` would take it: `1.5`, `-0.015`, `.055`, `1e-3`, `1.0D-3`.
+fn parse_fortran_real(tok: &str) -> Option<f64> {
+    let t = tok.replace(['d', 'D'], "e");
+    t.parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
+/// Parses a thesis input file.
+pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
+    let mut lines = text.lines().enumerate();
+    let mut values = Vec::with_capacity(31);
+    for item in LAYOUT {
+        let (no, line) = match lines.next() {
+            Some((i, l)) => (i + 1, l),
+            None => {
+                let (field, meaning) = match item {
+                    Item::Value(f, m) => (f, m),
+                    Item::Separator => ("********", "separator line"),
+                };
+                return Err(ThesisInputError {
+                    line: text.lines().count() + 1,
+                    field,
+                    meaning,
+                    text: String::new(),
+                    reason: "the file ends before this field".into(),
+                });
+            }
+        };
+        match item {
+            Item::Separator => {
+                if !line.trim_start().starts_with('*') {
+                    return Err(ThesisInputError {
+                        line: no,
+                        field: "********",
+                        meaning: "separator line",
+                        text: line.to_string(),
+                        reason: "expected a line of asterisks between groups".into(),
+                    });
+                }
+            }
+            Item::Value(field, meaning) => {
+                let tok = line.split_whitespace().next().unwrap_or("");
+                let bad = |reason: &str| ThesisInputError {
+                    line: no,
+                    field,
+                    meaning,
+                    text: line.to_string(),
+                    reason: reason.into(),
+                };
+                if tok.is_empty() {
+                    return Err(bad("expected a number, found an empty line"));
+                }
+                let v = parse_fortran_real(tok).ok_or_else(|| bad("not a number"))?;
+                if field == "n" && v != 5.0 {
+                    return Err(bad("the thesis model has 5 equations; n must be 5"));
+                }
+                values.push((field, v));
+            }
+        }
+    }
+    Ok(ThesisInput { values })
+}
+
+/// Writes a parameter set back in the thesis input format (thesis units), with
+/// the listing's comments, so the thesis program can read it.
+pub fn write(p: &Parameters) -> String {
+    let mut out = String::new();
+    let r = &p.run;
+    let vals: [(&str, f64); 31] = [
+        ("n", 5.0),
+        ("endno", 0.0),
+        ("h", r.step_s),
+        ("endva", r.start_time_s + r.duration_s),
+        ("x", r.start_time_s),
+        ("xout", r.output_interval_s),
+        ("ms", p.vehicle.sprung_mass_kg / KG_PER_SLUG),
+        ("mt", p.vehicle.tire_mass_kg / KG_PER_SLUG),
+        ("xs", r.initial_sprung_displacement_m / M_PER_FT),
+        ("vs", r.initial_sprung_velocity_m_s / M_PER_FT),
+        ("xt", r.initial_tire_displacement_m / M_PER_FT),
+        ("vt", r.initial_tire_velocity_m_s / M_PER_FT),
+        ("tw", p.terrain.omega_rad_s),
+        ("ta", p.terrain.amplitude_m / M_PER_FT),
+        ("wt", p.vehicle.tire_frequency_rad_s),
+        ("zt", p.vehicle.tire_damping_ratio),
+        ("cs", p.vehicle.spring_damping_n_s_m / NS_M_PER_LBFS_FT),
+        ("slope", p.air_spring.volume_slope_m2 / M2_PER_FT2),
+        ("yint", p.air_spring.volume_intercept_m3 / M3_PER_FT3),
+        ("bo", p.orifice.open_diameter_m / M_PER_IN),
+        ("lo", 0.0),
+        ("pd", p.air_spring.piston_diameter_m / M_PER_IN),
+        ("ud", p.orifice.upstream_diameter_m / M_PER_IN),
+        ("sd", 3.9),
+        ("dh", p.air_spring.design_height_m / M_PER_IN),
+        ("av", p.air_spring.accumulator_volume_m3 / M3_PER_FT3),
+        ("dc", p.orifice.discharge_coefficient),
+        ("temp", 520.0),
+        ("gamma", p.air_spring.heat_capacity_ratio),
+        ("sac", 1716.0),
+        ("g", p.vehicle.gravity_m_s2 / M_PER_FT),
+    ];
+    let mut it = vals.iter();
+    for item in LAYOUT {
+        match item {
+            Item::Separator => out.push_str("**********\n"),
+            Item::Value(name, meaning) => {
+                let (_, v) = it.next().expect("layout and values agree");
+                let num = if name == "n" {
+                    "5".to_string()
+                } else {
+                    format!("{}", round_sig(*v))
+                };
+                out.push_str(&format!("{num:<10}{name} - {meaning}\n"));
+            }
+        }
+    }
+    out
+}
+
+/// Rounds away conversion noise (15 significant digits) for a readable file.
+fn round_sig(v: f64) -> f64 {
+    if v == 0.0 {
+        return 0.0;
+    }
+    format!("{v:.14e}").parse().unwrap_or(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const THESIS: &str = include_str!("thesis-input.dat");
+
+    #[test]
+    fn the_thesis_input_gives_the_embedded_default() {
+        let p = parse(THESIS).unwrap().to_parameters();
+        let d = Parameters::thesis();
+        for ((k, a), (_, b)) in p.named_values().iter().zip(d.named_values().iter()) {
+            assert!((a - b).abs() <= 1e-15 * b.abs(), "{k}: {a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn errors_name_line_field_and_text() {
+        let bad = THESIS.replacen("4.6       ms", "4,6       ms", 1);
+        let e = parse(&bad).unwrap_err();
+        assert_eq!((e.line, e.field), (8, "ms"));
+        assert!(e.to_string().contains("4,6"), "{e}");
+        let short: String = THESIS.lines().take(12).map(|l| format!("{l}\n")).collect();
+        let e = parse(&short).unwrap_err();
+        assert_eq!(e.field, "xt");
+    }
+
+    #[test]
+    fn written_files_read_back() {
+        let p = Parameters::thesis();
+        let back = parse(&write(&p)).unwrap().to_parameters();
+        for ((k, a), (_, b)) in back.named_values().iter().zip(p.named_values().iter()) {
+            assert!(
+                (a - b).abs() <= 1e-13 * b.abs().max(1e-300),
+                "{k}: {a} vs {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn tells_thesis_files_from_toml() {
+        assert!(looks_like_thesis_input(THESIS));
+        assert!(!looks_like_thesis_input("[vehicle]\nsprung_mass_kg = 60\n"));
+        assert!(!looks_like_thesis_input("# comment\n[run]\n"));
+    }
+}

@@ -1,0 +1,269 @@
+//! The quarter vehicle: sprung mass on the air spring, tire mass on the tire
+//! spring and damper (MODEL.md "Quarter vehicle", thesis Eqs. 18–19).
+//!
+//! With `P = p_s − p0`, `k_t = m_t ω_t²`, `c_t = 2 ζ_t ω_t m_t` and terrain `z`:
+//!
+//! ```text
+//! a_s = ( P A_p − c_s (v_s − v_t) ) / m_s − g                                    (18)
+//! a_t = ( c_s (v_s − v_t) − P A_p + m_s g ) / m_t − 2 ζ_t ω_t (v_t − ż) − ω_t² (x_t − z)   (19)
+//! dm/dt = ṁ (orifice flow into the spring)                                       (20–25)
+//! ```
+//!
+//! The tire mass's own weight is carried by the reference, so the equilibrium is
+//! `x_s = x_t = z = 0`.
+
+use crate::excitation::RoadInput;
+use crate::params::Parameters;
+use crate::physics::air_spring::AirSpring;
+use crate::physics::orifice::{FlowError, FlowModel, OrificeState};
+
+/// Number of state variables.
+pub const STATE_DIM: usize = 5;
+
+/// The state `[x_s, v_s, x_t, v_t, m]`: displacements from equilibrium (m, up +),
+/// velocities (m/s), and the air mass inside the spring (kg). The thesis's `var(1, 1..5)`.
+pub type State = [f64; STATE_DIM];
+
+/// Index of x_s in [`State`].
+pub const XS: usize = 0;
+/// Index of v_s.
+pub const VS: usize = 1;
+/// Index of x_t.
+pub const XT: usize = 2;
+/// Index of v_t.
+pub const VT: usize = 3;
+/// Index of the spring's air mass.
+pub const AIR: usize = 4;
+
+/// Which spring pressure the force uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ForcePressure {
+    /// The pressure of the state being evaluated (physical).
+    Current,
+    /// A given absolute pressure: the thesis program's one-evaluation lag passes
+    /// the pressure left by the previous evaluation (MODEL.md "A lag in the listing").
+    Given(f64),
+}
+
+/// What one evaluation of the right-hand side found besides the derivative.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Evaluation {
+    /// Absolute spring pressure of the evaluated state (Pa).
+    pub spring_pressure_pa: f64,
+    /// Absolute accumulator pressure (Pa).
+    pub accumulator_pressure_pa: f64,
+    /// Orifice mass flow into the spring (kg/s).
+    pub mass_flow_kg_s: f64,
+    /// Spring height (m).
+    pub height_m: f64,
+    /// Orifice diameter the control law chose (m).
+    pub orifice_diameter_m: f64,
+    /// Terrain height at the evaluation (m).
+    pub z_m: f64,
+}
+
+/// Why an evaluation failed (the caller adds the time).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EvalError {
+    /// An air mass fell to zero or below.
+    NonPositiveAir {
+        /// `spring air mass (kg)` or `accumulator air mass (kg)`.
+        quantity: &'static str,
+        /// The mass.
+        value: f64,
+    },
+    /// A quantity went NaN or infinite.
+    NonFinite {
+        /// Which.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The flow law left its domain.
+    Flow(FlowError),
+}
+
+/// The quarter-car model's constants, derived once from a parameter set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCar {
+    /// Air spring and accumulator.
+    pub spring: AirSpring,
+    /// Sprung mass m_s (kg).
+    pub sprung_mass_kg: f64,
+    /// Tire mass m_t (kg).
+    pub tire_mass_kg: f64,
+    /// Spring loss c_s (N·s/m).
+    pub spring_damping_n_s_m: f64,
+    /// Tire natural frequency ω_t (rad/s).
+    pub tire_frequency_rad_s: f64,
+    /// Tire damping ratio ζ_t.
+    pub tire_damping_ratio: f64,
+    /// g (m/s²).
+    pub gravity_m_s2: f64,
+    /// Total air mass in spring and accumulator, fixed at the static state (kg).
+    pub total_air_kg: f64,
+    /// Static absolute pressure (Pa).
+    pub static_pressure_pa: f64,
+}
+
+impl QuarterCar {
+    /// The model of a parameter set, with its air charged to static equilibrium.
+    pub fn new(p: &Parameters) -> Self {
+        let spring = AirSpring::new(p);
+        let v = &p.vehicle;
+        let st = spring.static_state(v.sprung_mass_kg * v.gravity_m_s2);
+        Self {
+            spring,
+            sprung_mass_kg: v.sprung_mass_kg,
+            tire_mass_kg: v.tire_mass_kg,
+            spring_damping_n_s_m: v.spring_damping_n_s_m,
+            tire_frequency_rad_s: v.tire_frequency_rad_s,
+            tire_damping_ratio: v.tire_damping_ratio,
+            gravity_m_s2: v.gravity_m_s2,
+            total_air_kg: st.total_air_kg,
+            static_pressure_pa: st.pressure_pa,
+        }
+    }
+
+    /// The static state with the given initial displacements and velocities;
+    /// the spring holds its static air mass.
+    pub fn initial_state(&self, p: &Parameters) -> State {
+        let r = &p.run;
+        let st = self
+            .spring
+            .static_state(self.sprung_mass_kg * self.gravity_m_s2);
+        [
+            r.initial_sprung_displacement_m,
+            r.initial_sprung_velocity_m_s,
+            r.initial_tire_displacement_m,
+            r.initial_tire_velocity_m_s,
+            st.spring_air_kg,
+        ]
+    }
+
+    /// Absolute pressures `(p_s, p_a)` and densities `(ρ_s, ρ_a)` of a state.
+    #[inline]
+    pub fn pressures(&self, y: &State) -> (f64, f64, f64, f64, f64) {
+        let h = self.spring.height_m(y[XS], y[XT]);
+        let rho_s = y[AIR] / self.spring.volume_m3(h);
+        let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
+        (
+            self.spring.pressure_pa(rho_s),
+            self.spring.pressure_pa(rho_a),
+            rho_s,
+            rho_a,
+            h,
+        )
+    }
+
+    /// The right-hand side, Eqs. 18–25: writes `dy/dt` into `out`. Pure; allocates nothing.
+    ///
+    /// `orifice_diameter_m` is the control law's choice for this state.
+    #[inline]
+    pub fn derivatives<F: FlowModel>(
+        &self,
+        flow: &F,
+        y: &State,
+        road: RoadInput,
+        orifice_diameter_m: f64,
+        force_pressure: ForcePressure,
+        out: &mut State,
+    ) -> Result<Evaluation, EvalError> {
+        if !(y[AIR] > 0.0) {
+            return Err(non_positive_or_nan("spring air mass (kg)", y[AIR]));
+        }
+        let air_acc = self.total_air_kg - y[AIR];
+        if !(air_acc > 0.0) {
+            return Err(non_positive_or_nan("accumulator air mass (kg)", air_acc));
+        }
+        let (ps, pa, rho_s, rho_a, h) = self.pressures(y);
+        let p_force = match force_pressure {
+            ForcePressure::Current => ps,
+            ForcePressure::Given(p) => p,
+        };
+        let p0 = self.spring.ambient_pressure_pa;
+        let spring_force = (p_force - p0) * self.spring.piston_area_m2;
+        let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
+        let (m_s, m_t, w_t) = (
+            self.sprung_mass_kg,
+            self.tire_mass_kg,
+            self.tire_frequency_rad_s,
+        );
+        out[XS] = y[VS];
+        out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
+        out[XT] = y[VT];
+        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
+            - w_t * w_t * (y[XT] - road.z_m);
+        let mass_flow = flow
+            .mass_flow_kg_s(&OrificeState {
+                spring_pressure_pa: ps,
+                accumulator_pressure_pa: pa,
+                spring_density_kg_m3: rho_s,
+                accumulator_density_kg_m3: rho_a,
+                diameter_m: orifice_diameter_m,
+            })
+            .map_err(EvalError::Flow)?;
+        out[AIR] = mass_flow;
+        for (quantity, value) in [
+            ("spring pressure (Pa)", ps),
+            ("sprung-mass acceleration (m/s²)", out[VS]),
+            ("tire-mass acceleration (m/s²)", out[VT]),
+            ("orifice mass flow (kg/s)", mass_flow),
+        ] {
+            if !value.is_finite() {
+                return Err(EvalError::NonFinite { quantity, value });
+            }
+        }
+        Ok(Evaluation {
+            spring_pressure_pa: ps,
+            accumulator_pressure_pa: pa,
+            mass_flow_kg_s: mass_flow,
+            height_m: h,
+            orifice_diameter_m,
+            z_m: road.z_m,
+        })
+    }
+
+    /// Total air mass computed back from the two pressures through the gas law,
+    /// `ρ(p_s) V(h) + ρ(p_a) V_acc`: an independent check of conservation.
+    pub fn air_mass_from_pressures(&self, y: &State) -> f64 {
+        let (ps, pa, _, _, h) = self.pressures(y);
+        self.spring.density_kg_m3(ps) * self.spring.volume_m3(h)
+            + self.spring.density_kg_m3(pa) * self.spring.accumulator_volume_m3
+    }
+}
+
+fn non_positive_or_nan(quantity: &'static str, value: f64) -> EvalError {
+    if value.is_nan() {
+        EvalError::NonFinite { quantity, value }
+    } else {
+        EvalError::NonPositiveAir { quantity, value }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::orifice::ThesisFlow;
+
+    #[test]
+    fn static_state_has_no_acceleration() {
+        let p = Parameters::thesis();
+        let car = QuarterCar::new(&p);
+        let y = car.initial_state(&p);
+        let mut f = [0.0; 5];
+        car.derivatives(
+            &ThesisFlow::new(&p),
+            &y,
+            RoadInput::default(),
+            0.0,
+            ForcePressure::Current,
+            &mut f,
+        )
+        .unwrap();
+        for (i, v) in f.iter().enumerate() {
+            assert!(v.abs() < 1e-12, "component {i}: {v}");
+        }
+    }
+}

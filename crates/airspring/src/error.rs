@@ -98,6 +98,139 @@ pub struct ConfigError {
     pub message: String,
 }
 
+/// A data file (a bench recording, fit data) that could not be read. Every
+/// variant names where the bad value is; the caller adds the file's name.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DataError {
+    /// No header line at all.
+    #[error("the file is empty: it needs a header line naming the columns {expected}")]
+    Empty {
+        /// The columns the reader needs.
+        expected: String,
+    },
+    /// A header without rows.
+    #[error("no data rows after the header")]
+    NoRows,
+    /// A required column is not in the header.
+    #[error("missing column `{column}` (the header has: {found})")]
+    MissingColumn {
+        /// The column needed (with its accepted unit spellings).
+        column: String,
+        /// The header as found.
+        found: String,
+    },
+    /// A column given twice (e.g. in metres and in inches).
+    #[error("column `{column}` is given twice (as `{first}` and `{second}`)")]
+    DuplicateColumn {
+        /// The quantity.
+        column: String,
+        /// Its first header name.
+        first: String,
+        /// Its second header name.
+        second: String,
+    },
+    /// A cell that is not a valid value.
+    #[error("row {row} (line {line}), column `{column}`: {reason}: {text:?}")]
+    BadCell {
+        /// 1-based data row (the header is not a row).
+        row: usize,
+        /// 1-based line in the file.
+        line: usize,
+        /// The column's header name.
+        column: String,
+        /// The cell as found.
+        text: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A line the CSV reader could not split (wrong number of fields, bad UTF-8).
+    #[error("line {line}: {message}")]
+    Malformed {
+        /// 1-based line in the file.
+        line: usize,
+        /// The CSV reader's message.
+        message: String,
+    },
+}
+
+/// A fit that cannot be set up or run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FitError {
+    /// `--params` named a parameter that does not exist.
+    #[error("unknown fit parameter `{name}` (known: {known})")]
+    UnknownParameter {
+        /// The name given.
+        name: String,
+        /// The names that exist.
+        known: String,
+    },
+    /// A parameter named twice.
+    #[error("fit parameter `{name}` is given twice")]
+    DuplicateParameter {
+        /// The name.
+        name: String,
+    },
+    /// Nothing to fit.
+    #[error("no fit parameters given")]
+    NoParameters,
+    /// Bounds that cannot be used.
+    #[error("bounds for `{name}` ({lo} : {hi}): {reason}")]
+    BadBounds {
+        /// The parameter.
+        name: String,
+        /// Lower bound (SI).
+        lo: f64,
+        /// Upper bound (SI).
+        hi: f64,
+        /// What is wrong.
+        reason: String,
+    },
+    /// Bounds given for a parameter that is not fitted.
+    #[error("bounds given for `{name}`, which is not among the fitted parameters ({fitted})")]
+    BoundsForUnfitted {
+        /// The parameter.
+        name: String,
+        /// The fitted parameters.
+        fitted: String,
+    },
+    /// Fewer data points than parameters.
+    #[error("{points} data value(s) cannot determine {params} parameter(s)")]
+    TooFewPoints {
+        /// Data values (residuals).
+        points: usize,
+        /// Fitted parameters.
+        params: usize,
+    },
+    /// A simulation of a data point failed at the starting values.
+    #[error("{point}: the simulation failed: {message}")]
+    StartFailed {
+        /// Which data point, at which values.
+        point: String,
+        /// Why.
+        message: String,
+    },
+    /// The optimiser itself failed.
+    #[error("the optimiser failed: {0}")]
+    Optimiser(String),
+}
+
+/// An impulse (free) response that cannot be analysed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ImpulseError {
+    /// Too few oscillation extrema for one cycle.
+    #[error("the response has {found} extrema above the noise level; one cycle needs 3 (is it overdamped, too short, or not excited?)")]
+    TooFewExtrema {
+        /// Extrema found.
+        found: usize,
+    },
+    /// Both or neither of the initial conditions.
+    #[error("{0}")]
+    BadExcitation(String),
+    /// Fewer than three samples, or times not increasing.
+    #[error("{0}")]
+    BadSamples(String),
+}
+
 /// Everything the library can fail with.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -116,6 +249,15 @@ pub enum Error {
     /// A bad CSV file or value.
     #[error("{0}")]
     Data(String),
+    /// A bad data file (recording, fit data).
+    #[error(transparent)]
+    DataFile(#[from] DataError),
+    /// A fit that cannot be set up or run.
+    #[error(transparent)]
+    Fit(#[from] FitError),
+    /// An impulse response that cannot be analysed.
+    #[error(transparent)]
+    Impulse(#[from] ImpulseError),
     /// A file that could not be read or written.
     #[error("{path}: {source}")]
     Io {

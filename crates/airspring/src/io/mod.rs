@@ -1,5 +1,5 @@
 //! Input and output at the edges: the TOML config, the thesis's input and
-//! output files, CSV. Units are converted here and nowhere else.
+//! output files, CSV, bench recordings and fit data. Units are converted here and nowhere else.
 
 use std::io::Write;
 
@@ -7,6 +7,9 @@ use crate::simulation::Sample;
 
 pub mod config;
 pub mod csv;
+pub mod fit_data;
+pub mod recording;
+pub(crate) mod table;
 pub mod thesis_input;
 pub mod thesis_output;
 

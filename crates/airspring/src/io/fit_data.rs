@@ -1,0 +1,368 @@
+//! Fit data: measured points to tune the model to, one a row.
+//!
+//! ```text
+//! law,orifice_in,omega_rad_s,transmissibility
+//! passive,0,4.0,1.21
+//! passive,0.5,4.0,1.65
+//! ```
+//!
+//! Required columns:
+//! - `law`: the control law, as `--law` names it (`passive`, `position`, `approach`,
+//!   `approach-cutoff`);
+//! - `orifice_in` (inches, as the thesis gives it) or `orifice_diameter_m`: the
+//!   big-orifice diameter, 0 = closed;
+//! - `omega_rad_s`: the driving frequency (> 0);
+//! - `transmissibility`: the settled amplitude ratio of sprung to tire mass (> 0).
+//!
+//! Optional columns for impulse results (a row whose `transmissibility` cell is
+//! empty and which gives one or both of these is an impulse row; its
+//! `omega_rad_s` is ignored and may be empty):
+//! - `damped_frequency_rad_s`: the damped natural frequency of the free response;
+//! - `damping_ratio`: its damping ratio from the logarithmic decrement;
+//! - `impulse_velocity_m_s`: the initial sprung-mass velocity of the test
+//!   (default [`DEFAULT_IMPULSE_VELOCITY_M_S`]).
+//!
+//! Every error names the row (1-based, the header is not a row), the line and
+//! the column.
+
+use crate::analysis::impulse::DEFAULT_IMPULSE_VELOCITY_M_S;
+use crate::control::LawKind;
+use crate::error::DataError;
+use crate::io::table::{bad_cell, cell, optional_number, ColumnSpec, Table};
+use crate::units::M_PER_IN;
+
+const LAW: ColumnSpec = ColumnSpec {
+    quantity: "law",
+    names: &[("law", 1.0)],
+};
+const ORIFICE: ColumnSpec = ColumnSpec {
+    quantity: "orifice diameter",
+    names: &[("orifice_in", M_PER_IN), ("orifice_diameter_m", 1.0)],
+};
+const OMEGA: ColumnSpec = ColumnSpec {
+    quantity: "driving frequency",
+    names: &[("omega_rad_s", 1.0)],
+};
+const TRANSMISSIBILITY: ColumnSpec = ColumnSpec {
+    quantity: "transmissibility",
+    names: &[("transmissibility", 1.0)],
+};
+const DAMPED_FREQUENCY: ColumnSpec = ColumnSpec {
+    quantity: "damped natural frequency",
+    names: &[("damped_frequency_rad_s", 1.0)],
+};
+const DAMPING_RATIO: ColumnSpec = ColumnSpec {
+    quantity: "damping ratio",
+    names: &[("damping_ratio", 1.0)],
+};
+const IMPULSE_VELOCITY: ColumnSpec = ColumnSpec {
+    quantity: "impulse velocity",
+    names: &[("impulse_velocity_m_s", 1.0)],
+};
+
+/// The columns fit data needs, for messages.
+pub const FIT_DATA_COLUMNS: &str =
+    "law, orifice_in|orifice_diameter_m, omega_rad_s, transmissibility";
+
+/// One configuration of the rig: a control law and a big-orifice diameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Configuration {
+    /// The control law.
+    pub law: LawKind,
+    /// Big-orifice diameter (m), 0 = closed.
+    pub orifice_diameter_m: f64,
+}
+
+impl Configuration {
+    /// `passive, orifice 0.500 in`, for reports and legends.
+    pub fn label(&self) -> String {
+        if self.orifice_diameter_m == 0.0 {
+            format!("{}, closed", self.law.name())
+        } else {
+            format!(
+                "{}, orifice {:.3} in",
+                self.law.name(),
+                self.orifice_diameter_m / M_PER_IN
+            )
+        }
+    }
+}
+
+/// What a row measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Observation {
+    /// A settled transmissibility at a driving frequency.
+    Transmissibility {
+        /// Driving frequency (rad/s).
+        omega_rad_s: f64,
+        /// Settled amplitude ratio.
+        value: f64,
+    },
+    /// An impulse test's results.
+    Impulse {
+        /// Initial sprung-mass velocity of the test (m/s).
+        velocity_m_s: f64,
+        /// Damped natural frequency (rad/s), if measured.
+        damped_frequency_rad_s: Option<f64>,
+        /// Damping ratio, if measured.
+        damping_ratio: Option<f64>,
+    },
+}
+
+/// One row of fit data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DataPoint {
+    /// 1-based data row.
+    pub row: usize,
+    /// 1-based line in the file.
+    pub line: usize,
+    /// The rig's configuration.
+    pub config: Configuration,
+    /// What was measured.
+    pub observation: Observation,
+}
+
+/// Fit data: the rows in file order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FitData {
+    /// The rows.
+    pub points: Vec<DataPoint>,
+}
+
+impl FitData {
+    /// Parses fit data (see the module documentation).
+    pub fn parse(text: &str) -> Result<Self, DataError> {
+        let table = Table::parse(text, FIT_DATA_COLUMNS)?;
+        let law_col = table.column(&LAW)?;
+        let orifice_col = table.column(&ORIFICE)?;
+        let omega_col = table.column(&OMEGA)?;
+        let t_col = table.column(&TRANSMISSIBILITY)?;
+        let wd_col = table.find(&DAMPED_FREQUENCY)?;
+        let zeta_col = table.find(&DAMPING_RATIO)?;
+        let v_col = table.find(&IMPULSE_VELOCITY)?;
+        let mut points = Vec::with_capacity(table.rows.len());
+        for (i, (line, cells)) in table.rows.iter().enumerate() {
+            let (row, line) = (i + 1, *line);
+            let law_text = cell(cells, &law_col);
+            let law = LawKind::from_name(law_text).ok_or_else(|| {
+                bad_cell(
+                    row,
+                    line,
+                    &law_col,
+                    law_text,
+                    "unknown law (passive, position, approach, approach-cutoff)",
+                )
+            })?;
+            let orifice = optional_number(row, line, cells, &orifice_col)?.ok_or_else(|| {
+                bad_cell(
+                    row,
+                    line,
+                    &orifice_col,
+                    "",
+                    "empty cell, a diameter ≥ 0 is needed (0 = closed)",
+                )
+            })?;
+            if orifice < 0.0 {
+                return Err(bad_cell(
+                    row,
+                    line,
+                    &orifice_col,
+                    cell(cells, &orifice_col),
+                    "the orifice diameter must be ≥ 0 (0 = closed)",
+                ));
+            }
+            let config = Configuration {
+                law,
+                orifice_diameter_m: orifice,
+            };
+            let positive =
+                |col: &crate::io::table::Column, what: &str| -> Result<Option<f64>, DataError> {
+                    match optional_number(row, line, cells, col)? {
+                        Some(v) if v <= 0.0 => Err(bad_cell(
+                            row,
+                            line,
+                            col,
+                            cell(cells, col),
+                            &format!("{what} must be > 0"),
+                        )),
+                        other => Ok(other),
+                    }
+                };
+            let value = positive(&t_col, "the transmissibility")?;
+            let observation = if let Some(value) = value {
+                let omega = positive(&omega_col, "the driving frequency")?.ok_or_else(|| {
+                    bad_cell(
+                        row,
+                        line,
+                        &omega_col,
+                        "",
+                        "empty cell, a driving frequency > 0 is needed",
+                    )
+                })?;
+                Observation::Transmissibility {
+                    omega_rad_s: omega,
+                    value,
+                }
+            } else {
+                let wd = match &wd_col {
+                    Some(c) => positive(c, "the damped frequency")?,
+                    None => None,
+                };
+                let zeta = match &zeta_col {
+                    Some(c) => positive(c, "the damping ratio")?,
+                    None => None,
+                };
+                if let (Some(z), Some(c)) = (zeta, &zeta_col) {
+                    if z >= 1.0 {
+                        return Err(bad_cell(
+                            row,
+                            line,
+                            c,
+                            cell(cells, c),
+                            "an oscillating free response has a damping ratio < 1",
+                        ));
+                    }
+                }
+                if wd.is_none() && zeta.is_none() {
+                    return Err(bad_cell(
+                        row,
+                        line,
+                        &t_col,
+                        "",
+                        "empty cell: a row needs a transmissibility, or impulse results (damped_frequency_rad_s, damping_ratio)",
+                    ));
+                }
+                let velocity = match &v_col {
+                    Some(c) => optional_number(row, line, cells, c)?,
+                    None => None,
+                }
+                .unwrap_or(DEFAULT_IMPULSE_VELOCITY_M_S);
+                if velocity == 0.0 {
+                    let c = v_col
+                        .as_ref()
+                        .expect("a zero velocity came from the column");
+                    return Err(bad_cell(
+                        row,
+                        line,
+                        c,
+                        cell(cells, c),
+                        "the impulse velocity must not be 0",
+                    ));
+                }
+                Observation::Impulse {
+                    velocity_m_s: velocity,
+                    damped_frequency_rad_s: wd,
+                    damping_ratio: zeta,
+                }
+            };
+            points.push(DataPoint {
+                row,
+                line,
+                config,
+                observation,
+            });
+        }
+        Ok(Self { points })
+    }
+
+    /// The configurations, in order of first appearance.
+    pub fn configurations(&self) -> Vec<Configuration> {
+        let mut out: Vec<Configuration> = Vec::new();
+        for p in &self.points {
+            if !out.contains(&p.config) {
+                out.push(p.config);
+            }
+        }
+        out
+    }
+
+    /// Number of measured values (a transmissibility counts one, an impulse row one
+    /// for each result it gives).
+    pub fn values(&self) -> usize {
+        self.points
+            .iter()
+            .map(|p| match p.observation {
+                Observation::Transmissibility { .. } => 1,
+                Observation::Impulse {
+                    damped_frequency_rad_s,
+                    damping_ratio,
+                    ..
+                } => {
+                    usize::from(damped_frequency_rad_s.is_some())
+                        + usize::from(damping_ratio.is_some())
+                }
+            })
+            .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEADER: &str = "law,orifice_in,omega_rad_s,transmissibility\n";
+
+    #[test]
+    fn rows_in_inches_and_metres() {
+        let d = FitData::parse(&format!("{HEADER}passive,0,4,1.2\npassive,0.5,6,1.5\n")).unwrap();
+        assert_eq!(d.points.len(), 2);
+        assert_eq!(d.configurations().len(), 2);
+        assert!((d.points[1].config.orifice_diameter_m - 0.0127).abs() < 1e-15);
+        let d = FitData::parse(
+            "law,orifice_diameter_m,omega_rad_s,transmissibility\napproach,0.01,4,1.2\n",
+        )
+        .unwrap();
+        assert_eq!(d.points[0].config.law, LawKind::Approach);
+    }
+
+    #[test]
+    fn impulse_rows() {
+        let text =
+            "law,orifice_in,omega_rad_s,transmissibility,damped_frequency_rad_s,damping_ratio\n\
+                    passive,0,,,9.8,0.12\npassive,0,4,1.2,,\n";
+        let d = FitData::parse(text).unwrap();
+        assert!(
+            matches!(d.points[0].observation, Observation::Impulse { damping_ratio: Some(z), .. } if z == 0.12)
+        );
+        assert_eq!(d.values(), 3);
+    }
+
+    #[test]
+    fn every_bad_value_is_named() {
+        let cases = [
+            ("", "empty"),
+            (
+                "law,orifice_in,transmissibility\npassive,0,1\n",
+                "missing column `omega_rad_s`",
+            ),
+            (
+                "law,omega_rad_s,transmissibility\npassive,1,1\n",
+                "orifice_in|orifice_diameter_m",
+            ),
+            (
+                &format!("{HEADER}passive,0,4,1\npassive,0,abc,1\n"),
+                "row 2 (line 3), column `omega_rad_s`: not a number: \"abc\"",
+            ),
+            (
+                &format!("{HEADER}passive,0,-4,1\n"),
+                "row 1 (line 2), column `omega_rad_s`: the driving frequency must be > 0",
+            ),
+            (&format!("{HEADER}passive,0,0,1\n"), "must be > 0"),
+            (
+                &format!("{HEADER}passive,0,4,0\n"),
+                "the transmissibility must be > 0",
+            ),
+            (&format!("{HEADER}lawful,0,4,1\n"), "unknown law"),
+            (&format!("{HEADER}passive,-1,4,1\n"), "must be ≥ 0"),
+            (
+                &format!("{HEADER}passive,0,4,\n"),
+                "needs a transmissibility",
+            ),
+            (HEADER, "no data rows"),
+        ];
+        for (text, want) in cases {
+            let e = FitData::parse(text).unwrap_err().to_string();
+            assert!(e.contains(want), "{text:?}: {e}");
+        }
+    }
+}

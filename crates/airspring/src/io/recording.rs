@@ -1,0 +1,154 @@
+//! Bench recordings: the rig's two potentiometers against time.
+//!
+//! A CSV with a header naming each column with its unit:
+//!
+//! ```text
+//! time_s,sprung_abs_m,relative_m
+//! 0.000,0.0000,0.0000
+//! 0.001,0.0001,0.0003
+//! ```
+//!
+//! - `time_s`: time (s);
+//! - `sprung_abs_m` or `sprung_abs_in`: the sprung mass's absolute displacement;
+//! - `relative_m` or `relative_in`: the sprung-to-tire relative displacement,
+//!   `x_s − x_t` (the spring's compression taken negative).
+//!
+//! The tire's absolute displacement follows as `x_t = x_s − relative` (the
+//! thesis, "Testing models": "the tire mass absolute displacement could be
+//! extracted from the two signals"). Values are converted to SI on reading.
+
+use crate::error::DataError;
+use crate::io::table::{number, ColumnSpec, Table};
+use crate::units::M_PER_IN;
+
+const TIME: ColumnSpec = ColumnSpec {
+    quantity: "time",
+    names: &[("time_s", 1.0)],
+};
+const SPRUNG: ColumnSpec = ColumnSpec {
+    quantity: "sprung absolute displacement",
+    names: &[("sprung_abs_m", 1.0), ("sprung_abs_in", M_PER_IN)],
+};
+const RELATIVE: ColumnSpec = ColumnSpec {
+    quantity: "sprung-to-tire relative displacement",
+    names: &[("relative_m", 1.0), ("relative_in", M_PER_IN)],
+};
+
+/// The columns a recording needs, for messages.
+pub const RECORDING_COLUMNS: &str = "time_s, sprung_abs_m|sprung_abs_in, relative_m|relative_in";
+
+/// A bench recording in SI.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Recording {
+    /// Sample times (s), strictly increasing.
+    pub time_s: Vec<f64>,
+    /// Sprung-mass absolute displacement `x_s` (m).
+    pub sprung_abs_m: Vec<f64>,
+    /// Sprung-to-tire relative displacement `x_s − x_t` (m).
+    pub relative_m: Vec<f64>,
+}
+
+impl Recording {
+    /// Parses a recording CSV (see the module documentation).
+    pub fn parse(text: &str) -> Result<Self, DataError> {
+        let table = Table::parse(text, RECORDING_COLUMNS)?;
+        let t_col = table.column(&TIME)?;
+        let s_col = table.column(&SPRUNG)?;
+        let r_col = table.column(&RELATIVE)?;
+        let mut rec = Recording::default();
+        for (i, (line, cells)) in table.rows.iter().enumerate() {
+            let row = i + 1;
+            let t = number(row, *line, cells, &t_col)?;
+            if let Some(&prev) = rec.time_s.last() {
+                if t <= prev {
+                    return Err(crate::io::table::bad_cell(
+                        row,
+                        *line,
+                        &t_col,
+                        cells[t_col.index].as_str(),
+                        &format!("time must increase (the row before has {prev} s)"),
+                    ));
+                }
+            }
+            rec.time_s.push(t);
+            rec.sprung_abs_m.push(number(row, *line, cells, &s_col)?);
+            rec.relative_m.push(number(row, *line, cells, &r_col)?);
+        }
+        Ok(rec)
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// The tire's absolute displacement `x_t = x_s − relative` (m).
+    pub fn tire_abs_m(&self) -> Vec<f64> {
+        self.sprung_abs_m
+            .iter()
+            .zip(&self.relative_m)
+            .map(|(s, r)| s - r)
+            .collect()
+    }
+
+    /// Writes the recording as CSV in SI, with the derived tire displacement:
+    /// `time_s,sprung_abs_m,relative_m,tire_abs_m`.
+    pub fn write_csv(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let mut w = csv::Writer::from_writer(out);
+        w.write_record(["time_s", "sprung_abs_m", "relative_m", "tire_abs_m"])?;
+        for (i, xt) in self.tire_abs_m().into_iter().enumerate() {
+            w.write_record([
+                self.time_s[i].to_string(),
+                self.sprung_abs_m[i].to_string(),
+                self.relative_m[i].to_string(),
+                xt.to_string(),
+            ])?;
+        }
+        w.flush()?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inches_are_converted_and_the_tire_is_derived() {
+        let r = Recording::parse("time_s,sprung_abs_in,relative_in\n0,1,0.5\n0.1,2,-1\n").unwrap();
+        assert_eq!(r.len(), 2);
+        assert!((r.sprung_abs_m[1] - 0.0508).abs() < 1e-15);
+        assert!((r.tire_abs_m()[1] - 3.0 * 0.0254).abs() < 1e-15);
+    }
+
+    #[test]
+    fn columns_may_come_in_any_order() {
+        let r = Recording::parse("relative_m,time_s,sprung_abs_m\n0.1,0,0.2\n").unwrap();
+        assert_eq!(r.time_s, vec![0.0]);
+        assert_eq!(r.relative_m, vec![0.1]);
+    }
+
+    #[test]
+    fn bad_data_is_named() {
+        let e = Recording::parse("").unwrap_err();
+        assert!(matches!(e, DataError::Empty { .. }), "{e}");
+        let e = Recording::parse("time_s,sprung_abs_m\n0,1\n").unwrap_err();
+        assert!(e.to_string().contains("relative_m|relative_in"), "{e}");
+        let e = Recording::parse("time_s,sprung_abs_m,relative_m\n0,1,2\n0.1,x,2\n").unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("row 2") && text.contains("line 3") && text.contains("sprung_abs_m"),
+            "{text}"
+        );
+        let e = Recording::parse("time_s,sprung_abs_m,relative_m\n0,1,2\n0,1,2\n").unwrap_err();
+        assert!(e.to_string().contains("time must increase"), "{e}");
+        let e =
+            Recording::parse("time_s,sprung_abs_m,relative_m,relative_in\n0,1,2,3\n").unwrap_err();
+        assert!(matches!(e, DataError::DuplicateColumn { .. }), "{e}");
+    }
+}

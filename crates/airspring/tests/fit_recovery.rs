@@ -1,0 +1,132 @@
+//! Synthetic recovery (issue 4): data from the model itself at known parameters
+//! (c_s = 14 lbf·s/ft, accumulator 0.05 ft³, dead band 0.02), closed and open
+//! configurations, 15 driving frequencies each, 1% multiplicative noise from a
+//! fixed seed; starting from the thesis defaults, the fit recovers each
+//! parameter within 5%.
+//!
+//! The data-generating and the fitting model are the same (thesis mode, thesis
+//! step); the runs are shortened to 7 s with the amplitudes measured after 4 s
+//! to keep the test fast, in both.
+
+use std::time::Instant;
+
+use airspring::analysis::fit::{fit, transmissibility_curve, FitOptions, FitParameter, FitProblem};
+use airspring::control::LawKind;
+use airspring::io::fit_data::{Configuration, DataPoint, FitData, Observation};
+use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
+use airspring::Parameters;
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a tiny deterministic generator.
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in (0, 1).
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    /// Standard normal (Box–Muller).
+    fn normal(&mut self) -> f64 {
+        let (a, b) = (self.uniform(), self.uniform());
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    }
+}
+
+fn base() -> Parameters {
+    let mut p = Parameters::thesis();
+    p.run.duration_s = 7.0;
+    p.run.settle_time_s = 4.0;
+    p
+}
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "hundreds of simulations: run with --release"
+)]
+fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
+    let truth = [
+        (FitParameter::Cs, 14.0 * NS_M_PER_LBFS_FT),
+        (FitParameter::AccumulatorVolume, 0.05 * M3_PER_FT3),
+        (FitParameter::DeadBand, 0.02),
+    ];
+    let mut true_params = base();
+    for (p, v) in truth {
+        p.set(&mut true_params, v);
+    }
+    let configs = [
+        Configuration {
+            law: LawKind::Passive,
+            orifice_diameter_m: 0.0,
+        },
+        Configuration {
+            law: LawKind::Passive,
+            orifice_diameter_m: 0.5 * M_PER_IN,
+        },
+    ];
+    let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64 * 1.0).collect();
+    let mut rng = SplitMix64(0x5EED_0004);
+    let mut points = Vec::new();
+    for config in &configs {
+        for (w, t) in omegas
+            .iter()
+            .zip(transmissibility_curve(&true_params, config, &omegas))
+        {
+            let t = t.unwrap() * (1.0 + 0.01 * rng.normal());
+            points.push(DataPoint {
+                row: points.len() + 1,
+                line: points.len() + 2,
+                config: *config,
+                observation: Observation::Transmissibility {
+                    omega_rad_s: *w,
+                    value: t,
+                },
+            });
+        }
+    }
+    let problem = FitProblem::new(
+        base(),
+        FitData { points },
+        truth.iter().map(|(p, _)| *p).collect(),
+        &[],
+        FitOptions::default(),
+    )
+    .unwrap();
+    let clock = Instant::now();
+    let result = fit(&problem, &mut |_| {}).unwrap();
+    let elapsed = clock.elapsed();
+    eprintln!(
+        "fit: {} iterations, {} evaluations, {:.1} s, rms {:.4} -> {:.4}, {}",
+        result.iterations,
+        result.evaluations,
+        elapsed.as_secs_f64(),
+        result.start_residual_rms,
+        result.residual_rms,
+        result.termination
+    );
+    for (i, (p, v)) in truth.iter().enumerate() {
+        let got = result.fitted[i];
+        let err = (got - v) / v;
+        eprintln!(
+            "{:>20}: true {:.6} {}, start {:.6}, fitted {:.6} ± {:?} ({:+.2}%)",
+            p.name(),
+            p.to_thesis(*v),
+            p.thesis_unit(),
+            p.to_thesis(result.start[i]),
+            p.to_thesis(got),
+            result.std_error[i].map(|s| p.to_thesis(s)),
+            100.0 * err
+        );
+    }
+    eprintln!("correlation {:?}", result.correlation);
+    for (i, (p, v)) in truth.iter().enumerate() {
+        let err = (result.fitted[i] - v) / v;
+        assert!(err.abs() < 0.05, "{}: {:+.2}% off", p.name(), 100.0 * err);
+    }
+}

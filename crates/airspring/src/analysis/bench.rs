@@ -7,9 +7,10 @@
 //!
 //! The thesis measurement needs signals centred on 0 (its ranges contain 0 and
 //! it counts zero crossings). A potentiometer has an offset and may drift:
-//! [`MeasureOptions::detrend`] subtracts from each signal its least-squares
-//! straight line over the settled part (`t > settle time`; the whole record if
-//! fewer than two samples lie there).
+//! [`MeasureOptions::detrend`] subtracts from each signal a straight line
+//! through the centres of its range over the two halves of the settled part
+//! (`t > settle time`; the whole record if fewer than two samples lie there):
+//! an offset exactly, a slow drift to first order.
 
 use crate::analysis::measurement::{Measurement, ThesisMeasurement};
 use crate::io::recording::Recording;
@@ -21,7 +22,7 @@ pub struct MeasureOptions {
     pub settle_time_s: f64,
     /// Zero crossings closer than this to the previous one do not count (the thesis: 0.05 s).
     pub min_crossing_interval_s: f64,
-    /// Subtract each signal's straight-line trend over the settled part first.
+    /// Subtract each signal's offset and drift over the settled part first.
     pub detrend: bool,
 }
 
@@ -78,30 +79,38 @@ pub fn measure_recording(rec: &Recording, opts: &MeasureOptions) -> RecordingMea
     }
 }
 
-/// Subtracts from `x` its least-squares line `a + b t` fitted over `t > from_s`.
+/// Subtracts from `x` the straight line through the centres of its range
+/// (`(max + min)/2`) over the two halves of `t > from_s`, each placed at its
+/// half's mid time. For a sine with an offset this is exact whatever the number
+/// of cycles (a least-squares line over a part cycle is not); a slow drift is
+/// followed to first order.
 fn detrend(t: &[f64], x: &mut [f64], from_s: f64) {
-    let (mut n, mut st, mut sx) = (0.0, 0.0, 0.0);
-    for (&ti, &xi) in t.iter().zip(x.iter()) {
-        if ti > from_s {
-            n += 1.0;
-            st += ti;
-            sx += xi;
-        }
-    }
-    if n < 1.0 {
+    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] > from_s).collect();
+    if idx.is_empty() {
         return;
     }
-    let (tm, xm) = (st / n, sx / n);
-    let (mut stt, mut stx) = (0.0, 0.0);
-    for (&ti, &xi) in t.iter().zip(x.iter()) {
-        if ti > from_s {
-            stt += (ti - tm) * (ti - tm);
-            stx += (ti - tm) * (xi - xm);
-        }
-    }
-    let b = if stt > 0.0 { stx / stt } else { 0.0 };
+    let centre = |part: &[usize]| -> (f64, f64) {
+        let (lo, hi) = part
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &i| {
+                (a.min(x[i]), b.max(x[i]))
+            });
+        (
+            0.5 * (t[part[0]] + t[part[part.len() - 1]]),
+            0.5 * (lo + hi),
+        )
+    };
+    let line = if idx.len() >= 4 {
+        let (first, second) = idx.split_at(idx.len() / 2);
+        let (t1, c1) = centre(first);
+        let (t2, c2) = centre(second);
+        let b = if t2 > t1 { (c2 - c1) / (t2 - t1) } else { 0.0 };
+        (c1 - b * t1, b)
+    } else {
+        (centre(&idx).1, 0.0)
+    };
     for (&ti, xi) in t.iter().zip(x.iter_mut()) {
-        *xi -= xm + b * (ti - tm);
+        *xi -= line.0 + line.1 * ti;
     }
 }
 
@@ -112,8 +121,10 @@ mod tests {
     #[test]
     fn detrend_removes_offset_and_drift() {
         let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
-        let mut x: Vec<f64> = t.iter().map(|t| 0.3 + 0.01 * t).collect();
-        detrend(&t, &mut x, f64::NEG_INFINITY);
-        assert!(x.iter().all(|v| v.abs() < 1e-12));
+        let mut x: Vec<f64> = t.iter().map(|t| 0.3 + 0.01 * t + (7.0 * t).sin()).collect();
+        detrend(&t, &mut x, 2.0);
+        for (t, x) in t.iter().zip(&x) {
+            assert!((x - (7.0 * t).sin()).abs() < 1e-2, "{t}: {x}");
+        }
     }
 }

@@ -29,6 +29,133 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Write a commented default configuration (the thesis vehicle, SI units).
     Init(InitArgs),
+    /// Measure a bench recording with the thesis's measurement.
+    ///
+    /// RECORDING.csv has a header naming its columns with units: `time_s`,
+    /// `sprung_abs_m` (or `sprung_abs_in`), the sprung mass's absolute
+    /// displacement, and `relative_m` (or `relative_in`), the sprung-to-tire
+    /// relative displacement. The tire's absolute displacement is their
+    /// difference; transmissibility and response frequencies come from the same
+    /// code that measures simulated runs.
+    Measure(MeasureArgs),
+    /// Impulse test: the free response from an initial sprung-mass velocity or
+    /// displacement, its damped natural frequency and damping ratio by
+    /// logarithmic decrement, beside MODEL.md's linearised prediction.
+    ///
+    /// The response is simulated from PATH (or the embedded thesis vehicle) on a
+    /// still road, or read from a bench recording with --recording.
+    Impulse(ImpulseArgs),
+    /// Fit model parameters to measured transmissibility curves (and impulse
+    /// results) of one or more configurations.
+    ///
+    /// DATA.csv has one measured point a row: `law,orifice_in,omega_rad_s,transmissibility`
+    /// (`orifice_diameter_m` instead of `orifice_in` works too; 0 = closed). A row
+    /// with an empty transmissibility and `damped_frequency_rad_s` and/or
+    /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
+    /// default 0.1 m/s). PATH gives everything not fitted.
+    Fit(FitArgs),
+}
+
+/// `airspring measure`.
+#[derive(Debug, Args)]
+pub struct MeasureArgs {
+    /// The bench recording (CSV with a header of named columns with units).
+    #[arg(value_name = "RECORDING.csv")]
+    pub recording: PathBuf,
+    /// Remove each signal's offset and drift over the settled part first.
+    #[arg(long)]
+    pub detrend: bool,
+    /// Amplitudes are measured after this time (s).
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 7.0,
+        allow_negative_numbers = true
+    )]
+    pub settle: f64,
+    /// Print one JSON object to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the signals in SI with the derived tire displacement as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// `airspring impulse`.
+#[derive(Debug, Args)]
+pub struct ImpulseArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Initial sprung-mass velocity (m/s); the default excitation, 0.1 m/s.
+    #[arg(
+        long,
+        value_name = "V_M_S",
+        allow_negative_numbers = true,
+        conflicts_with = "displacement"
+    )]
+    pub velocity: Option<f64>,
+    /// Initial sprung-mass displacement from equilibrium (m), released at rest.
+    #[arg(long, value_name = "X_M", allow_negative_numbers = true)]
+    pub displacement: Option<f64>,
+    /// Orifice control law.
+    #[arg(long, value_enum)]
+    pub law: Option<Law>,
+    /// Big-orifice (open) diameter in inches (0 = closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Integrator (default: the config's).
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorArg>,
+    /// Analyse a bench recording's sprung-mass signal instead of simulating.
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement"])]
+    pub recording: Option<PathBuf>,
+    /// Cycles analysed at most.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub cycles: usize,
+    /// Length of the simulated free response (s).
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 4.0,
+        allow_negative_numbers = true
+    )]
+    pub duration: f64,
+    /// Print one JSON object to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the simulated free response as CSV (SI, units in the header).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// `airspring fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// The measured points (CSV).
+    #[arg(value_name = "DATA.csv")]
+    pub data: PathBuf,
+    /// A TOML config or thesis input file with everything not fitted; the embedded
+    /// thesis vehicle if absent. Its values are the starting point.
+    pub path: Option<PathBuf>,
+    /// Parameters to fit, comma-separated: cs, accumulator_volume, dead_band,
+    /// discharge_coefficient, tire_frequency, tire_damping_ratio.
+    #[arg(long, value_name = "NAMES", required = true)]
+    pub params: String,
+    /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable).
+    #[arg(long, value_name = "NAME=LO:HI", allow_hyphen_values = true)]
+    pub bounds: Vec<String>,
+    /// Print one JSON object to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the fitted parameters as a TOML config (for simulate and sweep).
+    #[arg(long, value_name = "FITTED.toml")]
+    pub out: Option<PathBuf>,
+    /// Plot measured points against the initial and fitted curves (.png or .svg).
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+    /// Nelder–Mead iterations at most (per restart).
+    #[arg(long, value_name = "N", default_value_t = 300)]
+    pub max_iterations: u64,
 }
 
 /// Where the vehicle comes from, and what to change on it.

@@ -3,6 +3,11 @@
 mod init;
 mod simulate;
 
+mod fit;
+mod fit_plot;
+mod impulse;
+mod measure;
+
 use std::path::Path;
 
 use crate::cli::{Cli, Command};
@@ -13,6 +18,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate::run(&a),
         Command::Init(a) => init::run(&a),
+        Command::Measure(a) => measure::run(&a),
+        Command::Impulse(a) => impulse::run(&a),
+        Command::Fit(a) => fit::run(&a),
     }
 }
 

@@ -98,6 +98,10 @@ pub struct LinearPrediction {
     pub closed_damping_ratio: f64,
     /// `ω_n sqrt(1 − ζ²)` of the closed spring (rad/s).
     pub closed_damped_frequency_rad_s: f64,
+    /// `sqrt(k_series/m_s)` with the tire spring in series with the closed spring,
+    /// `k_series = k k_t/(k + k_t)`, `k_t = m_t ω_t²` (rad/s): the tire mass
+    /// neglected, its compliance not. Closer to what the quarter car rings at.
+    pub closed_series_natural_frequency_rad_s: f64,
     /// `sqrt(k/m_s)` with the whole accumulator connected (rad/s).
     pub accumulated_natural_frequency_rad_s: f64,
     /// `c_s / (2 sqrt(k m_s))` with the whole accumulator connected.
@@ -110,7 +114,10 @@ impl LinearPrediction {
         let lin = LinearSpring::of(p);
         let m_s = p.vehicle.sprung_mass_kg;
         let z = lin.closed_damping_ratio;
+        let k = lin.closed_stiffness_n_m;
+        let k_t = p.vehicle.tire_mass_kg * p.vehicle.tire_frequency_rad_s.powi(2);
         Self {
+            closed_series_natural_frequency_rad_s: (k * k_t / (k + k_t) / m_s).sqrt(),
             closed_natural_frequency_rad_s: lin.closed_natural_frequency_rad_s,
             closed_damping_ratio: z,
             closed_damped_frequency_rad_s: lin.closed_natural_frequency_rad_s

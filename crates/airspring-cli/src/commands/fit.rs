@@ -1,0 +1,234 @@
+//! `airspring fit`: the model's parameters fitted to bench data.
+
+use std::io::IsTerminal;
+
+use airspring::analysis::fit::{
+    fit, parse_bounds, parse_parameter_list, FitOptions, FitProblem, FitProgress, FitResult,
+};
+use airspring::io::config::to_commented_toml;
+use airspring::io::fit_data::FitData;
+use airspring::Error;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::{json, Map, Value};
+
+use crate::cli::{FitArgs, ScenarioArgs};
+use crate::input::{self, bad, Scenario};
+use crate::output::write_atomic;
+
+pub fn run(a: &FitArgs) -> anyhow::Result<()> {
+    // Everything that can be wrong with the input is checked before the first run.
+    let parameters =
+        parse_parameter_list(&a.params).map_err(|e| bad(format!("--params {}: {e}", a.params)))?;
+    let bounds = a
+        .bounds
+        .iter()
+        .map(|b| parse_bounds(b).map_err(|e| bad(format!("--bounds {b}: {e}"))))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    if a.max_iterations == 0 {
+        return Err(bad("--max-iterations 0: at least one iteration is needed"));
+    }
+    if let Some(p) = &a.out {
+        super::check_output_path("--out", p)?;
+    }
+    if let Some(p) = &a.plot {
+        super::check_output_path("--plot", p)?;
+        super::fit_plot::check_format(p)?;
+    }
+    let text = super::measure::read_text(&a.data)?;
+    let data =
+        FitData::parse(&text).map_err(|e| bad(format!("fit data {}: {e}", a.data.display())))?;
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: None,
+        orifice_in: None,
+        omega: None,
+        integrator: None,
+    })?;
+    let options = FitOptions {
+        max_iterations: a.max_iterations,
+        ..FitOptions::default()
+    };
+    let problem =
+        FitProblem::new(scenario.params, data, parameters, &bounds, options).map_err(|e| {
+            let what = match &e {
+                Error::DataFile(_) => format!("fit data {}", a.data.display()),
+                _ => "fit".to_string(),
+            };
+            bad(format!("{what}: {e}"))
+        })?;
+
+    let bar = progress_bar(a.max_iterations);
+    let mut on_progress = |p: &FitProgress| {
+        bar.set_position(p.iteration.min(p.max_iterations));
+        bar.set_message(format!(
+            "{} evaluations, best residual RMS {:.4}",
+            p.evaluations, p.best_residual_rms
+        ));
+    };
+    let result = fit(&problem, &mut on_progress);
+    bar.finish_and_clear();
+    let result = result?;
+
+    if let Some(path) = &a.out {
+        let text = format!(
+            "# Fitted by `airspring fit` to {} ({}; residual RMS {:.6}).\n{}",
+            a.data.display(),
+            result
+                .parameters
+                .iter()
+                .zip(&result.fitted)
+                .map(|(p, v)| format!("{} = {v:.6e}", p.key()))
+                .collect::<Vec<_>>()
+                .join(", "),
+            result.residual_rms,
+            to_commented_toml(&result.fitted_parameters)
+        );
+        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+    }
+    if let Some(path) = &a.plot {
+        super::fit_plot::plot(path, &problem, &result)?;
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&to_json(a, &scenario, &problem, &result))?
+        );
+    } else {
+        print_report(a, &scenario, &problem, &result);
+    }
+    if let Some(path) = &a.out {
+        eprintln!("wrote {}", path.display());
+    }
+    if let Some(path) = &a.plot {
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn progress_bar(len: u64) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("fitting [{bar:30}] iteration {pos}/{len} {msg} ({elapsed})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+fn by_name(r: &FitResult, values: impl Fn(usize) -> Value) -> Value {
+    let mut m = Map::new();
+    for (i, p) in r.parameters.iter().enumerate() {
+        m.insert(p.name().to_string(), values(i));
+    }
+    Value::Object(m)
+}
+
+fn to_json(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) -> Value {
+    json!({
+        "fitted": by_name(r, |i| json!(r.fitted[i])),
+        "std_error": by_name(r, |i| json!(r.std_error[i])),
+        "residual_rms": r.residual_rms,
+        "start": by_name(r, |i| json!(r.start[i])),
+        "start_residual_rms": r.start_residual_rms,
+        "bounds": by_name(r, |i| json!([r.bounds[i].0, r.bounds[i].1])),
+        "at_bound": by_name(r, |i| json!(r.at_bound[i])),
+        "si_unit": by_name(r, |i| json!(r.parameters[i].si_unit())),
+        "config_key": by_name(r, |i| json!(r.parameters[i].key())),
+        "fitted_thesis_units": by_name(r, |i| json!(r.parameters[i].to_thesis(r.fitted[i]))),
+        "std_error_thesis_units": by_name(r, |i| json!(r.std_error[i].map(|e| r.parameters[i].to_thesis(e)))),
+        "thesis_unit": by_name(r, |i| json!(r.parameters[i].thesis_unit())),
+        "correlation": r.correlation.as_ref().map(|c| {
+            by_name(r, |i| by_name(r, |j| json!(c[i][j])))
+        }),
+        "residuals": r.residuals,
+        "data_values": r.residuals.len(),
+        "configurations": problem.data.configurations().iter().map(|c| c.label()).collect::<Vec<_>>(),
+        "iterations": r.iterations,
+        "evaluations": r.evaluations,
+        "termination": r.termination,
+        "data": a.data.display().to_string(),
+        "source": s.source.to_string(),
+    })
+}
+
+fn print_report(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) {
+    let configs = problem.data.configurations();
+    println!(
+        "fit of {} parameter(s) to {} value(s) in {} ({} configuration(s): {}); starting from {}",
+        r.parameters.len(),
+        r.residuals.len(),
+        a.data.display(),
+        configs.len(),
+        configs
+            .iter()
+            .map(|c| c.label())
+            .collect::<Vec<_>>()
+            .join("; "),
+        s.source
+    );
+    println!(
+        "  Nelder–Mead: {} iterations, {} evaluations ({})",
+        r.iterations, r.evaluations, r.termination
+    );
+    println!(
+        "  residual RMS (relative): start {:.5}, fitted {:.5}",
+        r.start_residual_rms, r.residual_rms
+    );
+    println!();
+    println!(
+        "  {:<22} {:>14} {:>14} {:>12} {:<9} {:>12} {:>12} {:<9} {}",
+        "parameter",
+        "start",
+        "fitted",
+        "± std error",
+        "SI unit",
+        "fitted",
+        "± std error",
+        "thesis",
+        "bounds (SI)"
+    );
+    for (i, p) in r.parameters.iter().enumerate() {
+        let se = |conv: &dyn Fn(f64) -> f64| {
+            r.std_error[i].map_or("—".to_string(), |e| format!("{:.4e}", conv(e)))
+        };
+        println!(
+            "  {:<22} {:>14.6e} {:>14.6e} {:>12} {:<9} {:>12.6} {:>12} {:<9} [{:.4e}, {:.4e}]{}",
+            p.name(),
+            r.start[i],
+            r.fitted[i],
+            se(&|e| e),
+            p.si_unit(),
+            p.to_thesis(r.fitted[i]),
+            se(&|e| p.to_thesis(e)),
+            p.thesis_unit(),
+            r.bounds[i].0,
+            r.bounds[i].1,
+            if r.at_bound[i] { "  at a bound!" } else { "" }
+        );
+    }
+    match &r.correlation {
+        Some(c) if r.parameters.len() > 1 => {
+            println!();
+            println!("  correlation (approximate, from the Jacobian at the optimum):");
+            print!("  {:<22}", "");
+            for p in &r.parameters {
+                print!(" {:>10.10}", p.name());
+            }
+            println!();
+            for (i, p) in r.parameters.iter().enumerate() {
+                print!("  {:<22}", p.name());
+                for v in &c[i] {
+                    print!(" {v:>10.3}");
+                }
+                println!();
+            }
+        }
+        Some(_) => {}
+        None => println!(
+            "  (no standard errors: the data do not determine every parameter, or no degrees of freedom are left)"
+        ),
+    }
+}

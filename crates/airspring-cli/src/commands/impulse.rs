@@ -1,0 +1,145 @@
+//! `airspring impulse`: a free response, its log decrement, the linear prediction.
+
+use airspring::analysis::impulse::{
+    analyse_free_response, simulate_impulse, Excitation, FreeResponse, ImpulseOptions,
+    LinearPrediction, DEFAULT_IMPULSE_VELOCITY_M_S,
+};
+use airspring::io::{csv::CsvOutput, Exporter};
+use airspring::Error;
+use serde_json::json;
+
+use crate::cli::{ImpulseArgs, ScenarioArgs};
+use crate::input::{self, bad};
+use crate::output::write_atomic;
+
+pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: a.law,
+        orifice_in: a.orifice_in,
+        omega: None,
+        integrator: a.integrator,
+    })?;
+    if a.cycles == 0 {
+        return Err(bad("--cycles 0: at least one cycle is needed"));
+    }
+    if let Some(p) = &a.out {
+        if a.recording.is_some() {
+            return Err(bad(
+                "--out writes the simulated response; with --recording nothing is simulated",
+            ));
+        }
+        super::check_output_path("--out", p)?;
+    }
+    let excitation = match (a.velocity, a.displacement) {
+        (Some(v), _) => {
+            if !v.is_finite() || v == 0.0 {
+                return Err(bad(format!(
+                    "--velocity {v}: the initial velocity must be a non-zero number (m/s)"
+                )));
+            }
+            Excitation::Velocity(v)
+        }
+        (None, Some(x)) => {
+            if !x.is_finite() || x == 0.0 {
+                return Err(bad(format!(
+                    "--displacement {x}: the initial displacement must be a non-zero number (m)"
+                )));
+            }
+            Excitation::Displacement(x)
+        }
+        (None, None) => Excitation::Velocity(DEFAULT_IMPULSE_VELOCITY_M_S),
+    };
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        return Err(bad(format!(
+            "--duration {}: the duration must be a number > 0 (s)",
+            a.duration
+        )));
+    }
+    let prediction = LinearPrediction::of(&scenario.params);
+    let (response, source) = match &a.recording {
+        Some(path) => {
+            let rec = super::measure::read_recording(path)?;
+            let r = analyse_free_response(&rec.time_s, &rec.sprung_abs_m, a.cycles)
+                .map_err(|e| bad(format!("recording {}: {e}", path.display())))?;
+            (r, format!("recording {}", path.display()))
+        }
+        None => {
+            let opts = ImpulseOptions {
+                excitation,
+                duration_s: a.duration,
+                cycles: a.cycles,
+            };
+            let report = simulate_impulse(&scenario.params, &opts).map_err(|e| match e {
+                Error::Impulse(e) => bad(format!("{}: {e}", scenario.source)),
+                other => anyhow::Error::new(other),
+            })?;
+            if let Some(path) = &a.out {
+                write_atomic(path, |w| CsvOutput.write(&report.samples, w))?;
+            }
+            let how = match excitation {
+                Excitation::Velocity(v) => format!("initial velocity {v} m/s"),
+                Excitation::Displacement(x) => format!("initial displacement {x} m"),
+            };
+            (report.response, format!("{}, {how}", scenario.source))
+        }
+    };
+    if a.json {
+        let v = json!({
+            "source": source,
+            "law": scenario.params.control.law.name(),
+            "orifice_diameter_m": scenario.params.orifice.open_diameter_m,
+            "measured": response,
+            "prediction": prediction,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print_table(&source, &scenario.params, &response, &prediction);
+    }
+    Ok(())
+}
+
+fn print_table(source: &str, p: &airspring::Parameters, r: &FreeResponse, lin: &LinearPrediction) {
+    println!(
+        "impulse test: {source}; law {}, orifice {:.3} in",
+        p.control.law.name(),
+        p.orifice.open_diameter_m / airspring::units::M_PER_IN
+    );
+    println!(
+        "  log decrement over {} cycle(s) from t = {:.4} s (first amplitude {:.4e} m, {} extrema found)",
+        r.cycles, r.first_extremum_s, r.first_amplitude_m, r.extrema_found
+    );
+    println!(
+        "                               measured    linear, closed    linear, whole accumulator"
+    );
+    println!(
+        "  damped frequency (rad/s)   {:>10.4}    {:>14.4}",
+        r.damped_frequency_rad_s, lin.closed_damped_frequency_rad_s
+    );
+    println!(
+        "  natural frequency (rad/s)  {:>10.4}    {:>14.4}    {:>14.4}",
+        r.natural_frequency_rad_s,
+        lin.closed_natural_frequency_rad_s,
+        lin.accumulated_natural_frequency_rad_s
+    );
+    println!(
+        "  natural frequency, tire spring in series (rad/s)  {:>14.4}",
+        lin.closed_series_natural_frequency_rad_s
+    );
+    println!(
+        "  damped frequency (Hz)      {:>10.4}    {:>14.4}",
+        r.damped_frequency_hz,
+        lin.closed_damped_frequency_rad_s / std::f64::consts::TAU
+    );
+    println!(
+        "  damping ratio              {:>10.5}    {:>14.5}    {:>14.5}",
+        r.damping_ratio, lin.closed_damping_ratio, lin.accumulated_damping_ratio
+    );
+    println!("  log decrement per cycle    {:>10.5}", r.log_decrement);
+    println!(
+        "  (the linear prediction is MODEL.md's: the sprung mass on the spring with a rigid tire;"
+    );
+    println!(
+        "   with the tire spring in series it is a little lower, and the quarter car rings there)"
+    );
+}

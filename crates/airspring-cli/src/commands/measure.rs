@@ -1,0 +1,124 @@
+//! `airspring measure`: a bench recording through the thesis measurement.
+
+use std::path::Path;
+
+use airspring::analysis::bench::{measure_recording, MeasureOptions};
+use airspring::io::recording::Recording;
+use airspring::units::M_PER_IN;
+use serde_json::json;
+
+use crate::cli::MeasureArgs;
+use crate::input::bad;
+use crate::output::write_atomic;
+
+/// Reads a data file; a file that cannot be read is bad input.
+pub(super) fn read_text(path: &Path) -> anyhow::Result<String> {
+    std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read {}: {e}", path.display())))
+}
+
+/// Reads and parses a recording; every failure is bad input naming the file.
+pub(super) fn read_recording(path: &Path) -> anyhow::Result<Recording> {
+    Recording::parse(&read_text(path)?)
+        .map_err(|e| bad(format!("recording {}: {e}", path.display())))
+}
+
+pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
+    if !(a.settle.is_finite() && a.settle >= 0.0) {
+        return Err(bad(format!(
+            "--settle {}: the settle time must be a number ≥ 0 (s)",
+            a.settle
+        )));
+    }
+    if let Some(p) = &a.out {
+        super::check_output_path("--out", p)?;
+    }
+    let rec = read_recording(&a.recording)?;
+    let opts = MeasureOptions {
+        settle_time_s: a.settle,
+        detrend: a.detrend,
+        ..MeasureOptions::default()
+    };
+    let r = measure_recording(&rec, &opts);
+    let end = rec.time_s[rec.len() - 1];
+    if r.settled_samples < 2 {
+        return Err(bad(format!(
+            "recording {}: it ends at {end} s, so no samples lie after the settle time {} s (set --settle)",
+            a.recording.display(),
+            a.settle
+        )));
+    }
+    if let Some(path) = &a.out {
+        let out = Recording {
+            time_s: rec.time_s.clone(),
+            sprung_abs_m: r.sprung_abs_m.clone(),
+            relative_m: r
+                .sprung_abs_m
+                .iter()
+                .zip(&r.tire_abs_m)
+                .map(|(s, t)| s - t)
+                .collect(),
+        };
+        write_atomic(path, |w| out.write_csv(w))?;
+    }
+    let m = &r.measurement;
+    if a.json {
+        let v = json!({
+            "recording": a.recording.display().to_string(),
+            "samples": rec.len(),
+            "settled_samples": r.settled_samples,
+            "settle_time_s": a.settle,
+            "detrend": a.detrend,
+            "transmissibility": m.transmissibility,
+            "transmissibility_maxmin": m.transmissibility_maxmin,
+            "sprung_amplitude_m": m.sprung_amplitude_m,
+            "tire_amplitude_m": m.tire_amplitude_m,
+            "sprung_response_hz": m.sprung_response_hz,
+            "tire_response_hz": m.tire_response_hz,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    let hz = |f: Option<f64>| {
+        f.map_or(
+            "— (no two upward zero crossings after the settle time)".to_string(),
+            |f| format!("{f:.4} Hz ({:.4} rad/s)", f * std::f64::consts::TAU),
+        )
+    };
+    println!(
+        "recording {}: {} samples, {:.4} s to {:.4} s; measured after {} s ({} samples){}",
+        a.recording.display(),
+        rec.len(),
+        rec.time_s[0],
+        end,
+        a.settle,
+        r.settled_samples,
+        if a.detrend { ", detrended" } else { "" }
+    );
+    println!(
+        "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
+        m.transmissibility
+    );
+    println!(
+        "  transmissibility (max/min after {} s)        {:.6}",
+        a.settle, m.transmissibility_maxmin
+    );
+    println!(
+        "  sprung-mass amplitude                       {:.6e} m ({:.4} in)",
+        m.sprung_amplitude_m,
+        m.sprung_amplitude_m / M_PER_IN
+    );
+    println!(
+        "  tire-mass amplitude (x_s − relative)        {:.6e} m ({:.4} in)",
+        m.tire_amplitude_m,
+        m.tire_amplitude_m / M_PER_IN
+    );
+    println!(
+        "  sprung-mass response                        {}",
+        hz(m.sprung_response_hz)
+    );
+    println!(
+        "  tire-mass response                          {}",
+        hz(m.tire_response_hz)
+    );
+    Ok(())
+}

@@ -209,6 +209,18 @@ pub enum FitError {
         /// Why.
         message: String,
     },
+    /// A data row whose configuration is not a valid parameter set with the base.
+    #[error("row {row} (line {line}): {label}: {reason}")]
+    BadPoint {
+        /// 1-based data row.
+        row: usize,
+        /// 1-based line in the file.
+        line: usize,
+        /// The row's configuration.
+        label: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// The optimiser itself failed.
     #[error("the optimiser failed: {0}")]
     Optimiser(String),

@@ -51,7 +51,9 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
     let problem =
         FitProblem::new(scenario.params, data, parameters, &bounds, options).map_err(|e| {
             let what = match &e {
-                Error::DataFile(_) => format!("fit data {}", a.data.display()),
+                Error::DataFile(_) | Error::Fit(airspring::error::FitError::BadPoint { .. }) => {
+                    format!("fit data {}", a.data.display())
+                }
                 _ => "fit".to_string(),
             };
             bad(format!("{what}: {e}"))

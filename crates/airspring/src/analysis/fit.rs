@@ -32,7 +32,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::analysis::impulse::{simulate_impulse, Excitation, ImpulseOptions};
-use crate::error::{DataError, FitError};
+use crate::error::FitError;
 use crate::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use crate::params::Parameters;
 use crate::simulation::{simulate, NoRecording};
@@ -347,12 +347,16 @@ impl FitProblem {
         for point in &data.points {
             let p = point_parameters(&base, point);
             if let Err(e) = p.validate() {
-                return Err(DataError::BadCell {
+                return Err(FitError::BadPoint {
                     row: point.row,
                     line: point.line,
-                    column: "orifice".to_string(),
-                    text: format!("{} m", point.config.orifice_diameter_m),
-                    reason: e.to_string().replace('\n', " "),
+                    label: point.config.label(),
+                    reason: e
+                        .problems
+                        .iter()
+                        .map(|q| format!("{} = {}: {}", q.key, q.value, q.requirement))
+                        .collect::<Vec<_>>()
+                        .join("; "),
                 }
                 .into());
             }

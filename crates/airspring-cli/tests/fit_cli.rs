@@ -1,0 +1,328 @@
+//! The `measure`, `impulse` and `fit` subcommands on the real binary (issue 4):
+//! results on known inputs, and every class of bad data gives a clear error,
+//! exit code 2 and no output file.
+
+use std::fs;
+use std::path::Path;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use serde_json::Value;
+use tempfile::TempDir;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+fn json_of(out: &[u8]) -> Value {
+    serde_json::from_slice(out).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(out)))
+}
+
+/// A recording of x_s = 0.03 sin(ωt − 0.6), x_t = 0.0127 sin(ωt), 12 s at 500 Hz.
+fn sine_recording(dir: &Path) -> std::path::PathBuf {
+    let mut text = String::from("time_s,sprung_abs_m,relative_m\n");
+    let w = 7.5;
+    for i in 0..=6000 {
+        let t = i as f64 * 0.002;
+        let xs = 0.03 * (w * t - 0.6).sin();
+        let xt = 0.0127 * (w * t).sin();
+        text.push_str(&format!("{t:.3},{xs:.9},{:.9}\n", xs - xt));
+    }
+    let path = dir.join("rec.csv");
+    fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn measure_a_recording_of_known_sines() {
+    let dir = TempDir::new().unwrap();
+    let rec = sine_recording(dir.path());
+    let out = airspring()
+        .arg("measure")
+        .arg(&rec)
+        .arg("--json")
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let want = 0.03 / 0.0127;
+    for key in ["transmissibility", "transmissibility_maxmin"] {
+        let t = v[key].as_f64().unwrap();
+        assert!((t - want).abs() < 0.005 * want, "{key} = {t}, sines {want}");
+    }
+    let hz = v["sprung_response_hz"].as_f64().unwrap();
+    assert!((hz - 7.5 / std::f64::consts::TAU).abs() < 0.01, "{hz}");
+    let tire = v["tire_amplitude_m"].as_f64().unwrap();
+    assert!((tire - 0.0127).abs() < 0.005 * 0.0127, "{tire}");
+    // The table and the derived-signal CSV.
+    let derived = dir.path().join("derived.csv");
+    airspring()
+        .args(["measure", "--detrend", "--settle", "5", "--out"])
+        .arg(&derived)
+        .arg(&rec)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "transmissibility (max/min after 5 s)",
+        ));
+    let text = fs::read_to_string(&derived).unwrap();
+    assert!(
+        text.starts_with("time_s,sprung_abs_m,relative_m,tire_abs_m\n"),
+        "{}",
+        &text[..80]
+    );
+}
+
+#[test]
+fn impulse_reports_measured_and_linear_values() {
+    let out = airspring()
+        .args(["impulse", "--velocity", "0.05", "--json"])
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let wn = v["measured"]["natural_frequency_rad_s"].as_f64().unwrap();
+    let series = v["prediction"]["closed_series_natural_frequency_rad_s"]
+        .as_f64()
+        .unwrap();
+    let closed = v["prediction"]["closed_natural_frequency_rad_s"]
+        .as_f64()
+        .unwrap();
+    assert!((closed - 10.15).abs() < 0.05, "{v}");
+    assert!((wn - series).abs() < 0.01 * series, "{v}");
+    let z = v["measured"]["damping_ratio"].as_f64().unwrap();
+    assert!(z > 0.05 && z < 0.2, "{v}");
+    airspring()
+        .args(["impulse", "--displacement", "0.005", "--orifice-in", "0.5"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("damping ratio"));
+}
+
+#[test]
+fn impulse_of_a_recording() {
+    let dir = TempDir::new().unwrap();
+    let mut text = String::from("time_s,sprung_abs_in,relative_in\n");
+    let (zeta, wn) = (0.08f64, 9.0f64);
+    let wd = wn * (1.0 - zeta * zeta).sqrt();
+    for i in 0..3000 {
+        let t = i as f64 * 0.001;
+        let x = 0.4 * (-zeta * wn * t).exp() * (wd * t).sin();
+        text.push_str(&format!("{t:.3},{x:.8},{x:.8}\n"));
+    }
+    let rec = dir.path().join("free.csv");
+    fs::write(&rec, text).unwrap();
+    let out = airspring()
+        .args(["impulse", "--json", "--recording"])
+        .arg(&rec)
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let z = v["measured"]["damping_ratio"].as_f64().unwrap();
+    assert!((z - zeta).abs() < 0.02 * zeta, "{v}");
+    let w = v["measured"]["damped_frequency_rad_s"].as_f64().unwrap();
+    assert!((w - wd).abs() < 0.01 * wd, "{v}");
+}
+
+#[test]
+fn impulse_excitations_conflict() {
+    airspring()
+        .args(["impulse", "--velocity", "0.1", "--displacement", "0.01"])
+        .assert()
+        .code(2);
+    airspring()
+        .args(["impulse", "--displacement", "nan"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--displacement NaN"));
+}
+
+/// A short-run config (the same for the data and the fit) at a given c_s.
+fn config(dir: &Path, name: &str, cs_lbf_s_ft: f64) -> std::path::PathBuf {
+    let path = dir.join(name);
+    let cs = cs_lbf_s_ft * 4.4482216152605 / 0.3048;
+    fs::write(
+        &path,
+        format!("[vehicle]\nspring_damping_n_s_m = {cs}\n\n[run]\nduration_s = 6.0\nsettle_time_s = 3.5\n"),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn fit_recovers_the_damping_writes_a_config_and_plots() {
+    let dir = TempDir::new().unwrap();
+    let truth = config(dir.path(), "truth.toml", 14.0);
+    let mut data = String::from("law,orifice_in,omega_rad_s,transmissibility\n");
+    for w in [6.0, 9.0, 10.0, 11.0, 14.0] {
+        let out = airspring()
+            .arg("simulate")
+            .arg(&truth)
+            .args(["--omega", &w.to_string(), "--json"])
+            .assert()
+            .success();
+        let t = json_of(&out.get_output().stdout)["transmissibility_maxmin"]
+            .as_f64()
+            .unwrap();
+        data.push_str(&format!("passive,0,{w},{t}\n"));
+    }
+    let data_path = dir.path().join("data.csv");
+    fs::write(&data_path, data).unwrap();
+    let start = config(dir.path(), "start.toml", 11.0);
+    let fitted = dir.path().join("fitted.toml");
+    let png = dir.path().join("fit.png");
+    let out = airspring()
+        .arg("fit")
+        .arg(&data_path)
+        .arg(&start)
+        .args(["--params", "cs", "--json", "--out"])
+        .arg(&fitted)
+        .arg("--plot")
+        .arg(&png)
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let cs = v["fitted"]["cs"].as_f64().unwrap() * 0.3048 / 4.4482216152605;
+    assert!((cs - 14.0).abs() < 0.01 * 14.0, "{v}");
+    assert!(v["residual_rms"].as_f64().unwrap() < 1e-3, "{v}");
+    assert!(v["std_error"]["cs"].is_number(), "{v}");
+    assert!(fs::metadata(&png).unwrap().len() > 1000);
+    // The fitted config runs.
+    airspring().arg("simulate").arg(&fitted).assert().success();
+    // SVG too, and the table.
+    let svg = dir.path().join("fit.svg");
+    airspring()
+        .arg("fit")
+        .arg(&data_path)
+        .arg(&start)
+        .args(["--params", "cs", "--bounds", "cs=100:300", "--plot"])
+        .arg(&svg)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("lbf·s/ft"));
+    assert!(fs::read_to_string(&svg).unwrap().contains("<svg"));
+}
+
+/// Runs `fit` on `data` with extra arguments; it must fail with exit code 2, say
+/// `want` on stderr and write neither the config nor the plot.
+fn fit_fails(data: &str, extra: &[&str], want: &str) {
+    let dir = TempDir::new().unwrap();
+    let data_path = dir.path().join("data.csv");
+    fs::write(&data_path, data).unwrap();
+    let out = dir.path().join("fitted.toml");
+    let plot = dir.path().join("fit.png");
+    let mut cmd = airspring();
+    cmd.arg("fit").arg(&data_path);
+    if !extra.contains(&"--params") {
+        cmd.args(["--params", "cs,dead_band"]);
+    }
+    cmd.args(extra)
+        .arg("--out")
+        .arg(&out)
+        .arg("--plot")
+        .arg(&plot);
+    cmd.assert()
+        .code(2)
+        .stderr(predicate::str::contains(want))
+        .stderr(predicate::str::contains("Error:"));
+    assert!(
+        !out.exists() && !plot.exists(),
+        "{want}: an output was written"
+    );
+    let leftovers: Vec<_> = fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(
+        leftovers.len(),
+        1,
+        "{want}: only the data file may be there"
+    );
+}
+
+const HEADER: &str = "law,orifice_in,omega_rad_s,transmissibility\n";
+
+#[test]
+fn bad_fit_data_and_arguments_exit_2_and_write_nothing() {
+    let good = format!("{HEADER}passive,0,4,1.2\npassive,0.5,6,1.5\npassive,0,9,3.0\n");
+    fit_fails(
+        "law,orifice_in,transmissibility\npassive,0,1.2\n",
+        &[],
+        "missing column `omega_rad_s`",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,six,1.5\n"),
+        &[],
+        "row 2 (line 3), column `omega_rad_s`: not a number: \"six\"",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5x\n"),
+        &[],
+        "row 2 (line 3), column `transmissibility`: not a number",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,-4,1.2\n"),
+        &[],
+        "row 1 (line 2), column `omega_rad_s`: the driving frequency must be > 0: \"-4\"",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,0,1.2\n"),
+        &[],
+        "the driving frequency must be > 0: \"0\"",
+    );
+    fit_fails("", &[], "the file is empty");
+    fit_fails(HEADER, &[], "no data rows");
+    fit_fails(
+        &good,
+        &["--params", "cs,volume"],
+        "unknown fit parameter `volume`",
+    );
+    fit_fails(&good, &["--bounds", "cs=300:100"], "LO < HI");
+    fit_fails(&good, &["--bounds", "dead_band=0.02:0.02"], "LO < HI");
+    fit_fails(
+        &good,
+        &["--bounds", "damping=1:2"],
+        "unknown fit parameter `damping`",
+    );
+    fit_fails(
+        &good,
+        &["--bounds", "tire_frequency=50:90"],
+        "not among the fitted parameters",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,1.2,4,1.2\npassive,0,4,1\n"),
+        &[],
+        "row 1 (line 2)",
+    );
+}
+
+#[test]
+fn bad_recordings_exit_2_and_write_nothing() {
+    let cases = [
+        ("", "the file is empty"),
+        (
+            "time_s,sprung_abs_m\n0,1\n",
+            "missing column `relative_m|relative_in`",
+        ),
+        (
+            "time_s,sprung_abs_m,relative_m\n0,0.1,0.2\n0.1,0.1,oops\n",
+            "row 2 (line 3), column `relative_m`: not a number: \"oops\"",
+        ),
+    ];
+    for (text, want) in cases {
+        let dir = TempDir::new().unwrap();
+        let rec = dir.path().join("rec.csv");
+        fs::write(&rec, text).unwrap();
+        let out = dir.path().join("out.csv");
+        airspring()
+            .arg("measure")
+            .arg(&rec)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(want));
+        assert!(!out.exists());
+        airspring()
+            .args(["impulse", "--recording"])
+            .arg(&rec)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(want));
+    }
+}

@@ -367,3 +367,62 @@ pub fn system_for(params: &Parameters) -> QuarterCarSystem<ThesisLaw, SineTerrai
         params.solver.uses_pressure_lag(),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::quarter_car::AIR;
+
+    #[test]
+    fn an_empty_spring_is_an_error_that_names_time_and_quantity() {
+        let p = Parameters::thesis();
+        let mut sys = system_for(&p);
+        let mut y = sys.car.initial_state(&p);
+        let mut f = [0.0; 5];
+        y[AIR] = 0.0;
+        match sys.rhs(1.25, &y, &mut f) {
+            Err(SimError::NonPositive {
+                time_s,
+                quantity,
+                value,
+            }) => {
+                assert_eq!((time_s, value), (1.25, 0.0));
+                assert!(quantity.contains("spring air"), "{quantity}");
+            }
+            other => panic!("expected NonPositive, got {other:?}"),
+        }
+        y[AIR] = sys.car.total_air_kg * 1.5;
+        let e = sys.rhs(2.0, &y, &mut f).unwrap_err();
+        assert!(
+            e.to_string().contains("accumulator air") && e.to_string().contains("t = 2 s"),
+            "{e}"
+        );
+        y[AIR] = f64::NAN;
+        assert!(
+            matches!(sys.rhs(3.0, &y, &mut f), Err(SimError::NonFinite { time_s, .. }) if time_s == 3.0)
+        );
+    }
+
+    #[test]
+    fn the_thesis_lag_uses_the_previous_pressure() {
+        // Two evaluations at a compressed state: the first still pushes with the static
+        // pressure (MODEL.md "A lag in the listing"), the second with the compressed one.
+        let p = Parameters::thesis();
+        let mut sys = system_for(&p);
+        let mut y = sys.car.initial_state(&p);
+        y[XS] = -0.01;
+        let (mut f1, mut f2) = ([0.0; 5], [0.0; 5]);
+        sys.rhs(0.0, &y, &mut f1).unwrap();
+        sys.rhs(0.0, &y, &mut f2).unwrap();
+        assert!(
+            f1[1].abs() < 1e-9,
+            "first evaluation: static force, a_s = {}",
+            f1[1]
+        );
+        assert!(
+            f2[1] > 1.0,
+            "second evaluation: compressed spring pushes up, a_s = {}",
+            f2[1]
+        );
+    }
+}

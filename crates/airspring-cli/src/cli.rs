@@ -26,6 +26,11 @@ pub enum Command {
     /// PATH is a TOML config (see `airspring init`) or a thesis input file
     /// (input.dat: one value a line, thesis units), told apart by content.
     /// Without PATH the embedded thesis vehicle runs.
+    #[command(after_long_help = "Examples:\n  \
+        airspring simulate                                    # thesis vehicle, closed, 4 rad/s\n  \
+        airspring simulate --law approach --orifice-in 0.5 --omega 6\n  \
+        airspring simulate input.dat --law position --json    # a thesis input file\n  \
+        airspring simulate my.toml --out run.csv --thesis-out output.dat")]
     Simulate(SimulateArgs),
     /// Write a commented default configuration (the thesis vehicle, SI units).
     Init(InitArgs),

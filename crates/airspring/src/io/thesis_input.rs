@@ -60,6 +60,63 @@ const LAYOUT: [Item; 38] = [
     V("g", "gravity (ft/s²)"),
 ];
 
+/// The fields that map one-to-one onto an SI parameter: thesis name and the factor
+/// from thesis units to SI. (`h`, `endva`, `x`, `endno` set the time span; `n`, `lo`,
+/// `sd`, `temp`, `sac` are read but unused, as in the listing.)
+const CONVERTED: [(&str, f64); 22] = [
+    ("xout", 1.0),
+    ("ms", KG_PER_SLUG),
+    ("mt", KG_PER_SLUG),
+    ("xs", M_PER_FT),
+    ("vs", M_PER_FT),
+    ("xt", M_PER_FT),
+    ("vt", M_PER_FT),
+    ("tw", 1.0),
+    ("ta", M_PER_FT),
+    ("wt", 1.0),
+    ("zt", 1.0),
+    ("cs", NS_M_PER_LBFS_FT),
+    ("slope", M2_PER_FT2),
+    ("yint", M3_PER_FT3),
+    ("bo", M_PER_IN),
+    ("pd", M_PER_IN),
+    ("ud", M_PER_IN),
+    ("dh", M_PER_IN),
+    ("av", M3_PER_FT3),
+    ("dc", 1.0),
+    ("gamma", 1.0),
+    ("g", M_PER_FT),
+];
+
+/// The SI parameter a thesis field sets.
+fn si_field<'a>(p: &'a mut Parameters, name: &str) -> &'a mut f64 {
+    match name {
+        "xout" => &mut p.run.output_interval_s,
+        "ms" => &mut p.vehicle.sprung_mass_kg,
+        "mt" => &mut p.vehicle.tire_mass_kg,
+        "xs" => &mut p.run.initial_sprung_displacement_m,
+        "vs" => &mut p.run.initial_sprung_velocity_m_s,
+        "xt" => &mut p.run.initial_tire_displacement_m,
+        "vt" => &mut p.run.initial_tire_velocity_m_s,
+        "tw" => &mut p.terrain.omega_rad_s,
+        "ta" => &mut p.terrain.amplitude_m,
+        "wt" => &mut p.vehicle.tire_frequency_rad_s,
+        "zt" => &mut p.vehicle.tire_damping_ratio,
+        "cs" => &mut p.vehicle.spring_damping_n_s_m,
+        "slope" => &mut p.air_spring.volume_slope_m2,
+        "yint" => &mut p.air_spring.volume_intercept_m3,
+        "bo" => &mut p.orifice.open_diameter_m,
+        "pd" => &mut p.air_spring.piston_diameter_m,
+        "ud" => &mut p.orifice.upstream_diameter_m,
+        "dh" => &mut p.air_spring.design_height_m,
+        "av" => &mut p.air_spring.accumulator_volume_m3,
+        "dc" => &mut p.orifice.discharge_coefficient,
+        "gamma" => &mut p.air_spring.heat_capacity_ratio,
+        "g" => &mut p.vehicle.gravity_m_s2,
+        other => unreachable!("no SI field for thesis field {other}"),
+    }
+}
+
 /// The raw values of a thesis input file, in thesis units, by name.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThesisInput {
@@ -92,28 +149,9 @@ impl ThesisInput {
         };
         p.run.start_time_s = x0;
         p.run.duration_s = endva - x0;
-        p.run.output_interval_s = v("xout");
-        p.vehicle.sprung_mass_kg = v("ms") * KG_PER_SLUG;
-        p.vehicle.tire_mass_kg = v("mt") * KG_PER_SLUG;
-        p.run.initial_sprung_displacement_m = v("xs") * M_PER_FT;
-        p.run.initial_sprung_velocity_m_s = v("vs") * M_PER_FT;
-        p.run.initial_tire_displacement_m = v("xt") * M_PER_FT;
-        p.run.initial_tire_velocity_m_s = v("vt") * M_PER_FT;
-        p.terrain.omega_rad_s = v("tw");
-        p.terrain.amplitude_m = v("ta") * M_PER_FT;
-        p.vehicle.tire_frequency_rad_s = v("wt");
-        p.vehicle.tire_damping_ratio = v("zt");
-        p.vehicle.spring_damping_n_s_m = v("cs") * NS_M_PER_LBFS_FT;
-        p.air_spring.volume_slope_m2 = v("slope") * M2_PER_FT2;
-        p.air_spring.volume_intercept_m3 = v("yint") * M3_PER_FT3;
-        p.orifice.open_diameter_m = v("bo") * M_PER_IN;
-        p.air_spring.piston_diameter_m = v("pd") * M_PER_IN;
-        p.orifice.upstream_diameter_m = v("ud") * M_PER_IN;
-        p.air_spring.design_height_m = v("dh") * M_PER_IN;
-        p.air_spring.accumulator_volume_m3 = v("av") * M3_PER_FT3;
-        p.orifice.discharge_coefficient = v("dc");
-        p.air_spring.heat_capacity_ratio = v("gamma");
-        p.vehicle.gravity_m_s2 = v("g") * M_PER_FT;
+        for (name, factor) in CONVERTED {
+            *si_field(&mut p, name) = v(name) * factor;
+        }
         p.solver.integrator = IntegratorKind::Thesis;
         p.solver.pressure_lag = Some(true);
         p
@@ -202,49 +240,34 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
 pub fn write(p: &Parameters) -> String {
     let mut out = String::new();
     let r = &p.run;
-    let vals: [(&str, f64); 31] = [
-        ("n", 5.0),
-        ("endno", 0.0),
-        ("h", r.step_s),
-        ("endva", r.start_time_s + r.duration_s),
-        ("x", r.start_time_s),
-        ("xout", r.output_interval_s),
-        ("ms", p.vehicle.sprung_mass_kg / KG_PER_SLUG),
-        ("mt", p.vehicle.tire_mass_kg / KG_PER_SLUG),
-        ("xs", r.initial_sprung_displacement_m / M_PER_FT),
-        ("vs", r.initial_sprung_velocity_m_s / M_PER_FT),
-        ("xt", r.initial_tire_displacement_m / M_PER_FT),
-        ("vt", r.initial_tire_velocity_m_s / M_PER_FT),
-        ("tw", p.terrain.omega_rad_s),
-        ("ta", p.terrain.amplitude_m / M_PER_FT),
-        ("wt", p.vehicle.tire_frequency_rad_s),
-        ("zt", p.vehicle.tire_damping_ratio),
-        ("cs", p.vehicle.spring_damping_n_s_m / NS_M_PER_LBFS_FT),
-        ("slope", p.air_spring.volume_slope_m2 / M2_PER_FT2),
-        ("yint", p.air_spring.volume_intercept_m3 / M3_PER_FT3),
-        ("bo", p.orifice.open_diameter_m / M_PER_IN),
-        ("lo", 0.0),
-        ("pd", p.air_spring.piston_diameter_m / M_PER_IN),
-        ("ud", p.orifice.upstream_diameter_m / M_PER_IN),
-        ("sd", 3.9),
-        ("dh", p.air_spring.design_height_m / M_PER_IN),
-        ("av", p.air_spring.accumulator_volume_m3 / M3_PER_FT3),
-        ("dc", p.orifice.discharge_coefficient),
-        ("temp", 520.0),
-        ("gamma", p.air_spring.heat_capacity_ratio),
-        ("sac", 1716.0),
-        ("g", p.vehicle.gravity_m_s2 / M_PER_FT),
-    ];
-    let mut it = vals.iter();
+    let value = |name: &str| -> f64 {
+        match name {
+            "n" => 5.0,
+            "endno" | "lo" => 0.0,
+            "h" => r.step_s,
+            "x" => r.start_time_s,
+            "endva" => r.start_time_s + r.duration_s,
+            "sd" => 3.9,
+            "temp" => 520.0,
+            "sac" => 1716.0,
+            _ => {
+                let (_, factor) = CONVERTED
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .expect("a converted field");
+                let mut q = *p;
+                *si_field(&mut q, name) / factor
+            }
+        }
+    };
     for item in LAYOUT {
         match item {
             Item::Separator => out.push_str("**********\n"),
             Item::Value(name, meaning) => {
-                let (_, v) = it.next().expect("layout and values agree");
                 let num = if name == "n" {
                     "5".to_string()
                 } else {
-                    format!("{}", round_sig(*v))
+                    format!("{}", round_sig(value(name)))
                 };
                 out.push_str(&format!("{num:<10}{name} - {meaning}\n"));
             }

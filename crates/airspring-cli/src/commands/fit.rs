@@ -181,16 +181,8 @@ fn print_report(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) 
     );
     println!();
     println!(
-        "  {:<22} {:>14} {:>14} {:>12} {:<9} {:>12} {:>12} {:<9} {}",
-        "parameter",
-        "start",
-        "fitted",
-        "± std error",
-        "SI unit",
-        "fitted",
-        "± std error",
-        "thesis",
-        "bounds (SI)"
+        "  {:<22} {:>14} {:>14} {:>12} {:<9} {:>12} {:>12} {:<9} bounds (SI)",
+        "parameter", "start", "fitted", "± std error", "SI unit", "fitted", "± std error", "thesis",
     );
     for (i, p) in r.parameters.iter().enumerate() {
         let se = |conv: &dyn Fn(f64) -> f64| {

@@ -810,7 +810,7 @@ fn uncertainty(problem: &FitProblem, x: &[f64], r0: &[Residual]) -> Uncertainty 
 fn invert(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
     let n = a.len();
     let scale = (0..n).map(|i| a[i][i].abs()).fold(0.0, f64::max);
-    if !(scale > 0.0) || !scale.is_finite() {
+    if scale.is_nan() || scale <= 0.0 || !scale.is_finite() {
         return None;
     }
     let mut m: Vec<Vec<f64>> = a
@@ -836,8 +836,9 @@ fn invert(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
             if i != col {
                 let f = m[i][col];
                 if f != 0.0 {
-                    for k in 0..2 * n {
-                        m[i][k] -= f * m[col][k];
+                    let pivot_row = m[col].clone();
+                    for (v, p) in m[i].iter_mut().zip(&pivot_row) {
+                        *v -= f * p;
                     }
                 }
             }

@@ -218,7 +218,10 @@ pub fn analyse_free_response(
             x.len()
         )));
     }
-    if let Some(i) = t.windows(2).position(|w| !(w[1] > w[0])) {
+    if let Some(i) = t
+        .windows(2)
+        .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(ImpulseError::BadSamples(format!(
             "time must increase: sample {} has {} s after {} s",
             i + 2,

@@ -130,3 +130,41 @@ fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
         assert!(err.abs() < 0.05, "{}: {:+.2}% off", p.name(), 100.0 * err);
     }
 }
+
+#[test]
+fn impulse_results_alone_determine_the_damping() {
+    // An impulse row (damped frequency and damping ratio of the closed spring's
+    // free response) simulated at c_s = 14 lbf·s/ft; the fit from the thesis's
+    // 11 lbf·s/ft finds it again.
+    use airspring::analysis::impulse::{simulate_impulse, ImpulseOptions};
+    let cs = 14.0 * NS_M_PER_LBFS_FT;
+    let mut truth = Parameters::thesis();
+    truth.vehicle.spring_damping_n_s_m = cs;
+    let r = simulate_impulse(&truth, &ImpulseOptions::default())
+        .unwrap()
+        .response;
+    let data = FitData::parse(&format!(
+        "law,orifice_in,omega_rad_s,transmissibility,damped_frequency_rad_s,damping_ratio,impulse_velocity_m_s\n\
+         passive,0,,,{},{},0.1\n",
+        r.damped_frequency_rad_s, r.damping_ratio
+    ))
+    .unwrap();
+    let problem = FitProblem::new(
+        Parameters::thesis(),
+        data,
+        vec![FitParameter::Cs],
+        &[],
+        FitOptions::default(),
+    )
+    .unwrap();
+    let result = fit(&problem, &mut |_| {}).unwrap();
+    let err = (result.fitted[0] - cs) / cs;
+    eprintln!(
+        "impulse-only fit: cs = {:.4} lbf·s/ft ({:+.3}%), rms {:.2e}",
+        FitParameter::Cs.to_thesis(result.fitted[0]),
+        100.0 * err,
+        result.residual_rms
+    );
+    assert!(err.abs() < 0.01, "{:+.3}% off", 100.0 * err);
+    assert_eq!(result.residuals.len(), 2);
+}

@@ -61,6 +61,7 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
 
     let bar = progress_bar(a.max_iterations);
     let mut on_progress = |p: &FitProgress| {
+        bar.set_length(p.max_iterations);
         bar.set_position(p.iteration.min(p.max_iterations));
         bar.set_message(format!(
             "{} evaluations, best residual RMS {:.4}",
@@ -113,9 +114,11 @@ fn progress_bar(len: u64) -> ProgressBar {
     }
     let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
     bar.set_style(
-        ProgressStyle::with_template("fitting [{bar:30}] iteration {pos}/{len} {msg} ({elapsed})")
-            .expect("a valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "fitting [{bar:30}] iteration {pos} (at most {len}), {msg} ({elapsed})",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
     );
     bar
 }

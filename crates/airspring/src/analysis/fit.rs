@@ -496,7 +496,7 @@ fn point_residuals(
 pub struct FitProgress {
     /// Nelder–Mead iterations done.
     pub iteration: u64,
-    /// Iterations at most.
+    /// Iterations at most, over all restarts (the fit usually stops well before).
     pub max_iterations: u64,
     /// Misfit evaluations so far (each simulates every data point).
     pub evaluations: u64,
@@ -587,7 +587,8 @@ impl CostFunction for Misfit<'_, '_> {
         }
         let info = FitProgress {
             iteration: self.iteration.load(Ordering::Relaxed),
-            max_iterations: self.problem.options.max_iterations,
+            max_iterations: self.problem.options.max_iterations
+                * (u64::from(self.problem.options.restarts) + 1),
             evaluations: st.0,
             best_residual_rms: st.1,
         };
@@ -597,12 +598,14 @@ impl CostFunction for Misfit<'_, '_> {
     }
 }
 
-/// Counts iterations for the progress report.
-struct IterationCounter(Arc<AtomicU64>);
+/// Counts iterations over all restarts for the progress report: `offset` is the
+/// iterations of the earlier rounds.
+struct IterationCounter(Arc<AtomicU64>, u64);
 
 impl<I: State> Observe<I> for IterationCounter {
     fn observe_iter(&mut self, state: &I, _kv: &KV) -> Result<(), argmin::core::Error> {
-        self.0.store(state.get_iter() + 1, Ordering::Relaxed);
+        self.0
+            .store(self.1 + state.get_iter() + 1, Ordering::Relaxed);
         Ok(())
     }
 }
@@ -654,7 +657,10 @@ pub fn fit(
             .map_err(|e| FitError::Optimiser(e.to_string()))?;
         let result = Executor::new(misfit, solver)
             .configure(|s| s.max_iters(problem.options.max_iterations))
-            .add_observer(IterationCounter(iteration.clone()), ObserverMode::Always)
+            .add_observer(
+                IterationCounter(iteration.clone(), iterations),
+                ObserverMode::Always,
+            )
             .run()
             .map_err(|e| FitError::Optimiser(e.to_string()))?;
         let state = result.state();

@@ -19,8 +19,12 @@
 //! - [`integrators`]: the thesis's integrator and RK4 behind [`integrators::Integrator`].
 //! - [`simulation`]: stepping ([`simulation::Simulation::step`]) and driving
 //!   ([`simulation::simulate`]).
-//! - [`analysis`]: the thesis's measurement of transmissibility.
-//! - [`io`]: TOML config, thesis input and output files, CSV.
+//! - [`analysis`]: the thesis's measurement of transmissibility; bench recordings
+//!   measured the same way ([`analysis::bench`]); impulse tests by logarithmic
+//!   decrement ([`analysis::impulse`]); fitting the model to bench data
+//!   ([`analysis::fit`]).
+//! - [`io`]: TOML config, thesis input and output files, CSV, bench recordings
+//!   ([`io::recording`]) and fit data ([`io::fit_data`]).
 //!
 //! ## Example
 //!

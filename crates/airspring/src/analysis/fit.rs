@@ -20,6 +20,21 @@
 //! The data points of one evaluation are simulated in parallel (rayon) and
 //! gathered in input order; the optimiser is deterministic, so a fit is
 //! deterministic for a given input.
+//!
+//! ```no_run
+//! use airspring::analysis::fit::{fit, parse_parameter_list, FitOptions, FitProblem};
+//! use airspring::io::fit_data::FitData;
+//! use airspring::Parameters;
+//!
+//! let data = FitData::parse(&std::fs::read_to_string("bench.csv").unwrap())?;
+//! let params = parse_parameter_list("cs,accumulator_volume,dead_band")?;
+//! let problem = FitProblem::new(Parameters::thesis(), data, params, &[], FitOptions::default())?;
+//! let result = fit(&problem, &mut |p| eprintln!("{} evaluations", p.evaluations))?;
+//! for (p, v) in result.parameters.iter().zip(&result.fitted) {
+//!     println!("{} = {v} {}", p.name(), p.si_unit());
+//! }
+//! # Ok::<(), airspring::Error>(())
+//! ```
 
 use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};

@@ -22,6 +22,17 @@
 //! road and analyses `x_s`; [`LinearPrediction`] is MODEL.md's linearisation
 //! beside it (the sprung mass on the spring with a rigid tire, so a compliant
 //! tire measures a little lower).
+//!
+//! ```
+//! use airspring::analysis::impulse::{simulate_impulse, ImpulseOptions};
+//! use airspring::Parameters;
+//!
+//! let report = simulate_impulse(&Parameters::thesis(), &ImpulseOptions::default())?;
+//! let (measured, linear) = (report.response, report.prediction);
+//! // The tire's compliance lowers the ring of the closed spring by about 4%.
+//! assert!((measured.natural_frequency_rad_s / linear.closed_natural_frequency_rad_s - 0.955).abs() < 0.01);
+//! # Ok::<(), airspring::Error>(())
+//! ```
 
 use std::f64::consts::{PI, TAU};
 

@@ -167,4 +167,7 @@ fn impulse_results_alone_determine_the_damping() {
     );
     assert!(err.abs() < 0.01, "{:+.3}% off", 100.0 * err);
     assert_eq!(result.residuals.len(), 2);
+    // Deterministic: the same input gives the same fit, bit for bit.
+    let again = fit(&problem, &mut |_| {}).unwrap();
+    assert_eq!(again, result);
 }

@@ -59,6 +59,22 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
             bad(format!("{what}: {e}"))
         })?;
 
+    for ((p, start), (lo, hi)) in problem
+        .parameters
+        .iter()
+        .zip(problem.start())
+        .zip(&problem.bounds)
+    {
+        if start != p.get(&problem.base) {
+            eprintln!(
+                "warning: {} = {} {} from {} lies outside the bounds [{lo}, {hi}]; starting at their middle, {start}",
+                p.name(),
+                p.get(&problem.base),
+                p.si_unit(),
+                scenario.source
+            );
+        }
+    }
     let bar = progress_bar(a.max_iterations);
     let mut on_progress = |p: &FitProgress| {
         bar.set_length(p.max_iterations);

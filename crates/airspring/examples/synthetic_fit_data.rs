@@ -1,0 +1,59 @@
+//! Writes synthetic fit data to stdout: the model's own transmissibility at
+//! c_s = 14 lbf·s/ft, accumulator 0.05 ft³, dead band 0.02, closed and with a
+//! 0.5 in orifice, 15 driving frequencies each (3–17 rad/s), with 1%
+//! multiplicative noise from a fixed seed (SplitMix64 + Box–Muller), as the
+//! recovery test does but with the full 12 s thesis runs.
+//!
+//! ```text
+//! cargo run --release --example synthetic_fit_data > data.csv
+//! airspring fit data.csv --params cs,accumulator_volume,dead_band --out fitted.toml --plot fit.png
+//! ```
+
+use airspring::analysis::fit::{transmissibility_curve, FitParameter};
+use airspring::control::LawKind;
+use airspring::io::fit_data::Configuration;
+use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
+use airspring::Parameters;
+
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn normal(&mut self) -> f64 {
+        let (a, b) = (self.uniform(), self.uniform());
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    }
+}
+
+fn main() -> Result<(), airspring::Error> {
+    let mut p = Parameters::thesis();
+    FitParameter::Cs.set(&mut p, 14.0 * NS_M_PER_LBFS_FT);
+    FitParameter::AccumulatorVolume.set(&mut p, 0.05 * M3_PER_FT3);
+    FitParameter::DeadBand.set(&mut p, 0.02);
+    let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64).collect();
+    let mut rng = SplitMix64(0x5EED_0004);
+    println!("law,orifice_in,omega_rad_s,transmissibility");
+    for orifice_in in [0.0, 0.5] {
+        let config = Configuration {
+            law: LawKind::Passive,
+            orifice_diameter_m: orifice_in * M_PER_IN,
+        };
+        for (w, t) in omegas
+            .iter()
+            .zip(transmissibility_curve(&p, &config, &omegas))
+        {
+            let t = t? * (1.0 + 0.01 * rng.normal());
+            println!("passive,{orifice_in},{w},{t:.6}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,166 @@
+//! The dominant response frequency of a signal: the peak of its amplitude
+//! spectrum, found by a direct discrete Fourier transform on the samples' own
+//! times.
+//!
+//! For samples `x_k` at times `t_k` (k = 0…N−1) over a window of length `T`,
+//! after removing the mean `x̄` and applying a Hann window
+//! `w_k = ½ (1 − cos(2π (t_k − t_0)/T))` (Harris 1978, "On the use of windows
+//! for harmonic analysis with the discrete Fourier transform", Proc. IEEE 66),
+//!
+//! ```text
+//! X(f) = Σ_k w_k (x_k − x̄) e^{−i 2π f t_k}
+//! ```
+//!
+//! is scanned on a grid of `Δf = 1/(4T)` from `1/(2T)` to the Nyquist frequency
+//! of the mean sampling interval, and the largest `|X(f)|` is refined by a
+//! second scan at `Δf/25` around it. The result's error is a small fraction of
+//! `1/T` (0.2 Hz for the thesis's 5 s after settling) for a clean tone.
+//!
+//! Why by hand and not with an FFT crate: the thesis's output rows drift by one
+//! integration step per row (`t_next = t + 0.01` after a row at `t ≥ t_next`),
+//! so the samples are not evenly spaced (0.0100 s and 0.0102 s), and an FFT
+//! assumes they are. A direct transform on the true times needs no resampling;
+//! on a few hundred samples it costs about a millisecond. Over the frequency grid
+//! each sample's phasor is advanced by one complex multiplication per bin, so no
+//! trigonometric function is called inside the double loop.
+
+use std::f64::consts::TAU;
+
+/// Fewest samples for which a spectrum is attempted.
+pub const MIN_SAMPLES: usize = 16;
+
+/// The frequency (Hz) at which the amplitude spectrum of `values`, sampled at
+/// `times_s` (increasing), is largest; `None` with too few samples
+/// ([`MIN_SAMPLES`]), a window of zero length, non-finite input, or a signal
+/// that does not move (all samples equal to their mean).
+pub fn dominant_frequency_hz(times_s: &[f64], values: &[f64]) -> Option<f64> {
+    let n = times_s.len().min(values.len());
+    if n < MIN_SAMPLES {
+        return None;
+    }
+    let (t, x) = (&times_s[..n], &values[..n]);
+    if t.iter().chain(x).any(|v| !v.is_finite()) {
+        return None;
+    }
+    let t0 = t[0];
+    let span_s = t[n - 1] - t0;
+    if span_s <= 0.0 {
+        return None;
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let weighted: Vec<f64> = t
+        .iter()
+        .zip(x)
+        .map(|(&tk, &xk)| 0.5 * (1.0 - (TAU * (tk - t0) / span_s).cos()) * (xk - mean))
+        .collect();
+    if weighted.iter().all(|&v| v == 0.0) {
+        return None;
+    }
+    let rel: Vec<f64> = t.iter().map(|&tk| tk - t0).collect();
+    let nyquist_hz = 0.5 * (n - 1) as f64 / span_s;
+    let df = 0.25 / span_s;
+    let lo = 0.5 / span_s;
+    let bins = (((nyquist_hz - lo) / df).floor() as usize + 1).max(1);
+    let coarse = scan(&rel, &weighted, lo, df, bins);
+    let best = argmax(&coarse);
+    let f_best = lo + best as f64 * df;
+    // Refine around the best coarse bin, one coarse bin either side.
+    let fine_df = df / 25.0;
+    let fine_lo = (f_best - df).max(lo.min(f_best));
+    let fine = scan(&rel, &weighted, fine_lo, fine_df, 51);
+    let f = fine_lo + argmax(&fine) as f64 * fine_df;
+    Some(f)
+}
+
+/// `|X(f)|²` at `bins` frequencies `lo + j·df`, phasors advanced by recurrence.
+fn scan(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
+    let mut re = vec![0.0; bins];
+    let mut im = vec![0.0; bins];
+    for (&tk, &wk) in t.iter().zip(w) {
+        if wk == 0.0 {
+            continue;
+        }
+        let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
+        let (ds, dc) = (TAU * df_hz * tk).sin_cos();
+        let (mut c, mut s) = (c0, s0);
+        for j in 0..bins {
+            re[j] += wk * c;
+            im[j] -= wk * s;
+            let c_next = c * dc - s * ds;
+            s = s * dc + c * ds;
+            c = c_next;
+        }
+    }
+    re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()
+}
+
+fn argmax(v: &[f64]) -> usize {
+    let mut best = 0;
+    for (i, &x) in v.iter().enumerate() {
+        if x > v[best] {
+            best = i;
+        }
+    }
+    best
+}
+
+/// The dominant response frequency over the driving frequency,
+/// `f_dominant / (ω / 2π)`: 1 for a response at the driving frequency, 0.5 for
+/// one at half of it (a subharmonic, as law 1 shows at high driving frequency,
+/// thesis Figs. 19/20). `None` if either is not a positive finite number.
+pub fn dominant_ratio(dominant_hz: f64, driving_omega_rad_s: f64) -> Option<f64> {
+    let driving_hz = driving_omega_rad_s / TAU;
+    let r = dominant_hz / driving_hz;
+    (dominant_hz > 0.0 && driving_hz > 0.0 && r.is_finite()).then_some(r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Samples at the thesis's drifting output times (0.0100/0.0102 s) from 7 to 12 s.
+    fn thesis_times() -> Vec<f64> {
+        let mut t = Vec::new();
+        let mut x = 7.0;
+        let mut k = 0;
+        while x < 12.0 {
+            t.push(x);
+            x += if k % 3 == 0 { 0.0100 } else { 0.0102 };
+            k += 1;
+        }
+        t
+    }
+
+    #[test]
+    fn finds_a_tone_between_bins() {
+        let t = thesis_times();
+        for f in [0.37, 1.234, 2.5, 7.77] {
+            let x: Vec<f64> = t.iter().map(|&t| 0.01 * (TAU * f * t + 0.3).sin()).collect();
+            let got = dominant_frequency_hz(&t, &x).unwrap();
+            assert!((got - f).abs() < 0.01, "{f} Hz: got {got}");
+        }
+    }
+
+    #[test]
+    fn the_stronger_of_two_tones_wins_and_a_subharmonic_gives_half() {
+        let t = thesis_times();
+        let f = 2.4;
+        let x: Vec<f64> = t
+            .iter()
+            .map(|&t| 0.3 * (TAU * f * t).sin() + 1.0 * (TAU * f / 2.0 * t).cos() + 5.0)
+            .collect();
+        let got = dominant_frequency_hz(&t, &x).unwrap();
+        let r = dominant_ratio(got, TAU * f).unwrap();
+        assert!((r - 0.5).abs() < 0.01, "ratio {r}");
+    }
+
+    #[test]
+    fn no_answer_without_motion_or_samples() {
+        let t = thesis_times();
+        let still = vec![0.2; t.len()];
+        assert_eq!(dominant_frequency_hz(&t, &still), None);
+        assert_eq!(dominant_frequency_hz(&t[..3], &still[..3]), None);
+        assert_eq!(dominant_ratio(0.0, 10.0), None);
+        assert_eq!(dominant_ratio(1.0, 0.0), None);
+    }
+}

@@ -1,0 +1,545 @@
+//! Transmissibility sweeps: many runs of one vehicle over a grid of driving
+//! frequencies, for several configurations side by side, in parallel.
+//!
+//! Each point is an independent run ([`simulate`]) of the base parameters with
+//! the configuration's law and orifice and the point's driving frequency; its
+//! transmissibility and response frequencies are the thesis measurement's
+//! ([`crate::analysis::measurement`]), and its dominant response frequency is the
+//! peak of the sprung mass's spectrum after the settle time
+//! ([`crate::analysis::spectrum`]). The mechanical reference is the analytic
+//! curve of [`MechanicalReference`].
+//!
+//! Points are computed with rayon and collected in input order. No point depends
+//! on another or on the schedule, so the numbers are identical for any number of
+//! threads.
+
+use std::f64::consts::TAU;
+use std::fmt;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::analysis::reference::MechanicalReference;
+use crate::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
+use crate::analysis::summary::{summarize, CurveSummary};
+use crate::control::LawKind;
+use crate::error::InvalidParameters;
+use crate::params::Parameters;
+use crate::simulation::{simulate, Recorder, Sample};
+use crate::units::M_PER_IN;
+
+/// The open diameter the orifice-opening configurations use unless told
+/// otherwise: 0.5 in, the diameter of the law-2 golden run
+/// (`tests/data/golden/law2-orifice0.5in-omega6.*`).
+pub const DEFAULT_OPEN_DIAMETER_M: f64 = 0.5 * M_PER_IN;
+
+/// How the grid's points are spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Spacing {
+    /// Evenly in ω.
+    Linear,
+    /// Evenly in ln ω.
+    Log,
+}
+
+/// Which value of a grid is bad.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GridField {
+    /// The lowest driving frequency.
+    From,
+    /// The highest driving frequency.
+    To,
+    /// The number of points.
+    Points,
+}
+
+impl fmt::Display for GridField {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            GridField::From => "from_rad_s",
+            GridField::To => "to_rad_s",
+            GridField::Points => "points",
+        })
+    }
+}
+
+/// A grid of driving frequencies (rad/s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FrequencyGrid {
+    /// Lowest driving frequency (rad/s).
+    pub from_rad_s: f64,
+    /// Highest driving frequency (rad/s).
+    pub to_rad_s: f64,
+    /// Number of points, both ends included.
+    pub points: usize,
+    /// Linear or logarithmic.
+    pub spacing: Spacing,
+}
+
+impl FrequencyGrid {
+    /// A validated grid: `0 < from`, both finite; `to > from` with `points ≥ 2`,
+    /// or `to = from` with `points = 1`.
+    pub fn new(
+        from_rad_s: f64,
+        to_rad_s: f64,
+        points: usize,
+        spacing: Spacing,
+    ) -> Result<Self, SweepError> {
+        let bad = |field, value: f64, requirement: &str| SweepError::Grid {
+            field,
+            value,
+            requirement: requirement.to_string(),
+        };
+        if !(from_rad_s.is_finite() && from_rad_s > 0.0) {
+            return Err(bad(
+                GridField::From,
+                from_rad_s,
+                "the lowest driving frequency must be a number > 0 (rad/s)",
+            ));
+        }
+        if !to_rad_s.is_finite() || to_rad_s < from_rad_s {
+            return Err(bad(
+                GridField::To,
+                to_rad_s,
+                &format!("the highest driving frequency must be a number ≥ the lowest, {from_rad_s} rad/s"),
+            ));
+        }
+        if points == 0 {
+            return Err(bad(GridField::Points, 0.0, "a sweep needs at least 1 point"));
+        }
+        if points == 1 && to_rad_s != from_rad_s {
+            return Err(bad(
+                GridField::Points,
+                1.0,
+                "one point needs the lowest and highest frequencies equal; give at least 2 points",
+            ));
+        }
+        if points > 1 && to_rad_s == from_rad_s {
+            return Err(bad(
+                GridField::To,
+                to_rad_s,
+                &format!("{points} points need a highest frequency above the lowest"),
+            ));
+        }
+        Ok(Self {
+            from_rad_s,
+            to_rad_s,
+            points,
+            spacing,
+        })
+    }
+
+    /// The driving frequencies (rad/s), increasing; the ends are exactly `from` and `to`.
+    pub fn omegas_rad_s(&self) -> Vec<f64> {
+        let n = self.points;
+        if n == 1 {
+            return vec![self.from_rad_s];
+        }
+        let (a, b) = (self.from_rad_s, self.to_rad_s);
+        (0..n)
+            .map(|i| {
+                if i == n - 1 {
+                    return b;
+                }
+                let s = i as f64 / (n - 1) as f64;
+                match self.spacing {
+                    Spacing::Linear => a + (b - a) * s,
+                    Spacing::Log => a * (b / a).powf(s),
+                }
+            })
+            .collect()
+    }
+}
+
+/// One curve of a sweep: which vehicle set-up runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Configuration {
+    /// The base parameters as given (their own law and orifice).
+    Scenario,
+    /// The non-accumulated spring: passive, orifice closed.
+    Closed,
+    /// The accumulated spring: passive, orifice open at the open diameter.
+    Accumulated,
+    /// Law 1 (position): closed above equilibrium, open below.
+    Law1,
+    /// Law 2 (approach): closed moving away from equilibrium, open coming back.
+    Law2,
+    /// Law 2 with the conclusions' cut-off (passive-open above it).
+    Law2Cutoff,
+    /// The appendix's one-mass mechanical spring and dashpot (analytic, Fig. 23).
+    Mechanical,
+}
+
+impl Configuration {
+    /// The configurations that have a name (all but [`Configuration::Scenario`]).
+    pub const NAMED: [Configuration; 6] = [
+        Configuration::Closed,
+        Configuration::Accumulated,
+        Configuration::Law1,
+        Configuration::Law2,
+        Configuration::Law2Cutoff,
+        Configuration::Mechanical,
+    ];
+
+    /// The name on the command line and in the CSV's `configuration` column
+    /// ([`Configuration::Scenario`] has none of its own: see [`Self::label`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Configuration::Scenario => "scenario",
+            Configuration::Closed => "closed",
+            Configuration::Accumulated => "accumulated",
+            Configuration::Law1 => "law1",
+            Configuration::Law2 => "law2",
+            Configuration::Law2Cutoff => "law2-cutoff",
+            Configuration::Mechanical => "mechanical",
+        }
+    }
+
+    /// Parses a name of [`Self::NAMED`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::NAMED.into_iter().find(|c| c.name() == name)
+    }
+
+    /// The CSV label: the name, or for the scenario its law's name.
+    pub fn label(self, base: &Parameters) -> String {
+        match self {
+            Configuration::Scenario => base.control.law.name().to_string(),
+            c => c.name().to_string(),
+        }
+    }
+
+    /// A description for legends and reports.
+    pub fn describe(self, base: &Parameters, open_diameter_m: f64) -> String {
+        let d_in = open_diameter_m / M_PER_IN;
+        match self {
+            Configuration::Scenario => format!(
+                "{} law, {:.3} in orifice",
+                base.control.law.name(),
+                base.orifice.open_diameter_m / M_PER_IN
+            ),
+            Configuration::Closed => "non-accumulated (orifice closed)".to_string(),
+            Configuration::Accumulated => format!("accumulated ({d_in} in orifice open)"),
+            Configuration::Law1 => format!("law 1: closed above equilibrium ({d_in} in)"),
+            Configuration::Law2 => format!("law 2: closed moving away ({d_in} in)"),
+            Configuration::Law2Cutoff => format!(
+                "law 2, passive above {} rad/s ({d_in} in)",
+                base.control.cutoff_rad_s
+            ),
+            Configuration::Mechanical => {
+                let r = MechanicalReference::of(base);
+                format!(
+                    "mechanical spring + dashpot (ω_n = {:.2} rad/s, ζ = {:.3})",
+                    r.natural_frequency_rad_s(),
+                    r.damping_ratio()
+                )
+            }
+        }
+    }
+
+    /// The parameters this configuration runs (driving frequency still the base's);
+    /// `None` for the analytic mechanical reference.
+    pub fn parameters(self, base: &Parameters, open_diameter_m: f64) -> Option<Parameters> {
+        let mut p = *base;
+        let (law, d) = match self {
+            Configuration::Scenario => return Some(p),
+            Configuration::Closed => (LawKind::Passive, 0.0),
+            Configuration::Accumulated => (LawKind::Passive, open_diameter_m),
+            Configuration::Law1 => (LawKind::Position, open_diameter_m),
+            Configuration::Law2 => (LawKind::Approach, open_diameter_m),
+            Configuration::Law2Cutoff => (LawKind::ApproachCutoff, open_diameter_m),
+            Configuration::Mechanical => return None,
+        };
+        p.control.law = law;
+        p.orifice.open_diameter_m = d;
+        Some(p)
+    }
+}
+
+/// One point of a curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SweepPoint {
+    /// Driving frequency (rad/s).
+    pub omega_rad_s: f64,
+    /// Driving frequency (Hz).
+    pub frequency_hz: f64,
+    /// The thesis's reported transmissibility `(tran1 + tran2)/2`.
+    pub transmissibility: f64,
+    /// The max/min amplitude ratio after the settle time.
+    pub transmissibility_maxmin: f64,
+    /// Sprung-mass response frequency from its last two upward zero crossings (Hz).
+    pub sprung_response_hz: Option<f64>,
+    /// Tire-mass response frequency from its zero crossings (Hz).
+    pub tire_response_hz: Option<f64>,
+    /// Peak of the sprung mass's spectrum after the settle time (Hz).
+    pub dominant_hz: Option<f64>,
+    /// `dominant_hz` over the driving frequency in Hz (0.5: a half-frequency subharmonic).
+    pub dominant_ratio: Option<f64>,
+    /// Whether the spring left the volume law's stroke (where the thesis clamps it).
+    pub stroke_exceeded: bool,
+}
+
+/// One configuration's points, in grid order.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    /// Which configuration.
+    pub configuration: Configuration,
+    /// Its CSV label ([`Configuration::label`]).
+    pub label: String,
+    /// Its description ([`Configuration::describe`]).
+    pub description: String,
+    /// The points.
+    pub points: Vec<SweepPoint>,
+}
+
+impl Curve {
+    /// The curve's summary on the thesis's reported transmissibility.
+    pub fn summary(&self) -> CurveSummary {
+        let f: Vec<f64> = self.points.iter().map(|p| p.frequency_hz).collect();
+        let t: Vec<f64> = self.points.iter().map(|p| p.transmissibility).collect();
+        summarize(&f, &t)
+    }
+}
+
+/// A sweep that cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// A bad grid value.
+    #[error("{field} = {value}: {requirement}")]
+    Grid {
+        /// Which value.
+        field: GridField,
+        /// What it was.
+        value: f64,
+        /// What it must be.
+        requirement: String,
+    },
+    /// Nothing to sweep.
+    #[error("no configuration to sweep")]
+    NoConfiguration,
+    /// A configuration's parameters are invalid.
+    #[error("configuration `{configuration}`: {error}")]
+    Parameters {
+        /// The configuration's label.
+        configuration: String,
+        /// What validation found.
+        error: InvalidParameters,
+    },
+    /// A run failed.
+    #[error("configuration `{configuration}` at ω = {omega_rad_s} rad/s: {error}")]
+    Run {
+        /// The configuration's label.
+        configuration: String,
+        /// The driving frequency of the failed run (rad/s).
+        omega_rad_s: f64,
+        /// Why it failed.
+        error: Box<crate::Error>,
+    },
+}
+
+/// What to sweep.
+#[derive(Debug, Clone, Copy)]
+pub struct SweepSpec<'a> {
+    /// The vehicle, run and solver (a thesis input keeps the thesis integrator and
+    /// measurement); its driving frequency is replaced by each point's.
+    pub base: &'a Parameters,
+    /// The open diameter of the orifice-opening configurations (m).
+    pub open_diameter_m: f64,
+    /// The curves, in output order.
+    pub configurations: &'a [Configuration],
+    /// The driving frequencies (rad/s), in output order.
+    pub omegas_rad_s: &'a [f64],
+}
+
+/// Records the sprung mass's displacement after the settle time, for its spectrum.
+#[derive(Debug, Clone, Default)]
+pub struct SettledSprung {
+    /// Samples are kept for `t > settle_time_s`.
+    pub settle_time_s: f64,
+    /// Their times (s).
+    pub times_s: Vec<f64>,
+    /// Sprung-mass displacements (m).
+    pub sprung_displacement_m: Vec<f64>,
+}
+
+impl Recorder for SettledSprung {
+    fn record(&mut self, sample: &Sample) {
+        if sample.t_s > self.settle_time_s {
+            self.times_s.push(sample.t_s);
+            self.sprung_displacement_m.push(sample.state[0]);
+        }
+    }
+}
+
+/// One run at one driving frequency.
+pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPoint> {
+    let mut p = *params;
+    p.terrain.omega_rad_s = omega_rad_s;
+    let mut rec = SettledSprung {
+        settle_time_s: p.run.settle_time_s,
+        ..SettledSprung::default()
+    };
+    let report = simulate(&p, &mut rec)?;
+    let m = report.measurement;
+    let dominant_hz = dominant_frequency_hz(&rec.times_s, &rec.sprung_displacement_m);
+    Ok(SweepPoint {
+        omega_rad_s,
+        frequency_hz: omega_rad_s / TAU,
+        transmissibility: m.transmissibility,
+        transmissibility_maxmin: m.transmissibility_maxmin,
+        sprung_response_hz: m.sprung_response_hz,
+        tire_response_hz: m.tire_response_hz,
+        dominant_hz,
+        dominant_ratio: dominant_hz.and_then(|f| dominant_ratio(f, omega_rad_s)),
+        stroke_exceeded: report.stroke_exceeded_at_s.is_some(),
+    })
+}
+
+/// The mechanical reference's point: its steady response is at the driving frequency.
+pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> SweepPoint {
+    let t = reference.transmissibility(omega_rad_s);
+    let f = omega_rad_s / TAU;
+    SweepPoint {
+        omega_rad_s,
+        frequency_hz: f,
+        transmissibility: t,
+        transmissibility_maxmin: t,
+        sprung_response_hz: Some(f),
+        tire_response_hz: Some(f),
+        dominant_hz: Some(f),
+        dominant_ratio: Some(1.0),
+        stroke_exceeded: false,
+    }
+}
+
+/// Runs a sweep; `progress` is called once per finished point (from any thread).
+/// The curves come back in `spec.configurations` order, their points in
+/// `spec.omegas_rad_s` order; the first failure in that order is the error.
+pub fn sweep(
+    spec: &SweepSpec<'_>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Curve>, SweepError> {
+    if spec.configurations.is_empty() {
+        return Err(SweepError::NoConfiguration);
+    }
+    if let Some(&w) = spec
+        .omegas_rad_s
+        .iter()
+        .find(|w| !(w.is_finite() && **w > 0.0))
+    {
+        return Err(SweepError::Grid {
+            field: GridField::From,
+            value: w,
+            requirement: "every driving frequency must be a number > 0 (rad/s)".to_string(),
+        });
+    }
+    // Validate every configuration before running any.
+    let mut plans = Vec::with_capacity(spec.configurations.len());
+    for &c in spec.configurations {
+        let label = c.label(spec.base);
+        let plan = match c.parameters(spec.base, spec.open_diameter_m) {
+            Some(p) => {
+                p.validate().map_err(|error| SweepError::Parameters {
+                    configuration: label.clone(),
+                    error,
+                })?;
+                Plan::Run(p)
+            }
+            None => {
+                spec.base.validate().map_err(|error| SweepError::Parameters {
+                    configuration: label.clone(),
+                    error,
+                })?;
+                Plan::Reference(MechanicalReference::of(spec.base))
+            }
+        };
+        plans.push((c, label, plan));
+    }
+    let n = spec.omegas_rad_s.len();
+    let jobs: Vec<(usize, f64)> = (0..plans.len())
+        .flat_map(|ci| spec.omegas_rad_s.iter().map(move |&w| (ci, w)))
+        .collect();
+    let results: Vec<crate::Result<SweepPoint>> = jobs
+        .par_iter()
+        .map(|&(ci, w)| {
+            let r = match &plans[ci].2 {
+                Plan::Run(p) => run_point(p, w),
+                Plan::Reference(r) => Ok(reference_point(r, w)),
+            };
+            progress();
+            r
+        })
+        .collect();
+    let mut curves: Vec<Curve> = plans
+        .iter()
+        .map(|(c, label, _)| Curve {
+            configuration: *c,
+            label: label.clone(),
+            description: c.describe(spec.base, spec.open_diameter_m),
+            points: Vec::with_capacity(n),
+        })
+        .collect();
+    for ((ci, w), r) in jobs.into_iter().zip(results) {
+        match r {
+            Ok(point) => curves[ci].points.push(point),
+            Err(error) => {
+                return Err(SweepError::Run {
+                    configuration: curves[ci].label.clone(),
+                    omega_rad_s: w,
+                    error: Box::new(error),
+                })
+            }
+        }
+    }
+    Ok(curves)
+}
+
+enum Plan {
+    Run(Parameters),
+    Reference(MechanicalReference),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grids_hit_their_ends_and_space_as_asked() {
+        let g = FrequencyGrid::new(2.0, 32.0, 5, Spacing::Log).unwrap();
+        let w = g.omegas_rad_s();
+        assert_eq!(w.first(), Some(&2.0));
+        assert_eq!(w.last(), Some(&32.0));
+        for (a, b) in w.iter().zip([2.0, 4.0, 8.0, 16.0, 32.0]) {
+            assert!((a - b).abs() < 1e-12, "{w:?}");
+        }
+        let l = FrequencyGrid::new(1.0, 3.0, 3, Spacing::Linear).unwrap();
+        assert_eq!(l.omegas_rad_s(), vec![1.0, 2.0, 3.0]);
+        assert_eq!(
+            FrequencyGrid::new(5.0, 5.0, 1, Spacing::Log)
+                .unwrap()
+                .omegas_rad_s(),
+            vec![5.0]
+        );
+    }
+
+    #[test]
+    fn bad_grids_name_the_value() {
+        let e = FrequencyGrid::new(0.0, 3.0, 3, Spacing::Linear).unwrap_err();
+        assert!(matches!(e, SweepError::Grid { field: GridField::From, .. }), "{e}");
+        let e = FrequencyGrid::new(4.0, 3.0, 3, Spacing::Linear).unwrap_err();
+        assert!(e.to_string().starts_with("to_rad_s = 3"), "{e}");
+        let e = FrequencyGrid::new(1.0, 3.0, 0, Spacing::Linear).unwrap_err();
+        assert!(matches!(e, SweepError::Grid { field: GridField::Points, .. }), "{e}");
+        assert!(FrequencyGrid::new(1.0, 3.0, 1, Spacing::Linear).is_err());
+        assert!(FrequencyGrid::new(1.0, f64::NAN, 3, Spacing::Linear).is_err());
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for c in Configuration::NAMED {
+            assert_eq!(Configuration::from_name(c.name()), Some(c));
+        }
+        assert_eq!(Configuration::from_name("scenario"), None);
+    }
+}

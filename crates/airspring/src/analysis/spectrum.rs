@@ -48,14 +48,16 @@ pub fn dominant_frequency_hz(times_s: &[f64], values: &[f64]) -> Option<f64> {
         return None;
     }
     let mean = x.iter().sum::<f64>() / n as f64;
+    // "Does not move": every deviation from the mean is at round-off of the mean.
+    let spread = x.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+    if spread <= 1e-12 * mean.abs() {
+        return None;
+    }
     let weighted: Vec<f64> = t
         .iter()
         .zip(x)
         .map(|(&tk, &xk)| 0.5 * (1.0 - (TAU * (tk - t0) / span_s).cos()) * (xk - mean))
         .collect();
-    if weighted.iter().all(|&v| v == 0.0) {
-        return None;
-    }
     let rel: Vec<f64> = t.iter().map(|&tk| tk - t0).collect();
     let nyquist_hz = 0.5 * (n - 1) as f64 / span_s;
     let df = 0.25 / span_s;

@@ -23,7 +23,22 @@ pub fn write_atomic(
         w.flush()
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
+    readable(tmp.path())?;
     tmp.persist(path)
         .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// Gives a temporary file the usual mode of a written file (rw-r--r--) before it
+/// is renamed into place; tempfile creates it owner-only.
+pub fn readable(path: &Path) -> anyhow::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))
+            .with_context(|| format!("cannot set the permissions of {}", path.display()))?;
+    }
+    #[cfg(not(unix))]
+    let _ = path;
     Ok(())
 }

@@ -71,9 +71,23 @@ fn passive_sweep_goes_to_one_at_low_and_below_one_well_above_resonance() {
     );
     for c in &curves {
         let t: Vec<f64> = c.points.iter().map(|p| p.transmissibility).collect();
-        assert!((t[0] - 1.0).abs() < 0.05, "{}: T(1.5 rad/s) = {}", c.label, t[0]);
-        assert!((t[1] - 1.0).abs() < 0.06, "{}: T(2 rad/s) = {}", c.label, t[1]);
-        assert!(t[0] <= t[1], "{}: T rises towards resonance: {t:?}", c.label);
+        assert!(
+            (t[0] - 1.0).abs() < 0.05,
+            "{}: T(1.5 rad/s) = {}",
+            c.label,
+            t[0]
+        );
+        assert!(
+            (t[1] - 1.0).abs() < 0.06,
+            "{}: T(2 rad/s) = {}",
+            c.label,
+            t[1]
+        );
+        assert!(
+            t[0] <= t[1],
+            "{}: T rises towards resonance: {t:?}",
+            c.label
+        );
         assert!(t[3] < 0.5 && t[4] < t[3], "{}: isolation: {t:?}", c.label);
         for p in &c.points {
             // Below resonance and well above it, the body follows the road's frequency.
@@ -86,7 +100,10 @@ fn passive_sweep_goes_to_one_at_low_and_below_one_well_above_resonance() {
             }
         }
     }
-    assert!(curves[0].points[2].transmissibility > 3.0, "closed resonance");
+    assert!(
+        curves[0].points[2].transmissibility > 3.0,
+        "closed resonance"
+    );
 }
 
 #[test]
@@ -176,7 +193,10 @@ fn summary_of_a_synthetic_curve_matches_its_analytic_values() {
     let t_peak = r.transmissibility(TAU * f_peak);
     let res = s.resonance_hz.unwrap();
     let pk = s.peak_transmissibility.unwrap();
-    assert!((res - f_peak).abs() / f_peak < 0.005, "resonance {res} vs {f_peak}");
+    assert!(
+        (res - f_peak).abs() / f_peak < 0.005,
+        "resonance {res} vs {f_peak}"
+    );
     assert!((pk - t_peak).abs() / t_peak < 0.01, "peak {pk} vs {t_peak}");
     for (got, at) in [
         (s.transmissibility_at_1hz, 1.0),
@@ -185,7 +205,10 @@ fn summary_of_a_synthetic_curve_matches_its_analytic_values() {
     ] {
         let want = r.transmissibility(TAU * at);
         let got = got.unwrap();
-        assert!((got - want).abs() / want < 0.01, "T({at} Hz) {got} vs {want}");
+        assert!(
+            (got - want).abs() / want < 0.01,
+            "T({at} Hz) {got} vs {want}"
+        );
     }
     // T = 1 at f = √2 f_n for any damping; below 1 from there to the grid's end.
     assert_eq!(s.below_one.len(), 1);

@@ -1,7 +1,9 @@
 //! One module per subcommand; each turns parsed arguments into library calls.
 
+mod figures;
 mod init;
 mod simulate;
+mod sweep;
 
 use std::path::Path;
 
@@ -13,6 +15,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate::run(&a),
         Command::Init(a) => init::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Figures(a) => figures::run(&a),
     }
 }
 

@@ -137,7 +137,10 @@ mod tests {
     fn finds_a_tone_between_bins() {
         let t = thesis_times();
         for f in [0.37, 1.234, 2.5, 7.77] {
-            let x: Vec<f64> = t.iter().map(|&t| 0.01 * (TAU * f * t + 0.3).sin()).collect();
+            let x: Vec<f64> = t
+                .iter()
+                .map(|&t| 0.01 * (TAU * f * t + 0.3).sin())
+                .collect();
             let got = dominant_frequency_hz(&t, &x).unwrap();
             assert!((got - f).abs() < 0.01, "{f} Hz: got {got}");
         }

@@ -106,7 +106,11 @@ impl FrequencyGrid {
             ));
         }
         if points == 0 {
-            return Err(bad(GridField::Points, 0.0, "a sweep needs at least 1 point"));
+            return Err(bad(
+                GridField::Points,
+                0.0,
+                "a sweep needs at least 1 point",
+            ));
         }
         if points == 1 && to_rad_s != from_rad_s {
             return Err(bad(
@@ -416,10 +420,7 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
 /// Runs a sweep; `progress` is called once per finished point (from any thread).
 /// The curves come back in `spec.configurations` order, their points in
 /// `spec.omegas_rad_s` order; the first failure in that order is the error.
-pub fn sweep(
-    spec: &SweepSpec<'_>,
-    progress: &(dyn Fn() + Sync),
-) -> Result<Vec<Curve>, SweepError> {
+pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
     if spec.configurations.is_empty() {
         return Err(SweepError::NoConfiguration);
     }
@@ -447,10 +448,12 @@ pub fn sweep(
                 Plan::Run(p)
             }
             None => {
-                spec.base.validate().map_err(|error| SweepError::Parameters {
-                    configuration: label.clone(),
-                    error,
-                })?;
+                spec.base
+                    .validate()
+                    .map_err(|error| SweepError::Parameters {
+                        configuration: label.clone(),
+                        error,
+                    })?;
                 Plan::Reference(MechanicalReference::of(spec.base))
             }
         };
@@ -526,11 +529,29 @@ mod tests {
     #[test]
     fn bad_grids_name_the_value() {
         let e = FrequencyGrid::new(0.0, 3.0, 3, Spacing::Linear).unwrap_err();
-        assert!(matches!(e, SweepError::Grid { field: GridField::From, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                SweepError::Grid {
+                    field: GridField::From,
+                    ..
+                }
+            ),
+            "{e}"
+        );
         let e = FrequencyGrid::new(4.0, 3.0, 3, Spacing::Linear).unwrap_err();
         assert!(e.to_string().starts_with("to_rad_s = 3"), "{e}");
         let e = FrequencyGrid::new(1.0, 3.0, 0, Spacing::Linear).unwrap_err();
-        assert!(matches!(e, SweepError::Grid { field: GridField::Points, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                SweepError::Grid {
+                    field: GridField::Points,
+                    ..
+                }
+            ),
+            "{e}"
+        );
         assert!(FrequencyGrid::new(1.0, 3.0, 1, Spacing::Linear).is_err());
         assert!(FrequencyGrid::new(1.0, f64::NAN, 3, Spacing::Linear).is_err());
     }

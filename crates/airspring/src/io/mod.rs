@@ -7,6 +7,7 @@ use crate::simulation::Sample;
 
 pub mod config;
 pub mod csv;
+pub mod sweep_csv;
 pub mod thesis_input;
 pub mod thesis_output;
 

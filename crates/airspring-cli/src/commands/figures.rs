@@ -1,0 +1,377 @@
+//! `airspring figures`: the thesis's figures on the embedded thesis vehicle —
+//! transmissibility curves (Figs. 13/16, 18, 22, the cut-off proposal, 23), time
+//! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
+
+use std::f64::consts::TAU;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use airspring::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
+use airspring::analysis::sweep::{
+    Configuration, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+};
+use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
+use airspring::simulation::{simulate, Sample};
+use airspring::units::M_PER_IN;
+use airspring::Parameters;
+
+use super::sweep::{
+    run_with_progress, summary_cells, summary_table, transmissibility_series, SUMMARY_HEADS,
+};
+use crate::cli::FiguresArgs;
+use crate::input::bad;
+use crate::output::write_atomic;
+use crate::plot::{self, FrequencyPlot, Series, TimePlot};
+
+/// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
+/// above the closed one (~10 rad/s) and law 1's subharmonic branches.
+pub const FROM_RAD_S: f64 = 2.0;
+/// See [`FROM_RAD_S`].
+pub const TO_RAD_S: f64 = 50.0;
+/// The driving frequency of the thesis's sample case (Figs. 8–12): 1.3 Hz.
+pub const SAMPLE_HZ: f64 = 1.3;
+
+struct Figure {
+    stem: &'static str,
+    title: String,
+    configurations: Vec<Configuration>,
+    quantity: Quantity,
+    about: &'static str,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Quantity {
+    Transmissibility,
+    DominantRatio,
+}
+
+pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
+    let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log).map_err(|e| {
+        bad(format!(
+            "--points {}: {}",
+            a.points,
+            match e {
+                airspring::analysis::sweep::SweepError::Grid { requirement, .. } => requirement,
+                other => other.to_string(),
+            }
+        ))
+    })?;
+    if a.points < 2 {
+        return Err(bad(format!(
+            "--points {}: a curve needs at least 2 points",
+            a.points
+        )));
+    }
+    if a.out.exists() && !a.out.is_dir() {
+        return Err(bad(format!(
+            "--out {}: exists and is not a folder",
+            a.out.display()
+        )));
+    }
+    let base = Parameters::thesis();
+    let configurations = [
+        Configuration::Closed,
+        Configuration::Accumulated,
+        Configuration::Law1,
+        Configuration::Law2,
+        Configuration::Law2Cutoff,
+        Configuration::Mechanical,
+    ];
+    let omegas = grid.omegas_rad_s();
+    let spec = SweepSpec {
+        base: &base,
+        open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+        configurations: &configurations,
+        omegas_rad_s: &omegas,
+    };
+    let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| bad(format!("--out {}: cannot create it: {e}", a.out.display())))?;
+    let mut wrote: Vec<(PathBuf, String)> = Vec::new();
+
+    let all = a.out.join("transmissibility.csv");
+    write_atomic(&all, |w| sweep_csv::write(&curves, w))?;
+    wrote.push((all, "every curve's points (CSV)".into()));
+
+    let d_in = DEFAULT_OPEN_DIAMETER_M / M_PER_IN;
+    let figures = [
+        Figure {
+            stem: "fig13-16-accumulated-vs-closed",
+            title: format!(
+                "Figs. 13/16: accumulated ({d_in} in orifice) vs non-accumulated spring"
+            ),
+            configurations: vec![Configuration::Closed, Configuration::Accumulated],
+            quantity: Quantity::Transmissibility,
+            about: "transmissibility, accumulated vs non-accumulated (Figs. 13/16)",
+        },
+        Figure {
+            stem: "fig18-law1",
+            title: "Fig. 18: control law 1 (closed above equilibrium) vs passive".into(),
+            configurations: vec![
+                Configuration::Law1,
+                Configuration::Closed,
+                Configuration::Accumulated,
+            ],
+            quantity: Quantity::Transmissibility,
+            about: "law 1 against both passive cases (Fig. 18)",
+        },
+        Figure {
+            stem: "fig18-law1-dominant-ratio",
+            title: "Law 1: dominant response frequency / driving frequency".into(),
+            configurations: vec![Configuration::Law1, Configuration::Closed],
+            quantity: Quantity::DominantRatio,
+            about: "law 1's subharmonics: dominant_ratio against frequency",
+        },
+        Figure {
+            stem: "fig22-law2",
+            title: "Fig. 22: control law 2 (closed moving away from equilibrium) vs passive".into(),
+            configurations: vec![
+                Configuration::Law2,
+                Configuration::Closed,
+                Configuration::Accumulated,
+            ],
+            quantity: Quantity::Transmissibility,
+            about: "law 2 against both passive cases (Fig. 22)",
+        },
+        Figure {
+            stem: "law2-cutoff",
+            title: format!(
+                "Conclusions: law 2 with control cut off above {} rad/s (1.5 Hz)",
+                base.control.cutoff_rad_s
+            ),
+            configurations: vec![
+                Configuration::Law2Cutoff,
+                Configuration::Law2,
+                Configuration::Closed,
+                Configuration::Accumulated,
+            ],
+            quantity: Quantity::Transmissibility,
+            about: "law 2 with the cut-off, the conclusions' proposal",
+        },
+        Figure {
+            stem: "fig23-air-vs-mechanical",
+            title: "Fig. 23: air spring vs mechanical spring and dashpot".into(),
+            configurations: vec![Configuration::Closed, Configuration::Mechanical],
+            quantity: Quantity::Transmissibility,
+            about: "the closed air spring against the linear reference (Fig. 23)",
+        },
+    ];
+    for fig in &figures {
+        let chosen: Vec<Curve> = fig
+            .configurations
+            .iter()
+            .filter_map(|c| curves.iter().find(|k| k.configuration == *c).cloned())
+            .collect();
+        let csv = a.out.join(format!("{}.csv", fig.stem));
+        write_atomic(&csv, |w| sweep_csv::write(&chosen, w))?;
+        let series = match fig.quantity {
+            Quantity::Transmissibility => transmissibility_series(&chosen),
+            Quantity::DominantRatio => chosen
+                .iter()
+                .map(|c| Series {
+                    label: c.description.clone(),
+                    points: c
+                        .points
+                        .iter()
+                        .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                        .collect(),
+                })
+                .collect(),
+        };
+        let y_desc = match fig.quantity {
+            Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
+            Quantity::DominantRatio => "dominant response / driving frequency (–)",
+        };
+        for ext in ["png", "svg"] {
+            let path = a.out.join(format!("{}.{ext}", fig.stem));
+            plot::frequency_plot(
+                &path,
+                &FrequencyPlot {
+                    title: &fig.title,
+                    y_desc,
+                    reference_y: Some(1.0),
+                    series: &series,
+                    legend_lower_left: fig.quantity == Quantity::DominantRatio,
+                },
+            )?;
+            wrote.push((path, format!("{} ({ext})", fig.about)));
+        }
+        wrote.push((csv, format!("{}: the data (CSV)", fig.about)));
+    }
+
+    // Time histories.
+    let sample_omega = TAU * SAMPLE_HZ;
+    let (law1_omega, law1_ratio) = law1_second_peak(&curves);
+    let histories = [
+        (
+            "fig11-12-time-history-1.3hz",
+            "Figs. 11/12: non-accumulated spring",
+            Configuration::Closed,
+            sample_omega,
+            "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
+        ),
+        (
+            "fig19-20-law1-high-frequency",
+            "Figs. 19/20: law 1",
+            Configuration::Law1,
+            law1_omega,
+            format!(
+                "law 1 at its second peak, {:.3} Hz: the body moves at {} the driving frequency (Figs. 19/20)",
+                law1_omega / TAU,
+                law1_ratio.map_or("(no dominant frequency)".to_string(), |r| format!("{r:.3}×"))
+            ),
+        ),
+    ];
+    let mut history_lines = Vec::new();
+    for (stem, heading, config, omega, about) in histories {
+        let mut p = config
+            .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
+            .expect("a simulated configuration");
+        p.terrain.omega_rad_s = omega;
+        let mut samples: Vec<Sample> = Vec::new();
+        let report = simulate(&p, &mut samples)?;
+        let csv = a.out.join(format!("{stem}.csv"));
+        write_atomic(&csv, |w| CsvOutput.write(&samples, w))?;
+        let settled: Vec<&Sample> = samples
+            .iter()
+            .filter(|s| s.t_s >= p.run.settle_time_s)
+            .collect();
+        let mm = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+            settled.iter().map(|s| (s.t_s, 1000.0 * f(s))).collect()
+        };
+        let series = [
+            Series {
+                label: "x_s, sprung mass".into(),
+                points: mm(|s| s.state[0]),
+            },
+            Series {
+                label: "x_t, tire mass".into(),
+                points: mm(|s| s.state[2]),
+            },
+            Series {
+                label: "z, terrain".into(),
+                points: mm(|s| s.evaluation.z_m),
+            },
+        ];
+        let t = report.measurement.transmissibility;
+        let ratio = report_ratio(&settled, omega);
+        let title = format!(
+            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}{}",
+            omega / TAU,
+            omega,
+            ratio.map_or(String::new(), |r| format!(", body at {r:.2}× driving"))
+        );
+        for ext in ["png", "svg"] {
+            let path = a.out.join(format!("{stem}.{ext}"));
+            plot::time_plot(
+                &path,
+                &TimePlot {
+                    title: &title,
+                    y_desc: "displacement from equilibrium (mm)",
+                    series: &series,
+                },
+            )?;
+            wrote.push((path, format!("{about} ({ext})")));
+        }
+        wrote.push((csv, format!("{about}: the whole run (CSV)")));
+        history_lines.push(format!(
+            "- `{stem}`: {about}; T = {t:.4}, sprung-mass response {} (zero crossings)",
+            report
+                .measurement
+                .sprung_response_hz
+                .map_or("—".to_string(), |f| format!("{f:.4} Hz"))
+        ));
+    }
+
+    let summary = a.out.join("summary.md");
+    let md = summary_markdown(&base, &grid, &curves, &history_lines);
+    write_atomic(&summary, |w| w.write_all(md.as_bytes()))?;
+    wrote.push((summary, "the summary (Markdown)".into()));
+
+    for (path, what) in &wrote {
+        println!("wrote {}: {what}", path.display());
+    }
+    println!();
+    print!("{}", summary_table(&curves));
+    Ok(())
+}
+
+/// The dominant-frequency ratio of the sprung mass over the settled samples.
+fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
+    let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
+    let x: Vec<f64> = settled.iter().map(|s| s.state[0]).collect();
+    dominant_frequency_hz(&t, &x).and_then(|f| dominant_ratio(f, omega_rad_s))
+}
+
+/// Law 1's second peak: the largest T among points whose body moves at about half
+/// the driving frequency; `(ω, ratio)`. Falls back to 12.5 rad/s if there is none.
+fn law1_second_peak(curves: &[Curve]) -> (f64, Option<f64>) {
+    curves
+        .iter()
+        .find(|c| c.configuration == Configuration::Law1)
+        .and_then(|c| {
+            c.points
+                .iter()
+                .filter(|p| p.dominant_ratio.is_some_and(|r| (r - 0.5).abs() < 0.05))
+                .max_by(|a, b| a.transmissibility.total_cmp(&b.transmissibility))
+                .map(|p| (p.omega_rad_s, p.dominant_ratio))
+        })
+        .unwrap_or((12.5, None))
+}
+
+fn summary_markdown(
+    base: &Parameters,
+    grid: &FrequencyGrid,
+    curves: &[Curve],
+    histories: &[String],
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Transmissibility of the thesis vehicle\n");
+    let _ = writeln!(
+        s,
+        "The embedded thesis vehicle in thesis mode ({} integrator, h = {} s, {} s runs, measured after {} s). \
+         {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz). \
+         The orifice-opening configurations open to {} in. \
+         T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude.\n",
+        base.solver.integrator.name(),
+        base.run.step_s,
+        base.run.duration_s,
+        base.run.settle_time_s,
+        grid.points,
+        grid.from_rad_s,
+        grid.to_rad_s,
+        grid.from_rad_s / TAU,
+        grid.to_rad_s / TAU,
+        DEFAULT_OPEN_DIAMETER_M / M_PER_IN,
+    );
+    let _ = writeln!(s, "| {} |", SUMMARY_HEADS.join(" | "));
+    let _ = writeln!(
+        s,
+        "|{}",
+        SUMMARY_HEADS
+            .iter()
+            .enumerate()
+            .map(|(i, _)| if i == 0 { "---|" } else { "---:|" })
+            .collect::<String>()
+    );
+    for c in curves {
+        let cells = summary_cells(&c.label, &c.summary());
+        let _ = writeln!(s, "| {} |", cells.join(" | "));
+    }
+    let _ = writeln!(s, "\nConfigurations:\n");
+    for c in curves {
+        let _ = writeln!(s, "- `{}`: {}", c.label, c.description);
+    }
+    let _ = writeln!(
+        s,
+        "\nResonance: the largest T on the grid, refined by a parabola through it and its neighbours in ln f. \
+         T at 1, 2, 4 Hz: linear interpolation between grid points. \
+         T < 1: the bands where the curve is below 1, ends where the straight line between grid points crosses 1; \
+         `+` marks a band that reaches the sweep's upper end.\n"
+    );
+    let _ = writeln!(s, "Time histories:\n");
+    for h in histories {
+        let _ = writeln!(s, "{h}");
+    }
+    s
+}

@@ -1,0 +1,255 @@
+//! `airspring sweep`: transmissibility against driving frequency, for one
+//! scenario or several configurations side by side, as CSV and a plot.
+
+use std::io::{IsTerminal, Write};
+
+use airspring::analysis::summary::{Band, CurveSummary};
+use airspring::analysis::sweep::{
+    sweep, Configuration, Curve, FrequencyGrid, GridField, Spacing, SweepError, SweepSpec,
+    DEFAULT_OPEN_DIAMETER_M,
+};
+use airspring::io::sweep_csv;
+use airspring::units::M_PER_IN;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::cli::{ConfigArg, ScenarioArgs, SweepArgs};
+use crate::input::{self, bad};
+use crate::output::write_atomic;
+use crate::plot::{self, FrequencyPlot, Series};
+
+pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: a.law,
+        orifice_in: a.orifice_in,
+        omega: None,
+        integrator: a.integrator,
+    })?;
+    let spacing = if a.log { Spacing::Log } else { Spacing::Linear };
+    let grid = FrequencyGrid::new(a.from, a.to, a.points, spacing).map_err(|e| grid_error(&e))?;
+    if let Some(p) = &a.out {
+        super::check_output_path("--out", p)?;
+    }
+    if let Some(p) = &a.plot {
+        super::check_output_path("--plot", p)?;
+        plot::format_of("--plot", p)?;
+    }
+    let configurations: Vec<Configuration> = if a.configs.is_empty() {
+        vec![Configuration::Scenario]
+    } else {
+        a.configs.iter().map(|&c| configuration(c)).collect()
+    };
+    let open_diameter_m = match a.orifice_in {
+        Some(d) => d * M_PER_IN,
+        None if scenario.params.orifice.open_diameter_m > 0.0 => {
+            scenario.params.orifice.open_diameter_m
+        }
+        None => DEFAULT_OPEN_DIAMETER_M,
+    };
+    let omegas = grid.omegas_rad_s();
+    let spec = SweepSpec {
+        base: &scenario.params,
+        open_diameter_m,
+        configurations: &configurations,
+        omegas_rad_s: &omegas,
+    };
+    let curves = run_with_progress(&spec, &scenario.source.to_string())?;
+
+    let to_stdout = a.out.is_none();
+    match &a.out {
+        Some(path) => write_atomic(path, |w| sweep_csv::write(&curves, w))?,
+        None => {
+            let mut out = std::io::stdout().lock();
+            sweep_csv::write(&curves, &mut out)?;
+            out.flush()?;
+        }
+    }
+    if let Some(path) = &a.plot {
+        let series = transmissibility_series(&curves);
+        plot::frequency_plot(
+            path,
+            &FrequencyPlot {
+                title: &format!("Transmissibility, {}", scenario.source),
+                y_desc: "transmissibility T = x_s / x_t amplitude (–)",
+                reference_y: Some(1.0),
+                series: &series,
+                legend_lower_left: false,
+            },
+        )?;
+    }
+    // The summary goes where it does not mix with the CSV.
+    let table = summary_table(&curves);
+    if to_stdout {
+        eprint!("{table}");
+    } else {
+        print!("{table}");
+    }
+    if let Some(p) = &a.out {
+        eprintln!(
+            "wrote {} (CSV, {} rows)",
+            p.display(),
+            curves.len() * omegas.len()
+        );
+    }
+    if let Some(p) = &a.plot {
+        eprintln!("wrote {} (plot)", p.display());
+    }
+    Ok(())
+}
+
+/// The library's configuration for a command-line name.
+pub fn configuration(c: ConfigArg) -> Configuration {
+    match c {
+        ConfigArg::Closed => Configuration::Closed,
+        ConfigArg::Accumulated => Configuration::Accumulated,
+        ConfigArg::Law1 => Configuration::Law1,
+        ConfigArg::Law2 => Configuration::Law2,
+        ConfigArg::Law2Cutoff => Configuration::Law2Cutoff,
+        ConfigArg::Mechanical => Configuration::Mechanical,
+    }
+}
+
+/// A grid error as the user typed it: the flag and the value.
+fn grid_error(e: &SweepError) -> anyhow::Error {
+    match e {
+        SweepError::Grid {
+            field,
+            value,
+            requirement,
+        } => {
+            let flag = match field {
+                GridField::From => "--from",
+                GridField::To => "--to",
+                GridField::Points => "--points",
+            };
+            bad(format!("{flag} {value}: {requirement}"))
+        }
+        other => bad(other.to_string()),
+    }
+}
+
+/// Runs a sweep with a progress bar on stderr when stderr is a terminal. Invalid
+/// configurations are bad input (exit 2); a failed run is not.
+pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
+    let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(total);
+        b.set_style(
+            ProgressStyle::with_template(
+                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
+            )
+            .expect("a valid template")
+            .progress_chars("=> "),
+        );
+        b.set_message("sweeping");
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let result = sweep(spec, &|| bar.inc(1));
+    bar.finish_and_clear();
+    result.map_err(|e| match e {
+        SweepError::Grid { .. } | SweepError::Parameters { .. } | SweepError::NoConfiguration => {
+            bad(format!("{source}: {e}"))
+        }
+        SweepError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
+    })
+}
+
+/// Each curve's thesis transmissibility against frequency (Hz).
+pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
+    curves
+        .iter()
+        .map(|c| Series {
+            label: c.description.clone(),
+            points: c
+                .points
+                .iter()
+                .map(|p| (p.frequency_hz, p.transmissibility))
+                .collect(),
+        })
+        .collect()
+}
+
+fn num(v: Option<f64>, digits: usize) -> String {
+    v.filter(|v| v.is_finite())
+        .map_or("—".to_string(), |v| format!("{v:.digits$}"))
+}
+
+/// The bands where T < 1, as `1.36–8.0+` (a `+` where the band reaches the grid's end,
+/// a leading `≤` where it starts at the grid's start).
+pub fn bands(b: &[Band]) -> String {
+    if b.is_empty() {
+        return "—".to_string();
+    }
+    b.iter()
+        .map(|b| {
+            format!(
+                "{}{:.2}–{:.2}{}",
+                if b.from_is_grid_start { "≤" } else { "" },
+                b.from_hz,
+                b.to_hz,
+                if b.to_is_grid_end { "+" } else { "" }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The summary row cells of a curve.
+pub fn summary_cells(label: &str, s: &CurveSummary) -> [String; 7] {
+    [
+        label.to_string(),
+        num(s.resonance_hz, 3),
+        num(s.peak_transmissibility, 3),
+        num(s.transmissibility_at_1hz, 3),
+        num(s.transmissibility_at_2hz, 3),
+        num(s.transmissibility_at_4hz, 3),
+        bands(&s.below_one),
+    ]
+}
+
+/// The column heads of the summary.
+pub const SUMMARY_HEADS: [&str; 7] = [
+    "configuration",
+    "resonance (Hz)",
+    "peak T",
+    "T at 1 Hz",
+    "T at 2 Hz",
+    "T at 4 Hz",
+    "T < 1 (Hz)",
+];
+
+/// A plain-text table of the curves' summaries.
+pub fn summary_table(curves: &[Curve]) -> String {
+    let rows: Vec<[String; 7]> = curves
+        .iter()
+        .map(|c| summary_cells(&c.label, &c.summary()))
+        .collect();
+    let mut widths = SUMMARY_HEADS.map(|h| h.chars().count());
+    for r in &rows {
+        for (w, c) in widths.iter_mut().zip(r) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let line = |cells: &[String]| {
+        let mut s = String::new();
+        for (i, (c, w)) in cells.iter().zip(widths).enumerate() {
+            let pad = w - c.chars().count();
+            if i == 0 {
+                s.push_str(c);
+                s.push_str(&" ".repeat(pad));
+            } else {
+                s.push_str("  ");
+                s.push_str(&" ".repeat(pad));
+                s.push_str(c);
+            }
+        }
+        s.trim_end().to_string() + "\n"
+    };
+    let mut out = line(&SUMMARY_HEADS.map(String::from));
+    for r in &rows {
+        out.push_str(&line(r));
+    }
+    out
+}

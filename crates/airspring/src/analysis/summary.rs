@@ -91,7 +91,7 @@ pub fn resonance(pts: &[(f64, f64)]) -> Option<(f64, f64)> {
     let a = y0 / d0 + y1 / d1 + y2 / d2;
     let b = -(y0 * (x1 + x2) / d0 + y1 * (x0 + x2) / d1 + y2 * (x0 + x1) / d2);
     let c = y0 * x1 * x2 / d0 + y1 * x0 * x2 / d1 + y2 * x0 * x1 / d2;
-    if !(a < 0.0) {
+    if a.is_nan() || a >= 0.0 {
         return Some(pts[i]);
     }
     let xv = (-b / (2.0 * a)).clamp(x0, x2);

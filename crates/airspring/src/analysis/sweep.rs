@@ -445,7 +445,7 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
                     configuration: label.clone(),
                     error,
                 })?;
-                Plan::Run(p)
+                Plan::Run(Box::new(p))
             }
             None => {
                 spec.base
@@ -499,7 +499,7 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
 }
 
 enum Plan {
-    Run(Parameters),
+    Run(Box<Parameters>),
     Reference(MechanicalReference),
 }
 

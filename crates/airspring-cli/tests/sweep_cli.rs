@@ -1,0 +1,244 @@
+//! `airspring sweep` and `airspring figures` on the real binary: the CSV's
+//! header and units, thread-count independence, plots, bad input (exit 2 and
+//! nothing written). Few points, so the file runs in seconds in release.
+
+use std::path::Path;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+const HEADER: &str = "configuration,omega_rad_s,frequency_hz,transmissibility,transmissibility_maxmin,sprung_response_hz,tire_response_hz,dominant_response_hz,dominant_ratio,stroke_exceeded";
+
+#[test]
+fn sweep_csv_has_units_in_its_header_and_a_configuration_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.csv");
+    airspring()
+        .args([
+            "sweep", "--from", "4", "--to", "16", "--points", "3", "--log",
+        ])
+        .args(["--config", "closed", "--config", "mechanical", "--out"])
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout(
+            predicate::str::contains("resonance (Hz)").and(predicate::str::contains("mechanical")),
+        );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(HEADER));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 6);
+    let configs: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(
+        configs,
+        [
+            "closed",
+            "closed",
+            "closed",
+            "mechanical",
+            "mechanical",
+            "mechanical"
+        ]
+    );
+    let omegas: Vec<f64> = rows.iter().take(3).map(|r| r[1].parse().unwrap()).collect();
+    assert_eq!(omegas, [4.0, 8.0, 16.0]);
+    let hz: f64 = rows[1][2].parse().unwrap();
+    assert!((hz - 8.0 / std::f64::consts::TAU).abs() < 1e-12);
+    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+}
+
+#[test]
+fn sweep_without_out_writes_csv_to_stdout_and_numbers_do_not_depend_on_threads() {
+    let run = |threads: &str| {
+        let out = airspring()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["sweep", "--from", "6", "--to", "14", "--points", "3"])
+            .args(["--config", "law1", "--config", "law2"])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let one = run("1");
+    assert!(one.starts_with(HEADER), "{one}");
+    assert_eq!(one.lines().count(), 1 + 6);
+    assert_eq!(one, run("2"));
+}
+
+#[test]
+fn a_thesis_input_file_sweeps_like_the_embedded_vehicle() {
+    // The embedded default is the thesis input converted exactly.
+    let input = Path::new(env!("CARGO_MANIFEST_DIR")).join("../airspring/src/io/thesis-input.dat");
+    let args = ["sweep", "--from", "5", "--to", "10", "--points", "2"];
+    let from_file = airspring().args(args).arg(&input).output().unwrap();
+    let embedded = airspring().args(args).output().unwrap();
+    assert!(from_file.status.success());
+    let text = String::from_utf8(from_file.stdout).unwrap();
+    assert!(
+        text.lines().nth(1).unwrap().starts_with("passive,5,"),
+        "{text}"
+    );
+    assert_eq!(text, String::from_utf8(embedded.stdout).unwrap());
+}
+
+#[test]
+fn sweep_plots_png_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["t.png", "t.svg"] {
+        let plot = dir.path().join(name);
+        airspring()
+            .args([
+                "sweep", "--from", "4", "--to", "12", "--points", "3", "--log",
+            ])
+            .args(["--config", "closed", "--config", "accumulated", "--out"])
+            .arg(dir.path().join("t.csv"))
+            .arg("--plot")
+            .arg(&plot)
+            .assert()
+            .success();
+        let bytes = std::fs::read(&plot).unwrap();
+        if name.ends_with("png") {
+            assert_eq!(&bytes[1..4], b"PNG");
+        } else {
+            let svg = String::from_utf8(bytes).unwrap();
+            assert!(svg.contains("<svg"));
+            assert!(svg.contains("driving frequency f (Hz)"), "x axis label");
+            assert!(svg.contains("transmissibility T"), "y axis label");
+            assert!(svg.contains("accumulated (0.5 in orifice open)"), "legend");
+        }
+    }
+}
+
+fn assert_bad(args: &[&str], needle: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never.csv");
+    airspring()
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(needle));
+    assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "{args:?} left files"
+    );
+}
+
+#[test]
+fn bad_sweep_input_names_the_flag_and_value_and_writes_nothing() {
+    let grid = ["sweep", "--from", "4", "--to", "12", "--points", "3"];
+    assert_bad(
+        &["sweep", "--from", "4", "--to", "12", "--points", "0"],
+        "--points 0",
+    );
+    assert_bad(
+        &["sweep", "--from", "-1", "--to", "12", "--points", "3"],
+        "--from -1",
+    );
+    assert_bad(
+        &["sweep", "--from", "4", "--to", "2", "--points", "3"],
+        "--to 2",
+    );
+    assert_bad(
+        &["sweep", "--from", "4", "--to", "NaN", "--points", "3"],
+        "--to NaN",
+    );
+    assert_bad(&[&grid[..], &["--config", "bogus"]].concat(), "bogus");
+    assert_bad(
+        &[&grid[..], &["--law", "position", "--config", "closed"]].concat(),
+        "--law",
+    );
+    assert_bad(
+        &[&grid[..], &["--config", "accumulated", "--orifice-in", "2"]].concat(),
+        "orifice",
+    );
+    assert_bad(
+        &[&grid[..], &["--config", "law2", "--orifice-in", "-0.5"]].concat(),
+        "--orifice-in -0.5",
+    );
+    assert_bad(&[&grid[..], &["--plot", "x.pdf"]].concat(), ".png or .svg");
+    assert_bad(
+        &[&grid[..], &["no/such/file.toml"]].concat(),
+        "no/such/file.toml",
+    );
+}
+
+#[test]
+fn figures_writes_plots_csv_and_summary_and_prints_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figs");
+    let assert = airspring()
+        .args(["figures", "--points", "4", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    for stem in [
+        "fig13-16-accumulated-vs-closed",
+        "fig18-law1",
+        "fig18-law1-dominant-ratio",
+        "fig22-law2",
+        "law2-cutoff",
+        "fig23-air-vs-mechanical",
+        "fig11-12-time-history-1.3hz",
+        "fig19-20-law1-high-frequency",
+    ] {
+        for ext in ["png", "svg", "csv"] {
+            let p = out.join(format!("{stem}.{ext}"));
+            assert!(
+                std::fs::metadata(&p).unwrap().len() > 100,
+                "{}",
+                p.display()
+            );
+            assert!(
+                stdout.contains(&p.display().to_string()),
+                "not announced: {}",
+                p.display()
+            );
+        }
+    }
+    let csv = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
+    assert!(csv.starts_with(HEADER));
+    assert_eq!(csv.lines().count(), 1 + 6 * 4);
+    let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(md.contains("| configuration | resonance (Hz) | peak T | T at 1 Hz | T at 2 Hz | T at 4 Hz | T < 1 (Hz) |"), "{md}");
+    for name in [
+        "closed",
+        "accumulated",
+        "law1",
+        "law2",
+        "law2-cutoff",
+        "mechanical",
+    ] {
+        assert!(
+            md.contains(&format!("| {name} |")),
+            "{name} missing in {md}"
+        );
+        assert!(
+            stdout.lines().any(|l| l.starts_with(name)),
+            "{name} missing in the table: {stdout}"
+        );
+    }
+    assert!(!md.contains("NaN") && !csv.contains("NaN") && !csv.contains("inf"));
+}
+
+#[test]
+fn figures_rejects_too_few_points_and_creates_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figs");
+    airspring()
+        .args(["figures", "--points", "1", "--out"])
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--points 1"));
+    assert!(!out.exists());
+}

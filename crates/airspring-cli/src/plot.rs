@@ -203,7 +203,8 @@ fn draw_frequency<DB: DrawingBackend>(
     } else {
         (x0 / 1.5, x1 * 1.5)
     };
-    let y_top = (y1.max(plot.reference_y.unwrap_or(0.0)) * 1.08).max(1e-9);
+    // Headroom above the highest curve for the legend in the upper right.
+    let y_top = (y1.max(plot.reference_y.unwrap_or(0.0)) * 1.22).max(1e-9);
     root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(plot.title, (FAMILY, 28))

@@ -19,7 +19,9 @@
 //! - [`integrators`]: the thesis's integrator and RK4 behind [`integrators::Integrator`].
 //! - [`simulation`]: stepping ([`simulation::Simulation::step`]) and driving
 //!   ([`simulation::simulate`]).
-//! - [`analysis`]: the thesis's measurement of transmissibility.
+//! - [`analysis`]: the thesis's measurement of transmissibility; sweeps over the driving
+//!   frequency ([`analysis::sweep`]), the dominant response frequency
+//!   ([`analysis::spectrum`]), curve summaries and the mechanical reference.
 //! - [`io`]: TOML config, thesis input and output files, CSV.
 //!
 //! ## Example

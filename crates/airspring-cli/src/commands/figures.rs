@@ -46,22 +46,14 @@ enum Quantity {
 }
 
 pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
-    let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log).map_err(|e| {
-        bad(format!(
-            "--points {}: {}",
-            a.points,
-            match e {
-                airspring::analysis::sweep::SweepError::Grid { requirement, .. } => requirement,
-                other => other.to_string(),
-            }
-        ))
-    })?;
     if a.points < 2 {
         return Err(bad(format!(
             "--points {}: a curve needs at least 2 points",
             a.points
         )));
     }
+    let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log)
+        .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
     if a.out.exists() && !a.out.is_dir() {
         return Err(bad(format!(
             "--out {}: exists and is not a folder",
@@ -296,6 +288,51 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The thesis's findings, checked on these curves.
+fn findings(curves: &[Curve]) -> Vec<String> {
+    let get = |c: Configuration| curves.iter().find(|k| k.configuration == c);
+    let peak = |c: &Curve| c.summary().peak_transmissibility;
+    let mut out = Vec::new();
+    if let (Some(l2), Some(cl), Some(ac)) = (
+        get(Configuration::Law2),
+        get(Configuration::Closed),
+        get(Configuration::Accumulated),
+    ) {
+        if let (Some(p2), Some(pc), Some(pa)) = (peak(l2), peak(cl), peak(ac)) {
+            out.push(format!(
+                "Law 2's peak T = {p2:.3} against {pc:.3} non-accumulated and {pa:.3} accumulated ({:.0}% of the lower passive peak).",
+                100.0 * p2 / pc.min(pa)
+            ));
+        }
+    }
+    if let (Some(l2), Some(cut)) = (get(Configuration::Law2), get(Configuration::Law2Cutoff)) {
+        let above: Vec<(f64, f64)> = l2
+            .points
+            .iter()
+            .zip(&cut.points)
+            .filter(|(p, _)| p.frequency_hz > 1.5)
+            .map(|(p, q)| (p.transmissibility, q.transmissibility))
+            .collect();
+        let at_or_below = above.iter().filter(|(l, c)| c <= l).count();
+        out.push(format!(
+            "Law 2 with the cut-off is at or below law 2 at {at_or_below} of the {} grid points above 1.5 Hz.",
+            above.len()
+        ));
+    }
+    if let Some(l1) = get(Configuration::Law1) {
+        let (w, r) = law1_second_peak(curves);
+        if let (Some(r), Some(p)) = (r, l1.points.iter().find(|p| p.omega_rad_s == w)) {
+            out.push(format!(
+                "Law 1's second peak: T = {:.3} at {:.3} Hz, where the body's dominant frequency is {r:.3}× the driving frequency.",
+                p.transmissibility, p.frequency_hz
+            ));
+        } else {
+            out.push("Law 1 shows no point where the body moves at about half the driving frequency on this grid.".to_string());
+        }
+    }
+    out
+}
+
 /// The dominant-frequency ratio of the sprung mass over the settled samples.
 fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
     let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
@@ -357,6 +394,10 @@ fn summary_markdown(
     for c in curves {
         let cells = summary_cells(&c.label, &c.summary());
         let _ = writeln!(s, "| {} |", cells.join(" | "));
+    }
+    let _ = writeln!(s, "\nFindings:\n");
+    for f in findings(curves) {
+        let _ = writeln!(s, "- {f}");
     }
     let _ = writeln!(s, "\nConfigurations:\n");
     for c in curves {

@@ -27,7 +27,9 @@ fn sweep_csv_has_units_in_its_header_and_a_configuration_column() {
         .success()
         .stdout(
             predicate::str::contains("resonance (Hz)").and(predicate::str::contains("mechanical")),
-        );
+        )
+        // stderr is a pipe here, not a terminal: no progress bar.
+        .stderr(predicate::str::contains("sweeping").not());
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(HEADER));

@@ -19,9 +19,11 @@
 //! - [`integrators`]: the thesis's integrator and RK4 behind [`integrators::Integrator`].
 //! - [`simulation`]: stepping ([`simulation::Simulation::step`]) and driving
 //!   ([`simulation::simulate`]).
-//! - [`analysis`]: the thesis's measurement of transmissibility; bench recordings
-//!   measured the same way ([`analysis::bench`]); impulse tests by logarithmic
-//!   decrement ([`analysis::impulse`]); fitting the model to bench data
+//! - [`analysis`]: the thesis's measurement of transmissibility; sweeps over the driving
+//!   frequency ([`analysis::sweep`]), the dominant response frequency
+//!   ([`analysis::spectrum`]), curve summaries and the mechanical reference; bench
+//!   recordings measured the same way ([`analysis::bench`]); impulse tests by
+//!   logarithmic decrement ([`analysis::impulse`]); fitting the model to bench data
 //!   ([`analysis::fit`]).
 //! - [`io`]: TOML config, thesis input and output files, CSV, bench recordings
 //!   ([`io::recording`]) and fit data ([`io::fit_data`]).

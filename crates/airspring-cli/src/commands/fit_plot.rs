@@ -1,6 +1,7 @@
 //! The fit's plot: measured transmissibility points of each configuration
 //! against the model's curve at the starting values (dashed) and at the fitted
-//! values (solid). PNG or SVG by the file's extension.
+//! values (solid). PNG or SVG by the file's extension; text in the embedded
+//! font of [`crate::plot`].
 
 use std::path::Path;
 
@@ -9,33 +10,14 @@ use airspring::io::fit_data::Observation;
 use anyhow::Context;
 use plotters::prelude::*;
 
-use crate::input::bad;
+use crate::plot::{fonts, format_of, Format};
 
 /// Curve points per configuration.
 const CURVE_POINTS: usize = 40;
 
-#[derive(Clone, Copy, PartialEq)]
-enum Format {
-    Png,
-    Svg,
-}
-
-fn format_of(path: &Path) -> Option<Format> {
-    match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
-        "png" => Some(Format::Png),
-        "svg" => Some(Format::Svg),
-        _ => None,
-    }
-}
-
 /// Fails unless the file ends in `.png` or `.svg`.
 pub fn check_format(path: &Path) -> anyhow::Result<()> {
-    format_of(path).map(|_| ()).ok_or_else(|| {
-        bad(format!(
-            "--plot {}: the plot is written as PNG or SVG; name it FILE.png or FILE.svg",
-            path.display()
-        ))
-    })
+    format_of("--plot", path).map(|_| ())
 }
 
 struct Series {
@@ -48,7 +30,8 @@ struct Series {
 /// Simulates the curves and draws the plot to a temporary file beside `path`,
 /// then renames it.
 pub fn plot(path: &Path, problem: &FitProblem, result: &FitResult) -> anyhow::Result<()> {
-    let format = format_of(path).expect("checked before the fit");
+    let format = format_of("--plot", path)?;
+    fonts()?;
     let initial_params = problem.with_values(&result.start);
     let mut series = Vec::new();
     for config in problem.data.configurations() {

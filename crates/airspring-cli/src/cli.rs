@@ -96,4 +96,6 @@ pub enum IntegratorArg {
     Thesis,
     /// Classic fourth-order Runge–Kutta at the fixed step.
     Rk4,
+    /// Dormand–Prince 5(4) with located switching events and exact sliding; stops at steady state.
+    Adaptive,
 }

@@ -110,6 +110,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         params.solver.integrator = match i {
             IntegratorArg::Thesis => IntegratorKind::Thesis,
             IntegratorArg::Rk4 => IntegratorKind::Rk4,
+            IntegratorArg::Adaptive => IntegratorKind::Adaptive,
         };
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }

@@ -17,6 +17,8 @@
 //! - [`control`]: the orifice control laws behind [`control::ControlLaw`].
 //! - [`excitation`]: the terrain behind [`excitation::Terrain`].
 //! - [`integrators`]: the thesis's integrator and RK4 behind [`integrators::Integrator`].
+//! - [`hybrid`]: the quarter car as a hybrid system (orifice and dead-band modes,
+//!   sliding), run by the adaptive integrator with located events.
 //! - [`simulation`]: stepping ([`simulation::Simulation::step`]) and driving
 //!   ([`simulation::simulate`]).
 //! - [`analysis`]: the thesis's measurement of transmissibility.
@@ -40,6 +42,7 @@ pub mod analysis;
 pub mod control;
 pub mod error;
 pub mod excitation;
+pub mod hybrid;
 pub mod integrators;
 pub mod io;
 pub mod params;

@@ -226,6 +226,14 @@ pub struct SolverParams {
     pub pressure_lag: Option<bool>,
     /// `thesis` or `compressible`.
     pub flow_model: FlowModelKind,
+    /// Relative tolerance of the adaptive integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive integrator (m, m/s, kg alike).
+    pub atol: f64,
+    /// The adaptive run stops once the max and min of both masses over two driving
+    /// periods change by less than this fraction of their range (0: run the full
+    /// duration, which is then the cap).
+    pub steady_state_tolerance: f64,
 }
 
 impl Default for SolverParams {
@@ -234,6 +242,9 @@ impl Default for SolverParams {
             integrator: IntegratorKind::Thesis,
             pressure_lag: None,
             flow_model: FlowModelKind::Thesis,
+            rtol: 1e-6,
+            atol: 1e-9,
+            steady_state_tolerance: 1e-3,
         }
     }
 }
@@ -389,6 +400,20 @@ impl Parameters {
             if value.is_finite() && value < 0.0 {
                 bad(key, value, "must be ≥ 0");
             }
+        }
+        let sv = &self.solver;
+        for (key, value) in [("solver.rtol", sv.rtol), ("solver.atol", sv.atol)] {
+            if !(value > 0.0 && value.is_finite()) {
+                bad(key, value, "must be a finite number > 0");
+            }
+        }
+        let sst = sv.steady_state_tolerance;
+        if !(sst >= 0.0 && sst.is_finite()) {
+            bad(
+                "solver.steady_state_tolerance",
+                sst,
+                "must be a finite number ≥ 0",
+            );
         }
         if o.open_diameter_m.is_finite()
             && o.upstream_diameter_m.is_finite()

@@ -177,6 +177,10 @@ pub struct RunReport {
     pub end_time_s: f64,
     /// State at the end.
     pub final_state: State,
+    /// Located events, by kind (adaptive integrator only).
+    pub events: Option<crate::hybrid::EventCounts>,
+    /// The steady-state detector's report (adaptive integrator, periodic input).
+    pub steady_state: Option<crate::analysis::steady_state::SteadyState>,
 }
 
 /// A run in progress: system, integrator, time, state and measurement.
@@ -323,6 +327,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<5>> Simulation<C, T,
             rhs_evaluations: self.system.evaluations,
             end_time_s: self.t,
             final_state: self.y,
+            events: None,
+            steady_state: None,
         })
     }
 
@@ -343,6 +349,16 @@ pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Resu
             Simulation::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
         }
         IntegratorKind::Rk4 => Simulation::start(params, system, Rk4::new(h))?.run(recorder)?,
+        IntegratorKind::Adaptive => {
+            let s = system;
+            let hybrid = crate::hybrid::HybridQuarterCar::new(s.car, s.control, s.terrain, s.flow);
+            crate::hybrid::AdaptiveRun::start(
+                params,
+                hybrid,
+                crate::hybrid::AdaptiveSettings::of(params),
+            )?
+            .run(recorder)?
+        }
     };
     Ok(report)
 }

@@ -1,14 +1,13 @@
 //! `airspring init`: a commented default config.
 
-use airspring::io::config::to_commented_toml;
-use airspring::Parameters;
+use airspring::io::config::{default_config, to_commented_toml};
 
 use crate::cli::InitArgs;
 use crate::input::bad;
 use crate::output::write_atomic;
 
 pub fn run(a: &InitArgs) -> anyhow::Result<()> {
-    let text = to_commented_toml(&Parameters::thesis());
+    let text = to_commented_toml(&default_config());
     match &a.file {
         None => print!("{text}"),
         Some(path) => {

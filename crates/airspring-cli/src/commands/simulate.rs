@@ -54,6 +54,11 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "stroke_exceeded_at_s": r.stroke_exceeded_at_s,
         "steps": r.steps,
         "rhs_evaluations": r.rhs_evaluations,
+        "events": r.events.map(|e| e.total()),
+        "event_counts": r.events,
+        "cycles": cycles(s, r),
+        "steady_state": r.steady_state.map(|s| s.converged),
+        "subharmonic": r.steady_state.map(|s| s.subharmonic),
         "end_time_s": r.end_time_s,
         "source": s.source.to_string(),
         "law": s.params.control.law.name(),
@@ -61,6 +66,18 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "pressure_lag": s.params.solver.uses_pressure_lag(),
         "parameters": s.params,
     })
+}
+
+/// Driving periods simulated: the detector's count, or the run's length over the period.
+fn cycles(s: &Scenario, r: &RunReport) -> u64 {
+    match r.steady_state {
+        Some(st) => st.cycles,
+        None => {
+            let p = &s.params;
+            let run_s = r.end_time_s - p.run.start_time_s;
+            (run_s * p.terrain.omega_rad_s / std::f64::consts::TAU).floor() as u64
+        }
+    }
 }
 
 fn print_table(s: &Scenario, r: &RunReport) {
@@ -101,4 +118,26 @@ fn print_table(s: &Scenario, r: &RunReport) {
         "  steps / rhs evaluations                     {} / {}",
         r.steps, r.rhs_evaluations
     );
+    if let Some(e) = r.events {
+        println!(
+            "  events (control / band / slide in / out)    {} ({} / {} / {} / {})",
+            e.total(),
+            e.control,
+            e.dead_band,
+            e.sliding_entries,
+            e.sliding_exits
+        );
+    }
+    if let Some(st) = r.steady_state {
+        println!(
+            "  steady state                                {} after {} cycles{}",
+            if st.converged {
+                "reached"
+            } else {
+                "not reached"
+            },
+            st.cycles,
+            if st.subharmonic { " (subharmonic)" } else { "" }
+        );
+    }
 }

@@ -2,5 +2,6 @@
 //! frequency.
 
 pub mod measurement;
+pub mod steady_state;
 
 pub use measurement::{Measurement, ThesisMeasurement};

@@ -20,10 +20,29 @@ pub struct ControlInput {
     pub tire_velocity_m_s: f64,
 }
 
+/// The most switching functions a law may declare.
+pub const MAX_SWITCHING_FUNCTIONS: usize = 4;
+
 /// An orifice control law. One required method.
+///
+/// A law that also declares its switching functions gets exact switching from the
+/// adaptive integrator: the diameter it returns must stay constant while no
+/// declared `g` changes side (`g > 0` against `g ≤ 0`); the integrator then locates
+/// each sign change on the dense output and switches the orifice there, instead of
+/// letting the law flip from stage to stage inside a step.
 pub trait ControlLaw {
     /// The orifice diameter (m) for this state; 0 closes it.
     fn orifice_diameter_m(&self, s: &ControlInput) -> f64;
+
+    /// Writes the law's switching functions at this state into `g` and returns how
+    /// many there are. The default declares none (a law whose diameter never jumps).
+    fn switching_functions(
+        &self,
+        _s: &ControlInput,
+        _g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
+    ) -> usize {
+        0
+    }
 }
 
 /// The thesis's laws by name, as `--law` and the config's `control.law` give them.
@@ -96,6 +115,16 @@ impl ControlLaw for Position {
             self.open_diameter_m
         }
     }
+
+    /// `g = x_s`.
+    fn switching_functions(
+        &self,
+        s: &ControlInput,
+        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
+    ) -> usize {
+        g[0] = s.sprung_displacement_m;
+        1
+    }
 }
 
 /// Law 2 (the thesis's own): closed when `x_s · v_s > 0`, open otherwise.
@@ -113,6 +142,17 @@ impl ControlLaw for Approach {
         } else {
             self.open_diameter_m
         }
+    }
+
+    /// `g₁ = x_s`, `g₂ = v_s` (the law switches on the sign of their product).
+    fn switching_functions(
+        &self,
+        s: &ControlInput,
+        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
+    ) -> usize {
+        g[0] = s.sprung_displacement_m;
+        g[1] = s.sprung_velocity_m_s;
+        2
     }
 }
 
@@ -161,6 +201,19 @@ impl ControlLaw for ThesisLaw {
             ThesisLaw::Passive(l) => l.orifice_diameter_m(s),
             ThesisLaw::Position(l) => l.orifice_diameter_m(s),
             ThesisLaw::Approach(l) => l.orifice_diameter_m(s),
+        }
+    }
+
+    #[inline]
+    fn switching_functions(
+        &self,
+        s: &ControlInput,
+        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
+    ) -> usize {
+        match self {
+            ThesisLaw::Passive(l) => l.switching_functions(s, g),
+            ThesisLaw::Position(l) => l.switching_functions(s, g),
+            ThesisLaw::Approach(l) => l.switching_functions(s, g),
         }
     }
 }

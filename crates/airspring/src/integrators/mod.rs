@@ -7,9 +7,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
 
+pub mod dopri;
+pub mod events;
 pub mod rk4;
 pub mod thesis;
 
+pub use dopri::{ButcherTableau, Dopri5, SolverStats, StepControl, DORMAND_PRINCE_54};
 pub use rk4::Rk4;
 pub use thesis::{PcCoefficients, ThesisIntegrator, THESIS_COEFFICIENTS};
 
@@ -69,6 +72,10 @@ pub enum IntegratorKind {
     Thesis,
     /// Classic fourth-order Runge–Kutta at a fixed step.
     Rk4,
+    /// Dormand–Prince 5(4) with step-size control (`rtol`, `atol`), the orifice and
+    /// flow modes switched at located events, the dead band's sliding motion
+    /// integrated exactly, and a stop at steady state.
+    Adaptive,
 }
 
 impl IntegratorKind {
@@ -77,6 +84,7 @@ impl IntegratorKind {
         match self {
             IntegratorKind::Thesis => "thesis",
             IntegratorKind::Rk4 => "rk4",
+            IntegratorKind::Adaptive => "adaptive",
         }
     }
 }

@@ -3,6 +3,7 @@
 //! that names it.
 
 use crate::error::ConfigError;
+use crate::integrators::IntegratorKind;
 use crate::params::Parameters;
 
 /// Every key with the one-line documentation that `airspring init` writes above it.
@@ -41,16 +42,40 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("run", "initial_tire_velocity_m_s", "Initial tire-mass velocity."),
     ("control", "law", "Orifice control: \"passive\", \"position\" (law 1), \"approach\" (law 2), \"approach-cutoff\"."),
     ("control", "cutoff_rad_s", "Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."),
-    ("solver", "integrator", "\"thesis\" (Runge-Kutta-Gill start, the listing's predictor-corrector) or \"rk4\"."),
+    ("solver", "integrator", "\"adaptive\" (Dormand-Prince 5(4), located switching events, exact sliding on the dead band, stop at steady state; the default when a TOML config omits this key), \"thesis\" (Runge-Kutta-Gill start, the listing's predictor-corrector; the default for thesis input files and the embedded vehicle) or \"rk4\"."),
     ("solver", "pressure_lag", "Force from the previous evaluation's pressure, as the thesis program. Unset: on with the thesis integrator only."),
     ("solver", "flow_model", "\"thesis\" (the listing's formula) or \"compressible\" (absolute pressures, choked flow)."),
+    ("solver", "rtol", "Relative tolerance of the adaptive integrator."),
+    ("solver", "atol", "Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."),
+    ("solver", "steady_state_tolerance", "Adaptive: stop once the max and min of both masses over two driving periods change by less than this fraction of their range from one and two periods before; run.duration_s is then the cap. 0 runs the full duration."),
 ];
 
-/// Parses a TOML config; missing keys take the thesis defaults. Does not validate.
+/// Parses a TOML config; missing keys take the thesis defaults, except
+/// `[solver] integrator`, which is `adaptive` when absent (the thesis integrator
+/// stays the default of thesis input files and of [`Parameters::thesis`]). Does not
+/// validate.
 pub fn parse(text: &str) -> Result<Parameters, ConfigError> {
-    toml::from_str(text).map_err(|e| ConfigError {
+    let err = |e: toml::de::Error| ConfigError {
         message: e.to_string().trim_end().to_string(),
-    })
+    };
+    let table: toml::Table = toml::from_str(text).map_err(err)?;
+    let names_integrator = table
+        .get("solver")
+        .and_then(|s| s.as_table())
+        .is_some_and(|s| s.contains_key("integrator"));
+    let mut p: Parameters = toml::from_str(text).map_err(err)?;
+    if !names_integrator {
+        p.solver.integrator = IntegratorKind::Adaptive;
+    }
+    Ok(p)
+}
+
+/// The parameters a TOML config without any key gives: the thesis vehicle with the
+/// adaptive integrator (what `airspring init` writes).
+pub fn default_config() -> Parameters {
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p
 }
 
 /// Serialises a parameter set as TOML with a comment above every key.
@@ -83,6 +108,22 @@ mod tests {
     fn the_commented_default_parses_back_to_the_default() {
         let text = to_commented_toml(&Parameters::thesis());
         assert_eq!(parse(&text).unwrap(), Parameters::thesis());
+        let text = to_commented_toml(&default_config());
+        assert_eq!(parse(&text).unwrap(), default_config());
+    }
+
+    #[test]
+    fn a_config_without_an_integrator_is_adaptive() {
+        assert_eq!(
+            parse("").unwrap().solver.integrator,
+            IntegratorKind::Adaptive
+        );
+        let p = parse("[solver]\nintegrator = \"thesis\"\n").unwrap();
+        assert_eq!(p.solver.integrator, IntegratorKind::Thesis);
+        assert_eq!(
+            Parameters::thesis().solver.integrator,
+            IntegratorKind::Thesis
+        );
     }
 
     #[test]
@@ -111,5 +152,6 @@ mod tests {
         let p = parse("[terrain]\nomega_rad_s = 6.0\n").unwrap();
         assert_eq!(p.terrain.omega_rad_s, 6.0);
         assert_eq!(p.vehicle, Parameters::thesis().vehicle);
+        assert_eq!(p.solver.integrator, IntegratorKind::Adaptive);
     }
 }

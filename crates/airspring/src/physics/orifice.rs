@@ -194,6 +194,25 @@ impl AnyFlow {
             FlowModelKind::Compressible => AnyFlow::Compressible(CompressibleFlow::new(p)),
         }
     }
+
+    /// The dead band on `|1 − p_s/p_a|`.
+    pub fn dead_band(&self) -> f64 {
+        match self {
+            AnyFlow::Thesis(f) => f.dead_band,
+            AnyFlow::Compressible(f) => f.dead_band,
+        }
+    }
+
+    /// The same law with no dead band: the smooth flow on either side of it, which
+    /// the adaptive integrator uses while its located events say the ratio is outside.
+    pub fn without_dead_band(&self) -> Self {
+        let mut f = *self;
+        match &mut f {
+            AnyFlow::Thesis(f) => f.dead_band = 0.0,
+            AnyFlow::Compressible(f) => f.dead_band = 0.0,
+        }
+        f
+    }
 }
 
 impl FlowModel for AnyFlow {

@@ -848,12 +848,7 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
 
     /// Runs to steady state or the time cap.
     pub fn run(mut self, recorder: &mut dyn Recorder) -> Result<RunReport, SimError> {
-        loop {
-            match self.step(recorder)? {
-                AdaptiveOutcome::Stepped | AdaptiveOutcome::Event => {}
-                AdaptiveOutcome::SteadyState | AdaptiveOutcome::ReachedEnd => break,
-            }
-        }
+        while let AdaptiveOutcome::Stepped | AdaptiveOutcome::Event = self.step(recorder)? {}
         let total = self.system.car.total_air_kg;
         let drift = (self.system.car.air_mass_from_pressures(&self.y) - total) / total;
         if drift.abs() > self.air_drift.abs() {

@@ -242,8 +242,8 @@ impl Default for SolverParams {
             integrator: IntegratorKind::Thesis,
             pressure_lag: None,
             flow_model: FlowModelKind::Thesis,
-            rtol: 1e-6,
-            atol: 1e-9,
+            rtol: 1e-5,
+            atol: 1e-8,
             steady_state_tolerance: 1e-3,
         }
     }
@@ -403,12 +403,12 @@ impl Parameters {
         }
         let sv = &self.solver;
         for (key, value) in [("solver.rtol", sv.rtol), ("solver.atol", sv.atol)] {
-            if !(value > 0.0 && value.is_finite()) {
+            if !value.is_finite() || value <= 0.0 {
                 bad(key, value, "must be a finite number > 0");
             }
         }
         let sst = sv.steady_state_tolerance;
-        if !(sst >= 0.0 && sst.is_finite()) {
+        if !sst.is_finite() || sst < 0.0 {
             bad(
                 "solver.steady_state_tolerance",
                 sst,

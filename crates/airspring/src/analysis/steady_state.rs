@@ -5,16 +5,17 @@
 //! (extremes located at the roots of `v`, plus the step and period ends), so
 //! nothing depends on where the steps fall.
 //!
-//! The response is steady when, for both masses, the max and the min over the last
-//! *two* periods differ from those of the two-period windows one and two periods
-//! earlier by less than `tolerance × range`. A two-period window holds a whole cycle
-//! of a period-1 or a period-2 (half-frequency, subharmonic) response, so both are
-//! recognised with the right amplitude; a one-period window would see only half a
-//! subharmonic cycle. The response is *subharmonic* if the one-period windows do
-//! not repeat from one period to the next.
+//! The response is steady with period `m P` when, for both masses, the max and the
+//! min of each of the last periods differ from those `m` periods earlier by less
+//! than `tolerance × range`, for the last `max(m, 2)` periods: for `m = 1` the
+//! cycle-to-cycle change over one period and over two, for `m = 2` a half-frequency
+//! (subharmonic) response, for `m = 3` the third-frequency one that law 1 shows
+//! near 25–30 rad/s. `m = 1` is tried first. The amplitudes are then taken over the
+//! last `m` periods, a whole cycle of the response; one period would see only part
+//! of a subharmonic cycle.
 //!
 //! The transmissibility is the range ratio `(max x_s − min x_s) / (max x_t − min x_t)`
-//! over the last two periods (the thesis's max/min ratio, on one steady cycle).
+//! over that window (the thesis's max/min ratio, on one steady cycle).
 
 use serde::{Deserialize, Serialize};
 
@@ -44,8 +45,11 @@ pub struct SteadyState {
     pub converged: bool,
     /// Driving periods completed.
     pub cycles: u64,
-    /// Whether the steady response repeats only every second period.
+    /// Whether the steady response repeats only every second or third period.
     pub subharmonic: bool,
+    /// After how many driving periods the steady response repeats (1, 2 or 3; 0 if
+    /// not converged).
+    pub period_multiple: u8,
 }
 
 /// The running detector.
@@ -60,11 +64,13 @@ pub struct CycleDetector {
     start_s: f64,
     current: Extremes,
     /// Extremes of the last completed periods, newest first.
-    history: [Extremes; 4],
+    history: [Extremes; HISTORY],
     completed: u64,
     converged: bool,
-    subharmonic: bool,
+    window_periods: usize,
 }
+
+const HISTORY: usize = 6;
 
 impl CycleDetector {
     /// A detector for a drive of period `period_s` starting at `start_s`.
@@ -75,10 +81,10 @@ impl CycleDetector {
             min_cycles: 4,
             start_s,
             current: EMPTY,
-            history: [EMPTY; 4],
+            history: [EMPTY; HISTORY],
             completed: 0,
             converged: false,
-            subharmonic: false,
+            window_periods: 1,
         }
     }
 
@@ -101,28 +107,36 @@ impl CycleDetector {
     /// next); returns whether the response is now steady.
     pub fn close_period(&mut self, xs: f64, xt: f64) -> bool {
         self.observe(xs, xt);
-        self.history.copy_within(0..3, 1);
+        self.history.copy_within(0..HISTORY - 1, 1);
         self.history[0] = self.current;
         self.current = EMPTY;
         self.observe(xs, xt);
         self.completed += 1;
-        if self.completed >= self.min_cycles.max(4) {
-            let h = &self.history;
-            let w0 = merge(&h[0], &h[1]);
-            let w1 = merge(&h[1], &h[2]);
-            let w2 = merge(&h[2], &h[3]);
-            let steady = self.repeats(&w0, &w1) && self.repeats(&w0, &w2);
-            if steady {
+        for m in 1..=3usize {
+            let checks = m.max(2);
+            if self.converged || self.completed < self.min_cycles.max((m + checks) as u64) {
+                continue;
+            }
+            let scale = self.window(0, m);
+            if (0..checks).all(|j| self.repeats(&scale, &self.history[j], &self.history[j + m])) {
                 self.converged = true;
-                self.subharmonic = !self.repeats(&h[0], &h[1]);
+                self.window_periods = m;
             }
         }
         self.converged
     }
 
-    fn repeats(&self, a: &Extremes, b: &Extremes) -> bool {
-        let tol_s = self.tolerance * (a[0] - a[1]);
-        let tol_t = self.tolerance * (a[2] - a[3]);
+    /// Extremes over `len` completed periods, the newest `from` periods back.
+    fn window(&self, from: usize, len: usize) -> Extremes {
+        self.history[from..from + len]
+            .iter()
+            .fold(EMPTY, |acc, h| merge(&acc, h))
+    }
+
+    /// Whether `a` and `b` agree to the tolerance, relative to the ranges of `scale`.
+    fn repeats(&self, scale: &Extremes, a: &Extremes, b: &Extremes) -> bool {
+        let tol_s = self.tolerance * (scale[0] - scale[1]);
+        let tol_t = self.tolerance * (scale[2] - scale[3]);
         (a[0] - b[0]).abs() <= tol_s
             && (a[1] - b[1]).abs() <= tol_s
             && (a[2] - b[2]).abs() <= tol_t
@@ -134,13 +148,20 @@ impl CycleDetector {
         self.converged
     }
 
-    /// The ranges `(x_s range, x_t range)` over the last two completed periods (or
-    /// what there is of them, with the current period if fewer completed).
+    /// The ranges `(x_s range, x_t range)` over the window that converged (two
+    /// periods before convergence), or what there is of it, with the current period
+    /// if fewer completed.
     pub fn ranges_m(&self) -> (f64, f64) {
-        let w = match self.completed {
-            0 => self.current,
-            1 => merge(&self.history[0], &self.current),
-            _ => merge(&self.history[0], &self.history[1]),
+        let len = if self.converged {
+            self.window_periods
+        } else {
+            2
+        };
+        let n = (self.completed as usize).min(len);
+        let w = if n < len {
+            merge(&self.window(0, n), &self.current)
+        } else {
+            self.window(0, n)
         };
         if w[0].is_finite() {
             (w[0] - w[1], w[2] - w[3])
@@ -154,7 +175,12 @@ impl CycleDetector {
         SteadyState {
             converged: self.converged,
             cycles: self.completed,
-            subharmonic: self.converged && self.subharmonic,
+            subharmonic: self.converged && self.window_periods > 1,
+            period_multiple: if self.converged {
+                self.window_periods as u8
+            } else {
+                0
+            },
         }
     }
 }

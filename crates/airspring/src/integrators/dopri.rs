@@ -152,8 +152,8 @@ pub struct StepControl {
 impl Default for StepControl {
     fn default() -> Self {
         Self {
-            rtol: 1e-6,
-            atol: 1e-9,
+            rtol: 1e-5,
+            atol: 1e-8,
             max_step_s: 0.05,
             min_step_s: 1e-14,
             initial_step_s: 1e-4,
@@ -252,6 +252,7 @@ impl<const N: usize> Dopri5<N> {
                 });
             }
             let mut tmp = [0.0; N];
+            let mut failed = None;
             for s in 1..7 {
                 for i in 0..N {
                     let mut acc = 0.0;
@@ -260,8 +261,22 @@ impl<const N: usize> Dopri5<N> {
                     }
                     tmp[i] = y[i] + h * acc;
                 }
-                sys.rhs(t + tab.c[s] * h, &tmp, &mut self.k[s])?;
                 self.stats.rhs_evaluations += 1;
+                if let Err(e) = sys.rhs(t + tab.c[s] * h, &tmp, &mut self.k[s]) {
+                    failed = Some(e);
+                    break;
+                }
+            }
+            if let Some(e) = failed {
+                // A trial stage left the model's domain (an air mass ≤ 0, say): reject
+                // and retry smaller; the error stands only if no step is small enough.
+                if h / 4.0 < self.control.min_step_s {
+                    return Err(e);
+                }
+                self.stats.rejected_steps += 1;
+                reject = true;
+                self.h = h / 4.0;
+                continue;
             }
             // FSAL: stage 7 is evaluated at y₁ = tmp of the last stage (a[6] = b).
             *y_new = tmp;
@@ -313,10 +328,7 @@ impl<const N: usize> Dopri5<N> {
             self.cont[1][i] = dy;
             self.cont[2][i] = bspl;
             self.cont[3][i] = dy - h * self.k[6][i] - bspl;
-            let mut acc = 0.0;
-            for j in 0..7 {
-                acc += d[j] * self.k[j][i];
-            }
+            let acc: f64 = d.iter().zip(&self.k).map(|(dj, kj)| dj * kj[i]).sum();
             self.cont[4][i] = h * acc;
         }
         self.t0 = t;

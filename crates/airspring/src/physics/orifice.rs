@@ -108,7 +108,7 @@ impl FlowModel for ThesisFlow {
         let beta4 = beta * beta * beta * beta;
         let k = self.discharge_coefficient / (1.0 - beta4).sqrt();
         let r = 1.0 - dp_abs / p_up_gauge;
-        if !(r >= 0.0) {
+        if r.is_nan() || r < 0.0 {
             return Err(FlowError::RatioOutOfDomain(r));
         }
         let r_2g = r.powf(2.0 / g);

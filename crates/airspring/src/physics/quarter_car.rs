@@ -169,11 +169,11 @@ impl QuarterCar {
         force_pressure: ForcePressure,
         out: &mut State,
     ) -> Result<Evaluation, EvalError> {
-        if !(y[AIR] > 0.0) {
+        if y[AIR].is_nan() || y[AIR] <= 0.0 {
             return Err(non_positive_or_nan("spring air mass (kg)", y[AIR]));
         }
         let air_acc = self.total_air_kg - y[AIR];
-        if !(air_acc > 0.0) {
+        if air_acc.is_nan() || air_acc <= 0.0 {
             return Err(non_positive_or_nan("accumulator air mass (kg)", air_acc));
         }
         let (ps, pa, rho_s, rho_a, h) = self.pressures(y);

@@ -29,6 +29,25 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Write a commented default configuration (the thesis vehicle, SI units).
     Init(InitArgs),
+    /// Show convergence: transmissibility against tolerance (adaptive) and step
+    /// (thesis, RK4) for each law, against a tight-tolerance reference.
+    Converge(ConvergeArgs),
+}
+
+/// `airspring converge`.
+#[derive(Debug, Args)]
+pub struct ConvergeArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Laws to study (repeatable); all four if absent.
+    #[arg(long, value_enum)]
+    pub law: Vec<Law>,
+    /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Driving frequency of the sine terrain (rad/s).
+    #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
+    pub omega: Option<f64>,
 }
 
 /// Where the vehicle comes from, and what to change on it.

@@ -1,5 +1,6 @@
 //! One module per subcommand; each turns parsed arguments into library calls.
 
+mod converge;
 mod init;
 mod simulate;
 
@@ -13,6 +14,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate::run(&a),
         Command::Init(a) => init::run(&a),
+        Command::Converge(a) => converge::run(&a),
     }
 }
 

@@ -1,0 +1,114 @@
+//! `airspring converge`: transmissibility against tolerance and step, per law.
+//!
+//! The reference is the adaptive integrator at rtol 1e-10 over the full run
+//! (no steady-state stop). The thesis integrator and RK4 run the same model (the
+//! thesis's pressure lag off), so their differences from the reference are their
+//! integration error; thesis mode itself (lag on) is shown on its own line.
+
+use airspring::control::LawKind;
+use airspring::integrators::IntegratorKind;
+use airspring::simulation::{simulate, NoRecording, RunReport};
+use airspring::units::M_PER_IN;
+use airspring::Parameters;
+
+use crate::cli::{ConvergeArgs, ScenarioArgs};
+use crate::input::{self, law_kind};
+
+const ADAPTIVE_RTOL: [f64; 5] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
+const FIXED_STEPS_S: [f64; 4] = [0.0008, 0.0004, 0.0002, 0.0001];
+const REFERENCE_RTOL: f64 = 1e-10;
+
+pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: None,
+        orifice_in: a.orifice_in,
+        omega: a.omega,
+        integrator: None,
+    })?;
+    let mut base = scenario.params;
+    if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
+        base.orifice.open_diameter_m = 0.5 * M_PER_IN;
+    }
+    let laws: Vec<LawKind> = if a.law.is_empty() {
+        LawKind::ALL.to_vec()
+    } else {
+        a.law.iter().map(|l| law_kind(*l)).collect()
+    };
+    println!(
+        "{}: orifice {:.3} in, driving {} rad/s, {} s; reference: adaptive rtol {REFERENCE_RTOL:e}, atol {:e}, full run",
+        scenario.source,
+        base.orifice.open_diameter_m / M_PER_IN,
+        base.terrain.omega_rad_s,
+        base.run.duration_s,
+        REFERENCE_RTOL * 1e-3,
+    );
+    for law in laws {
+        let mut p = base;
+        p.control.law = law;
+        let reference = adaptive(&p, REFERENCE_RTOL, false)?;
+        let t_ref = reference.measurement.transmissibility;
+        println!(
+            "\nlaw {}: reference T = {t_ref:.8} ({} evaluations, {} events)",
+            law.name(),
+            reference.rhs_evaluations,
+            reference.events.map_or(0, |e| e.total())
+        );
+        println!(
+            "  {:<38} {:>12} {:>10} {:>9} {:>7}",
+            "integrator", "T", "rel. diff", "rhs evals", "events"
+        );
+        let row = |name: String, r: &RunReport| {
+            let t = r.measurement.transmissibility;
+            println!(
+                "  {name:<38} {t:>12.8} {:>10.2e} {:>9} {:>7}",
+                t / t_ref - 1.0,
+                r.rhs_evaluations,
+                r.events.map_or("—".to_string(), |e| e.total().to_string())
+            );
+        };
+        for rtol in ADAPTIVE_RTOL {
+            row(
+                format!("adaptive rtol {rtol:e}"),
+                &adaptive(&p, rtol, false)?,
+            );
+        }
+        row(
+            "adaptive rtol 1e-5, steady-state stop".into(),
+            &adaptive(&p, 1e-5, true)?,
+        );
+        for kind in [IntegratorKind::Thesis, IntegratorKind::Rk4] {
+            for h in FIXED_STEPS_S {
+                let mut q = p;
+                q.solver.integrator = kind;
+                q.solver.pressure_lag = Some(false);
+                q.run.step_s = h;
+                row(
+                    format!("{} h {h} s", kind.name()),
+                    &simulate(&q, &mut NoRecording)?,
+                );
+            }
+        }
+        let mut q = p;
+        q.solver.integrator = IntegratorKind::Thesis;
+        q.solver.pressure_lag = Some(true);
+        q.run.step_s = 0.0002;
+        row(
+            "thesis mode (with lag) h 0.0002 s".into(),
+            &simulate(&q, &mut NoRecording)?,
+        );
+    }
+    Ok(())
+}
+
+fn adaptive(p: &Parameters, rtol: f64, steady: bool) -> anyhow::Result<RunReport> {
+    let mut q = *p;
+    q.solver.integrator = IntegratorKind::Adaptive;
+    q.solver.pressure_lag = Some(false);
+    q.solver.rtol = rtol;
+    q.solver.atol = rtol * 1e-3;
+    if !steady {
+        q.solver.steady_state_tolerance = 0.0;
+    }
+    Ok(simulate(&q, &mut NoRecording)?)
+}

@@ -1,0 +1,65 @@
+//! The adaptive integrator through the real binary: the TOML default, the JSON
+//! report's event and steady-state fields, and `converge`.
+
+use assert_cmd::Command;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+#[test]
+fn a_toml_config_runs_adaptive_and_reports_events_and_steady_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("open.toml");
+    std::fs::write(
+        &cfg,
+        "[orifice]\nopen_diameter_m = 0.0127\n[control]\nlaw = \"approach\"\n[terrain]\nomega_rad_s = 6.0\n",
+    )
+    .unwrap();
+    let out = airspring()
+        .args(["simulate", cfg.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["integrator"], "adaptive");
+    assert!(v["rhs_evaluations"].as_u64().unwrap() < 12_000);
+    assert!(v["events"].as_u64().unwrap() > 0);
+    assert!(v["cycles"].as_u64().unwrap() >= 4);
+    assert_eq!(v["steady_state"], true);
+    let t = v["transmissibility"].as_f64().unwrap();
+    assert!((t / 1.2892 - 1.0).abs() < 1e-3, "{t}");
+}
+
+#[test]
+fn the_embedded_vehicle_stays_in_thesis_mode() {
+    let out = airspring().args(["simulate", "--json"]).output().unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["integrator"], "thesis");
+    assert_eq!(v["rhs_evaluations"], 120_009);
+    assert!(v["steady_state"].is_null());
+    assert!(v["cycles"].as_u64().unwrap() == 7);
+}
+
+#[test]
+fn converge_prints_the_table_for_a_law() {
+    let out = airspring()
+        .args(["converge", "--law", "position", "--omega", "6"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for row in [
+        "reference T",
+        "adaptive rtol 1e-6",
+        "thesis h 0.0002 s",
+        "rk4 h 0.0001 s",
+        "thesis mode",
+    ] {
+        assert!(text.contains(row), "{row} missing in\n{text}");
+    }
+}

@@ -121,6 +121,20 @@ impl FlowModel for NoFlow {
     }
 }
 
+/// The flow law with the cheap powers of [`crate::physics::ThesisFlow::mass_flow_one_powf_kg_s`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FastFlow(pub AnyFlow);
+
+impl FlowModel for FastFlow {
+    #[inline]
+    fn mass_flow_kg_s(&self, s: &OrificeState) -> Result<f64, FlowError> {
+        match &self.0 {
+            AnyFlow::Thesis(f) => f.mass_flow_one_powf_kg_s(s),
+            f => f.mass_flow_kg_s(s),
+        }
+    }
+}
+
 /// The quarter car with its mode: model, control law, terrain, flow law.
 #[derive(Debug, Clone)]
 pub struct HybridQuarterCar<C, T> {
@@ -131,7 +145,7 @@ pub struct HybridQuarterCar<C, T> {
     /// The road.
     pub terrain: T,
     /// The flow law without its dead band (the band is handled by the modes).
-    pub flow: AnyFlow,
+    pub flow: FastFlow,
     /// The dead band on `|u|`.
     pub dead_band: f64,
     /// The current mode.
@@ -179,7 +193,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             car,
             control,
             terrain,
-            flow: flow.without_dead_band(),
+            flow: FastFlow(flow.without_dead_band()),
             dead_band: band,
             mode: Mode {
                 diameter_m: 0.0,
@@ -531,6 +545,8 @@ pub struct AdaptiveRun<C, T> {
     air_drift: f64,
     /// Consecutive events without a step longer than the event tolerance.
     stalled: u32,
+    /// The switching functions at the current point, from the last step's end.
+    g_cache: Option<(usize, usize, [f64; MAX_EVENTS])>,
 }
 
 impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
@@ -572,6 +588,7 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
             stroke_exceeded_at_s: None,
             air_drift: 0.0,
             stalled: 0,
+            g_cache: None,
         };
         if let Some(d) = &mut run.detector {
             d.observe(y[XS], y[XT]);
@@ -628,9 +645,16 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
             t0 + h
         };
         // Sign changes at the step's end or its middle; the earliest root wins.
-        let mut g_start = [0.0; MAX_EVENTS];
         let mut scratch = [None; MAX_EVENTS];
-        let (n_law, n) = self.system.switching(t0, &y0, &mut g_start, &mut scratch)?;
+        let (n_law, n, g_start) = match self.g_cache {
+            Some(c) => c,
+            None => {
+                let mut g = [0.0; MAX_EVENTS];
+                let (nl, n) = self.system.switching(t0, &y0, &mut g, &mut scratch)?;
+                (nl, n, g)
+            }
+        };
+        let mut g_end = [0.0; MAX_EVENTS];
         let mut best: Option<(f64, usize)> = None;
         let tm = 0.5 * (t0 + t1);
         let mut ym = [0.0; 5];
@@ -638,6 +662,7 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
         for (tc, yc) in [(tm, ym), (t1, y1)] {
             let mut gc = [0.0; MAX_EVENTS];
             self.system.switching(tc, &yc, &mut gc, &mut scratch)?;
+            g_end = gc;
             for i in 0..n {
                 let side = self.sides[i].unwrap_or(g_start[i] > 0.0);
                 if (gc[i] > 0.0) == side {
@@ -693,6 +718,7 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
             self.system
                 .switch_at_event(self.t, &mut self.y, i, n_law, &mut self.events)?;
             self.integrator.restart();
+            self.g_cache = None;
             self.refresh_sides()?;
             self.stalled = if t_end - t0 <= 10.0 * EVENT_TOLERANCE_S {
                 self.stalled + 1
@@ -708,7 +734,10 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
             }
             AdaptiveOutcome::Event
         } else {
+            // The switching functions do not depend on the projected air (sliding's use
+            // the volumes), so the end values open the next step.
             self.system.project(&mut self.y);
+            self.g_cache = Some((n_law, n, g_end));
             self.stalled = 0;
             AdaptiveOutcome::Stepped
         };

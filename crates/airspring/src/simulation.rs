@@ -9,6 +9,7 @@ use crate::analysis::measurement::{Measurement, ThesisMeasurement};
 use crate::control::ControlLaw;
 use crate::control::{ControlInput, ThesisLaw};
 use crate::error::SimError;
+use crate::excitation::RoadInput;
 use crate::excitation::SineTerrain;
 use crate::excitation::Terrain;
 use crate::integrators::{Integrator, OdeSystem};
@@ -41,6 +42,9 @@ pub struct QuarterCarSystem<C, T, F> {
     pub evaluations: u64,
     /// The first time the spring left the volume law's stroke, if it did.
     pub stroke_exceeded_at_s: Option<f64>,
+    /// The terrain at the last evaluated time: the predictor–corrector evaluates
+    /// twice at each step's end, so the second `sin_cos` is saved.
+    road_cache: (f64, RoadInput),
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
@@ -56,13 +60,24 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
             last: Evaluation::default(),
             evaluations: 0,
             stroke_exceeded_at_s: None,
+            road_cache: (f64::NAN, RoadInput::default()),
         }
     }
 
     /// One evaluation that changes nothing (not the lag, not the counters): for
     /// recording the state between steps.
     pub fn evaluate(&self, t: f64, y: &State, dydt: &mut State) -> Result<Evaluation, SimError> {
-        let road = self.terrain.road(t);
+        self.evaluate_on(t, self.terrain.road(t), y, dydt)
+    }
+
+    #[inline]
+    fn evaluate_on(
+        &self,
+        t: f64,
+        road: RoadInput,
+        y: &State,
+        dydt: &mut State,
+    ) -> Result<Evaluation, SimError> {
         let d = self.control.orifice_diameter_m(&ControlInput {
             t_s: t,
             sprung_displacement_m: y[XS],
@@ -101,7 +116,10 @@ fn eval_error(time_s: f64, e: EvalError) -> SimError {
 impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<5> for QuarterCarSystem<C, T, F> {
     #[inline]
     fn rhs(&mut self, t: f64, y: &State, dydt: &mut State) -> Result<(), SimError> {
-        let ev = self.evaluate(t, y, dydt)?;
+        if self.road_cache.0 != t {
+            self.road_cache = (t, self.terrain.road(t));
+        }
+        let ev = self.evaluate_on(t, self.road_cache.1, y, dydt)?;
         self.evaluations += 1;
         if self.lagged_pressure_pa.is_some() {
             self.lagged_pressure_pa = Some(ev.spring_pressure_pa);

@@ -82,6 +82,22 @@ impl ThesisFlow {
 impl FlowModel for ThesisFlow {
     #[inline]
     fn mass_flow_kg_s(&self, s: &OrificeState) -> Result<f64, FlowError> {
+        self.flow(s, false)
+    }
+}
+
+impl ThesisFlow {
+    /// The same flow with one `powf` instead of two where γ allows:
+    /// `r^(2/γ) = (r^((γ−1)/γ))^(2/(γ−1))`, an integer power (5) for γ = 1.4.
+    /// Equal to [`FlowModel::mass_flow_kg_s`] to round-off (≈1e-16), not bit for bit,
+    /// so thesis mode keeps the listing's two powers and the adaptive modes use this.
+    #[inline]
+    pub fn mass_flow_one_powf_kg_s(&self, s: &OrificeState) -> Result<f64, FlowError> {
+        self.flow(s, true)
+    }
+
+    #[inline(always)]
+    fn flow(&self, s: &OrificeState, one_powf: bool) -> Result<f64, FlowError> {
         let (ps, pa) = (s.spring_pressure_pa, s.accumulator_pressure_pa);
         if self.in_dead_band(ps, pa) {
             return Ok(0.0);
@@ -111,10 +127,16 @@ impl FlowModel for ThesisFlow {
         if r.is_nan() || r < 0.0 {
             return Err(FlowError::RatioOutOfDomain(r));
         }
-        let r_2g = r.powf(2.0 / g);
+        let n = 2.0 / (g - 1.0);
+        let (r_2g, r_g1g) = if one_powf && (n - n.round()).abs() < 1e-9 && n.round() <= 16.0 {
+            let a = r.powf((g - 1.0) / g);
+            (a.powi(n.round() as i32), a)
+        } else {
+            (r.powf(2.0 / g), r.powf((g - 1.0) / g))
+        };
         let term1 = g * r_2g / (g - 1.0);
         let term2 = (1.0 - beta4) / (1.0 - beta4 * r_2g);
-        let term3 = (1.0 - r.powf((g - 1.0) / g)) / (1.0 - r);
+        let term3 = (1.0 - r_g1g) / (1.0 - r);
         let y = (term1 * term2 * term3).sqrt();
         let area = (d / 2.0) * (d / 2.0) * PI;
         Ok(direction * k * y * area * (rho_up * dp_abs).sqrt())

@@ -1,0 +1,82 @@
+//! One 12 s run per integrator: thesis mode (60 000 fixed steps), RK4 and the
+//! adaptive integrator (with and without its steady-state stop). The evaluation
+//! counts are printed once before the timings.
+//!
+//! `cargo bench -p airspring --bench integrators`
+
+use airspring::control::LawKind;
+use airspring::integrators::IntegratorKind;
+use airspring::simulation::{simulate, NoRecording};
+use airspring::units::M_PER_IN;
+use airspring::Parameters;
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+
+fn case(
+    law: LawKind,
+    orifice_in: f64,
+    omega: f64,
+    kind: IntegratorKind,
+    steady: bool,
+) -> Parameters {
+    let mut p = Parameters::thesis();
+    p.control.law = law;
+    p.orifice.open_diameter_m = orifice_in * M_PER_IN;
+    p.terrain.omega_rad_s = omega;
+    p.solver.integrator = kind;
+    if !steady {
+        p.solver.steady_state_tolerance = 0.0;
+    }
+    p
+}
+
+fn benches(c: &mut Criterion) {
+    use IntegratorKind::*;
+    let cases = [
+        (
+            "thesis-mode closed 4 rad/s",
+            case(LawKind::Passive, 0.0, 4.0, Thesis, false),
+        ),
+        (
+            "thesis-mode law2 0.5in 6 rad/s",
+            case(LawKind::Approach, 0.5, 6.0, Thesis, false),
+        ),
+        (
+            "rk4 law2 0.5in 6 rad/s",
+            case(LawKind::Approach, 0.5, 6.0, Rk4, false),
+        ),
+        (
+            "adaptive closed 4 rad/s 12 s",
+            case(LawKind::Passive, 0.0, 4.0, Adaptive, false),
+        ),
+        (
+            "adaptive law2 0.5in 6 rad/s 12 s",
+            case(LawKind::Approach, 0.5, 6.0, Adaptive, false),
+        ),
+        (
+            "adaptive law2 0.5in 6 rad/s steady stop",
+            case(LawKind::Approach, 0.5, 6.0, Adaptive, true),
+        ),
+        (
+            "adaptive law1 0.5in 6 rad/s steady stop",
+            case(LawKind::Position, 0.5, 6.0, Adaptive, true),
+        ),
+    ];
+    for (name, p) in &cases {
+        let r = simulate(p, &mut NoRecording).unwrap();
+        eprintln!(
+            "{name}: {} rhs evaluations, {} steps, T = {:.6}, end {:.2} s",
+            r.rhs_evaluations, r.steps, r.measurement.transmissibility, r.end_time_s
+        );
+    }
+    let mut g = c.benchmark_group("one run");
+    g.sample_size(30);
+    for (name, p) in &cases {
+        g.bench_function(*name, |b| {
+            b.iter(|| simulate(black_box(p), &mut NoRecording).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(integrators, benches);
+criterion_main!(integrators);

@@ -148,20 +148,15 @@ impl CycleDetector {
         self.converged
     }
 
-    /// The ranges `(x_s range, x_t range)` over the window that converged (two
-    /// periods before convergence), or what there is of it, with the current period
-    /// if fewer completed.
+    /// The ranges `(x_s range, x_t range)` over the `m` periods that converged; before
+    /// convergence, over the current period and up to two completed ones before it
+    /// (a whole cycle of a period-2 response), never the first (the start-up).
     pub fn ranges_m(&self) -> (f64, f64) {
-        let len = if self.converged {
-            self.window_periods
+        let w = if self.converged {
+            self.window(0, self.window_periods)
         } else {
-            2
-        };
-        let n = (self.completed as usize).min(len);
-        let w = if n < len {
-            merge(&self.window(0, n), &self.current)
-        } else {
-            self.window(0, n)
+            let k = (self.completed as usize).saturating_sub(1).min(2);
+            merge(&self.window(0, k), &self.current)
         };
         if w[0].is_finite() {
             (w[0] - w[1], w[2] - w[3])

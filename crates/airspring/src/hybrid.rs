@@ -44,7 +44,7 @@ use crate::integrators::{Dopri5, OdeSystem, StepControl};
 use crate::params::Parameters;
 use crate::physics::orifice::{AnyFlow, FlowError, FlowModel, OrificeState};
 use crate::physics::quarter_car::{
-    EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, VS, VT, XS, XT,
+    AccumulatorMemo, EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, VS, VT, XS, XT,
 };
 use crate::simulation::{Recorder, RunReport, Sample};
 
@@ -154,6 +154,7 @@ pub struct HybridQuarterCar<C, T> {
     q_edge: [f64; 2],
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
+    memo: AccumulatorMemo,
 }
 
 fn eval_error(time_s: f64, e: EvalError) -> SimError {
@@ -201,6 +202,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             },
             q_edge: [(1.0 - band).powf(1.0 / g), (1.0 + band).powf(1.0 / g)],
             evaluations: 0,
+            memo: AccumulatorMemo::new(),
         }
     }
 
@@ -256,10 +258,12 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
         let d = self.mode.diameter_m;
         let f = ForcePressure::Current;
         let r = match self.mode.flow {
-            FlowMode::Closed | FlowMode::Band => self.car.derivatives(&NoFlow, y, road, d, f, out),
-            FlowMode::Inflow | FlowMode::Outflow => {
-                self.car.derivatives(&self.flow, y, road, d, f, out)
-            }
+            FlowMode::Closed | FlowMode::Band => self
+                .car
+                .derivatives_memo(&NoFlow, y, road, d, f, out, &self.memo),
+            FlowMode::Inflow | FlowMode::Outflow => self
+                .car
+                .derivatives_memo(&self.flow, y, road, d, f, out, &self.memo),
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (m, mdot) = self.edge_air(sigma, y);

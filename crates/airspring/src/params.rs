@@ -230,9 +230,10 @@ pub struct SolverParams {
     pub rtol: f64,
     /// Absolute tolerance of the adaptive integrator (m, m/s, kg alike).
     pub atol: f64,
-    /// The adaptive run stops once the max and min of both masses over two driving
-    /// periods change by less than this fraction of their range (0: run the full
-    /// duration, which is then the cap).
+    /// The adaptive run stops once the max and min of both masses in each of the last
+    /// driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods
+    /// before to this fraction of their range (`analysis::steady_state`);
+    /// `run.duration_s` is then the cap. 0: run the full duration.
     pub steady_state_tolerance: f64,
 }
 

@@ -18,7 +18,7 @@ use crate::params::Parameters;
 use crate::physics::orifice::AnyFlow;
 use crate::physics::orifice::{FlowError, FlowModel};
 use crate::physics::quarter_car::{
-    EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
+    AccumulatorMemo, EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
 };
 
 /// The quarter car as an ODE system: model + control law + terrain + flow law.
@@ -45,6 +45,8 @@ pub struct QuarterCarSystem<C, T, F> {
     /// The terrain at the last evaluated time: the predictor–corrector evaluates
     /// twice at each step's end, so the second `sin_cos` is saved.
     road_cache: (f64, RoadInput),
+    /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
+    accumulator: AccumulatorMemo,
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
@@ -61,6 +63,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
             evaluations: 0,
             stroke_exceeded_at_s: None,
             road_cache: (f64::NAN, RoadInput::default()),
+            accumulator: AccumulatorMemo::new(),
         }
     }
 
@@ -90,7 +93,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
             None => ForcePressure::Current,
         };
         self.car
-            .derivatives(&self.flow, y, road, d, force, dydt)
+            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| eval_error(t, e))
     }
 }

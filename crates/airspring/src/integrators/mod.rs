@@ -2,6 +2,12 @@
 //!
 //! An [`OdeSystem`] gives `dy/dt`; an [`Integrator`] advances `(t, y)` by one
 //! step. Driving (runs, sweeps, fits) is built on `step` elsewhere.
+//!
+//! - [`thesis`]: the thesis program's fixed-step predictor–corrector (thesis mode);
+//! - [`rk4`]: classic RK4 at a fixed step;
+//! - [`dopri`]: Dormand–Prince 5(4) with step-size control and dense output, which
+//!   [`crate::hybrid`] drives with located events;
+//! - [`events`]: root-finding of a switching function on a step's dense output.
 
 use serde::{Deserialize, Serialize};
 

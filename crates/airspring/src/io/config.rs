@@ -32,7 +32,7 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("terrain", "amplitude_m", "Terrain amplitude a. Thesis ta = 0.0416667 ft (0.5 in)."),
     ("run", "step_s", "Fixed step of the fixed-step integrators. Thesis h = 0.0002 s."),
     ("run", "start_time_s", "Start time. Thesis x = 0."),
-    ("run", "duration_s", "Length of the run. Thesis endva = 12 s."),
+    ("run", "duration_s", "Length of the run (for the adaptive integrator a cap: it stops earlier at steady state). Thesis endva = 12 s."),
     ("run", "output_interval_s", "Interval of output rows (a row when t >= t_next, then t_next = t + interval). Thesis xout = 0.01 s."),
     ("run", "settle_time_s", "Amplitudes are measured after this time. Listing compt: 7 s."),
     ("run", "min_crossing_interval_s", "Zero crossings closer than this to the previous one do not count. Listing compt: 0.05 s."),
@@ -47,7 +47,7 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("solver", "flow_model", "\"thesis\" (the listing's formula) or \"compressible\" (absolute pressures, choked flow)."),
     ("solver", "rtol", "Relative tolerance of the adaptive integrator."),
     ("solver", "atol", "Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."),
-    ("solver", "steady_state_tolerance", "Adaptive: stop once the max and min of both masses over two driving periods change by less than this fraction of their range from one and two periods before; run.duration_s is then the cap. 0 runs the full duration."),
+    ("solver", "steady_state_tolerance", "Adaptive: stop once the max and min of both masses in each of the last driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods before to this fraction of their range; run.duration_s is then the cap. 0 runs the full duration."),
 ];
 
 /// Parses a TOML config; missing keys take the thesis defaults, except

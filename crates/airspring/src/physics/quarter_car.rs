@@ -12,6 +12,8 @@
 //! The tire mass's own weight is carried by the reference, so the equilibrium is
 //! `x_s = x_t = z = 0`.
 
+use std::cell::Cell;
+
 use crate::excitation::RoadInput;
 use crate::params::Parameters;
 use crate::physics::air_spring::AirSpring;
@@ -34,6 +36,37 @@ pub const XT: usize = 2;
 pub const VT: usize = 3;
 /// Index of the spring's air mass.
 pub const AIR: usize = 4;
+
+/// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
+/// changes only while air flows, so on a closed orifice (or inside the dead band)
+/// `ρ_a^γ` is computed once instead of at every evaluation. Same bits either way.
+#[derive(Debug, Clone)]
+pub struct AccumulatorMemo(Cell<(f64, f64)>);
+
+impl AccumulatorMemo {
+    /// An empty memo.
+    pub fn new() -> Self {
+        Self(Cell::new((f64::NAN, f64::NAN)))
+    }
+
+    #[inline]
+    fn pressure_pa(&self, density_kg_m3: f64, f: impl FnOnce(f64) -> f64) -> f64 {
+        let (rho, p) = self.0.get();
+        if rho == density_kg_m3 {
+            p
+        } else {
+            let p = f(density_kg_m3);
+            self.0.set((density_kg_m3, p));
+            p
+        }
+    }
+}
+
+impl Default for AccumulatorMemo {
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 /// Which spring pressure the force uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -169,6 +202,32 @@ impl QuarterCar {
         force_pressure: ForcePressure,
         out: &mut State,
     ) -> Result<Evaluation, EvalError> {
+        let memo = AccumulatorMemo::new();
+        self.derivatives_memo(
+            flow,
+            y,
+            road,
+            orifice_diameter_m,
+            force_pressure,
+            out,
+            &memo,
+        )
+    }
+
+    /// [`Self::derivatives`] with the accumulator's pressure remembered between calls
+    /// (bit-identical results).
+    #[inline]
+    #[allow(clippy::too_many_arguments)] // the arguments of `derivatives` and the memo
+    pub fn derivatives_memo<F: FlowModel>(
+        &self,
+        flow: &F,
+        y: &State,
+        road: RoadInput,
+        orifice_diameter_m: f64,
+        force_pressure: ForcePressure,
+        out: &mut State,
+        memo: &AccumulatorMemo,
+    ) -> Result<Evaluation, EvalError> {
         if y[AIR].is_nan() || y[AIR] <= 0.0 {
             return Err(non_positive_or_nan("spring air mass (kg)", y[AIR]));
         }
@@ -176,7 +235,11 @@ impl QuarterCar {
         if air_acc.is_nan() || air_acc <= 0.0 {
             return Err(non_positive_or_nan("accumulator air mass (kg)", air_acc));
         }
-        let (ps, pa, rho_s, rho_a, h) = self.pressures(y);
+        let h = self.spring.height_m(y[XS], y[XT]);
+        let rho_s = y[AIR] / self.spring.volume_m3(h);
+        let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
+        let ps = self.spring.pressure_pa(rho_s);
+        let pa = memo.pressure_pa(rho_a, |r| self.spring.pressure_pa(r));
         let p_force = match force_pressure {
             ForcePressure::Current => ps,
             ForcePressure::Given(p) => p,

@@ -145,6 +145,40 @@ fn an_event_is_located_at_its_known_time() {
     assert!(r.system.mode.diameter_m > 0.0, "open after the event");
 }
 
+/// Law 1 on the real problem: at every located control event the sprung mass is
+/// at equilibrium, `|x_s| ≤ |v_s| · 1e-12 s` (plus round-off), and the orifice is
+/// closed exactly when the motion goes up through it.
+#[test]
+fn law_1_switches_exactly_at_equilibrium() {
+    let mut p = Parameters::thesis();
+    p.control.law = LawKind::Position;
+    p.orifice.open_diameter_m = 0.5 * M_PER_IN;
+    p.terrain.omega_rad_s = 6.0;
+    p.solver.integrator = IntegratorKind::Adaptive;
+    let sys = airspring::simulation::system_for(&p);
+    let sys = HybridQuarterCar::new(sys.car, sys.control, sys.terrain, sys.flow);
+    let mut r = AdaptiveRun::start(&p, sys, AdaptiveSettings::of(&p)).unwrap();
+    let mut control = 0;
+    loop {
+        match r.step(&mut NoRecording).unwrap() {
+            AdaptiveOutcome::Event if r.events.control > control => {
+                control = r.events.control;
+                let (x, v) = (r.state()[0], r.state()[1]);
+                assert!(
+                    x.abs() <= v.abs() * 1e-12 + 1e-15,
+                    "t = {}: x_s = {x}, v_s = {v}",
+                    r.time_s()
+                );
+                let closed = r.system.mode.diameter_m == 0.0;
+                assert_eq!(closed, x > 0.0, "t = {}: x_s = {x}", r.time_s());
+            }
+            AdaptiveOutcome::SteadyState | AdaptiveOutcome::ReachedEnd => break,
+            _ => {}
+        }
+    }
+    assert!(control >= 8, "{control} control events");
+}
+
 /// y'' = −y from (1, 0): x = cos t crosses zero at π/2; located on the dense output.
 #[test]
 fn a_state_crossing_is_located_on_the_dense_output() {

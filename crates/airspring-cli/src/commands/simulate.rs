@@ -1,5 +1,6 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
+use airspring::integrators::IntegratorKind;
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
 use airspring::simulation::{simulate, RunReport, Sample};
 use airspring::units::M_PER_IN;
@@ -84,24 +85,35 @@ fn print_table(s: &Scenario, r: &RunReport) {
     let p = &s.params;
     let m = &r.measurement;
     let hz = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{f:.4} Hz"));
+    let stepping = match p.solver.integrator {
+        IntegratorKind::Adaptive => format!("rtol {:e}, atol {:e}", p.solver.rtol, p.solver.atol),
+        _ => format!("h = {} s", p.run.step_s),
+    };
     println!(
-        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, h = {} s",
+        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, {stepping}",
         s.source,
         p.control.law.name(),
         p.orifice.open_diameter_m / M_PER_IN,
         p.terrain.omega_rad_s,
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
-        p.run.step_s,
     );
-    println!(
-        "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
-        m.transmissibility
-    );
-    println!(
-        "  transmissibility (max/min after {} s)        {:.6}",
-        p.run.settle_time_s, m.transmissibility_maxmin
-    );
+    if r.steady_state.is_some() {
+        // The adaptive measurement: exact extremes over the last (steady) cycle.
+        println!(
+            "  transmissibility (max/min, last cycle)      {:.6}",
+            m.transmissibility
+        );
+    } else {
+        println!(
+            "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
+            m.transmissibility
+        );
+        println!(
+            "  transmissibility (max/min after {} s)        {:.6}",
+            p.run.settle_time_s, m.transmissibility_maxmin
+        );
+    }
     println!(
         "  sprung-mass response                        {}",
         hz(m.sprung_response_hz)

@@ -33,6 +33,26 @@
 //! event, into the band when `σ ṁ_eq` falls through 0 and into free flow when it
 //! exceeds `|ṁ_edge|`. The accumulator holds `m_tot − m`, so air is conserved
 //! exactly, in sliding as everywhere.
+//!
+//! ## Example
+//!
+//! Law 2 with a 0.5 in orifice at 6 rad/s, to steady state:
+//!
+//! ```
+//! use airspring::{control::LawKind, integrators::IntegratorKind, Parameters};
+//! use airspring::simulation::{simulate, NoRecording};
+//!
+//! let mut p = Parameters::thesis();
+//! p.control.law = LawKind::Approach;
+//! p.orifice.open_diameter_m = 0.0127;
+//! p.terrain.omega_rad_s = 6.0;
+//! p.solver.integrator = IntegratorKind::Adaptive;
+//! let r = simulate(&p, &mut NoRecording)?;
+//! let (events, steady) = (r.events.unwrap(), r.steady_state.unwrap());
+//! assert!(steady.converged && r.end_time_s < 12.0);
+//! assert!(events.sliding_entries > 0 && r.rhs_evaluations < 12_000);
+//! # Ok::<(), airspring::Error>(())
+//! ```
 
 use crate::analysis::measurement::Measurement;
 use crate::analysis::steady_state::{CycleDetector, SteadyState};

@@ -49,6 +49,33 @@ fn adaptive_and_thesis_agree_on_smooth_passive_cases() {
     }
 }
 
+/// Small terrain amplitude, closed spring: the adaptive run's steady T is the
+/// analytic linear response of the sprung mass to the tire's motion,
+/// |(k + iωc_s) / (k − m_s ω² + iωc_s)| (MODEL.md's linearised stiffness), within 1%.
+#[test]
+fn small_amplitude_closed_spring_is_the_linear_oscillator() {
+    let p0 = Parameters::thesis();
+    let lin = airspring::physics::LinearSpring::of(&p0);
+    let (k, c, m) = (
+        lin.closed_stiffness_n_m,
+        p0.vehicle.spring_damping_n_s_m,
+        p0.vehicle.sprung_mass_kg,
+    );
+    for omega in [2.0, 6.0, 9.0, 10.0, 12.0, 20.0] {
+        let r = run(LawKind::Passive, 0.0, omega, |p| {
+            p.terrain.amplitude_m = 1e-4
+        });
+        let num = (k * k + (omega * c).powi(2)).sqrt();
+        let den = ((k - m * omega * omega).powi(2) + (omega * c).powi(2)).sqrt();
+        let t = r.measurement.transmissibility;
+        assert!(
+            rel(t, num / den) < 1e-2,
+            "ω = {omega}: {t} vs linear {}",
+            num / den
+        );
+    }
+}
+
 /// Law 1 and law 2, open orifice: tightening the tolerance 10× moves T by far less
 /// than 0.2%; the thesis integrator's T drifts as its step is halved (printed beside).
 #[test]

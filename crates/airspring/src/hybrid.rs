@@ -89,6 +89,9 @@ pub enum FlowMode {
     SlideUpper,
     /// Sliding on the edge `u = −band` (outflow side).
     SlideLower,
+    /// Open with no dead band (band = 0): the flow law's own ṁ(Δp), continuous
+    /// through Δp = 0, with no switching.
+    Free,
 }
 
 impl FlowMode {
@@ -281,7 +284,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             FlowMode::Closed | FlowMode::Band => self
                 .car
                 .derivatives_memo(&NoFlow, y, road, d, f, out, &self.memo),
-            FlowMode::Inflow | FlowMode::Outflow => self
+            FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => self
                 .car
                 .derivatives_memo(&self.flow, y, road, d, f, out, &self.memo),
             FlowMode::SlideUpper | FlowMode::SlideLower => {
@@ -324,7 +327,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             *n += 1;
         };
         match self.mode.flow {
-            FlowMode::Closed => {}
+            FlowMode::Closed | FlowMode::Free => {}
             FlowMode::Band => {
                 let u = self.pressure_offset(y);
                 push(u - band, false, &mut n);
@@ -353,7 +356,9 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
     /// The regime an open orifice starts in at `y`, from `u` alone.
     fn open_regime(&self, y: &State) -> FlowMode {
         let u = self.pressure_offset(y);
-        if u.abs() < self.dead_band {
+        if self.dead_band <= 0.0 {
+            FlowMode::Free
+        } else if u.abs() < self.dead_band {
             FlowMode::Band
         } else if u > 0.0 {
             FlowMode::Inflow
@@ -407,6 +412,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             use FlowMode::*;
             match prev.flow {
                 Closed => Closed,
+                Free => Free,
                 Inflow | Outflow => {
                     let sigma = if prev.flow == Inflow { 1.0 } else { -1.0 };
                     if self.slides(sigma, t, y)? {

@@ -71,6 +71,10 @@ use crate::simulation::{Recorder, RunReport, Sample};
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
+/// The share of the integration tolerance by which a dead-band function must cross
+/// zero to count (see [`HybridQuarterCar::margin`]).
+const MARGIN_FRACTION: f64 = 1.0;
+
 /// The most switching functions the system has at once (law + flow).
 pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 2;
 
@@ -344,6 +348,34 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             }
         }
         Ok((n_law, n))
+    }
+
+    /// How far past zero a flow function must be for its sign change to count, given
+    /// the integrator's tolerances. Just outside an edge the free flow is stiff
+    /// (`ṁ ∝ sqrt(Δp)` grows fast with `u`), so after leaving sliding into free flow
+    /// the motion hugs the edge within the integration error, and without a margin of
+    /// that size `u − band` would flicker across zero, an event each time. The margin
+    /// is the tolerance on the air mass carried to `u`, `|∂u/∂m| ≈ γ (1/m + 1/m_a)`.
+    /// A real crossing passes it a moment later and is then located where `g` is
+    /// zero, so it costs no accuracy. The law's functions need none.
+    pub fn margin(
+        &self,
+        index: usize,
+        n_law: usize,
+        g: &[f64; MAX_EVENTS],
+        y: &State,
+        control: &StepControl,
+    ) -> f64 {
+        if index < n_law {
+            0.0
+        } else if self.mode.flow.sigma().is_some() {
+            control.rtol * (g[n_law].abs() + g[n_law + 1].abs())
+        } else {
+            let m = y[AIR];
+            let m_a = self.car.total_air_kg - m;
+            let tol_kg = control.atol + control.rtol * m;
+            MARGIN_FRACTION * tol_kg * self.car.spring.gamma * (1.0 / m + 1.0 / m_a)
+        }
     }
 
     /// Whether the motion at `y` slides on the edge σ: both sides' flows point at it.
@@ -695,7 +727,12 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
             g_end = gc;
             for i in 0..n {
                 let side = self.sides[i].unwrap_or(g_start[i] > 0.0);
-                if (gc[i] > 0.0) == side {
+                if (gc[i] > 0.0) == side
+                    || gc[i].abs()
+                        <= self
+                            .system
+                            .margin(i, n_law, &gc, &yc, &self.integrator.control)
+                {
                     continue;
                 }
                 // Keep the bracket's start on the expected side (round-off at a restart).

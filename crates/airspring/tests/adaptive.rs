@@ -283,6 +283,25 @@ fn open_orifice_runs_take_few_events_and_conserve_air() {
     }
 }
 
+/// A narrow dead band makes the free flow just outside it stiff; leaving sliding
+/// there used to flicker across the edge (≈100 events per cycle at 17 rad/s) until
+/// the crossing margin (`HybridQuarterCar::margin`). Regression guard.
+#[test]
+fn a_narrow_band_does_not_flicker_after_sliding() {
+    for omega in [11.0, 15.0, 17.0] {
+        for law in [LawKind::Passive, LawKind::Position] {
+            let r = run(law, 0.5, omega, |p| p.orifice.dead_band = 0.001);
+            let e = r.events.unwrap();
+            let cycles = r.end_time_s * omega / std::f64::consts::TAU;
+            assert!(
+                e.total() as f64 / cycles < 12.0,
+                "{} ω = {omega}: {e:?} in {cycles:.1} cycles",
+                law.name()
+            );
+        }
+    }
+}
+
 /// On the edge the pressure ratio is held at the band's edge: samples taken while
 /// air flows sit on `|1 − p_s/p_a| = band` or outside it, never inside.
 #[test]

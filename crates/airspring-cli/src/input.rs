@@ -112,6 +112,10 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
             IntegratorArg::Rk4 => IntegratorKind::Rk4,
             IntegratorArg::Adaptive => IntegratorKind::Adaptive,
         };
+        if params.solver.integrator == IntegratorKind::Adaptive {
+            // A thesis input file asks for the thesis's pressure lag; adaptive has none.
+            params.solver.pressure_lag = None;
+        }
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }
     params.validate().map_err(|e| {

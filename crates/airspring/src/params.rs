@@ -408,6 +408,13 @@ impl Parameters {
                 bad(key, value, "must be a finite number > 0");
             }
         }
+        if sv.integrator == IntegratorKind::Adaptive && sv.pressure_lag == Some(true) {
+            bad(
+                "solver.pressure_lag",
+                1.0,
+                "the thesis's one-evaluation pressure lag belongs to fixed-step integration; the adaptive integrator has none (leave it unset or false)",
+            );
+        }
         let sst = sv.steady_state_tolerance;
         if !sst.is_finite() || sst < 0.0 {
             bad(
@@ -531,6 +538,26 @@ mod tests {
         let text = err.to_string();
         assert!(text.contains("-1"), "{text}");
         assert!(text.contains("NaN"), "{text}");
+    }
+
+    #[test]
+    fn bad_solver_settings_are_named() {
+        let mut p = Parameters::thesis();
+        p.solver.integrator = IntegratorKind::Adaptive;
+        p.solver.rtol = 0.0;
+        p.solver.atol = f64::NAN;
+        p.solver.steady_state_tolerance = -1.0;
+        p.solver.pressure_lag = Some(true);
+        let err = p.validate().unwrap_err();
+        let keys: Vec<_> = err.problems.iter().map(|q| q.key.as_str()).collect();
+        for key in [
+            "solver.rtol",
+            "solver.atol",
+            "solver.steady_state_tolerance",
+            "solver.pressure_lag",
+        ] {
+            assert!(keys.contains(&key), "{key} not named in {err}");
+        }
     }
 
     #[test]

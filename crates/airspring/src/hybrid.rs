@@ -921,7 +921,11 @@ impl<C: ControlLaw, T: Terrain> AdaptiveRun<C, T> {
         }
     }
 
-    /// The measurement so far: ranges over the last two driving periods.
+    /// The measurement so far: the range ratio over the steady cycle the detector
+    /// found (see [`crate::analysis::steady_state`]), from extremes located on the
+    /// dense output — not the thesis's step-sampled max/min after 7 s and its
+    /// zero-crossing snapshots; `tran1`, `tran2` and the max/min ratio all equal it.
+    /// Response frequencies come from located upward zero crossings.
     pub fn measurement(&self) -> Measurement {
         let t = self.transmissibility();
         let (rs, rt) = self.detector.as_ref().map_or((0.0, 0.0), |d| d.ranges_m());

@@ -78,6 +78,9 @@ pub enum Command {
     /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
     /// default 0.1 m/s). PATH gives everything not fitted.
     Fit(FitArgs),
+    /// Show convergence: transmissibility against tolerance (adaptive) and step
+    /// (thesis, RK4) for each law, against a tight-tolerance reference.
+    Converge(ConvergeArgs),
 }
 
 /// The configurations a sweep can compare, by their command-line names.
@@ -249,6 +252,22 @@ pub struct FitArgs {
     pub max_iterations: u64,
 }
 
+/// `airspring converge`.
+#[derive(Debug, Args)]
+pub struct ConvergeArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Laws to study (repeatable); all four if absent.
+    #[arg(long, value_enum)]
+    pub law: Vec<Law>,
+    /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Driving frequency of the sine terrain (rad/s).
+    #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
+    pub omega: Option<f64>,
+}
+
 /// Where the vehicle comes from, and what to change on it.
 #[derive(Debug, Clone, Args)]
 pub struct ScenarioArgs {
@@ -314,4 +333,6 @@ pub enum IntegratorArg {
     Thesis,
     /// Classic fourth-order Runge–Kutta at the fixed step.
     Rk4,
+    /// Dormand–Prince 5(4) with located switching events and exact sliding; stops at steady state.
+    Adaptive,
 }

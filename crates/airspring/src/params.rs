@@ -226,6 +226,15 @@ pub struct SolverParams {
     pub pressure_lag: Option<bool>,
     /// `thesis` or `compressible`.
     pub flow_model: FlowModelKind,
+    /// Relative tolerance of the adaptive integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive integrator (m, m/s, kg alike).
+    pub atol: f64,
+    /// The adaptive run stops once the max and min of both masses in each of the last
+    /// driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods
+    /// before to this fraction of their range (`analysis::steady_state`);
+    /// `run.duration_s` is then the cap. 0: run the full duration.
+    pub steady_state_tolerance: f64,
 }
 
 impl Default for SolverParams {
@@ -234,6 +243,9 @@ impl Default for SolverParams {
             integrator: IntegratorKind::Thesis,
             pressure_lag: None,
             flow_model: FlowModelKind::Thesis,
+            rtol: 1e-5,
+            atol: 1e-8,
+            steady_state_tolerance: 1e-3,
         }
     }
 }
@@ -390,6 +402,27 @@ impl Parameters {
                 bad(key, value, "must be ≥ 0");
             }
         }
+        let sv = &self.solver;
+        for (key, value) in [("solver.rtol", sv.rtol), ("solver.atol", sv.atol)] {
+            if !value.is_finite() || value <= 0.0 {
+                bad(key, value, "must be a finite number > 0");
+            }
+        }
+        if sv.integrator == IntegratorKind::Adaptive && sv.pressure_lag == Some(true) {
+            bad(
+                "solver.pressure_lag",
+                1.0,
+                "the thesis's one-evaluation pressure lag belongs to fixed-step integration; the adaptive integrator has none (leave it unset or false)",
+            );
+        }
+        let sst = sv.steady_state_tolerance;
+        if !sst.is_finite() || sst < 0.0 {
+            bad(
+                "solver.steady_state_tolerance",
+                sst,
+                "must be a finite number ≥ 0",
+            );
+        }
         if o.open_diameter_m.is_finite()
             && o.upstream_diameter_m.is_finite()
             && o.upstream_diameter_m > 0.0
@@ -505,6 +538,26 @@ mod tests {
         let text = err.to_string();
         assert!(text.contains("-1"), "{text}");
         assert!(text.contains("NaN"), "{text}");
+    }
+
+    #[test]
+    fn bad_solver_settings_are_named() {
+        let mut p = Parameters::thesis();
+        p.solver.integrator = IntegratorKind::Adaptive;
+        p.solver.rtol = 0.0;
+        p.solver.atol = f64::NAN;
+        p.solver.steady_state_tolerance = -1.0;
+        p.solver.pressure_lag = Some(true);
+        let err = p.validate().unwrap_err();
+        let keys: Vec<_> = err.problems.iter().map(|q| q.key.as_str()).collect();
+        for key in [
+            "solver.rtol",
+            "solver.atol",
+            "solver.steady_state_tolerance",
+            "solver.pressure_lag",
+        ] {
+            assert!(keys.contains(&key), "{key} not named in {err}");
+        }
     }
 
     #[test]

@@ -9,6 +9,7 @@ use crate::analysis::measurement::{Measurement, ThesisMeasurement};
 use crate::control::ControlLaw;
 use crate::control::{ControlInput, ThesisLaw};
 use crate::error::SimError;
+use crate::excitation::RoadInput;
 use crate::excitation::SineTerrain;
 use crate::excitation::Terrain;
 use crate::integrators::{Integrator, OdeSystem};
@@ -17,7 +18,7 @@ use crate::params::Parameters;
 use crate::physics::orifice::AnyFlow;
 use crate::physics::orifice::{FlowError, FlowModel};
 use crate::physics::quarter_car::{
-    EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
+    AccumulatorMemo, EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
 };
 
 /// The quarter car as an ODE system: model + control law + terrain + flow law.
@@ -41,6 +42,11 @@ pub struct QuarterCarSystem<C, T, F> {
     pub evaluations: u64,
     /// The first time the spring left the volume law's stroke, if it did.
     pub stroke_exceeded_at_s: Option<f64>,
+    /// The terrain at the last evaluated time: the predictor–corrector evaluates
+    /// twice at each step's end, so the second `sin_cos` is saved.
+    road_cache: (f64, RoadInput),
+    /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
+    accumulator: AccumulatorMemo,
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
@@ -56,13 +62,25 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
             last: Evaluation::default(),
             evaluations: 0,
             stroke_exceeded_at_s: None,
+            road_cache: (f64::NAN, RoadInput::default()),
+            accumulator: AccumulatorMemo::new(),
         }
     }
 
     /// One evaluation that changes nothing (not the lag, not the counters): for
     /// recording the state between steps.
     pub fn evaluate(&self, t: f64, y: &State, dydt: &mut State) -> Result<Evaluation, SimError> {
-        let road = self.terrain.road(t);
+        self.evaluate_on(t, self.terrain.road(t), y, dydt)
+    }
+
+    #[inline]
+    fn evaluate_on(
+        &self,
+        t: f64,
+        road: RoadInput,
+        y: &State,
+        dydt: &mut State,
+    ) -> Result<Evaluation, SimError> {
         let d = self.control.orifice_diameter_m(&ControlInput {
             t_s: t,
             sprung_displacement_m: y[XS],
@@ -75,7 +93,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
             None => ForcePressure::Current,
         };
         self.car
-            .derivatives(&self.flow, y, road, d, force, dydt)
+            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| eval_error(t, e))
     }
 }
@@ -101,7 +119,10 @@ fn eval_error(time_s: f64, e: EvalError) -> SimError {
 impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<5> for QuarterCarSystem<C, T, F> {
     #[inline]
     fn rhs(&mut self, t: f64, y: &State, dydt: &mut State) -> Result<(), SimError> {
-        let ev = self.evaluate(t, y, dydt)?;
+        if self.road_cache.0 != t {
+            self.road_cache = (t, self.terrain.road(t));
+        }
+        let ev = self.evaluate_on(t, self.road_cache.1, y, dydt)?;
         self.evaluations += 1;
         if self.lagged_pressure_pa.is_some() {
             self.lagged_pressure_pa = Some(ev.spring_pressure_pa);
@@ -177,6 +198,10 @@ pub struct RunReport {
     pub end_time_s: f64,
     /// State at the end.
     pub final_state: State,
+    /// Located events, by kind (adaptive integrator only).
+    pub events: Option<crate::hybrid::EventCounts>,
+    /// The steady-state detector's report (adaptive integrator, periodic input).
+    pub steady_state: Option<crate::analysis::steady_state::SteadyState>,
 }
 
 /// A run in progress: system, integrator, time, state and measurement.
@@ -323,6 +348,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<5>> Simulation<C, T,
             rhs_evaluations: self.system.evaluations,
             end_time_s: self.t,
             final_state: self.y,
+            events: None,
+            steady_state: None,
         })
     }
 
@@ -343,6 +370,16 @@ pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Resu
             Simulation::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
         }
         IntegratorKind::Rk4 => Simulation::start(params, system, Rk4::new(h))?.run(recorder)?,
+        IntegratorKind::Adaptive => {
+            let s = system;
+            let hybrid = crate::hybrid::HybridQuarterCar::new(s.car, s.control, s.terrain, s.flow);
+            crate::hybrid::AdaptiveRun::start(
+                params,
+                hybrid,
+                crate::hybrid::AdaptiveSettings::of(params),
+            )?
+            .run(recorder)?
+        }
     };
     Ok(report)
 }

@@ -1,6 +1,7 @@
 //! One module per subcommand; each turns parsed arguments into library calls.
 
 mod figures;
+mod converge;
 mod init;
 mod simulate;
 mod sweep;
@@ -25,6 +26,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Measure(a) => measure::run(&a),
         Command::Impulse(a) => impulse::run(&a),
         Command::Fit(a) => fit::run(&a),
+        Command::Converge(a) => converge::run(&a),
     }
 }
 

@@ -1,5 +1,6 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
+use airspring::integrators::IntegratorKind;
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
 use airspring::simulation::{simulate, RunReport, Sample};
 use airspring::units::M_PER_IN;
@@ -54,6 +55,11 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "stroke_exceeded_at_s": r.stroke_exceeded_at_s,
         "steps": r.steps,
         "rhs_evaluations": r.rhs_evaluations,
+        "events": r.events.map(|e| e.total()),
+        "event_counts": r.events,
+        "cycles": cycles(s, r),
+        "steady_state": r.steady_state.map(|s| s.converged),
+        "subharmonic": r.steady_state.map(|s| s.subharmonic),
         "end_time_s": r.end_time_s,
         "source": s.source.to_string(),
         "law": s.params.control.law.name(),
@@ -63,28 +69,51 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
     })
 }
 
+/// Driving periods simulated: the detector's count, or the run's length over the period.
+fn cycles(s: &Scenario, r: &RunReport) -> u64 {
+    match r.steady_state {
+        Some(st) => st.cycles,
+        None => {
+            let p = &s.params;
+            let run_s = r.end_time_s - p.run.start_time_s;
+            (run_s * p.terrain.omega_rad_s / std::f64::consts::TAU).floor() as u64
+        }
+    }
+}
+
 fn print_table(s: &Scenario, r: &RunReport) {
     let p = &s.params;
     let m = &r.measurement;
     let hz = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{f:.4} Hz"));
+    let stepping = match p.solver.integrator {
+        IntegratorKind::Adaptive => format!("rtol {:e}, atol {:e}", p.solver.rtol, p.solver.atol),
+        _ => format!("h = {} s", p.run.step_s),
+    };
     println!(
-        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, h = {} s",
+        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, {stepping}",
         s.source,
         p.control.law.name(),
         p.orifice.open_diameter_m / M_PER_IN,
         p.terrain.omega_rad_s,
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
-        p.run.step_s,
     );
-    println!(
-        "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
-        m.transmissibility
-    );
-    println!(
-        "  transmissibility (max/min after {} s)        {:.6}",
-        p.run.settle_time_s, m.transmissibility_maxmin
-    );
+    if r.steady_state.is_some() {
+        // The adaptive measurement: exact extremes over the last (steady) cycle.
+        println!(
+            "  transmissibility (max/min, last cycle)      {:.6}",
+            m.transmissibility
+        );
+    } else {
+        println!(
+            "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
+            m.transmissibility
+        );
+        println!(
+            "  transmissibility (max/min after {} s)        {:.6}",
+            p.run.settle_time_s, m.transmissibility_maxmin
+        );
+    }
     println!(
         "  sprung-mass response                        {}",
         hz(m.sprung_response_hz)
@@ -101,4 +130,26 @@ fn print_table(s: &Scenario, r: &RunReport) {
         "  steps / rhs evaluations                     {} / {}",
         r.steps, r.rhs_evaluations
     );
+    if let Some(e) = r.events {
+        println!(
+            "  events (control / band / slide in / out)    {} ({} / {} / {} / {})",
+            e.total(),
+            e.control,
+            e.dead_band,
+            e.sliding_entries,
+            e.sliding_exits
+        );
+    }
+    if let Some(st) = r.steady_state {
+        println!(
+            "  steady state                                {} after {} cycles{}",
+            if st.converged {
+                "reached"
+            } else {
+                "not reached"
+            },
+            st.cycles,
+            if st.subharmonic { " (subharmonic)" } else { "" }
+        );
+    }
 }

@@ -13,5 +13,6 @@ pub mod reference;
 pub mod spectrum;
 pub mod summary;
 pub mod sweep;
+pub mod steady_state;
 
 pub use measurement::{Measurement, ThesisMeasurement};

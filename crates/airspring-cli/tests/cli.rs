@@ -118,7 +118,14 @@ fn init_writes_a_config_that_simulate_reads() {
     let text = std::fs::read_to_string(&cfg).unwrap();
     assert!(text.contains("sprung_mass_kg") && text.contains("# "));
     let v = json_of(&["simulate", cfg.to_str().unwrap()]);
-    assert!((v["transmissibility"].as_f64().unwrap() / 1.181785883513974 - 1.0).abs() < 1e-9);
+    // The config is the thesis vehicle with the adaptive integrator (the TOML default):
+    // same physics as the golden closed run (TRANS_FINAL 1.181785883513974) without the
+    // thesis's step and lag, so within the 0.5% the two integrators agree to.
+    assert_eq!(v["integrator"], "adaptive");
+    assert!(
+        (v["transmissibility"].as_f64().unwrap() / 1.181785883513974 - 1.0).abs() < 5e-3,
+        "{v}"
+    );
     // It does not overwrite without --force.
     airspring()
         .args(["init", cfg.to_str().unwrap()])

@@ -1,7 +1,7 @@
 //! One module per subcommand; each turns parsed arguments into library calls.
 
-mod figures;
 mod converge;
+mod figures;
 mod init;
 mod simulate;
 mod sweep;

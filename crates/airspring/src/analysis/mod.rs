@@ -11,8 +11,8 @@ pub mod impulse;
 pub mod measurement;
 pub mod reference;
 pub mod spectrum;
+pub mod steady_state;
 pub mod summary;
 pub mod sweep;
-pub mod steady_state;
 
 pub use measurement::{Measurement, ThesisMeasurement};

@@ -148,6 +148,11 @@ pub struct FiguresArgs {
     /// Driving frequencies per curve.
     #[arg(long, value_name = "N", default_value_t = 100)]
     pub points: usize,
+    /// Integrator: `adaptive` (default: Dormand–Prince with located switching and
+    /// steady-state stop, converged to 0.5%), or `thesis` to get the thesis program's
+    /// own numbers (its fixed step, pressure lag and measurement), or `rk4`.
+    #[arg(long, value_enum, default_value = "adaptive")]
+    pub integrator: IntegratorArg,
 }
 
 /// `airspring measure`.

@@ -107,11 +107,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         changes.push(format!("--omega {w}"));
     }
     if let Some(i) = args.integrator {
-        params.solver.integrator = match i {
-            IntegratorArg::Thesis => IntegratorKind::Thesis,
-            IntegratorArg::Rk4 => IntegratorKind::Rk4,
-            IntegratorArg::Adaptive => IntegratorKind::Adaptive,
-        };
+        params.solver.integrator = integrator_kind(i);
         if params.solver.integrator == IntegratorKind::Adaptive {
             // A thesis input file asks for the thesis's pressure lag; adaptive has none.
             params.solver.pressure_lag = None;
@@ -127,6 +123,15 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         bad(format!("{source}{with}: {e}"))
     })?;
     Ok(Scenario { params, source })
+}
+
+/// The library's integrator for a command-line name.
+pub fn integrator_kind(i: IntegratorArg) -> IntegratorKind {
+    match i {
+        IntegratorArg::Thesis => IntegratorKind::Thesis,
+        IntegratorArg::Rk4 => IntegratorKind::Rk4,
+        IntegratorArg::Adaptive => IntegratorKind::Adaptive,
+    }
 }
 
 /// The library's law for a command-line name.

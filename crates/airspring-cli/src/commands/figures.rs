@@ -10,6 +10,7 @@ use airspring::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
 use airspring::analysis::sweep::{
     Configuration, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
+use airspring::integrators::IntegratorKind;
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
 use airspring::simulation::{simulate, Sample};
 use airspring::units::M_PER_IN;
@@ -60,7 +61,9 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             a.out.display()
         )));
     }
-    let base = Parameters::thesis();
+    let mut base = Parameters::thesis();
+    base.solver.integrator = crate::input::integrator_kind(a.integrator);
+    base.solver.pressure_lag = None;
     let configurations = [
         Configuration::Closed,
         Configuration::Accumulated,
@@ -220,6 +223,8 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
             .expect("a simulated configuration");
         p.terrain.omega_rad_s = omega;
+        // A time history runs its whole length, steady or not.
+        p.solver.steady_state_tolerance = 0.0;
         let mut samples: Vec<Sample> = Vec::new();
         let report = simulate(&p, &mut samples)?;
         let csv = a.out.join(format!("{stem}.csv"));
@@ -356,6 +361,27 @@ fn law1_second_peak(curves: &[Curve]) -> (f64, Option<f64>) {
         .unwrap_or((12.5, None))
 }
 
+/// How the runs were integrated and measured, in words.
+fn integration_text(base: &Parameters) -> String {
+    let s = &base.solver;
+    let r = &base.run;
+    match s.integrator {
+        IntegratorKind::Adaptive => format!(
+            "integrated adaptively (Dormand–Prince 5(4), rtol {}, switching and dead-band edges located, \
+             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s",
+            s.rtol, s.steady_state_tolerance, r.duration_s
+        ),
+        _ => format!(
+            "{} ({} integrator, h = {} s, {} s runs, measured after {} s)",
+            if s.uses_pressure_lag() { "in thesis mode" } else { "with a fixed step" },
+            s.integrator.name(),
+            r.step_s,
+            r.duration_s,
+            r.settle_time_s
+        ),
+    }
+}
+
 fn summary_markdown(
     base: &Parameters,
     grid: &FrequencyGrid,
@@ -366,14 +392,11 @@ fn summary_markdown(
     let _ = writeln!(s, "# Transmissibility of the thesis vehicle\n");
     let _ = writeln!(
         s,
-        "The embedded thesis vehicle in thesis mode ({} integrator, h = {} s, {} s runs, measured after {} s). \
+        "The embedded thesis vehicle, {}. \
          {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz). \
          The orifice-opening configurations open to {} in. \
          T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude.\n",
-        base.solver.integrator.name(),
-        base.run.step_s,
-        base.run.duration_s,
-        base.run.settle_time_s,
+        integration_text(base),
         grid.points,
         grid.from_rad_s,
         grid.to_rad_s,

@@ -356,10 +356,10 @@ pub struct SweepSpec<'a> {
     pub omegas_rad_s: &'a [f64],
 }
 
-/// Records the sprung mass's displacement after the settle time, for its spectrum.
+/// Records the sprung mass's displacement, for the spectrum of its settled part.
 #[derive(Debug, Clone, Default)]
 pub struct SettledSprung {
-    /// Samples are kept for `t > settle_time_s`.
+    /// The settled part starts here, if the run goes on at least [`MIN_SETTLED_S`] past it.
     pub settle_time_s: f64,
     /// Their times (s).
     pub times_s: Vec<f64>,
@@ -367,12 +367,29 @@ pub struct SettledSprung {
     pub sprung_displacement_m: Vec<f64>,
 }
 
+/// The shortest settled window the settle time may leave for the spectrum (s).
+pub const MIN_SETTLED_S: f64 = 2.0;
+
+impl SettledSprung {
+    /// Times and displacements of the settled part: after the settle time, or — when
+    /// a run stopped early because it was already periodic (adaptive steady-state
+    /// stop) — its second half.
+    pub fn settled(&self) -> (&[f64], &[f64]) {
+        let end = self.times_s.last().copied().unwrap_or(0.0);
+        let start = if end >= self.settle_time_s + MIN_SETTLED_S {
+            self.settle_time_s
+        } else {
+            end / 2.0
+        };
+        let i = self.times_s.partition_point(|&t| t <= start);
+        (&self.times_s[i..], &self.sprung_displacement_m[i..])
+    }
+}
+
 impl Recorder for SettledSprung {
     fn record(&mut self, sample: &Sample) {
-        if sample.t_s > self.settle_time_s {
-            self.times_s.push(sample.t_s);
-            self.sprung_displacement_m.push(sample.state[0]);
-        }
+        self.times_s.push(sample.t_s);
+        self.sprung_displacement_m.push(sample.state[0]);
     }
 }
 
@@ -386,7 +403,8 @@ pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPo
     };
     let report = simulate(&p, &mut rec)?;
     let m = report.measurement;
-    let dominant_hz = dominant_frequency_hz(&rec.times_s, &rec.sprung_displacement_m);
+    let (times_s, sprung_m) = rec.settled();
+    let dominant_hz = dominant_frequency_hz(times_s, sprung_m);
     Ok(SweepPoint {
         omega_rad_s,
         frequency_hz: omega_rad_s / TAU,

@@ -1,0 +1,72 @@
+//! How close the `figures` sweeps (adaptive defaults, 5 simulated configurations ×
+//! N points, 2–50 rad/s) come to a tight-tolerance reference (rtol 1e-10, full 12 s
+//! runs, no steady-state stop), and how close thesis mode comes:
+//! `cargo run --release --example figures_accuracy [N]`.
+
+use airspring::analysis::sweep::{sweep, Configuration, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M};
+use airspring::integrators::IntegratorKind;
+use airspring::Parameters;
+
+fn curves(base: &Parameters, omegas: &[f64]) -> Vec<airspring::analysis::sweep::Curve> {
+    let configurations = [
+        Configuration::Closed,
+        Configuration::Accumulated,
+        Configuration::Law1,
+        Configuration::Law2,
+        Configuration::Law2Cutoff,
+    ];
+    sweep(
+        &SweepSpec { base, open_diameter_m: DEFAULT_OPEN_DIAMETER_M, configurations: &configurations, omegas_rad_s: omegas },
+        &|| {},
+    )
+    .expect("sweep")
+}
+
+fn main() {
+    let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(200);
+    let omegas = FrequencyGrid::new(2.0, 50.0, n, Spacing::Log).unwrap().omegas_rad_s();
+    let mut fast = Parameters::thesis();
+    fast.solver.integrator = IntegratorKind::Adaptive;
+    fast.solver.pressure_lag = None;
+    let mut tight = fast;
+    tight.solver.rtol = 1e-10;
+    tight.solver.atol = 1e-13;
+    tight.solver.steady_state_tolerance = 0.0;
+    let thesis = Parameters::thesis();
+    let mut full = fast;
+    full.solver.steady_state_tolerance = 0.0;
+    let mut sst4 = fast;
+    sst4.solver.steady_state_tolerance = 1e-4;
+    let reference = curves(&tight, &omegas);
+    let only: Option<String> = std::env::args().nth(2);
+    for (name, base) in [
+        ("adaptive defaults", fast),
+        ("adaptive, full 12 s runs", full),
+        ("adaptive, steady-state tolerance 1e-4", sst4),
+        ("thesis mode", thesis),
+    ] {
+        if only.as_deref().is_some_and(|o| !name.starts_with(o)) {
+            continue;
+        }
+        let got = curves(&base, &omegas);
+        println!("{name}: T against the rtol 1e-10 reference, {n} points per curve");
+        for (g, r) in got.iter().zip(&reference) {
+            let errs: Vec<(f64, f64)> = g
+                .points
+                .iter()
+                .zip(&r.points)
+                .map(|(a, b)| (a.omega_rad_s, (a.transmissibility_maxmin / b.transmissibility_maxmin - 1.0).abs()))
+                .collect();
+            let worst = errs.iter().cloned().fold((0.0, 0.0), |w, e| if e.1 > w.1 { e } else { w });
+            let over = errs.iter().filter(|e| e.1 > 5e-3).count();
+            let over_at: Vec<String> = errs.iter().filter(|e| e.1 > 5e-3).map(|e| format!("{:.1}", e.0)).collect();
+            println!(
+                "  {:<12} worst {:.2e} at {:.2} rad/s; {over} of {n} over 0.5% {}",
+                g.configuration.name(),
+                worst.1,
+                worst.0,
+                if over_at.is_empty() { String::new() } else { format!("(at {} rad/s)", over_at.join(", ")) }
+            );
+        }
+    }
+}

@@ -15,14 +15,7 @@ use airspring::integrators::IntegratorKind;
 use airspring::Parameters;
 use criterion::{criterion_group, criterion_main, Criterion};
 
-const CONFIGURATIONS: [Configuration; 6] = [
-    Configuration::Closed,
-    Configuration::Accumulated,
-    Configuration::Law1,
-    Configuration::Law2,
-    Configuration::Law2Cutoff,
-    Configuration::Mechanical,
-];
+const CONFIGURATIONS: [Configuration; 6] = Configuration::NAMED;
 
 fn figures_command(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();
@@ -30,8 +23,14 @@ fn figures_command(c: &mut Criterion) {
     let mut g = c.benchmark_group("figures");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     for (name, args) in [
-        ("airspring figures (100 points, adaptive)", vec!["--points", "100"]),
-        ("airspring figures --points 200 (adaptive)", vec!["--points", "200"]),
+        (
+            "airspring figures (100 points, adaptive)",
+            vec!["--points", "100"],
+        ),
+        (
+            "airspring figures --points 200 (adaptive)",
+            vec!["--points", "200"],
+        ),
         (
             "airspring figures --integrator thesis (100 points)",
             vec!["--points", "100", "--integrator", "thesis"],
@@ -52,8 +51,16 @@ fn figures_command(c: &mut Criterion) {
         });
     }
     for (name, integrator, points) in [
-        ("library sweep, 6 configurations x 200, adaptive", IntegratorKind::Adaptive, 200),
-        ("library sweep, 6 configurations x 100, thesis", IntegratorKind::Thesis, 100),
+        (
+            "library sweep, 6 configurations x 200, adaptive",
+            IntegratorKind::Adaptive,
+            200,
+        ),
+        (
+            "library sweep, 6 configurations x 100, thesis",
+            IntegratorKind::Thesis,
+            100,
+        ),
     ] {
         let mut base = Parameters::thesis();
         base.solver.integrator = integrator;

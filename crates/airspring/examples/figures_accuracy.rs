@@ -1,33 +1,51 @@
 //! How close the `figures` sweeps (adaptive defaults, 5 simulated configurations ×
-//! N points, 2–50 rad/s) come to a tight-tolerance reference (rtol 1e-10, full 12 s
-//! runs, no steady-state stop), and how close thesis mode comes:
-//! `cargo run --release --example figures_accuracy [N]`.
+//! N points, 2–50 rad/s) come to tight-tolerance references (rtol 1e-10): the same
+//! computation (steady-state stop and its measurement), and full 12 s runs measured
+//! after 7 s; and how close thesis mode comes:
+//! `cargo run --release --example figures_accuracy [N] [name prefix]`.
+//!
+//! Where law 1 is not periodic within 12 s (bands near 12–14, 20–29 and 47 rad/s)
+//! the 12 s reference is itself unsettled: e.g. law 1 at 28.85 rad/s gives
+//! T = 0.275 over 7–12 s but 0.518 over 30–40 s, the steady-state value.
 
-use airspring::analysis::sweep::{sweep, Configuration, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M};
+use airspring::analysis::sweep::{
+    sweep, Configuration, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+};
 use airspring::integrators::IntegratorKind;
 use airspring::Parameters;
 
 fn curves(base: &Parameters, omegas: &[f64]) -> Vec<airspring::analysis::sweep::Curve> {
-    let configurations = [
-        Configuration::Closed,
-        Configuration::Accumulated,
-        Configuration::Law1,
-        Configuration::Law2,
-        Configuration::Law2Cutoff,
-    ];
+    // The simulated ones: all named configurations but the analytic mechanical reference.
+    let configurations: Vec<Configuration> = Configuration::NAMED
+        .into_iter()
+        .filter(|c| *c != Configuration::Mechanical)
+        .collect();
     sweep(
-        &SweepSpec { base, open_diameter_m: DEFAULT_OPEN_DIAMETER_M, configurations: &configurations, omegas_rad_s: omegas },
+        &SweepSpec {
+            base,
+            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+            configurations: &configurations,
+            omegas_rad_s: omegas,
+        },
         &|| {},
     )
     .expect("sweep")
 }
 
 fn main() {
-    let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(200);
-    let omegas = FrequencyGrid::new(2.0, 50.0, n, Spacing::Log).unwrap().omegas_rad_s();
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(200);
+    let omegas = FrequencyGrid::new(2.0, 50.0, n, Spacing::Log)
+        .unwrap()
+        .omegas_rad_s();
     let mut fast = Parameters::thesis();
     fast.solver.integrator = IntegratorKind::Adaptive;
     fast.solver.pressure_lag = None;
+    if let Some(rtol) = std::env::var("RTOL").ok().and_then(|v| v.parse().ok()) {
+        fast.solver.rtol = rtol;
+    }
     let mut tight = fast;
     tight.solver.rtol = 1e-10;
     tight.solver.atol = 1e-13;
@@ -37,7 +55,16 @@ fn main() {
     full.solver.steady_state_tolerance = 0.0;
     let mut sst4 = fast;
     sst4.solver.steady_state_tolerance = 1e-4;
-    let reference = curves(&tight, &omegas);
+    let mut tight_same = fast;
+    tight_same.solver.rtol = 1e-10;
+    tight_same.solver.atol = 1e-13;
+    let references = [
+        (
+            "the same computation at rtol 1e-10",
+            curves(&tight_same, &omegas),
+        ),
+        ("full 12 s runs at rtol 1e-10", curves(&tight, &omegas)),
+    ];
     let only: Option<String> = std::env::args().nth(2);
     for (name, base) in [
         ("adaptive defaults", fast),
@@ -49,24 +76,42 @@ fn main() {
             continue;
         }
         let got = curves(&base, &omegas);
-        println!("{name}: T against the rtol 1e-10 reference, {n} points per curve");
-        for (g, r) in got.iter().zip(&reference) {
-            let errs: Vec<(f64, f64)> = g
-                .points
-                .iter()
-                .zip(&r.points)
-                .map(|(a, b)| (a.omega_rad_s, (a.transmissibility_maxmin / b.transmissibility_maxmin - 1.0).abs()))
-                .collect();
-            let worst = errs.iter().cloned().fold((0.0, 0.0), |w, e| if e.1 > w.1 { e } else { w });
-            let over = errs.iter().filter(|e| e.1 > 5e-3).count();
-            let over_at: Vec<String> = errs.iter().filter(|e| e.1 > 5e-3).map(|e| format!("{:.1}", e.0)).collect();
-            println!(
-                "  {:<12} worst {:.2e} at {:.2} rad/s; {over} of {n} over 0.5% {}",
-                g.configuration.name(),
-                worst.1,
-                worst.0,
-                if over_at.is_empty() { String::new() } else { format!("(at {} rad/s)", over_at.join(", ")) }
-            );
+        for (ref_name, reference) in &references {
+            println!("{name}: T against {ref_name}, {n} points per curve");
+            for (g, r) in got.iter().zip(reference) {
+                let errs: Vec<(f64, f64)> = g
+                    .points
+                    .iter()
+                    .zip(&r.points)
+                    .map(|(a, b)| {
+                        (
+                            a.omega_rad_s,
+                            (a.transmissibility_maxmin / b.transmissibility_maxmin - 1.0).abs(),
+                        )
+                    })
+                    .collect();
+                let worst = errs
+                    .iter()
+                    .cloned()
+                    .fold((0.0, 0.0), |w, e| if e.1 > w.1 { e } else { w });
+                let over = errs.iter().filter(|e| e.1 > 5e-3).count();
+                let over_at: Vec<String> = errs
+                    .iter()
+                    .filter(|e| e.1 > 5e-3)
+                    .map(|e| format!("{:.1}", e.0))
+                    .collect();
+                println!(
+                    "  {:<12} worst {:.2e} at {:.2} rad/s; {over} of {n} over 0.5% {}",
+                    g.configuration.name(),
+                    worst.1,
+                    worst.0,
+                    if over_at.is_empty() {
+                        String::new()
+                    } else {
+                        format!("(at {} rad/s)", over_at.join(", "))
+                    }
+                );
+            }
         }
     }
 }

@@ -184,24 +184,6 @@ pub struct HybridQuarterCar<C, T> {
     memo: AccumulatorMemo,
 }
 
-fn eval_error(time_s: f64, e: EvalError) -> SimError {
-    match e {
-        EvalError::NonPositiveAir { quantity, value } => SimError::NonPositive {
-            time_s,
-            quantity,
-            value,
-        },
-        EvalError::NonFinite { quantity, value } => SimError::NonFinite {
-            time_s,
-            quantity,
-            value,
-        },
-        EvalError::Flow(FlowError::RatioOutOfDomain(ratio)) => {
-            SimError::FlowOutOfDomain { time_s, ratio }
-        }
-    }
-}
-
 fn control_input(t: f64, y: &State) -> ControlInput {
     ControlInput {
         t_s: t,
@@ -305,7 +287,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
                     })
             }
         };
-        r.map_err(|e| eval_error(t, e))
+        r.map_err(|e| e.at(t))
     }
 
     /// The switching functions of the current mode at `(t, y)`, and the side
@@ -342,7 +324,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (_, mdot) = self.edge_air(sigma, y);
-                let edge = self.edge_flow(sigma, y).map_err(|e| eval_error(t, e))?;
+                let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
                 push(sigma * mdot, true, &mut n);
                 push(edge.abs() - sigma * mdot, true, &mut n);
             }
@@ -381,7 +363,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
     /// Whether the motion at `y` slides on the edge σ: both sides' flows point at it.
     fn slides(&self, sigma: f64, t: f64, y: &State) -> Result<bool, SimError> {
         let (_, mdot) = self.edge_air(sigma, y);
-        let edge = self.edge_flow(sigma, y).map_err(|e| eval_error(t, e))?;
+        let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
         Ok(sigma * mdot > 0.0 && sigma * mdot < edge.abs())
     }
 

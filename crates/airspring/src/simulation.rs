@@ -16,9 +16,9 @@ use crate::integrators::{Integrator, OdeSystem};
 use crate::integrators::{IntegratorKind, Rk4, ThesisIntegrator};
 use crate::params::Parameters;
 use crate::physics::orifice::AnyFlow;
-use crate::physics::orifice::{FlowError, FlowModel};
+use crate::physics::orifice::FlowModel;
 use crate::physics::quarter_car::{
-    AccumulatorMemo, EvalError, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
+    AccumulatorMemo, Evaluation, ForcePressure, QuarterCar, State, AIR, XS, XT,
 };
 
 /// The quarter car as an ODE system: model + control law + terrain + flow law.
@@ -94,25 +94,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
         };
         self.car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
-            .map_err(|e| eval_error(t, e))
-    }
-}
-
-fn eval_error(time_s: f64, e: EvalError) -> SimError {
-    match e {
-        EvalError::NonPositiveAir { quantity, value } => SimError::NonPositive {
-            time_s,
-            quantity,
-            value,
-        },
-        EvalError::NonFinite { quantity, value } => SimError::NonFinite {
-            time_s,
-            quantity,
-            value,
-        },
-        EvalError::Flow(FlowError::RatioOutOfDomain(ratio)) => {
-            SimError::FlowOutOfDomain { time_s, ratio }
-        }
+            .map_err(|e| e.at(t))
     }
 }
 

@@ -64,14 +64,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let mut base = Parameters::thesis();
     base.solver.integrator = crate::input::integrator_kind(a.integrator);
     base.solver.pressure_lag = None;
-    let configurations = [
-        Configuration::Closed,
-        Configuration::Accumulated,
-        Configuration::Law1,
-        Configuration::Law2,
-        Configuration::Law2Cutoff,
-        Configuration::Mechanical,
-    ];
+    let configurations = Configuration::NAMED;
     let omegas = grid.omegas_rad_s();
     let spec = SweepSpec {
         base: &base,

@@ -14,6 +14,7 @@
 
 use std::cell::Cell;
 
+use crate::error::SimError;
 use crate::excitation::RoadInput;
 use crate::params::Parameters;
 use crate::physics::air_spring::AirSpring;
@@ -114,6 +115,27 @@ pub enum EvalError {
     },
     /// The flow law left its domain.
     Flow(FlowError),
+}
+
+impl EvalError {
+    /// The run error this evaluation error becomes at time `time_s`.
+    pub fn at(self, time_s: f64) -> SimError {
+        match self {
+            EvalError::NonPositiveAir { quantity, value } => SimError::NonPositive {
+                time_s,
+                quantity,
+                value,
+            },
+            EvalError::NonFinite { quantity, value } => SimError::NonFinite {
+                time_s,
+                quantity,
+                value,
+            },
+            EvalError::Flow(FlowError::RatioOutOfDomain(ratio)) => {
+                SimError::FlowOutOfDomain { time_s, ratio }
+            }
+        }
+    }
 }
 
 /// The quarter-car model's constants, derived once from a parameter set.

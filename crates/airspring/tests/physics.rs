@@ -84,8 +84,12 @@ fn free_oscillation_has_the_linearised_natural_frequency() {
     let measured_rad_s = r.measurement.sprung_response_hz.unwrap() * std::f64::consts::TAU;
     let predicted = LinearSpring::of(&p).closed_natural_frequency_rad_s;
     let err = rel(measured_rad_s, predicted);
+    eprintln!(
+        "free oscillation: {measured_rad_s:.5} rad/s, linearised {predicted:.5} rad/s ({err:+.2e})"
+    );
+    // The issue asks for 1%; the 1 mm oscillation is linear to 1e-6, so hold it to 0.1%.
     assert!(
-        err.abs() < 0.01,
+        err.abs() < 1e-3,
         "measured {measured_rad_s} rad/s, linearised {predicted} rad/s ({err:+.2e})"
     );
 }
@@ -96,6 +100,7 @@ fn free_oscillation_has_the_linearised_natural_frequency() {
 #[test]
 fn small_amplitude_closed_spring_matches_linear_transmissibility() {
     for integrator in [IntegratorKind::Thesis, IntegratorKind::Rk4] {
+        let mut worst: (f64, f64) = (0.0, 0.0);
         for omega in [
             1.0, 2.0, 4.0, 7.0, 9.0, 10.0, 11.0, 13.0, 16.0, 20.0, 25.0, 30.0,
         ] {
@@ -106,11 +111,20 @@ fn small_amplitude_closed_spring_matches_linear_transmissibility() {
             let t = run(&p).measurement.transmissibility_maxmin;
             let expected = closed_linear_transmissibility(&p, omega);
             let err = rel(t, expected);
+            // The issue asks for 2%; the lag and the thesis measurement's sampling leave
+            // 0.3% at resonance, so hold it to 1%.
             assert!(
-                err.abs() < 0.02,
+                err.abs() < 0.01,
                 "{integrator:?} ω = {omega}: T = {t}, linear {expected} ({err:+.2e})"
             );
+            if err.abs() > worst.1.abs() {
+                worst = (omega, err);
+            }
         }
+        eprintln!(
+            "{integrator:?}: worst deviation from the linear T: {:+.2e} at {} rad/s",
+            worst.1, worst.0
+        );
     }
 }
 

@@ -31,8 +31,11 @@ fn a_toml_config_runs_adaptive_and_reports_events_and_steady_state() {
     assert!(v["events"].as_u64().unwrap() > 0);
     assert!(v["cycles"].as_u64().unwrap() >= 4);
     assert_eq!(v["steady_state"], true);
+    // The golden thesis run of the same case (shared/data/golden/
+    // law2-orifice0.5in-omega6.stdout.txt: TRANS_FINAL = 1.288637523722677), within the
+    // 0.5% the adaptive and thesis integrators agree to.
     let t = v["transmissibility"].as_f64().unwrap();
-    assert!((t / 1.2892 - 1.0).abs() < 1e-3, "{t}");
+    assert!((t / 1.288637523722677 - 1.0).abs() < 5e-3, "{t}");
 }
 
 #[test]

@@ -86,10 +86,16 @@ fn impulse_reports_measured_and_linear_values() {
     let closed = v["prediction"]["closed_natural_frequency_rad_s"]
         .as_f64()
         .unwrap();
-    assert!((closed - 10.15).abs() < 0.05, "{v}");
+    let lin = airspring::physics::LinearSpring::of(&airspring::Parameters::thesis());
+    assert!(
+        (closed / lin.closed_natural_frequency_rad_s - 1.0).abs() < 1e-9,
+        "{v}"
+    );
     assert!((wn - series).abs() < 0.01 * series, "{v}");
+    // The quarter car rings with the tire spring in series, which takes 12% off the
+    // rigid-base linear damping ratio (0.104 against 0.118); allow 15%.
     let z = v["measured"]["damping_ratio"].as_f64().unwrap();
-    assert!(z > 0.05 && z < 0.2, "{v}");
+    assert!((z / lin.closed_damping_ratio - 1.0).abs() < 0.15, "{v}");
     airspring()
         .args(["impulse", "--displacement", "0.005", "--orifice-in", "0.5"])
         .assert()

@@ -408,6 +408,14 @@ impl Parameters {
                 bad(key, value, "must be a finite number > 0");
             }
         }
+        // Beyond 1% the step control accepts errors the size of the answer.
+        if sv.rtol.is_finite() && sv.rtol > 0.01 {
+            bad(
+                "solver.rtol",
+                sv.rtol,
+                "must be ≤ 0.01 (a relative error per step)",
+            );
+        }
         if sv.integrator == IntegratorKind::Adaptive && sv.pressure_lag == Some(true) {
             bad(
                 "solver.pressure_lag",

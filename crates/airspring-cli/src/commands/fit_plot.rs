@@ -97,6 +97,7 @@ pub fn plot(path: &Path, problem: &FitProblem, result: &FitResult) -> anyhow::Re
             result,
         )?,
     }
+    crate::output::readable(tmp.path())?;
     tmp.persist(path)
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())

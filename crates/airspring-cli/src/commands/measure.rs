@@ -61,6 +61,16 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
         write_atomic(path, |w| out.write_csv(w))?;
     }
     let m = &r.measurement;
+    if !a.detrend && (m.sprung_response_hz.is_none() || m.tire_response_hz.is_none()) {
+        // The thesis measurement assumes signals about zero: ranges that start at 0
+        // and upward zero crossings. Potentiometer offsets break both silently.
+        eprintln!(
+            "warning: {} has a signal with no two upward zero crossings after {} s; if the \
+             potentiometers have an offset, the thesis measurement misreads it: try --detrend",
+            a.recording.display(),
+            a.settle
+        );
+    }
     if a.json {
         let v = json!({
             "recording": a.recording.display().to_string(),

@@ -176,7 +176,9 @@ impl FitParameter {
             FitParameter::Cs => (1.0 * NS_M_PER_LBFS_FT, 60.0 * NS_M_PER_LBFS_FT),
             // Thesis: 0.08 ft³ measured, tuned lower (.055).
             FitParameter::AccumulatorVolume => (0.005 * M3_PER_FT3, 0.5 * M3_PER_FT3),
-            FitParameter::DeadBand => (0.0, 0.1),
+            // Below about 3e-4 the adaptive run's sliding treatment needs many events per
+            // cycle (issue 5 note); a band of 0 is the thesis formula's 0/0.
+            FitParameter::DeadBand => (1e-3, 0.1),
             FitParameter::DischargeCoefficient => (0.05, 1.0),
             FitParameter::TireFrequency => (10.0, 300.0),
             FitParameter::TireDampingRatio => (0.0, 1.0),

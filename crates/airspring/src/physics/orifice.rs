@@ -104,6 +104,11 @@ impl ThesisFlow {
         }
         let dp = pa - ps;
         let dp_abs = dp.abs();
+        if dp_abs == 0.0 {
+            // Equal pressures (only reachable with a zero dead band): no flow. The formula
+            // itself is 0/0 in Y² at r = 1, though its limit times sqrt(ρ·0) is 0.
+            return Ok(0.0);
+        }
         let (rho_up, p_up_gauge, direction) = if dp >= 0.0 {
             (
                 s.accumulator_density_kg_m3,

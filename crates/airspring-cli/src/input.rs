@@ -64,6 +64,12 @@ pub struct Scenario {
 pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
+    if text.trim().is_empty() {
+        return Err(bad(format!(
+            "{} is empty: expected a TOML config (see `airspring init`) or a thesis input file",
+            path.display()
+        )));
+    }
     if thesis_input::looks_like_thesis_input(&text) {
         let input = thesis_input::parse(&text)
             .map_err(|e| bad(format!("thesis input {}: {e}", path.display())))?;

@@ -217,6 +217,17 @@ fn bad_input_is_named_and_exits_2() {
         &["simulate", "--orifice-in", "-0.5"],
         &["--orifice-in -0.5"],
     );
+    // A volume law that shrinks with height, named by its own key.
+    let f = write(d, "slope.toml", "[air_spring]\nvolume_slope_m2 = -0.005\n");
+    rejects(&["simulate", &f], &["air_spring.volume_slope_m2"]);
+    // A run too short to measure.
+    let f = write(d, "short.toml", "[run]\nduration_s = 5.0\n");
+    rejects(&["simulate", &f], &["run.duration_s", "settle"]);
+    // An empty file.
+    let f = write(d, "empty.dat", "");
+    rejects(&["simulate", &f], &["empty"]);
+    // One file for two outputs.
+    rejects(&["simulate", "--thesis-out", "out.csv"], &["--thesis-out"]);
     // A missing file.
     rejects(&["simulate", "no-such-file.toml"], &["no-such-file.toml"]);
     // An unknown law (clap's own usage error, also exit 2).
@@ -233,21 +244,39 @@ fn output_into_a_missing_folder_is_refused_before_running() {
 }
 
 #[test]
-fn a_run_that_blows_up_names_time_and_quantity_and_writes_nothing() {
+fn a_step_too_coarse_for_the_tire_is_refused_before_running() {
     let dir = tempfile::tempdir().unwrap();
-    // A 0.1 s step is far beyond RK4's stability limit for the 70 rad/s tire (ωh = 7 > 2.8).
+    // 0.1 s is far beyond what the 70 rad/s tire allows a fixed step (2π/(12·70) = 7.5 ms).
     let f = write(
         dir.path(),
-        "unstable.toml",
-        "[run]\nstep_s = 0.1\nduration_s = 60.0\n[solver]\nintegrator = \"rk4\"\n",
+        "coarse.toml",
+        "[run]\nstep_s = 0.1\n[solver]\nintegrator = \"rk4\"\n",
+    );
+    rejects(&["simulate", &f], &["run.step_s = 0.1", "tire"]);
+    rejects(
+        &["simulate", "--omega", "1e300"],
+        &["terrain.omega_rad_s", "20 steps a period"],
+    );
+}
+
+#[test]
+fn a_run_that_fails_names_time_and_quantity_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 1 kg body barely loads the spring; 5 cm of terrain at 40 rad/s stretches it below
+    // atmospheric pressure, where the thesis flow formula (gauge ratio r < 0) has no value.
+    let f = write(
+        dir.path(),
+        "light.toml",
+        "[vehicle]\nsprung_mass_kg = 1.0\n[orifice]\nopen_diameter_m = 0.0127\n\
+         [terrain]\nomega_rad_s = 40.0\namplitude_m = 0.05\n[solver]\nintegrator = \"thesis\"\n",
     );
     let out = dir.path().join("run.csv");
     airspring()
         .args(["simulate", &f, "--out", out.to_str().unwrap()])
         .assert()
         .code(1)
-        .stderr(predicate::str::contains("non-finite at t = "))
-        .stderr(predicate::str::contains("acceleration"));
+        .stderr(predicate::str::contains("at t = "))
+        .stderr(predicate::str::contains("below atmospheric"));
     assert!(!out.exists());
 }
 

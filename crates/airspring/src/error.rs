@@ -64,6 +64,18 @@ pub enum SimError {
         /// The ratio `r = 1 − |Δp|/p₁` (gauge).
         ratio: f64,
     },
+    /// A displacement grew past any physical range: the integration went unstable.
+    #[error("the run diverged at t = {time_s} s: {quantity} = {value} (beyond ±{limit} m; the step is too coarse for this model)")]
+    Diverged {
+        /// Simulated time.
+        time_s: f64,
+        /// Which displacement.
+        quantity: &'static str,
+        /// Its value (m).
+        value: f64,
+        /// The limit (m).
+        limit: f64,
+    },
     /// An adaptive integrator could not meet its tolerance.
     #[error("the step size fell to {step_s} s at t = {time_s} s")]
     StepSizeTooSmall {

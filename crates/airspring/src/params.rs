@@ -452,6 +452,14 @@ impl Parameters {
                 "must be < 1 (a pressure-ratio band)",
             );
         }
+        if a.volume_slope_m2.is_finite() && a.volume_slope_m2 <= 0.0 {
+            bad(
+                "air_spring.volume_slope_m2",
+                a.volume_slope_m2,
+                "must be > 0 (the bag's volume grows with its height)",
+            );
+        }
+        self.check_run_resolution(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(
                 "air_spring.heat_capacity_ratio",
@@ -501,6 +509,74 @@ impl Parameters {
             Ok(())
         } else {
             Err(InvalidParameters { problems })
+        }
+    }
+
+    /// The run must be long enough to measure, and its step fine enough to follow the
+    /// tire and the road (else fixed-step integration goes unstable or aliases, and
+    /// reports numbers that mean nothing).
+    fn check_run_resolution(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let r = &self.run;
+        let finite = [
+            r.step_s,
+            r.duration_s,
+            r.settle_time_s,
+            self.terrain.omega_rad_s,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if !finite || r.step_s <= 0.0 || r.duration_s <= 0.0 {
+            return;
+        }
+        if r.duration_s <= r.settle_time_s {
+            bad(
+                "run.duration_s",
+                r.duration_s,
+                &format!(
+                    "must exceed run.settle_time_s = {} s, or nothing is measured",
+                    r.settle_time_s
+                ),
+            );
+        }
+        if r.step_s >= r.duration_s {
+            bad(
+                "run.step_s",
+                r.step_s,
+                &format!("must be shorter than run.duration_s = {} s", r.duration_s),
+            );
+        }
+        // At least 20 steps per driving period: the thesis measurement samples every step.
+        let omega_max = std::f64::consts::TAU / (20.0 * r.step_s);
+        if self.terrain.omega_rad_s > omega_max {
+            bad(
+                "terrain.omega_rad_s",
+                self.terrain.omega_rad_s,
+                &format!("must be ≤ 2π/(20 h) = {omega_max:.1} rad/s with run.step_s = h = {} s (20 steps a period)", r.step_s),
+            );
+        }
+        if self.solver.integrator != IntegratorKind::Adaptive {
+            // At least 12 steps per tire period: well inside the stability limits of RK4
+            // (ωh < 2.8) and of the thesis predictor–corrector.
+            let w_t = self.vehicle.tire_frequency_rad_s;
+            let h_max = std::f64::consts::TAU / (12.0 * w_t);
+            if w_t.is_finite() && w_t > 0.0 && r.step_s > h_max {
+                bad(
+                    "run.step_s",
+                    r.step_s,
+                    &format!(
+                        "must be ≤ 2π/(12 ω_t) = {h_max:.3e} s for the fixed-step {} integrator to follow the {w_t} rad/s tire",
+                        self.solver.integrator.name()
+                    ),
+                );
+            }
+            let steps = r.duration_s / r.step_s;
+            if steps > 1e8 {
+                bad(
+                    "run.step_s",
+                    r.step_s,
+                    &format!("makes {steps:.1e} steps over run.duration_s; at most 1e8"),
+                );
+            }
         }
     }
 

@@ -117,6 +117,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<5> for QuarterCarSystem<
     }
 }
 
+/// A displacement beyond this is no motion of a quarter car but an unstable
+/// integration (the stroke is a few tenths of a metre).
+pub const DIVERGENCE_LIMIT_M: f64 = 1e3;
+
 /// One recorded instant of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
@@ -271,6 +275,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<5>> Simulation<C, T,
                 });
             }
         }
+        for (i, quantity) in [
+            (XS, "sprung displacement (m)"),
+            (XT, "tire displacement (m)"),
+        ] {
+            if self.y[i].abs() > DIVERGENCE_LIMIT_M {
+                return Err(SimError::Diverged {
+                    time_s: self.t,
+                    quantity,
+                    value: self.y[i],
+                    limit: DIVERGENCE_LIMIT_M,
+                });
+            }
+        }
         self.trans_before_step = self.measurement.transmissibility_so_far();
         self.measurement.observe(self.t, self.y[XS], self.y[XT]);
         Ok(if self.t >= self.end_time_s {
@@ -420,6 +437,25 @@ mod tests {
         assert!(
             matches!(sys.rhs(3.0, &y, &mut f), Err(SimError::NonFinite { time_s, .. }) if time_s == 3.0)
         );
+    }
+
+    #[test]
+    fn an_unstable_step_is_stopped_as_divergence() {
+        // Validation refuses this step; driven directly, the run must still stop with
+        // the time and the quantity instead of reporting numbers of 1e186 m.
+        let mut p = Parameters::thesis();
+        p.run.step_s = 0.02;
+        assert!(p.validate().is_err());
+        let sim =
+            Simulation::start(&p, system_for(&p), ThesisIntegrator::new(p.run.step_s)).unwrap();
+        match sim.run(&mut NoRecording) {
+            Err(SimError::Diverged {
+                time_s, quantity, ..
+            }) => {
+                assert!(time_s > 0.0 && time_s < 12.0 && quantity.contains("displacement"));
+            }
+            other => panic!("expected divergence, got {other:?}"),
+        }
     }
 
     #[test]

@@ -51,3 +51,17 @@ pub fn check_output_path(flag: &str, path: &Path) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// Whether two output paths name the same file (their folders resolved).
+pub fn same_target(a: &Path, b: &Path) -> bool {
+    let resolve = |p: &Path| {
+        let dir = p
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        dir.canonicalize()
+            .ok()
+            .map(|d| d.join(p.file_name().unwrap_or_default()))
+    };
+    a == b || matches!((resolve(a), resolve(b)), (Some(x), Some(y)) if x == y)
+}

@@ -12,6 +12,14 @@ use crate::output::write_atomic;
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let scenario = input::load(&a.scenario)?;
+    if let (Some(csv), Some(dat)) = (&a.out, &a.thesis_out) {
+        if super::same_target(csv, dat) {
+            return Err(input::bad(format!(
+                "--out and --thesis-out both name {}: one file cannot hold both",
+                csv.display()
+            )));
+        }
+    }
     for (flag, path) in [("--out", &a.out), ("--thesis-out", &a.thesis_out)] {
         if let Some(p) = path {
             super::check_output_path(flag, p)?;

@@ -34,6 +34,17 @@ pub const MIN_SAMPLES: usize = 16;
 /// ([`MIN_SAMPLES`]), a window of zero length, non-finite input, or a signal
 /// that does not move (all samples equal to their mean).
 pub fn dominant_frequency_hz(times_s: &[f64], values: &[f64]) -> Option<f64> {
+    dominant_frequency_in_band_hz(times_s, values, 0.0, f64::INFINITY)
+}
+
+/// As [`dominant_frequency_hz`], with the scan limited to `[lo_hz, hi_hz]` (clipped to
+/// what the window resolves: `1/(2T)` up to the Nyquist frequency).
+pub fn dominant_frequency_in_band_hz(
+    times_s: &[f64],
+    values: &[f64],
+    lo_hz: f64,
+    hi_hz: f64,
+) -> Option<f64> {
     let n = times_s.len().min(values.len());
     if n < MIN_SAMPLES {
         return None;
@@ -59,9 +70,12 @@ pub fn dominant_frequency_hz(times_s: &[f64], values: &[f64]) -> Option<f64> {
         .map(|(&tk, &xk)| 0.5 * (1.0 - (TAU * (tk - t0) / span_s).cos()) * (xk - mean))
         .collect();
     let rel: Vec<f64> = t.iter().map(|&tk| tk - t0).collect();
-    let nyquist_hz = 0.5 * (n - 1) as f64 / span_s;
+    let nyquist_hz = (0.5 * (n - 1) as f64 / span_s).min(hi_hz);
     let df = 0.25 / span_s;
-    let lo = 0.5 / span_s;
+    let lo = (0.5 / span_s).max(lo_hz);
+    if lo > nyquist_hz {
+        return None;
+    }
     let bins = (((nyquist_hz - lo) / df).floor() as usize + 1).max(1);
     let coarse = scan(&rel, &weighted, lo, df, bins);
     let best = argmax(&coarse);

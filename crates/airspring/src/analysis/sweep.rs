@@ -20,7 +20,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::analysis::reference::MechanicalReference;
-use crate::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
+use crate::analysis::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
 use crate::analysis::summary::{summarize, CurveSummary};
 use crate::control::LawKind;
 use crate::error::InvalidParameters;
@@ -393,6 +393,39 @@ impl Recorder for SettledSprung {
     }
 }
 
+/// Subharmonic orders looked for: the dominant frequency is searched from
+/// `f/MAX_SUBHARMONIC_ORDER` up to `MAX_HARMONIC · f` of the driving frequency f.
+pub const MAX_SUBHARMONIC_ORDER: f64 = 8.0;
+/// See [`MAX_SUBHARMONIC_ORDER`].
+pub const MAX_HARMONIC: f64 = 3.0;
+
+/// The dominant frequency of the settled sprung-mass response. The spectrum is
+/// searched between `f/8` and `3f` (slow drift of a barely moving body at high driving
+/// frequency is not a subharmonic), and only when the window holds at least four
+/// driving periods; a shorter window (slow driving) cannot resolve its own peak, and
+/// the zero-crossing frequency stands in.
+fn dominant_response_hz(
+    times_s: &[f64],
+    sprung_m: &[f64],
+    omega_rad_s: f64,
+    zero_crossing_hz: Option<f64>,
+) -> Option<f64> {
+    let f = omega_rad_s / TAU;
+    let span_s = match (times_s.first(), times_s.last()) {
+        (Some(a), Some(b)) => b - a,
+        _ => 0.0,
+    };
+    if span_s * f < 4.0 {
+        return zero_crossing_hz;
+    }
+    dominant_frequency_in_band_hz(
+        times_s,
+        sprung_m,
+        f / MAX_SUBHARMONIC_ORDER,
+        MAX_HARMONIC * f,
+    )
+}
+
 /// One run at one driving frequency.
 pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPoint> {
     let mut p = *params;
@@ -404,7 +437,7 @@ pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPo
     let report = simulate(&p, &mut rec)?;
     let m = report.measurement;
     let (times_s, sprung_m) = rec.settled();
-    let dominant_hz = dominant_frequency_hz(times_s, sprung_m);
+    let dominant_hz = dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz);
     Ok(SweepPoint {
         omega_rad_s,
         frequency_hz: omega_rad_s / TAU,

@@ -114,10 +114,9 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
     }
     if let Some(i) = args.integrator {
         params.solver.integrator = integrator_kind(i);
-        if params.solver.integrator == IntegratorKind::Adaptive {
-            // A thesis input file asks for the thesis's pressure lag; adaptive has none.
-            params.solver.pressure_lag = None;
-        }
+        // The pressure lag belongs to the thesis integrator (MODEL.md: "every other mode
+        // uses the current pressure"); choosing an integrator chooses it too.
+        params.solver.pressure_lag = None;
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }
     params.validate().map_err(|e| {

@@ -314,3 +314,19 @@ fn help_explains_the_subcommands() {
         .stdout(predicate::str::contains("--orifice-in"))
         .stdout(predicate::str::contains("inches"));
 }
+
+#[test]
+fn choosing_another_integrator_drops_the_thesis_lag() {
+    // MODEL.md: the lag is thesis mode's; "every other mode uses the current pressure".
+    let input = golden("thesis-closed-omega4.input.dat");
+    let v = json_of(&["simulate", input.to_str().unwrap()]);
+    assert_eq!(
+        (v["integrator"].as_str(), v["pressure_lag"].as_bool()),
+        (Some("thesis"), Some(true))
+    );
+    let v = json_of(&["simulate", input.to_str().unwrap(), "--integrator", "rk4"]);
+    assert_eq!(
+        (v["integrator"].as_str(), v["pressure_lag"].as_bool()),
+        (Some("rk4"), Some(false))
+    );
+}

@@ -64,6 +64,9 @@ pub struct Series {
     pub label: String,
     /// `(x, y)` points; non-finite ones are skipped.
     pub points: Vec<(f64, f64)>,
+    /// A fixed colour (index into the palette), so one configuration keeps its colour
+    /// across plots; by position if `None`.
+    pub color: Option<usize>,
 }
 
 /// What a frequency plot shows.
@@ -238,7 +241,7 @@ fn draw_frequency<DB: DrawingBackend>(
             .map_err(err)?;
     }
     for (i, s) in plot.series.iter().enumerate() {
-        let color = COLORS[i % COLORS.len()];
+        let color = COLORS[s.color.unwrap_or(i) % COLORS.len()];
         // The first series is the figure's subject: drawn wide, so it shows as a band
         // around the others where they coincide (law 2 and its cut-off below 1.5 Hz).
         let width = if i == 0 && plot.series.len() > 1 {
@@ -298,7 +301,7 @@ fn draw_time<DB: DrawingBackend>(
         .draw()
         .map_err(err)?;
     for (i, s) in plot.series.iter().enumerate() {
-        let color = COLORS[i % COLORS.len()];
+        let color = COLORS[s.color.unwrap_or(i) % COLORS.len()];
         chart
             .draw_series(LineSeries::new(finite(&s.points), color.stroke_width(2)))
             .map_err(err)?

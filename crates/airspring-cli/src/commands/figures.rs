@@ -163,6 +163,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                         .iter()
                         .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
                         .collect(),
+                    color: Some(super::sweep::configuration_color(c.configuration)),
                 })
                 .collect(),
         };
@@ -233,14 +234,17 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             Series {
                 label: "x_s, sprung mass".into(),
                 points: mm(|s| s.state[0]),
+                color: None,
             },
             Series {
                 label: "x_t, tire mass".into(),
                 points: mm(|s| s.state[2]),
+                color: None,
             },
             Series {
                 label: "z, terrain".into(),
                 points: mm(|s| s.evaluation.z_m),
+                color: None,
             },
         ];
         let t = report.measurement.transmissibility;

@@ -167,8 +167,18 @@ pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
                 .iter()
                 .map(|p| (p.frequency_hz, p.transmissibility))
                 .collect(),
+            color: Some(configuration_color(c.configuration)),
         })
         .collect()
+}
+
+/// The palette index of a configuration: its place among the named ones, so that it
+/// has one colour in every plot.
+pub fn configuration_color(c: Configuration) -> usize {
+    Configuration::NAMED
+        .iter()
+        .position(|n| *n == c)
+        .unwrap_or(Configuration::NAMED.len())
 }
 
 fn num(v: Option<f64>, digits: usize) -> String {

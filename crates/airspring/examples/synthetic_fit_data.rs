@@ -1,7 +1,7 @@
 //! Writes synthetic fit data to stdout: the model's own transmissibility at
 //! c_s = 14 lbf·s/ft, accumulator 0.05 ft³, dead band 0.02, closed and with a
 //! 0.5 in orifice, 15 driving frequencies each (3–17 rad/s), with 1%
-//! multiplicative noise from a fixed seed (SplitMix64 + Box–Muller), as the
+//! multiplicative noise from a fixed seed (a seeded ChaCha8), as the
 //! recovery test does but with the full 12 s thesis runs.
 //!
 //! ```text
@@ -15,23 +15,13 @@ use airspring::io::fit_data::Configuration;
 use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
 use airspring::Parameters;
 
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn normal(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    }
+/// 1% multiplicative noise, standard normal from a seeded ChaCha8 (reproducible
+/// on every platform).
+fn noise(seed: u64) -> impl FnMut() -> f64 {
+    use rand::SeedableRng;
+    use rand_distr::Distribution;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    move || rand_distr::StandardNormal.sample(&mut rng)
 }
 
 fn main() -> Result<(), airspring::Error> {
@@ -40,7 +30,7 @@ fn main() -> Result<(), airspring::Error> {
     FitParameter::AccumulatorVolume.set(&mut p, 0.05 * M3_PER_FT3);
     FitParameter::DeadBand.set(&mut p, 0.02);
     let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64).collect();
-    let mut rng = SplitMix64(0x5EED_0004);
+    let mut normal = noise(0x5EED_0004);
     println!("law,orifice_in,omega_rad_s,transmissibility");
     for orifice_in in [0.0, 0.5] {
         let config = Configuration {
@@ -51,7 +41,7 @@ fn main() -> Result<(), airspring::Error> {
             .iter()
             .zip(transmissibility_curve(&p, &config, &omegas))
         {
-            let t = t? * (1.0 + 0.01 * rng.normal());
+            let t = t? * (1.0 + 0.01 * normal());
             println!("passive,{orifice_in},{w},{t:.6}");
         }
     }

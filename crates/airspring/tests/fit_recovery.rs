@@ -16,26 +16,13 @@ use airspring::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
 use airspring::Parameters;
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a tiny deterministic generator.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in (0, 1).
-    fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    /// Standard normal (Box–Muller).
-    fn normal(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    }
+/// 1% multiplicative noise, standard normal from a seeded ChaCha8 (reproducible
+/// on every platform).
+fn noise(seed: u64) -> impl FnMut() -> f64 {
+    use rand::SeedableRng;
+    use rand_distr::Distribution;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    move || rand_distr::StandardNormal.sample(&mut rng)
 }
 
 fn base() -> Parameters {
@@ -71,14 +58,14 @@ fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
         },
     ];
     let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64 * 1.0).collect();
-    let mut rng = SplitMix64(0x5EED_0004);
+    let mut normal = noise(0x5EED_0004);
     let mut points = Vec::new();
     for config in &configs {
         for (w, t) in omegas
             .iter()
             .zip(transmissibility_curve(&true_params, config, &omegas))
         {
-            let t = t.unwrap() * (1.0 + 0.01 * rng.normal());
+            let t = t.unwrap() * (1.0 + 0.01 * normal());
             points.push(DataPoint {
                 row: points.len() + 1,
                 line: points.len() + 2,

@@ -127,6 +127,14 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         };
         bad(format!("{source}{with}: {e}"))
     })?;
+    if params.ends_before_settling() {
+        eprintln!(
+            "warning: {source}: the run ends at {} s, before the settle time run.settle_time_s = {} s; \
+             nothing is measured and the transmissibility is 0 (as the thesis program reports it)",
+            params.run.start_time_s + params.run.duration_s,
+            params.run.settle_time_s
+        );
+    }
     Ok(Scenario { params, source })
 }
 

@@ -220,9 +220,6 @@ fn bad_input_is_named_and_exits_2() {
     // A volume law that shrinks with height, named by its own key.
     let f = write(d, "slope.toml", "[air_spring]\nvolume_slope_m2 = -0.005\n");
     rejects(&["simulate", &f], &["air_spring.volume_slope_m2"]);
-    // A run too short to measure.
-    let f = write(d, "short.toml", "[run]\nduration_s = 5.0\n");
-    rejects(&["simulate", &f], &["run.duration_s", "settle"]);
     // An empty file.
     let f = write(d, "empty.dat", "");
     rejects(&["simulate", &f], &["empty"]);
@@ -329,4 +326,20 @@ fn choosing_another_integrator_drops_the_thesis_lag() {
         (v["integrator"].as_str(), v["pressure_lag"].as_bool()),
         (Some("rk4"), Some(false))
     );
+}
+
+#[test]
+fn a_run_shorter_than_the_settle_time_warns_that_nothing_is_measured() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "short.toml",
+        "[run]\nduration_s = 5.0\n[solver]\nintegrator = \"thesis\"\n",
+    );
+    airspring()
+        .args(["simulate", &f])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("settle"))
+        .stderr(predicate::str::contains("nothing is measured"));
 }

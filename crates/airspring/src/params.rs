@@ -512,8 +512,7 @@ impl Parameters {
         }
     }
 
-    /// The run must be long enough to measure, and its step fine enough to follow the
-    /// tire and the road (else fixed-step integration goes unstable or aliases, and
+    /// The run's step must be fine enough to follow the tire and the road (else fixed-step integration goes unstable or aliases, and
     /// reports numbers that mean nothing).
     fn check_run_resolution(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
         let r = &self.run;
@@ -527,16 +526,6 @@ impl Parameters {
         .all(|v| v.is_finite());
         if !finite || r.step_s <= 0.0 || r.duration_s <= 0.0 {
             return;
-        }
-        if r.duration_s <= r.settle_time_s {
-            bad(
-                "run.duration_s",
-                r.duration_s,
-                &format!(
-                    "must exceed run.settle_time_s = {} s, or nothing is measured",
-                    r.settle_time_s
-                ),
-            );
         }
         if r.step_s >= r.duration_s {
             bad(
@@ -578,6 +567,12 @@ impl Parameters {
                 );
             }
         }
+    }
+
+    /// Whether the run ends before its settle time, so that the thesis measurement sees
+    /// nothing (T = 0, as the thesis program would report).
+    pub fn ends_before_settling(&self) -> bool {
+        self.run.duration_s <= self.run.settle_time_s
     }
 
     /// Piston area `A_p = π d_p²/4`.

@@ -18,7 +18,6 @@ fn design(sprung_kg: f64, accumulator_l: f64, orifice_m: f64, law: LawKind) -> P
     p.orifice.open_diameter_m = orifice_m;
     p.control.law = law;
     p.run.duration_s = 3.0;
-    p.run.settle_time_s = 0.0;
     p
 }
 

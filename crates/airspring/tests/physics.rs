@@ -180,3 +180,47 @@ fn closed_spring_converges_in_the_step_and_across_integrators() {
         );
     }
 }
+
+/// Air flows from the higher to the lower pressure, never the other way, and only
+/// outside the dead band through an open orifice. (A sign error in ṁ would leave the
+/// conservation check above intact; this one catches it.)
+#[test]
+fn air_flows_down_the_pressure_difference() {
+    let mut p = thesis_with(LawKind::Approach, 0.5, 6.0);
+    p.run.output_interval_s = p.run.step_s;
+    let mut rows: Vec<airspring::simulation::Sample> = Vec::new();
+    airspring::simulation::simulate(&p, &mut rows).unwrap();
+    let (mut inflow, mut outflow) = (0, 0);
+    for pair in rows.windows(2) {
+        let e = &pair[0].evaluation;
+        let (ps, pa, mdot) = (
+            e.spring_pressure_pa,
+            e.accumulator_pressure_pa,
+            e.mass_flow_kg_s,
+        );
+        if (1.0 - ps / pa).abs() < p.orifice.dead_band || e.orifice_diameter_m == 0.0 {
+            assert_eq!(
+                mdot, 0.0,
+                "flow inside the dead band or through a closed orifice at t = {}",
+                pair[0].t_s
+            );
+            continue;
+        }
+        assert_eq!(
+            mdot > 0.0,
+            pa > ps,
+            "flow against the pressure difference at t = {}",
+            pair[0].t_s
+        );
+        if mdot > 0.0 {
+            inflow += 1
+        } else {
+            outflow += 1
+        }
+    }
+    // Both directions occur under law 2, so the check is not vacuous.
+    assert!(
+        inflow > 100 && outflow > 100,
+        "inflow {inflow}, outflow {outflow} samples"
+    );
+}

@@ -1,5 +1,4 @@
 //! Development aid: which literal variants reproduce the golden closed run.
-use airspring::analysis::ThesisMeasurement;
 use airspring::integrators::{PcCoefficients, ThesisIntegrator, THESIS_COEFFICIENTS};
 use airspring::io::thesis_input;
 use airspring::simulation::{system_for, NoRecording, Simulation};
@@ -8,7 +7,6 @@ fn main() {
     let text =
         std::fs::read_to_string("../shared/data/golden/thesis-closed-omega4.input.dat").unwrap();
     let p = thesis_input::parse(&text).unwrap().to_parameters();
-    let _ = ThesisMeasurement::new(7.0, 0.05);
     let base = THESIS_COEFFICIENTS;
     let listing_corr = PcCoefficients {
         corrector_f: [0.375, 0.79166667, -0.2083333, 0.041666667],

@@ -184,16 +184,6 @@ pub struct HybridQuarterCar<C, T> {
     memo: AccumulatorMemo,
 }
 
-fn control_input(t: f64, y: &State) -> ControlInput {
-    ControlInput {
-        t_s: t,
-        sprung_displacement_m: y[XS],
-        sprung_velocity_m_s: y[VS],
-        tire_displacement_m: y[XT],
-        tire_velocity_m_s: y[VT],
-    }
-}
-
 impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
     /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: AnyFlow) -> Self {
@@ -302,7 +292,7 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
         let mut gl = [0.0; MAX_SWITCHING_FUNCTIONS];
         let n_law = self
             .control
-            .switching_functions(&control_input(t, y), &mut gl);
+            .switching_functions(&ControlInput::of_state(t, y), &mut gl);
         g[..n_law].copy_from_slice(&gl[..n_law]);
         side[..n_law].fill(None);
         let band = self.dead_band;
@@ -383,7 +373,9 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
 
     /// Chooses the mode at the start of a run.
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
-        let d = self.control.orifice_diameter_m(&control_input(t, y));
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
         self.mode = if d > 0.0 {
             Mode {
                 diameter_m: d,
@@ -409,7 +401,9 @@ impl<C: ControlLaw, T: Terrain> HybridQuarterCar<C, T> {
         counts: &mut EventCounts,
     ) -> Result<(), SimError> {
         let prev = self.mode;
-        let d = self.control.orifice_diameter_m(&control_input(t, y));
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
         let flow = if index < n_law {
             counts.control += 1;
             if d <= 0.0 {

@@ -81,13 +81,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> QuarterCarSystem<C, T, F> {
         y: &State,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let d = self.control.orifice_diameter_m(&ControlInput {
-            t_s: t,
-            sprung_displacement_m: y[XS],
-            sprung_velocity_m_s: y[1],
-            tire_displacement_m: y[XT],
-            tire_velocity_m_s: y[3],
-        });
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
         let force = match self.lagged_pressure_pa {
             Some(p) => ForcePressure::Given(p),
             None => ForcePressure::Current,

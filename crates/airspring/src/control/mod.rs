@@ -23,6 +23,20 @@ pub struct ControlInput {
 /// The most switching functions a law may declare.
 pub const MAX_SWITCHING_FUNCTIONS: usize = 4;
 
+impl ControlInput {
+    /// The input of a quarter-car state `[x_s, v_s, x_t, v_t, m]` at time `t_s`.
+    #[inline]
+    pub fn of_state(t_s: f64, y: &[f64; 5]) -> Self {
+        Self {
+            t_s,
+            sprung_displacement_m: y[0],
+            sprung_velocity_m_s: y[1],
+            tire_displacement_m: y[2],
+            tire_velocity_m_s: y[3],
+        }
+    }
+}
+
 /// An orifice control law. One required method.
 ///
 /// A law that also declares its switching functions gets exact switching from the

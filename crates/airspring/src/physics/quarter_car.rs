@@ -196,12 +196,19 @@ impl QuarterCar {
         ]
     }
 
-    /// Absolute pressures `(p_s, p_a)` and densities `(ρ_s, ρ_a)` of a state.
+    /// Spring height and the densities `(ρ_s, ρ_a)` of a state.
     #[inline]
-    pub fn pressures(&self, y: &State) -> (f64, f64, f64, f64, f64) {
+    fn height_and_densities(&self, y: &State) -> (f64, f64, f64) {
         let h = self.spring.height_m(y[XS], y[XT]);
         let rho_s = y[AIR] / self.spring.volume_m3(h);
         let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
+        (h, rho_s, rho_a)
+    }
+
+    /// Absolute pressures `(p_s, p_a)` and densities `(ρ_s, ρ_a)` of a state.
+    #[inline]
+    pub fn pressures(&self, y: &State) -> (f64, f64, f64, f64, f64) {
+        let (h, rho_s, rho_a) = self.height_and_densities(y);
         (
             self.spring.pressure_pa(rho_s),
             self.spring.pressure_pa(rho_a),
@@ -257,9 +264,7 @@ impl QuarterCar {
         if air_acc.is_nan() || air_acc <= 0.0 {
             return Err(non_positive_or_nan("accumulator air mass (kg)", air_acc));
         }
-        let h = self.spring.height_m(y[XS], y[XT]);
-        let rho_s = y[AIR] / self.spring.volume_m3(h);
-        let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
+        let (h, rho_s, rho_a) = self.height_and_densities(y);
         let ps = self.spring.pressure_pa(rho_s);
         let pa = memo.pressure_pa(rho_a, |r| self.spring.pressure_pa(r));
         let p_force = match force_pressure {

@@ -8,6 +8,11 @@ fn main() {
         std::fs::read_to_string("../shared/data/golden/thesis-closed-omega4.input.dat").unwrap();
     let p = thesis_input::parse(&text).unwrap().to_parameters();
     let base = THESIS_COEFFICIENTS;
+    // MODEL.md quotes the corrector's third weight as 0.20833333; the listing has .20833330d0.
+    let model_md = PcCoefficients {
+        corrector_f: [0.375, 0.79166667, -0.20833333, 0.041666667],
+        ..base
+    };
     let listing_corr = PcCoefficients {
         corrector_f: [0.375, 0.79166667, -0.2083333, 0.041666667],
         ..base
@@ -27,7 +32,8 @@ fn main() {
         ..base
     };
     for (name, c) in [
-        ("model.md", base),
+        ("thesis mode (listing)", base),
+        ("model.md corrector", model_md),
         ("listing corrector", listing_corr),
         ("listing gill", listing_gill),
         ("both", both),

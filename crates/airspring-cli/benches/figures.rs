@@ -9,13 +9,16 @@ use std::process::Command;
 use std::time::Duration;
 
 use airspring::analysis::sweep::{
-    sweep, Configuration, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
-use airspring::integrators::IntegratorKind;
+use airspring::params::Configuration;
+use airspring::params::IntegratorKind;
 use airspring::Parameters;
 use criterion::{criterion_group, criterion_main, Criterion};
 
-const CONFIGURATIONS: [Configuration; 6] = Configuration::NAMED;
+fn configurations() -> Vec<SweepCurve> {
+    Configuration::ALL.iter().map(|&c| c.into()).collect()
+}
 
 fn figures_command(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();
@@ -74,7 +77,7 @@ fn figures_command(c: &mut Criterion) {
                     &SweepSpec {
                         base: &base,
                         open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-                        configurations: &CONFIGURATIONS,
+                        configurations: &configurations(),
                         omegas_rad_s: &omegas,
                     },
                     &|| {},

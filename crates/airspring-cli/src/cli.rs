@@ -2,7 +2,12 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::ffi::OsStr;
+use std::marker::PhantomData;
+
+use airspring::params::{Configuration, IntegratorKind, LawKind, Named};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::{Args, Parser, Subcommand};
 
 /// Quarter-vehicle active air-spring suspension simulator.
 ///
@@ -83,39 +88,21 @@ pub enum Command {
     Converge(ConvergeArgs),
 }
 
-/// The configurations a sweep can compare, by their command-line names.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ConfigArg {
-    /// The non-accumulated spring: passive, orifice closed.
-    Closed,
-    /// The accumulated spring: passive, orifice open.
-    Accumulated,
-    /// Law 1: closed above equilibrium, open below.
-    Law1,
-    /// Law 2: closed moving away from equilibrium, open coming back.
-    Law2,
-    /// Law 2 below its cut-off (9.5 rad/s by default), passive-open above.
-    Law2Cutoff,
-    /// One-mass mechanical spring and dashpot with the closed spring's linearised
-    /// natural frequency and damping (analytic, thesis Fig. 23).
-    Mechanical,
-}
-
 /// `airspring sweep`.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
     /// Orifice control law of the single curve (not with --config).
-    #[arg(long, value_enum, conflicts_with = "configs")]
-    pub law: Option<Law>,
+    #[arg(long, value_parser = named::<LawKind>(), conflicts_with = "configs")]
+    pub law: Option<LawKind>,
     /// Open orifice diameter in inches (0 = closed); with --config the default is
     /// the scenario's open diameter if > 0, else 0.5 in.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
     /// Integrator (default: the config's; thesis input files use the thesis integrator).
-    #[arg(long, value_enum)]
-    pub integrator: Option<IntegratorArg>,
+    #[arg(long, value_parser = named::<IntegratorKind>())]
+    pub integrator: Option<IntegratorKind>,
     /// Lowest driving frequency (rad/s).
     #[arg(long, value_name = "W", allow_negative_numbers = true)]
     pub from: f64,
@@ -129,8 +116,8 @@ pub struct SweepArgs {
     #[arg(long)]
     pub log: bool,
     /// A configuration to sweep; repeat to compare several side by side.
-    #[arg(long = "config", value_name = "NAME", value_enum)]
-    pub configs: Vec<ConfigArg>,
+    #[arg(long = "config", value_name = "NAME", value_parser = named::<Configuration>())]
+    pub configs: Vec<Configuration>,
     /// Write the CSV here (default: stdout).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
@@ -151,8 +138,8 @@ pub struct FiguresArgs {
     /// Integrator: `adaptive` (default: Dormand–Prince with located switching and
     /// steady-state stop, converged to 0.5%), or `thesis` to get the thesis program's
     /// own numbers (its fixed step, pressure lag and measurement), or `rk4`.
-    #[arg(long, value_enum, default_value = "adaptive")]
-    pub integrator: IntegratorArg,
+    #[arg(long, value_parser = named::<IntegratorKind>(), default_value = "adaptive")]
+    pub integrator: IntegratorKind,
 }
 
 /// `airspring measure`.
@@ -197,14 +184,14 @@ pub struct ImpulseArgs {
     #[arg(long, value_name = "X_M", allow_negative_numbers = true)]
     pub displacement: Option<f64>,
     /// Orifice control law.
-    #[arg(long, value_enum)]
-    pub law: Option<Law>,
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Option<LawKind>,
     /// Big-orifice (open) diameter in inches (0 = closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
     /// Integrator (default: the config's).
-    #[arg(long, value_enum)]
-    pub integrator: Option<IntegratorArg>,
+    #[arg(long, value_parser = named::<IntegratorKind>())]
+    pub integrator: Option<IntegratorKind>,
     /// Analyse a bench recording's sprung-mass signal instead of simulating.
     #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement"])]
     pub recording: Option<PathBuf>,
@@ -263,8 +250,8 @@ pub struct ConvergeArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
     /// Laws to study (repeatable); all four if absent.
-    #[arg(long, value_enum)]
-    pub law: Vec<Law>,
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Vec<LawKind>,
     /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
@@ -279,8 +266,8 @@ pub struct ScenarioArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
     /// Orifice control law.
-    #[arg(long, value_enum)]
-    pub law: Option<Law>,
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Option<LawKind>,
     /// Big-orifice (open) diameter in inches, as the thesis gives it (0 = closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
@@ -288,8 +275,8 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
     /// Integrator (default: the config's; thesis input files use the thesis integrator).
-    #[arg(long, value_enum)]
-    pub integrator: Option<IntegratorArg>,
+    #[arg(long, value_parser = named::<IntegratorKind>())]
+    pub integrator: Option<IntegratorKind>,
 }
 
 /// `airspring simulate`.
@@ -318,26 +305,37 @@ pub struct InitArgs {
     pub force: bool,
 }
 
-/// The control laws by their command-line names.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Law {
-    /// Orifice fixed at its open diameter (0 = the non-accumulated spring).
-    Passive,
-    /// Law 1: closed above equilibrium (x_s > 0), open below.
-    Position,
-    /// Law 2: closed moving away from equilibrium (x_s v_s > 0), open coming back.
-    Approach,
-    /// Law 2 below the cut-off frequency (9.5 rad/s by default), passive-open above.
-    ApproachCutoff,
+/// A clap parser for one of the library's name lists ([`airspring::params::names`]):
+/// the possible values and their help come from the list, so a variant added to
+/// the library is on the command line without a change here.
+#[derive(Clone)]
+pub struct NamedParser<T>(PhantomData<T>);
+
+/// The parser of `T`'s names.
+pub fn named<T: Named>() -> NamedParser<T> {
+    NamedParser(PhantomData)
 }
 
-/// The integrators by their command-line names.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum IntegratorArg {
-    /// The thesis program's: Runge–Kutta–Gill start, then its predictor–corrector.
-    Thesis,
-    /// Classic fourth-order Runge–Kutta at the fixed step.
-    Rk4,
-    /// Dormand–Prince 5(4) with located switching events and exact sliding; stops at steady state.
-    Adaptive,
+fn possible<T: Named>() -> impl Iterator<Item = PossibleValue> {
+    T::ALL
+        .iter()
+        .map(|v| PossibleValue::new(v.name()).help(v.description()))
+}
+
+impl<T: Named + Send + Sync> TypedValueParser for NamedParser<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &OsStr,
+    ) -> Result<T, clap::Error> {
+        let name = PossibleValuesParser::new(possible::<T>()).parse_ref(cmd, arg, value)?;
+        T::from_name(&name).ok_or_else(|| clap::Error::new(clap::error::ErrorKind::InvalidValue))
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new(possible::<T>()))
+    }
 }

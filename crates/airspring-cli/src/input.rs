@@ -5,13 +5,11 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use airspring::control::LawKind;
-use airspring::integrators::IntegratorKind;
 use airspring::io::{config, thesis_input};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
-use crate::cli::{IntegratorArg, Law, ScenarioArgs};
+use crate::cli::ScenarioArgs;
 
 /// Marks an error as the user's input (exit code 2).
 #[derive(Debug)]
@@ -91,7 +89,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
     };
     let mut changes = Vec::new();
     if let Some(law) = args.law {
-        params.control.law = law_kind(law);
+        params.control.law = law;
         changes.push(format!("--law {}", params.control.law.name()));
     }
     if let Some(d) = args.orifice_in {
@@ -113,7 +111,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         changes.push(format!("--omega {w}"));
     }
     if let Some(i) = args.integrator {
-        params.solver.integrator = integrator_kind(i);
+        params.solver.integrator = i;
         // The pressure lag belongs to the thesis integrator (MODEL.md: "every other mode
         // uses the current pressure"); choosing an integrator chooses it too.
         params.solver.pressure_lag = None;
@@ -136,23 +134,4 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         );
     }
     Ok(Scenario { params, source })
-}
-
-/// The library's integrator for a command-line name.
-pub fn integrator_kind(i: IntegratorArg) -> IntegratorKind {
-    match i {
-        IntegratorArg::Thesis => IntegratorKind::Thesis,
-        IntegratorArg::Rk4 => IntegratorKind::Rk4,
-        IntegratorArg::Adaptive => IntegratorKind::Adaptive,
-    }
-}
-
-/// The library's law for a command-line name.
-pub fn law_kind(l: Law) -> LawKind {
-    match l {
-        Law::Passive => LawKind::Passive,
-        Law::Position => LawKind::Position,
-        Law::Approach => LawKind::Approach,
-        Law::ApproachCutoff => LawKind::ApproachCutoff,
-    }
 }

@@ -4,9 +4,9 @@
 //!
 //! `cargo bench -p airspring --bench integrators`
 
-use airspring::control::LawKind;
-use airspring::integrators::IntegratorKind;
-use airspring::simulation::{simulate, NoRecording};
+use airspring::params::IntegratorKind;
+use airspring::params::LawKind;
+use airspring::run::{simulate, NoRecording};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -65,7 +65,10 @@ fn benches(c: &mut Criterion) {
         let r = simulate(p, &mut NoRecording).unwrap();
         eprintln!(
             "{name}: {} rhs evaluations, {} steps, T = {:.6}, end {:.2} s",
-            r.rhs_evaluations, r.steps, r.measurement.transmissibility, r.end_time_s
+            r.rhs_evaluations,
+            r.steps,
+            r.measurement.unwrap_or_default().transmissibility,
+            r.end_time_s
         );
     }
     let mut g = c.benchmark_group("one run");

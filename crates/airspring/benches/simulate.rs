@@ -3,8 +3,8 @@
 //!
 //! `cargo bench -p airspring --bench simulate`
 
-use airspring::control::LawKind;
-use airspring::simulation::{simulate, NoRecording};
+use airspring::params::LawKind;
+use airspring::run::{simulate, NoRecording};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};

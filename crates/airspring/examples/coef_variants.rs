@@ -1,7 +1,7 @@
 //! Development aid: which literal variants reproduce the golden closed run.
 use airspring::integrators::{PcCoefficients, ThesisIntegrator, THESIS_COEFFICIENTS};
 use airspring::io::thesis_input;
-use airspring::simulation::{system_for, NoRecording, Simulation};
+use airspring::run::{stagewise_system, FixedStepRun, NoRecording};
 
 fn main() {
     let text =
@@ -39,14 +39,14 @@ fn main() {
         ("both", both),
         ("exact AM4", exact_am),
     ] {
-        let sim = Simulation::start(
+        let sim = FixedStepRun::start(
             &p,
-            system_for(&p),
+            stagewise_system(&p),
             ThesisIntegrator::with_coefficients(p.run.step_s, c),
         )
         .unwrap();
         let r = sim.run(&mut NoRecording).unwrap();
-        let t = r.measurement.transmissibility;
+        let t = r.measurement.unwrap_or_default().transmissibility;
         println!(
             "{name:20} T = {t:.15}  rel to gold {:+.2e}",
             t / 1.181785883513974 - 1.0

@@ -9,16 +9,17 @@
 //! T = 0.275 over 7–12 s but 0.518 over 30–40 s, the steady-state value.
 
 use airspring::analysis::sweep::{
-    sweep, Configuration, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
-use airspring::integrators::IntegratorKind;
+use airspring::params::{Configuration, IntegratorKind};
 use airspring::Parameters;
 
 fn curves(base: &Parameters, omegas: &[f64]) -> Vec<airspring::analysis::sweep::Curve> {
     // The simulated ones: all named configurations but the analytic mechanical reference.
-    let configurations: Vec<Configuration> = Configuration::NAMED
-        .into_iter()
-        .filter(|c| *c != Configuration::Mechanical)
+    let configurations: Vec<SweepCurve> = Configuration::ALL
+        .iter()
+        .filter(|c| **c != Configuration::Mechanical)
+        .map(|&c| c.into())
         .collect();
     sweep(
         &SweepSpec {
@@ -102,7 +103,7 @@ fn main() {
                     .collect();
                 println!(
                     "  {:<12} worst {:.2e} at {:.2} rad/s; {over} of {n} over 0.5% {}",
-                    g.configuration.name(),
+                    g.label,
                     worst.1,
                     worst.0,
                     if over_at.is_empty() {

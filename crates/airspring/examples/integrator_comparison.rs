@@ -6,9 +6,9 @@
 //! (MODEL.md "The dead band makes a sliding mode"), so fixed-step results move
 //! with the step by about a percent.
 
-use airspring::control::LawKind;
-use airspring::integrators::IntegratorKind;
-use airspring::simulation::{simulate, NoRecording};
+use airspring::params::IntegratorKind;
+use airspring::params::LawKind;
+use airspring::run::{simulate, NoRecording};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
@@ -16,6 +16,7 @@ fn t(p: &Parameters) -> f64 {
     simulate(p, &mut NoRecording)
         .expect("run")
         .measurement
+        .unwrap_or_default()
         .transmissibility
 }
 

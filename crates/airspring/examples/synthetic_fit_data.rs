@@ -10,8 +10,8 @@
 //! ```
 
 use airspring::analysis::fit::{transmissibility_curve, FitParameter};
-use airspring::control::LawKind;
 use airspring::io::fit_data::Configuration;
+use airspring::params::LawKind;
 use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
 use airspring::Parameters;
 

@@ -9,36 +9,39 @@
 //!
 //! ## A guide to the crate
 //!
-//! - [`params`]: the parameter set, SI, units in every field name; the default is
-//!   the thesis input.
-//! - [`physics`]: the air spring ([`physics::air_spring`]), the orifice flow
-//!   ([`physics::orifice`]) and the quarter car ([`physics::quarter_car`]) as pure
-//!   functions.
-//! - [`control`]: the orifice control laws behind [`control::ControlLaw`].
-//! - [`excitation`]: the terrain behind [`excitation::Terrain`].
-//! - [`integrators`]: the thesis's integrator and RK4 behind [`integrators::Integrator`].
-//! - [`hybrid`]: the quarter car as a hybrid system (orifice and dead-band modes,
-//!   sliding), run by the adaptive integrator with located events.
-//! - [`simulation`]: stepping ([`simulation::Simulation::step`]) and driving
-//!   ([`simulation::simulate`]).
-//! - [`analysis`]: the thesis's measurement of transmissibility; sweeps over the driving
-//!   frequency ([`analysis::sweep`]), the dominant response frequency
-//!   ([`analysis::spectrum`]), curve summaries and the mechanical reference; bench
-//!   recordings measured the same way ([`analysis::bench`]); impulse tests by
-//!   logarithmic decrement ([`analysis::impulse`]); fitting the model to bench data
-//!   ([`analysis::fit`]).
-//! - [`io`]: TOML config, thesis input and output files, CSV, bench recordings
-//!   ([`io::recording`]) and fit data ([`io::fit_data`]).
+//! The layers, from the bottom up; each imports only those below it.
+//!
+//! - [`units`], [`error`]: conversion factors for the edges; typed errors.
+//! - [`params`]: the parameter set, SI, units in every field name, the thesis
+//!   input as its default; its validation; [`params::names`], the one list of law,
+//!   integrator, flow and configuration names that configs and the CLI parse.
+//! - [`physics`]: the named [`physics::State`], the air spring, the flow laws
+//!   ([`physics::flow`]) and their dead band ([`physics::DeadBand`]), the quarter car —
+//!   pure functions that write into buffers.
+//! - [`control`], [`excitation`]: the orifice control laws behind
+//!   [`control::ControlLaw`]; the road behind [`excitation::Terrain`].
+//! - [`integrators`]: the thesis's predictor–corrector, RK4, Dormand–Prince with
+//!   dense output, event location — generic, knowing nothing of the car.
+//! - [`model`]: what the car is as a dynamical system — evaluated stage by stage
+//!   as the thesis program does ([`model::StagewiseCar`]), or as a switched system
+//!   of modes with sliding ([`model::HybridCar`]).
+//! - [`measure`]: observers of a run: the thesis's `compt`, the steady cycle,
+//!   zero crossings, spectra.
+//! - [`run`]: the fixed-step and adaptive drivers (`step()` says why it returned),
+//!   [`run::simulate_with`] for any law, terrain and flow law, and [`run::simulate`].
+//! - [`analysis`]: studies built on runs — sweeps, summaries, the mechanical
+//!   reference, bench recordings, impulse tests, fitting.
+//! - [`io`]: TOML config, thesis input and output files, CSV, recordings, fit data.
 //!
 //! ## Example
 //!
 //! The thesis vehicle on its closed spring, driven at 4 rad/s:
 //!
 //! ```
-//! use airspring::{params::Parameters, simulation::{simulate, NoRecording}};
+//! use airspring::{params::Parameters, run::{simulate, NoRecording}};
 //!
 //! let report = simulate(&Parameters::thesis(), &mut NoRecording)?;
-//! let t = report.measurement.transmissibility;
+//! let t = report.transmissibility().expect("a sine input is measured");
 //! assert!(t > 1.0 && t < 1.5, "below resonance the body moves a little more than the axle: {t}");
 //! # Ok::<(), airspring::Error>(())
 //! ```
@@ -48,12 +51,13 @@ pub mod analysis;
 pub mod control;
 pub mod error;
 pub mod excitation;
-pub mod hybrid;
 pub mod integrators;
 pub mod io;
+pub mod measure;
+pub mod model;
 pub mod params;
 pub mod physics;
-pub mod simulation;
+pub mod run;
 pub mod units;
 
 pub use error::{Error, Result};

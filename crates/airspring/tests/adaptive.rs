@@ -3,13 +3,16 @@
 //! switches, exact event times, no chattering on the dead band, air conservation
 //! through sliding, and the steady-state stop.
 
-use airspring::control::{ControlInput, ControlLaw, LawKind, MAX_SWITCHING_FUNCTIONS};
+use airspring::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use airspring::excitation::SineTerrain;
-use airspring::hybrid::{AdaptiveOutcome, AdaptiveRun, AdaptiveSettings, HybridQuarterCar};
 use airspring::integrators::events::locate_sign_change;
-use airspring::integrators::{Dopri5, IntegratorKind, OdeSystem, StepControl};
-use airspring::physics::{AnyFlow, QuarterCar};
-use airspring::simulation::{simulate, NoRecording, RunReport};
+use airspring::integrators::{Dopri5, OdeSystem, StepControl};
+use airspring::model::HybridCar;
+use airspring::params::{IntegratorKind, LawKind};
+use airspring::physics::{AnyFlow, DeadBand, QuarterCar};
+use airspring::run::{
+    simulate, AdaptiveRun, AdaptiveSettings, NoRecording, RunReport, StepOutcome,
+};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
@@ -38,8 +41,8 @@ fn adaptive_and_thesis_agree_on_smooth_passive_cases() {
             p.solver.integrator = IntegratorKind::Thesis
         });
         let (ta, tt) = (
-            a.measurement.transmissibility,
-            t.measurement.transmissibility,
+            a.measurement.unwrap_or_default().transmissibility,
+            t.measurement.unwrap_or_default().transmissibility,
         );
         assert!(
             rel(ta, tt) < 5e-3,
@@ -67,7 +70,7 @@ fn small_amplitude_closed_spring_is_the_linear_oscillator() {
         });
         let num = (k * k + (omega * c).powi(2)).sqrt();
         let den = ((k - m * omega * omega).powi(2) + (omega * c).powi(2)).sqrt();
-        let t = r.measurement.transmissibility;
+        let t = r.measurement.unwrap_or_default().transmissibility;
         assert!(
             rel(t, num / den) < 1e-2,
             "ω = {omega}: {t} vs linear {}",
@@ -89,6 +92,7 @@ fn switching_laws_are_step_independent() {
                     p.solver.steady_state_tolerance = 0.0;
                 })
                 .measurement
+                .unwrap_or_default()
                 .transmissibility
             };
             let (t5, t6) = (at(1e-5), at(1e-6));
@@ -98,6 +102,7 @@ fn switching_laws_are_step_independent() {
                     p.run.step_s = h;
                 })
                 .measurement
+                .unwrap_or_default()
                 .transmissibility
             };
             let (h1, h2) = (thesis(0.0002), thesis(0.0001));
@@ -149,17 +154,18 @@ fn an_event_is_located_at_its_known_time() {
         amplitude_m: p.terrain.amplitude_m,
         omega_rad_s: 6.0,
     };
-    let sys = HybridQuarterCar::new(
+    let sys = HybridCar::new(
         QuarterCar::new(&p),
         OpensAt(t_open),
         terrain,
         AnyFlow::new(&p),
+        DeadBand::new(p.orifice.dead_band),
     );
     let mut r = AdaptiveRun::start(&p, sys, AdaptiveSettings::of(&p)).unwrap();
     loop {
         match r.step(&mut NoRecording).unwrap() {
-            AdaptiveOutcome::Event => break,
-            AdaptiveOutcome::Stepped => assert!(r.time_s() < t_open),
+            StepOutcome::Event => break,
+            StepOutcome::Stepped => assert!(r.time_s() < t_open),
             o => panic!("no event before {o:?}"),
         }
     }
@@ -182,15 +188,17 @@ fn law_1_switches_exactly_at_equilibrium() {
     p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     p.terrain.omega_rad_s = 6.0;
     p.solver.integrator = IntegratorKind::Adaptive;
-    let sys = airspring::simulation::system_for(&p);
-    let sys = HybridQuarterCar::new(sys.car, sys.control, sys.terrain, sys.flow);
+    let sys = airspring::run::hybrid_system(&p);
     let mut r = AdaptiveRun::start(&p, sys, AdaptiveSettings::of(&p)).unwrap();
     let mut control = 0;
     loop {
         match r.step(&mut NoRecording).unwrap() {
-            AdaptiveOutcome::Event if r.events.control > control => {
+            StepOutcome::Event if r.events.control > control => {
                 control = r.events.control;
-                let (x, v) = (r.state()[0], r.state()[1]);
+                let (x, v) = (
+                    r.state().sprung_displacement_m(),
+                    r.state().sprung_velocity_m_s(),
+                );
                 assert!(
                     x.abs() <= v.abs() * 1e-12 + 1e-15,
                     "t = {}: x_s = {x}, v_s = {v}",
@@ -199,7 +207,7 @@ fn law_1_switches_exactly_at_equilibrium() {
                 let closed = r.system.mode.diameter_m == 0.0;
                 assert_eq!(closed, x > 0.0, "t = {}: x_s = {x}", r.time_s());
             }
-            AdaptiveOutcome::SteadyState | AdaptiveOutcome::ReachedEnd => break,
+            StepOutcome::SteadyState | StepOutcome::ReachedEnd => break,
             _ => {}
         }
     }
@@ -255,7 +263,7 @@ fn a_state_crossing_is_located_on_the_dense_output() {
 /// and the total air mass stays the same to round-off.
 #[test]
 fn open_orifice_runs_take_few_events_and_conserve_air() {
-    for law in LawKind::ALL {
+    for &law in LawKind::ALL {
         for omega in [3.0, 6.0, 10.0, 20.0] {
             let r = run(law, 0.5, omega, |p| p.solver.steady_state_tolerance = 0.0);
             let e = r.events.unwrap();
@@ -285,7 +293,7 @@ fn open_orifice_runs_take_few_events_and_conserve_air() {
 
 /// A narrow dead band makes the free flow just outside it stiff; leaving sliding
 /// there used to flicker across the edge (≈100 events per cycle at 17 rad/s) until
-/// the crossing margin (`HybridQuarterCar::margin`). Regression guard.
+/// the crossing margin (`HybridCar::margin`). Regression guard.
 #[test]
 fn a_narrow_band_does_not_flicker_after_sliding() {
     for omega in [11.0, 15.0, 17.0] {
@@ -311,7 +319,7 @@ fn flow_happens_only_on_or_outside_the_band() {
     p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     p.terrain.omega_rad_s = 6.0;
     p.solver.integrator = IntegratorKind::Adaptive;
-    let mut rows: Vec<airspring::simulation::Sample> = Vec::new();
+    let mut rows: Vec<airspring::run::Sample> = Vec::new();
     simulate(&p, &mut rows).unwrap();
     let band = p.orifice.dead_band;
     let mut on_edge = 0;
@@ -347,8 +355,8 @@ fn steady_state_stops_early_on_a_damped_case() {
         p.solver.steady_state_tolerance = 0.0
     });
     let (a, b) = (
-        r.measurement.transmissibility,
-        full.measurement.transmissibility,
+        r.measurement.unwrap_or_default().transmissibility,
+        full.measurement.unwrap_or_default().transmissibility,
     );
     assert!(rel(a, b) < 1e-3, "{a} vs {b}");
     assert!(3 * r.rhs_evaluations < 2 * full.rhs_evaluations);
@@ -372,7 +380,11 @@ fn steady_state_waits_for_a_subharmonic() {
         "stopped early at {}",
         capped.end_time_s
     );
-    let hz = capped.measurement.sprung_response_hz.unwrap();
+    let hz = capped
+        .measurement
+        .unwrap_or_default()
+        .sprung_response_hz
+        .unwrap();
     let half = omega / 2.0 / std::f64::consts::TAU;
     assert!(
         rel(hz, half) < 0.01,
@@ -383,8 +395,8 @@ fn steady_state_waits_for_a_subharmonic() {
         p.solver.steady_state_tolerance = 0.0;
     });
     let (a, b) = (
-        capped.measurement.transmissibility,
-        full.measurement.transmissibility,
+        capped.measurement.unwrap_or_default().transmissibility,
+        full.measurement.unwrap_or_default().transmissibility,
     );
     assert!(
         rel(a, b) < 5e-3,

@@ -11,8 +11,8 @@
 use std::time::Instant;
 
 use airspring::analysis::fit::{fit, transmissibility_curve, FitOptions, FitParameter, FitProblem};
-use airspring::control::LawKind;
 use airspring::io::fit_data::{Configuration, DataPoint, FitData, Observation};
+use airspring::params::LawKind;
 use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
 use airspring::Parameters;
 

@@ -6,10 +6,10 @@
 //! differently-ordered sums), and the printed transmissibilities and response
 //! frequencies to 1e-9 relative.
 
-use airspring::control::LawKind;
 use airspring::io::thesis_input;
 use airspring::io::thesis_output::{parse_row, ThesisOutput};
-use airspring::simulation::{simulate, Sample};
+use airspring::params::LawKind;
+use airspring::run::{simulate, Sample};
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/golden");
 
@@ -68,7 +68,7 @@ fn check(name: &str, law: LawKind) {
             );
         }
     }
-    let m = r.measurement;
+    let m = r.measurement.expect("a sine input is measured");
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
     assert!(
         rel(m.transmissibility, gold.trans_final) < 1e-9,

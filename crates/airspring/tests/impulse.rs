@@ -48,7 +48,7 @@ fn closed_spring_damping_ratio_is_the_linear_one() {
     // The closed spring on a rigid base with the RK4 integrator (no pressure lag) is
     // the linear one-mass oscillator m_s ẍ + c_s ẋ + k x = 0 at small amplitude.
     let mut p = on_rigid_base();
-    p.solver.integrator = airspring::integrators::IntegratorKind::Rk4;
+    p.solver.integrator = airspring::params::IntegratorKind::Rk4;
     let opts = ImpulseOptions {
         excitation: Excitation::Displacement(0.001),
         ..ImpulseOptions::default()

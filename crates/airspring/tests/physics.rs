@@ -4,10 +4,11 @@
 
 mod common;
 
-use airspring::control::LawKind;
-use airspring::integrators::{IntegratorKind, Rk4, ThesisIntegrator};
+use airspring::integrators::{Rk4, ThesisIntegrator};
+use airspring::params::IntegratorKind;
+use airspring::params::LawKind;
 use airspring::physics::LinearSpring;
-use airspring::simulation::{system_for, Simulation, StepOutcome};
+use airspring::run::{stagewise_system, FixedStepRun, StepOutcome};
 use airspring::Parameters;
 use common::*;
 
@@ -15,33 +16,39 @@ use common::*;
 /// orifice open so the laws really switch (|x| < 1e-9 m over 12 s, every step).
 #[test]
 fn zero_terrain_stays_at_rest_under_every_law() {
-    for law in LawKind::ALL {
+    for &law in LawKind::ALL {
         let mut p = thesis_with(law, 0.5, 6.0);
         p.terrain.amplitude_m = 0.0;
-        let thesis =
-            Simulation::start(&p, system_for(&p), ThesisIntegrator::new(p.run.step_s)).unwrap();
+        let thesis = FixedStepRun::start(
+            &p,
+            stagewise_system(&p),
+            ThesisIntegrator::new(p.run.step_s),
+        )
+        .unwrap();
         let worst = max_displacement(thesis);
         assert!(worst < 1e-9, "{law:?} thesis: moved {worst} m");
         let q = with_integrator(&p, IntegratorKind::Rk4);
-        let rk4 = Simulation::start(&q, system_for(&q), Rk4::new(q.run.step_s)).unwrap();
+        let rk4 = FixedStepRun::start(&q, stagewise_system(&q), Rk4::new(q.run.step_s)).unwrap();
         let worst = max_displacement(rk4);
         assert!(worst < 1e-9, "{law:?} rk4: moved {worst} m");
     }
 }
 
 /// Largest |x_s| or |x_t| over every step of a run.
-fn max_displacement<C, T, F, I>(mut sim: Simulation<C, T, F, I>) -> f64
+fn max_displacement<C, T, F, I>(mut sim: FixedStepRun<C, T, F, I>) -> f64
 where
     C: airspring::control::ControlLaw,
     T: airspring::excitation::Terrain,
     F: airspring::physics::FlowModel,
-    I: airspring::integrators::Integrator<5>,
+    I: airspring::integrators::Integrator<{ airspring::physics::STATE_CAPACITY }>,
 {
     let mut worst: f64 = 0.0;
     loop {
         let done = sim.step().unwrap() == StepOutcome::ReachedEnd;
         let y = sim.state();
-        worst = worst.max(y[0].abs()).max(y[2].abs());
+        worst = worst
+            .max(y.sprung_displacement_m().abs())
+            .max(y.tire_displacement_m().abs());
         if done {
             return worst;
         }
@@ -55,8 +62,8 @@ where
 fn air_mass_is_conserved_while_air_flows() {
     let p = thesis_with(LawKind::Approach, 0.5, 6.0);
     let mut rows = Vec::new();
-    let r = airspring::simulation::simulate(&p, &mut rows).unwrap();
-    let air: Vec<f64> = rows.iter().map(|s| s.state[4]).collect();
+    let r = airspring::run::simulate(&p, &mut rows).unwrap();
+    let air: Vec<f64> = rows.iter().map(|s| s.state.spring_air_kg()).collect();
     let (lo, hi) = air
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), &m| (a.min(m), b.max(m)));
@@ -81,7 +88,12 @@ fn free_oscillation_has_the_linearised_natural_frequency() {
     p.run.initial_sprung_displacement_m = 1e-3;
     p.solver.integrator = IntegratorKind::Rk4;
     let r = run(&p);
-    let measured_rad_s = r.measurement.sprung_response_hz.unwrap() * std::f64::consts::TAU;
+    let measured_rad_s = r
+        .measurement
+        .unwrap_or_default()
+        .sprung_response_hz
+        .unwrap()
+        * std::f64::consts::TAU;
     let predicted = LinearSpring::of(&p).closed_natural_frequency_rad_s;
     let err = rel(measured_rad_s, predicted);
     eprintln!(
@@ -108,7 +120,10 @@ fn small_amplitude_closed_spring_matches_linear_transmissibility() {
             p.terrain.amplitude_m = 1e-4;
             // At least three driving periods after the settle time.
             p.run.duration_s = p.run.settle_time_s + (3.0 * std::f64::consts::TAU / omega).max(5.0);
-            let t = run(&p).measurement.transmissibility_maxmin;
+            let t = run(&p)
+                .measurement
+                .unwrap_or_default()
+                .transmissibility_maxmin;
             let expected = closed_linear_transmissibility(&p, omega);
             let err = rel(t, expected);
             // The issue asks for 2%; the lag and the thesis measurement's sampling leave
@@ -135,6 +150,7 @@ fn peak_rad_s(orifice_in: f64) -> f64 {
         .map(|&w| {
             run(&thesis_with(LawKind::Passive, orifice_in, w))
                 .measurement
+                .unwrap_or_default()
                 .transmissibility_maxmin
         })
         .collect();
@@ -163,16 +179,17 @@ fn thesis_resonance_is_near_10_rad_s_and_opening_lowers_it() {
 fn closed_spring_converges_in_the_step_and_across_integrators() {
     for omega in [4.0, 8.0, 10.0, 12.0, 20.0] {
         let p = thesis_with(LawKind::Passive, 0.0, omega);
-        let base = run(&p).measurement.transmissibility;
+        let base = run(&p).measurement.unwrap_or_default().transmissibility;
         let mut half = p;
         half.run.step_s /= 2.0;
-        let halved = run(&half).measurement.transmissibility;
+        let halved = run(&half).measurement.unwrap_or_default().transmissibility;
         assert!(
             rel(halved, base).abs() < 0.005,
             "ω = {omega}: {base} vs {halved} at h/2"
         );
         let rk4 = run(&with_integrator(&p, IntegratorKind::Rk4))
             .measurement
+            .unwrap_or_default()
             .transmissibility;
         assert!(
             rel(rk4, base).abs() < 0.005,
@@ -188,8 +205,8 @@ fn closed_spring_converges_in_the_step_and_across_integrators() {
 fn air_flows_down_the_pressure_difference() {
     let mut p = thesis_with(LawKind::Approach, 0.5, 6.0);
     p.run.output_interval_s = p.run.step_s;
-    let mut rows: Vec<airspring::simulation::Sample> = Vec::new();
-    airspring::simulation::simulate(&p, &mut rows).unwrap();
+    let mut rows: Vec<airspring::run::Sample> = Vec::new();
+    airspring::run::simulate(&p, &mut rows).unwrap();
     let (mut inflow, mut outflow) = (0, 0);
     for pair in rows.windows(2) {
         let e = &pair[0].evaluation;

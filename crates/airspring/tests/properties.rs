@@ -1,9 +1,9 @@
 //! Invariants over random designs and inputs (proptest).
 
-use airspring::analysis::ThesisMeasurement;
-use airspring::control::LawKind;
 use airspring::integrators::ThesisIntegrator;
-use airspring::simulation::{simulate, system_for, NoRecording, Simulation, StepOutcome};
+use airspring::measure::ThesisMeasurement;
+use airspring::params::LawKind;
+use airspring::run::{simulate, stagewise_system, FixedStepRun, NoRecording, StepOutcome};
 use airspring::Parameters;
 use proptest::prelude::*;
 
@@ -31,11 +31,11 @@ proptest! {
     ) {
         let mut p = design(sprung_kg, accumulator_l, orifice_m, law);
         p.terrain.amplitude_m = 0.0;
-        let mut sim = Simulation::start(&p, system_for(&p), ThesisIntegrator::new(p.run.step_s)).unwrap();
+        let mut sim = FixedStepRun::start(&p, stagewise_system(&p), ThesisIntegrator::new(p.run.step_s)).unwrap();
         loop {
             let done = sim.step().unwrap() == StepOutcome::ReachedEnd;
             let y = sim.state();
-            prop_assert!(y[0].abs() < 1e-9 && y[2].abs() < 1e-9, "moved to {:?}", y);
+            prop_assert!(y.sprung_displacement_m().abs() < 1e-9 && y.tire_displacement_m().abs() < 1e-9, "moved to {:?}", y);
             if done { break; }
         }
     }

@@ -8,17 +8,19 @@ use std::f64::consts::TAU;
 use airspring::analysis::reference::MechanicalReference;
 use airspring::analysis::summary::summarize;
 use airspring::analysis::sweep::{
-    sweep, Configuration, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
+use airspring::params::Configuration;
 use airspring::Parameters;
 
 fn run(configs: &[Configuration], omegas: &[f64]) -> Vec<Curve> {
+    let configs: Vec<SweepCurve> = configs.iter().map(|&c| c.into()).collect();
     let base = Parameters::thesis();
     sweep(
         &SweepSpec {
             base: &base,
             open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-            configurations: configs,
+            configurations: &configs,
             omegas_rad_s: omegas,
         },
         &|| {},

@@ -5,14 +5,14 @@
 //! thesis's pressure lag off), so their differences from the reference are their
 //! integration error; thesis mode itself (lag on) is shown on its own line.
 
-use airspring::control::LawKind;
-use airspring::integrators::IntegratorKind;
-use airspring::simulation::{simulate, NoRecording, RunReport};
+use airspring::params::IntegratorKind;
+use airspring::params::LawKind;
+use airspring::run::{simulate, NoRecording, RunReport};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use crate::cli::{ConvergeArgs, ScenarioArgs};
-use crate::input::{self, law_kind};
+use crate::input;
 
 const ADAPTIVE_RTOL: [f64; 5] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
 const FIXED_STEPS_S: [f64; 4] = [0.0008, 0.0004, 0.0002, 0.0001];
@@ -33,7 +33,7 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
     let laws: Vec<LawKind> = if a.law.is_empty() {
         LawKind::ALL.to_vec()
     } else {
-        a.law.iter().map(|l| law_kind(*l)).collect()
+        a.law.clone()
     };
     println!(
         "{}: orifice {:.3} in, driving {} rad/s, {} s; reference: adaptive rtol {REFERENCE_RTOL:e}, atol {:e}, full run",
@@ -47,7 +47,7 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
         let mut p = base;
         p.control.law = law;
         let reference = adaptive(&p, REFERENCE_RTOL, false)?;
-        let t_ref = reference.measurement.transmissibility;
+        let t_ref = reference.measurement.unwrap_or_default().transmissibility;
         println!(
             "\nlaw {}: reference T = {t_ref:.8} ({} evaluations, {} events)",
             law.name(),
@@ -59,7 +59,7 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
             "integrator", "T", "rel. diff", "rhs evals", "events"
         );
         let row = |name: String, r: &RunReport| {
-            let t = r.measurement.transmissibility;
+            let t = r.measurement.unwrap_or_default().transmissibility;
             println!(
                 "  {name:<38} {t:>12.8} {:>10.2e} {:>9} {:>7}",
                 t / t_ref - 1.0,

@@ -6,13 +6,13 @@ use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use airspring::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
 use airspring::analysis::sweep::{
-    Configuration, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
-use airspring::integrators::IntegratorKind;
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
-use airspring::simulation::{simulate, Sample};
+use airspring::measure::spectrum::{dominant_frequency_hz, dominant_ratio};
+use airspring::params::{Configuration, IntegratorKind};
+use airspring::run::{simulate, Sample};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
@@ -62,9 +62,9 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         )));
     }
     let mut base = Parameters::thesis();
-    base.solver.integrator = crate::input::integrator_kind(a.integrator);
+    base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
-    let configurations = Configuration::NAMED;
+    let configurations: Vec<SweepCurve> = Configuration::ALL.iter().map(|&c| c.into()).collect();
     let omegas = grid.omegas_rad_s();
     let spec = SweepSpec {
         base: &base,
@@ -148,7 +148,12 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         let chosen: Vec<Curve> = fig
             .configurations
             .iter()
-            .filter_map(|c| curves.iter().find(|k| k.configuration == *c).cloned())
+            .filter_map(|c| {
+                curves
+                    .iter()
+                    .find(|k| k.configuration == SweepCurve::from(*c))
+                    .cloned()
+            })
             .collect();
         let csv = a.out.join(format!("{}.csv", fig.stem));
         write_atomic(&csv, |w| sweep_csv::write(&chosen, w))?;
@@ -213,7 +218,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     ];
     let mut history_lines = Vec::new();
     for (stem, heading, config, omega, about) in histories {
-        let mut p = config
+        let mut p = SweepCurve::from(config)
             .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
             .expect("a simulated configuration");
         p.terrain.omega_rad_s = omega;
@@ -233,12 +238,12 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         let series = [
             Series {
                 label: "x_s, sprung mass".into(),
-                points: mm(|s| s.state[0]),
+                points: mm(|s| s.state.sprung_displacement_m()),
                 color: None,
             },
             Series {
                 label: "x_t, tire mass".into(),
-                points: mm(|s| s.state[2]),
+                points: mm(|s| s.state.tire_displacement_m()),
                 color: None,
             },
             Series {
@@ -247,7 +252,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 color: None,
             },
         ];
-        let t = report.measurement.transmissibility;
+        let t = report.measurement.unwrap_or_default().transmissibility;
         let ratio = report_ratio(&settled, omega);
         let title = format!(
             "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}{}",
@@ -272,6 +277,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             "- `{stem}`: {about}; T = {t:.4}, sprung-mass response {} (zero crossings)",
             report
                 .measurement
+                .unwrap_or_default()
                 .sprung_response_hz
                 .map_or("—".to_string(), |f| format!("{f:.4} Hz"))
         ));
@@ -292,7 +298,11 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
 
 /// The thesis's findings, checked on these curves.
 fn findings(curves: &[Curve]) -> Vec<String> {
-    let get = |c: Configuration| curves.iter().find(|k| k.configuration == c);
+    let get = |c: Configuration| {
+        curves
+            .iter()
+            .find(|k| k.configuration == SweepCurve::from(c))
+    };
     let peak = |c: &Curve| c.summary().peak_transmissibility;
     let mut out = Vec::new();
     if let (Some(l2), Some(cl), Some(ac)) = (
@@ -338,7 +348,10 @@ fn findings(curves: &[Curve]) -> Vec<String> {
 /// The dominant-frequency ratio of the sprung mass over the settled samples.
 fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
     let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
-    let x: Vec<f64> = settled.iter().map(|s| s.state[0]).collect();
+    let x: Vec<f64> = settled
+        .iter()
+        .map(|s| s.state.sprung_displacement_m())
+        .collect();
     dominant_frequency_hz(&t, &x).and_then(|f| dominant_ratio(f, omega_rad_s))
 }
 
@@ -347,7 +360,7 @@ fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
 fn law1_second_peak(curves: &[Curve]) -> (f64, Option<f64>) {
     curves
         .iter()
-        .find(|c| c.configuration == Configuration::Law1)
+        .find(|c| c.configuration == SweepCurve::from(Configuration::Law1))
         .and_then(|c| {
             c.points
                 .iter()

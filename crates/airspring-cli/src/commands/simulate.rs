@@ -1,8 +1,8 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
-use airspring::integrators::IntegratorKind;
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
-use airspring::simulation::{simulate, RunReport, Sample};
+use airspring::params::IntegratorKind;
+use airspring::run::{simulate, RunReport, Sample};
 use airspring::units::M_PER_IN;
 use serde_json::json;
 
@@ -50,7 +50,8 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
-    let m = &r.measurement;
+    // The embedded and configured inputs are sines, always measured.
+    let m = &r.measurement.unwrap_or_default();
     json!({
         "transmissibility": m.transmissibility,
         "transmissibility_maxmin": m.transmissibility_maxmin,
@@ -91,7 +92,8 @@ fn cycles(s: &Scenario, r: &RunReport) -> u64 {
 
 fn print_table(s: &Scenario, r: &RunReport) {
     let p = &s.params;
-    let m = &r.measurement;
+    // The embedded and configured inputs are sines, always measured.
+    let m = &r.measurement.unwrap_or_default();
     let hz = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{f:.4} Hz"));
     let stepping = match p.solver.integrator {
         IntegratorKind::Adaptive => format!("rtol {:e}, atol {:e}", p.solver.rtol, p.solver.atol),

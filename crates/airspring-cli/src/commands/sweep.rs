@@ -5,14 +5,15 @@ use std::io::{IsTerminal, Write};
 
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
-    sweep, Configuration, Curve, FrequencyGrid, GridField, Spacing, SweepError, SweepSpec,
+    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
     DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::sweep_csv;
+use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::cli::{ConfigArg, ScenarioArgs, SweepArgs};
+use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
 use crate::output::write_atomic;
 use crate::plot::{self, FrequencyPlot, Series};
@@ -34,10 +35,10 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         super::check_output_path("--plot", p)?;
         plot::format_of("--plot", p)?;
     }
-    let configurations: Vec<Configuration> = if a.configs.is_empty() {
-        vec![Configuration::Scenario]
+    let configurations: Vec<SweepCurve> = if a.configs.is_empty() {
+        vec![SweepCurve::Scenario]
     } else {
-        a.configs.iter().map(|&c| configuration(c)).collect()
+        a.configs.iter().map(|&c| c.into()).collect()
     };
     let open_diameter_m = match a.orifice_in {
         Some(d) => d * M_PER_IN,
@@ -95,18 +96,6 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         eprintln!("wrote {} (plot)", p.display());
     }
     Ok(())
-}
-
-/// The library's configuration for a command-line name.
-pub fn configuration(c: ConfigArg) -> Configuration {
-    match c {
-        ConfigArg::Closed => Configuration::Closed,
-        ConfigArg::Accumulated => Configuration::Accumulated,
-        ConfigArg::Law1 => Configuration::Law1,
-        ConfigArg::Law2 => Configuration::Law2,
-        ConfigArg::Law2Cutoff => Configuration::Law2Cutoff,
-        ConfigArg::Mechanical => Configuration::Mechanical,
-    }
 }
 
 /// A grid error as the user typed it: the flag and the value.
@@ -174,11 +163,14 @@ pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
 
 /// The palette index of a configuration: its place among the named ones, so that it
 /// has one colour in every plot.
-pub fn configuration_color(c: Configuration) -> usize {
-    Configuration::NAMED
-        .iter()
-        .position(|n| *n == c)
-        .unwrap_or(Configuration::NAMED.len())
+pub fn configuration_color(c: SweepCurve) -> usize {
+    match c {
+        SweepCurve::Named(c) => Configuration::ALL
+            .iter()
+            .position(|n| *n == c)
+            .unwrap_or(Configuration::ALL.len()),
+        SweepCurve::Scenario => Configuration::ALL.len(),
+    }
 }
 
 fn num(v: Option<f64>, digits: usize) -> String {

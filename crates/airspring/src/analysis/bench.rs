@@ -12,8 +12,8 @@
 //! (`t > settle time`; the whole record if fewer than two samples lie there):
 //! an offset exactly, a slow drift to first order.
 
-use crate::analysis::measurement::{Measurement, ThesisMeasurement};
 use crate::io::recording::Recording;
+use crate::measure::{Measurement, ThesisMeasurement};
 
 /// How to measure a recording.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,7 +7,7 @@
 //! - Each value gives a relative residual `(simulated − measured) / measured`;
 //!   the misfit is their sum of squares, over all configurations at once. The
 //!   simulated transmissibility is the settled max/min amplitude ratio of the
-//!   thesis measurement ([`crate::analysis::Measurement::transmissibility_maxmin`]),
+//!   thesis measurement ([`crate::measure::Measurement::transmissibility_maxmin`]),
 //!   the quantity a bench recording gives.
 //! - The misfit is minimised over the chosen [`FitParameter`]s with argmin's
 //!   Nelder–Mead, each parameter kept within its bounds by the transformation
@@ -50,7 +50,7 @@ use crate::analysis::impulse::{simulate_impulse, Excitation, ImpulseOptions};
 use crate::error::FitError;
 use crate::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use crate::params::Parameters;
-use crate::simulation::{simulate, NoRecording};
+use crate::run::{simulate, NoRecording};
 use crate::units::{M3_PER_FT3, NS_M_PER_LBFS_FT};
 
 /// A parameter the fit can adjust.
@@ -478,7 +478,10 @@ fn point_residuals(
                 point.row,
                 "transmissibility",
                 value,
-                report.measurement.transmissibility_maxmin,
+                report
+                    .measurement
+                    .unwrap_or_default()
+                    .transmissibility_maxmin,
             )])
         }
         Observation::Impulse {
@@ -884,7 +887,8 @@ pub fn transmissibility_curve(
             p.control.law = config.law;
             p.orifice.open_diameter_m = config.orifice_diameter_m;
             p.terrain.omega_rad_s = w;
-            simulate(&p, &mut NoRecording).map(|r| r.measurement.transmissibility_maxmin)
+            simulate(&p, &mut NoRecording)
+                .map(|r| r.measurement.unwrap_or_default().transmissibility_maxmin)
         })
         .collect()
 }

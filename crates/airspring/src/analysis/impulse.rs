@@ -41,7 +41,7 @@ use serde::Serialize;
 use crate::error::ImpulseError;
 use crate::params::Parameters;
 use crate::physics::LinearSpring;
-use crate::simulation::{simulate, Sample};
+use crate::run::{simulate, Sample};
 
 /// The damped oscillation found in a free response.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -200,13 +200,16 @@ pub fn simulate_impulse(
     samples.push(Sample {
         t_s: p.run.start_time_s,
         state: crate::physics::QuarterCar::new(&p).initial_state(&p),
-        derivative: [0.0; 5],
+        derivative: crate::physics::State::default(),
         evaluation: Default::default(),
         transmissibility_so_far: 0.0,
     });
     simulate(&p, &mut samples)?;
     let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
-    let xs: Vec<f64> = samples.iter().map(|s| s.state[0]).collect();
+    let xs: Vec<f64> = samples
+        .iter()
+        .map(|s| s.state.sprung_displacement_m())
+        .collect();
     let response = analyse_free_response(&t, &xs, opts.cycles)?;
     Ok(ImpulseReport {
         response,

@@ -20,12 +20,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::analysis::reference::MechanicalReference;
-use crate::analysis::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
 use crate::analysis::summary::{summarize, CurveSummary};
-use crate::control::LawKind;
 use crate::error::InvalidParameters;
-use crate::params::Parameters;
-use crate::simulation::{simulate, Recorder, Sample};
+use crate::measure::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
+use crate::params::{Configuration, Parameters};
+use crate::run::{simulate, Recorder, Sample};
 use crate::units::M_PER_IN;
 
 /// The open diameter the orifice-opening configurations use unless told
@@ -156,73 +155,45 @@ impl FrequencyGrid {
     }
 }
 
-/// One curve of a sweep: which vehicle set-up runs.
+/// One curve of a sweep: the scenario as given, or a named configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Configuration {
+#[serde(untagged)]
+pub enum SweepCurve {
     /// The base parameters as given (their own law and orifice).
     Scenario,
-    /// The non-accumulated spring: passive, orifice closed.
-    Closed,
-    /// The accumulated spring: passive, orifice open at the open diameter.
-    Accumulated,
-    /// Law 1 (position): closed above equilibrium, open below.
-    Law1,
-    /// Law 2 (approach): closed moving away from equilibrium, open coming back.
-    Law2,
-    /// Law 2 with the conclusions' cut-off (passive-open above it).
-    Law2Cutoff,
-    /// The appendix's one-mass mechanical spring and dashpot (analytic, Fig. 23).
-    Mechanical,
+    /// A named configuration ([`Configuration`]: closed, law2, …).
+    Named(Configuration),
 }
 
-impl Configuration {
-    /// The configurations that have a name (all but [`Configuration::Scenario`]).
-    pub const NAMED: [Configuration; 6] = [
-        Configuration::Closed,
-        Configuration::Accumulated,
-        Configuration::Law1,
-        Configuration::Law2,
-        Configuration::Law2Cutoff,
-        Configuration::Mechanical,
-    ];
-
-    /// The name on the command line and in the CSV's `configuration` column
-    /// ([`Configuration::Scenario`] has none of its own: see [`Self::label`]).
-    pub fn name(self) -> &'static str {
-        match self {
-            Configuration::Scenario => "scenario",
-            Configuration::Closed => "closed",
-            Configuration::Accumulated => "accumulated",
-            Configuration::Law1 => "law1",
-            Configuration::Law2 => "law2",
-            Configuration::Law2Cutoff => "law2-cutoff",
-            Configuration::Mechanical => "mechanical",
-        }
+impl From<Configuration> for SweepCurve {
+    fn from(c: Configuration) -> Self {
+        SweepCurve::Named(c)
     }
+}
 
-    /// Parses a name of [`Self::NAMED`].
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::NAMED.into_iter().find(|c| c.name() == name)
-    }
-
-    /// The CSV label: the name, or for the scenario its law's name.
+impl SweepCurve {
+    /// The CSV label: the configuration's name, or for the scenario its law's name.
     pub fn label(self, base: &Parameters) -> String {
         match self {
-            Configuration::Scenario => base.control.law.name().to_string(),
-            c => c.name().to_string(),
+            SweepCurve::Scenario => base.control.law.name().to_string(),
+            SweepCurve::Named(c) => c.name().to_string(),
         }
     }
 
     /// A description for legends and reports.
     pub fn describe(self, base: &Parameters, open_diameter_m: f64) -> String {
         let d_in = open_diameter_m / M_PER_IN;
-        match self {
-            Configuration::Scenario => format!(
-                "{} law, {:.3} in orifice",
-                base.control.law.name(),
-                base.orifice.open_diameter_m / M_PER_IN
-            ),
+        let c = match self {
+            SweepCurve::Scenario => {
+                return format!(
+                    "{} law, {:.3} in orifice",
+                    base.control.law.name(),
+                    base.orifice.open_diameter_m / M_PER_IN
+                )
+            }
+            SweepCurve::Named(c) => c,
+        };
+        match c {
             Configuration::Closed => "non-accumulated (orifice closed)".to_string(),
             Configuration::Accumulated => format!("accumulated ({d_in} in orifice open)"),
             Configuration::Law1 => format!("law 1: closed above equilibrium ({d_in} in)"),
@@ -242,21 +213,15 @@ impl Configuration {
         }
     }
 
-    /// The parameters this configuration runs (driving frequency still the base's);
+    /// The parameters this curve runs (driving frequency still the base's);
     /// `None` for the analytic mechanical reference.
     pub fn parameters(self, base: &Parameters, open_diameter_m: f64) -> Option<Parameters> {
         let mut p = *base;
-        let (law, d) = match self {
-            Configuration::Scenario => return Some(p),
-            Configuration::Closed => (LawKind::Passive, 0.0),
-            Configuration::Accumulated => (LawKind::Passive, open_diameter_m),
-            Configuration::Law1 => (LawKind::Position, open_diameter_m),
-            Configuration::Law2 => (LawKind::Approach, open_diameter_m),
-            Configuration::Law2Cutoff => (LawKind::ApproachCutoff, open_diameter_m),
-            Configuration::Mechanical => return None,
-        };
-        p.control.law = law;
-        p.orifice.open_diameter_m = d;
+        if let SweepCurve::Named(c) = self {
+            let (law, d) = c.law_and_diameter(open_diameter_m)?;
+            p.control.law = law;
+            p.orifice.open_diameter_m = d;
+        }
         Some(p)
     }
 }
@@ -287,11 +252,11 @@ pub struct SweepPoint {
 /// One configuration's points, in grid order.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Curve {
-    /// Which configuration.
-    pub configuration: Configuration,
-    /// Its CSV label ([`Configuration::label`]).
+    /// Which curve.
+    pub configuration: SweepCurve,
+    /// Its CSV label ([`SweepCurve::label`]).
     pub label: String,
-    /// Its description ([`Configuration::describe`]).
+    /// Its description ([`SweepCurve::describe`]).
     pub description: String,
     /// The points.
     pub points: Vec<SweepPoint>,
@@ -351,7 +316,7 @@ pub struct SweepSpec<'a> {
     /// The open diameter of the orifice-opening configurations (m).
     pub open_diameter_m: f64,
     /// The curves, in output order.
-    pub configurations: &'a [Configuration],
+    pub configurations: &'a [SweepCurve],
     /// The driving frequencies (rad/s), in output order.
     pub omegas_rad_s: &'a [f64],
 }
@@ -389,7 +354,8 @@ impl SettledSprung {
 impl Recorder for SettledSprung {
     fn record(&mut self, sample: &Sample) {
         self.times_s.push(sample.t_s);
-        self.sprung_displacement_m.push(sample.state[0]);
+        self.sprung_displacement_m
+            .push(sample.state.sprung_displacement_m());
     }
 }
 
@@ -435,7 +401,8 @@ pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPo
         ..SettledSprung::default()
     };
     let report = simulate(&p, &mut rec)?;
-    let m = report.measurement;
+    // A sine input always has its measurement.
+    let m = report.measurement.unwrap_or_default();
     let (times_s, sprung_m) = rec.settled();
     let dominant_hz = dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz);
     Ok(SweepPoint {
@@ -608,10 +575,23 @@ mod tests {
     }
 
     #[test]
-    fn names_round_trip() {
-        for c in Configuration::NAMED {
-            assert_eq!(Configuration::from_name(c.name()), Some(c));
+    fn a_named_curve_runs_its_law_and_the_scenario_its_own() {
+        let base = Parameters::thesis();
+        let d = DEFAULT_OPEN_DIAMETER_M;
+        let p = SweepCurve::from(Configuration::Law2)
+            .parameters(&base, d)
+            .unwrap();
+        assert_eq!(
+            (p.control.law, p.orifice.open_diameter_m),
+            (crate::params::LawKind::Approach, d)
+        );
+        assert_eq!(SweepCurve::Scenario.parameters(&base, d), Some(base));
+        assert_eq!(
+            SweepCurve::from(Configuration::Mechanical).parameters(&base, d),
+            None
+        );
+        for &c in Configuration::ALL {
+            assert_eq!(SweepCurve::from(c).label(&base), c.name());
         }
-        assert_eq!(Configuration::from_name("scenario"), None);
     }
 }

@@ -1,9 +1,26 @@
-//! Orifice control laws, behind the [`ControlLaw`] trait (MODEL.md "Terrain and control").
+//! Orifice control laws, behind the [`ControlLaw`] trait (MODEL.md "Terrain and control"),
+//! one file per law:
+//!
+//! - [`passive`]: the orifice fixed at one diameter;
+//! - [`position`]: law 1, closed above equilibrium;
+//! - [`approach`]: law 2, closed moving away from equilibrium.
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the
-//! derivative*, on that evaluation's (stage) state, as the thesis program does.
+//! derivative*, on that evaluation's (stage) state, as the thesis program does;
+//! a law that declares its switching functions is switched exactly at their
+//! located sign changes by the adaptive driver. [`AnyLaw`] is the registry: the
+//! law a parameter set names ([`crate::params::LawKind`]).
 
-use serde::{Deserialize, Serialize};
+mod approach;
+mod passive;
+mod position;
+
+pub use approach::Approach;
+pub use passive::Passive;
+pub use position::Position;
+
+use crate::params::{LawKind, Parameters};
+use crate::physics::State;
 
 /// What a control law may look at.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,15 +41,15 @@ pub struct ControlInput {
 pub const MAX_SWITCHING_FUNCTIONS: usize = 4;
 
 impl ControlInput {
-    /// The input of a quarter-car state `[x_s, v_s, x_t, v_t, m]` at time `t_s`.
+    /// What the law sees of a quarter-car state at time `t_s`.
     #[inline]
-    pub fn of_state(t_s: f64, y: &[f64; 5]) -> Self {
+    pub fn of_state(t_s: f64, y: &State) -> Self {
         Self {
             t_s,
-            sprung_displacement_m: y[0],
-            sprung_velocity_m_s: y[1],
-            tire_displacement_m: y[2],
-            tire_velocity_m_s: y[3],
+            sprung_displacement_m: y.sprung_displacement_m(),
+            sprung_velocity_m_s: y.sprung_velocity_m_s(),
+            tire_displacement_m: y.tire_displacement_m(),
+            tire_velocity_m_s: y.tire_velocity_m_s(),
         }
     }
 }
@@ -59,120 +76,9 @@ pub trait ControlLaw {
     }
 }
 
-/// The thesis's laws by name, as `--law` and the config's `control.law` give them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum LawKind {
-    /// Fixed at the open diameter (0 = the non-accumulated spring).
-    #[default]
-    Passive,
-    /// Law 1: closed when `x_s > 0`, open when `x_s ≤ 0`.
-    Position,
-    /// Law 2: closed when `x_s v_s > 0` (moving away: stiff), open otherwise (coming back: soft).
-    Approach,
-    /// Law 2 below a driving-frequency cut-off, passive (open) above it.
-    ApproachCutoff,
-}
-
-impl LawKind {
-    /// All laws, in the order the thesis introduces them.
-    pub const ALL: [LawKind; 4] = [
-        LawKind::Passive,
-        LawKind::Position,
-        LawKind::Approach,
-        LawKind::ApproachCutoff,
-    ];
-
-    /// The name used on the command line and in configs.
-    pub fn name(self) -> &'static str {
-        match self {
-            LawKind::Passive => "passive",
-            LawKind::Position => "position",
-            LawKind::Approach => "approach",
-            LawKind::ApproachCutoff => "approach-cutoff",
-        }
-    }
-
-    /// Parses a name as [`Self::name`] gives it.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|l| l.name() == name)
-    }
-}
-
-/// Passive: the orifice stays at one diameter.
+/// The law a parameter set names, chosen at run time; enum dispatch keeps the inner loop direct.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Passive {
-    /// The fixed diameter (m).
-    pub diameter_m: f64,
-}
-
-impl ControlLaw for Passive {
-    #[inline]
-    fn orifice_diameter_m(&self, _s: &ControlInput) -> f64 {
-        self.diameter_m
-    }
-}
-
-/// Law 1 (earlier research at the same lab): closed when `x_s > 0`, open when `x_s ≤ 0`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Position {
-    /// Diameter when open (m).
-    pub open_diameter_m: f64,
-}
-
-impl ControlLaw for Position {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        if s.sprung_displacement_m > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
-
-    /// `g = x_s`.
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.sprung_displacement_m;
-        1
-    }
-}
-
-/// Law 2 (the thesis's own): closed when `x_s · v_s > 0`, open otherwise.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Approach {
-    /// Diameter when open (m).
-    pub open_diameter_m: f64,
-}
-
-impl ControlLaw for Approach {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        if s.sprung_displacement_m * s.sprung_velocity_m_s > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
-
-    /// `g₁ = x_s`, `g₂ = v_s` (the law switches on the sign of their product).
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.sprung_displacement_m;
-        g[1] = s.sprung_velocity_m_s;
-        2
-    }
-}
-
-/// Any of the thesis laws, chosen at run time; enum dispatch keeps the inner loop direct.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ThesisLaw {
+pub enum AnyLaw {
     /// See [`Passive`].
     Passive(Passive),
     /// See [`Position`].
@@ -181,7 +87,18 @@ pub enum ThesisLaw {
     Approach(Approach),
 }
 
-impl ThesisLaw {
+impl AnyLaw {
+    /// The law a parameter set names, for a run driven at `driving_rad_s` (the
+    /// terrain's driving frequency, if it has one).
+    pub fn of(params: &Parameters, driving_rad_s: Option<f64>) -> Self {
+        Self::new(
+            params.control.law,
+            params.orifice.open_diameter_m,
+            params.control.cutoff_rad_s,
+            driving_rad_s,
+        )
+    }
+
     /// The law `kind` with orifice open at `open_diameter_m`, for a run driven at
     /// `driving_rad_s`. The cut-off law is resolved here, once: law 2 at or below
     /// `cutoff_rad_s`, passive-open above it (the conclusions: "terminate the control
@@ -193,28 +110,28 @@ impl ThesisLaw {
         driving_rad_s: Option<f64>,
     ) -> Self {
         match kind {
-            LawKind::Passive => ThesisLaw::Passive(Passive {
+            LawKind::Passive => AnyLaw::Passive(Passive {
                 diameter_m: open_diameter_m,
             }),
-            LawKind::Position => ThesisLaw::Position(Position { open_diameter_m }),
-            LawKind::Approach => ThesisLaw::Approach(Approach { open_diameter_m }),
+            LawKind::Position => AnyLaw::Position(Position { open_diameter_m }),
+            LawKind::Approach => AnyLaw::Approach(Approach { open_diameter_m }),
             LawKind::ApproachCutoff => match driving_rad_s {
-                Some(w) if w > cutoff_rad_s => ThesisLaw::Passive(Passive {
+                Some(w) if w > cutoff_rad_s => AnyLaw::Passive(Passive {
                     diameter_m: open_diameter_m,
                 }),
-                _ => ThesisLaw::Approach(Approach { open_diameter_m }),
+                _ => AnyLaw::Approach(Approach { open_diameter_m }),
             },
         }
     }
 }
 
-impl ControlLaw for ThesisLaw {
+impl ControlLaw for AnyLaw {
     #[inline]
     fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
         match self {
-            ThesisLaw::Passive(l) => l.orifice_diameter_m(s),
-            ThesisLaw::Position(l) => l.orifice_diameter_m(s),
-            ThesisLaw::Approach(l) => l.orifice_diameter_m(s),
+            AnyLaw::Passive(l) => l.orifice_diameter_m(s),
+            AnyLaw::Position(l) => l.orifice_diameter_m(s),
+            AnyLaw::Approach(l) => l.orifice_diameter_m(s),
         }
     }
 
@@ -225,15 +142,12 @@ impl ControlLaw for ThesisLaw {
         g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
     ) -> usize {
         match self {
-            ThesisLaw::Passive(l) => l.switching_functions(s, g),
-            ThesisLaw::Position(l) => l.switching_functions(s, g),
-            ThesisLaw::Approach(l) => l.switching_functions(s, g),
+            AnyLaw::Passive(l) => l.switching_functions(s, g),
+            AnyLaw::Position(l) => l.switching_functions(s, g),
+            AnyLaw::Approach(l) => l.switching_functions(s, g),
         }
     }
 }
-
-/// The cut-off of law 2 proposed in the thesis's conclusions: 1.5 Hz, "about 9.5 rad/s".
-pub const THESIS_CUTOFF_RAD_S: f64 = 9.5;
 
 #[cfg(test)]
 mod tests {
@@ -266,16 +180,9 @@ mod tests {
     #[test]
     fn cutoff_is_passive_open_above_the_cutoff() {
         let d = 0.0127;
-        let above = ThesisLaw::new(LawKind::ApproachCutoff, d, 9.5, Some(12.0));
+        let above = AnyLaw::new(LawKind::ApproachCutoff, d, 9.5, Some(12.0));
         assert_eq!(above.orifice_diameter_m(&at(0.01, 0.1)), d);
-        let below = ThesisLaw::new(LawKind::ApproachCutoff, d, 9.5, Some(6.0));
+        let below = AnyLaw::new(LawKind::ApproachCutoff, d, 9.5, Some(6.0));
         assert_eq!(below.orifice_diameter_m(&at(0.01, 0.1)), 0.0);
-    }
-
-    #[test]
-    fn names_round_trip() {
-        for l in LawKind::ALL {
-            assert_eq!(LawKind::from_name(l.name()), Some(l));
-        }
     }
 }

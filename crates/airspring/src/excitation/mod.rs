@@ -1,6 +1,19 @@
-//! Road inputs to the tire, behind the [`Terrain`] trait.
+//! Road inputs to the tire, behind the [`Terrain`] trait; one file per input:
+//!
+//! - [`sine`]: the bench's offset cam (the thesis's only input);
+//! - [`flat`]: level ground.
+//!
+//! [`AnyTerrain`] is the registry: the input a parameter set names.
+
+mod flat;
+mod sine;
+
+pub use flat::FlatTerrain;
+pub use sine::SineTerrain;
 
 use serde::{Deserialize, Serialize};
+
+use crate::params::Parameters;
 
 /// Terrain height and its rate at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -17,42 +30,56 @@ pub trait Terrain {
     fn road(&self, t_s: f64) -> RoadInput;
 
     /// The driving frequency of a periodic input, for laws that depend on it
-    /// (the cut-off) and for the measurement; `None` for non-periodic inputs.
+    /// (the cut-off) and for the transmissibility measurement; `None` for
+    /// non-periodic inputs.
     fn driving_frequency_rad_s(&self) -> Option<f64> {
+        None
+    }
+
+    /// The first time strictly after `t_s` at which the input is not smooth (a
+    /// kink of a measured profile, a bump's edge, a step), if any. The adaptive
+    /// driver ends a step there and restarts from it, so such a point is met
+    /// exactly, as the control law's switches are; the fixed-step drivers step
+    /// through it as the thesis program does.
+    fn next_breakpoint_s(&self, _t_s: f64) -> Option<f64> {
         None
     }
 }
 
-/// The bench's offset cam: `z = a sin(ωt)`, `ż = a ω cos(ωt)` (MODEL.md "Terrain").
+/// The terrain a parameter set names.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SineTerrain {
-    /// Amplitude a (m).
-    pub amplitude_m: f64,
-    /// Driving frequency ω (rad/s).
-    pub omega_rad_s: f64,
+pub enum AnyTerrain {
+    /// See [`SineTerrain`].
+    Sine(SineTerrain),
 }
 
-impl Terrain for SineTerrain {
+impl AnyTerrain {
+    /// The terrain of a parameter set.
+    pub fn of(params: &Parameters) -> Self {
+        AnyTerrain::Sine(SineTerrain {
+            amplitude_m: params.terrain.amplitude_m,
+            omega_rad_s: params.terrain.omega_rad_s,
+        })
+    }
+}
+
+impl Terrain for AnyTerrain {
     #[inline]
     fn road(&self, t_s: f64) -> RoadInput {
-        let (s, c) = (self.omega_rad_s * t_s).sin_cos();
-        RoadInput {
-            z_m: self.amplitude_m * s,
-            zdot_m_s: self.amplitude_m * self.omega_rad_s * c,
+        match self {
+            AnyTerrain::Sine(s) => s.road(t_s),
         }
     }
 
     fn driving_frequency_rad_s(&self) -> Option<f64> {
-        Some(self.omega_rad_s)
+        match self {
+            AnyTerrain::Sine(s) => s.driving_frequency_rad_s(),
+        }
     }
-}
 
-/// Level ground: no input at all.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct FlatTerrain;
-
-impl Terrain for FlatTerrain {
-    fn road(&self, _t_s: f64) -> RoadInput {
-        RoadInput::default()
+    fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
+        match self {
+            AnyTerrain::Sine(s) => s.next_breakpoint_s(t_s),
+        }
     }
 }

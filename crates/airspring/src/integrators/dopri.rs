@@ -185,6 +185,8 @@ pub struct Dopri5<const N: usize> {
     t0: f64,
     h_last: f64,
     cont: [[f64; N]; 5],
+    /// Slots the system uses ([`OdeSystem::dimension`]), set at each step.
+    dim: usize,
 }
 
 impl<const N: usize> Dopri5<N> {
@@ -201,6 +203,7 @@ impl<const N: usize> Dopri5<N> {
             t0: 0.0,
             h_last: 0.0,
             cont: [[0.0; N]; 5],
+            dim: N,
         }
     }
 
@@ -237,6 +240,8 @@ impl<const N: usize> Dopri5<N> {
         y_new: &mut [f64; N],
     ) -> Result<f64, SimError> {
         let tab = self.tableau;
+        let n = sys.dimension().min(N);
+        self.dim = n;
         if !self.fsal_valid {
             sys.rhs(t, y, &mut self.k[0])?;
             self.stats.rhs_evaluations += 1;
@@ -254,7 +259,7 @@ impl<const N: usize> Dopri5<N> {
             let mut tmp = [0.0; N];
             let mut failed = None;
             for s in 1..7 {
-                for i in 0..N {
+                for i in 0..n {
                     let mut acc = 0.0;
                     for j in 0..s {
                         acc += tab.a[s][j] * self.k[j][i];
@@ -281,7 +286,9 @@ impl<const N: usize> Dopri5<N> {
             // FSAL: stage 7 is evaluated at y₁ = tmp of the last stage (a[6] = b).
             *y_new = tmp;
             let mut sum = 0.0;
-            for i in 0..N {
+            // Summed over the used slots only, in order: the same bits as a system of
+            // exactly that size.
+            for i in 0..n {
                 let mut e = 0.0;
                 for j in 0..7 {
                     e += tab.e[j] * self.k[j][i];
@@ -290,7 +297,7 @@ impl<const N: usize> Dopri5<N> {
                 let r = h * e / sk;
                 sum += r * r;
             }
-            let err = (sum / N as f64).sqrt();
+            let err = (sum / n as f64).sqrt();
             let expo = 1.0 / tab.order as f64 - 0.75 * BETA;
             if err <= 1.0 && err.is_finite() {
                 let fac = (err.powf(expo) / self.err_old.powf(BETA) / SAFETY)
@@ -321,7 +328,7 @@ impl<const N: usize> Dopri5<N> {
     /// `y(θ) = r₁ + θ (r₂ + (1−θ)(r₃ + θ (r₄ + (1−θ) r₅)))`.
     fn store_dense(&mut self, t: f64, h: f64, y0: &[f64; N], y1: &[f64; N]) {
         let d = self.tableau.dense;
-        for i in 0..N {
+        for i in 0..self.dim.min(N) {
             let dy = y1[i] - y0[i];
             let bspl = h * self.k[0][i] - dy;
             self.cont[0][i] = y0[i];
@@ -341,7 +348,7 @@ impl<const N: usize> Dopri5<N> {
         let th = (t - self.t0) / self.h_last;
         let th1 = 1.0 - th;
         let c = &self.cont;
-        for i in 0..N {
+        for i in 0..self.dim.min(N) {
             out[i] = c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * c[4][i])));
         }
     }

@@ -6,12 +6,27 @@
 //! - [`thesis`]: the thesis program's fixed-step predictor–corrector (thesis mode);
 //! - [`rk4`]: classic RK4 at a fixed step;
 //! - [`dopri`]: Dormand–Prince 5(4) with step-size control and dense output, which
-//!   [`crate::hybrid`] drives with located events;
+//!   the adaptive driver ([`crate::run`]) runs with located events;
 //! - [`events`]: root-finding of a switching function on a step's dense output.
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::SimError;
+
+/// The loop width for systems of at most this many slots: fixed at compile time,
+/// so the loop over a small system's slots is unrolled and vectorised like one
+/// over a plain array of its size (the slots past its dimension are 0 and stay 0).
+pub(crate) const SMALL: usize = 8;
+
+/// `for $i in` the used slots of a `$dim`-slot system in `[f64; $n]` arrays: over
+/// [`SMALL`] lanes when it fits, else over all `$n`.
+macro_rules! for_slots {
+    ($dim:expr, $n:expr, $i:ident => $body:block) => {
+        if $dim <= $crate::integrators::SMALL {
+            for $i in 0..$crate::integrators::SMALL.min($n) $body
+        } else {
+            for $i in 0..$n $body
+        }
+    };
+}
 
 pub mod dopri;
 pub mod events;
@@ -29,6 +44,14 @@ pub use thesis::{PcCoefficients, ThesisIntegrator, THESIS_COEFFICIENTS};
 pub trait OdeSystem<const N: usize> {
     /// Writes `f(t, y)` into `dydt`.
     fn rhs(&mut self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) -> Result<(), SimError>;
+
+    /// How many of the `N` slots the system uses (its first ones): integrators
+    /// advance only those and count only them in their error norms, so a model
+    /// with room for optional states pays only for the ones it has.
+    #[inline]
+    fn dimension(&self) -> usize {
+        N
+    }
 }
 
 /// A one-step-at-a-time integrator.
@@ -66,31 +89,4 @@ pub trait Integrator<const N: usize> {
 
     /// Right-hand-side evaluations per step (for statistics).
     fn evaluations_per_step(&self) -> usize;
-}
-
-/// The integrators by name, for configs and the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum IntegratorKind {
-    /// The thesis program's: three Runge–Kutta–Gill steps, then its predictor and
-    /// the Adams–Moulton corrector at a fixed step (`dnode`).
-    #[default]
-    Thesis,
-    /// Classic fourth-order Runge–Kutta at a fixed step.
-    Rk4,
-    /// Dormand–Prince 5(4) with step-size control (`rtol`, `atol`), the orifice and
-    /// flow modes switched at located events, the dead band's sliding motion
-    /// integrated exactly, and a stop at steady state.
-    Adaptive,
-}
-
-impl IntegratorKind {
-    /// The name used on the command line and in configs.
-    pub fn name(self) -> &'static str {
-        match self {
-            IntegratorKind::Thesis => "thesis",
-            IntegratorKind::Rk4 => "rk4",
-            IntegratorKind::Adaptive => "adaptive",
-        }
-    }
 }

@@ -45,26 +45,27 @@ impl<const N: usize> Integrator<N> for Rk4 {
         dydt: &mut [f64; N],
     ) -> Result<(), SimError> {
         let h = self.step_s;
+        let n = sys.dimension().min(N);
         let mut k1 = [0.0; N];
         sys.rhs(*t, y, &mut k1)?;
         let mut tmp = [0.0; N];
         let mut k2 = [0.0; N];
-        for i in 0..N {
+        for i in 0..n {
             tmp[i] = y[i] + 0.5 * h * k1[i];
         }
         sys.rhs(*t + 0.5 * h, &tmp, &mut k2)?;
         let mut k3 = [0.0; N];
-        for i in 0..N {
+        for i in 0..n {
             tmp[i] = y[i] + 0.5 * h * k2[i];
         }
         sys.rhs(*t + 0.5 * h, &tmp, &mut k3)?;
-        for i in 0..N {
+        for i in 0..n {
             tmp[i] = y[i] + h * k3[i];
         }
         self.n += 1;
         let t_new = self.t0 + self.n as f64 * h;
         sys.rhs(t_new, &tmp, dydt)?;
-        for i in 0..N {
+        for i in 0..n {
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + dydt[i]);
         }
         *t = t_new;

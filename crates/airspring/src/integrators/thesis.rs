@@ -14,7 +14,7 @@
 //! Time advances as the listing's does (`x = x + h`, and `x = x + h/2` twice in
 //! a Gill step), so the measurement sees the same step times.
 
-use super::{Integrator, OdeSystem};
+use super::{Integrator, OdeSystem, SMALL};
 use crate::error::SimError;
 
 /// The coefficients of the thesis integrator, as data.
@@ -59,14 +59,18 @@ pub struct ThesisIntegrator<const N: usize> {
     pub step_s: f64,
     /// Coefficients (the listing's by default).
     pub coefficients: PcCoefficients,
-    /// `yₙ, yₙ₋₁, yₙ₋₂, yₙ₋₃` (listing `VAR(2..5, ·)`).
+    /// `yₙ, yₙ₋₁, yₙ₋₂, yₙ₋₃` (listing `VAR(2..5, ·)`), a ring: `yₙ₋ₖ` at `(newest + 4 − k) % 4`.
     y_hist: [[f64; N]; 4],
-    /// `fₙ … fₙ₋₃` (listing `VAR(9..12, ·)`).
+    /// `fₙ … fₙ₋₃` (listing `VAR(9..12, ·)`), the same ring.
     f_hist: [[f64; N]; 4],
+    /// Where `yₙ` and `fₙ` are in the rings.
+    newest: usize,
     /// Gill's accumulator (listing `VAR(6, ·)`).
     gill_q: [f64; N],
     /// Steps taken since the start (the first three are Gill steps).
     steps: usize,
+    /// Slots the system uses ([`OdeSystem::dimension`]).
+    dim: usize,
 }
 
 impl<const N: usize> ThesisIntegrator<N> {
@@ -82,16 +86,26 @@ impl<const N: usize> ThesisIntegrator<N> {
             coefficients,
             y_hist: [[0.0; N]; 4],
             f_hist: [[0.0; N]; 4],
+            newest: 0,
             gill_q: [0.0; N],
             steps: 0,
+            dim: N,
         }
     }
 
     fn push_history(&mut self, y: &[f64; N], f: &[f64; N]) {
-        self.y_hist.copy_within(0..3, 1);
-        self.f_hist.copy_within(0..3, 1);
-        self.y_hist[0] = *y;
-        self.f_hist[0] = *f;
+        // A ring, so that a step copies one state in, not the whole history along.
+        self.newest = (self.newest + 1) % 4;
+        let w = if self.dim <= SMALL { SMALL.min(N) } else { N };
+        self.y_hist[self.newest][..w].copy_from_slice(&y[..w]);
+        self.f_hist[self.newest][..w].copy_from_slice(&f[..w]);
+    }
+
+    /// The slots of `yₙ₋ₖ`, `k = 0..3`, in the rings.
+    #[inline]
+    fn back(&self) -> [usize; 4] {
+        let n = self.newest;
+        [n, (n + 3) % 4, (n + 2) % 4, (n + 1) % 4]
     }
 
     /// One Runge–Kutta–Gill step (listing `INITA`, loop 403–407).
@@ -105,12 +119,12 @@ impl<const N: usize> ThesisIntegrator<N> {
         let h = self.step_s;
         let c = self.coefficients;
         for k in 0..4 {
-            for i in 0..N {
+            for_slots!(self.dim, N, i => {
                 let ck = h * f[i];
                 let r = c.gill_a[k] * ck - c.gill_b[k] * self.gill_q[i];
                 y[i] += r;
                 self.gill_q[i] += 3.0 * r - c.gill_c[k] * ck;
-            }
+            });
             if k == 0 || k == 2 {
                 *t += h / 2.0;
             }
@@ -128,28 +142,29 @@ impl<const N: usize> ThesisIntegrator<N> {
         f: &mut [f64; N],
     ) -> Result<(), SimError> {
         let h = self.step_s;
-        let c = self.coefficients;
+        let c = &self.coefficients;
+        let [b0, b1, b2, b3] = self.back();
         let (yh, fh) = (&self.y_hist, &self.f_hist);
         *t += h;
-        for i in 0..N {
+        for_slots!(self.dim, N, i => {
             // Summed in the listing's order.
-            y[i] = c.predictor_y[0] * yh[0][i]
-                + c.predictor_y[1] * yh[1][i]
-                + c.predictor_y[2] * yh[2][i]
-                + c.predictor_y[3] * yh[3][i]
-                + h * (c.predictor_f[0] * fh[0][i]
-                    + c.predictor_f[1] * fh[1][i]
-                    + c.predictor_f[2] * fh[2][i]
-                    + c.predictor_f[3] * fh[3][i]);
-        }
+            y[i] = c.predictor_y[0] * yh[b0][i]
+                + c.predictor_y[1] * yh[b1][i]
+                + c.predictor_y[2] * yh[b2][i]
+                + c.predictor_y[3] * yh[b3][i]
+                + h * (c.predictor_f[0] * fh[b0][i]
+                    + c.predictor_f[1] * fh[b1][i]
+                    + c.predictor_f[2] * fh[b2][i]
+                    + c.predictor_f[3] * fh[b3][i]);
+        });
         sys.rhs(*t, y, f)?;
-        for i in 0..N {
-            y[i] = yh[0][i]
+        for_slots!(self.dim, N, i => {
+            y[i] = yh[b0][i]
                 + h * (c.corrector_f[0] * f[i]
-                    + c.corrector_f[1] * fh[0][i]
-                    + c.corrector_f[2] * fh[1][i]
-                    + c.corrector_f[3] * fh[2][i]);
-        }
+                    + c.corrector_f[1] * fh[b0][i]
+                    + c.corrector_f[2] * fh[b1][i]
+                    + c.corrector_f[3] * fh[b2][i]);
+        });
         sys.rhs(*t, y, f)
     }
 }
@@ -163,6 +178,7 @@ impl<const N: usize> Integrator<N> for ThesisIntegrator<N> {
         dydt: &mut [f64; N],
     ) -> Result<(), SimError> {
         self.reset();
+        self.dim = sys.dimension().min(N);
         sys.rhs(t, y, dydt)?;
         self.push_history(y, dydt);
         Ok(())
@@ -170,6 +186,7 @@ impl<const N: usize> Integrator<N> for ThesisIntegrator<N> {
 
     fn reset(&mut self) {
         self.steps = 0;
+        self.newest = 0;
         self.gill_q = [0.0; N];
         self.y_hist = [[0.0; N]; 4];
         self.f_hist = [[0.0; N]; 4];

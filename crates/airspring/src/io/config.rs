@@ -3,7 +3,7 @@
 //! that names it.
 
 use crate::error::ConfigError;
-use crate::integrators::IntegratorKind;
+use crate::params::IntegratorKind;
 use crate::params::Parameters;
 
 /// Every key with the one-line documentation that `airspring init` writes above it.

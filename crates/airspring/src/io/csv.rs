@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use super::Exporter;
-use crate::simulation::Sample;
+use crate::run::Sample;
 
 /// The CSV columns, units in the names.
 pub const COLUMNS: [&str; 15] = [
@@ -37,14 +37,14 @@ impl Exporter for CsvOutput {
             // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
             let row = [
                 s.t_s,
-                s.state[0],
-                s.state[1],
-                s.state[2],
-                s.state[3],
-                s.derivative[1],
-                s.derivative[3],
+                s.state.sprung_displacement_m(),
+                s.state.sprung_velocity_m_s(),
+                s.state.tire_displacement_m(),
+                s.state.tire_velocity_m_s(),
+                s.derivative.sprung_velocity_m_s(),
+                s.derivative.tire_velocity_m_s(),
                 e.z_m,
-                s.state[4],
+                s.state.spring_air_kg(),
                 e.spring_pressure_pa,
                 e.accumulator_pressure_pa,
                 e.mass_flow_kg_s + 0.0,

@@ -26,9 +26,9 @@
 //! the column.
 
 use crate::analysis::impulse::DEFAULT_IMPULSE_VELOCITY_M_S;
-use crate::control::LawKind;
 use crate::error::DataError;
 use crate::io::table::{bad_cell, cell, optional_number, ColumnSpec, Table};
+use crate::params::LawKind;
 use crate::units::M_PER_IN;
 
 const LAW: ColumnSpec = ColumnSpec {

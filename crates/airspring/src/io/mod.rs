@@ -3,7 +3,7 @@
 
 use std::io::Write;
 
-use crate::simulation::Sample;
+use crate::run::Sample;
 
 pub mod config;
 pub mod csv;

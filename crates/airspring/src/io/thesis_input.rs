@@ -6,7 +6,7 @@
 //! inches. The reader converts to SI at once.
 
 use crate::error::ThesisInputError;
-use crate::integrators::IntegratorKind;
+use crate::params::IntegratorKind;
 use crate::params::Parameters;
 use crate::units::{KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT, M_PER_IN, NS_M_PER_LBFS_FT};
 

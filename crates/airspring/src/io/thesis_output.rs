@@ -5,7 +5,7 @@
 use std::io::Write;
 
 use super::Exporter;
-use crate::simulation::Sample;
+use crate::run::Sample;
 use crate::units::{KG_PER_SLUG, M_PER_FT, M_PER_IN};
 
 /// Writes samples as the listing's `output.dat` rows.
@@ -18,10 +18,10 @@ impl ThesisOutput {
         let ev = &s.evaluation;
         [
             s.t_s,
-            s.state[0] / M_PER_IN,
-            s.derivative[1] / M_PER_FT,
-            s.state[2] / M_PER_IN,
-            s.derivative[3] / M_PER_FT,
+            s.state.sprung_displacement_m() / M_PER_IN,
+            s.derivative.sprung_velocity_m_s() / M_PER_FT,
+            s.state.tire_displacement_m() / M_PER_IN,
+            s.derivative.tire_velocity_m_s() / M_PER_FT,
             s.transmissibility_so_far,
             ev.z_m / M_PER_FT,
             ev.mass_flow_kg_s / KG_PER_SLUG,

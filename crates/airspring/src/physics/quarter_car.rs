@@ -18,25 +18,8 @@ use crate::error::SimError;
 use crate::excitation::RoadInput;
 use crate::params::Parameters;
 use crate::physics::air_spring::AirSpring;
-use crate::physics::orifice::{FlowError, FlowModel, OrificeState};
-
-/// Number of state variables.
-pub const STATE_DIM: usize = 5;
-
-/// The state `[x_s, v_s, x_t, v_t, m]`: displacements from equilibrium (m, up +),
-/// velocities (m/s), and the air mass inside the spring (kg). The thesis's `var(1, 1..5)`.
-pub type State = [f64; STATE_DIM];
-
-/// Index of x_s in [`State`].
-pub const XS: usize = 0;
-/// Index of v_s.
-pub const VS: usize = 1;
-/// Index of x_t.
-pub const XT: usize = 2;
-/// Index of v_t.
-pub const VT: usize = 3;
-/// Index of the spring's air mass.
-pub const AIR: usize = 4;
+use crate::physics::flow::{FlowError, FlowModel, OrificeState};
+use crate::physics::state::{State, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
 /// changes only while air flows, so on a closed orifice (or inside the dead band)
@@ -187,22 +170,60 @@ impl QuarterCar {
         let st = self
             .spring
             .static_state(self.sprung_mass_kg * self.gravity_m_s2);
-        [
+        State::new(
             r.initial_sprung_displacement_m,
             r.initial_sprung_velocity_m_s,
             r.initial_tire_displacement_m,
             r.initial_tire_velocity_m_s,
             st.spring_air_kg,
-        ]
+        )
     }
 
     /// Spring height and the densities `(ρ_s, ρ_a)` of a state.
     #[inline]
     fn height_and_densities(&self, y: &State) -> (f64, f64, f64) {
+        let y = &y.0;
         let h = self.spring.height_m(y[XS], y[XT]);
         let rho_s = y[AIR] / self.spring.volume_m3(h);
         let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
         (h, rho_s, rho_a)
+    }
+
+    /// Spring height `h = h_d + x_s − x_t` of a state (m).
+    #[inline]
+    pub fn height_m(&self, y: &State) -> f64 {
+        self.spring.height_m(y.0[XS], y.0[XT])
+    }
+
+    /// Whether a state's spring lies outside the volume law's stroke.
+    #[inline]
+    pub fn outside_stroke(&self, y: &State) -> bool {
+        self.spring.outside_stroke(self.height_m(y))
+    }
+
+    /// The spring's air when spring and accumulator hold the density ratio
+    /// `q = ρ_s/ρ_a` at this state's volumes, and its rate as the volume changes
+    /// (MODEL.md "The dead band makes a sliding mode"; the Filippov equivalent flow):
+    ///
+    /// ```text
+    /// m = q m_tot V / (V_a + q V),      ṁ = q m_tot V_a / (V_a + q V)² · dV/dt,   dV/dt = slope (v_s − v_t)
+    /// ```
+    ///
+    /// (dV/dt = 0 outside the stroke, where the volume law clamps).
+    #[inline]
+    pub fn air_at_density_ratio(&self, q: f64, y: &State) -> (f64, f64) {
+        let s = &self.spring;
+        let h = self.height_m(y);
+        let v = s.volume_m3(h);
+        let va = s.accumulator_volume_m3;
+        let den = va + q * v;
+        let m = q * self.total_air_kg * v / den;
+        let dv_dt = if s.outside_stroke(h) {
+            0.0
+        } else {
+            s.slope_m2 * (y.0[VS] - y.0[VT])
+        };
+        (m, q * self.total_air_kg * va / (den * den) * dv_dt)
     }
 
     /// Absolute pressures `(p_s, p_a)` and densities `(ρ_s, ρ_a)` of a state.
@@ -257,10 +278,11 @@ impl QuarterCar {
         out: &mut State,
         memo: &AccumulatorMemo,
     ) -> Result<Evaluation, EvalError> {
-        if y[AIR].is_nan() || y[AIR] <= 0.0 {
-            return Err(non_positive_or_nan("spring air mass (kg)", y[AIR]));
+        let (yv, out) = (&y.0, &mut out.0);
+        if yv[AIR].is_nan() || yv[AIR] <= 0.0 {
+            return Err(non_positive_or_nan("spring air mass (kg)", yv[AIR]));
         }
-        let air_acc = self.total_air_kg - y[AIR];
+        let air_acc = self.total_air_kg - yv[AIR];
         if air_acc.is_nan() || air_acc <= 0.0 {
             return Err(non_positive_or_nan("accumulator air mass (kg)", air_acc));
         }
@@ -273,6 +295,7 @@ impl QuarterCar {
         };
         let p0 = self.spring.ambient_pressure_pa;
         let spring_force = (p_force - p0) * self.spring.piston_area_m2;
+        let y = yv;
         let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
         let (m_s, m_t, w_t) = (
             self.sprung_mass_kg,
@@ -335,14 +358,14 @@ fn non_positive_or_nan(quantity: &'static str, value: f64) -> EvalError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::orifice::ThesisFlow;
+    use crate::physics::flow::ThesisFlow;
 
     #[test]
     fn static_state_has_no_acceleration() {
         let p = Parameters::thesis();
         let car = QuarterCar::new(&p);
         let y = car.initial_state(&p);
-        let mut f = [0.0; 5];
+        let mut f = State::default();
         car.derivatives(
             &ThesisFlow::new(&p),
             &y,
@@ -352,7 +375,7 @@ mod tests {
             &mut f,
         )
         .unwrap();
-        for (i, v) in f.iter().enumerate() {
+        for (i, v) in f.0.iter().enumerate() {
             assert!(v.abs() < 1e-12, "component {i}: {v}");
         }
     }

@@ -1,10 +1,10 @@
 //! Shared harness: analytic references and small run helpers for the physics tests.
 #![allow(dead_code)] // each test binary uses a different subset
 
-use airspring::control::LawKind;
-use airspring::integrators::IntegratorKind;
+use airspring::params::IntegratorKind;
+use airspring::params::LawKind;
 use airspring::physics::LinearSpring;
-use airspring::simulation::{simulate, NoRecording, RunReport};
+use airspring::run::{simulate, NoRecording, RunReport};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 

@@ -1,0 +1,34 @@
+//! Law 2, the thesis's own (MODEL.md "Terrain and control"): closed when
+//! `x_s · v_s > 0` (moving away from equilibrium: stiff), open otherwise (coming
+//! back: soft).
+
+use super::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+
+/// Law 2 (the thesis's own): closed when `x_s · v_s > 0`, open otherwise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Approach {
+    /// Diameter when open (m).
+    pub open_diameter_m: f64,
+}
+
+impl ControlLaw for Approach {
+    #[inline]
+    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
+        if s.sprung_displacement_m * s.sprung_velocity_m_s > 0.0 {
+            0.0
+        } else {
+            self.open_diameter_m
+        }
+    }
+
+    /// `g₁ = x_s`, `g₂ = v_s` (the law switches on the sign of their product).
+    fn switching_functions(
+        &self,
+        s: &ControlInput,
+        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
+    ) -> usize {
+        g[0] = s.sprung_displacement_m;
+        g[1] = s.sprung_velocity_m_s;
+        2
+    }
+}

@@ -1,0 +1,18 @@
+//! The passive orifice: fixed at one diameter (MODEL.md "Terrain and control";
+//! `bo = 0` is the non-accumulated spring, a large `bo` the fully accumulated one).
+
+use super::{ControlInput, ControlLaw};
+
+/// Passive: the orifice stays at one diameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Passive {
+    /// The fixed diameter (m).
+    pub diameter_m: f64,
+}
+
+impl ControlLaw for Passive {
+    #[inline]
+    fn orifice_diameter_m(&self, _s: &ControlInput) -> f64 {
+        self.diameter_m
+    }
+}

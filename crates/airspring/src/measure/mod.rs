@@ -1,0 +1,16 @@
+//! Measurements of a run, fed its samples as it goes: leaves that observe and
+//! import nothing above them.
+//!
+//! - [`transmissibility`]: the thesis program's own measurement (listing `compt`);
+//! - [`steady_state`]: the steady cycle of a periodic response, on exact extremes;
+//! - [`crossings`]: response frequencies from located upward zero crossings;
+//! - [`spectrum`]: the dominant frequency of a sampled signal.
+
+pub mod crossings;
+pub mod spectrum;
+pub mod steady_state;
+pub mod transmissibility;
+
+pub use crossings::Crossings;
+pub use steady_state::{CycleDetector, SteadyState};
+pub use transmissibility::{Measurement, ThesisMeasurement};

@@ -1,0 +1,510 @@
+//! The quarter car as a hybrid (switched) system: its discrete modes, their
+//! switching functions and the sliding motion on the dead band's edges. What
+//! the car *is* as a switched system; the driving loop that locates the events
+//! and switches is [`crate::run::adaptive`].
+//!
+//! The discrete **mode** — the orifice diameter the control law chose and the flow
+//! regime of the dead band — is fixed for a whole step: every stage of the
+//! Runge–Kutta step sees the same mode, so the right-hand side is smooth inside it.
+//! The mode changes only at located **events**, the sign changes of
+//!
+//! - the control law's switching functions ([`ControlLaw::switching_functions`]:
+//!   law 1 `x_s`, law 2 `x_s` and `v_s`);
+//! - with the orifice open, the dead band's edges `u ∓ band`, `u = 1 − p_s/p_a`
+//!   (MODEL.md "Orifice flow");
+//! - while sliding, the sliding conditions below.
+//!
+//! A step that crosses one is cut back to it (root-finding on the dense output to
+//! [`EVENT_TOLERANCE_S`]), the mode is re-chosen on the far side, and integration
+//! restarts.
+//!
+//! ## Sliding on the dead band (MODEL.md "The dead band makes a sliding mode")
+//!
+//! With the orifice open, the flow drives `u` onto an edge `u = σ·band` (σ = +1:
+//! accumulator above the spring, inflow; σ = −1: outflow) and, while the spring's
+//! motion pushes outward, holds it there. On the edge spring and accumulator are
+//! one isentropic volume at the fixed pressure ratio `p_s/p_a = 1 − σ·band`, so
+//! with `q = (p_s/p_a)^(1/γ) = ρ_s/ρ_a` the spring's air is algebraic in the volumes,
+//!
+//! ```text
+//! m = q m_tot V / (V_a + q V),      ṁ_eq = dm/dV · dV/dt = q m_tot V_a / (V_a + q V)² · dV/dt
+//! ```
+//!
+//! (the Filippov equivalent flow). The motion slides while `0 < σ ṁ_eq < |ṁ_edge|`,
+//! with `ṁ_edge` the flow the orifice passes at the edge: it leaves, at a located
+//! event, into the band when `σ ṁ_eq` falls through 0 and into free flow when it
+//! exceeds `|ṁ_edge|`. The accumulator holds `m_tot − m`, so air is conserved
+//! exactly, in sliding as everywhere.
+//!
+//! ## Example
+//!
+//! Law 2 with a 0.5 in orifice at 6 rad/s, to steady state:
+//!
+//! ```
+//! use airspring::params::{IntegratorKind, LawKind, Parameters};
+//! use airspring::run::{simulate, NoRecording};
+//!
+//! let mut p = Parameters::thesis();
+//! p.control.law = LawKind::Approach;
+//! p.orifice.open_diameter_m = 0.0127;
+//! p.terrain.omega_rad_s = 6.0;
+//! p.solver.integrator = IntegratorKind::Adaptive;
+//! let r = simulate(&p, &mut NoRecording)?;
+//! let (events, steady) = (r.events.unwrap(), r.steady_state.unwrap());
+//! assert!(steady.converged && r.end_time_s < 12.0);
+//! assert!(events.sliding_entries > 0 && r.rhs_evaluations < 12_000);
+//! # Ok::<(), airspring::Error>(())
+//! ```
+
+use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::error::SimError;
+use crate::excitation::Terrain;
+use crate::integrators::{OdeSystem, StepControl};
+use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
+use crate::physics::{
+    BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
+    State, StateLayout, StateVector, STATE_CAPACITY,
+};
+
+/// Events are located to this width in time (s).
+pub const EVENT_TOLERANCE_S: f64 = 1e-12;
+
+/// The share of the integration tolerance by which a dead-band function must cross
+/// zero to count (see [`HybridCar::margin`]).
+const MARGIN_FRACTION: f64 = 1.0;
+
+/// The most switching functions the system has at once (law + flow).
+pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 2;
+
+/// The flow regime of the dead band (MODEL.md "Orifice flow"), with `u = 1 − p_s/p_a`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FlowMode {
+    /// The orifice is closed: no flow whatever the pressures.
+    Closed,
+    /// Open, `|u| < band`: no flow.
+    Band,
+    /// Open, `u > band`: flow from the accumulator into the spring.
+    Inflow,
+    /// Open, `u < −band`: flow out of the spring.
+    Outflow,
+    /// Sliding on the edge `u = +band` (inflow side).
+    SlideUpper,
+    /// Sliding on the edge `u = −band` (outflow side).
+    SlideLower,
+    /// Open with no dead band (band = 0): the flow law's own ṁ(Δp), continuous
+    /// through Δp = 0, with no switching.
+    Free,
+}
+
+impl FlowMode {
+    /// σ of a sliding mode.
+    fn sigma(self) -> Option<f64> {
+        match self {
+            FlowMode::SlideUpper => Some(1.0),
+            FlowMode::SlideLower => Some(-1.0),
+            _ => None,
+        }
+    }
+}
+
+/// The discrete state, fixed over a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// Orifice diameter the law chose at the step start (m).
+    pub diameter_m: f64,
+    /// Flow regime.
+    pub flow: FlowMode,
+}
+
+/// What a switch at an event was, for the driver's tally.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Switched {
+    /// A control law's switching function changed sign.
+    pub control: bool,
+    /// What happened to the flow regime, if it changed.
+    pub band: Option<BandEvent>,
+}
+
+/// A change of the dead band's flow regime at an event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BandEvent {
+    /// Into or out of the band, not sliding.
+    Crossing,
+    /// Onto an edge, sliding.
+    SlidingEntry,
+    /// Off an edge.
+    SlidingExit,
+}
+
+/// No flow (closed orifice, or inside the band).
+struct NoFlow;
+
+impl FlowModel for NoFlow {
+    fn mass_flow_kg_s(&self, _s: &OrificeState) -> Result<f64, FlowError> {
+        Ok(0.0)
+    }
+}
+
+/// A flow law through its cheapest exact-to-round-off form
+/// ([`FlowModel::mass_flow_fast_kg_s`]): the adaptive driver is not bound to the
+/// thesis program's bits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FastFlow<F>(pub F);
+
+impl<F: FlowModel> FlowModel for FastFlow<F> {
+    #[inline]
+    fn mass_flow_kg_s(&self, s: &OrificeState) -> Result<f64, FlowError> {
+        self.0.mass_flow_fast_kg_s(s)
+    }
+}
+
+/// The quarter car with its mode: model, control law, terrain, flow law.
+#[derive(Debug, Clone)]
+pub struct HybridCar<C, T, F> {
+    /// The model's constants.
+    pub car: QuarterCar,
+    /// The control law.
+    pub control: C,
+    /// The road.
+    pub terrain: T,
+    /// The flow law through an open orifice (the band is handled by the modes).
+    pub flow: FastFlow<F>,
+    /// The dead band on `|u|`.
+    pub dead_band: DeadBand,
+    /// The state's slots.
+    pub layout: StateLayout,
+    /// The current mode.
+    pub mode: Mode,
+    /// `q = (1 ∓ band)^(1/γ)` on the upper and lower edges.
+    q_edge: [f64; 2],
+    /// Right-hand-side evaluations so far.
+    pub evaluations: u64,
+    memo: AccumulatorMemo,
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
+    /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
+    pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
+        let g = car.spring.gamma;
+        Self {
+            car,
+            control,
+            terrain,
+            flow: FastFlow(flow),
+            layout: StateLayout::core(),
+            mode: Mode {
+                diameter_m: 0.0,
+                flow: FlowMode::Closed,
+            },
+            q_edge: [
+                dead_band.edge_ratio(1.0).powf(1.0 / g),
+                dead_band.edge_ratio(-1.0).powf(1.0 / g),
+            ],
+            dead_band,
+            evaluations: 0,
+            memo: AccumulatorMemo::new(),
+        }
+    }
+
+    /// `u = 1 − p_s/p_a` of a state.
+    #[inline]
+    pub fn pressure_offset(&self, y: &State) -> f64 {
+        let (ps, pa, ..) = self.car.pressures(y);
+        DeadBand::offset(ps, pa)
+    }
+
+    /// The spring's air on the edge σ at this state's volume, and `dm/dt` there.
+    #[inline]
+    pub fn edge_air(&self, sigma: f64, y: &State) -> (f64, f64) {
+        let q = if sigma > 0.0 {
+            self.q_edge[0]
+        } else {
+            self.q_edge[1]
+        };
+        self.car.air_at_density_ratio(q, y)
+    }
+
+    /// The flow the open orifice passes at the edge σ (kg/s, signed).
+    fn edge_flow(&self, sigma: f64, y: &State) -> Result<f64, EvalError> {
+        let (m, _) = self.edge_air(sigma, y);
+        let mut ye = *y;
+        ye.set_spring_air_kg(m);
+        let (ps, pa, rho_s, rho_a, _) = self.car.pressures(&ye);
+        self.flow
+            .mass_flow_kg_s(&OrificeState {
+                spring_pressure_pa: ps,
+                accumulator_pressure_pa: pa,
+                spring_density_kg_m3: rho_s,
+                accumulator_density_kg_m3: rho_a,
+                diameter_m: self.mode.diameter_m,
+            })
+            .map_err(EvalError::Flow)
+    }
+
+    /// The right-hand side in the current mode, without counting it.
+    pub fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
+        let road = self.terrain.road(t);
+        let d = self.mode.diameter_m;
+        let f = ForcePressure::Current;
+        let r = match self.mode.flow {
+            FlowMode::Closed | FlowMode::Band => self
+                .car
+                .derivatives_memo(&NoFlow, y, road, d, f, out, &self.memo),
+            FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => self
+                .car
+                .derivatives_memo(&self.flow, y, road, d, f, out, &self.memo),
+            FlowMode::SlideUpper | FlowMode::SlideLower => {
+                let sigma = self.mode.flow.sigma().unwrap_or(1.0);
+                let (m, mdot) = self.edge_air(sigma, y);
+                let mut ye = *y;
+                ye.set_spring_air_kg(m);
+                self.car
+                    .derivatives(&NoFlow, &ye, road, d, f, out)
+                    .map(|mut ev| {
+                        out.set_spring_air_kg(mdot);
+                        ev.mass_flow_kg_s = mdot;
+                        ev
+                    })
+            }
+        };
+        r.map_err(|e| e.at(t))
+    }
+
+    /// The switching functions of the current mode at `(t, y)`, and the side
+    /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
+    pub fn switching(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> Result<(usize, usize), SimError> {
+        let mut gl = [0.0; MAX_SWITCHING_FUNCTIONS];
+        let n_law = self
+            .control
+            .switching_functions(&ControlInput::of_state(t, y), &mut gl);
+        g[..n_law].copy_from_slice(&gl[..n_law]);
+        side[..n_law].fill(None);
+        let band = self.dead_band;
+        let mut n = n_law;
+        let mut push = |v: f64, s: bool, n: &mut usize| {
+            g[*n] = v;
+            side[*n] = Some(s);
+            *n += 1;
+        };
+        match self.mode.flow {
+            FlowMode::Closed | FlowMode::Free => {}
+            FlowMode::Band => {
+                let u = self.pressure_offset(y);
+                push(band.edge_function(1.0, u), false, &mut n);
+                push(band.edge_function(-1.0, u), true, &mut n);
+            }
+            FlowMode::Inflow => push(
+                band.edge_function(1.0, self.pressure_offset(y)),
+                true,
+                &mut n,
+            ),
+            FlowMode::Outflow => push(
+                band.edge_function(-1.0, self.pressure_offset(y)),
+                false,
+                &mut n,
+            ),
+            FlowMode::SlideUpper | FlowMode::SlideLower => {
+                let sigma = self.mode.flow.sigma().unwrap_or(1.0);
+                let (_, mdot) = self.edge_air(sigma, y);
+                let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
+                push(sigma * mdot, true, &mut n);
+                push(edge.abs() - sigma * mdot, true, &mut n);
+            }
+        }
+        Ok((n_law, n))
+    }
+
+    /// How far past zero a flow function must be for its sign change to count, given
+    /// the integrator's tolerances. Just outside an edge the free flow is stiff
+    /// (`ṁ ∝ sqrt(Δp)` grows fast with `u`), so after leaving sliding into free flow
+    /// the motion hugs the edge within the integration error, and without a margin of
+    /// that size `u − band` would flicker across zero, an event each time. The margin
+    /// is the tolerance on the air mass carried to `u`, `|∂u/∂m| ≈ γ (1/m + 1/m_a)`.
+    /// A real crossing passes it a moment later and is then located where `g` is
+    /// zero, so it costs no accuracy. The law's functions need none.
+    pub fn margin(
+        &self,
+        index: usize,
+        n_law: usize,
+        g: &[f64; MAX_EVENTS],
+        y: &State,
+        control: &StepControl,
+    ) -> f64 {
+        if index < n_law {
+            0.0
+        } else if self.mode.flow.sigma().is_some() {
+            control.rtol * (g[n_law].abs() + g[n_law + 1].abs())
+        } else {
+            let m = y.spring_air_kg();
+            let m_a = self.car.total_air_kg - m;
+            let tol_kg = control.atol + control.rtol * m;
+            MARGIN_FRACTION * tol_kg * self.car.spring.gamma * (1.0 / m + 1.0 / m_a)
+        }
+    }
+
+    /// Whether the motion at `y` slides on the edge σ: both sides' flows point at it.
+    fn slides(&self, sigma: f64, t: f64, y: &State) -> Result<bool, SimError> {
+        let (_, mdot) = self.edge_air(sigma, y);
+        let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
+        Ok(sigma * mdot > 0.0 && sigma * mdot < edge.abs())
+    }
+
+    /// The regime an open orifice starts in at `y`, from `u` alone.
+    fn open_regime(&self, y: &State) -> FlowMode {
+        match self.dead_band.regime(self.pressure_offset(y)) {
+            BandSide::NoBand => FlowMode::Free,
+            BandSide::Inside => FlowMode::Band,
+            BandSide::Inflow => FlowMode::Inflow,
+            BandSide::Outflow => FlowMode::Outflow,
+        }
+    }
+
+    /// Chooses the mode at the start of a run.
+    pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        self.mode = if d > 0.0 {
+            Mode {
+                diameter_m: d,
+                flow: self.open_regime(y),
+            }
+        } else {
+            Mode {
+                diameter_m: 0.0,
+                flow: FlowMode::Closed,
+            }
+        };
+    }
+
+    /// Switches the mode at an event, on the far side `(t, y)` of the crossing of
+    /// function `index` (`n_law` of them belong to the law), and says what the
+    /// switch was. Puts a state entering or leaving sliding exactly on the edge.
+    pub fn switch_at_event(
+        &mut self,
+        t: f64,
+        y: &mut State,
+        index: usize,
+        n_law: usize,
+    ) -> Result<Switched, SimError> {
+        let prev = self.mode;
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let flow = if index < n_law {
+            if d <= 0.0 {
+                FlowMode::Closed
+            } else if prev.flow == FlowMode::Closed {
+                self.mode.diameter_m = d;
+                self.open_regime(y)
+            } else {
+                prev.flow
+            }
+        } else {
+            // A flow function: the orifice stays as it is.
+            let second = index > n_law;
+            use FlowMode::*;
+            match prev.flow {
+                Closed => Closed,
+                Free => Free,
+                Inflow | Outflow => {
+                    let sigma = if prev.flow == Inflow { 1.0 } else { -1.0 };
+                    if self.slides(sigma, t, y)? {
+                        if sigma > 0.0 {
+                            SlideUpper
+                        } else {
+                            SlideLower
+                        }
+                    } else {
+                        Band
+                    }
+                }
+                Band => {
+                    let sigma = if second { -1.0 } else { 1.0 };
+                    if self.slides(sigma, t, y)? {
+                        if sigma > 0.0 {
+                            SlideUpper
+                        } else {
+                            SlideLower
+                        }
+                    } else if sigma > 0.0 {
+                        Inflow
+                    } else {
+                        Outflow
+                    }
+                }
+                SlideUpper => {
+                    if second {
+                        Inflow
+                    } else {
+                        Band
+                    }
+                }
+                SlideLower => {
+                    if second {
+                        Outflow
+                    } else {
+                        Band
+                    }
+                }
+            }
+        };
+        let was_sliding = prev.flow.sigma().is_some();
+        let sliding = flow.sigma().is_some();
+        let switched = if index >= n_law {
+            Switched {
+                control: false,
+                band: Some(match (was_sliding, sliding) {
+                    (false, true) => BandEvent::SlidingEntry,
+                    (true, false) => BandEvent::SlidingExit,
+                    _ => BandEvent::Crossing,
+                }),
+            }
+        } else {
+            Switched {
+                control: true,
+                band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
+            }
+        };
+        // On the edge the air is algebraic: entering, put the state on it; leaving,
+        // start from exactly where the sliding motion ended.
+        if let Some(sigma) = flow.sigma().or(prev.flow.sigma()) {
+            if sliding || was_sliding {
+                y.set_spring_air_kg(self.edge_air(sigma, y).0);
+            }
+        }
+        self.mode = Mode {
+            diameter_m: if flow == FlowMode::Closed { 0.0 } else { d },
+            flow,
+        };
+        Ok(switched)
+    }
+
+    /// After an accepted step in sliding, the state's air back on the edge (it
+    /// already is, to the step's error: the derivative is the edge's own).
+    pub fn project(&self, y: &mut State) {
+        if let Some(sigma) = self.mode.flow.sigma() {
+            y.set_spring_air_kg(self.edge_air(sigma, y).0);
+        }
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for HybridCar<C, T, F> {
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &StateVector, dydt: &mut StateVector) -> Result<(), SimError> {
+        self.evaluations += 1;
+        self.evaluate(t, State::view(y), State::view_mut(dydt))
+            .map(|_| ())
+    }
+
+    #[inline]
+    fn dimension(&self) -> usize {
+        self.layout.dimension()
+    }
+}

@@ -1,0 +1,193 @@
+//! The quarter car as the thesis program evaluates it: the control law and the
+//! dead band decided anew at every evaluation of the derivative, on that
+//! evaluation's (stage) state, and — in thesis mode — the force from the
+//! pressure the previous evaluation left (MODEL.md "A lag in the listing").
+//!
+//! The fixed-step integrators run this system straight through the law's and
+//! the band's switches, as the listing's predictor–corrector does.
+
+use crate::control::{ControlInput, ControlLaw};
+use crate::error::SimError;
+use crate::excitation::{RoadInput, Terrain};
+use crate::integrators::OdeSystem;
+use crate::physics::quarter_car::AccumulatorMemo;
+use crate::physics::{
+    Banded, DeadBand, Evaluation, FlowModel, ForcePressure, QuarterCar, State, StateLayout,
+    StateVector, STATE_CAPACITY,
+};
+
+/// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
+#[derive(Debug, Clone)]
+pub struct StagewiseCar<C, T, F> {
+    /// The model's constants.
+    pub car: QuarterCar,
+    /// The orifice control law.
+    pub control: C,
+    /// The road.
+    pub terrain: T,
+    /// The flow law behind the dead band.
+    pub flow: Banded<F>,
+    /// The state's slots.
+    pub layout: StateLayout,
+    /// In thesis mode, the spring pressure left by the previous evaluation, which
+    /// the next evaluation's force uses; `None` uses the current pressure.
+    lagged_pressure_pa: Option<f64>,
+    /// What the last evaluation found.
+    pub last: Evaluation,
+    /// Right-hand-side evaluations so far.
+    pub evaluations: u64,
+    /// The terrain at the last evaluated time: the predictor–corrector evaluates
+    /// twice at each step's end, so the second `sin_cos` is saved.
+    road_cache: (f64, RoadInput),
+    /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
+    accumulator: AccumulatorMemo,
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
+    /// A system; `pressure_lag` reproduces the thesis program's lagged force,
+    /// starting, as it does, from the static pressure.
+    pub fn new(
+        car: QuarterCar,
+        control: C,
+        terrain: T,
+        flow: F,
+        dead_band: DeadBand,
+        pressure_lag: bool,
+    ) -> Self {
+        Self {
+            lagged_pressure_pa: pressure_lag.then_some(car.static_pressure_pa),
+            car,
+            control,
+            terrain,
+            flow: dead_band.in_front_of(flow),
+            layout: StateLayout::core(),
+            last: Evaluation::default(),
+            evaluations: 0,
+            road_cache: (f64::NAN, RoadInput::default()),
+            accumulator: AccumulatorMemo::new(),
+        }
+    }
+
+    /// One evaluation that changes nothing (not the lag, not the counters): for
+    /// recording the state between steps.
+    pub fn evaluate(&self, t: f64, y: &State, dydt: &mut State) -> Result<Evaluation, SimError> {
+        self.evaluate_on(t, self.terrain.road(t), y, dydt)
+    }
+
+    #[inline]
+    fn evaluate_on(
+        &self,
+        t: f64,
+        road: RoadInput,
+        y: &State,
+        dydt: &mut State,
+    ) -> Result<Evaluation, SimError> {
+        let d = self
+            .control
+            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let force = match self.lagged_pressure_pa {
+            Some(p) => ForcePressure::Given(p),
+            None => ForcePressure::Current,
+        };
+        self.car
+            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
+            .map_err(|e| e.at(t))
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for StagewiseCar<C, T, F> {
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &StateVector, dydt: &mut StateVector) -> Result<(), SimError> {
+        if self.road_cache.0 != t {
+            self.road_cache = (t, self.terrain.road(t));
+        }
+        let ev = self.evaluate_on(t, self.road_cache.1, State::view(y), State::view_mut(dydt))?;
+        self.evaluations += 1;
+        if self.lagged_pressure_pa.is_some() {
+            self.lagged_pressure_pa = Some(ev.spring_pressure_pa);
+        }
+        self.last = ev;
+        Ok(())
+    }
+
+    #[inline]
+    fn dimension(&self) -> usize {
+        self.layout.dimension()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::AnyLaw;
+    use crate::excitation::AnyTerrain;
+    use crate::params::Parameters;
+    use crate::physics::AnyFlow;
+
+    fn system(p: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
+        let terrain = AnyTerrain::of(p);
+        StagewiseCar::new(
+            QuarterCar::new(p),
+            AnyLaw::of(p, terrain.driving_frequency_rad_s()),
+            terrain,
+            AnyFlow::new(p),
+            DeadBand::new(p.orifice.dead_band),
+            p.solver.uses_pressure_lag(),
+        )
+    }
+
+    #[test]
+    fn an_empty_spring_is_an_error_that_names_time_and_quantity() {
+        let p = Parameters::thesis();
+        let mut sys = system(&p);
+        let mut y = sys.car.initial_state(&p);
+        let mut f = [0.0; STATE_CAPACITY];
+        y.set_spring_air_kg(0.0);
+        match sys.rhs(1.25, &y.0, &mut f) {
+            Err(SimError::NonPositive {
+                time_s,
+                quantity,
+                value,
+            }) => {
+                assert_eq!((time_s, value), (1.25, 0.0));
+                assert!(quantity.contains("spring air"), "{quantity}");
+            }
+            other => panic!("expected NonPositive, got {other:?}"),
+        }
+        y.set_spring_air_kg(sys.car.total_air_kg * 1.5);
+        let e = sys.rhs(2.0, &y.0, &mut f).unwrap_err();
+        assert!(
+            e.to_string().contains("accumulator air") && e.to_string().contains("t = 2 s"),
+            "{e}"
+        );
+        y.set_spring_air_kg(f64::NAN);
+        assert!(
+            matches!(sys.rhs(3.0, &y.0, &mut f), Err(SimError::NonFinite { time_s, .. }) if time_s == 3.0)
+        );
+    }
+
+    #[test]
+    fn the_thesis_lag_uses_the_previous_pressure() {
+        // Two evaluations at a compressed state: the first still pushes with the static
+        // pressure (MODEL.md "A lag in the listing"), the second with the compressed one.
+        let p = Parameters::thesis();
+        let mut sys = system(&p);
+        let mut y = sys.car.initial_state(&p);
+        y.set_sprung_displacement_m(-0.01);
+        let (mut f1, mut f2) = ([0.0; STATE_CAPACITY], [0.0; STATE_CAPACITY]);
+        sys.rhs(0.0, &y.0, &mut f1).unwrap();
+        sys.rhs(0.0, &y.0, &mut f2).unwrap();
+        let (a1, a2) = (
+            State(f1).sprung_velocity_m_s(),
+            State(f2).sprung_velocity_m_s(),
+        );
+        assert!(
+            a1.abs() < 1e-9,
+            "first evaluation: static force, a_s = {a1}"
+        );
+        assert!(
+            a2 > 1.0,
+            "second evaluation: compressed spring pushes up, a_s = {a2}"
+        );
+    }
+}

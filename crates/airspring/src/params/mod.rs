@@ -1,0 +1,284 @@
+//! The parameter set: plain SI structs with units in the field names.
+//!
+//! Every default is the thesis input (`input.dat`, MODEL.md "The thesis
+//! input") converted exactly with [`crate::units`]; the doc comment of each
+//! field names the input line or listing constant it comes from.
+//! [`Parameters::validate`] checks a whole set at once and names every bad
+//! value.
+
+use serde::{Deserialize, Serialize};
+
+pub mod names;
+mod validate;
+
+use crate::units::{
+    ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
+    NS_M_PER_LBFS_FT, PA_PER_PSF,
+};
+pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Named};
+
+/// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleParams {
+    /// Sprung (body) mass. Thesis `ms` = 4.6 slug.
+    pub sprung_mass_kg: f64,
+    /// Tire/axle (unsprung) mass. Thesis `mt` = 1.0 slug.
+    pub tire_mass_kg: f64,
+    /// Natural frequency of the tire mass on the tire spring, `k_t = m_t ω_t²`. Thesis `wt` = 70 rad/s.
+    pub tire_frequency_rad_s: f64,
+    /// Damping ratio of the tire, `c_t = 2 ζ_t ω_t m_t`. Thesis `zt` = 0.15.
+    pub tire_damping_ratio: f64,
+    /// Viscous loss of the air spring (friction, bag wall), `c_s` of Eqs. 18–19.
+    /// Thesis `cs` = 11 lbf·s/ft (tuned, 9–16).
+    pub spring_damping_n_s_m: f64,
+    /// Acceleration of gravity. Thesis `g` = 32.17 ft/s².
+    pub gravity_m_s2: f64,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        Self {
+            sprung_mass_kg: 4.6 * KG_PER_SLUG,
+            tire_mass_kg: 1.0 * KG_PER_SLUG,
+            tire_frequency_rad_s: 70.0,
+            tire_damping_ratio: 0.15,
+            spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
+            gravity_m_s2: ft_to_m(32.17),
+        }
+    }
+}
+
+/// The air spring and its accumulator (MODEL.md "Air spring").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AirSpringParams {
+    /// Effective piston diameter; the force is gauge pressure × `π d²/4`. Thesis `pd` = 2.35 in.
+    pub piston_diameter_m: f64,
+    /// Slope of the volume law `V(h) = slope·h + intercept`. Thesis `slope` = 0.06 ft³/ft.
+    pub volume_slope_m2: f64,
+    /// Intercept of the volume law. Thesis `yint` = −0.015 ft³.
+    pub volume_intercept_m3: f64,
+    /// Lower end of the stroke; the volume is clamped below it. Listing `bagvol`: 0.625 ft.
+    pub stroke_min_m: f64,
+    /// Upper end of the stroke; the volume is clamped above it. Listing `bagvol`: 1.08333 ft.
+    pub stroke_max_m: f64,
+    /// Design (static) height of the spring. Thesis `dh` = 10.5 in.
+    pub design_height_m: f64,
+    /// Accumulator volume. Thesis `av` = 0.08 ft³.
+    pub accumulator_volume_m3: f64,
+    /// Isentropic exponent γ. Thesis `gamma` = 1.4.
+    pub heat_capacity_ratio: f64,
+    /// Atmospheric reference pressure of the gas law. Listing `po` = 2116.2 psf.
+    pub ambient_pressure_pa: f64,
+    /// Atmospheric reference density of the gas law. Listing `deno` = 0.0023769 slug/ft³.
+    pub ambient_density_kg_m3: f64,
+}
+
+impl Default for AirSpringParams {
+    fn default() -> Self {
+        Self {
+            piston_diameter_m: in_to_m(2.35),
+            volume_slope_m2: 0.06 * M2_PER_FT2,
+            volume_intercept_m3: -0.015 * M3_PER_FT3,
+            stroke_min_m: 0.625 * M_PER_FT,
+            stroke_max_m: 1.08333 * M_PER_FT,
+            design_height_m: in_to_m(10.5),
+            accumulator_volume_m3: 0.08 * M3_PER_FT3,
+            heat_capacity_ratio: 1.4,
+            ambient_pressure_pa: 2116.2 * PA_PER_PSF,
+            ambient_density_kg_m3: 0.0023769 * KG_M3_PER_SLUG_FT3,
+        }
+    }
+}
+
+/// The orifice between spring and accumulator (MODEL.md "Orifice flow").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OrificeParams {
+    /// Diameter of the orifice when a control law opens it (the passive law keeps it there;
+    /// 0 = the non-accumulated spring). Thesis `bo` = 0 in.
+    pub open_diameter_m: f64,
+    /// Diameter of the duct upstream of the orifice, `D` in `β = d/D`. Thesis `ud` = 1.0 in.
+    pub upstream_diameter_m: f64,
+    /// Discharge coefficient `C`. Thesis `dc` = 0.6.
+    pub discharge_coefficient: f64,
+    /// No flow while `|1 − p_s/p_a|` is below this (the thesis's "modified simulation";
+    /// a tuning parameter). Listing: 0.015.
+    pub dead_band: f64,
+}
+
+impl Default for OrificeParams {
+    fn default() -> Self {
+        Self {
+            open_diameter_m: 0.0,
+            upstream_diameter_m: in_to_m(1.0),
+            discharge_coefficient: 0.6,
+            dead_band: 0.015,
+        }
+    }
+}
+
+/// The sine terrain of the bench's offset cam, `z = a sin(ωt)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TerrainParams {
+    /// Driving frequency ω. Thesis `tw` = 4 rad/s.
+    pub omega_rad_s: f64,
+    /// Terrain amplitude a. Thesis `ta` = 0.0416667 ft (0.5 in).
+    pub amplitude_m: f64,
+}
+
+impl Default for TerrainParams {
+    fn default() -> Self {
+        Self {
+            omega_rad_s: 4.0,
+            amplitude_m: ft_to_m(0.0416667),
+        }
+    }
+}
+
+/// The run: time span, step, output, measurement and initial state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunParams {
+    /// Fixed step of the fixed-step integrators. Thesis `h` = 0.0002 s.
+    pub step_s: f64,
+    /// Start time. Thesis `x` = 0 s.
+    pub start_time_s: f64,
+    /// Length of the run; it ends at the first step with `t ≥ start + duration`. Thesis `endva` = 12 s.
+    pub duration_s: f64,
+    /// Interval of the output rows (thesis rule: a row when `t ≥ t_next`, then `t_next = t + interval`).
+    /// Thesis `xout` = 0.01 s.
+    pub output_interval_s: f64,
+    /// Amplitudes are measured after this time (listing `compt`: 7 s).
+    pub settle_time_s: f64,
+    /// A zero crossing counts for the response frequency only this long after the previous one
+    /// (listing `compt`: 0.05 s).
+    pub min_crossing_interval_s: f64,
+    /// Initial sprung-mass displacement from equilibrium (up +). Thesis `var(1,1)` = 0.
+    pub initial_sprung_displacement_m: f64,
+    /// Initial sprung-mass velocity. Thesis `var(1,2)` = 0.
+    pub initial_sprung_velocity_m_s: f64,
+    /// Initial tire-mass displacement. Thesis `var(1,3)` = 0.
+    pub initial_tire_displacement_m: f64,
+    /// Initial tire-mass velocity. Thesis `var(1,4)` = 0.
+    pub initial_tire_velocity_m_s: f64,
+}
+
+impl Default for RunParams {
+    fn default() -> Self {
+        Self {
+            step_s: 0.0002,
+            start_time_s: 0.0,
+            duration_s: 12.0,
+            output_interval_s: 0.01,
+            settle_time_s: 7.0,
+            min_crossing_interval_s: 0.05,
+            initial_sprung_displacement_m: 0.0,
+            initial_sprung_velocity_m_s: 0.0,
+            initial_tire_displacement_m: 0.0,
+            initial_tire_velocity_m_s: 0.0,
+        }
+    }
+}
+
+/// The cut-off of law 2 proposed in the thesis's conclusions: 1.5 Hz, "about 9.5 rad/s".
+pub const THESIS_CUTOFF_RAD_S: f64 = 9.5;
+
+/// Which control law runs the orifice.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControlParams {
+    /// `passive`, `position` (law 1), `approach` (law 2) or `approach-cutoff`.
+    pub law: LawKind,
+    /// Above this driving frequency `approach-cutoff` stops controlling and stays open.
+    /// Thesis conclusions: 1.5 Hz, "about 9.5 rad/s".
+    pub cutoff_rad_s: f64,
+}
+
+impl Default for ControlParams {
+    fn default() -> Self {
+        Self {
+            law: LawKind::Passive,
+            cutoff_rad_s: THESIS_CUTOFF_RAD_S,
+        }
+    }
+}
+
+/// How the equations are integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverParams {
+    /// `thesis` (the listing's Runge–Kutta–Gill start and predictor–corrector) or `rk4`.
+    pub integrator: IntegratorKind,
+    /// Whether the force uses the pressure of the previous evaluation, as the thesis
+    /// program does. Unset: on with the thesis integrator, off with the others.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pressure_lag: Option<bool>,
+    /// `thesis` or `compressible`.
+    pub flow_model: FlowModelKind,
+    /// Relative tolerance of the adaptive integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive integrator (m, m/s, kg alike).
+    pub atol: f64,
+    /// The adaptive run stops once the max and min of both masses in each of the last
+    /// driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods
+    /// before to this fraction of their range (`analysis::steady_state`);
+    /// `run.duration_s` is then the cap. 0: run the full duration.
+    pub steady_state_tolerance: f64,
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        Self {
+            integrator: IntegratorKind::Thesis,
+            pressure_lag: None,
+            flow_model: FlowModelKind::Thesis,
+            rtol: 1e-5,
+            atol: 1e-8,
+            steady_state_tolerance: 1e-3,
+        }
+    }
+}
+
+impl SolverParams {
+    /// Whether the thesis's pressure lag is on for this solver.
+    pub fn uses_pressure_lag(&self) -> bool {
+        self.pressure_lag
+            .unwrap_or(self.integrator == IntegratorKind::Thesis)
+    }
+}
+
+/// The physical and run parameters of one simulation, all SI.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Parameters {
+    /// Masses, tire, spring loss, gravity.
+    pub vehicle: VehicleParams,
+    /// Air spring and accumulator.
+    pub air_spring: AirSpringParams,
+    /// Orifice and its flow model.
+    pub orifice: OrificeParams,
+    /// Sine terrain.
+    pub terrain: TerrainParams,
+    /// Time span, step, output, initial state.
+    pub run: RunParams,
+    /// The control law.
+    pub control: ControlParams,
+    /// The integrator and model options.
+    pub solver: SolverParams,
+}
+
+impl Parameters {
+    /// The thesis vehicle and run (the embedded default).
+    pub fn thesis() -> Self {
+        Self::default()
+    }
+
+    /// Piston area `A_p = π d_p²/4`.
+    pub fn piston_area_m2(&self) -> f64 {
+        let d = self.air_spring.piston_diameter_m;
+        std::f64::consts::PI * d * d / 4.0
+    }
+}

@@ -1,0 +1,205 @@
+//! The one list of names: control laws, integrators, flow models and sweep
+//! configurations, as TOML configs and the command line spell them.
+//!
+//! Each list is an enum declared once through [`named!`], which gives it its
+//! config spelling (serde), its command-line name, a one-line description and
+//! the list of all variants ([`Named::ALL`]). The CLI builds its parsers and its
+//! `--help` from these lists, so a variant added here is on the command line at
+//! once and cannot be forgotten there.
+
+/// A closed list of named choices.
+pub trait Named: Copy + Eq + Sized + 'static {
+    /// Every variant, in the order help texts list them.
+    const ALL: &'static [Self];
+    /// What the list is of (`control law`, `integrator`, …), for messages.
+    const WHAT: &'static str;
+
+    /// The name in configs and on the command line.
+    fn name(self) -> &'static str;
+
+    /// A one-line description for help texts.
+    fn description(self) -> &'static str;
+
+    /// The variant with this name.
+    fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.iter().copied().find(|v| v.name() == name)
+    }
+
+    /// All names, comma-separated, for messages.
+    fn names() -> String {
+        Self::ALL
+            .iter()
+            .map(|v| v.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// Declares a [`Named`] enum: each variant with its name and description, and the
+/// serde spelling equal to the name.
+macro_rules! named {
+    (
+        $(#[$meta:meta])*
+        pub enum $ty:ident: $what:literal {
+            $( $(#[doc = $doc:literal])+ $variant:ident = $name:literal, )+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+        pub enum $ty {
+            $( $(#[doc = $doc])+ #[serde(rename = $name)] $variant, )+
+        }
+
+        impl Named for $ty {
+            const ALL: &'static [Self] = &[$($ty::$variant),+];
+            const WHAT: &'static str = $what;
+
+            fn name(self) -> &'static str {
+                match self { $($ty::$variant => $name,)+ }
+            }
+
+            fn description(self) -> &'static str {
+                match self { $($ty::$variant => concat!($($doc),+).trim_ascii(),)+ }
+            }
+        }
+
+        impl $ty {
+            /// Every variant ([`Named::ALL`]).
+            pub const ALL: &'static [Self] = <Self as Named>::ALL;
+
+            /// The name in configs and on the command line ([`Named::name`]).
+            pub fn name(self) -> &'static str {
+                Named::name(self)
+            }
+
+            /// The variant with this name ([`Named::from_name`]).
+            pub fn from_name(name: &str) -> Option<Self> {
+                <Self as Named>::from_name(name)
+            }
+        }
+
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+    };
+}
+
+named! {
+    /// The orifice control laws (MODEL.md "Terrain and control"; `control.law`, `--law`).
+    pub enum LawKind: "control law" {
+        /// Orifice fixed at its open diameter (0 = the non-accumulated spring).
+        Passive = "passive",
+        /// Law 1: closed above equilibrium (x_s > 0), open below.
+        Position = "position",
+        /// Law 2: closed moving away from equilibrium (x_s v_s > 0), open coming back.
+        Approach = "approach",
+        /// Law 2 below the cut-off frequency (control.cutoff_rad_s, 9.5 rad/s), passive-open above.
+        ApproachCutoff = "approach-cutoff",
+    }
+}
+
+named! {
+    /// How the equations are integrated (`solver.integrator`, `--integrator`).
+    pub enum IntegratorKind: "integrator" {
+        /// The thesis program's: Runge-Kutta-Gill start, then its predictor-corrector at a fixed step.
+        Thesis = "thesis",
+        /// Classic fourth-order Runge-Kutta at the fixed step.
+        Rk4 = "rk4",
+        /// Dormand-Prince 5(4) with located switching events and exact sliding; stops at steady state.
+        Adaptive = "adaptive",
+    }
+}
+
+named! {
+    /// The orifice flow laws (`solver.flow_model`).
+    pub enum FlowModelKind: "flow model" {
+        /// The thesis formula with its dead band (MODEL.md Eqs. 20-25).
+        Thesis = "thesis",
+        /// Compressible isentropic nozzle flow on absolute pressures, choked below the critical ratio.
+        Compressible = "compressible",
+    }
+}
+
+named! {
+    /// The named vehicle set-ups a sweep compares side by side (`--config`).
+    pub enum Configuration: "configuration" {
+        /// The non-accumulated spring: passive, orifice closed.
+        Closed = "closed",
+        /// The accumulated spring: passive, orifice open.
+        Accumulated = "accumulated",
+        /// Law 1: closed above equilibrium, open below.
+        Law1 = "law1",
+        /// Law 2: closed moving away from equilibrium, open coming back.
+        Law2 = "law2",
+        /// Law 2 below its cut-off (9.5 rad/s by default), passive-open above.
+        Law2Cutoff = "law2-cutoff",
+        /// One-mass mechanical spring and dashpot with the closed spring's linearised natural frequency and damping (analytic, thesis Fig. 23).
+        Mechanical = "mechanical",
+    }
+}
+
+// The thesis's defaults: the passive orifice, its integrator, its flow formula.
+// (Written out: the `named!` macro takes no `#[default]`.)
+#[allow(clippy::derivable_impls)]
+impl Default for LawKind {
+    fn default() -> Self {
+        LawKind::Passive
+    }
+}
+
+#[allow(clippy::derivable_impls)]
+impl Default for IntegratorKind {
+    fn default() -> Self {
+        IntegratorKind::Thesis
+    }
+}
+
+#[allow(clippy::derivable_impls)]
+impl Default for FlowModelKind {
+    fn default() -> Self {
+        FlowModelKind::Thesis
+    }
+}
+
+impl Configuration {
+    /// The law and open orifice diameter the configuration runs, given the open
+    /// diameter of the orifice-opening ones; `None` for the analytic mechanical
+    /// reference.
+    pub fn law_and_diameter(self, open_diameter_m: f64) -> Option<(LawKind, f64)> {
+        Some(match self {
+            Configuration::Closed => (LawKind::Passive, 0.0),
+            Configuration::Accumulated => (LawKind::Passive, open_diameter_m),
+            Configuration::Law1 => (LawKind::Position, open_diameter_m),
+            Configuration::Law2 => (LawKind::Approach, open_diameter_m),
+            Configuration::Law2Cutoff => (LawKind::ApproachCutoff, open_diameter_m),
+            Configuration::Mechanical => return None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check<T: Named + serde::Serialize + serde::de::DeserializeOwned + std::fmt::Debug>() {
+        for &v in T::ALL {
+            assert_eq!(T::from_name(v.name()), Some(v));
+            // The config spelling is the command-line name.
+            let json = serde_json::to_string(&v).unwrap();
+            assert_eq!(json, format!("\"{}\"", v.name()));
+            assert_eq!(serde_json::from_str::<T>(&json).unwrap(), v);
+            assert!(!v.description().is_empty(), "{v:?} has no description");
+        }
+        assert_eq!(T::from_name("no such name"), None);
+    }
+
+    #[test]
+    fn every_name_round_trips_through_its_parser_and_serde() {
+        check::<LawKind>();
+        check::<IntegratorKind>();
+        check::<FlowModelKind>();
+        check::<Configuration>();
+    }
+}

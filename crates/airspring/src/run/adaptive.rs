@@ -1,0 +1,421 @@
+//! The adaptive driver: Dormand–Prince 5(4) over the [`HybridCar`], with every
+//! switch of its mode located as an event (issue 5), the terrain's breakpoints
+//! met exactly, the measurement taken on the dense output, and a stop once a
+//! periodic input's response repeats.
+//!
+//! A step that crosses a switching function is cut back to its first sign change
+//! (root-finding on the dense output to [`EVENT_TOLERANCE_S`]); the mode is
+//! re-chosen on the far side and integration restarts there.
+
+use super::checks::{check_finite, AirDrift, StrokeWatch};
+use super::record::{EventCounts, Recorder, RunReport, Sample, StepOutcome};
+use crate::control::ControlLaw;
+use crate::error::SimError;
+use crate::excitation::Terrain;
+use crate::integrators::events::locate_sign_change;
+use crate::integrators::{Dopri5, StepControl};
+use crate::measure::{Crossings, CycleDetector, Measurement, SteadyState};
+use crate::model::hybrid::{HybridCar, MAX_EVENTS};
+use crate::params::Parameters;
+use crate::physics::state::slot;
+use crate::physics::{FlowModel, State, STATE_CAPACITY};
+
+/// Events are located to this width in time (s).
+pub const EVENT_TOLERANCE_S: f64 = 1e-12;
+
+/// The settings of an adaptive run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdaptiveSettings {
+    /// Tolerances and step bounds.
+    pub control: StepControl,
+    /// Relative tolerance of the steady-state test; 0 runs to the time cap.
+    pub steady_state_tolerance: f64,
+}
+
+impl AdaptiveSettings {
+    /// The settings a parameter set names.
+    pub fn of(p: &Parameters) -> Self {
+        Self {
+            control: StepControl {
+                rtol: p.solver.rtol,
+                atol: p.solver.atol,
+                ..StepControl::default()
+            },
+            steady_state_tolerance: p.solver.steady_state_tolerance,
+        }
+    }
+}
+
+/// An adaptive run in progress.
+#[derive(Debug, Clone)]
+pub struct AdaptiveRun<C, T, F> {
+    /// The system being integrated.
+    pub system: HybridCar<C, T, F>,
+    /// The integrator.
+    pub integrator: Dopri5<STATE_CAPACITY>,
+    /// Events so far.
+    pub events: EventCounts,
+    t: f64,
+    y: State,
+    end_s: f64,
+    sides: [Option<bool>; MAX_EVENTS],
+    detector: Option<CycleDetector>,
+    steady_tolerance: f64,
+    crossings: [Crossings; 2],
+    min_crossing_interval_s: f64,
+    output_interval_s: f64,
+    next_output: u64,
+    start_s: f64,
+    stroke: StrokeWatch,
+    air: AirDrift,
+    /// Consecutive events without a step longer than the event tolerance.
+    stalled: u32,
+    /// The switching functions at the current point, from the last step's end.
+    g_cache: Option<(usize, usize, [f64; MAX_EVENTS])>,
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
+    /// Starts a run of `params` (its initial state, cap and output interval).
+    pub fn start(
+        params: &Parameters,
+        mut system: HybridCar<C, T, F>,
+        settings: AdaptiveSettings,
+    ) -> Result<Self, SimError> {
+        let r = &params.run;
+        let y = system.car.initial_state(params);
+        system.choose_initial_mode(r.start_time_s, &y);
+        let detector = system
+            .terrain
+            .driving_frequency_rad_s()
+            .filter(|w| *w > 0.0)
+            .map(|w| {
+                CycleDetector::new(
+                    std::f64::consts::TAU / w,
+                    r.start_time_s,
+                    settings.steady_state_tolerance,
+                )
+            });
+        let mut run = Self {
+            system,
+            integrator: Dopri5::new(settings.control),
+            events: EventCounts::default(),
+            t: r.start_time_s,
+            y,
+            end_s: r.start_time_s + r.duration_s,
+            sides: [None; MAX_EVENTS],
+            detector,
+            steady_tolerance: settings.steady_state_tolerance,
+            crossings: [Crossings::default(); 2],
+            min_crossing_interval_s: r.min_crossing_interval_s,
+            output_interval_s: r.output_interval_s,
+            next_output: 1,
+            start_s: r.start_time_s,
+            stroke: StrokeWatch::default(),
+            air: AirDrift::default(),
+            stalled: 0,
+            g_cache: None,
+        };
+        if let Some(d) = &mut run.detector {
+            d.observe(y.sprung_displacement_m(), y.tire_displacement_m());
+        }
+        run.refresh_sides()?;
+        Ok(run)
+    }
+
+    /// Time (s).
+    pub fn time_s(&self) -> f64 {
+        self.t
+    }
+
+    /// State.
+    pub fn state(&self) -> &State {
+        &self.y
+    }
+
+    fn refresh_sides(&mut self) -> Result<(), SimError> {
+        let mut g = [0.0; MAX_EVENTS];
+        let mut side = [None; MAX_EVENTS];
+        let (_, n) = self.system.switching(self.t, &self.y, &mut g, &mut side)?;
+        for i in 0..n {
+            self.sides[i] = Some(side[i].unwrap_or(g[i] > 0.0));
+        }
+        Ok(())
+    }
+
+    /// Switching function `i` on the dense output at `t`.
+    fn g_at(&self, t: f64, i: usize) -> f64 {
+        let mut y = State::default();
+        self.integrator.interpolate(t, &mut y.0);
+        let mut g = [0.0; MAX_EVENTS];
+        let mut side = [None; MAX_EVENTS];
+        // A failed evaluation inside a bracket keeps the bracket's far side.
+        match self.system.switching(t, &y, &mut g, &mut side) {
+            Ok(_) => g[i],
+            Err(_) => f64::NAN,
+        }
+    }
+
+    /// Takes one step (cut back to the first event in it), measures it, and says
+    /// why it returned.
+    pub fn step(&mut self, recorder: &mut dyn Recorder) -> Result<StepOutcome, SimError> {
+        let t0 = self.t;
+        let y0 = self.y;
+        let mut y1 = State::default();
+        // A step ends at the terrain's next breakpoint, if it comes before the end.
+        let stop_s = match self.system.terrain.next_breakpoint_s(t0) {
+            Some(tb) if tb < self.end_s => tb,
+            _ => self.end_s,
+        };
+        let h = self
+            .integrator
+            .step_from(&mut self.system, t0, &y0.0, stop_s - t0, &mut y1.0)?;
+        let t1 = if stop_s - (t0 + h) < 1e-12 {
+            stop_s
+        } else {
+            t0 + h
+        };
+        // Sign changes at the step's end or its middle; the earliest root wins.
+        let mut scratch = [None; MAX_EVENTS];
+        let (n_law, n, g_start) = match self.g_cache {
+            Some(c) => c,
+            None => {
+                let mut g = [0.0; MAX_EVENTS];
+                let (nl, n) = self.system.switching(t0, &y0, &mut g, &mut scratch)?;
+                (nl, n, g)
+            }
+        };
+        let mut g_end = [0.0; MAX_EVENTS];
+        let mut best: Option<(f64, usize)> = None;
+        let tm = 0.5 * (t0 + t1);
+        let mut ym = State::default();
+        self.integrator.interpolate(tm, &mut ym.0);
+        for (tc, yc) in [(tm, ym), (t1, y1)] {
+            let mut gc = [0.0; MAX_EVENTS];
+            self.system.switching(tc, &yc, &mut gc, &mut scratch)?;
+            g_end = gc;
+            for i in 0..n {
+                let side = self.sides[i].unwrap_or(g_start[i] > 0.0);
+                if (gc[i] > 0.0) == side
+                    || gc[i].abs()
+                        <= self
+                            .system
+                            .margin(i, n_law, &gc, &yc, &self.integrator.control)
+                {
+                    continue;
+                }
+                // Keep the bracket's start on the expected side (round-off at a restart).
+                let g_lo = if (g_start[i] > 0.0) == side {
+                    g_start[i]
+                } else if side {
+                    f64::MIN_POSITIVE
+                } else {
+                    0.0
+                };
+                let b =
+                    locate_sign_change(|t| self.g_at(t, i), t0, g_lo, tc, gc[i], EVENT_TOLERANCE_S);
+                match best {
+                    Some((tb, _)) if tb <= b.after_s => {}
+                    _ => best = Some((b.after_s, i)),
+                }
+            }
+            if best.is_some() {
+                break;
+            }
+        }
+        let (t_end, event) = match best {
+            Some((te, i)) => {
+                self.integrator.interpolate(te, &mut y1.0);
+                (te, Some(i))
+            }
+            None => (t1, None),
+        };
+        self.measure(t0, t_end, &y1, recorder)?;
+        self.t = t_end;
+        self.y = y1;
+        self.stroke.observe(&self.system.car, t_end, &y1);
+        check_finite(&self.system.layout, self.t, &self.y)?;
+        let outcome = if let Some(i) = event {
+            let switched = self.system.switch_at_event(self.t, &mut self.y, i, n_law)?;
+            self.events.tally(switched);
+            self.integrator.restart();
+            self.g_cache = None;
+            self.refresh_sides()?;
+            self.stalled = if t_end - t0 <= 10.0 * EVENT_TOLERANCE_S {
+                self.stalled + 1
+            } else {
+                0
+            };
+            if self.stalled > 100 {
+                // Events with no time between them: a Zeno point the modes do not resolve.
+                return Err(SimError::StepSizeTooSmall {
+                    time_s: self.t,
+                    step_s: t_end - t0,
+                });
+            }
+            StepOutcome::Event
+        } else {
+            // The switching functions do not depend on the projected air (sliding's use
+            // the volumes), so the end values open the next step.
+            self.system.project(&mut self.y);
+            self.g_cache = Some((n_law, n, g_end));
+            self.stalled = 0;
+            if t_end == stop_s && stop_s < self.end_s {
+                // A breakpoint of the terrain: the derivative jumps there.
+                self.integrator.restart();
+            }
+            StepOutcome::Stepped
+        };
+        if self.steady_tolerance > 0.0 && self.detector.as_ref().is_some_and(|d| d.converged()) {
+            return Ok(StepOutcome::SteadyState);
+        }
+        if self.t >= self.end_s {
+            return Ok(StepOutcome::ReachedEnd);
+        }
+        Ok(outcome)
+    }
+
+    /// Feeds `[t0, t1]` of the last step's dense output to the measurement and the
+    /// recorder: extremes at the roots of the velocities, upward zero crossings,
+    /// period ends, output times.
+    fn measure(
+        &mut self,
+        t0: f64,
+        t1: f64,
+        y1: &State,
+        recorder: &mut dyn Recorder,
+    ) -> Result<(), SimError> {
+        use slot::{SPRUNG_DISPLACEMENT as XS, TIRE_DISPLACEMENT as XT};
+        const SUB: usize = 4;
+        let dt = (t1 - t0) / SUB as f64;
+        for k in 0..SUB {
+            let mut a = t0 + k as f64 * dt;
+            let b = if k + 1 == SUB { t1 } else { a + dt };
+            // A period end inside [a, b] closes the detector's window there.
+            while let Some(tp) = self
+                .detector
+                .as_ref()
+                .map(|d| d.period_end_s())
+                .filter(|tp| *tp > a && *tp <= b)
+            {
+                self.segment(a, tp);
+                let (xs, xt) = (
+                    self.integrator.interpolate_component(tp, XS),
+                    self.integrator.interpolate_component(tp, XT),
+                );
+                if let Some(d) = &mut self.detector {
+                    d.close_period(xs, xt);
+                }
+                a = tp;
+            }
+            self.segment(a, b);
+        }
+        if let Some(d) = &mut self.detector {
+            d.observe(y1.sprung_displacement_m(), y1.tire_displacement_m());
+        }
+        // Output rows at start + k · interval.
+        loop {
+            let to = self.start_s + self.next_output as f64 * self.output_interval_s;
+            if to > t1 + 1e-12 {
+                break;
+            }
+            let mut y = State::default();
+            self.integrator.interpolate(to.min(t1), &mut y.0);
+            self.system.project(&mut y);
+            let mut d = State::default();
+            let evaluation = self.system.evaluate(to, &y, &mut d)?;
+            self.air.observe(&self.system.car, &y);
+            recorder.record(&Sample {
+                t_s: to,
+                state: y,
+                derivative: d,
+                evaluation,
+                transmissibility_so_far: self.transmissibility(),
+            });
+            self.next_output += 1;
+        }
+        Ok(())
+    }
+
+    /// Extremes (at the roots of the velocities) and upward zero crossings in `[a, b]`.
+    fn segment(&mut self, a: f64, b: f64) {
+        use slot::{
+            SPRUNG_DISPLACEMENT as XS, SPRUNG_VELOCITY as VS, TIRE_DISPLACEMENT as XT,
+            TIRE_VELOCITY as VT,
+        };
+        let dense = &self.integrator;
+        let at = |t: f64, i: usize| dense.interpolate_component(t, i);
+        for (mass, (x, v)) in [(XS, VS), (XT, VT)].into_iter().enumerate() {
+            let (va, vb) = (at(a, v), at(b, v));
+            if (va > 0.0) != (vb > 0.0) {
+                let br = locate_sign_change(|t| at(t, v), a, va, b, vb, 1e-10);
+                if let Some(d) = &mut self.detector {
+                    d.observe(at(br.after_s, XS), at(br.after_s, XT));
+                }
+            }
+            let (xa, xb) = (at(a, x), at(b, x));
+            if xa < 0.0 && xb >= 0.0 {
+                let br = locate_sign_change(|t| at(t, x), a, xa, b, xb, 1e-10);
+                self.crossings[mass].at(br.after_s, self.min_crossing_interval_s);
+            }
+        }
+        if let Some(d) = &mut self.detector {
+            d.observe(at(b, XS), at(b, XT));
+        }
+    }
+
+    fn transmissibility(&self) -> f64 {
+        match &self.detector {
+            Some(d) => {
+                let (rs, rt) = d.ranges_m();
+                if rt > 0.0 {
+                    rs / rt
+                } else {
+                    0.0
+                }
+            }
+            None => 0.0,
+        }
+    }
+
+    /// The measurement so far: the range ratio over the steady cycle the detector
+    /// found (see [`crate::analysis::steady_state`]), from extremes located on the
+    /// dense output — not the thesis's step-sampled max/min after 7 s and its
+    /// zero-crossing snapshots; `tran1`, `tran2` and the max/min ratio all equal it.
+    /// Response frequencies come from located upward zero crossings.
+    pub fn measurement(&self) -> Option<Measurement> {
+        let t = self.transmissibility();
+        let (rs, rt) = self.detector.as_ref()?.ranges_m();
+        Some(Measurement {
+            transmissibility: t,
+            transmissibility_maxmin: t,
+            tran1: t,
+            tran2: t,
+            sprung_response_hz: self.crossings[0].frequency_hz(),
+            tire_response_hz: self.crossings[1].frequency_hz(),
+            sprung_amplitude_m: rs / 2.0,
+            tire_amplitude_m: rt / 2.0,
+        })
+    }
+
+    /// The steady-state detector's report, for a periodic input.
+    pub fn steady_state(&self) -> Option<SteadyState> {
+        self.detector.as_ref().map(|d| d.result())
+    }
+
+    /// Runs to steady state or the time cap.
+    pub fn run(mut self, recorder: &mut dyn Recorder) -> Result<RunReport, SimError> {
+        while !self.step(recorder)?.is_final() {}
+        self.air.observe(&self.system.car, &self.y);
+        Ok(RunReport {
+            measurement: self.measurement(),
+            air_mass_drift_rel: self.air.largest_rel,
+            stroke_exceeded_at_s: self.stroke.exceeded_at_s,
+            steps: self.integrator.stats.accepted_steps,
+            rhs_evaluations: self.system.evaluations,
+            end_time_s: self.t,
+            final_state: self.y,
+            events: Some(self.events),
+            steady_state: self.steady_state(),
+        })
+    }
+}

@@ -1,0 +1,123 @@
+//! Runs: a model under an integrator, driven from start to end.
+//!
+//! - [`record`]: what a run hands out (samples, step outcomes, its report);
+//! - [`checks`]: what both drivers check after every step;
+//! - [`fixed_step`]: the thesis's predictor–corrector or RK4 over the
+//!   [`StagewiseCar`], measured by the listing's `compt`;
+//! - [`adaptive`]: Dormand–Prince over the [`HybridCar`] with located events.
+//!
+//! [`simulate_with`] runs any control law, terrain and flow law under the
+//! integrator a parameter set names; [`simulate`] is it with the law, terrain and
+//! flow the parameter set names itself.
+
+pub mod adaptive;
+pub mod checks;
+pub mod fixed_step;
+pub mod record;
+
+pub use adaptive::{AdaptiveRun, AdaptiveSettings};
+pub use fixed_step::FixedStepRun;
+pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutcome};
+
+use crate::control::{AnyLaw, ControlLaw};
+use crate::excitation::{AnyTerrain, Terrain};
+use crate::integrators::{Rk4, ThesisIntegrator};
+use crate::model::{HybridCar, StagewiseCar};
+use crate::params::{IntegratorKind, Parameters};
+use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar};
+
+/// Runs the vehicle of `params` with the given control law, terrain and flow law,
+/// under the integrator `params` names; `recorder` gets the output rows. Checks
+/// nothing about `params` (see [`Parameters::validate`]).
+pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
+    params: &Parameters,
+    law: C,
+    terrain: T,
+    flow: F,
+    recorder: &mut dyn Recorder,
+) -> crate::Result<RunReport> {
+    let car = QuarterCar::new(params);
+    let band = DeadBand::new(params.orifice.dead_band);
+    let h = params.run.step_s;
+    let report = match params.solver.integrator {
+        IntegratorKind::Thesis | IntegratorKind::Rk4 => {
+            let lag = params.solver.uses_pressure_lag();
+            let system = StagewiseCar::new(car, law, terrain, flow, band, lag);
+            if params.solver.integrator == IntegratorKind::Thesis {
+                FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
+            } else {
+                FixedStepRun::start(params, system, Rk4::new(h))?.run(recorder)?
+            }
+        }
+        IntegratorKind::Adaptive => {
+            let system = HybridCar::new(car, law, terrain, flow, band);
+            AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?
+        }
+    };
+    Ok(report)
+}
+
+/// Runs one simulation of a parameter set with its own terrain, control law, flow
+/// law and integrator, after validating it; `recorder` gets the output rows.
+pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Result<RunReport> {
+    params.validate()?;
+    let terrain = AnyTerrain::of(params);
+    let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
+    simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
+}
+
+/// The stagewise system a parameter set describes (its terrain, law, flow law and
+/// dead band), for driving by hand with a fixed-step integrator.
+pub fn stagewise_system(params: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
+    let terrain = AnyTerrain::of(params);
+    StagewiseCar::new(
+        QuarterCar::new(params),
+        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+        terrain,
+        AnyFlow::new(params),
+        DeadBand::new(params.orifice.dead_band),
+        params.solver.uses_pressure_lag(),
+    )
+}
+
+/// The hybrid system a parameter set describes, for driving by hand with
+/// [`AdaptiveRun`].
+pub fn hybrid_system(params: &Parameters) -> HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
+    let terrain = AnyTerrain::of(params);
+    HybridCar::new(
+        QuarterCar::new(params),
+        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+        terrain,
+        AnyFlow::new(params),
+        DeadBand::new(params.orifice.dead_band),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::SimError;
+
+    #[test]
+    fn an_unstable_step_is_stopped_as_divergence() {
+        // Validation refuses this step; driven directly, the run must still stop with
+        // the time and the quantity instead of reporting numbers of 1e186 m.
+        let mut p = Parameters::thesis();
+        p.run.step_s = 0.02;
+        assert!(p.validate().is_err());
+        let sim = FixedStepRun::start(
+            &p,
+            stagewise_system(&p),
+            ThesisIntegrator::new(p.run.step_s),
+        )
+        .unwrap();
+        match sim.run(&mut NoRecording) {
+            Err(SimError::Diverged {
+                time_s, quantity, ..
+            }) => {
+                assert!(time_s > 0.0 && time_s < 12.0 && quantity.contains("displacement"));
+            }
+            other => panic!("expected divergence, got {other:?}"),
+        }
+    }
+}

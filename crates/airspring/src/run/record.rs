@@ -1,0 +1,131 @@
+//! What a run hands out: its samples at the output times ([`Sample`], to a
+//! [`Recorder`]), why a step returned ([`StepOutcome`]) and what the finished
+//! run reports ([`RunReport`], with its [`EventCounts`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::measure::{Measurement, SteadyState};
+use crate::model::hybrid::{BandEvent, Switched};
+use crate::physics::{Evaluation, State};
+
+/// One recorded instant of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub t_s: f64,
+    /// The state.
+    pub state: State,
+    /// Its derivative (in thesis mode, the last evaluation's, as the listing prints it).
+    pub derivative: State,
+    /// Pressures, flow, height, orifice and terrain of that evaluation.
+    pub evaluation: Evaluation,
+    /// The measurement's max/min transmissibility so far (before this step's update, as
+    /// the listing prints it).
+    pub transmissibility_so_far: f64,
+}
+
+/// Receives the samples of a run at its output times.
+pub trait Recorder {
+    /// Takes one sample.
+    fn record(&mut self, sample: &Sample);
+}
+
+/// Records nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoRecording;
+
+impl Recorder for NoRecording {
+    fn record(&mut self, _sample: &Sample) {}
+}
+
+impl Recorder for Vec<Sample> {
+    fn record(&mut self, sample: &Sample) {
+        self.push(*sample);
+    }
+}
+
+/// Why a driver's `step()` returned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// One step was taken; the run goes on.
+    Stepped,
+    /// The step was cut back to an event and the mode switched there (adaptive).
+    Event,
+    /// The response is periodic: the run is over (adaptive, periodic input).
+    SteadyState,
+    /// The step reached the end time: the run is over.
+    ReachedEnd,
+}
+
+impl StepOutcome {
+    /// Whether the run is over.
+    pub fn is_final(self) -> bool {
+        matches!(self, StepOutcome::SteadyState | StepOutcome::ReachedEnd)
+    }
+}
+
+/// Located events of an adaptive run, by kind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct EventCounts {
+    /// Sign changes of the control law's switching functions.
+    pub control: u64,
+    /// Crossings of a dead-band edge (into or out of the band, not sliding).
+    pub dead_band: u64,
+    /// Entries into sliding on an edge.
+    pub sliding_entries: u64,
+    /// Exits from sliding.
+    pub sliding_exits: u64,
+}
+
+impl EventCounts {
+    /// All located events. (An event that is both a band crossing and a sliding
+    /// entry counts once, as the entry.)
+    pub fn total(&self) -> u64 {
+        self.control + self.dead_band + self.sliding_entries + self.sliding_exits
+    }
+
+    /// Counts one switch.
+    pub fn tally(&mut self, s: Switched) {
+        if s.control {
+            self.control += 1;
+        }
+        match s.band {
+            Some(BandEvent::Crossing) => self.dead_band += 1,
+            Some(BandEvent::SlidingEntry) => self.sliding_entries += 1,
+            Some(BandEvent::SlidingExit) => self.sliding_exits += 1,
+            None => {}
+        }
+    }
+}
+
+/// What a finished run reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunReport {
+    /// The transmissibility measurement, for a periodic input (`None` on a road
+    /// without a driving frequency: ride metrics come from the samples instead).
+    pub measurement: Option<Measurement>,
+    /// Relative change of the total air mass, recomputed from the two pressures
+    /// through the gas law, largest over the output times and the end.
+    pub air_mass_drift_rel: f64,
+    /// The first step end at which the spring lay outside the volume law's stroke.
+    pub stroke_exceeded_at_s: Option<f64>,
+    /// Steps taken.
+    pub steps: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// Time at the end (s).
+    pub end_time_s: f64,
+    /// State at the end.
+    pub final_state: State,
+    /// Located events, by kind (adaptive integrator only).
+    pub events: Option<EventCounts>,
+    /// The steady-state detector's report (adaptive integrator, periodic input).
+    pub steady_state: Option<SteadyState>,
+}
+
+impl RunReport {
+    /// The transmissibility measurement; a run of a periodic input always has one.
+    pub fn transmissibility(&self) -> Option<f64> {
+        self.measurement.map(|m| m.transmissibility)
+    }
+}

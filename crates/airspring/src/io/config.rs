@@ -44,10 +44,26 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("control", "cutoff_rad_s", "Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."),
     ("solver", "integrator", "\"adaptive\" (Dormand-Prince 5(4), located switching events, exact sliding on the dead band, stop at steady state; the default when a TOML config omits this key), \"thesis\" (Runge-Kutta-Gill start, the listing's predictor-corrector; the default for thesis input files and the embedded vehicle) or \"rk4\"."),
     ("solver", "pressure_lag", "Force from the previous evaluation's pressure, as the thesis program. Unset: on with the thesis integrator only."),
-    ("solver", "flow_model", "\"thesis\" (the listing's formula) or \"compressible\" (absolute pressures, choked flow)."),
+    ("solver", "flow_model", "\"thesis\" (the listing's formula), \"compressible\" (isentropic nozzle, absolute pressures, choked), \"iso6358\" ([iso6358] C, b, m), \"pipe\" ([pipe]: friction, minor losses, the air column's inertance as a state) or \"orifice+pipe\" (the orifice in series with the pipe). pipe and orifice+pipe need the adaptive integrator and orifice.dead_band = 0; the control law opens and closes every one."),
     ("solver", "rtol", "Relative tolerance of the adaptive integrator."),
     ("solver", "atol", "Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."),
     ("solver", "steady_state_tolerance", "Adaptive: stop once the max and min of both masses in each of the last driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods before to this fraction of their range; run.duration_s is then the cap. 0 runs the full duration."),
+    ("gas", "air_viscosity_pa_s", "Dynamic viscosity of air, for the pipe's Reynolds number. 1.81e-5 Pa s (15 C)."),
+    ("gas", "polytropic_exponent", "Exponent n of p = p0 (rho/rho0)^n in spring and accumulator, 1 (isothermal) ... gamma (isentropic). Unset: gamma, the thesis's gas."),
+    ("gas", "gas_constant_j_kg_k", "Specific gas constant of air, p = rho R T. 287.05 J/(kg K). The air is an ideal gas: real-gas effects are out of scope."),
+    ("gas", "heat_transfer", "\"none\" (the polytropic law), \"time-constant\" or \"film\": gas temperatures of spring and accumulator as states, Newton cooling to the wall (needs the adaptive integrator and orifice.dead_band = 0)."),
+    ("gas", "heat_time_constant_s", "Thermal time constant tau of time-constant cooling: dT/dt gains (T_wall - T)/tau. 3 s (illustrative)."),
+    ("gas", "film_coefficient_w_m2_k", "Film coefficient h of film cooling, Q = h A (T_wall - T). 10 W/(m^2 K) (illustrative)."),
+    ("gas", "spring_wall_area_m2", "Wetted wall area of the spring for film cooling. 0.068 m^2 (illustrative)."),
+    ("gas", "accumulator_wall_area_m2", "Wetted wall area of the accumulator for film cooling. 0.096 m^2 (illustrative)."),
+    ("gas", "wall_temperature_k", "Wall temperature, and the gas's at rest. 288.15 K, the gas law's reference state."),
+    ("pipe", "length_m", "Pipe length L (flow_model = pipe or orifice+pipe). 1 m (illustrative)."),
+    ("pipe", "inner_diameter_m", "Pipe inner diameter d. 0.5 in (illustrative)."),
+    ("pipe", "roughness_m", "Wall roughness for the turbulent (Haaland) friction factor. 1.5e-6 m, drawn tubing."),
+    ("pipe", "minor_loss_coefficient", "Entry + exit + fitting loss coefficient K, dp = K rho u^2/2. Default 0."),
+    ("iso6358", "sonic_conductance_m3_s_pa", "ISO 6358-3 sonic conductance C (flow_model = iso6358). 1.5e-7 m^3/(s Pa): a 0.5 in orifice with C_d = 0.6."),
+    ("iso6358", "critical_pressure_ratio", "ISO 6358-3 critical pressure ratio b, in (0, 1): the flow chokes below p2/p1 = b. 0.528."),
+    ("iso6358", "subsonic_index", "ISO 6358-3 subsonic index m. 0.5."),
 ];
 
 /// Parses a TOML config; missing keys take the thesis defaults, except
@@ -94,7 +110,14 @@ pub fn to_commented_toml(p: &Parameters) -> String {
         out.push_str(&format!("# {doc}\n"));
         match value.get(*sec).and_then(|t| t.get(*key)) {
             Some(v) => out.push_str(&format!("{key} = {v}\n")),
-            None => out.push_str(&format!("# {key} = true\n")),
+            None => {
+                let example = if *key == "polytropic_exponent" {
+                    "1.4"
+                } else {
+                    "true"
+                };
+                out.push_str(&format!("# {key} = {example}\n"))
+            }
         }
     }
     out

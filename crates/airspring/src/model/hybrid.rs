@@ -24,7 +24,7 @@
 //! accumulator above the spring, inflow; σ = −1: outflow) and, while the spring's
 //! motion pushes outward, holds it there. On the edge spring and accumulator are
 //! one isentropic volume at the fixed pressure ratio `p_s/p_a = 1 − σ·band`, so
-//! with `q = (p_s/p_a)^(1/γ) = ρ_s/ρ_a` the spring's air is algebraic in the volumes,
+//! with `q = (p_s/p_a)^(1/n) = ρ_s/ρ_a` (n = γ unless `gas.polytropic_exponent` is set) the spring's air is algebraic in the volumes,
 //!
 //! ```text
 //! m = q m_tot V / (V_a + q V),      ṁ_eq = dm/dV · dV/dt = q m_tot V_a / (V_a + q V)² · dV/dt
@@ -60,6 +60,8 @@ use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::{OdeSystem, StepControl};
+use crate::model::HybridSystem;
+use crate::params::Parameters;
 use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
 use crate::physics::{
     BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
@@ -185,7 +187,8 @@ pub struct HybridCar<C, T, F> {
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
-        let g = car.spring.gamma;
+        // ρ_s/ρ_a at a pressure ratio, through the gas law p ∝ ρ^n.
+        let g = car.spring.exponent;
         Self {
             car,
             control,
@@ -344,7 +347,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             let m = y.spring_air_kg();
             let m_a = self.car.total_air_kg - m;
             let tol_kg = control.atol + control.rtol * m;
-            MARGIN_FRACTION * tol_kg * self.car.spring.gamma * (1.0 / m + 1.0 / m_a)
+            MARGIN_FRACTION * tol_kg * self.car.spring.exponent * (1.0 / m + 1.0 / m_a)
         }
     }
 
@@ -506,5 +509,76 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for Hybr
     #[inline]
     fn dimension(&self) -> usize {
         self.layout.dimension()
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F> {
+    type Road = T;
+
+    fn terrain(&self) -> &T {
+        &self.terrain
+    }
+
+    fn layout(&self) -> &StateLayout {
+        &self.layout
+    }
+
+    fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    fn initial_state(&self, p: &Parameters) -> State {
+        self.car.initial_state(p)
+    }
+
+    fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        HybridCar::choose_initial_mode(self, t, y)
+    }
+
+    fn switching(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> Result<(usize, usize), SimError> {
+        HybridCar::switching(self, t, y, g, side)
+    }
+
+    fn margin(
+        &self,
+        index: usize,
+        n_law: usize,
+        g: &[f64; MAX_EVENTS],
+        y: &State,
+        control: &StepControl,
+    ) -> f64 {
+        HybridCar::margin(self, index, n_law, g, y, control)
+    }
+
+    fn switch_at_event(
+        &mut self,
+        t: f64,
+        y: &mut State,
+        index: usize,
+        n_law: usize,
+    ) -> Result<Switched, SimError> {
+        HybridCar::switch_at_event(self, t, y, index, n_law)
+    }
+
+    fn project(&self, y: &mut State) {
+        HybridCar::project(self, y)
+    }
+
+    fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
+        HybridCar::evaluate(self, t, y, out)
+    }
+
+    fn outside_stroke(&self, y: &State) -> bool {
+        self.car.outside_stroke(y)
+    }
+
+    fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        self.car.air_mass_drift_rel(y)
     }
 }

@@ -15,7 +15,7 @@ use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
-pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Named};
+pub use names::{Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Named};
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -119,6 +119,116 @@ impl Default for OrificeParams {
     }
 }
 
+/// The gas: its transport property, its gas law and its heat exchange with the
+/// walls (MODEL.md "Gas and heat"). Real-gas effects (compressibility factor,
+/// humidity) are out of scope: the air is an ideal gas.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GasParams {
+    /// Dynamic viscosity μ of air, for the pipe's Reynolds number and friction.
+    /// 1.81e-5 Pa·s: air at 15 °C (issue 10; e.g. White, *Fluid Mechanics*, Table A.2).
+    pub air_viscosity_pa_s: f64,
+    /// Polytropic exponent n of `p = p0 (ρ/ρ0)^n` in spring and accumulator, from
+    /// isothermal (1) to isentropic (γ). Unset: γ, the thesis's isentropic gas.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub polytropic_exponent: Option<f64>,
+    /// Specific gas constant R of dry air, `p = ρ R T`. 287.05 J/(kg·K).
+    pub gas_constant_j_kg_k: f64,
+    /// `none` (the polytropic law), `time-constant` or `film` (gas temperatures as
+    /// states, Newton cooling to the wall).
+    pub heat_transfer: HeatTransferKind,
+    /// Thermal time constant τ of `time-constant` cooling. 3 s: about what the
+    /// default film coefficient and wall areas give the thesis's volumes
+    /// (m c_v / (h A) = 2.3 s spring, 3.5 s accumulator); illustrative, no thesis value.
+    pub heat_time_constant_s: f64,
+    /// Film coefficient h of `film` cooling, Q = h A (T_wall − T). 10 W/(m²·K):
+    /// natural convection inside a closed vessel (illustrative).
+    pub film_coefficient_w_m2_k: f64,
+    /// Wetted wall area of the spring for `film`. 0.068 m²: a cylinder of the thesis
+    /// bag's design volume and height (illustrative).
+    pub spring_wall_area_m2: f64,
+    /// Wetted wall area of the accumulator for `film`. 0.096 m²: a cylinder of
+    /// 0.08 ft³ as tall as wide (illustrative).
+    pub accumulator_wall_area_m2: f64,
+    /// Wall (and static gas) temperature. 288.15 K: the gas law's reference state,
+    /// p0/(ρ0 R) of the listing's `po`, `deno`.
+    pub wall_temperature_k: f64,
+}
+
+impl Default for GasParams {
+    fn default() -> Self {
+        Self {
+            air_viscosity_pa_s: 1.81e-5,
+            polytropic_exponent: None,
+            gas_constant_j_kg_k: 287.05,
+            heat_transfer: HeatTransferKind::None,
+            heat_time_constant_s: 3.0,
+            film_coefficient_w_m2_k: 10.0,
+            spring_wall_area_m2: 0.068,
+            accumulator_wall_area_m2: 0.096,
+            wall_temperature_k: 288.15,
+        }
+    }
+}
+
+impl GasParams {
+    /// The polytropic exponent in use: the set one, else γ.
+    pub fn exponent(&self, heat_capacity_ratio: f64) -> f64 {
+        self.polytropic_exponent.unwrap_or(heat_capacity_ratio)
+    }
+}
+
+/// The pipe between spring and accumulator (`solver.flow_model = "pipe"` or
+/// `"orifice+pipe"`; MODEL.md "Pipe").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PipeParams {
+    /// Length L. 1 m (illustrative: no pipe in the thesis rig).
+    pub length_m: f64,
+    /// Inner diameter d. 0.5 in: the bore of the law-2 golden run's orifice (illustrative).
+    pub inner_diameter_m: f64,
+    /// Wall roughness ε for the turbulent friction factor. 1.5e-6 m: drawn tubing (Moody chart).
+    pub roughness_m: f64,
+    /// Sum of entry, exit and fitting loss coefficients K (Δp = K ρ u²/2). Default 0 (issue 10).
+    pub minor_loss_coefficient: f64,
+}
+
+impl Default for PipeParams {
+    fn default() -> Self {
+        Self {
+            length_m: 1.0,
+            inner_diameter_m: in_to_m(0.5),
+            roughness_m: 1.5e-6,
+            minor_loss_coefficient: 0.0,
+        }
+    }
+}
+
+/// The ISO 6358-3:2014 flow characteristics (`solver.flow_model = "iso6358"`;
+/// docs/STANDARDS.md). The control law opens the restriction to its full
+/// conductance; a partly open diameter d scales C by (d/d_open)².
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Iso6358Params {
+    /// Sonic conductance C. 1.5e-7 m³/(s·Pa): the ideal nozzle's choked flow through the
+    /// 0.5 in orifice with C_d = 0.6, C = C_d A sqrt(γ/R) (2/(γ+1))^((γ+1)/(2(γ−1))) / (ρ0 sqrt(T0)).
+    pub sonic_conductance_m3_s_pa: f64,
+    /// Critical pressure ratio b, in (0, 1). 0.528: the ideal nozzle's (γ = 1.4).
+    pub critical_pressure_ratio: f64,
+    /// Subsonic index m. 0.5: ISO 6358-3's default.
+    pub subsonic_index: f64,
+}
+
+impl Default for Iso6358Params {
+    fn default() -> Self {
+        Self {
+            sonic_conductance_m3_s_pa: 1.5e-7,
+            critical_pressure_ratio: 0.528,
+            subsonic_index: 0.5,
+        }
+    }
+}
+
 /// The sine terrain of the bench's offset cam, `z = a sin(ωt)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -216,7 +326,7 @@ pub struct SolverParams {
     /// program does. Unset: on with the thesis integrator, off with the others.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pressure_lag: Option<bool>,
-    /// `thesis` or `compressible`.
+    /// `thesis`, `compressible`, `iso6358`, `pipe` or `orifice+pipe`.
     pub flow_model: FlowModelKind,
     /// Relative tolerance of the adaptive integrator.
     pub rtol: f64,
@@ -268,12 +378,33 @@ pub struct Parameters {
     pub control: ControlParams,
     /// The integrator and model options.
     pub solver: SolverParams,
+    /// The gas: viscosity, gas law, heat exchange.
+    pub gas: GasParams,
+    /// The pipe of the `pipe` and `orifice+pipe` flow models.
+    pub pipe: PipeParams,
+    /// The ISO 6358 characteristics of the `iso6358` flow model.
+    pub iso6358: Iso6358Params,
 }
 
 impl Parameters {
     /// The thesis vehicle and run (the embedded default).
     pub fn thesis() -> Self {
         Self::default()
+    }
+
+    /// Whether the air system needs the network of elements with states of their own
+    /// (a pipe's flow, gas temperatures) instead of the thesis's two volumes
+    /// (MODEL.md "The air network").
+    pub fn uses_air_network(&self) -> bool {
+        matches!(
+            self.solver.flow_model,
+            FlowModelKind::Pipe | FlowModelKind::OrificePipe
+        ) || self.gas.heat_transfer != HeatTransferKind::None
+    }
+
+    /// The polytropic exponent of spring and accumulator (γ unless set).
+    pub fn polytropic_exponent(&self) -> f64 {
+        self.gas.exponent(self.air_spring.heat_capacity_ratio)
     }
 
     /// Piston area `A_p = π d_p²/4`.

@@ -119,6 +119,24 @@ named! {
         Thesis = "thesis",
         /// Compressible isentropic nozzle flow on absolute pressures, choked below the critical ratio.
         Compressible = "compressible",
+        /// ISO 6358-3:2014 flow: sonic conductance C, critical pressure ratio b, subsonic index m, temperature-corrected.
+        Iso6358 = "iso6358",
+        /// A pipe ([pipe] length, bore, roughness): Reynolds-number friction, minor losses, the air column's inertance as a state.
+        Pipe = "pipe",
+        /// The orifice (orifice.open_diameter_m, discharge coefficient) in series with the pipe, both in the column's momentum balance.
+        OrificePipe = "orifice+pipe",
+    }
+}
+
+named! {
+    /// How the gas exchanges heat with the walls (`gas.heat_transfer`).
+    pub enum HeatTransferKind: "heat-transfer model" {
+        /// None: each volume follows the polytropic law p = p0 (rho/rho0)^n (n = gas.polytropic_exponent; gamma, isentropic, by default).
+        None = "none",
+        /// Newton cooling with a time constant: dT/dt gains (T_wall - T)/tau (gas.heat_time_constant_s); gas temperatures are states.
+        TimeConstant = "time-constant",
+        /// Newton cooling with a film coefficient and wall areas: Q = h A (T_wall - T); gas temperatures are states.
+        Film = "film",
     }
 }
 
@@ -153,6 +171,13 @@ impl Default for LawKind {
 impl Default for IntegratorKind {
     fn default() -> Self {
         IntegratorKind::Thesis
+    }
+}
+
+#[allow(clippy::derivable_impls)]
+impl Default for HeatTransferKind {
+    fn default() -> Self {
+        HeatTransferKind::None
     }
 }
 
@@ -200,6 +225,7 @@ mod tests {
         check::<LawKind>();
         check::<IntegratorKind>();
         check::<FlowModelKind>();
+        check::<HeatTransferKind>();
         check::<Configuration>();
     }
 }

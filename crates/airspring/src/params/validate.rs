@@ -1,7 +1,7 @@
 //! Validation of a whole parameter set: every bad value named at once, with
 //! what it must satisfy.
 
-use super::names::IntegratorKind;
+use super::names::{HeatTransferKind, IntegratorKind};
 use super::Parameters;
 use crate::error::{InvalidParameters, Problem};
 
@@ -182,6 +182,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.check_air_path(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(
                 "air_spring.heat_capacity_ratio",
@@ -286,6 +287,92 @@ impl Parameters {
                     "run.step_s",
                     r.step_s,
                     &format!("makes {steps:.1e} steps over run.duration_s; at most 1e8"),
+                );
+            }
+        }
+    }
+
+    /// The gas, the pipe and the ISO 6358 characteristics (MODEL.md "Gas and heat",
+    /// "Pipe", "ISO 6358"), and what the air network needs of the solver.
+    fn check_air_path(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let (g, pipe, iso) = (&self.gas, &self.pipe, &self.iso6358);
+        let gamma = self.air_spring.heat_capacity_ratio;
+        for (key, value) in [
+            ("gas.air_viscosity_pa_s", g.air_viscosity_pa_s),
+            ("gas.gas_constant_j_kg_k", g.gas_constant_j_kg_k),
+            ("gas.heat_time_constant_s", g.heat_time_constant_s),
+            ("gas.wall_temperature_k", g.wall_temperature_k),
+            ("gas.spring_wall_area_m2", g.spring_wall_area_m2),
+            ("gas.accumulator_wall_area_m2", g.accumulator_wall_area_m2),
+            ("pipe.length_m", pipe.length_m),
+            ("pipe.inner_diameter_m", pipe.inner_diameter_m),
+            (
+                "iso6358.sonic_conductance_m3_s_pa",
+                iso.sonic_conductance_m3_s_pa,
+            ),
+            ("iso6358.subsonic_index", iso.subsonic_index),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                bad(key, value, "must be a finite number > 0");
+            }
+        }
+        for (key, value) in [
+            ("gas.film_coefficient_w_m2_k", g.film_coefficient_w_m2_k),
+            ("pipe.roughness_m", pipe.roughness_m),
+            ("pipe.minor_loss_coefficient", pipe.minor_loss_coefficient),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                bad(key, value, "must be a finite number ≥ 0");
+            }
+        }
+        let b = iso.critical_pressure_ratio;
+        if !(b > 0.0 && b < 1.0) {
+            bad(
+                "iso6358.critical_pressure_ratio",
+                b,
+                "must lie in (0, 1) (ISO 6358-3: the ratio p2/p1 at which the flow chokes)",
+            );
+        }
+        if let Some(n) = g.polytropic_exponent {
+            if !(n >= 1.0 && n <= gamma) {
+                bad(
+                    "gas.polytropic_exponent",
+                    n,
+                    &format!("must lie in [1, γ] = [1, {gamma}] (isothermal … isentropic)"),
+                );
+            }
+            if g.heat_transfer != HeatTransferKind::None {
+                bad(
+                    "gas.polytropic_exponent",
+                    n,
+                    &format!(
+                        "is the gas law without heat states; with gas.heat_transfer = \"{}\" the temperatures are states (leave it unset)",
+                        g.heat_transfer.name()
+                    ),
+                );
+            }
+        }
+        if self.uses_air_network() {
+            let why = if g.heat_transfer != HeatTransferKind::None {
+                format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())
+            } else {
+                format!("solver.flow_model = \"{}\"", self.solver.flow_model.name())
+            };
+            if self.solver.integrator != IntegratorKind::Adaptive {
+                bad(
+                    "solver.integrator",
+                    f64::NAN,
+                    &format!(
+                        "\"{}\" cannot run {why}: its element states need the adaptive integrator (solver.integrator = \"adaptive\")",
+                        self.solver.integrator.name()
+                    ),
+                );
+            }
+            if self.orifice.dead_band != 0.0 {
+                bad(
+                    "orifice.dead_band",
+                    self.orifice.dead_band,
+                    &format!("must be 0 with {why}: the thesis's dead band belongs to its two-volume orifice model (MODEL.md \"The air network\")"),
                 );
             }
         }

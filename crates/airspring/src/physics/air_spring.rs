@@ -3,7 +3,9 @@
 //! - Volume linear in height, clamped to the stroke (listing `bagvol`):
 //!   `V(h) = slope · clamp(h, h_min, h_max) + intercept`.
 //! - Isentropic gas from the atmospheric reference state:
-//!   `p = p0 (ρ/ρ0)^γ`, written as the listing does, `p = ρ^γ · (p0/ρ0^γ)`.
+//!   `p = p0 (ρ/ρ0)^γ`, written as the listing does, `p = ρ^γ · (p0/ρ0^γ)`;
+//!   with `gas.polytropic_exponent` set, `p = p0 (ρ/ρ0)^n`, 1 ≤ n ≤ γ
+//!   (MODEL.md "Gas and heat").
 //! - Force on the masses: gauge pressure × piston area, `(p − p0) A_p`.
 //! - Accumulator: a fixed volume holding the rest of the total air mass.
 
@@ -26,13 +28,15 @@ pub struct AirSpring {
     pub piston_area_m2: f64,
     /// Accumulator volume (m³).
     pub accumulator_volume_m3: f64,
-    /// γ.
+    /// γ (of the flow laws).
     pub gamma: f64,
+    /// The gas law's exponent n (γ unless `gas.polytropic_exponent` is set).
+    pub exponent: f64,
     /// Reference (atmospheric) pressure p0 (Pa).
     pub ambient_pressure_pa: f64,
     /// Reference density ρ0 (kg/m³).
     pub ambient_density_kg_m3: f64,
-    /// `p0 / ρ0^γ`, the listing's `poden`.
+    /// `p0 / ρ0^n`, the listing's `poden` (n = γ there).
     pub isentropic_constant: f64,
 }
 
@@ -49,10 +53,11 @@ impl AirSpring {
             piston_area_m2: p.piston_area_m2(),
             accumulator_volume_m3: a.accumulator_volume_m3,
             gamma: a.heat_capacity_ratio,
+            exponent: p.polytropic_exponent(),
             ambient_pressure_pa: a.ambient_pressure_pa,
             ambient_density_kg_m3: a.ambient_density_kg_m3,
             isentropic_constant: a.ambient_pressure_pa
-                / a.ambient_density_kg_m3.powf(a.heat_capacity_ratio),
+                / a.ambient_density_kg_m3.powf(p.polytropic_exponent()),
         }
     }
 
@@ -83,16 +88,16 @@ impl AirSpring {
         self.slope_m2 * h + self.intercept_m3
     }
 
-    /// Absolute pressure of air at density ρ: `p = ρ^γ · p0/ρ0^γ`.
+    /// Absolute pressure of air at density ρ: `p = ρ^n · p0/ρ0^n` (n = γ: the listing's).
     #[inline]
     pub fn pressure_pa(&self, density_kg_m3: f64) -> f64 {
-        density_kg_m3.powf(self.gamma) * self.isentropic_constant
+        density_kg_m3.powf(self.exponent) * self.isentropic_constant
     }
 
     /// Density at absolute pressure p (inverse of [`Self::pressure_pa`]).
     #[inline]
     pub fn density_kg_m3(&self, pressure_pa: f64) -> f64 {
-        (pressure_pa / self.isentropic_constant).powf(1.0 / self.gamma)
+        (pressure_pa / self.isentropic_constant).powf(1.0 / self.exponent)
     }
 
     /// Static equilibrium with both volumes at one pressure (MODEL.md):
@@ -110,10 +115,11 @@ impl AirSpring {
     }
 
     /// Linearised stiffness of the closed spring at design height (MODEL.md, Eq. 17
-    /// generalised): `k = γ p_abs · slope · A_p / V`, with `V` the volume taking part
-    /// (`V(h_d)` closed, `V(h_d) + V_acc` with the accumulator fully connected).
+    /// generalised): `k = n p_abs · slope · A_p / V`, with `V` the volume taking part
+    /// (`V(h_d)` closed, `V(h_d) + V_acc` with the accumulator fully connected) and
+    /// n the gas law's exponent (γ: the thesis's).
     pub fn linear_stiffness_n_m(&self, absolute_pressure_pa: f64, volume_m3: f64) -> f64 {
-        self.gamma * absolute_pressure_pa * self.slope_m2 * self.piston_area_m2 / volume_m3
+        self.exponent * absolute_pressure_pa * self.slope_m2 * self.piston_area_m2 / volume_m3
     }
 }
 

@@ -1,15 +1,25 @@
 //! The physics: the named state, the air spring and accumulator, the flow
-//! between them and its dead band, the quarter car. Pure functions of
+//! between them and its dead band, the quarter car; and, chosen once at
+//! construction beside the thesis's two volumes, the air network with the
+//! elements that have states of their own (a pipe's column, gas temperatures). Pure functions of
 //! (parameters, state, input) that write into buffers and allocate nothing.
 
+pub mod air_path;
 pub mod air_spring;
 pub mod dead_band;
 pub mod flow;
+pub mod heat;
+pub mod network;
 pub mod quarter_car;
 pub mod state;
 
+pub use air_path::{Column, ColumnLoss, OrificePipe, Pipe};
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
 pub use dead_band::{BandSide, Banded, DeadBand};
-pub use flow::{AnyFlow, CompressibleFlow, FlowError, FlowModel, OrificeState, ThesisFlow};
+pub use flow::{
+    AnyFlow, CompressibleFlow, FlowError, FlowModel, Iso6358Flow, OrificeState, ThesisFlow,
+};
+pub use heat::HeatExchange;
+pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
 pub use quarter_car::{Evaluation, ForcePressure, QuarterCar};
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};

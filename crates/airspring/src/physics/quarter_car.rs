@@ -19,7 +19,7 @@ use crate::excitation::RoadInput;
 use crate::params::Parameters;
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
-use crate::physics::state::{State, AIR, VS, VT, XS, XT};
+use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
 /// changes only while air flows, so on a closed orifice (or inside the dead band)
@@ -295,19 +295,7 @@ impl QuarterCar {
         };
         let p0 = self.spring.ambient_pressure_pa;
         let spring_force = (p_force - p0) * self.spring.piston_area_m2;
-        let y = yv;
-        let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
-        let (m_s, m_t, w_t) = (
-            self.sprung_mass_kg,
-            self.tire_mass_kg,
-            self.tire_frequency_rad_s,
-        );
-        out[XS] = y[VS];
-        out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
-        out[XT] = y[VT];
-        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
-            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
-            - w_t * w_t * (y[XT] - road.z_m);
+        self.mechanics(yv, road, spring_force, out);
         let mass_flow = flow
             .mass_flow_kg_s(&OrificeState {
                 spring_pressure_pa: ps,
@@ -336,6 +324,37 @@ impl QuarterCar {
             orifice_diameter_m,
             z_m: road.z_m,
         })
+    }
+
+    /// Eqs. 18–19, the masses' rates, given the spring's force on them (N, up on the
+    /// sprung mass): writes slots x_s, v_s, x_t, v_t of `out`.
+    #[inline(always)]
+    pub fn mechanics(
+        &self,
+        y: &StateVector,
+        road: RoadInput,
+        spring_force: f64,
+        out: &mut StateVector,
+    ) {
+        let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
+        let (m_s, m_t, w_t) = (
+            self.sprung_mass_kg,
+            self.tire_mass_kg,
+            self.tire_frequency_rad_s,
+        );
+        out[XS] = y[VS];
+        out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
+        out[XT] = y[VT];
+        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
+            - w_t * w_t * (y[XT] - road.z_m);
+    }
+
+    /// The relative change of the total air, recomputed from the pressures
+    /// ([`Self::air_mass_from_pressures`]).
+    pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        let total = self.total_air_kg;
+        (self.air_mass_from_pressures(y) - total) / total
     }
 
     /// Total air mass computed back from the two pressures through the gas law,

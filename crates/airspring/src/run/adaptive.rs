@@ -1,4 +1,5 @@
-//! The adaptive driver: Dormand–Prince 5(4) over the [`HybridCar`], with every
+//! The adaptive driver: Dormand–Prince 5(4) over a [`HybridSystem`] (the
+//! [`crate::model::HybridCar`] or the [`crate::model::NetworkCar`]), with every
 //! switch of its mode located as an event (issue 5), the terrain's breakpoints
 //! met exactly, the measurement taken on the dense output, and a stop once a
 //! periodic input's response repeats.
@@ -9,16 +10,16 @@
 
 use super::checks::{check_finite, AirDrift, StrokeWatch};
 use super::record::{EventCounts, Recorder, RunReport, Sample, StepOutcome};
-use crate::control::ControlLaw;
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
 use crate::integrators::{Dopri5, StepControl};
 use crate::measure::{Crossings, CycleDetector, Measurement, SteadyState};
-use crate::model::hybrid::{HybridCar, MAX_EVENTS};
+use crate::model::hybrid::MAX_EVENTS;
+use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::slot;
-use crate::physics::{FlowModel, State, STATE_CAPACITY};
+use crate::physics::{State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
@@ -48,9 +49,9 @@ impl AdaptiveSettings {
 
 /// An adaptive run in progress.
 #[derive(Debug, Clone)]
-pub struct AdaptiveRun<C, T, F> {
+pub struct AdaptiveRun<S> {
     /// The system being integrated.
-    pub system: HybridCar<C, T, F>,
+    pub system: S,
     /// The integrator.
     pub integrator: Dopri5<STATE_CAPACITY>,
     /// Events so far.
@@ -74,18 +75,18 @@ pub struct AdaptiveRun<C, T, F> {
     g_cache: Option<(usize, usize, [f64; MAX_EVENTS])>,
 }
 
-impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
+impl<S: HybridSystem> AdaptiveRun<S> {
     /// Starts a run of `params` (its initial state, cap and output interval).
     pub fn start(
         params: &Parameters,
-        mut system: HybridCar<C, T, F>,
+        mut system: S,
         settings: AdaptiveSettings,
     ) -> Result<Self, SimError> {
         let r = &params.run;
-        let y = system.car.initial_state(params);
+        let y = system.initial_state(params);
         system.choose_initial_mode(r.start_time_s, &y);
         let detector = system
-            .terrain
+            .terrain()
             .driving_frequency_rad_s()
             .filter(|w| *w > 0.0)
             .map(|w| {
@@ -162,7 +163,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         let y0 = self.y;
         let mut y1 = State::default();
         // A step ends at the terrain's next breakpoint, if it comes before the end.
-        let stop_s = match self.system.terrain.next_breakpoint_s(t0) {
+        let stop_s = match self.system.terrain().next_breakpoint_s(t0) {
             Some(tb) if tb < self.end_s => tb,
             _ => self.end_s,
         };
@@ -232,8 +233,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         self.measure(t0, t_end, &y1, recorder)?;
         self.t = t_end;
         self.y = y1;
-        self.stroke.observe(&self.system.car, t_end, &y1);
-        check_finite(&self.system.layout, self.t, &self.y)?;
+        self.stroke
+            .observe_outside(t_end, self.system.outside_stroke(&y1));
+        check_finite(self.system.layout(), self.t, &self.y)?;
         let outcome = if let Some(i) = event {
             let switched = self.system.switch_at_event(self.t, &mut self.y, i, n_law)?;
             self.events.tally(switched);
@@ -323,7 +325,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             self.system.project(&mut y);
             let mut d = State::default();
             let evaluation = self.system.evaluate(to, &y, &mut d)?;
-            self.air.observe(&self.system.car, &y);
+            self.air.observe_drift(self.system.air_mass_drift_rel(&y));
             recorder.record(&Sample {
                 t_s: to,
                 state: y,
@@ -405,13 +407,14 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
     /// Runs to steady state or the time cap.
     pub fn run(mut self, recorder: &mut dyn Recorder) -> Result<RunReport, SimError> {
         while !self.step(recorder)?.is_final() {}
-        self.air.observe(&self.system.car, &self.y);
+        self.air
+            .observe_drift(self.system.air_mass_drift_rel(&self.y));
         Ok(RunReport {
             measurement: self.measurement(),
             air_mass_drift_rel: self.air.largest_rel,
             stroke_exceeded_at_s: self.stroke.exceeded_at_s,
             steps: self.integrator.stats.accepted_steps,
-            rhs_evaluations: self.system.evaluations,
+            rhs_evaluations: self.system.evaluations(),
             end_time_s: self.t,
             final_state: self.y,
             events: Some(self.events),

@@ -51,7 +51,13 @@ impl StrokeWatch {
     /// Looks at the state at `t`.
     #[inline]
     pub fn observe(&mut self, car: &QuarterCar, t: f64, y: &State) {
-        if self.exceeded_at_s.is_none() && car.outside_stroke(y) {
+        self.observe_outside(t, car.outside_stroke(y));
+    }
+
+    /// Notes whether the spring was outside the stroke at `t`.
+    #[inline]
+    pub fn observe_outside(&mut self, t: f64, outside: bool) {
+        if self.exceeded_at_s.is_none() && outside {
             self.exceeded_at_s = Some(t);
         }
     }
@@ -69,8 +75,11 @@ pub struct AirDrift {
 impl AirDrift {
     /// Looks at the state.
     pub fn observe(&mut self, car: &QuarterCar, y: &State) {
-        let total = car.total_air_kg;
-        let drift = (car.air_mass_from_pressures(y) - total) / total;
+        self.observe_drift(car.air_mass_drift_rel(y));
+    }
+
+    /// Notes a relative drift.
+    pub fn observe_drift(&mut self, drift: f64) {
         if drift.abs() > self.largest_rel.abs() {
             self.largest_rel = drift;
         }

@@ -22,13 +22,18 @@ pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutc
 use crate::control::{AnyLaw, ControlLaw};
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
-use crate::model::{HybridCar, StagewiseCar};
+use crate::model::{HybridCar, NetworkCar, StagewiseCar};
 use crate::params::{IntegratorKind, Parameters};
 use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar};
 
 /// Runs the vehicle of `params` with the given control law, terrain and flow law,
 /// under the integrator `params` names; `recorder` gets the output rows. Checks
 /// nothing about `params` (see [`Parameters::validate`]).
+///
+/// The air system is chosen here, once: the thesis's two volumes
+/// ([`HybridCar`], [`StagewiseCar`]) unless `params` names an element with states
+/// of its own (a pipe, heat exchange), which runs on the air network
+/// ([`NetworkCar`], adaptive only; `flow` is then its restriction, unused by a pipe).
 pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     params: &Parameters,
     law: C,
@@ -36,6 +41,12 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     flow: F,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
+    if params.uses_air_network() {
+        let system = network_system(params, law, terrain, flow)?;
+        return Ok(
+            AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?,
+        );
+    }
     let car = QuarterCar::new(params);
     let band = DeadBand::new(params.orifice.dead_band);
     let h = params.run.step_s;
@@ -64,6 +75,29 @@ pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Resu
     let terrain = AnyTerrain::of(params);
     let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
     simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
+}
+
+/// The car of `params` on the air network, with this law, road and restriction.
+pub fn network_system<C: ControlLaw, T: Terrain, F: FlowModel>(
+    params: &Parameters,
+    law: C,
+    terrain: T,
+    flow: F,
+) -> crate::Result<NetworkCar<C, T, F>> {
+    NetworkCar::new(params, law, terrain, flow).map_err(|full| {
+        crate::error::InvalidParameters {
+            problems: vec![crate::error::Problem {
+                key: "solver.flow_model".to_string(),
+                value: f64::NAN,
+                requirement: format!(
+                    "the elements' states do not fit the state's {} slots ({} did not)",
+                    crate::physics::STATE_CAPACITY,
+                    full.element
+                ),
+            }],
+        }
+        .into()
+    })
 }
 
 /// The stagewise system a parameter set describes (its terrain, law, flow law and

@@ -2,7 +2,11 @@
 //! Eqs. 20–25), behind the [`FlowModel`] trait: one file per law.
 //!
 //! - [`thesis`]: the thesis program's formula, with all its choices;
-//! - [`compressible`]: the isentropic nozzle on absolute pressures, choked.
+//! - [`compressible`]: the isentropic nozzle on absolute pressures, choked;
+//! - [`iso6358`]: ISO 6358-3's sonic conductance, critical ratio and subsonic index.
+//!
+//! The `pipe` and `orifice+pipe` elements carry the air column's momentum as a
+//! state and live in [`crate::physics::air_path`].
 //!
 //! A law gives the flow through an open restriction; the dead band that stops it
 //! for small pressure ratios is a separate component ([`crate::physics::DeadBand`]),
@@ -11,9 +15,11 @@
 //! Sign convention: positive mass flow goes *into the spring*.
 
 mod compressible;
+pub mod iso6358;
 mod thesis;
 
 pub use compressible::CompressibleFlow;
+pub use iso6358::Iso6358Flow;
 pub use thesis::ThesisFlow;
 
 use crate::params::{FlowModelKind, Parameters};
@@ -55,21 +61,28 @@ pub trait FlowModel {
     }
 }
 
-/// Either flow law, chosen at run time.
+/// Any algebraic flow law, chosen at run time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum AnyFlow {
     /// See [`ThesisFlow`].
     Thesis(ThesisFlow),
     /// See [`CompressibleFlow`].
     Compressible(CompressibleFlow),
+    /// See [`Iso6358Flow`].
+    Iso6358(Iso6358Flow),
 }
 
 impl AnyFlow {
-    /// The flow law a parameter set names.
+    /// The flow law a parameter set names. The pipe elements are no algebraic law
+    /// ([`crate::physics::air_path`] holds them); for them this is the compressible
+    /// nozzle, which the air network does not use.
     pub fn new(p: &Parameters) -> Self {
         match p.solver.flow_model {
             FlowModelKind::Thesis => AnyFlow::Thesis(ThesisFlow::new(p)),
-            FlowModelKind::Compressible => AnyFlow::Compressible(CompressibleFlow::new(p)),
+            FlowModelKind::Compressible | FlowModelKind::Pipe | FlowModelKind::OrificePipe => {
+                AnyFlow::Compressible(CompressibleFlow::new(p))
+            }
+            FlowModelKind::Iso6358 => AnyFlow::Iso6358(Iso6358Flow::new(p)),
         }
     }
 }
@@ -80,6 +93,7 @@ impl FlowModel for AnyFlow {
         match self {
             AnyFlow::Thesis(f) => f.mass_flow_kg_s(s),
             AnyFlow::Compressible(f) => f.mass_flow_kg_s(s),
+            AnyFlow::Iso6358(f) => f.mass_flow_kg_s(s),
         }
     }
 
@@ -88,6 +102,7 @@ impl FlowModel for AnyFlow {
         match self {
             AnyFlow::Thesis(f) => f.mass_flow_fast_kg_s(s),
             AnyFlow::Compressible(f) => f.mass_flow_fast_kg_s(s),
+            AnyFlow::Iso6358(f) => f.mass_flow_fast_kg_s(s),
         }
     }
 }

@@ -1,0 +1,180 @@
+//! The quarter car on the air network ([`crate::physics::AirNetwork`]: a pipe's
+//! column, gas temperatures) as a switched system for the adaptive driver.
+//!
+//! Its modes are the control law's alone: the path open to the law's diameter or
+//! closed, switched at located sign changes of the law's switching functions.
+//! Closing stops a pipe's column (its flow state is set to 0 at the event: the
+//! closed valve holds the air still); opening starts it from rest. The thesis's
+//! dead band belongs to its two-volume orifice model and is not part of the
+//! network (validation asks for `orifice.dead_band = 0`).
+
+use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::error::SimError;
+use crate::excitation::Terrain;
+use crate::integrators::{OdeSystem, StepControl};
+use crate::model::hybrid::{Switched, MAX_EVENTS};
+use crate::model::HybridSystem;
+use crate::params::Parameters;
+use crate::physics::state::LayoutFull;
+use crate::physics::{
+    AirNetwork, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
+};
+
+/// Model + control law + terrain on the air network.
+#[derive(Debug, Clone)]
+pub struct NetworkCar<C, T, F> {
+    /// The masses' constants (its two-volume air is not used).
+    pub car: QuarterCar,
+    /// Spring, accumulator and the path between them.
+    pub air: AirNetwork<F>,
+    /// The control law.
+    pub control: C,
+    /// The road.
+    pub terrain: T,
+    /// The law's diameter in the current mode (0 = closed).
+    pub diameter_m: f64,
+    /// Right-hand-side evaluations so far.
+    pub evaluations: u64,
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> NetworkCar<C, T, F> {
+    /// The car of `p` with this law, road and restriction (used if the path is algebraic).
+    pub fn new(p: &Parameters, control: C, terrain: T, flow: F) -> Result<Self, LayoutFull> {
+        let car = QuarterCar::new(p);
+        let air = AirNetwork::new(p, flow, car.sprung_mass_kg * car.gravity_m_s2)?;
+        Ok(Self {
+            car,
+            air,
+            control,
+            terrain,
+            diameter_m: 0.0,
+            evaluations: 0,
+        })
+    }
+
+    fn law_diameter(&self, t: f64, y: &State) -> f64 {
+        self.control
+            .orifice_diameter_m(&ControlInput::of_state(t, y))
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for NetworkCar<C, T, F> {
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &StateVector, dydt: &mut StateVector) -> Result<(), SimError> {
+        self.evaluations += 1;
+        HybridSystem::evaluate(self, t, State::view(y), State::view_mut(dydt)).map(|_| ())
+    }
+
+    #[inline]
+    fn dimension(&self) -> usize {
+        self.air.layout.dimension()
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, F> {
+    type Road = T;
+
+    fn terrain(&self) -> &T {
+        &self.terrain
+    }
+
+    fn layout(&self) -> &StateLayout {
+        &self.air.layout
+    }
+
+    fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    fn initial_state(&self, p: &Parameters) -> State {
+        let mut y = self.car.initial_state(p);
+        self.air.set_static_air(&mut y);
+        y
+    }
+
+    fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        self.diameter_m = self.law_diameter(t, y).max(0.0);
+    }
+
+    fn switching(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> Result<(usize, usize), SimError> {
+        let mut gl = [0.0; MAX_SWITCHING_FUNCTIONS];
+        let n = self
+            .control
+            .switching_functions(&ControlInput::of_state(t, y), &mut gl);
+        g[..n].copy_from_slice(&gl[..n]);
+        side[..n].fill(None);
+        Ok((n, n))
+    }
+
+    fn margin(&self, _: usize, _: usize, _: &[f64; MAX_EVENTS], _: &State, _: &StepControl) -> f64 {
+        0.0
+    }
+
+    fn switch_at_event(
+        &mut self,
+        t: f64,
+        y: &mut State,
+        _index: usize,
+        _n_law: usize,
+    ) -> Result<Switched, SimError> {
+        let d = self.law_diameter(t, y).max(0.0);
+        if d == 0.0 {
+            self.air.close(y);
+        }
+        self.diameter_m = d;
+        Ok(Switched {
+            control: true,
+            band: None,
+        })
+    }
+
+    fn project(&self, _y: &mut State) {}
+
+    fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
+        let road = self.terrain.road(t);
+        let h = self.car.height_m(y);
+        let rate = y.sprung_velocity_m_s() - y.tire_velocity_m_s();
+        let air = self
+            .air
+            .rates(y, h, rate, self.diameter_m, out)
+            .map_err(|e| e.at(t))?;
+        let s = &self.air.spring;
+        let force = (air.spring_pressure_pa - s.ambient_pressure_pa) * s.piston_area_m2;
+        self.car.mechanics(&y.0, road, force, &mut out.0);
+        for (quantity, value) in [
+            ("sprung-mass acceleration (m/s²)", out.sprung_velocity_m_s()),
+            ("tire-mass acceleration (m/s²)", out.tire_velocity_m_s()),
+        ] {
+            if !value.is_finite() {
+                return Err(SimError::NonFinite {
+                    time_s: t,
+                    quantity,
+                    value,
+                });
+            }
+        }
+        Ok(Evaluation {
+            spring_pressure_pa: air.spring_pressure_pa,
+            accumulator_pressure_pa: air.accumulator_pressure_pa,
+            mass_flow_kg_s: air.mass_flow_kg_s,
+            height_m: h,
+            orifice_diameter_m: self.diameter_m,
+            z_m: road.z_m,
+        })
+    }
+
+    fn outside_stroke(&self, y: &State) -> bool {
+        self.car.outside_stroke(y)
+    }
+
+    fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        let total = self.air.total_air_kg;
+        (self.air.air_mass_from_pressures(y, self.car.height_m(y)) - total) / total
+    }
+}

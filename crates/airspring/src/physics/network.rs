@@ -1,0 +1,318 @@
+//! The air network (MODEL.md "The air network"): spring and accumulator joined
+//! by an air path, with the gas law and heat exchange chosen once at
+//! construction. It carries the elements with states of their own — the gas
+//! temperatures, a pipe's flow — that the thesis's two-volume model
+//! ([`crate::physics::QuarterCar`]) has not; with none of them it is the same
+//! physics (tested equal to round-off), so the studies that drive the spring
+//! alone (dynamic stiffness) use it for every element.
+//!
+//! Per volume (spring: V(h), moving; accumulator: V_a), mass m, temperature T:
+//!
+//! ```text
+//! dm_s/dt = q,   m_a = m_tot − m_s                       (air conserved by construction)
+//! polytropic:  p = p0 (ρ/ρ0)^n                           (no temperature states)
+//! thermal:     p = ρ R T,
+//!   m_s c_v dT_s/dt = q (c_p T_up − c_v T_s) − p_s dV/dt + Q_s
+//!   m_a c_v dT_a/dt = −q (c_p T_up − c_v T_a)            + Q_a
+//! ```
+//!
+//! with T_up the upstream volume's temperature (the enthalpy the flow carries)
+//! and Q the heat from the wall ([`HeatExchange`]). The flow q is the
+//! restriction's algebraic law, or a [`Column`]'s momentum state.
+
+use super::air_path::Column;
+use super::air_spring::AirSpring;
+use super::flow::{FlowModel, OrificeState};
+use super::heat::{HeatExchange, Volume};
+use super::quarter_car::EvalError;
+use super::state::{LayoutFull, State, StateLayout, AIR};
+use crate::params::Parameters;
+
+/// The gas law of the two volumes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NetworkGas {
+    /// `p = p0 (ρ/ρ0)^n` ([`AirSpring::pressure_pa`]); no temperature states.
+    Polytropic,
+    /// The ideal gas with an energy balance per volume and Newton cooling.
+    Thermal(ThermalGas),
+}
+
+/// The ideal gas with its heat exchange.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThermalGas {
+    /// R (J/(kg·K)).
+    pub r: f64,
+    /// c_v = R/(γ − 1).
+    pub cv: f64,
+    /// c_p = γ R/(γ − 1).
+    pub cp: f64,
+    /// Newton cooling.
+    pub heat: HeatExchange,
+    /// The wall's temperature (K).
+    pub wall_k: f64,
+}
+
+/// How air goes between the volumes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NetworkPath<F> {
+    /// An algebraic restriction (thesis, compressible, ISO 6358).
+    Restriction(F),
+    /// A pipe's air column, its flow a state.
+    Column(Column),
+}
+
+/// What one evaluation of the network found.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AirRates {
+    /// Absolute spring pressure (Pa).
+    pub spring_pressure_pa: f64,
+    /// Absolute accumulator pressure (Pa).
+    pub accumulator_pressure_pa: f64,
+    /// Mass flow into the spring (kg/s).
+    pub mass_flow_kg_s: f64,
+    /// Heat into the spring's gas (W).
+    pub spring_heat_w: f64,
+    /// Heat into the accumulator's gas (W).
+    pub accumulator_heat_w: f64,
+}
+
+/// Spring, accumulator and the air path between them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AirNetwork<F> {
+    /// Volume law, piston area, polytropic constants.
+    pub spring: AirSpring,
+    /// The gas law.
+    pub gas: NetworkGas,
+    /// The air path.
+    pub path: NetworkPath<F>,
+    /// The slots: the core five, then the temperatures and the column's flow.
+    pub layout: StateLayout,
+    temperature_slot: Option<usize>,
+    column_slot: Option<usize>,
+    /// Air in spring and accumulator together (kg).
+    pub total_air_kg: f64,
+    /// Static absolute pressure (Pa).
+    pub static_pressure_pa: f64,
+    static_spring_air_kg: f64,
+}
+
+impl<F: FlowModel> AirNetwork<F> {
+    /// The network a parameter set names, charged to carry `sprung_weight_n` at the
+    /// design height; `flow` is its restriction if the path is algebraic.
+    pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
+        let spring = AirSpring::new(p);
+        let mut layout = StateLayout::core();
+        let gas = match HeatExchange::of(p) {
+            None => NetworkGas::Polytropic,
+            Some(heat) => {
+                let g = p.air_spring.heat_capacity_ratio;
+                let r = p.gas.gas_constant_j_kg_k;
+                NetworkGas::Thermal(ThermalGas {
+                    r,
+                    cv: r / (g - 1.0),
+                    cp: g * r / (g - 1.0),
+                    heat,
+                    wall_k: p.gas.wall_temperature_k,
+                })
+            }
+        };
+        let temperature_slot = match gas {
+            NetworkGas::Polytropic => None,
+            NetworkGas::Thermal(_) => Some(layout.allocate(&[
+                "spring gas temperature (K)",
+                "accumulator gas temperature (K)",
+            ])?),
+        };
+        let path = match Column::of(p) {
+            Some(c) => NetworkPath::Column(c),
+            None => NetworkPath::Restriction(flow),
+        };
+        let column_slot = match path {
+            NetworkPath::Column(_) => Some(layout.allocate(&["pipe mass flow (kg/s)"])?),
+            NetworkPath::Restriction(_) => None,
+        };
+        let pressure = sprung_weight_n / spring.piston_area_m2 + spring.ambient_pressure_pa;
+        let density = match gas {
+            NetworkGas::Polytropic => spring.density_kg_m3(pressure),
+            NetworkGas::Thermal(t) => pressure / (t.r * t.wall_k),
+        };
+        let static_spring_air_kg = density * spring.volume_m3(spring.design_height_m);
+        Ok(Self {
+            spring,
+            gas,
+            path,
+            layout,
+            temperature_slot,
+            column_slot,
+            total_air_kg: static_spring_air_kg + density * spring.accumulator_volume_m3,
+            static_pressure_pa: pressure,
+            static_spring_air_kg,
+        })
+    }
+
+    /// Puts the static air state in `y`'s air slots: the spring's air, the wall's
+    /// temperature, a column at rest.
+    pub fn set_static_air(&self, y: &mut State) {
+        y.set_spring_air_kg(self.static_spring_air_kg);
+        if let (Some(i), NetworkGas::Thermal(t)) = (self.temperature_slot, self.gas) {
+            y.set_slot(i, t.wall_k);
+            y.set_slot(i + 1, t.wall_k);
+        }
+        if let Some(i) = self.column_slot {
+            y.set_slot(i, 0.0);
+        }
+    }
+
+    /// The slot of the column's flow, if the path has one.
+    pub fn column_slot(&self) -> Option<usize> {
+        self.column_slot
+    }
+
+    /// The slot of the spring's gas temperature (the accumulator's is next), if thermal.
+    pub fn temperature_slot(&self) -> Option<usize> {
+        self.temperature_slot
+    }
+
+    /// A closed path holds no moving column: its flow stops (at the closing event).
+    pub fn close(&self, y: &mut State) {
+        if let Some(i) = self.column_slot {
+            y.set_slot(i, 0.0);
+        }
+    }
+
+    /// Gas temperatures `(T_s, T_a)` (K): the states, or `p/(ρR)` of the polytropic law.
+    pub fn temperatures_k(&self, y: &State, height_m: f64, r: f64) -> (f64, f64) {
+        match (self.gas, self.temperature_slot) {
+            (NetworkGas::Thermal(_), Some(i)) => (y.slot(i), y.slot(i + 1)),
+            _ => {
+                let (ps, pa, rho_s, rho_a) = self.pressures(y, height_m);
+                (ps / (rho_s * r), pa / (rho_a * r))
+            }
+        }
+    }
+
+    /// Absolute pressures and densities `(p_s, p_a, ρ_s, ρ_a)` at spring height `height_m`.
+    #[inline]
+    pub fn pressures(&self, y: &State, height_m: f64) -> (f64, f64, f64, f64) {
+        let s = &self.spring;
+        let rho_s = y.0[AIR] / s.volume_m3(height_m);
+        let rho_a = (self.total_air_kg - y.0[AIR]) / s.accumulator_volume_m3;
+        match (self.gas, self.temperature_slot) {
+            (NetworkGas::Thermal(t), Some(i)) => {
+                (rho_s * t.r * y.0[i], rho_a * t.r * y.0[i + 1], rho_s, rho_a)
+            }
+            _ => (s.pressure_pa(rho_s), s.pressure_pa(rho_a), rho_s, rho_a),
+        }
+    }
+
+    /// The air's rates of change at spring height `height_m` moving at
+    /// `height_rate_m_s`, the law's opening `diameter_m` (0 = closed): writes the air
+    /// slots of `out`. Pure; allocates nothing.
+    #[inline]
+    pub fn rates(
+        &self,
+        y: &State,
+        height_m: f64,
+        height_rate_m_s: f64,
+        diameter_m: f64,
+        out: &mut State,
+    ) -> Result<AirRates, EvalError> {
+        let m_s = y.0[AIR];
+        let m_a = self.total_air_kg - m_s;
+        for (quantity, value) in [
+            ("spring air mass (kg)", m_s),
+            ("accumulator air mass (kg)", m_a),
+        ] {
+            if value.is_nan() {
+                return Err(EvalError::NonFinite { quantity, value });
+            }
+            if value <= 0.0 {
+                return Err(EvalError::NonPositiveAir { quantity, value });
+            }
+        }
+        let s = &self.spring;
+        let (ps, pa, rho_s, rho_a) = self.pressures(y, height_m);
+        let q = match self.path {
+            NetworkPath::Restriction(ref f) => f
+                .mass_flow_kg_s(&OrificeState {
+                    spring_pressure_pa: ps,
+                    accumulator_pressure_pa: pa,
+                    spring_density_kg_m3: rho_s,
+                    accumulator_density_kg_m3: rho_a,
+                    diameter_m,
+                })
+                .map_err(EvalError::Flow)?,
+            NetworkPath::Column(ref c) => {
+                let i = self.column_slot.unwrap_or(AIR);
+                if diameter_m > 0.0 {
+                    let q = y.0[i];
+                    out.0[i] = c.flow_rate_kg_s2(pa - ps, q, 0.5 * (rho_s + rho_a), diameter_m);
+                    q
+                } else {
+                    out.0[i] = 0.0;
+                    0.0
+                }
+            }
+        };
+        out.0[AIR] = q;
+        let mut rates = AirRates {
+            spring_pressure_pa: ps,
+            accumulator_pressure_pa: pa,
+            mass_flow_kg_s: q,
+            ..AirRates::default()
+        };
+        if let (NetworkGas::Thermal(t), Some(i)) = (self.gas, self.temperature_slot) {
+            let (ts, ta) = (y.0[i], y.0[i + 1]);
+            let dv_dt = if s.outside_stroke(height_m) {
+                0.0
+            } else {
+                s.slope_m2 * height_rate_m_s
+            };
+            let t_up = if q > 0.0 { ta } else { ts };
+            let qs = t.heat.heat_in_w(Volume::Spring, m_s, t.cv, ts, t.wall_k);
+            let qa = t
+                .heat
+                .heat_in_w(Volume::Accumulator, m_a, t.cv, ta, t.wall_k);
+            out.0[i] = (q * (t.cp * t_up - t.cv * ts) - ps * dv_dt + qs) / (m_s * t.cv);
+            out.0[i + 1] = (-q * (t.cp * t_up - t.cv * ta) + qa) / (m_a * t.cv);
+            rates.spring_heat_w = qs;
+            rates.accumulator_heat_w = qa;
+        }
+        for (quantity, value) in [("spring pressure (Pa)", ps), ("air mass flow (kg/s)", q)] {
+            if !value.is_finite() {
+                return Err(EvalError::NonFinite { quantity, value });
+            }
+        }
+        Ok(rates)
+    }
+
+    /// Total air recomputed from pressures (and temperatures) through the gas law:
+    /// an independent check of conservation.
+    pub fn air_mass_from_pressures(&self, y: &State, height_m: f64) -> f64 {
+        let s = &self.spring;
+        let (ps, pa, _, _) = self.pressures(y, height_m);
+        let (v, va) = (s.volume_m3(height_m), s.accumulator_volume_m3);
+        match (self.gas, self.temperature_slot) {
+            (NetworkGas::Thermal(t), Some(i)) => {
+                ps * v / (t.r * y.0[i]) + pa * va / (t.r * y.0[i + 1])
+            }
+            _ => s.density_kg_m3(ps) * v + s.density_kg_m3(pa) * va,
+        }
+    }
+
+    /// The energy the gas stores (J), the potential whose change the work −∫p dV and
+    /// the heat feed: `Σ m c_v T` (thermal), `Σ p V/(n − 1)` (polytropic, n > 1; for
+    /// n = γ the internal energy). `None` for the isothermal law, which stores none.
+    pub fn stored_energy_j(&self, y: &State, height_m: f64) -> Option<f64> {
+        let s = &self.spring;
+        let (ps, pa, _, _) = self.pressures(y, height_m);
+        let (v, va) = (s.volume_m3(height_m), s.accumulator_volume_m3);
+        match self.gas {
+            NetworkGas::Thermal(t) => Some((ps * v + pa * va) * t.cv / t.r),
+            NetworkGas::Polytropic if s.exponent > 1.0 => {
+                Some((ps * v + pa * va) / (s.exponent - 1.0))
+            }
+            NetworkGas::Polytropic => None,
+        }
+    }
+}

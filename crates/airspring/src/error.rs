@@ -255,6 +255,43 @@ pub enum ImpulseError {
     BadSamples(String),
 }
 
+/// A dynamic-stiffness test that cannot be set up (MODEL.md "Dynamic stiffness").
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StiffnessError {
+    /// The amplitude is not a finite number > 0.
+    #[error("--amplitude {0} m: must be a finite number > 0")]
+    BadAmplitude(f64),
+    /// A frequency is not a finite number > 0.
+    #[error("frequency {0} Hz: must be a finite number > 0")]
+    BadFrequency(f64),
+    /// The static height lies outside the stroke.
+    #[error("--static-height {height_m} m: must lie within the stroke [{min_m}, {max_m}] m")]
+    StaticHeightOutsideStroke {
+        /// H.
+        height_m: f64,
+        /// Stroke bottom.
+        min_m: f64,
+        /// Stroke top.
+        max_m: f64,
+    },
+    /// H ± X leaves the stroke.
+    #[error("--amplitude {amplitude_m} m: the spring would travel {low_m} … {high_m} m about its static height {height_m} m, beyond the stroke [{min_m}, {max_m}] m")]
+    AmplitudeBeyondStroke {
+        /// X.
+        amplitude_m: f64,
+        /// H.
+        height_m: f64,
+        /// H − X.
+        low_m: f64,
+        /// H + X.
+        high_m: f64,
+        /// Stroke bottom.
+        min_m: f64,
+        /// Stroke top.
+        max_m: f64,
+    },
+}
+
 /// Everything the library can fail with.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -273,6 +310,9 @@ pub enum Error {
     /// A bad CSV file or value.
     #[error("{0}")]
     Data(String),
+    /// A dynamic-stiffness test that cannot be set up.
+    #[error(transparent)]
+    Stiffness(#[from] StiffnessError),
     /// A bad data file (recording, fit data).
     #[error(transparent)]
     DataFile(#[from] DataError),

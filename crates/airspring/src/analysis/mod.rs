@@ -8,5 +8,6 @@ pub mod bench;
 pub mod fit;
 pub mod impulse;
 pub mod reference;
+pub mod stiffness;
 pub mod summary;
 pub mod sweep;

@@ -352,6 +352,18 @@ impl Parameters {
                 );
             }
         }
+        if self.solver.flow_model == super::FlowModelKind::OrificePipe
+            && self.orifice.open_diameter_m >= pipe.inner_diameter_m
+        {
+            bad(
+                "orifice.open_diameter_m",
+                self.orifice.open_diameter_m,
+                &format!(
+                    "must be smaller than pipe.inner_diameter_m = {} m with flow_model = \"orifice+pipe\" (β = d/d_pipe < 1)",
+                    pipe.inner_diameter_m
+                ),
+            );
+        }
         if self.uses_air_network() {
             let why = if g.heat_transfer != HeatTransferKind::None {
                 format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())

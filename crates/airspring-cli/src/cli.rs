@@ -86,6 +86,61 @@ pub enum Command {
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
     Converge(ConvergeArgs),
+    /// Dynamic stiffness of the spring with its accumulator and air path, as a
+    /// servo-hydraulic rig measures it.
+    ///
+    /// The spring is compressed by x(t) = X sin(2πft) about its static height, no
+    /// masses; the force is the air's, gauge pressure × piston area (the car's
+    /// viscous c_s is excluded: it acts on the masses, not in the spring's force).
+    /// Per frequency, from the first harmonic of force against displacement over
+    /// the steady cycle: |K| (N/m), the loss angle (degrees, force leading
+    /// displacement) and the energy dissipated per cycle π X² |K| sin(loss angle)
+    /// (J). The path is open (passive law) unless --law names another; a closed
+    /// scenario opens to 0.5 in unless --orifice-in says otherwise. The flow model,
+    /// pipe, gas and heat exchange come from PATH ([solver] flow_model, [pipe],
+    /// [iso6358], [gas]).
+    #[command(after_long_help = "Examples:\n  \
+        airspring stiffness --amplitude 0.005 --from 0.1 --to 20 --points 30\n  \
+        airspring stiffness pipe.toml --amplitude 0.002 --from 0.01 --to 100 --points 41 --out k.csv --plot k.png\n  \
+        airspring stiffness --amplitude 0.005 --from 0.5 --to 10 --points 5 --orifice-in 0 --json")]
+    Stiffness(StiffnessArgs),
+}
+
+/// `airspring stiffness`.
+#[derive(Debug, Args)]
+pub struct StiffnessArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Compression amplitude X (m).
+    #[arg(long, value_name = "X_M", allow_negative_numbers = true)]
+    pub amplitude: f64,
+    /// Lowest frequency (Hz).
+    #[arg(long, value_name = "F1_HZ", allow_negative_numbers = true)]
+    pub from: f64,
+    /// Highest frequency (Hz).
+    #[arg(long, value_name = "F2_HZ", allow_negative_numbers = true)]
+    pub to: f64,
+    /// Number of frequencies, log-spaced, both ends included.
+    #[arg(long, value_name = "N")]
+    pub points: usize,
+    /// Static height H (m) the spring is charged and driven at (default: the design height).
+    #[arg(long, value_name = "H_M", allow_negative_numbers = true)]
+    pub static_height: Option<f64>,
+    /// Control law opening and closing the path (default: passive, open).
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Option<LawKind>,
+    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Print one JSON object to stdout instead of the CSV.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the CSV here (default: stdout).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Plot |K| against frequency (and the loss angle beside it, FILE-loss-angle.png); PNG or SVG.
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// `airspring sweep`.

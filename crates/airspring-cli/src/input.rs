@@ -83,6 +83,15 @@ pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
 
 /// Loads the scenario the arguments name, applies their changes and validates it.
 pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
+    load_with(args, |_| {})
+}
+
+/// [`load`] with `adjust` applied before validation (what a command sets for its
+/// own purpose, unnamed in messages: the rig's adaptive integration).
+pub fn load_with(
+    args: &ScenarioArgs,
+    adjust: impl FnOnce(&mut Parameters),
+) -> anyhow::Result<Scenario> {
     let (mut params, source) = match &args.path {
         None => (Parameters::thesis(), Source::Embedded),
         Some(p) => load_path(p)?,
@@ -117,6 +126,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         params.solver.pressure_lag = None;
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }
+    adjust(&mut params);
     params.validate().map_err(|e| {
         let with = if changes.is_empty() {
             String::new()

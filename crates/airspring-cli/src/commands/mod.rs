@@ -4,6 +4,7 @@ mod converge;
 mod figures;
 mod init;
 mod simulate;
+mod stiffness;
 mod sweep;
 
 mod fit;
@@ -27,6 +28,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Impulse(a) => impulse::run(&a),
         Command::Fit(a) => fit::run(&a),
         Command::Converge(a) => converge::run(&a),
+        Command::Stiffness(a) => stiffness::run(&a),
     }
 }
 

@@ -22,7 +22,7 @@ use rayon::prelude::*;
 
 use crate::control::{AnyLaw, ControlInput, ControlLaw};
 use crate::error::{Error, StiffnessError};
-use crate::integrators::{Dopri5, StepControl};
+use crate::integrators::{Dopri5, Integrator, Rk4, StepControl};
 use crate::model::rig::SpringRig;
 use crate::params::Parameters;
 use crate::physics::{AnyFlow, Banded, DeadBand, State, STATE_CAPACITY};
@@ -148,7 +148,24 @@ pub fn stiffness_at(
     });
     let mut y = rig.initial_state();
     let mut t = 0.0;
-    let m = s.samples_per_cycle.max(8);
+    let m = 4 * (s.samples_per_cycle.max(8) / 4);
+    // The thesis's dead band switches the flow on and off at its edges, where the
+    // motion slides: a discontinuous right-hand side that error control can only
+    // chase with ever smaller steps. There the rig steps through the switches at a
+    // fixed step, as the thesis program does (RK4, ≥ 2048 steps a cycle, ≤ 0.2 ms);
+    // the switching at step ends scatters each cycle's harmonic by a few 0.1%, so it
+    // averages cycles 9–24 (the sliding response settles within a few cycles).
+    let banded = p.orifice.dead_band > 0.0 && !p.uses_air_network();
+    let per_sample = if banded {
+        ((period / 2e-4 / m as f64).ceil() as usize).max(2048 / m)
+    } else {
+        1
+    };
+    let mut rk4 = Rk4::new(period / (m * per_sample) as f64);
+    let mut dydt = State::default();
+    const BANDED_WARMUP: u32 = 8;
+    const BANDED_AVERAGED: u32 = 16;
+    let mut banded_sum = [0.0; 5];
     let (mut prev, mut prev_delta): (Option<(f64, f64)>, f64) = (None, f64::INFINITY);
     let slope = rig.air.spring.slope_m2;
     let mut scratch = State::default();
@@ -159,63 +176,75 @@ pub fn stiffness_at(
         let t_end = cycles as f64 * period;
         let e_start = rig.air.stored_energy_j(&y, rig.motion(t).1);
         let (mut a, mut b, mut mean, mut work) = (0.0, 0.0, 0.0, 0.0);
-        let mut j = 1;
-        let mut quarter = 0;
-        while t < t_end {
-            if t >= t_start + quarter as f64 * period / 4.0 - 1e-12 * period {
-                // The law for this quarter, from its middle.
-                let (x, _, rate) = rig.motion(t_start + (quarter as f64 + 0.5) * period / 4.0);
-                let d = law.orifice_diameter_m(&ControlInput {
-                    t_s: t,
-                    sprung_displacement_m: -x,
-                    sprung_velocity_m_s: rate,
-                    tire_displacement_m: 0.0,
-                    tire_velocity_m_s: 0.0,
-                });
-                if d != rig.diameter_m || cycles == 1 && quarter == 0 {
-                    if d == 0.0 {
-                        rig.air.close(&mut y);
-                    }
-                    rig.diameter_m = d;
-                    dopri.restart();
-                }
-                quarter += 1;
+        let mut take = |rig: &SpringRig<_>, tj: f64, yj: &State| -> Result<(), Error> {
+            let (r, force) = rig.evaluate(tj, yj, &mut scratch)?;
+            let (sn, cs) = (omega * tj).sin_cos();
+            a += force * sn;
+            b += force * cs;
+            mean += force;
+            let (_, hj, rate) = rig.motion(tj);
+            if !rig.air.spring.outside_stroke(hj) {
+                work -= r.spring_pressure_pa * slope * rate;
             }
-            let q_end = if quarter >= 4 {
+            Ok(())
+        };
+        let mut j = 1;
+        for quarter in 0..4 {
+            // The law for this quarter, from its middle.
+            let (x, _, rate) = rig.motion(t_start + (quarter as f64 + 0.5) * period / 4.0);
+            let d = law.orifice_diameter_m(&ControlInput {
+                t_s: t,
+                sprung_displacement_m: -x,
+                sprung_velocity_m_s: rate,
+                tire_displacement_m: 0.0,
+                tire_velocity_m_s: 0.0,
+            });
+            if d != rig.diameter_m || (cycles == 1 && quarter == 0) {
+                if d == 0.0 {
+                    rig.air.close(&mut y);
+                }
+                rig.diameter_m = d;
+                dopri.restart();
+                rk4.start(&mut rig, t, &y.0, &mut dydt.0)?;
+            }
+            let q_end = if quarter == 3 {
                 t_end
             } else {
-                t_start + quarter as f64 * period / 4.0
+                t_start + (quarter + 1) as f64 * period / 4.0
             };
-            let mut y1 = State::default();
-            let h = dopri.step_from(&mut rig, t, &y.0, q_end - t, &mut y1.0)?;
-            let t1 = if q_end - (t + h) < 1e-12 * period {
-                q_end
-            } else {
-                t + h
-            };
-            while j <= m {
-                let tj = t_start + j as f64 * period / m as f64;
-                if tj > t1 + 1e-12 * period {
-                    break;
+            if banded {
+                for _ in 0..m / 4 {
+                    for _ in 0..per_sample {
+                        rk4.step(&mut rig, &mut t, &mut y.0, &mut dydt.0)?;
+                    }
+                    let tj = t_start + j as f64 * period / m as f64;
+                    take(&rig, tj, &y)?;
+                    j += 1;
                 }
-                let mut yj = State::default();
-                dopri.interpolate(tj.min(t1), &mut yj.0);
-                let (r, force) = rig.evaluate(tj, &yj, &mut scratch)?;
-                let (sn, cs) = (omega * tj).sin_cos();
-                a += force * sn;
-                b += force * cs;
-                mean += force;
-                let (_, hj, rate) = rig.motion(tj);
-                let dv_dt = if rig.air.spring.outside_stroke(hj) {
-                    0.0
-                } else {
-                    slope * rate
-                };
-                work -= r.spring_pressure_pa * dv_dt;
-                j += 1;
+                t = q_end;
+                continue;
             }
-            t = t1;
-            y = y1;
+            while t < q_end {
+                let mut y1 = State::default();
+                let h = dopri.step_from(&mut rig, t, &y.0, q_end - t, &mut y1.0)?;
+                let t1 = if q_end - (t + h) < 1e-12 * period {
+                    q_end
+                } else {
+                    t + h
+                };
+                while j <= m {
+                    let tj = t_start + j as f64 * period / m as f64;
+                    if tj > t1 + 1e-12 * period {
+                        break;
+                    }
+                    let mut yj = State::default();
+                    dopri.interpolate(tj.min(t1), &mut yj.0);
+                    take(&rig, tj, &yj)?;
+                    j += 1;
+                }
+                t = t1;
+                y = y1;
+            }
         }
         let n = m as f64;
         let (a, b) = (2.0 * a / n, 2.0 * b / n);
@@ -238,6 +267,29 @@ pub fn stiffness_at(
                 steady,
             }
         };
+        if banded {
+            if cycles > BANDED_WARMUP {
+                let e = match (e_start, e_end) {
+                    (Some(e0), Some(e1)) => e1 - e0,
+                    _ => 0.0,
+                };
+                for (acc, v) in banded_sum.iter_mut().zip([a, b, work, mean, e]) {
+                    *acc += v / BANDED_AVERAGED as f64;
+                }
+            }
+            if cycles == BANDED_WARMUP + BANDED_AVERAGED {
+                let [a, b, w, f, e] = banded_sum;
+                let mut pt = point(true);
+                pt.stiffness_n_m = (a * a + b * b).sqrt() / s.amplitude_m;
+                pt.loss_angle_deg = b.atan2(a).to_degrees();
+                pt.energy_per_cycle_j = PI * s.amplitude_m * b;
+                pt.gas_work_per_cycle_j = w * period / n;
+                pt.mean_force_n = f / n;
+                pt.stored_energy_change_j = e;
+                return Ok(pt);
+            }
+            continue;
+        }
         if let Some((pa, pb)) = prev {
             let size = (a * a + b * b).sqrt().max(f64::MIN_POSITIVE);
             let delta = ((a - pa).powi(2) + (b - pb).powi(2)).sqrt() / size;

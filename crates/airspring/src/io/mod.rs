@@ -9,6 +9,7 @@ pub mod config;
 pub mod csv;
 pub mod fit_data;
 pub mod recording;
+pub mod stiffness_csv;
 pub mod sweep_csv;
 pub(crate) mod table;
 pub mod thesis_input;

@@ -1,0 +1,168 @@
+//! `airspring stiffness`: the spring's dynamic stiffness on a displacement-driven
+//! rig, |K|, loss angle and energy per cycle against frequency.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use airspring::analysis::stiffness::{
+    check_setup, log_frequencies, stiffness_curve, StiffnessPoint, StiffnessSettings,
+};
+use airspring::io::stiffness_csv;
+use airspring::params::IntegratorKind;
+use airspring::units::M_PER_IN;
+use airspring::Error;
+use serde_json::json;
+
+use crate::cli::{ScenarioArgs, StiffnessArgs};
+use crate::input::{self, bad};
+use crate::output::write_atomic;
+use crate::plot::{self, FrequencyPlot, Series};
+
+pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
+    let scenario = input::load_with(
+        &ScenarioArgs {
+            path: a.path.clone(),
+            law: a.law,
+            orifice_in: a.orifice_in,
+            omega: None,
+            integrator: None,
+        },
+        // The rig integrates adaptively whatever the scenario's integrator.
+        |p| {
+            p.solver.integrator = IntegratorKind::Adaptive;
+            p.solver.pressure_lag = None;
+        },
+    )?;
+    let mut p = scenario.params;
+    if a.orifice_in.is_none() && p.orifice.open_diameter_m == 0.0 {
+        p.orifice.open_diameter_m = 0.5 * M_PER_IN;
+    }
+    for (flag, v) in [("--from", a.from), ("--to", a.to)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(bad(format!(
+                "{flag} {v}: the frequency must be a number > 0 (Hz)"
+            )));
+        }
+    }
+    if a.to < a.from {
+        return Err(bad(format!(
+            "--to {}: must not be below --from {}",
+            a.to, a.from
+        )));
+    }
+    if a.points == 0 || a.points > 10_000 {
+        return Err(bad(format!("--points {}: must lie in 1 … 10000", a.points)));
+    }
+    let mut settings = StiffnessSettings::new(a.amplitude);
+    settings.static_height_m = a.static_height;
+    let height =
+        check_setup(&p, &settings).map_err(|e| bad(format!("{}: {e}", scenario.source)))?;
+    if let Some(o) = &a.out {
+        super::check_output_path("--out", o)?;
+    }
+    let loss_plot = a.plot.as_ref().map(|p| sibling(p, "-loss-angle"));
+    if let (Some(pl), Some(lp)) = (&a.plot, &loss_plot) {
+        super::check_output_path("--plot", pl)?;
+        plot::format_of("--plot", pl)?;
+        if let Some(o) = &a.out {
+            if super::same_target(o, pl) || super::same_target(o, lp) {
+                return Err(bad(format!("--out and --plot both name {}", o.display())));
+            }
+        }
+    }
+    let freqs = log_frequencies(a.from, a.to, a.points);
+    let points = stiffness_curve(&p, &settings, &freqs).map_err(|e| match e {
+        Error::Stiffness(e) => bad(format!("{}: {e}", scenario.source)),
+        other => anyhow::anyhow!("{}: {other}", scenario.source),
+    })?;
+    for pt in points.iter().filter(|p| !p.steady) {
+        eprintln!(
+            "warning: at {} Hz the response was not steady after {} cycles; its numbers are the last cycle's",
+            pt.frequency_hz, pt.cycles
+        );
+    }
+    if let Some(path) = &a.out {
+        write_atomic(path, |w| stiffness_csv::write(&points, w))?;
+    }
+    if a.json {
+        let col = |f: fn(&StiffnessPoint) -> f64| points.iter().map(f).collect::<Vec<_>>();
+        let v = json!({
+            "frequency_hz": col(|p| p.frequency_hz),
+            "stiffness_n_m": col(|p| p.stiffness_n_m),
+            "loss_angle_deg": col(|p| p.loss_angle_deg),
+            "energy_per_cycle_j": col(|p| p.energy_per_cycle_j),
+            "amplitude_m": a.amplitude,
+            "static_height_m": height,
+            "flow_model": p.solver.flow_model.name(),
+            "law": p.control.law.name(),
+            "open_diameter_m": p.orifice.open_diameter_m,
+            "viscous_damping": "excluded: the car's c_s acts on the masses, not in the rig's force",
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else if a.out.is_none() {
+        let mut out = std::io::stdout().lock();
+        stiffness_csv::write(&points, &mut out)?;
+        out.flush()?;
+    }
+    if let (Some(path), Some(lp)) = (&a.plot, &loss_plot) {
+        let label = format!(
+            "{} ({}), X = {} m",
+            p.solver.flow_model.name(),
+            p.control.law.name(),
+            a.amplitude
+        );
+        let k = [Series {
+            label: label.clone(),
+            points: points
+                .iter()
+                .map(|p| (p.frequency_hz, p.stiffness_n_m))
+                .collect(),
+            color: None,
+        }];
+        plot::frequency_plot(
+            path,
+            &FrequencyPlot {
+                title: &format!("Dynamic stiffness, {}", scenario.source),
+                y_desc: "dynamic stiffness |K| (N/m)",
+                reference_y: None,
+                series: &k,
+                legend_lower_left: false,
+            },
+        )?;
+        let phi = [Series {
+            label,
+            points: points
+                .iter()
+                .map(|p| (p.frequency_hz, p.loss_angle_deg))
+                .collect(),
+            color: None,
+        }];
+        plot::frequency_plot(
+            lp,
+            &FrequencyPlot {
+                title: &format!("Loss angle, {}", scenario.source),
+                y_desc: "loss angle (degrees)",
+                reference_y: None,
+                series: &phi,
+                legend_lower_left: false,
+            },
+        )?;
+    }
+    if let Some(o) = &a.out {
+        eprintln!("wrote {} (CSV, {} rows)", o.display(), points.len());
+    }
+    if let (Some(pl), Some(lp)) = (&a.plot, &loss_plot) {
+        eprintln!("wrote {} and {} (plots)", pl.display(), lp.display());
+    }
+    Ok(())
+}
+
+/// `k.png` → `k-loss-angle.png`.
+fn sibling(path: &Path, suffix: &str) -> PathBuf {
+    let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+    let name = match path.extension() {
+        Some(e) => format!("{stem}{suffix}.{}", e.to_string_lossy()),
+        None => format!("{stem}{suffix}"),
+    };
+    path.with_file_name(name)
+}

@@ -1,0 +1,218 @@
+//! `airspring stiffness` and the air-path keys through the real binary: the
+//! promised CSV columns and JSON keys, the closed spring's linearised stiffness,
+//! and every bad-input class of issue 10 (exit 2, named, nothing written).
+
+use std::path::Path;
+
+use airspring::physics::AirSpring;
+use airspring::Parameters;
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn stiffness_csv_has_the_promised_columns_and_the_closed_spring_its_linearisation() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("k.csv");
+    airspring()
+        .args([
+            "stiffness",
+            "--amplitude",
+            "0.0001",
+            "--from",
+            "1",
+            "--to",
+            "4",
+            "--points",
+            "3",
+        ])
+        .args(["--orifice-in", "0", "--out", out.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "frequency_hz,amplitude_m,stiffness_n_m,loss_angle_deg,energy_per_cycle_j"
+    );
+    // MODEL.md "Air spring": k = γ p̄ A_p A_v / V(h_d), the thesis's linearisation.
+    let p = Parameters::thesis();
+    let s = AirSpring::new(&p);
+    let st = s.static_state(p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2);
+    let k = s.linear_stiffness_n_m(st.pressure_pa, s.volume_m3(s.design_height_m));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    for r in rows {
+        assert!((r[2] / k - 1.0).abs() < 1e-4, "{r:?} vs {k}");
+        assert!(r[3].abs() < 1e-6 && r[4].abs() < 1e-9, "{r:?}");
+    }
+}
+
+#[test]
+fn stiffness_json_has_the_promised_arrays() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = write(
+        dir.path(),
+        "pipe.toml",
+        "[solver]\nflow_model = \"pipe\"\n[orifice]\ndead_band = 0.0\n[pipe]\ninner_diameter_m = 0.004\n",
+    );
+    let out = airspring()
+        .args([
+            "stiffness",
+            &cfg,
+            "--amplitude",
+            "0.001",
+            "--from",
+            "0.1",
+            "--to",
+            "10",
+        ])
+        .args(["--points", "4", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    for key in ["frequency_hz", "stiffness_n_m", "loss_angle_deg"] {
+        assert_eq!(v[key].as_array().map(|a| a.len()), Some(4), "{key}: {v}");
+    }
+    // The pipe stiffens the spring with frequency: from near the combined volume's
+    // stiffness toward the spring's alone (MODEL.md "Dynamic stiffness").
+    let k: Vec<f64> = v["stiffness_n_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(k[3] > 1.5 * k[0], "{k:?}");
+    assert!(v["viscous_damping"].as_str().unwrap().contains("excluded"));
+}
+
+/// Runs a bad command and checks: exit 2, the message names `needles`, no output file.
+fn rejects(dir: &Path, args: &[&str], needles: &[&str]) {
+    let out = dir.join("out.csv");
+    let mut assert = airspring()
+        .current_dir(dir)
+        .args(args)
+        .args(["--out", out.to_str().unwrap()])
+        .assert()
+        .code(2);
+    for n in needles {
+        assert = assert.stderr(predicate::str::contains(*n));
+    }
+    assert!(!out.exists(), "{args:?} left an output file");
+}
+
+#[test]
+fn bad_air_path_input_is_named_and_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let stiffness = [
+        "--amplitude",
+        "0.001",
+        "--from",
+        "1",
+        "--to",
+        "2",
+        "--points",
+        "2",
+    ];
+    // A stiffness amplitude beyond the stroke.
+    rejects(
+        d,
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.1",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "2",
+        ],
+        &["--amplitude 0.1", "beyond the stroke"],
+    );
+    rejects(
+        d,
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.001",
+            "--from",
+            "0",
+            "--to",
+            "2",
+            "--points",
+            "2",
+        ],
+        &["--from 0"],
+    );
+    for (name, toml, needles) in [
+        (
+            "b.toml",
+            "[iso6358]\ncritical_pressure_ratio = 1.2\n",
+            &["iso6358.critical_pressure_ratio", "1.2", "(0, 1)"][..],
+        ),
+        (
+            "b0.toml",
+            "[iso6358]\ncritical_pressure_ratio = 0.0\n",
+            &["iso6358.critical_pressure_ratio"][..],
+        ),
+        (
+            "c.toml",
+            "[iso6358]\nsonic_conductance_m3_s_pa = 0.0\n",
+            &["iso6358.sonic_conductance_m3_s_pa", "> 0"][..],
+        ),
+        (
+            "l.toml",
+            "[pipe]\nlength_m = -1.0\n",
+            &["pipe.length_m", "-1"][..],
+        ),
+        (
+            "d.toml",
+            "[pipe]\ninner_diameter_m = 0.0\n",
+            &["pipe.inner_diameter_m"][..],
+        ),
+        (
+            "n.toml",
+            "[gas]\npolytropic_exponent = 1.6\n",
+            &["gas.polytropic_exponent", "1.6", "[1, γ]"][..],
+        ),
+        (
+            "n0.toml",
+            "[gas]\npolytropic_exponent = 0.9\n",
+            &["gas.polytropic_exponent", "0.9"][..],
+        ),
+        (
+            "band.toml",
+            "[solver]\nflow_model = \"pipe\"\n",
+            &["orifice.dead_band", "pipe"][..],
+        ),
+    ] {
+        let cfg = write(d, name, toml);
+        rejects(d, &["simulate", &cfg], needles);
+        let mut args = vec!["stiffness", cfg.as_str()];
+        args.extend(stiffness);
+        rejects(d, &args, needles);
+    }
+    // A thesis integrator cannot run a pipe.
+    let cfg = write(
+        d,
+        "thesis.toml",
+        "[solver]\nflow_model = \"pipe\"\nintegrator = \"thesis\"\n[orifice]\ndead_band = 0.0\n",
+    );
+    rejects(d, &["simulate", &cfg], &["solver.integrator", "adaptive"]);
+}

@@ -104,6 +104,43 @@ pub enum Command {
         airspring stiffness pipe.toml --amplitude 0.002 --from 0.01 --to 100 --points 41 --out k.csv --plot k.png\n  \
         airspring stiffness --amplitude 0.005 --from 0.5 --to 10 --points 5 --orifice-in 0 --json")]
     Stiffness(StiffnessArgs),
+    /// Studies that answer the thesis's open questions with the physical air path.
+    #[command(subcommand)]
+    Study(StudyCommand),
+}
+
+/// `airspring study …`.
+#[derive(Debug, Subcommand)]
+pub enum StudyCommand {
+    /// Recommendation 3: the resonance frequency against accumulator volume.
+    ///
+    /// For accumulator volumes from 1/4 to 32 times the spring's, the passive open
+    /// car is swept in driving frequency with the thesis's orifice (with and
+    /// without its dead band), with a pipe ([pipe] of PATH) and with the pipe and
+    /// heat exchange ([gas] of PATH, time-constant cooling unless it names film);
+    /// each resonance is plotted against the linear prediction with the whole
+    /// accumulator connected, sqrt(k(V_s + V_a)/m_s)/(2π). Writes
+    /// DIR/accumulator.csv, .png and .svg, and prints the table.
+    Accumulator(AccumulatorArgs),
+}
+
+/// `airspring study accumulator`.
+#[derive(Debug, Args)]
+pub struct AccumulatorArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Folder to write into (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "study")]
+    pub out: PathBuf,
+    /// Accumulator volumes, log-spaced from V_a/V_s = 1/4 to 32.
+    #[arg(long, value_name = "N", default_value_t = 12)]
+    pub volumes: usize,
+    /// Driving frequencies per resonance search, log-spaced over 1–16 rad/s.
+    #[arg(long, value_name = "N", default_value_t = 60)]
+    pub points: usize,
+    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
 }
 
 /// `airspring stiffness`.

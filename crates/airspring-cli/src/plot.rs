@@ -197,6 +197,7 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
 fn draw_frequency<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     plot: &FrequencyPlot<'_>,
+    x_desc: &str,
 ) -> anyhow::Result<()> {
     let Some(((x0, x1), (_, y1))) = extent(plot.series, true) else {
         bail!("nothing to plot in `{}`", plot.title);
@@ -221,7 +222,7 @@ fn draw_frequency<DB: DrawingBackend>(
         .map_err(err)?;
     chart
         .configure_mesh()
-        .x_desc("driving frequency f (Hz), log scale")
+        .x_desc(x_desc)
         .y_desc(plot.y_desc)
         .axis_desc_style((FAMILY, 20))
         .label_style((FAMILY, 16))
@@ -323,10 +324,15 @@ fn draw_time<DB: DrawingBackend>(
 
 /// Writes a plot against driving frequency (log axis).
 pub fn frequency_plot(path: &Path, plot: &FrequencyPlot<'_>) -> anyhow::Result<()> {
+    log_x_plot(path, plot, "driving frequency f (Hz), log scale")
+}
+
+/// Writes a plot of the same kind against another quantity on a log axis.
+pub fn log_x_plot(path: &Path, plot: &FrequencyPlot<'_>, x_desc: &str) -> anyhow::Result<()> {
     render(
         path,
-        |root| draw_frequency(root, plot),
-        |root| draw_frequency(root, plot),
+        |root| draw_frequency(root, plot, x_desc),
+        |root| draw_frequency(root, plot, x_desc),
     )
 }
 

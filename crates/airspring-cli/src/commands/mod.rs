@@ -5,6 +5,7 @@ mod figures;
 mod init;
 mod simulate;
 mod stiffness;
+mod study;
 mod sweep;
 
 mod fit;
@@ -29,6 +30,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fit(a) => fit::run(&a),
         Command::Converge(a) => converge::run(&a),
         Command::Stiffness(a) => stiffness::run(&a),
+        Command::Study(crate::cli::StudyCommand::Accumulator(a)) => study::accumulator(&a),
     }
 }
 

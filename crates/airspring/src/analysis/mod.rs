@@ -4,6 +4,7 @@
 //! same way, impulse tests (logarithmic decrement), and fitting the model to
 //! bench data.
 
+pub mod accumulator;
 pub mod bench;
 pub mod fit;
 pub mod impulse;

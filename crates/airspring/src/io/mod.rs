@@ -5,6 +5,7 @@ use std::io::Write;
 
 use crate::run::Sample;
 
+pub mod accumulator_csv;
 pub mod config;
 pub mod csv;
 pub mod fit_data;

@@ -1,0 +1,148 @@
+//! `airspring study accumulator`: recommendation 3, resonance against
+//! accumulator volume for the air paths, beside the full-volume linear prediction.
+
+use std::io::IsTerminal;
+
+use airspring::analysis::accumulator::{accumulator_study, StudyRow, PATHS};
+use airspring::analysis::stiffness::log_frequencies;
+use airspring::io::accumulator_csv;
+use airspring::units::M_PER_IN;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::cli::{AccumulatorArgs, ScenarioArgs};
+use crate::input::{self, bad};
+use crate::output::write_atomic;
+use crate::plot::{self, FrequencyPlot, Series};
+
+/// The smallest and largest V_a/V_s of the study.
+const RATIO_RANGE: (f64, f64) = (0.25, 32.0);
+/// The driving range searched for the resonance (rad/s).
+const OMEGA_RANGE: (f64, f64) = (1.0, 16.0);
+
+pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: None,
+        orifice_in: a.orifice_in,
+        omega: None,
+        integrator: None,
+    })?;
+    let mut base = scenario.params;
+    if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
+        base.orifice.open_diameter_m = 0.5 * M_PER_IN;
+    }
+    if !(2..=200).contains(&a.volumes) {
+        return Err(bad(format!("--volumes {}: must lie in 2 … 200", a.volumes)));
+    }
+    if !(8..=2000).contains(&a.points) {
+        return Err(bad(format!("--points {}: must lie in 8 … 2000", a.points)));
+    }
+    if a.out.exists() && !a.out.is_dir() {
+        return Err(bad(format!(
+            "--out {}: is a file, not a folder",
+            a.out.display()
+        )));
+    }
+    let ratios = log_frequencies(RATIO_RANGE.0, RATIO_RANGE.1, a.volumes);
+    let omegas = log_frequencies(OMEGA_RANGE.0, OMEGA_RANGE.1, a.points);
+    let total = (ratios.len() * PATHS.len() * omegas.len()) as u64;
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(total);
+        b.set_style(
+            ProgressStyle::with_template(
+                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
+            )
+            .expect("a valid template")
+            .progress_chars("=> "),
+        );
+        b.set_message("accumulator study");
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let rows = accumulator_study(&base, &ratios, &omegas, &|| bar.inc(1)).map_err(|e| match e {
+        airspring::Error::InvalidParameters(e) => bad(format!("{}: {e}", scenario.source)),
+        other => anyhow::anyhow!("{}: {other}", scenario.source),
+    })?;
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&a.out).map_err(|e| {
+        bad(format!(
+            "--out {}: cannot create the folder: {e}",
+            a.out.display()
+        ))
+    })?;
+    let csv_path = a.out.join("accumulator.csv");
+    write_atomic(&csv_path, |w| accumulator_csv::write(&rows, w))?;
+    let mut series = vec![
+        Series {
+            label: "linear, whole accumulator, with c_s".into(),
+            points: rows
+                .iter()
+                .map(|r| (r.volume_ratio, r.linear_full_volume_hz))
+                .collect(),
+            color: Some(6),
+        },
+        Series {
+            label: "linear, closed spring, with c_s".into(),
+            points: rows
+                .iter()
+                .map(|r| (r.volume_ratio, r.linear_closed_hz))
+                .collect(),
+            color: Some(5),
+        },
+    ];
+    for (k, path) in PATHS.iter().enumerate() {
+        series.push(Series {
+            label: path.label.to_string(),
+            points: rows
+                .iter()
+                .filter_map(|r| r.resonance[k].0.map(|f| (r.volume_ratio, f)))
+                .collect(),
+            color: Some(k),
+        });
+    }
+    for ext in ["png", "svg"] {
+        plot::log_x_plot(
+            &a.out.join(format!("accumulator.{ext}")),
+            &FrequencyPlot {
+                title: &format!("Resonance against accumulator volume, {}", scenario.source),
+                y_desc: "resonance frequency (Hz)",
+                reference_y: None,
+                series: &series,
+                legend_lower_left: true,
+            },
+            "accumulator volume / spring volume V_a/V_s, log scale",
+        )?;
+    }
+    print!("{}", table(&rows));
+    eprintln!(
+        "wrote {}, accumulator.png and accumulator.svg in {}",
+        csv_path.display(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn table(rows: &[StudyRow]) -> String {
+    let mut s = format!("{:>8} {:>10}", "V_a/V_s", "linear Hz");
+    for p in PATHS {
+        s.push_str(&format!(" {:>28}", p.label));
+    }
+    s.push('\n');
+    for r in rows {
+        s.push_str(&format!(
+            "{:>8.3} {:>10.3}",
+            r.volume_ratio, r.linear_full_volume_hz
+        ));
+        for (k, (f, _)) in r.resonance.iter().enumerate() {
+            let mark = if r.stroke_exceeded[k] { "*" } else { " " };
+            s.push_str(&format!(
+                " {:>27}{mark}",
+                f.map_or("—".to_string(), |f| format!("{f:.3}"))
+            ));
+        }
+        s.push('\n');
+    }
+    s.push_str("(* a run of that curve left the stroke)\n");
+    s
+}

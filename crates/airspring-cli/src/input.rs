@@ -76,7 +76,8 @@ pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
             Source::ThesisInput(path.to_path_buf()),
         ))
     } else {
-        let p = config::parse(&text).map_err(|e| bad(format!("config {}: {e}", path.display())))?;
+        let p = config::parse_at(&text, path.parent())
+            .map_err(|e| bad(format!("config {}: {e}", path.display())))?;
         Ok((p, Source::Toml(path.to_path_buf())))
     }
 }

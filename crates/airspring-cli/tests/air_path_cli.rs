@@ -208,6 +208,37 @@ fn bad_air_path_input_is_named_and_exits_2() {
         args.extend(stiffness);
         rejects(d, &args, needles);
     }
+    // Spring tables: non-monotone, too short, negative area, and a CSV with a bad cell.
+    let base = "[orifice]\ndead_band = 0.0\n";
+    for (name, csv, needles) in [
+        (
+            "nonmono.csv",
+            "height_m,volume_m3,effective_area_m2\n0.19,0.0006,0.0028\n0.27,0.0011,0.0028\n0.30,0.0010,0.0028\n0.33,0.0014,0.0028\n",
+            &["spring_table.volume_m3", "monotone"][..],
+        ),
+        (
+            "short.csv",
+            "height_m,volume_m3,effective_area_m2\n0.19,0.0006,0.0028\n0.33,0.0014,0.0028\n",
+            &["spring_table.height_m", "at least 3"][..],
+        ),
+        (
+            "negative.csv",
+            "height_m,volume_m3,effective_area_m2\n0.19,0.0006,0.0028\n0.27,0.0011,-0.0028\n0.33,0.0014,0.0028\n",
+            &["spring_table.effective_area_m2", "-0.0028", "negative"][..],
+        ),
+        (
+            "cell.csv",
+            "height_m,volume_m3,effective_area_m2\n0.19,0.0006,0.0028\n0.27,lots,0.0028\n0.33,0.0014,0.0028\n",
+            &["cell.csv", "volume_m3", "lots"][..],
+        ),
+    ] {
+        write(d, name, csv);
+        let cfg = write(d, &format!("{name}.toml"), &format!("{base}[spring_table]\ncsv = \"{name}\"\n"));
+        rejects(d, &["simulate", &cfg], needles);
+        let mut args = vec!["stiffness", cfg.as_str()];
+        args.extend(stiffness);
+        rejects(d, &args, needles);
+    }
     // A thesis integrator cannot run a pipe.
     let cfg = write(
         d,
@@ -215,4 +246,48 @@ fn bad_air_path_input_is_named_and_exits_2() {
         "[solver]\nflow_model = \"pipe\"\nintegrator = \"thesis\"\n[orifice]\ndead_band = 0.0\n",
     );
     rejects(d, &["simulate", &cfg], &["solver.integrator", "adaptive"]);
+}
+
+#[test]
+fn a_spring_table_from_csv_runs() {
+    // The thesis's own linear law as a table: the closed stiffness is the linear law's.
+    let dir = tempfile::tempdir().unwrap();
+    let p = Parameters::thesis();
+    let s = AirSpring::new(&p);
+    let mut csv = String::from("height_m,volume_m3,effective_area_m2\n");
+    for i in 0..6 {
+        let h = s.stroke_min_m + (s.stroke_max_m - s.stroke_min_m) * i as f64 / 5.0;
+        csv.push_str(&format!("{h},{},{}\n", s.volume_m3(h), s.piston_area_m2));
+    }
+    write(dir.path(), "bag.csv", &csv);
+    let cfg = write(
+        dir.path(),
+        "bag.toml",
+        "[orifice]\ndead_band = 0.0\n[spring_table]\ncsv = \"bag.csv\"\n",
+    );
+    let out = airspring()
+        .args([
+            "stiffness",
+            &cfg,
+            "--amplitude",
+            "0.0001",
+            "--from",
+            "2",
+            "--to",
+            "2",
+            "--points",
+            "1",
+        ])
+        .args(["--orifice-in", "0", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let st = s.static_state(p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2);
+    let k = s.linear_stiffness_n_m(st.pressure_pa, s.volume_m3(s.design_height_m));
+    let got = v["stiffness_n_m"][0].as_f64().unwrap();
+    assert!((got / k - 1.0).abs() < 1e-4, "{got} vs {k}");
+    airspring().args(["simulate", &cfg]).assert().success();
 }

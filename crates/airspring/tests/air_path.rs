@@ -284,3 +284,111 @@ fn every_element_under_every_law_converges_with_bounded_events() {
         }
     }
 }
+
+/// A spring table with V(h) = V(H) + A_v (h − H) and A_eff(h) = A_p + c (h − H)
+/// over the thesis's stroke: linear data, which the monotone cubic reproduces exactly.
+fn linear_table(p: &Parameters, area_slope_m: f64) -> airspring::params::SpringTable {
+    let s = AirSpring::new(p);
+    let h0 = s.design_height_m;
+    let heights: Vec<f64> = (0..8)
+        .map(|i| s.stroke_min_m + (s.stroke_max_m - s.stroke_min_m) * i as f64 / 7.0)
+        .collect();
+    airspring::params::SpringTable::try_from(airspring::params::spring_table::SpringTableRows {
+        volume_m3: heights.iter().map(|h| s.volume_m3(*h)).collect(),
+        effective_area_m2: heights
+            .iter()
+            .map(|h| s.piston_area_m2 + area_slope_m * (h - h0))
+            .collect(),
+        height_m: heights,
+    })
+    .unwrap()
+}
+
+#[test]
+fn a_table_of_the_linear_law_is_the_linear_law_and_da_dh_adds_its_term() {
+    // Closed, small amplitude: with F = P A(h), P = p − p0 and p V^n fixed,
+    // K = −dF/dh = n p̄ A(H) V'(H)/V(H) − P̄ A'(H)  (MODEL.md "Spring characteristics").
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.orifice.dead_band = 0.0;
+    let s = StiffnessSettings::new(1e-4);
+    let linear = stiffness_at(&p, &s, 2.0).unwrap().stiffness_n_m;
+    p.spring_table = linear_table(&p, 0.0);
+    p.validate().unwrap();
+    let table = stiffness_at(&p, &s, 2.0).unwrap().stiffness_n_m;
+    assert!((table / linear - 1.0).abs() < 1e-9, "{table} vs {linear}");
+    let c = 0.01;
+    p.spring_table = linear_table(&p, c);
+    let spring = AirSpring::new(&p);
+    let w = p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2;
+    let (a, v) = (
+        spring.piston_area_m2,
+        spring.volume_m3(spring.design_height_m),
+    );
+    let p_gauge = w / a;
+    let p_abs = p_gauge + spring.ambient_pressure_pa;
+    let expected = 1.4 * p_abs * a * spring.slope_m2 / v - p_gauge * c;
+    let sim = stiffness_at(&p, &s, 2.0).unwrap();
+    eprintln!("dA/dh = {c} m: K = {} vs {expected} N/m", sim.stiffness_n_m);
+    assert!((sim.stiffness_n_m / expected - 1.0).abs() < 1e-4);
+}
+
+#[test]
+fn a_bump_stop_in_contact_adds_its_stiffness() {
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.orifice.dead_band = 0.0;
+    let x = 1e-4;
+    let s = StiffnessSettings::new(x);
+    let closed = stiffness_at(&p, &s, 2.0).unwrap().stiffness_n_m;
+    // Touching over the whole cycle (contact height above H + X): F = k₁ (h_b − h) adds k₁.
+    p.stops.bump_height_m = p.air_spring.design_height_m + 2.0 * x;
+    p.stops.bump_linear_n_m = 5000.0;
+    let with = stiffness_at(&p, &s, 2.0).unwrap().stiffness_n_m;
+    assert!(
+        (with - closed - 5000.0).abs() < 1e-3 * closed,
+        "{with} vs {closed} + 5000"
+    );
+}
+
+#[test]
+fn stops_are_met_as_events_and_converge() {
+    let mut p = network_case(
+        FlowModelKind::Pipe,
+        HeatTransferKind::None,
+        LawKind::Passive,
+    );
+    let h = p.air_spring.design_height_m;
+    p.stops.bump_height_m = h - 0.005;
+    p.stops.rebound_height_m = h + 0.005;
+    for k in [
+        &mut p.stops.bump_linear_n_m,
+        &mut p.stops.rebound_linear_n_m,
+    ] {
+        *k = 2.0e4;
+    }
+    p.stops.bump_cubic_n_m3 = 1.0e8;
+    p.validate().unwrap();
+    let r = simulate(&p, &mut NoRecording).unwrap();
+    let mut q = p;
+    q.solver.rtol = 1e-10;
+    q.solver.atol = 1e-13;
+    q.solver.steady_state_tolerance = 0.0;
+    let reference = simulate(&q, &mut NoRecording).unwrap();
+    let events = r.events.unwrap();
+    let cycles = r.end_time_s * p.terrain.omega_rad_s / std::f64::consts::TAU;
+    let (t, t_ref) = (
+        r.transmissibility().unwrap(),
+        reference.transmissibility().unwrap(),
+    );
+    eprintln!(
+        "stops: T {t} vs {t_ref}, {} contacts in {cycles:.1} cycles",
+        events.stop_contacts
+    );
+    // Each stop is touched and left once a cycle: 4 contact events.
+    assert!(
+        events.stop_contacts as f64 / cycles > 3.0 && events.stop_contacts as f64 / cycles <= 4.5
+    );
+    assert!((t / t_ref - 1.0).abs() < 0.005);
+    assert!(r.air_mass_drift_rel.abs() < 1e-13);
+}

@@ -25,7 +25,7 @@ use crate::error::{Error, StiffnessError};
 use crate::integrators::{Dopri5, Integrator, Rk4, StepControl};
 use crate::model::rig::SpringRig;
 use crate::params::Parameters;
-use crate::physics::{AnyFlow, Banded, DeadBand, State, STATE_CAPACITY};
+use crate::physics::{AnyFlow, Banded, DeadBand, SpringGeometry, State, STATE_CAPACITY};
 
 /// How a stiffness test runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,7 +167,6 @@ pub fn stiffness_at(
     const BANDED_AVERAGED: u32 = 16;
     let mut banded_sum = [0.0; 5];
     let (mut prev, mut prev_delta): (Option<(f64, f64)>, f64) = (None, f64::INFINITY);
-    let slope = rig.air.spring.slope_m2;
     let mut scratch = State::default();
     let mut cycles = 0;
     loop {
@@ -183,9 +182,7 @@ pub fn stiffness_at(
             b += force * cs;
             mean += force;
             let (_, hj, rate) = rig.motion(tj);
-            if !rig.air.spring.outside_stroke(hj) {
-                work -= r.spring_pressure_pa * slope * rate;
-            }
+            work -= r.spring_pressure_pa * rig.air.geometry.shape(hj).volume_slope_m2 * rate;
             Ok(())
         };
         let mut j = 1;

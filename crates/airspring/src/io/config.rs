@@ -2,7 +2,11 @@
 //! every key. Missing keys take the thesis defaults; an unknown key is an error
 //! that names it.
 
+use std::path::Path;
+
 use crate::error::ConfigError;
+use crate::io::spring_table;
+use crate::params::spring_table::SpringTableRows;
 use crate::params::IntegratorKind;
 use crate::params::Parameters;
 
@@ -64,6 +68,16 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("iso6358", "sonic_conductance_m3_s_pa", "ISO 6358-3 sonic conductance C (flow_model = iso6358). 1.5e-7 m^3/(s Pa): a 0.5 in orifice with C_d = 0.6."),
     ("iso6358", "critical_pressure_ratio", "ISO 6358-3 critical pressure ratio b, in (0, 1): the flow chokes below p2/p1 = b. 0.528."),
     ("iso6358", "subsonic_index", "ISO 6358-3 subsonic index m. 0.5."),
+    ("stops", "bump_height_m", "The bump stop touches below this spring height. Default: the stroke's bottom, 0.625 ft."),
+    ("stops", "bump_linear_n_m", "Bump stop F = k1 d + k3 d^3 beyond contact: k1. Default 0 (no stop; stops need the adaptive integrator and orifice.dead_band = 0)."),
+    ("stops", "bump_cubic_n_m3", "Bump stop k3. Default 0."),
+    ("stops", "rebound_height_m", "The rebound stop touches above this spring height. Default: the stroke's top, 1.08333 ft."),
+    ("stops", "rebound_linear_n_m", "Rebound stop k1. Default 0 (none)."),
+    ("stops", "rebound_cubic_n_m3", "Rebound stop k3. Default 0."),
+    ("spring_table", "csv", "Spring characteristics from a CSV (height_m,volume_m3,effective_area_m2; path relative to this file), monotone cubic; force = gauge pressure x A_eff(h). Or the three columns inline below. Unset: the linear volume law and the piston area."),
+    ("spring_table", "height_m", "Heights of the spring table (m, increasing; the table's range is the stroke)."),
+    ("spring_table", "volume_m3", "Volume at each height (m^3, increasing)."),
+    ("spring_table", "effective_area_m2", "Effective area at each height (m^2, > 0)."),
 ];
 
 /// Parses a TOML config; missing keys take the thesis defaults, except
@@ -71,19 +85,66 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
 /// stays the default of thesis input files and of [`Parameters::thesis`]). Does not
 /// validate.
 pub fn parse(text: &str) -> Result<Parameters, ConfigError> {
+    parse_at(text, None)
+}
+
+/// [`parse`] for a config in folder `base` (where `[spring_table] csv` is found;
+/// the working folder if `None`).
+pub fn parse_at(text: &str, base: Option<&Path>) -> Result<Parameters, ConfigError> {
     let err = |e: toml::de::Error| ConfigError {
         message: e.to_string().trim_end().to_string(),
     };
-    let table: toml::Table = toml::from_str(text).map_err(err)?;
+    let mut table: toml::Table = toml::from_str(text).map_err(err)?;
     let names_integrator = table
         .get("solver")
         .and_then(|s| s.as_table())
         .is_some_and(|s| s.contains_key("integrator"));
-    let mut p: Parameters = toml::from_str(text).map_err(err)?;
+    // From the text (its errors name the line), unless a spring table's CSV was read in.
+    let mut p: Parameters = if inline_spring_table(&mut table, base)? {
+        table.try_into().map_err(err)?
+    } else {
+        toml::from_str(text).map_err(err)?
+    };
     if !names_integrator {
         p.solver.integrator = IntegratorKind::Adaptive;
     }
     Ok(p)
+}
+
+/// Replaces `[spring_table] csv = "file"` by the file's three columns; says
+/// whether it did.
+fn inline_spring_table(table: &mut toml::Table, base: Option<&Path>) -> Result<bool, ConfigError> {
+    let Some(st) = table.get_mut("spring_table").and_then(|v| v.as_table_mut()) else {
+        return Ok(false);
+    };
+    let Some(csv) = st.remove("csv") else {
+        return Ok(false);
+    };
+    let name = csv.as_str().ok_or_else(|| ConfigError {
+        message: format!("spring_table.csv = {csv}: must be a file name (a string)"),
+    })?;
+    if !st.is_empty() {
+        return Err(ConfigError {
+            message: "spring_table: give either csv or the columns inline, not both".into(),
+        });
+    }
+    let path = base.map_or_else(|| Path::new(name).to_path_buf(), |b| b.join(name));
+    let text = std::fs::read_to_string(&path).map_err(|e| ConfigError {
+        message: format!(
+            "spring_table.csv = \"{name}\": cannot read {}: {e}",
+            path.display()
+        ),
+    })?;
+    let rows: SpringTableRows = spring_table::parse(&text)
+        .map_err(|e| ConfigError {
+            message: format!("spring_table.csv = \"{name}\" ({}): {e}", path.display()),
+        })?
+        .into();
+    let value = toml::Value::try_from(rows).map_err(|e| ConfigError {
+        message: format!("spring_table.csv = \"{name}\": {e}"),
+    })?;
+    table.insert("spring_table".into(), value);
+    Ok(true)
 }
 
 /// The parameters a TOML config without any key gives: the thesis vehicle with the
@@ -105,16 +166,21 @@ pub fn to_commented_toml(p: &Parameters) -> String {
     for (sec, key, doc) in KEY_DOCS {
         if *sec != section {
             section = sec;
-            out.push_str(&format!("\n[{sec}]\n"));
+            // A section with no value set (the spring table) is shown commented out.
+            let mark = if value.contains_key(*sec) { "" } else { "# " };
+            out.push_str(&format!("\n{mark}[{sec}]\n"));
         }
         out.push_str(&format!("# {doc}\n"));
         match value.get(*sec).and_then(|t| t.get(*key)) {
             Some(v) => out.push_str(&format!("{key} = {v}\n")),
             None => {
-                let example = if *key == "polytropic_exponent" {
-                    "1.4"
-                } else {
-                    "true"
+                let example = match *key {
+                    "polytropic_exponent" => "1.4",
+                    "csv" => "\"spring.csv\"",
+                    "height_m" => "[0.19, 0.27, 0.33]",
+                    "volume_m3" => "[0.0006, 0.0011, 0.0014]",
+                    "effective_area_m2" => "[0.0029, 0.0028, 0.0026]",
+                    _ => "true",
                 };
                 out.push_str(&format!("# {key} = {example}\n"))
             }

@@ -10,6 +10,7 @@ pub mod config;
 pub mod csv;
 pub mod fit_data;
 pub mod recording;
+pub mod spring_table;
 pub mod stiffness_csv;
 pub mod sweep_csv;
 pub(crate) mod table;

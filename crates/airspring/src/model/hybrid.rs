@@ -125,6 +125,8 @@ pub struct Switched {
     pub control: bool,
     /// What happened to the flow regime, if it changed.
     pub band: Option<BandEvent>,
+    /// A stop touched or let go.
+    pub contact: bool,
 }
 
 /// A change of the dead band's flow regime at an event.
@@ -468,11 +470,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     (true, false) => BandEvent::SlidingExit,
                     _ => BandEvent::Crossing,
                 }),
+                contact: false,
             }
         } else {
             Switched {
                 control: true,
                 band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
+                contact: false,
             }
         };
         // On the edge the air is algebraic: entering, put the state on it; leaving,

@@ -1,8 +1,9 @@
 //! The quarter car on the air network ([`crate::physics::AirNetwork`]: a pipe's
 //! column, gas temperatures) as a switched system for the adaptive driver.
 //!
-//! Its modes are the control law's alone: the path open to the law's diameter or
-//! closed, switched at located sign changes of the law's switching functions.
+//! Its modes are the control law's — the path open to the law's diameter or
+//! closed — and the stops' contact, switched at located sign changes of the
+//! law's switching functions and of `h − h_bump`, `h_rebound − h`.
 //! Closing stops a pipe's column (its flow state is set to 0 at the event: the
 //! closed valve holds the air still); opening starts it from rest. The thesis's
 //! dead band belongs to its two-volume orifice model and is not part of the
@@ -17,7 +18,8 @@ use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    AirNetwork, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
+    AirNetwork, Contact, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, Stops,
+    STATE_CAPACITY,
 };
 
 /// Model + control law + terrain on the air network.
@@ -31,8 +33,12 @@ pub struct NetworkCar<C, T, F> {
     pub control: C,
     /// The road.
     pub terrain: T,
+    /// Bump and rebound stops.
+    pub stops: Stops,
     /// The law's diameter in the current mode (0 = closed).
     pub diameter_m: f64,
+    /// Which stops touch in the current mode.
+    pub contact: Contact,
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
 }
@@ -47,7 +53,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> NetworkCar<C, T, F> {
             air,
             control,
             terrain,
+            stops: Stops::of(p),
             diameter_m: 0.0,
+            contact: Contact::default(),
             evaluations: 0,
         })
     }
@@ -94,6 +102,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
 
     fn choose_initial_mode(&mut self, t: f64, y: &State) {
         self.diameter_m = self.law_diameter(t, y).max(0.0);
+        self.contact = self.stops.contact_at(self.car.height_m(y));
     }
 
     fn switching(
@@ -108,8 +117,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             .control
             .switching_functions(&ControlInput::of_state(t, y), &mut gl);
         g[..n].copy_from_slice(&gl[..n]);
-        side[..n].fill(None);
-        Ok((n, n))
+        let m = n + self.stops.switching(self.car.height_m(y), &mut g[n..]);
+        side[..m].fill(None);
+        Ok((n, m))
     }
 
     fn margin(&self, _: usize, _: usize, _: &[f64; MAX_EVENTS], _: &State, _: &StepControl) -> f64 {
@@ -120,9 +130,23 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         &mut self,
         t: f64,
         y: &mut State,
-        _index: usize,
-        _n_law: usize,
+        index: usize,
+        n_law: usize,
     ) -> Result<Switched, SimError> {
+        if index >= n_law {
+            // The function that crossed toggles its stop (the located point may lie a
+            // rounding error short of the root, so its sign does not decide).
+            if index == n_law && self.stops.bump.is_some() {
+                self.contact.bump = !self.contact.bump;
+            } else {
+                self.contact.rebound = !self.contact.rebound;
+            }
+            return Ok(Switched {
+                control: false,
+                band: None,
+                contact: true,
+            });
+        }
         let d = self.law_diameter(t, y).max(0.0);
         if d == 0.0 {
             self.air.close(y);
@@ -131,6 +155,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         Ok(Switched {
             control: true,
             band: None,
+            contact: false,
         })
     }
 
@@ -144,8 +169,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             .air
             .rates(y, h, rate, self.diameter_m, out)
             .map_err(|e| e.at(t))?;
-        let s = &self.air.spring;
-        let force = (air.spring_pressure_pa - s.ambient_pressure_pa) * s.piston_area_m2;
+        let p0 = self.air.spring.ambient_pressure_pa;
+        let force =
+            (air.spring_pressure_pa - p0) * air.area_m2 + self.stops.force_n(h, self.contact);
         self.car.mechanics(&y.0, road, force, &mut out.0);
         for (quantity, value) in [
             ("sprung-mass acceleration (m/s²)", out.sprung_velocity_m_s()),
@@ -170,7 +196,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
     }
 
     fn outside_stroke(&self, y: &State) -> bool {
-        self.car.outside_stroke(y)
+        self.air.geometry.outside_stroke(self.car.height_m(y))
     }
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {

@@ -1,20 +1,23 @@
 //! The spring alone on a displacement-driven test rig (MODEL.md "Dynamic
 //! stiffness"): no masses; the rig compresses the spring by `x(t) = X sin(ωt)`
 //! from its static height H, `h(t) = H − x(t)`, and the air network responds.
-//! The force on the rig is the air's, gauge pressure × piston area; the viscous
-//! c_s of the car is not part of it (it belongs to the masses' equations).
+//! The force on the rig is the air's, gauge pressure × effective area, plus the
+//! stops' where they touch; the viscous c_s of the car is not part of it (it
+//! belongs to the masses' equations).
 
 use crate::error::SimError;
 use crate::integrators::OdeSystem;
 use crate::params::Parameters;
 use crate::physics::state::{LayoutFull, AIR};
-use crate::physics::{AirNetwork, AirRates, FlowModel, State, StateVector, STATE_CAPACITY};
+use crate::physics::{AirNetwork, AirRates, FlowModel, State, StateVector, Stops, STATE_CAPACITY};
 
 /// The rig: the air network, the motion it imposes and the path's opening.
 #[derive(Debug, Clone)]
 pub struct SpringRig<F> {
     /// Spring, accumulator and path, charged at the static height.
     pub air: AirNetwork<F>,
+    /// Bump and rebound stops (their force adds to the air's).
+    pub stops: Stops,
     /// Static height H (m).
     pub static_height_m: f64,
     /// Amplitude X of the compression (m).
@@ -43,6 +46,7 @@ impl<F: FlowModel> SpringRig<F> {
         let weight = p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2;
         Ok(Self {
             air: AirNetwork::new(&q, flow, weight)?,
+            stops: Stops::of(p),
             static_height_m,
             amplitude_m,
             omega_rad_s,
@@ -84,11 +88,9 @@ impl<F: FlowModel> SpringRig<F> {
             .air
             .rates(y, h, rate, self.diameter_m, out)
             .map_err(|e| e.at(t))?;
-        let s = &self.air.spring;
-        Ok((
-            r,
-            (r.spring_pressure_pa - s.ambient_pressure_pa) * s.piston_area_m2,
-        ))
+        let p0 = self.air.spring.ambient_pressure_pa;
+        let stops = self.stops.force_n(h, self.stops.contact_at(h));
+        Ok((r, (r.spring_pressure_pa - p0) * r.area_m2 + stops))
     }
 }
 

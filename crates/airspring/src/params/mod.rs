@@ -9,6 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 pub mod names;
+pub mod spring_table;
 mod validate;
 
 use crate::units::{
@@ -16,6 +17,7 @@ use crate::units::{
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
 pub use names::{Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Named};
+pub use spring_table::SpringTable;
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -229,6 +231,53 @@ impl Default for Iso6358Params {
     }
 }
 
+/// Bump and rebound stops (MODEL.md "Stops"): polynomial elastic elements,
+/// `F = k₁ δ + k₃ δ³` beyond the contact height. All coefficients 0 (the
+/// default, the thesis's): no stops.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StopParams {
+    /// The bump stop touches below this spring height. Default: the stroke's bottom, listing `bagvol` 0.625 ft.
+    pub bump_height_m: f64,
+    /// Linear coefficient k₁ of the bump stop. Default 0 (none).
+    pub bump_linear_n_m: f64,
+    /// Cubic coefficient k₃ of the bump stop. Default 0.
+    pub bump_cubic_n_m3: f64,
+    /// The rebound stop touches above this height. Default: the stroke's top, 1.08333 ft.
+    pub rebound_height_m: f64,
+    /// Linear coefficient k₁ of the rebound stop. Default 0 (none).
+    pub rebound_linear_n_m: f64,
+    /// Cubic coefficient k₃ of the rebound stop. Default 0.
+    pub rebound_cubic_n_m3: f64,
+}
+
+impl Default for StopParams {
+    fn default() -> Self {
+        Self {
+            bump_height_m: 0.625 * M_PER_FT,
+            bump_linear_n_m: 0.0,
+            bump_cubic_n_m3: 0.0,
+            rebound_height_m: 1.08333 * M_PER_FT,
+            rebound_linear_n_m: 0.0,
+            rebound_cubic_n_m3: 0.0,
+        }
+    }
+}
+
+impl StopParams {
+    /// Whether any stop has a force.
+    pub fn active(&self) -> bool {
+        [
+            self.bump_linear_n_m,
+            self.bump_cubic_n_m3,
+            self.rebound_linear_n_m,
+            self.rebound_cubic_n_m3,
+        ]
+        .iter()
+        .any(|k| *k != 0.0)
+    }
+}
+
 /// The sine terrain of the bench's offset cam, `z = a sin(ωt)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -384,6 +433,13 @@ pub struct Parameters {
     pub pipe: PipeParams,
     /// The ISO 6358 characteristics of the `iso6358` flow model.
     pub iso6358: Iso6358Params,
+    /// Bump and rebound stops.
+    pub stops: StopParams,
+    /// Spring characteristics V(h), A_eff(h) from data (empty: the linear volume law
+    /// and the piston area). In TOML, `[spring_table] csv = "file.csv"` (relative to
+    /// the config) or the three columns inline.
+    #[serde(skip_serializing_if = "SpringTable::is_empty")]
+    pub spring_table: SpringTable,
 }
 
 impl Parameters {
@@ -400,6 +456,8 @@ impl Parameters {
             self.solver.flow_model,
             FlowModelKind::Pipe | FlowModelKind::OrificePipe
         ) || self.gas.heat_transfer != HeatTransferKind::None
+            || !self.spring_table.is_empty()
+            || self.stops.active()
     }
 
     /// The polytropic exponent of spring and accumulator (γ unless set).

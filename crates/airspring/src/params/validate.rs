@@ -364,9 +364,67 @@ impl Parameters {
                 ),
             );
         }
+        let t = &self.spring_table;
+        if !t.is_empty() {
+            if let Some((column, row, value, requirement)) = t.problem() {
+                let key = match column {
+                    "height_m" => "spring_table.height_m",
+                    "volume_m3" => "spring_table.volume_m3",
+                    _ => "spring_table.effective_area_m2",
+                };
+                bad(key, value, &format!("row {}: {requirement}", row + 1));
+            } else {
+                let (lo, hi) = (t.heights()[0], t.heights()[t.len() - 1]);
+                let h = self.air_spring.design_height_m;
+                if !(h >= lo && h <= hi) {
+                    bad(
+                        "air_spring.design_height_m",
+                        h,
+                        &format!("must lie within the spring table's heights [{lo}, {hi}] m"),
+                    );
+                }
+            }
+        }
+        let st = &self.stops;
+        for (key, value) in [
+            ("stops.bump_height_m", st.bump_height_m),
+            ("stops.rebound_height_m", st.rebound_height_m),
+        ] {
+            if !value.is_finite() {
+                bad(key, value, "must be a finite number");
+            }
+        }
+        for (key, value) in [
+            ("stops.bump_linear_n_m", st.bump_linear_n_m),
+            ("stops.bump_cubic_n_m3", st.bump_cubic_n_m3),
+            ("stops.rebound_linear_n_m", st.rebound_linear_n_m),
+            ("stops.rebound_cubic_n_m3", st.rebound_cubic_n_m3),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                bad(
+                    key,
+                    value,
+                    "must be a finite number ≥ 0 (a stop pushes back)",
+                );
+            }
+        }
+        if st.active() && st.bump_height_m >= st.rebound_height_m {
+            bad(
+                "stops.rebound_height_m",
+                st.rebound_height_m,
+                &format!(
+                    "must lie above stops.bump_height_m = {} m",
+                    st.bump_height_m
+                ),
+            );
+        }
         if self.uses_air_network() {
             let why = if g.heat_transfer != HeatTransferKind::None {
                 format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())
+            } else if !t.is_empty() {
+                "a spring_table".to_string()
+            } else if st.active() {
+                "stops".to_string()
             } else {
                 format!("solver.flow_model = \"{}\"", self.solver.flow_model.name())
             };

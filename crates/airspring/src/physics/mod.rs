@@ -8,10 +8,13 @@ pub mod air_path;
 pub mod air_spring;
 pub mod dead_band;
 pub mod flow;
+pub mod geometry;
 pub mod heat;
 pub mod network;
 pub mod quarter_car;
+pub mod spring_table;
 pub mod state;
+pub mod stops;
 
 pub use air_path::{Column, ColumnLoss, OrificePipe, Pipe};
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
@@ -19,7 +22,10 @@ pub use dead_band::{BandSide, Banded, DeadBand};
 pub use flow::{
     AnyFlow, CompressibleFlow, FlowError, FlowModel, Iso6358Flow, OrificeState, ThesisFlow,
 };
+pub use geometry::{Geometry, Shape, SpringGeometry};
 pub use heat::HeatExchange;
 pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
 pub use quarter_car::{Evaluation, ForcePressure, QuarterCar};
+pub use spring_table::SpringTable;
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};
+pub use stops::{Contact, Stops};

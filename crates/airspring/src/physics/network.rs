@@ -23,6 +23,7 @@
 use super::air_path::Column;
 use super::air_spring::AirSpring;
 use super::flow::{FlowModel, OrificeState};
+use super::geometry::{Geometry, SpringGeometry};
 use super::heat::{HeatExchange, Volume};
 use super::quarter_car::EvalError;
 use super::state::{LayoutFull, State, StateLayout, AIR};
@@ -74,13 +75,17 @@ pub struct AirRates {
     pub spring_heat_w: f64,
     /// Heat into the accumulator's gas (W).
     pub accumulator_heat_w: f64,
+    /// The spring's effective area at this height (m²): force = gauge pressure × it.
+    pub area_m2: f64,
 }
 
 /// Spring, accumulator and the air path between them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AirNetwork<F> {
-    /// Volume law, piston area, polytropic constants.
+    /// Polytropic constants, accumulator, reference state (and the linear law).
     pub spring: AirSpring,
+    /// The spring's volume and effective area against height.
+    pub geometry: Geometry,
     /// The gas law.
     pub gas: NetworkGas,
     /// The air path.
@@ -101,6 +106,7 @@ impl<F: FlowModel> AirNetwork<F> {
     /// design height; `flow` is its restriction if the path is algebraic.
     pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
         let spring = AirSpring::new(p);
+        let geometry = Geometry::of(p);
         let mut layout = StateLayout::core();
         let gas = match HeatExchange::of(p) {
             None => NetworkGas::Polytropic,
@@ -131,14 +137,16 @@ impl<F: FlowModel> AirNetwork<F> {
             NetworkPath::Column(_) => Some(layout.allocate(&["pipe mass flow (kg/s)"])?),
             NetworkPath::Restriction(_) => None,
         };
-        let pressure = sprung_weight_n / spring.piston_area_m2 + spring.ambient_pressure_pa;
+        let design = geometry.shape(spring.design_height_m);
+        let pressure = sprung_weight_n / design.area_m2 + spring.ambient_pressure_pa;
         let density = match gas {
             NetworkGas::Polytropic => spring.density_kg_m3(pressure),
             NetworkGas::Thermal(t) => pressure / (t.r * t.wall_k),
         };
-        let static_spring_air_kg = density * spring.volume_m3(spring.design_height_m);
+        let static_spring_air_kg = density * design.volume_m3;
         Ok(Self {
             spring,
+            geometry,
             gas,
             path,
             layout,
@@ -195,7 +203,7 @@ impl<F: FlowModel> AirNetwork<F> {
     #[inline]
     pub fn pressures(&self, y: &State, height_m: f64) -> (f64, f64, f64, f64) {
         let s = &self.spring;
-        let rho_s = y.0[AIR] / s.volume_m3(height_m);
+        let rho_s = y.0[AIR] / self.geometry.shape(height_m).volume_m3;
         let rho_a = (self.total_air_kg - y.0[AIR]) / s.accumulator_volume_m3;
         match (self.gas, self.temperature_slot) {
             (NetworkGas::Thermal(t), Some(i)) => {
@@ -230,7 +238,6 @@ impl<F: FlowModel> AirNetwork<F> {
                 return Err(EvalError::NonPositiveAir { quantity, value });
             }
         }
-        let s = &self.spring;
         let (ps, pa, rho_s, rho_a) = self.pressures(y, height_m);
         let q = match self.path {
             NetworkPath::Restriction(ref f) => f
@@ -261,13 +268,11 @@ impl<F: FlowModel> AirNetwork<F> {
             mass_flow_kg_s: q,
             ..AirRates::default()
         };
+        let shape = self.geometry.shape(height_m);
+        rates.area_m2 = shape.area_m2;
         if let (NetworkGas::Thermal(t), Some(i)) = (self.gas, self.temperature_slot) {
             let (ts, ta) = (y.0[i], y.0[i + 1]);
-            let dv_dt = if s.outside_stroke(height_m) {
-                0.0
-            } else {
-                s.slope_m2 * height_rate_m_s
-            };
+            let dv_dt = shape.volume_slope_m2 * height_rate_m_s;
             let t_up = if q > 0.0 { ta } else { ts };
             let qs = t.heat.heat_in_w(Volume::Spring, m_s, t.cv, ts, t.wall_k);
             let qa = t
@@ -291,7 +296,10 @@ impl<F: FlowModel> AirNetwork<F> {
     pub fn air_mass_from_pressures(&self, y: &State, height_m: f64) -> f64 {
         let s = &self.spring;
         let (ps, pa, _, _) = self.pressures(y, height_m);
-        let (v, va) = (s.volume_m3(height_m), s.accumulator_volume_m3);
+        let (v, va) = (
+            self.geometry.shape(height_m).volume_m3,
+            s.accumulator_volume_m3,
+        );
         match (self.gas, self.temperature_slot) {
             (NetworkGas::Thermal(t), Some(i)) => {
                 ps * v / (t.r * y.0[i]) + pa * va / (t.r * y.0[i + 1])
@@ -306,7 +314,10 @@ impl<F: FlowModel> AirNetwork<F> {
     pub fn stored_energy_j(&self, y: &State, height_m: f64) -> Option<f64> {
         let s = &self.spring;
         let (ps, pa, _, _) = self.pressures(y, height_m);
-        let (v, va) = (s.volume_m3(height_m), s.accumulator_volume_m3);
+        let (v, va) = (
+            self.geometry.shape(height_m).volume_m3,
+            s.accumulator_volume_m3,
+        );
         match self.gas {
             NetworkGas::Thermal(t) => Some((ps * v + pa * va) * t.cv / t.r),
             NetworkGas::Polytropic if s.exponent > 1.0 => {

@@ -75,19 +75,29 @@ pub struct EventCounts {
     pub sliding_entries: u64,
     /// Exits from sliding.
     pub sliding_exits: u64,
+    /// Stops touching or letting go.
+    #[serde(default)]
+    pub stop_contacts: u64,
 }
 
 impl EventCounts {
     /// All located events. (An event that is both a band crossing and a sliding
     /// entry counts once, as the entry.)
     pub fn total(&self) -> u64 {
-        self.control + self.dead_band + self.sliding_entries + self.sliding_exits
+        self.control
+            + self.dead_band
+            + self.sliding_entries
+            + self.sliding_exits
+            + self.stop_contacts
     }
 
     /// Counts one switch.
     pub fn tally(&mut self, s: Switched) {
         if s.control {
             self.control += 1;
+        }
+        if s.contact {
+            self.stop_contacts += 1;
         }
         match s.band {
             Some(BandEvent::Crossing) => self.dead_band += 1,

@@ -81,7 +81,10 @@ pub enum Command {
     /// (`orifice_diameter_m` instead of `orifice_in` works too; 0 = closed). A row
     /// with an empty transmissibility and `damped_frequency_rad_s` and/or
     /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
-    /// default 0.1 m/s). PATH gives everything not fitted.
+    /// default 0.1 m/s). A file whose header has `stiffness_n_m` is dynamic-stiffness
+    /// data from a rig: `frequency_hz,stiffness_n_m,loss_angle_deg` (optional
+    /// `amplitude_m`, default 0.001 m, `law`, `orifice_in`), fitted through the
+    /// same rig as `airspring stiffness`. PATH gives everything not fitted.
     Fit(FitArgs),
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
@@ -316,7 +319,8 @@ pub struct FitArgs {
     /// thesis vehicle if absent. Its values are the starting point.
     pub path: Option<PathBuf>,
     /// Parameters to fit, comma-separated: cs, accumulator_volume, dead_band,
-    /// discharge_coefficient, tire_frequency, tire_damping_ratio.
+    /// discharge_coefficient, tire_frequency, tire_damping_ratio, pipe_diameter,
+    /// heat_time_constant, polytropic_exponent.
     #[arg(long, value_name = "NAMES", required = true)]
     pub params: String,
     /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable).

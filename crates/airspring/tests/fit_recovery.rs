@@ -158,3 +158,63 @@ fn impulse_results_alone_determine_the_damping() {
     let again = fit(&problem, &mut |_| {}).unwrap();
     assert_eq!(again, result);
 }
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "many rig runs: run with --release")]
+fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
+    // Synthetic rig data from the pipe model at d = 4 mm, n = 1.2 (|K| and loss angle at
+    // 8 frequencies, 0.5% noise on |K|, 0.1° on the angle); from the defaults
+    // (12.7 mm, γ) the fit recovers both within 3%.
+    use airspring::analysis::stiffness::{stiffness_at, StiffnessSettings};
+    use airspring::params::{FlowModelKind, IntegratorKind};
+    let mut base = Parameters::thesis();
+    base.solver.integrator = IntegratorKind::Adaptive;
+    base.solver.flow_model = FlowModelKind::Pipe;
+    base.orifice.dead_band = 0.0;
+    base.orifice.open_diameter_m = 0.5 * M_PER_IN;
+    let mut truth = base;
+    FitParameter::PipeDiameter.set(&mut truth, 0.004);
+    FitParameter::PolytropicExponent.set(&mut truth, 1.2);
+    let settings = StiffnessSettings::new(0.001);
+    let mut n = noise(7);
+    let points: Vec<DataPoint> = [0.05, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0]
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| {
+            let k = stiffness_at(&truth, &settings, f).unwrap();
+            DataPoint {
+                row: i + 1,
+                line: i + 2,
+                config: Configuration {
+                    law: LawKind::Passive,
+                    orifice_diameter_m: f64::NAN,
+                },
+                observation: Observation::Stiffness {
+                    frequency_hz: f,
+                    amplitude_m: 0.001,
+                    stiffness_n_m: k.stiffness_n_m * (1.0 + 0.005 * n()),
+                    loss_angle_deg: Some(k.loss_angle_deg + 0.1 * n()),
+                },
+            }
+        })
+        .collect();
+    let problem = FitProblem::new(
+        base,
+        FitData { points },
+        vec![FitParameter::PipeDiameter, FitParameter::PolytropicExponent],
+        &[],
+        FitOptions::default(),
+    )
+    .unwrap();
+    let t0 = Instant::now();
+    let r = fit(&problem, &mut |_| {}).unwrap();
+    eprintln!(
+        "fitted {:?} in {:.1} s, rms {:.2e} -> {:.2e}",
+        r.fitted,
+        t0.elapsed().as_secs_f64(),
+        r.start_residual_rms,
+        r.residual_rms
+    );
+    assert!((r.fitted[0] / 0.004 - 1.0).abs() < 0.03, "{:?}", r.fitted);
+    assert!((r.fitted[1] / 1.2 - 1.0).abs() < 0.03, "{:?}", r.fitted);
+}

@@ -42,7 +42,7 @@ pub fn plot(path: &Path, problem: &FitProblem, result: &FitResult) -> anyhow::Re
             .filter(|p| p.config == config)
             .filter_map(|p| match p.observation {
                 Observation::Transmissibility { omega_rad_s, value } => Some((omega_rad_s, value)),
-                Observation::Impulse { .. } => None,
+                Observation::Impulse { .. } | Observation::Stiffness { .. } => None,
             })
             .collect();
         if points.is_empty() {

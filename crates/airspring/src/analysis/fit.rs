@@ -69,17 +69,26 @@ pub enum FitParameter {
     TireFrequency,
     /// `vehicle.tire_damping_ratio`.
     TireDampingRatio,
+    /// `pipe.inner_diameter_m`.
+    PipeDiameter,
+    /// `gas.heat_time_constant_s`.
+    HeatTimeConstant,
+    /// `gas.polytropic_exponent`.
+    PolytropicExponent,
 }
 
 impl FitParameter {
     /// All of them, in the order `--params` lists them.
-    pub const ALL: [FitParameter; 6] = [
+    pub const ALL: [FitParameter; 9] = [
         FitParameter::Cs,
         FitParameter::AccumulatorVolume,
         FitParameter::DeadBand,
         FitParameter::DischargeCoefficient,
         FitParameter::TireFrequency,
         FitParameter::TireDampingRatio,
+        FitParameter::PipeDiameter,
+        FitParameter::HeatTimeConstant,
+        FitParameter::PolytropicExponent,
     ];
 
     /// The name `--params` uses.
@@ -91,6 +100,9 @@ impl FitParameter {
             FitParameter::DischargeCoefficient => "discharge_coefficient",
             FitParameter::TireFrequency => "tire_frequency",
             FitParameter::TireDampingRatio => "tire_damping_ratio",
+            FitParameter::PipeDiameter => "pipe_diameter",
+            FitParameter::HeatTimeConstant => "heat_time_constant",
+            FitParameter::PolytropicExponent => "polytropic_exponent",
         }
     }
 
@@ -113,6 +125,9 @@ impl FitParameter {
             FitParameter::DischargeCoefficient => "orifice.discharge_coefficient",
             FitParameter::TireFrequency => "vehicle.tire_frequency_rad_s",
             FitParameter::TireDampingRatio => "vehicle.tire_damping_ratio",
+            FitParameter::PipeDiameter => "pipe.inner_diameter_m",
+            FitParameter::HeatTimeConstant => "gas.heat_time_constant_s",
+            FitParameter::PolytropicExponent => "gas.polytropic_exponent",
         }
     }
 
@@ -122,6 +137,8 @@ impl FitParameter {
             FitParameter::Cs => "N·s/m",
             FitParameter::AccumulatorVolume => "m³",
             FitParameter::TireFrequency => "rad/s",
+            FitParameter::PipeDiameter => "m",
+            FitParameter::HeatTimeConstant => "s",
             _ => "1",
         }
     }
@@ -132,6 +149,8 @@ impl FitParameter {
             FitParameter::Cs => "lbf·s/ft",
             FitParameter::AccumulatorVolume => "ft³",
             FitParameter::TireFrequency => "rad/s",
+            FitParameter::PipeDiameter => "in",
+            FitParameter::HeatTimeConstant => "s",
             _ => "1",
         }
     }
@@ -141,6 +160,7 @@ impl FitParameter {
         match self {
             FitParameter::Cs => si / NS_M_PER_LBFS_FT,
             FitParameter::AccumulatorVolume => si / M3_PER_FT3,
+            FitParameter::PipeDiameter => si / crate::units::M_PER_IN,
             _ => si,
         }
     }
@@ -154,6 +174,9 @@ impl FitParameter {
             FitParameter::DischargeCoefficient => p.orifice.discharge_coefficient,
             FitParameter::TireFrequency => p.vehicle.tire_frequency_rad_s,
             FitParameter::TireDampingRatio => p.vehicle.tire_damping_ratio,
+            FitParameter::PipeDiameter => p.pipe.inner_diameter_m,
+            FitParameter::HeatTimeConstant => p.gas.heat_time_constant_s,
+            FitParameter::PolytropicExponent => p.polytropic_exponent(),
         }
     }
 
@@ -166,6 +189,9 @@ impl FitParameter {
             FitParameter::DischargeCoefficient => p.orifice.discharge_coefficient = v,
             FitParameter::TireFrequency => p.vehicle.tire_frequency_rad_s = v,
             FitParameter::TireDampingRatio => p.vehicle.tire_damping_ratio = v,
+            FitParameter::PipeDiameter => p.pipe.inner_diameter_m = v,
+            FitParameter::HeatTimeConstant => p.gas.heat_time_constant_s = v,
+            FitParameter::PolytropicExponent => p.gas.polytropic_exponent = Some(v),
         }
     }
 
@@ -182,6 +208,12 @@ impl FitParameter {
             FitParameter::DischargeCoefficient => (0.05, 1.0),
             FitParameter::TireFrequency => (10.0, 300.0),
             FitParameter::TireDampingRatio => (0.0, 1.0),
+            // 1 mm (a capillary) to 2 in (a duct).
+            FitParameter::PipeDiameter => (1e-3, 0.05),
+            // 0.05 s (nearly isothermal at a suspension's frequencies) to 100 s (adiabatic).
+            FitParameter::HeatTimeConstant => (0.05, 100.0),
+            // Isothermal to isentropic (for γ = 1.4, the thesis's).
+            FitParameter::PolytropicExponent => (1.0, 1.4),
         }
     }
 }
@@ -261,6 +293,9 @@ fn check_bounds(p: FitParameter, lo: f64, hi: f64) -> Result<(), FitError> {
         FitParameter::DeadBand if hi >= 1.0 => Err(bad("the dead band must stay < 1")),
         FitParameter::DischargeCoefficient if hi > 1.0 => {
             Err(bad("the discharge coefficient must stay ≤ 1"))
+        }
+        FitParameter::PolytropicExponent if lo < 1.0 => {
+            Err(bad("the polytropic exponent must stay ≥ 1 (isothermal)"))
         }
         _ => Ok(()),
     }
@@ -433,9 +468,22 @@ impl FitProblem {
 fn point_parameters(base: &Parameters, point: &DataPoint) -> Parameters {
     let mut p = *base;
     p.control.law = point.config.law;
-    p.orifice.open_diameter_m = point.config.orifice_diameter_m;
-    if let Observation::Transmissibility { omega_rad_s, .. } = point.observation {
-        p.terrain.omega_rad_s = omega_rad_s;
+    let d = point.config.orifice_diameter_m;
+    if !d.is_nan() {
+        p.orifice.open_diameter_m = d;
+    }
+    match point.observation {
+        Observation::Transmissibility { omega_rad_s, .. } => p.terrain.omega_rad_s = omega_rad_s,
+        Observation::Stiffness { .. } => {
+            // As `airspring stiffness`: the rig integrates adaptively, and opens a
+            // closed scenario to 0.5 in unless the row names the orifice.
+            p.solver.integrator = crate::params::IntegratorKind::Adaptive;
+            p.solver.pressure_lag = None;
+            if d.is_nan() && p.orifice.open_diameter_m == 0.0 {
+                p.orifice.open_diameter_m = 0.5 * crate::units::M_PER_IN;
+            }
+        }
+        Observation::Impulse { .. } => {}
     }
     p
 }
@@ -505,6 +553,29 @@ fn point_residuals(
             }
             if let Some(z) = damping_ratio {
                 out.push(residual(point.row, "damping_ratio", z, r.damping_ratio));
+            }
+            Ok(out)
+        }
+        Observation::Stiffness {
+            frequency_hz,
+            amplitude_m,
+            stiffness_n_m,
+            loss_angle_deg,
+        } => {
+            let settings = crate::analysis::stiffness::StiffnessSettings::new(amplitude_m);
+            let k = crate::analysis::stiffness::stiffness_at(&p, &settings, frequency_hz)?;
+            let mut out = vec![residual(
+                point.row,
+                "stiffness_n_m",
+                stiffness_n_m,
+                k.stiffness_n_m,
+            )];
+            if let Some(phi) = loss_angle_deg {
+                // An angle near 0 has no scale of its own: its residual is relative to
+                // max(|φ|, 1°).
+                let mut r = residual(point.row, "loss_angle_deg", phi, k.loss_angle_deg);
+                r.relative = (k.loss_angle_deg - phi) / phi.abs().max(1.0);
+                out.push(r);
             }
             Ok(out)
         }
@@ -769,6 +840,15 @@ fn describe(p: &DataPoint) -> String {
         ),
         Observation::Impulse { velocity_m_s, .. } => format!(
             "data row {} ({}, impulse {velocity_m_s} m/s)",
+            p.row,
+            p.config.label()
+        ),
+        Observation::Stiffness {
+            frequency_hz,
+            amplitude_m,
+            ..
+        } => format!(
+            "data row {} ({}, rig {frequency_hz} Hz, X = {amplitude_m} m)",
             p.row,
             p.config.label()
         ),

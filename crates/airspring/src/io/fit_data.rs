@@ -22,6 +22,21 @@
 //! - `impulse_velocity_m_s`: the initial sprung-mass velocity of the test
 //!   (default [`DEFAULT_IMPULSE_VELOCITY_M_S`]).
 //!
+//! Dynamic-stiffness data (`airspring stiffness` measured on a rig) is a file
+//! whose header has `stiffness_n_m`:
+//!
+//! ```text
+//! frequency_hz,stiffness_n_m,loss_angle_deg
+//! 0.5,2450,12.1
+//! ```
+//!
+//! - `frequency_hz` (> 0), `stiffness_n_m` (|K| > 0), `loss_angle_deg` (optional
+//!   cell: a row may give |K| alone);
+//! - optional `amplitude_m` (default [`DEFAULT_STIFFNESS_AMPLITUDE_M`]), `law`
+//!   (default passive) and `orifice_in`/`orifice_diameter_m` (default: the base
+//!   parameters' open diameter, or 0.5 in if that is closed, as `airspring
+//!   stiffness` opens it).
+//!
 //! Every error names the row (1-based, the header is not a row), the line and
 //! the column.
 
@@ -60,6 +75,26 @@ const IMPULSE_VELOCITY: ColumnSpec = ColumnSpec {
     names: &[("impulse_velocity_m_s", 1.0)],
 };
 
+const FREQUENCY: ColumnSpec = ColumnSpec {
+    quantity: "frequency",
+    names: &[("frequency_hz", 1.0)],
+};
+const STIFFNESS: ColumnSpec = ColumnSpec {
+    quantity: "dynamic stiffness",
+    names: &[("stiffness_n_m", 1.0)],
+};
+const LOSS_ANGLE: ColumnSpec = ColumnSpec {
+    quantity: "loss angle",
+    names: &[("loss_angle_deg", 1.0)],
+};
+const AMPLITUDE: ColumnSpec = ColumnSpec {
+    quantity: "amplitude",
+    names: &[("amplitude_m", 1.0)],
+};
+
+/// The rig amplitude of stiffness rows without an `amplitude_m` (m).
+pub const DEFAULT_STIFFNESS_AMPLITUDE_M: f64 = 0.001;
+
 /// The columns fit data needs, for messages.
 pub const FIT_DATA_COLUMNS: &str =
     "law, orifice_in|orifice_diameter_m, omega_rad_s, transmissibility";
@@ -69,14 +104,17 @@ pub const FIT_DATA_COLUMNS: &str =
 pub struct Configuration {
     /// The control law.
     pub law: LawKind,
-    /// Big-orifice diameter (m), 0 = closed.
+    /// Big-orifice diameter (m), 0 = closed; NaN: the base parameters' (stiffness
+    /// rows without an orifice column).
     pub orifice_diameter_m: f64,
 }
 
 impl Configuration {
     /// `passive, orifice 0.500 in`, for reports and legends.
     pub fn label(&self) -> String {
-        if self.orifice_diameter_m == 0.0 {
+        if self.orifice_diameter_m.is_nan() {
+            format!("{}, the config's orifice", self.law.name())
+        } else if self.orifice_diameter_m == 0.0 {
             format!("{}, closed", self.law.name())
         } else {
             format!(
@@ -107,6 +145,17 @@ pub enum Observation {
         /// Damping ratio, if measured.
         damping_ratio: Option<f64>,
     },
+    /// A rig's dynamic stiffness at one frequency.
+    Stiffness {
+        /// f (Hz).
+        frequency_hz: f64,
+        /// The rig's amplitude X (m).
+        amplitude_m: f64,
+        /// |K| (N/m).
+        stiffness_n_m: f64,
+        /// Loss angle (degrees), if measured.
+        loss_angle_deg: Option<f64>,
+    },
 }
 
 /// One row of fit data.
@@ -133,6 +182,9 @@ impl FitData {
     /// Parses fit data (see the module documentation).
     pub fn parse(text: &str) -> Result<Self, DataError> {
         let table = Table::parse(text, FIT_DATA_COLUMNS)?;
+        if table.find(&STIFFNESS)?.is_some() {
+            return Self::parse_stiffness(&table);
+        }
         let law_col = table.column(&LAW)?;
         let orifice_col = table.column(&ORIFICE)?;
         let omega_col = table.column(&OMEGA)?;
@@ -265,6 +317,86 @@ impl FitData {
         Ok(Self { points })
     }
 
+    fn parse_stiffness(table: &Table) -> Result<Self, DataError> {
+        let f_col = table.column(&FREQUENCY)?;
+        let k_col = table.column(&STIFFNESS)?;
+        let phi_col = table.find(&LOSS_ANGLE)?;
+        let x_col = table.find(&AMPLITUDE)?;
+        let law_col = table.find(&LAW)?;
+        let orifice_col = table.find(&ORIFICE)?;
+        let mut points = Vec::with_capacity(table.rows.len());
+        for (i, (line, cells)) in table.rows.iter().enumerate() {
+            let (row, line) = (i + 1, *line);
+            let positive = |col: &crate::io::table::Column, what: &str| -> Result<f64, DataError> {
+                match optional_number(row, line, cells, col)? {
+                    Some(v) if v > 0.0 => Ok(v),
+                    _ => Err(bad_cell(
+                        row,
+                        line,
+                        col,
+                        cell(cells, col),
+                        &format!("{what} must be a number > 0"),
+                    )),
+                }
+            };
+            let frequency_hz = positive(&f_col, "the frequency")?;
+            let stiffness_n_m = positive(&k_col, "the dynamic stiffness")?;
+            let loss_angle_deg = match &phi_col {
+                Some(c) => optional_number(row, line, cells, c)?,
+                None => None,
+            };
+            let amplitude_m = match &x_col {
+                Some(c) => positive(c, "the amplitude")?,
+                None => DEFAULT_STIFFNESS_AMPLITUDE_M,
+            };
+            let law = match &law_col {
+                Some(c) => {
+                    let t = cell(cells, c);
+                    LawKind::from_name(t).ok_or_else(|| {
+                        bad_cell(
+                            row,
+                            line,
+                            c,
+                            t,
+                            "unknown law (passive, position, approach, approach-cutoff)",
+                        )
+                    })?
+                }
+                None => LawKind::Passive,
+            };
+            let orifice_diameter_m = match &orifice_col {
+                Some(c) => match optional_number(row, line, cells, c)? {
+                    Some(d) if d >= 0.0 => d,
+                    _ => {
+                        return Err(bad_cell(
+                            row,
+                            line,
+                            c,
+                            cell(cells, c),
+                            "the orifice diameter must be a number ≥ 0 (0 = closed)",
+                        ))
+                    }
+                },
+                None => f64::NAN,
+            };
+            points.push(DataPoint {
+                row,
+                line,
+                config: Configuration {
+                    law,
+                    orifice_diameter_m,
+                },
+                observation: Observation::Stiffness {
+                    frequency_hz,
+                    amplitude_m,
+                    stiffness_n_m,
+                    loss_angle_deg,
+                },
+            });
+        }
+        Ok(Self { points })
+    }
+
     /// The configurations, in order of first appearance.
     pub fn configurations(&self) -> Vec<Configuration> {
         let mut out: Vec<Configuration> = Vec::new();
@@ -290,6 +422,9 @@ impl FitData {
                 } => {
                     usize::from(damped_frequency_rad_s.is_some())
                         + usize::from(damping_ratio.is_some())
+                }
+                Observation::Stiffness { loss_angle_deg, .. } => {
+                    1 + usize::from(loss_angle_deg.is_some())
                 }
             })
             .sum()
@@ -325,6 +460,28 @@ mod tests {
             matches!(d.points[0].observation, Observation::Impulse { damping_ratio: Some(z), .. } if z == 0.12)
         );
         assert_eq!(d.values(), 3);
+    }
+
+    #[test]
+    fn stiffness_rows() {
+        let d =
+            FitData::parse("frequency_hz,stiffness_n_m,loss_angle_deg\n0.5,2450,12.1\n2,4000,\n")
+                .unwrap();
+        assert_eq!(d.values(), 3);
+        assert!(matches!(
+            d.points[0].observation,
+            Observation::Stiffness { frequency_hz, stiffness_n_m, loss_angle_deg: Some(a), amplitude_m }
+                if frequency_hz == 0.5 && stiffness_n_m == 2450.0 && a == 12.1 && amplitude_m == DEFAULT_STIFFNESS_AMPLITUDE_M
+        ));
+        assert!(d.points[0].config.orifice_diameter_m.is_nan());
+        let e = FitData::parse("frequency_hz,stiffness_n_m\n0.5,-1\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("stiffness_n_m") && e.contains("> 0"), "{e}");
+        let e = FitData::parse("stiffness_n_m,loss_angle_deg\n1,1\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("frequency_hz"), "{e}");
     }
 
     #[test]

@@ -5,7 +5,9 @@ use std::path::PathBuf;
 use std::ffi::OsStr;
 use std::marker::PhantomData;
 
-use airspring::params::{Configuration, IntegratorKind, LawKind, Named};
+use airspring::params::{
+    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Named,
+};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
@@ -354,6 +356,12 @@ pub struct ConvergeArgs {
     /// Driving frequency of the sine terrain (rad/s).
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
+    /// Flow model to study (default: the scenario's); the pipe elements set the dead band to 0.
+    #[arg(long, value_parser = named::<FlowModelKind>())]
+    pub flow_model: Option<FlowModelKind>,
+    /// Heat-transfer model to study (default: the scenario's); sets the dead band to 0.
+    #[arg(long, value_parser = named::<HeatTransferKind>())]
+    pub heat_transfer: Option<HeatTransferKind>,
 }
 
 /// Where the vehicle comes from, and what to change on it.

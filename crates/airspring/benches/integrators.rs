@@ -1,10 +1,11 @@
 //! One 12 s run per integrator: thesis mode (60 000 fixed steps), RK4 and the
-//! adaptive integrator (with and without its steady-state stop). The evaluation
+//! adaptive integrator (with and without its steady-state stop); the compressible
+//! orifice, and the air network's pipe and heat exchange (issue 10). The evaluation
 //! counts are printed once before the timings.
 //!
 //! `cargo bench -p airspring --bench integrators`
 
-use airspring::params::IntegratorKind;
+use airspring::params::{FlowModelKind, HeatTransferKind, IntegratorKind};
 use airspring::params::LawKind;
 use airspring::run::{simulate, NoRecording};
 use airspring::units::M_PER_IN;
@@ -26,6 +27,19 @@ fn case(
     if !steady {
         p.solver.steady_state_tolerance = 0.0;
     }
+    p
+}
+
+fn with_flow(mut p: Parameters, f: FlowModelKind) -> Parameters {
+    p.solver.flow_model = f;
+    p
+}
+
+/// An air-network case (issue 10): its elements run without the dead band.
+fn network(mut p: Parameters, f: FlowModelKind, h: HeatTransferKind) -> Parameters {
+    p.solver.flow_model = f;
+    p.gas.heat_transfer = h;
+    p.orifice.dead_band = 0.0;
     p
 }
 
@@ -59,6 +73,22 @@ fn benches(c: &mut Criterion) {
         (
             "adaptive law1 0.5in 6 rad/s steady stop",
             case(LawKind::Position, 0.5, 6.0, Adaptive, true),
+        ),
+        (
+            "adaptive compressible law2 0.5in 6 rad/s steady stop",
+            with_flow(case(LawKind::Approach, 0.5, 6.0, Adaptive, true), FlowModelKind::Compressible),
+        ),
+        (
+            "network pipe law2 0.5in 6 rad/s steady stop",
+            network(case(LawKind::Approach, 0.5, 6.0, Adaptive, true), FlowModelKind::Pipe, HeatTransferKind::None),
+        ),
+        (
+            "network thesis orifice + heat law2 0.5in 6 rad/s steady stop",
+            network(
+                case(LawKind::Approach, 0.5, 6.0, Adaptive, true),
+                FlowModelKind::Thesis,
+                HeatTransferKind::TimeConstant,
+            ),
         ),
     ];
     for (name, p) in &cases {

@@ -5,6 +5,8 @@
 //! thesis's pressure lag off), so their differences from the reference are their
 //! integration error; thesis mode itself (lag on) is shown on its own line.
 
+use std::f64::consts::TAU;
+
 use airspring::params::IntegratorKind;
 use airspring::params::LawKind;
 use airspring::run::{simulate, NoRecording, RunReport};
@@ -19,13 +21,29 @@ const FIXED_STEPS_S: [f64; 4] = [0.0008, 0.0004, 0.0002, 0.0001];
 const REFERENCE_RTOL: f64 = 1e-10;
 
 pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
-    let scenario = input::load(&ScenarioArgs {
-        path: a.path.clone(),
-        law: None,
-        orifice_in: a.orifice_in,
-        omega: a.omega,
-        integrator: None,
-    })?;
+    let scenario = input::load_with(
+        &ScenarioArgs {
+            path: a.path.clone(),
+            law: None,
+            orifice_in: a.orifice_in,
+            omega: a.omega,
+            integrator: None,
+        },
+        |p| {
+            if let Some(f) = a.flow_model {
+                p.solver.flow_model = f;
+            }
+            if let Some(h) = a.heat_transfer {
+                p.gas.heat_transfer = h;
+            }
+            if p.uses_air_network() {
+                // The network's elements run adaptively, without the thesis's dead band.
+                p.solver.integrator = IntegratorKind::Adaptive;
+                p.solver.pressure_lag = None;
+                p.orifice.dead_band = 0.0;
+            }
+        },
+    )?;
     let mut base = scenario.params;
     if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
         base.orifice.open_diameter_m = 0.5 * M_PER_IN;
@@ -35,13 +53,22 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
     } else {
         a.law.clone()
     };
+    let network = base.uses_air_network();
     println!(
-        "{}: orifice {:.3} in, driving {} rad/s, {} s; reference: adaptive rtol {REFERENCE_RTOL:e}, atol {:e}, full run",
+        "{}: flow model {}, heat transfer {}, dead band {}, orifice {:.3} in, driving {} rad/s, {} s; reference: adaptive rtol {REFERENCE_RTOL:e}, atol {:e}, full run{}",
         scenario.source,
+        base.solver.flow_model.name(),
+        base.gas.heat_transfer.name(),
+        base.orifice.dead_band,
         base.orifice.open_diameter_m / M_PER_IN,
         base.terrain.omega_rad_s,
         base.run.duration_s,
         REFERENCE_RTOL * 1e-3,
+        if network {
+            " (the air network's elements run adaptively only: no fixed-step rows)"
+        } else {
+            ""
+        },
     );
     for law in laws {
         let mut p = base;
@@ -55,16 +82,19 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
             reference.events.map_or(0, |e| e.total())
         );
         println!(
-            "  {:<38} {:>12} {:>10} {:>9} {:>7}",
-            "integrator", "T", "rel. diff", "rhs evals", "events"
+            "  {:<38} {:>12} {:>10} {:>9} {:>7} {:>8}",
+            "integrator", "T", "rel. diff", "rhs evals", "events", "ev/cycle"
         );
         let row = |name: String, r: &RunReport| {
             let t = r.measurement.unwrap_or_default().transmissibility;
+            let cycles = (r.end_time_s - p.run.start_time_s) * p.terrain.omega_rad_s / TAU;
             println!(
-                "  {name:<38} {t:>12.8} {:>10.2e} {:>9} {:>7}",
+                "  {name:<38} {t:>12.8} {:>10.2e} {:>9} {:>7} {:>8}",
                 t / t_ref - 1.0,
                 r.rhs_evaluations,
-                r.events.map_or("—".to_string(), |e| e.total().to_string())
+                r.events.map_or("—".to_string(), |e| e.total().to_string()),
+                r.events
+                    .map_or("—".to_string(), |e| format!("{:.2}", e.total() as f64 / cycles))
             );
         };
         for rtol in ADAPTIVE_RTOL {
@@ -77,6 +107,9 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
             "adaptive rtol 1e-5, steady-state stop".into(),
             &adaptive(&p, 1e-5, true)?,
         );
+        if network {
+            continue;
+        }
         for kind in [IntegratorKind::Thesis, IntegratorKind::Rk4] {
             for h in FIXED_STEPS_S {
                 let mut q = p;

@@ -5,8 +5,8 @@
 //!
 //! `cargo bench -p airspring --bench integrators`
 
-use airspring::params::{FlowModelKind, HeatTransferKind, IntegratorKind};
 use airspring::params::LawKind;
+use airspring::params::{FlowModelKind, HeatTransferKind, IntegratorKind};
 use airspring::run::{simulate, NoRecording};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
@@ -76,11 +76,18 @@ fn benches(c: &mut Criterion) {
         ),
         (
             "adaptive compressible law2 0.5in 6 rad/s steady stop",
-            with_flow(case(LawKind::Approach, 0.5, 6.0, Adaptive, true), FlowModelKind::Compressible),
+            with_flow(
+                case(LawKind::Approach, 0.5, 6.0, Adaptive, true),
+                FlowModelKind::Compressible,
+            ),
         ),
         (
             "network pipe law2 0.5in 6 rad/s steady stop",
-            network(case(LawKind::Approach, 0.5, 6.0, Adaptive, true), FlowModelKind::Pipe, HeatTransferKind::None),
+            network(
+                case(LawKind::Approach, 0.5, 6.0, Adaptive, true),
+                FlowModelKind::Pipe,
+                HeatTransferKind::None,
+            ),
         ),
         (
             "network thesis orifice + heat law2 0.5in 6 rad/s steady stop",

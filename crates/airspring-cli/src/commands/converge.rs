@@ -93,8 +93,10 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
                 t / t_ref - 1.0,
                 r.rhs_evaluations,
                 r.events.map_or("—".to_string(), |e| e.total().to_string()),
-                r.events
-                    .map_or("—".to_string(), |e| format!("{:.2}", e.total() as f64 / cycles))
+                r.events.map_or("—".to_string(), |e| format!(
+                    "{:.2}",
+                    e.total() as f64 / cycles
+                ))
             );
         };
         for rtol in ADAPTIVE_RTOL {

@@ -34,6 +34,23 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// A progress bar of `total` runs on stderr when stderr is a terminal (hidden otherwise).
+pub fn progress_bar(total: u64, message: &'static str) -> indicatif::ProgressBar {
+    use indicatif::{ProgressBar, ProgressStyle};
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(total);
+    b.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    b.set_message(message);
+    b
+}
+
 /// Fails early (before a long run) if an output file's folder does not exist.
 pub fn check_output_path(flag: &str, path: &Path) -> anyhow::Result<()> {
     let dir = path

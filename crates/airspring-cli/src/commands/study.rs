@@ -1,13 +1,10 @@
 //! `airspring study accumulator`: recommendation 3, resonance against
 //! accumulator volume for the air paths, beside the full-volume linear prediction.
 
-use std::io::IsTerminal;
-
 use airspring::analysis::accumulator::{accumulator_study, StudyRow, PATHS};
 use airspring::analysis::stiffness::log_frequencies;
 use airspring::io::accumulator_csv;
 use airspring::units::M_PER_IN;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{AccumulatorArgs, ScenarioArgs};
 use crate::input::{self, bad};
@@ -46,20 +43,7 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
     let ratios = log_frequencies(RATIO_RANGE.0, RATIO_RANGE.1, a.volumes);
     let omegas = log_frequencies(OMEGA_RANGE.0, OMEGA_RANGE.1, a.points);
     let total = (ratios.len() * PATHS.len() * omegas.len()) as u64;
-    let bar = if std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(total);
-        b.set_style(
-            ProgressStyle::with_template(
-                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
-            )
-            .expect("a valid template")
-            .progress_chars("=> "),
-        );
-        b.set_message("accumulator study");
-        b
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = super::progress_bar(total, "accumulator study");
     let rows = accumulator_study(&base, &ratios, &omegas, &|| bar.inc(1)).map_err(|e| match e {
         airspring::Error::InvalidParameters(e) => bad(format!("{}: {e}", scenario.source)),
         other => anyhow::anyhow!("{}: {other}", scenario.source),

@@ -1,7 +1,7 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
@@ -11,7 +11,6 @@ use airspring::analysis::sweep::{
 use airspring::io::sweep_csv;
 use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
@@ -121,20 +120,7 @@ fn grid_error(e: &SweepError) -> anyhow::Error {
 /// configurations are bad input (exit 2); a failed run is not.
 pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
     let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
-    let bar = if std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(total);
-        b.set_style(
-            ProgressStyle::with_template(
-                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
-            )
-            .expect("a valid template")
-            .progress_chars("=> "),
-        );
-        b.set_message("sweeping");
-        b
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = super::progress_bar(total, "sweeping");
     let result = sweep(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {

@@ -192,8 +192,9 @@ pub struct ImpulseArgs {
     /// Integrator (default: the config's).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
-    /// Analyse a bench recording's sprung-mass signal instead of simulating.
-    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement"])]
+    /// Analyse a bench recording's sprung-mass signal instead of simulating (PATH,
+    /// if given, is the model whose linear prediction is shown beside it).
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement", "law", "integrator", "duration"])]
     pub recording: Option<PathBuf>,
     /// Cycles analysed at most.
     #[arg(long, value_name = "N", default_value_t = 3)]

@@ -125,13 +125,21 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         };
         bad(format!("{source}{with}: {e}"))
     })?;
-    if params.ends_before_settling() {
-        eprintln!(
-            "warning: {source}: the run ends at {} s, before the settle time run.settle_time_s = {} s; \
-             nothing is measured and the transmissibility is 0 (as the thesis program reports it)",
-            params.run.start_time_s + params.run.duration_s,
-            params.run.settle_time_s
-        );
-    }
     Ok(Scenario { params, source })
+}
+
+impl Scenario {
+    /// For a command that reports a transmissibility: refuses what cannot be
+    /// measured (a still terrain, less than one driving period in the run), naming
+    /// the key and where it came from, and warns where the thesis program itself
+    /// would print a meaningless number.
+    pub fn require_measurable(&self) -> anyhow::Result<()> {
+        self.params
+            .check_measurable()
+            .map_err(|e| bad(format!("{}: {e}", self.source)))?;
+        for w in self.params.measurement_warnings() {
+            eprintln!("warning: {}: {w}", self.source);
+        }
+        Ok(())
+    }
 }

@@ -329,7 +329,7 @@ fn choosing_another_integrator_drops_the_thesis_lag() {
 }
 
 #[test]
-fn a_run_shorter_than_the_settle_time_warns_that_nothing_is_measured() {
+fn a_run_shorter_than_the_settle_time_warns_that_the_thesis_measurement_sees_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let f = write(
         dir.path(),
@@ -341,5 +341,6 @@ fn a_run_shorter_than_the_settle_time_warns_that_nothing_is_measured() {
         .assert()
         .success()
         .stderr(predicate::str::contains("settle"))
-        .stderr(predicate::str::contains("nothing is measured"));
+        .stderr(predicate::str::contains("sees no whole cycle"))
+        .stderr(predicate::str::contains("T = 0"));
 }

@@ -26,9 +26,26 @@ impl fmt::Display for InvalidParameters {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "invalid parameters:")?;
         for p in &self.problems {
-            write!(f, "\n  {} = {}: {}", p.key, p.value, p.requirement)?;
+            write!(f, "\n  {} = {}: {}", p.key, Shown(p.value), p.requirement)?;
         }
         Ok(())
+    }
+}
+
+/// A number as a person reads it: plain in the everyday range, in exponent form
+/// when very large or very small (`1e300`, not three hundred digits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&a) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
     }
 }
 
@@ -83,6 +100,46 @@ pub enum SimError {
         time_s: f64,
         /// The rejected step.
         step_s: f64,
+    },
+    /// The adaptive run's step collapsed: the likely cause named.
+    #[error("the step size fell to {step_s:.3e} s at t = {time_s} s and the run cannot go on; the model's fastest motion has the rate {rate_per_s:.3e}/s, set by {cause_key} (a parameter that makes the equations stiff, or a state the model cannot follow)")]
+    StepCollapsed {
+        /// Simulated time.
+        time_s: f64,
+        /// The rejected step (s).
+        step_s: f64,
+        /// The fastest rate of the linearised model (1/s).
+        rate_per_s: f64,
+        /// The parameter behind it.
+        cause_key: &'static str,
+    },
+    /// The adaptive run would take more steps than its cap.
+    #[error("the run was stopped at t = {time_s:.6} s after {steps} steps: at its present step of {step_s:.3e} s it would need about {projected:.1e} steps, more than the cap of {limit}; the model's fastest motion has the rate {rate_per_s:.3e}/s, set by {cause_key} (a parameter that makes the equations stiff, or a motion the step cannot resolve)")]
+    TooManySteps {
+        /// Simulated time.
+        time_s: f64,
+        /// Steps taken.
+        steps: u64,
+        /// The present step (s).
+        step_s: f64,
+        /// Steps the run would need at that step.
+        projected: f64,
+        /// The cap ([`crate::limits::MAX_ADAPTIVE_STEPS`]).
+        limit: u64,
+        /// The fastest rate of the linearised model (1/s).
+        rate_per_s: f64,
+        /// The parameter behind it.
+        cause_key: &'static str,
+    },
+    /// The adaptive run located more events than its cap.
+    #[error("the run was stopped at t = {time_s:.6} s after {events} located events, more than the cap of {limit} (a switching function that keeps changing sign)")]
+    TooManyEvents {
+        /// Simulated time.
+        time_s: f64,
+        /// Events located.
+        events: u64,
+        /// The cap ([`crate::limits::MAX_EVENTS`]).
+        limit: u64,
     },
 }
 

@@ -53,6 +53,7 @@ pub mod error;
 pub mod excitation;
 pub mod integrators;
 pub mod io;
+pub mod limits;
 pub mod measure;
 pub mod model;
 pub mod params;

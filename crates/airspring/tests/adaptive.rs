@@ -390,8 +390,11 @@ fn steady_state_waits_for_a_subharmonic() {
         rel(hz, half) < 0.01,
         "sprung response {hz} Hz, half the drive {half} Hz"
     );
+    // The full 30 s run, not stopped, measured over 20–30 s (its settle window),
+    // long after the period-2 cycle has settled.
     let full = run(LawKind::Position, 0.5, omega, |p| {
         p.run.duration_s = 30.0;
+        p.run.settle_time_s = 20.0;
         p.solver.steady_state_tolerance = 0.0;
     });
     let (a, b) = (
@@ -443,3 +446,73 @@ fn solver_statistics_are_pinned() {
 }
 
 const PINNED: (u64, u64, u64, u64, u64) = (761, 4893, 25, 13, 6);
+
+/// Issue 8, item 7: a run that does not become periodic is measured over
+/// `[run.settle_time_s, end]`, as the config key says, not over its last periods.
+/// Law 1 with a 0.5 in orifice is not periodic within 12 s at 12 and 20 rad/s; its
+/// max/min ratio over 7–12 s must be the one a fine fixed-step run measures there
+/// (RK4 at h = 2e-5 s, a tenth of the thesis step: its dead-band switching error,
+/// ~0.7% at the thesis step and first order in h, is then below 0.1%).
+#[test]
+fn an_unsteady_run_is_measured_over_its_settle_window() {
+    use airspring::measure::Window;
+    for omega in [12.0, 20.0] {
+        let a = run(LawKind::Position, 0.5, omega, |_| {});
+        let steady = a.steady_state.unwrap();
+        let m = a.measurement.unwrap();
+        assert!(!steady.converged, "ω {omega}: {steady:?}");
+        assert_eq!(m.window, Window::SettleToEnd, "ω {omega}");
+        let fine = run(LawKind::Position, 0.5, omega, |p| {
+            p.solver.integrator = IntegratorKind::Rk4;
+            p.run.step_s = 2e-5;
+        });
+        let reference = fine.measurement.unwrap().transmissibility_maxmin;
+        assert!(
+            rel(m.transmissibility, reference) < 2e-3,
+            "ω {omega}: adaptive {} vs RK4 h = 2e-5 s {reference} over 7–12 s",
+            m.transmissibility
+        );
+    }
+}
+
+/// Issue 8, item 6: an adaptive run that would take more steps than its cap is
+/// stopped early, naming the model's fastest motion and the parameter behind it
+/// (here a cap of 200 steps against the ~1000 a 12 s thesis run takes; the thesis
+/// vehicle's fastest motion is the tire on its spring, ω_t = 70 rad/s).
+#[test]
+fn a_run_past_its_step_cap_is_stopped_naming_the_likely_cause() {
+    use airspring::error::SimError;
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.solver.steady_state_tolerance = 0.0;
+    let settings = AdaptiveSettings {
+        max_steps: 200,
+        ..AdaptiveSettings::of(&p)
+    };
+    let r = AdaptiveRun::start(&p, airspring::run::hybrid_system(&p), settings).unwrap();
+    match r.run(&mut NoRecording) {
+        Err(e @ SimError::TooManySteps { .. }) => {
+            let SimError::TooManySteps {
+                steps,
+                cause_key,
+                rate_per_s,
+                time_s,
+                ..
+            } = e
+            else {
+                unreachable!()
+            };
+            assert!((200..=512).contains(&steps), "stopped after {steps} steps");
+            assert!(time_s < 12.0);
+            assert_eq!(
+                (cause_key, rate_per_s),
+                ("vehicle.tire_frequency_rad_s", 70.0)
+            );
+            assert!(
+                e.to_string().contains("vehicle.tire_frequency_rad_s"),
+                "{e}"
+            );
+        }
+        other => panic!("expected TooManySteps, got {other:?}"),
+    }
+}

@@ -72,7 +72,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
+    let curves = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
     std::fs::create_dir_all(&a.out)
         .map_err(|e| bad(format!("--out {}: cannot create it: {e}", a.out.display())))?;
     let mut wrote: Vec<(PathBuf, String)> = Vec::new();

@@ -70,10 +70,13 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
                 duration_s: a.duration,
                 cycles: a.cycles,
             };
-            let report = simulate_impulse(&scenario.params, &opts).map_err(|e| match e {
-                Error::Impulse(e) => bad(format!("{}: {e}", scenario.source)),
-                other => anyhow::Error::new(other),
-            })?;
+            let report = simulate_impulse(&scenario.params, &opts)
+                .map_err(|e| impulse_error(e, &scenario.source, a))?;
+            if let Some(t) = report.stroke_exceeded_at_s {
+                eprintln!(
+                    "warning: the spring left the volume law's stroke at t = {t:.4} s; the thesis clamps the volume there, so the free response past it is the clamped model's"
+                );
+            }
             if let Some(path) = &a.out {
                 write_atomic(path, |w| CsvOutput.write(&report.samples, w))?;
             }
@@ -97,6 +100,41 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
         print_table(&source, &scenario.params, &response, &prediction);
     }
     Ok(())
+}
+
+/// An impulse test's error, named by the flag the user typed where it has one
+/// (`--duration`, `--velocity`, `--displacement`), else by the scenario's source.
+fn impulse_error(e: Error, source: &crate::input::Source, a: &ImpulseArgs) -> anyhow::Error {
+    let flag = |key: &str| match key {
+        "run.duration_s" => Some(format!("--duration {}", a.duration)),
+        "run.initial_sprung_velocity_m_s" => a.velocity.map(|v| format!("--velocity {v}")),
+        "run.initial_sprung_displacement_m" => {
+            a.displacement.map(|x| format!("--displacement {x}"))
+        }
+        _ => None,
+    };
+    match e {
+        Error::InvalidParameters(p) => {
+            let named: Vec<String> = p
+                .problems
+                .iter()
+                .map(|q| match flag(&q.key) {
+                    Some(f) => format!("{f}: {}", q.requirement),
+                    None => format!("{source}: {} = {}: {}", q.key, q.value, q.requirement),
+                })
+                .collect();
+            bad(named.join("\n"))
+        }
+        Error::Impulse(e) => {
+            let f = a
+                .velocity
+                .map(|v| format!("--velocity {v}"))
+                .or(a.displacement.map(|x| format!("--displacement {x}")))
+                .unwrap_or_else(|| source.to_string());
+            bad(format!("{f}: {e}"))
+        }
+        other => anyhow::Error::new(other),
+    }
 }
 
 fn print_table(source: &str, p: &airspring::Parameters, r: &FreeResponse, lin: &LinearPrediction) {

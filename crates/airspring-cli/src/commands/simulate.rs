@@ -1,6 +1,7 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
+use airspring::measure::Window;
 use airspring::params::IntegratorKind;
 use airspring::run::{simulate, RunReport, Sample};
 use airspring::units::M_PER_IN;
@@ -9,9 +10,11 @@ use serde_json::json;
 use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
 use crate::output::write_atomic;
+use crate::progress::RunProgress;
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let scenario = input::load(&a.scenario)?;
+    scenario.require_measurable()?;
     if let (Some(csv), Some(dat)) = (&a.out, &a.thesis_out) {
         if super::same_target(csv, dat) {
             return Err(input::bad(format!(
@@ -26,12 +29,30 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         }
     }
     let mut samples: Vec<Sample> = Vec::new();
-    let report = simulate(&scenario.params, &mut samples)?;
+    let r = &scenario.params.run;
+    let report = simulate(
+        &scenario.params,
+        &mut RunProgress::new(&mut samples, r.start_time_s, r.duration_s),
+    )?;
     if let Some(path) = &a.out {
         write_atomic(path, |w| CsvOutput.write(&samples, w))?;
     }
     if let Some(path) = &a.thesis_out {
         write_atomic(path, |w| ThesisOutput.write(&samples, w))?;
+    }
+    if let Some(m) = &report.measurement {
+        let p = &scenario.params;
+        match m.window {
+            Window::SettleToEnd => eprintln!(
+                "warning: the response did not become periodic within the run (steady_state: false): T is the range ratio over run.settle_time_s = {} s to the end, and depends on that window",
+                p.run.settle_time_s
+            ),
+            Window::LastPeriods => eprintln!(
+                "warning: the response did not become periodic and the run ends before its settle time run.settle_time_s = {} s: T is taken over its last driving periods, and depends on that window",
+                p.run.settle_time_s
+            ),
+            Window::ThesisAfterSettle | Window::SteadyCycle => {}
+        }
     }
     if let Some(t) = report.stroke_exceeded_at_s {
         eprintln!(
@@ -59,6 +80,7 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "tire_response_hz": m.tire_response_hz,
         "sprung_amplitude_m": m.sprung_amplitude_m,
         "tire_amplitude_m": m.tire_amplitude_m,
+        "measurement_window": m.window,
         "air_mass_drift_rel": r.air_mass_drift_rel,
         "stroke_exceeded": r.stroke_exceeded_at_s.is_some(),
         "stroke_exceeded_at_s": r.stroke_exceeded_at_s,
@@ -109,11 +131,14 @@ fn print_table(s: &Scenario, r: &RunReport) {
         p.solver.integrator.name(),
     );
     if r.steady_state.is_some() {
-        // The adaptive measurement: exact extremes over the last (steady) cycle.
-        println!(
-            "  transmissibility (max/min, last cycle)      {:.6}",
-            m.transmissibility
-        );
+        // The adaptive measurement: exact extremes over its window.
+        let over = match m.window {
+            Window::SteadyCycle => "steady cycle".to_string(),
+            Window::SettleToEnd => format!("{} s to end", p.run.settle_time_s),
+            _ => "last periods".to_string(),
+        };
+        let label = format!("  transmissibility (max/min, {over})");
+        println!("{label:<46}{:.6}", m.transmissibility);
     } else {
         println!(
             "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",

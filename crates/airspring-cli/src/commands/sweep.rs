@@ -26,6 +26,14 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         omega: None,
         integrator: a.integrator,
     })?;
+    let mut slowest = scenario.params;
+    slowest.terrain.omega_rad_s = a.from;
+    for w in slowest
+        .check_measurable()
+        .map_or(Vec::new(), |_| slowest.measurement_warnings())
+    {
+        eprintln!("warning: {}: at --from {}: {w}", scenario.source, a.from);
+    }
     let spacing = if a.log { Spacing::Log } else { Spacing::Linear };
     let grid = FrequencyGrid::new(a.from, a.to, a.points, spacing).map_err(|e| grid_error(&e))?;
     if let Some(p) = &a.out {
@@ -34,6 +42,16 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     if let Some(p) = &a.plot {
         super::check_output_path("--plot", p)?;
         plot::format_of("--plot", p)?;
+    }
+    if let Some(c) = a
+        .configs
+        .iter()
+        .enumerate()
+        .find_map(|(i, c)| a.configs[..i].contains(c).then_some(c))
+    {
+        return Err(bad(format!(
+            "--config {c} is given twice: each configuration is one curve"
+        )));
     }
     let configurations: Vec<SweepCurve> = if a.configs.is_empty() {
         vec![SweepCurve::Scenario]
@@ -54,7 +72,11 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(&spec, &scenario.source.to_string())?;
+    let curves = run_with_progress(
+        &spec,
+        &scenario.source.to_string(),
+        &[("--from", a.from), ("--to", a.to)],
+    )?;
 
     let to_stdout = a.out.is_none();
     match &a.out {
@@ -118,8 +140,13 @@ fn grid_error(e: &SweepError) -> anyhow::Error {
 }
 
 /// Runs a sweep with a progress bar on stderr when stderr is a terminal. Invalid
-/// configurations are bad input (exit 2); a failed run is not.
-pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
+/// configurations are bad input (exit 2); a failed run is not. `ends` names the
+/// flags behind the grid's ends, for a point that cannot run.
+pub fn run_with_progress(
+    spec: &SweepSpec<'_>,
+    source: &str,
+    ends: &[(&str, f64)],
+) -> anyhow::Result<Vec<Curve>> {
     let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(total);
@@ -138,6 +165,13 @@ pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<V
     let result = sweep(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {
+        SweepError::Point { omega_rad_s, .. } => {
+            let flag = ends
+                .iter()
+                .find(|(_, w)| *w == omega_rad_s)
+                .map_or(String::new(), |(f, w)| format!("{f} {w}: "));
+            bad(format!("{flag}{source}: {e}"))
+        }
         SweepError::Grid { .. } | SweepError::Parameters { .. } | SweepError::NoConfiguration => {
             bad(format!("{source}: {e}"))
         }

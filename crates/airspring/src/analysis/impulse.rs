@@ -149,7 +149,16 @@ pub struct ImpulseReport {
     pub prediction: LinearPrediction,
     /// The recorded free response, every step.
     pub samples: Vec<Sample>,
+    /// The first time the spring left the volume law's stroke, if it did (the thesis
+    /// clamps the volume there: what follows is the clamped model's).
+    pub stroke_exceeded_at_s: Option<f64>,
 }
+
+/// How far an impulse may swing the body before the test is no test of the spring:
+/// the initial velocity's swing `|v|/ω_n` against this many times the stroke
+/// margin. Past it the free response is the stroke clamp's, not the spring's, and
+/// the run ends in a collapsed step: the velocity is the cause to name.
+pub const MAX_SWING_PER_MARGIN: f64 = 10.0;
 
 /// The parameter set of an impulse test: still road, the excitation as the
 /// initial state, a row every step.
@@ -195,8 +204,21 @@ pub fn simulate_impulse(
         .into());
     }
     let p = impulse_parameters(params, opts);
-    let mut samples: Vec<Sample> =
-        Vec::with_capacity((opts.duration_s / p.run.step_s) as usize + 2);
+    // Before anything is allocated: the counts are bounded by validation.
+    p.validate()?;
+    let lin = LinearSpring::of(&p);
+    let a = &p.air_spring;
+    let margin_m = (a.design_height_m - a.stroke_min_m).min(a.stroke_max_m - a.design_height_m);
+    let swing_m = v.abs() / lin.closed_natural_frequency_rad_s;
+    if swing_m > MAX_SWING_PER_MARGIN * margin_m {
+        return Err(ImpulseError::BadExcitation(format!(
+            "an initial velocity of {v} m/s would swing the body by about |v|/ω_n = {swing_m:.3e} m, far beyond the spring's stroke ({margin_m:.4} m from the design height): at most about {:.3} m/s tests the spring",
+            MAX_SWING_PER_MARGIN * margin_m * lin.closed_natural_frequency_rad_s
+        ))
+        .into());
+    }
+    let rows = (opts.duration_s / p.run.output_interval_s).ceil() as usize + 2;
+    let mut samples: Vec<Sample> = Vec::with_capacity(rows);
     samples.push(Sample {
         t_s: p.run.start_time_s,
         state: crate::physics::QuarterCar::new(&p).initial_state(&p),
@@ -204,7 +226,7 @@ pub fn simulate_impulse(
         evaluation: Default::default(),
         transmissibility_so_far: 0.0,
     });
-    simulate(&p, &mut samples)?;
+    let run = simulate(&p, &mut samples)?;
     let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
     let xs: Vec<f64> = samples
         .iter()
@@ -215,6 +237,7 @@ pub fn simulate_impulse(
         response,
         prediction: LinearPrediction::of(params),
         samples,
+        stroke_exceeded_at_s: run.stroke_exceeded_at_s,
     })
 }
 

@@ -22,6 +22,7 @@ use serde::Serialize;
 use crate::analysis::reference::MechanicalReference;
 use crate::analysis::summary::{summarize, CurveSummary};
 use crate::error::InvalidParameters;
+use crate::limits::MAX_GRID_POINTS;
 use crate::measure::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
 use crate::params::{Configuration, Parameters};
 use crate::run::{simulate, Recorder, Sample};
@@ -109,6 +110,13 @@ impl FrequencyGrid {
                 GridField::Points,
                 0.0,
                 "a sweep needs at least 1 point",
+            ));
+        }
+        if points > MAX_GRID_POINTS {
+            return Err(bad(
+                GridField::Points,
+                points as f64,
+                &format!("at most {MAX_GRID_POINTS} points a curve"),
             ));
         }
         if points == 1 && to_rad_s != from_rad_s {
@@ -295,6 +303,16 @@ pub enum SweepError {
         /// What validation found.
         error: InvalidParameters,
     },
+    /// A point's parameters cannot be run or measured.
+    #[error("configuration `{configuration}` at ω = {omega_rad_s} rad/s: {error}")]
+    Point {
+        /// The configuration's label.
+        configuration: String,
+        /// The driving frequency of the point (rad/s).
+        omega_rad_s: f64,
+        /// What validation found.
+        error: InvalidParameters,
+    },
     /// A run failed.
     #[error("configuration `{configuration}` at ω = {omega_rad_s} rad/s: {error}")]
     Run {
@@ -463,6 +481,23 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
                     configuration: label.clone(),
                     error,
                 })?;
+                // The limits on ω (steps per period, one period in the run) are
+                // monotone in ω: the grid's ends decide for every point.
+                let (lo, hi) = spec
+                    .omegas_rad_s
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(a, b), &w| (a.min(w), b.max(w)));
+                for w in [lo, hi].into_iter().filter(|w| w.is_finite()) {
+                    let mut q = p;
+                    q.terrain.omega_rad_s = w;
+                    q.validate()
+                        .and_then(|_| q.check_measurable())
+                        .map_err(|error| SweepError::Point {
+                            configuration: label.clone(),
+                            omega_rad_s: w,
+                            error,
+                        })?;
+                }
                 Plan::Run(Box::new(p))
             }
             None => {

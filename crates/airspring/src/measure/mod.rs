@@ -12,5 +12,5 @@ pub mod steady_state;
 pub mod transmissibility;
 
 pub use crossings::Crossings;
-pub use steady_state::{CycleDetector, SteadyState};
-pub use transmissibility::{Measurement, ThesisMeasurement};
+pub use steady_state::{CycleDetector, SpanExtremes, SteadyState};
+pub use transmissibility::{Measurement, ThesisMeasurement, Window};

@@ -180,6 +180,43 @@ impl CycleDetector {
     }
 }
 
+/// Max and min of both masses over the part of a run from a start time on, from
+/// the points it is shown (located extremes, step and window ends).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpanExtremes {
+    /// Points before this time are not counted (s).
+    pub from_s: f64,
+    extremes: Extremes,
+}
+
+impl SpanExtremes {
+    /// Extremes over `[from_s, …)`.
+    pub fn new(from_s: f64) -> Self {
+        Self {
+            from_s,
+            extremes: EMPTY,
+        }
+    }
+
+    /// Takes a point of the response at `t`, if it lies in the span.
+    #[inline]
+    pub fn observe(&mut self, t: f64, xs: f64, xt: f64) {
+        if t >= self.from_s {
+            let c = &mut self.extremes;
+            c[0] = c[0].max(xs);
+            c[1] = c[1].min(xs);
+            c[2] = c[2].max(xt);
+            c[3] = c[3].min(xt);
+        }
+    }
+
+    /// The ranges `(x_s range, x_t range)` (m), if any point was in the span.
+    pub fn ranges_m(&self) -> Option<(f64, f64)> {
+        let w = &self.extremes;
+        w[0].is_finite().then(|| (w[0] - w[1], w[2] - w[3]))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

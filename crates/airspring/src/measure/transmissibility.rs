@@ -13,6 +13,24 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Over which part of a run the amplitudes were taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Window {
+    /// The thesis program's: running max and min after the settle time, with the
+    /// zero-crossing snapshots (`compt`).
+    #[default]
+    ThesisAfterSettle,
+    /// The steady cycle the adaptive run found (one, two or three driving periods).
+    SteadyCycle,
+    /// From the settle time to the end: the adaptive run did not become periodic,
+    /// so the value depends on the window.
+    SettleToEnd,
+    /// The last driving periods: the adaptive run neither became periodic nor
+    /// reached its settle time.
+    LastPeriods,
+}
+
 /// The measurement's results at the end of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Measurement {
@@ -32,6 +50,8 @@ pub struct Measurement {
     pub sprung_amplitude_m: f64,
     /// Half the tire-mass range after the settle time (m).
     pub tire_amplitude_m: f64,
+    /// Over which part of the run the amplitudes were taken.
+    pub window: Window,
 }
 
 /// The running state of the thesis measurement.
@@ -129,6 +149,7 @@ impl ThesisMeasurement {
             tire_response_hz: hz(self.freq2),
             sprung_amplitude_m: (self.xs_max - self.xs_min) / 2.0,
             tire_amplitude_m: (self.xt_max - self.xt_min) / 2.0,
+            window: Window::ThesisAfterSettle,
         }
     }
 }

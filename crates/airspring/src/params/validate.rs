@@ -1,9 +1,33 @@
 //! Validation of a whole parameter set: every bad value named at once, with
 //! what it must satisfy.
 
+use std::f64::consts::TAU;
+
 use super::names::IntegratorKind;
 use super::Parameters;
 use crate::error::{InvalidParameters, Problem};
+use crate::limits::{
+    ADAPTIVE_STABILITY, ADAPTIVE_STEPS_PER_PERIOD, FIXED_STEP_STABILITY, MAX_ADAPTIVE_STEPS,
+    MAX_FIXED_STEPS, MAX_OUTPUT_ROWS, MAX_TIME_S,
+};
+use crate::physics::time_scales::fastest_rate;
+
+/// A rate above this (1/s, 1.6 kHz) is no motion of a quarter car but a parameter
+/// set that makes the equations stiff: validation then names that parameter rather
+/// than the step.
+pub const STIFF_RATE_PER_S: f64 = 1e4;
+
+/// The largest static gauge pressure accepted (Pa): 100 MPa, some 100 times an
+/// air spring's rating; beyond it the ideal gas and the thesis's flow formula mean
+/// nothing.
+pub const MAX_STATIC_GAUGE_PRESSURE_PA: f64 = 1e8;
+
+/// Tolerances of the adaptive integrator: `rtol` at least this (a hundred times the
+/// double-precision round-off, below which the error estimate is noise) …
+pub const MIN_RTOL: f64 = 1e-13;
+/// … and `atol` at most this (m, m/s, kg alike: the spring holds a few grams of
+/// air, and an absolute error of 1e-5 kg is already 0.3% of it).
+pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
@@ -103,6 +127,7 @@ impl Parameters {
             ("run.duration_s", r.duration_s),
             ("run.output_interval_s", r.output_interval_s),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
+            ("terrain.omega_rad_s", self.terrain.omega_rad_s),
         ];
         for (key, value) in positive {
             if value.is_finite() && value <= 0.0 {
@@ -114,7 +139,6 @@ impl Parameters {
             ("vehicle.spring_damping_n_s_m", v.spring_damping_n_s_m),
             ("orifice.open_diameter_m", o.open_diameter_m),
             ("orifice.dead_band", o.dead_band),
-            ("terrain.omega_rad_s", self.terrain.omega_rad_s),
             ("terrain.amplitude_m", self.terrain.amplitude_m),
             ("run.settle_time_s", r.settle_time_s),
             ("run.min_crossing_interval_s", r.min_crossing_interval_s),
@@ -136,6 +160,20 @@ impl Parameters {
                 "solver.rtol",
                 sv.rtol,
                 "must be ≤ 0.01 (a relative error per step)",
+            );
+        }
+        if sv.rtol.is_finite() && sv.rtol > 0.0 && sv.rtol < MIN_RTOL {
+            bad(
+                "solver.rtol",
+                sv.rtol,
+                &format!("must be ≥ {MIN_RTOL:e}: below it the error estimate is round-off"),
+            );
+        }
+        if sv.atol.is_finite() && sv.atol > MAX_ATOL {
+            bad(
+                "solver.atol",
+                sv.atol,
+                &format!("must be ≤ {MAX_ATOL:e} (m, m/s, kg alike: the spring holds a few grams of air)"),
             );
         }
         if sv.integrator == IntegratorKind::Adaptive && sv.pressure_lag == Some(true) {
@@ -182,6 +220,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.check_limits(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(
                 "air_spring.heat_capacity_ratio",
@@ -251,9 +290,9 @@ impl Parameters {
         }
         if r.step_s >= r.duration_s {
             bad(
-                "run.step_s",
-                r.step_s,
-                &format!("must be shorter than run.duration_s = {} s", r.duration_s),
+                "run.duration_s",
+                r.duration_s,
+                &format!("must be longer than the step run.step_s = {} s", r.step_s),
             );
         }
         // At least 20 steps per driving period: the thesis measurement samples every step.
@@ -265,27 +304,142 @@ impl Parameters {
                 &format!("must be ≤ 2π/(20 h) = {omega_max:.1} rad/s with run.step_s = h = {} s (20 steps a period)", r.step_s),
             );
         }
-        if self.solver.integrator != IntegratorKind::Adaptive {
-            // At least 12 steps per tire period: well inside the stability limits of RK4
-            // (ωh < 2.8) and of the thesis predictor–corrector.
-            let w_t = self.vehicle.tire_frequency_rad_s;
-            let h_max = std::f64::consts::TAU / (12.0 * w_t);
-            if w_t.is_finite() && w_t > 0.0 && r.step_s > h_max {
+    }
+
+    /// Every count bounded before anything runs ([`crate::limits`]), and the step
+    /// (or the adaptive integrator's step count) against the model's fastest rate,
+    /// naming the parameter that makes the equations stiff.
+    fn check_limits(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let r = &self.run;
+        if !self.named_values().iter().all(|(_, v)| v.is_finite())
+            || r.step_s <= 0.0
+            || r.duration_s <= 0.0
+            || r.output_interval_s <= 0.0
+            || self.vehicle.sprung_mass_kg <= 0.0
+            || self.vehicle.tire_mass_kg <= 0.0
+            || self.air_spring.piston_diameter_m <= 0.0
+        {
+            return; // named above
+        }
+        if r.start_time_s.abs() > MAX_TIME_S || r.start_time_s + r.duration_s > MAX_TIME_S {
+            let key = if r.start_time_s.abs() > MAX_TIME_S {
+                ("run.start_time_s", r.start_time_s)
+            } else {
+                ("run.duration_s", r.duration_s)
+            };
+            bad(
+                key.0,
+                key.1,
+                &format!(
+                    "the run must end by t = {MAX_TIME_S:e} s (it ends at {:e} s): later, the time's round-off eats into the steps",
+                    r.start_time_s + r.duration_s
+                ),
+            );
+            return;
+        }
+        let rows = r.duration_s / r.output_interval_s;
+        if rows > MAX_OUTPUT_ROWS {
+            bad(
+                "run.output_interval_s",
+                r.output_interval_s,
+                &format!(
+                    "makes {rows:.1e} output rows over run.duration_s = {} s; at most {MAX_OUTPUT_ROWS:e}",
+                    r.duration_s
+                ),
+            );
+        }
+        let gauge = self.vehicle.sprung_mass_kg * self.vehicle.gravity_m_s2 / self.piston_area_m2();
+        if gauge > MAX_STATIC_GAUGE_PRESSURE_PA {
+            bad(
+                "vehicle.sprung_mass_kg",
+                self.vehicle.sprung_mass_kg,
+                &format!(
+                    "needs a static gauge pressure m_s g / A_p = {gauge:.3e} Pa; at most {MAX_STATIC_GAUGE_PRESSURE_PA:e} Pa for an air spring"
+                ),
+            );
+            return;
+        }
+        let a = &self.air_spring;
+        let h0 =
+            a.design_height_m + r.initial_sprung_displacement_m - r.initial_tire_displacement_m;
+        if a.stroke_min_m < a.stroke_max_m && !(h0 >= a.stroke_min_m && h0 <= a.stroke_max_m) {
+            bad(
+                "run.initial_sprung_displacement_m",
+                r.initial_sprung_displacement_m,
+                &format!(
+                    "puts the spring at height {h0:.4} m at the start, outside its stroke [{}, {}] m (with run.initial_tire_displacement_m = {} m)",
+                    a.stroke_min_m, a.stroke_max_m, r.initial_tire_displacement_m
+                ),
+            );
+        }
+        let rate = fastest_rate(self);
+        let value_of = |key: &str| {
+            self.named_values()
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map_or(f64::NAN, |(_, v)| *v)
+        };
+        let stiff = rate.per_s > STIFF_RATE_PER_S;
+        let about = format!(
+            "the fastest motion of the model, {} (set by {}), has the rate λ = {:.3e}/s",
+            rate.what, rate.key, rate.per_s
+        );
+        if self.solver.integrator == IntegratorKind::Adaptive {
+            let by_rate = r.duration_s * rate.per_s / ADAPTIVE_STABILITY;
+            let by_drive =
+                r.duration_s * self.terrain.omega_rad_s / TAU * ADAPTIVE_STEPS_PER_PERIOD;
+            let limit = MAX_ADAPTIVE_STEPS as f64;
+            if by_rate > limit {
+                let (key, value) = if stiff {
+                    (rate.key, value_of(rate.key))
+                } else {
+                    ("run.duration_s", r.duration_s)
+                };
                 bad(
-                    "run.step_s",
-                    r.step_s,
+                    key,
+                    value,
                     &format!(
-                        "must be ≤ 2π/(12 ω_t) = {h_max:.3e} s for the fixed-step {} integrator to follow the {w_t} rad/s tire",
-                        self.solver.integrator.name()
+                        "{about}: the adaptive integrator would need some {by_rate:.1e} steps over run.duration_s = {} s, at most {limit:e} (the equations are stiff)",
+                        r.duration_s
+                    ),
+                );
+            } else if by_drive > limit {
+                bad(
+                    "terrain.omega_rad_s",
+                    self.terrain.omega_rad_s,
+                    &format!(
+                        "would need some {by_drive:.1e} adaptive steps over run.duration_s = {} s ({ADAPTIVE_STEPS_PER_PERIOD} a driving period), at most {limit:e}",
+                        r.duration_s
+                    ),
+                );
+            }
+        } else {
+            let h_max = FIXED_STEP_STABILITY / rate.per_s;
+            if r.step_s > h_max {
+                let (key, value) = if stiff {
+                    (rate.key, value_of(rate.key))
+                } else {
+                    ("run.step_s", r.step_s)
+                };
+                bad(
+                    key,
+                    value,
+                    &format!(
+                        "{about}: the fixed-step {} integrator needs run.step_s ≤ {FIXED_STEP_STABILITY}/λ = {h_max:.3e} s to stay stable and accurate (it is {} s)",
+                        self.solver.integrator.name(),
+                        r.step_s
                     ),
                 );
             }
             let steps = r.duration_s / r.step_s;
-            if steps > 1e8 {
+            if steps > MAX_FIXED_STEPS {
                 bad(
                     "run.step_s",
                     r.step_s,
-                    &format!("makes {steps:.1e} steps over run.duration_s; at most 1e8"),
+                    &format!(
+                        "makes {steps:.1e} steps over run.duration_s = {} s; at most {MAX_FIXED_STEPS:e}",
+                        r.duration_s
+                    ),
                 );
             }
         }
@@ -295,6 +449,60 @@ impl Parameters {
     /// nothing (T = 0, as the thesis program would report).
     pub fn ends_before_settling(&self) -> bool {
         self.run.duration_s <= self.run.settle_time_s
+    }
+
+    /// What a transmissibility measurement needs beyond a valid set: a terrain that
+    /// moves, and at least one whole driving period in the run. Without them the
+    /// thesis program prints numbers that mean nothing (T = 8.3 from amplitudes of
+    /// 1e-17 m with a still terrain; T = 0 when no period fits).
+    pub fn check_measurable(&self) -> Result<(), InvalidParameters> {
+        let mut problems = Vec::new();
+        let t = &self.terrain;
+        if t.amplitude_m == 0.0 {
+            problems.push(Problem {
+                key: "terrain.amplitude_m".into(),
+                value: t.amplitude_m,
+                requirement: "must be > 0 to measure a transmissibility: a still terrain moves nothing (the ratio would be of round-off)".into(),
+            });
+        }
+        let periods = self.run.duration_s * t.omega_rad_s / TAU;
+        if t.omega_rad_s > 0.0 && periods < 1.0 {
+            problems.push(Problem {
+                key: "terrain.omega_rad_s".into(),
+                value: t.omega_rad_s,
+                requirement: format!(
+                    "gives a driving period 2π/ω = {:.4e} s longer than the run (run.duration_s = {} s): at least one period is needed to measure a transmissibility",
+                    TAU / t.omega_rad_s,
+                    self.run.duration_s
+                ),
+            });
+        }
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(InvalidParameters { problems })
+        }
+    }
+
+    /// Why a transmissibility measured from this set may mean little, though it can
+    /// be computed (the thesis program runs such cases and prints a number).
+    pub fn measurement_warnings(&self) -> Vec<String> {
+        let r = &self.run;
+        let w = self.terrain.omega_rad_s;
+        let after = (r.duration_s - r.settle_time_s).max(0.0);
+        let mut out = Vec::new();
+        if w > 0.0 && after * w / TAU < 1.0 {
+            // The adaptive run measures its steady cycle, or says which window it
+            // took when it found none (`measure::Window`), after the run.
+            if self.solver.integrator != IntegratorKind::Adaptive {
+                out.push(format!(
+                    "less than one driving period ({:.4} s) lies after the settle time run.settle_time_s = {} s: the thesis measurement then sees no whole cycle, and the thesis program prints T = 0 (or half of a partial ratio); the value means nothing",
+                    TAU / w,
+                    r.settle_time_s
+                ));
+            }
+        }
+        out
     }
 }
 

@@ -7,6 +7,7 @@ pub mod dead_band;
 pub mod flow;
 pub mod quarter_car;
 pub mod state;
+pub mod time_scales;
 
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
 pub use dead_band::{BandSide, Banded, DeadBand};

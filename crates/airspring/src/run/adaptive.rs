@@ -14,10 +14,12 @@ use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
 use crate::integrators::{Dopri5, StepControl};
-use crate::measure::{Crossings, CycleDetector, Measurement, SteadyState};
+use crate::limits::{MAX_ADAPTIVE_STEPS, MAX_EVENTS as MAX_EVENT_COUNT};
+use crate::measure::{Crossings, CycleDetector, Measurement, SpanExtremes, SteadyState, Window};
 use crate::model::hybrid::{HybridCar, MAX_EVENTS};
 use crate::params::Parameters;
 use crate::physics::state::slot;
+use crate::physics::time_scales::{fastest_rate, Rate};
 use crate::physics::{FlowModel, State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
@@ -30,6 +32,9 @@ pub struct AdaptiveSettings {
     pub control: StepControl,
     /// Relative tolerance of the steady-state test; 0 runs to the time cap.
     pub steady_state_tolerance: f64,
+    /// Accepted steps at most ([`MAX_ADAPTIVE_STEPS`] by default): the run stops
+    /// with [`SimError::TooManySteps`] when it would take more.
+    pub max_steps: u64,
 }
 
 impl AdaptiveSettings {
@@ -42,6 +47,7 @@ impl AdaptiveSettings {
                 ..StepControl::default()
             },
             steady_state_tolerance: p.solver.steady_state_tolerance,
+            max_steps: MAX_ADAPTIVE_STEPS,
         }
     }
 }
@@ -72,6 +78,12 @@ pub struct AdaptiveRun<C, T, F> {
     stalled: u32,
     /// The switching functions at the current point, from the last step's end.
     g_cache: Option<(usize, usize, [f64; MAX_EVENTS])>,
+    /// Extremes from the settle time on: the measurement when the response does not
+    /// become periodic.
+    settled: SpanExtremes,
+    /// The model's fastest rate, to name the likely cause when the steps collapse.
+    fastest: Rate,
+    max_steps: u64,
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
@@ -114,6 +126,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             air: AirDrift::default(),
             stalled: 0,
             g_cache: None,
+            settled: SpanExtremes::new(r.start_time_s + r.settle_time_s),
+            fastest: fastest_rate(params),
+            max_steps: settings.max_steps,
         };
         if let Some(d) = &mut run.detector {
             d.observe(y.sprung_displacement_m(), y.tire_displacement_m());
@@ -168,7 +183,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         };
         let h = self
             .integrator
-            .step_from(&mut self.system, t0, &y0.0, stop_s - t0, &mut y1.0)?;
+            .step_from(&mut self.system, t0, &y0.0, stop_s - t0, &mut y1.0)
+            .map_err(|e| self.name_the_cause(e))?;
         let t1 = if stop_s - (t0 + h) < 1e-12 {
             stop_s
         } else {
@@ -265,6 +281,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             }
             StepOutcome::Stepped
         };
+        self.check_budget()?;
         if self.steady_tolerance > 0.0 && self.detector.as_ref().is_some_and(|d| d.converged()) {
             return Ok(StepOutcome::SteadyState);
         }
@@ -272,6 +289,52 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             return Ok(StepOutcome::ReachedEnd);
         }
         Ok(outcome)
+    }
+
+    /// A collapsed step said with the model's fastest motion and its parameter.
+    fn name_the_cause(&self, e: SimError) -> SimError {
+        match e {
+            SimError::StepSizeTooSmall { time_s, step_s } => SimError::StepCollapsed {
+                time_s,
+                step_s,
+                rate_per_s: self.fastest.per_s,
+                cause_key: self.fastest.key,
+            },
+            e => e,
+        }
+    }
+
+    /// Stops a run that would take more steps than its cap (projected from its
+    /// present step, once it has taken a thousand) or that has located more events
+    /// than [`crate::limits::MAX_EVENTS`]. Looked at every 256 steps.
+    fn check_budget(&self) -> Result<(), SimError> {
+        let steps = self.integrator.stats.accepted_steps;
+        if steps % 256 != 0 || steps == 0 {
+            return Ok(());
+        }
+        let events = self.events.total();
+        if events > MAX_EVENT_COUNT {
+            return Err(SimError::TooManyEvents {
+                time_s: self.t,
+                events,
+                limit: MAX_EVENT_COUNT,
+            });
+        }
+        let h = self.integrator.proposed_step_s();
+        let projected = steps as f64 + (self.end_s - self.t) / h.max(f64::MIN_POSITIVE);
+        let limit = self.max_steps;
+        if steps >= limit || (steps >= 1024 && projected > 2.0 * limit as f64) {
+            return Err(SimError::TooManySteps {
+                time_s: self.t,
+                steps,
+                step_s: h,
+                projected,
+                limit,
+                rate_per_s: self.fastest.per_s,
+                cause_key: self.fastest.key,
+            });
+        }
+        Ok(())
     }
 
     /// Feeds `[t0, t1]` of the last step's dense output to the measurement and the
@@ -344,13 +407,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         };
         let dense = &self.integrator;
         let at = |t: f64, i: usize| dense.interpolate_component(t, i);
+        let from = self.settled.from_s;
+        if a < from && from <= b {
+            self.settled.observe(from, at(from, XS), at(from, XT));
+        }
         for (mass, (x, v)) in [(XS, VS), (XT, VT)].into_iter().enumerate() {
             let (va, vb) = (at(a, v), at(b, v));
             if (va > 0.0) != (vb > 0.0) {
                 let br = locate_sign_change(|t| at(t, v), a, va, b, vb, 1e-10);
+                let (tx, xs, xt) = (br.after_s, at(br.after_s, XS), at(br.after_s, XT));
                 if let Some(d) = &mut self.detector {
-                    d.observe(at(br.after_s, XS), at(br.after_s, XT));
+                    d.observe(xs, xt);
                 }
+                self.settled.observe(tx, xs, xt);
             }
             let (xa, xb) = (at(a, x), at(b, x));
             if xa < 0.0 && xb >= 0.0 {
@@ -358,33 +427,43 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
                 self.crossings[mass].at(br.after_s, self.min_crossing_interval_s);
             }
         }
+        let (xs, xt) = (at(b, XS), at(b, XT));
         if let Some(d) = &mut self.detector {
-            d.observe(at(b, XS), at(b, XT));
+            d.observe(xs, xt);
         }
+        self.settled.observe(b, xs, xt);
+    }
+
+    /// The ranges `(x_s, x_t)` the measurement takes and over which window: the
+    /// steady cycle when the response became periodic; else from the settle time to
+    /// the end, as `run.settle_time_s` says; else (the run ended before it) the last
+    /// driving periods.
+    fn ranges(&self) -> Option<((f64, f64), Window)> {
+        let d = self.detector.as_ref()?;
+        Some(if d.converged() {
+            (d.ranges_m(), Window::SteadyCycle)
+        } else if let Some(r) = self.settled.ranges_m() {
+            (r, Window::SettleToEnd)
+        } else {
+            (d.ranges_m(), Window::LastPeriods)
+        })
     }
 
     fn transmissibility(&self) -> f64 {
-        match &self.detector {
-            Some(d) => {
-                let (rs, rt) = d.ranges_m();
-                if rt > 0.0 {
-                    rs / rt
-                } else {
-                    0.0
-                }
-            }
-            None => 0.0,
+        match self.ranges() {
+            Some(((rs, rt), _)) if rt > 0.0 => rs / rt,
+            _ => 0.0,
         }
     }
 
-    /// The measurement so far: the range ratio over the steady cycle the detector
-    /// found (see [`crate::analysis::steady_state`]), from extremes located on the
-    /// dense output — not the thesis's step-sampled max/min after 7 s and its
-    /// zero-crossing snapshots; `tran1`, `tran2` and the max/min ratio all equal it.
-    /// Response frequencies come from located upward zero crossings.
+    /// The measurement so far: the range ratio `(max x_s − min x_s)/(max x_t − min x_t)`
+    /// over the window of [`Self::ranges`], from extremes located on the dense output
+    /// (not the thesis's step-sampled max/min and its zero-crossing snapshots;
+    /// `tran1`, `tran2` and the max/min ratio all equal it). Response frequencies come
+    /// from located upward zero crossings. `None` for a non-periodic input.
     pub fn measurement(&self) -> Option<Measurement> {
+        let ((rs, rt), window) = self.ranges()?;
         let t = self.transmissibility();
-        let (rs, rt) = self.detector.as_ref()?.ranges_m();
         Some(Measurement {
             transmissibility: t,
             transmissibility_maxmin: t,
@@ -394,6 +473,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             tire_response_hz: self.crossings[1].frequency_hz(),
             sprung_amplitude_m: rs / 2.0,
             tire_amplitude_m: rt / 2.0,
+            window,
         })
     }
 

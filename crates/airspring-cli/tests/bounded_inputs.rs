@@ -1,0 +1,233 @@
+//! Issue 8, "every input is bounded" and "every number is honest": each reproducer
+//! of the issue through the real binary. Bad input is refused up front (exit 2,
+//! the value named, nothing written) — quickly, not after minutes of running —
+//! and what is reported says which window it was measured over.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn airspring() -> Command {
+    let mut c = Command::cargo_bin("airspring").unwrap();
+    // A refused input must be refused at once; a hang fails the test.
+    c.timeout(Duration::from_secs(60));
+    c
+}
+
+fn config(dir: &Path, text: &str) -> String {
+    let p = dir.join("c.toml");
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// `simulate CONFIG --out run.csv` is refused with exit 2, naming every `needle`,
+/// and writes no file.
+fn refused(text: &str, needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let c = config(dir.path(), text);
+    let out = dir.path().join("run.csv");
+    let start = Instant::now();
+    let mut a = airspring()
+        .args(["simulate", &c, "--out", out.to_str().unwrap()])
+        .assert()
+        .code(2);
+    for n in needles {
+        a = a.stderr(predicate::str::contains(*n));
+    }
+    assert!(!out.exists(), "{text}: an output was written");
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "{text}: refused only after {:?}",
+        start.elapsed()
+    );
+}
+
+#[test]
+fn counts_past_their_limits_are_refused_before_anything_is_allocated() {
+    refused(
+        "[run]\noutput_interval_s = 1e-9\n",
+        &["run.output_interval_s", "output rows"],
+    );
+    refused(
+        "[run]\nduration_s = 1e9\n[solver]\nsteady_state_tolerance = 0\n",
+        &["run.duration_s", "1e6"],
+    );
+    airspring()
+        .args(["figures", "--points", "1000000000"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--points"));
+    airspring()
+        .args([
+            "sweep",
+            "--from",
+            "2",
+            "--to",
+            "50",
+            "--points",
+            "1000000000",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("points"));
+    airspring()
+        .args(["impulse", "--duration", "1e9"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--duration"));
+}
+
+#[test]
+fn stiff_settings_are_refused_naming_the_parameter_that_makes_them_stiff() {
+    // Both used to run for minutes with no output.
+    refused(
+        "[vehicle]\ntire_damping_ratio = 1e6\n",
+        &["vehicle.tire_damping_ratio", "stiff"],
+    );
+    refused(
+        "[vehicle]\nspring_damping_n_s_m = 1e12\n",
+        &["vehicle.spring_damping_n_s_m", "stiff"],
+    );
+    // With the fixed-step thesis integrator the same parameter is named against the step.
+    refused(
+        "[vehicle]\ntire_damping_ratio = 1e6\n[solver]\nintegrator = \"thesis\"\n",
+        &["vehicle.tire_damping_ratio", "run.step_s ≤"],
+    );
+}
+
+#[test]
+fn causes_are_named_instead_of_a_collapsed_step() {
+    refused(
+        "[vehicle]\ntire_frequency_rad_s = 1e30\n",
+        &["vehicle.tire_frequency_rad_s = 1e30"],
+    );
+    refused(
+        "[vehicle]\nsprung_mass_kg = 1e30\n",
+        &["vehicle.sprung_mass_kg = 1e30", "static gauge pressure"],
+    );
+    refused(
+        "[solver]\nrtol = 1e-300\natol = 1e-300\n",
+        &["solver.rtol = 1e-300"],
+    );
+    refused(
+        "[run]\nstart_time_s = 1e300\n",
+        &["run.start_time_s = 1e300"],
+    );
+    airspring()
+        .args(["impulse", "--velocity", "1e9"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--velocity 1000000000"))
+        .stderr(predicate::str::contains("stroke"));
+    airspring()
+        .args(["impulse", "--duration", "1e-9"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--duration"))
+        .stderr(predicate::str::contains("run.duration_s").not());
+    // Refused before the first run, naming the flag (it used to fail mid-sweep).
+    airspring()
+        .args(["sweep", "--from", "2", "--to", "1e6", "--points", "3"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--to 1000000"));
+}
+
+#[test]
+fn what_cannot_be_measured_is_refused() {
+    refused("[terrain]\nomega_rad_s = 0\n", &["terrain.omega_rad_s = 0"]);
+    refused(
+        "[terrain]\namplitude_m = 0\n",
+        &["terrain.amplitude_m = 0", "still terrain"],
+    );
+    refused("[solver]\natol = 9.0\n", &["solver.atol = 9"]);
+    airspring()
+        .args(["simulate", "--omega", "1e-6"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("terrain.omega_rad_s"))
+        .stderr(predicate::str::contains("one period"));
+    airspring()
+        .args(["sweep", "--from", "1e-6", "--to", "1e-5", "--points", "3"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--from"));
+}
+
+#[test]
+fn the_warning_of_a_late_settle_time_matches_what_is_measured() {
+    // Adaptive, settle time past the end: the closed spring at 4 rad/s becomes
+    // periodic, so its steady cycle is measured — and no warning claims T = 0.
+    let dir = tempfile::tempdir().unwrap();
+    let c = config(dir.path(), "[run]\nsettle_time_s = 20\n");
+    let out = airspring()
+        .args(["simulate", &c, "--json"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("T = 0").not())
+        .get_output()
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["steady_state"], true);
+    assert_eq!(v["measurement_window"], "steady-cycle");
+    assert!(v["transmissibility"].as_f64().unwrap() > 1.0);
+}
+
+#[test]
+fn an_unsteady_run_says_its_transmissibility_depends_on_the_window() {
+    // Law 1, 0.5 in, 12 rad/s is not periodic within 12 s (issue 8, item 7).
+    let out = airspring()
+        .args([
+            "simulate",
+            "--law",
+            "position",
+            "--orifice-in",
+            "0.5",
+            "--omega",
+            "12",
+            "--integrator",
+            "adaptive",
+            "--json",
+        ])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("depends on that window"))
+        .get_output()
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["steady_state"], false);
+    assert_eq!(v["measurement_window"], "settle-to-end");
+}
+
+#[test]
+fn impulse_refuses_what_it_would_ignore_and_starts_inside_the_stroke() {
+    airspring()
+        .args(["impulse", "--displacement", "1"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--displacement 1"))
+        .stderr(predicate::str::contains("stroke"));
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("r.csv");
+    std::fs::write(&rec, "time_s,sprung_abs_m,relative_m\n0,0,0\n").unwrap();
+    airspring()
+        .args(["impulse", "--law", "approach", "--recording"])
+        .arg(&rec)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--law"));
+}
+
+#[test]
+fn a_configuration_given_twice_is_refused() {
+    airspring()
+        .args([
+            "sweep", "--from", "2", "--to", "10", "--points", "3", "--config", "closed",
+            "--config", "closed",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--config closed is given twice"));
+}

@@ -1,0 +1,48 @@
+//! The upper limits of every count a run or a study makes, checked before
+//! anything is allocated or run, so that no input can exhaust memory or hang.
+//!
+//! Each limit is far above what a study of this model needs (the thesis's runs
+//! take 60 000 steps and 1 200 output rows; the figures 100–200 points a curve)
+//! and far below what would take hours or gigabytes.
+
+/// Steps of a fixed-step run (the thesis integrator, RK4): about 12 s of
+/// computation at 120 ns a step.
+pub const MAX_FIXED_STEPS: f64 = 1e8;
+
+/// Accepted steps of an adaptive run: about 10 s of computation at ~1 µs a step.
+/// The driver stops a run that reaches it, naming the likely cause.
+pub const MAX_ADAPTIVE_STEPS: u64 = 10_000_000;
+
+/// Output rows of one run (`run.duration_s / run.output_interval_s`): a CSV of
+/// some 2 GB.
+pub const MAX_OUTPUT_ROWS: f64 = 1e7;
+
+/// Points of one sweep curve or frequency grid.
+pub const MAX_GRID_POINTS: usize = 100_000;
+
+/// Located events of one adaptive run.
+pub const MAX_EVENTS: u64 = 10_000_000;
+
+/// Iterations of one local optimisation (a fit's Nelder–Mead, per restart).
+pub const MAX_ITERATIONS: u64 = 1_000_000;
+
+/// The latest time a run may reach (s): beyond it the time's round-off
+/// (2⁻⁵² t, 1.2e-10 s at 1e6 s) eats into the integrators' steps and the events'
+/// location.
+pub const MAX_TIME_S: f64 = 1e6;
+
+/// Fewest steps the adaptive integrator takes per driving period (its dense
+/// output and the steady-state detector need about this many): for predicting a
+/// run's step count from its driving frequency.
+pub const ADAPTIVE_STEPS_PER_PERIOD: f64 = 10.0;
+
+/// The step of an explicit method on the fastest eigenvalue λ of the linearised
+/// model: Dormand–Prince 5(4) is stable for |hλ| up to about 3.3 on the negative
+/// real axis (Hairer–Wanner II, Fig. IV.2.1); the thesis's predictor–corrector and
+/// RK4 are held to `hλ ≤ FIXED_STEP_STABILITY`.
+pub const ADAPTIVE_STABILITY: f64 = 3.3;
+
+/// See [`ADAPTIVE_STABILITY`]: the fixed-step integrators' bound on `hλ` (RK4's
+/// real-axis limit is 2.79; the thesis's predictor–corrector's is smaller, and 0.5
+/// keeps both accurate as well as stable).
+pub const FIXED_STEP_STABILITY: f64 = 0.5;

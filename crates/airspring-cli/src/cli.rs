@@ -61,6 +61,10 @@ pub enum Command {
     /// relative displacement. The tire's absolute displacement is their
     /// difference; transmissibility and response frequencies come from the same
     /// code that measures simulated runs.
+    ///
+    /// A run's own CSV (`simulate --out`, `impulse --out`) reads as a recording
+    /// too: `t_s` is the time, `sprung_displacement_m` the sprung mass's and
+    /// `tire_displacement_m` the tire's absolute displacement (relative = x_s − x_t).
     Measure(MeasureArgs),
     /// Impulse test: the free response from an initial sprung-mass velocity or
     /// displacement, its damped natural frequency and damping ratio by
@@ -205,7 +209,8 @@ pub struct ImpulseArgs {
     /// Integrator (default: the config's).
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
-    /// Analyse a bench recording's sprung-mass signal instead of simulating.
+    /// Analyse a bench recording's sprung-mass signal instead of simulating (the
+    /// columns of `measure`; a run's own CSV from `impulse --out` reads too).
     #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement"])]
     pub recording: Option<PathBuf>,
     /// Cycles analysed at most.

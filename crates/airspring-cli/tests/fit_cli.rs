@@ -303,7 +303,7 @@ fn bad_recordings_exit_2_and_write_nothing() {
         ("", "the file is empty"),
         (
             "time_s,sprung_abs_m\n0,1\n",
-            "missing column `relative_m|relative_in`",
+            "missing column `relative_m|relative_in (or tire_displacement_m|tire_abs_m)`",
         ),
         (
             "time_s,sprung_abs_m,relative_m\n0,0.1,0.2\n0.1,0.1,oops\n",

@@ -8,14 +8,20 @@
 //! 0.001,0.0001,0.0003
 //! ```
 //!
-//! - `time_s`: time (s);
-//! - `sprung_abs_m` or `sprung_abs_in`: the sprung mass's absolute displacement;
+//! - `time_s` (or `t_s`): time (s);
+//! - `sprung_abs_m` or `sprung_abs_in` (or `sprung_displacement_m`): the sprung
+//!   mass's absolute displacement;
 //! - `relative_m` or `relative_in`: the sprung-to-tire relative displacement,
-//!   `x_s − x_t` (the spring's compression taken negative).
+//!   `x_s − x_t` (the spring's compression taken negative); or, without it,
+//!   `tire_displacement_m` (or `tire_abs_m`): the tire mass's absolute
+//!   displacement, from which the relative one is derived as `x_s − x_t`.
 //!
 //! The tire's absolute displacement follows as `x_t = x_s − relative` (the
 //! thesis, "Testing models": "the tire mass absolute displacement could be
 //! extracted from the two signals"). Values are converted to SI on reading.
+//! Other columns are ignored, so a run's own CSV (`simulate --out`, `impulse
+//! --out`: `t_s`, `sprung_displacement_m`, `tire_displacement_m`, …, see
+//! [`crate::io::csv`]) and the CSV `measure --out` writes read as recordings.
 
 use crate::error::DataError;
 use crate::io::table::{number, ColumnSpec, Table};
@@ -23,19 +29,29 @@ use crate::units::M_PER_IN;
 
 const TIME: ColumnSpec = ColumnSpec {
     quantity: "time",
-    names: &[("time_s", 1.0)],
+    names: &[("time_s", 1.0), ("t_s", 1.0)],
 };
 const SPRUNG: ColumnSpec = ColumnSpec {
     quantity: "sprung absolute displacement",
-    names: &[("sprung_abs_m", 1.0), ("sprung_abs_in", M_PER_IN)],
+    names: &[
+        ("sprung_abs_m", 1.0),
+        ("sprung_abs_in", M_PER_IN),
+        ("sprung_displacement_m", 1.0),
+    ],
 };
 const RELATIVE: ColumnSpec = ColumnSpec {
     quantity: "sprung-to-tire relative displacement",
     names: &[("relative_m", 1.0), ("relative_in", M_PER_IN)],
 };
+const TIRE: ColumnSpec = ColumnSpec {
+    quantity: "tire absolute displacement",
+    names: &[("tire_displacement_m", 1.0), ("tire_abs_m", 1.0)],
+};
 
 /// The columns a recording needs, for messages.
-pub const RECORDING_COLUMNS: &str = "time_s, sprung_abs_m|sprung_abs_in, relative_m|relative_in";
+pub const RECORDING_COLUMNS: &str =
+    "time_s|t_s, sprung_abs_m|sprung_abs_in|sprung_displacement_m, \
+     relative_m|relative_in (or tire_displacement_m|tire_abs_m)";
 
 /// A bench recording in SI.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -54,7 +70,19 @@ impl Recording {
         let table = Table::parse(text, RECORDING_COLUMNS)?;
         let t_col = table.column(&TIME)?;
         let s_col = table.column(&SPRUNG)?;
-        let r_col = table.column(&RELATIVE)?;
+        // The relative signal as recorded, else derived from the tire's.
+        let (r_col, from_tire) = match table.find(&RELATIVE)? {
+            Some(c) => (c, false),
+            None => match table.find(&TIRE)? {
+                Some(c) => (c, true),
+                None => {
+                    return Err(DataError::MissingColumn {
+                        column: format!("{} (or {})", RELATIVE.spelled(), TIRE.spelled()),
+                        found: table.header_text(),
+                    })
+                }
+            },
+        };
         let mut rec = Recording::default();
         for (i, (line, cells)) in table.rows.iter().enumerate() {
             let row = i + 1;
@@ -70,9 +98,11 @@ impl Recording {
                     ));
                 }
             }
+            let xs = number(row, *line, cells, &s_col)?;
+            let r = number(row, *line, cells, &r_col)?;
             rec.time_s.push(t);
-            rec.sprung_abs_m.push(number(row, *line, cells, &s_col)?);
-            rec.relative_m.push(number(row, *line, cells, &r_col)?);
+            rec.sprung_abs_m.push(xs);
+            rec.relative_m.push(if from_tire { xs - r } else { r });
         }
         Ok(rec)
     }
@@ -127,6 +157,21 @@ mod tests {
     }
 
     #[test]
+    fn a_runs_own_csv_reads_with_the_relative_displacement_derived() {
+        let text = "t_s,sprung_displacement_m,sprung_velocity_m_s,tire_displacement_m\n\
+                    0,0.25,9,0.5\n0.01,0.5,9,0.125\n";
+        let r = Recording::parse(text).unwrap();
+        assert_eq!(r.time_s, vec![0.0, 0.01]);
+        assert_eq!(r.sprung_abs_m, vec![0.25, 0.5]);
+        // Exact in binary: x_s − x_t.
+        assert_eq!(r.relative_m, vec![-0.25, 0.375]);
+        assert_eq!(r.tire_abs_m(), vec![0.5, 0.125]);
+        // What `measure --out` writes: the recorded relative signal wins over the tire's.
+        let r = Recording::parse("time_s,sprung_abs_m,relative_m,tire_abs_m\n0,1,0.5,7\n").unwrap();
+        assert_eq!(r.relative_m, vec![0.5]);
+    }
+
+    #[test]
     fn columns_may_come_in_any_order() {
         let r = Recording::parse("relative_m,time_s,sprung_abs_m\n0.1,0,0.2\n").unwrap();
         assert_eq!(r.time_s, vec![0.0]);
@@ -138,7 +183,13 @@ mod tests {
         let e = Recording::parse("").unwrap_err();
         assert!(matches!(e, DataError::Empty { .. }), "{e}");
         let e = Recording::parse("time_s,sprung_abs_m\n0,1\n").unwrap_err();
-        assert!(e.to_string().contains("relative_m|relative_in"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("relative_m|relative_in (or tire_displacement_m|tire_abs_m)"),
+            "{e}"
+        );
+        let e = Recording::parse("time_s,t_s,sprung_abs_m,relative_m\n0,0,1,2\n").unwrap_err();
+        assert!(matches!(e, DataError::DuplicateColumn { .. }), "{e}");
         let e = Recording::parse("time_s,sprung_abs_m,relative_m\n0,1,2\n0.1,x,2\n").unwrap_err();
         let text = e.to_string();
         assert!(

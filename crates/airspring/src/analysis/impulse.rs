@@ -197,11 +197,19 @@ pub fn simulate_impulse(
     let p = impulse_parameters(params, opts);
     let mut samples: Vec<Sample> =
         Vec::with_capacity((opts.duration_s / p.run.step_s) as usize + 2);
+    // The run records from its first step on; the initial instant, with the
+    // evaluation the run starts from (pressures, height, accelerations), comes first.
+    let system = crate::simulation::system_for(&p);
+    let state = system.car.initial_state(&p);
+    let mut derivative = [0.0; 5];
+    let evaluation = system
+        .evaluate(p.run.start_time_s, &state, &mut derivative)
+        .map_err(crate::Error::Simulation)?;
     samples.push(Sample {
         t_s: p.run.start_time_s,
-        state: crate::physics::QuarterCar::new(&p).initial_state(&p),
-        derivative: [0.0; 5],
-        evaluation: Default::default(),
+        state,
+        derivative,
+        evaluation,
         transmissibility_so_far: 0.0,
     });
     simulate(&p, &mut samples)?;

@@ -1,4 +1,6 @@
 //! A modern CSV of a run's samples: SI, one header row with units in every name.
+//! The pressures are absolute (`_abs_pa`), not gauge. It reads back as a bench recording
+//! ([`crate::io::recording`]: `t_s`, `sprung_displacement_m`, `tire_displacement_m`).
 
 use std::io::Write;
 
@@ -16,8 +18,8 @@ pub const COLUMNS: [&str; 15] = [
     "tire_acceleration_m_s2",
     "terrain_m",
     "spring_air_kg",
-    "spring_pressure_pa",
-    "accumulator_pressure_pa",
+    "spring_pressure_abs_pa",
+    "accumulator_pressure_abs_pa",
     "mass_flow_kg_s",
     "orifice_diameter_m",
     "spring_height_m",

@@ -128,7 +128,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         bad(format!("{source}{with}: {e}"))
     })?;
     if params.ends_before_settling() {
-        eprintln!(
+        crate::output::note!(
             "warning: {source}: the run ends at {} s, before the settle time run.settle_time_s = {} s; \
              nothing is measured and the transmissibility is 0 (as the thesis program reports it)",
             params.run.start_time_s + params.run.duration_s,

@@ -21,7 +21,7 @@ fn main() -> ExitCode {
     match commands::run(args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("Error: {e:#}");
+            output::note!("Error: {e:#}");
             if e.downcast_ref::<input::BadInput>().is_some() {
                 ExitCode::from(EXIT_BAD_INPUT)
             } else {
@@ -31,8 +31,10 @@ fn main() -> ExitCode {
     }
 }
 
-/// Rust ignores SIGPIPE, so `airspring … | head` would panic on the closed pipe;
-/// the default action ends the process quietly, as a Unix filter should.
+/// Rust ignores SIGPIPE, so `airspring … | head` would get EPIPE errors; the
+/// default action ends the process quietly, as a Unix filter should. Every
+/// command writes its files before it prints to stdout (see [`output`]), so a
+/// closed pipe never costs a file.
 fn restore_sigpipe() {
     #[cfg(unix)]
     // SAFETY: called first thing in main, before any thread or I/O exists.

@@ -1,44 +1,463 @@
-//! Writing files safely: to a temporary file beside the target, then renamed,
-//! so an output is never left half-written.
+//! Where the command's results go: files, stdout and stderr.
+//!
+//! Files are planned before any run ([`Files`]): every path a command reads or
+//! writes is registered with the flag that named it, and an output is refused
+//! (bad input, exit 2, naming the flag and the path as given) when
+//! - it resolves to the same file as another path of the command (an input or
+//!   another output; compared by device and inode, and by the path with every
+//!   symbolic link resolved, so `a.csv`, `./a.csv` and a link to it are one file);
+//! - it is a folder, a FIFO, a device or a socket: airspring writes regular files
+//!   only and refuses the others rather than write into them or replace them;
+//! - it is a read-only file (no write bit): airspring does not replace it;
+//! - its folder does not exist, is read-only (no write bit) or a file cannot be
+//!   created in it.
+//!
+//! A planned file is written to a temporary file beside its target and renamed
+//! over it, so an output is never left half-written. A symbolic link is followed:
+//! its final target is written (atomically, beside the target) and the link stays.
+//! An existing target keeps its permissions (and, where the OS allows, its owner);
+//! a new file is `rw-r--r--`. Each file written is reported on stderr in one line,
+//! `wrote PATH (WHAT)`.
+//!
+//! Everything for stdout goes through [`stdout`], which reports a failed write
+//! (`> /dev/full`) as an error naming stdout (exit 1). A closed pipe (`| head`)
+//! ends the process quietly by SIGPIPE (`main` restores its default action);
+//! every command writes its files before it prints, so they are complete then.
 
-use std::io::Write;
-use std::path::Path;
+use std::fs;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
 
-use anyhow::Context;
+use anyhow::{anyhow, Context};
 
-/// Writes `path` atomically with what `fill` produces.
-pub fn write_atomic(
-    path: &Path,
-    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    {
-        let mut w = std::io::BufWriter::new(tmp.as_file_mut());
-        fill(&mut w).with_context(|| format!("cannot write {}", path.display()))?;
-        w.flush()
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    readable(tmp.path())?;
-    tmp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+use crate::input::bad;
+
+/// Writes one line to stderr; a failing stderr is ignored (there is nowhere left to
+/// report it), unlike `eprintln!`, which panics.
+pub fn note_line(args: std::fmt::Arguments<'_>) {
+    let mut e = io::stderr().lock();
+    let _ = e.write_fmt(args);
+    let _ = e.write_all(b"\n");
 }
 
-/// Gives a temporary file the usual mode of a written file (rw-r--r--) before it
-/// is renamed into place; tempfile creates it owner-only.
-pub fn readable(path: &Path) -> anyhow::Result<()> {
+/// `note!("…", args)`: one line on stderr, see [`note_line`].
+macro_rules! note {
+    ($($arg:tt)*) => {
+        $crate::output::note_line(format_args!($($arg)*))
+    };
+}
+pub(crate) use note;
+
+/// Writes to stdout through a buffer with what `fill` produces, then flushes;
+/// a failed write is an error naming stdout (exit 1).
+pub fn stdout(fill: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
+    let lock = io::stdout().lock();
+    let mut w = io::BufWriter::new(lock);
+    fill(&mut w)
+        .and_then(|()| w.flush())
+        .map_err(|e| anyhow!("cannot write to stdout: {e}"))
+}
+
+/// Whether a path is read, or written by the command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Role {
+    Input,
+    Output,
+}
+
+/// A path registered with [`Files`]: who named it and which file it is.
+#[derive(Debug, Clone)]
+struct Entry {
+    name: String,
+    given: PathBuf,
+    role: Role,
+    resolved: Option<PathBuf>,
+    inode: Option<(u64, u64)>,
+}
+
+impl Entry {
+    fn new(name: &str, given: &Path, role: Role) -> Self {
+        let resolved = resolve(given).ok();
+        let inode = fs::metadata(given).ok().and_then(|m| inode_of(&m));
+        Self {
+            name: name.to_string(),
+            given: given.to_path_buf(),
+            role,
+            resolved,
+            inode,
+        }
+    }
+
+    fn same_file(&self, other: &Entry) -> bool {
+        match (self.inode, other.inode) {
+            (Some(a), Some(b)) if a == b => return true,
+            _ => {}
+        }
+        matches!((&self.resolved, &other.resolved), (Some(a), Some(b)) if a == b)
+    }
+}
+
+#[cfg(unix)]
+fn inode_of(m: &fs::Metadata) -> Option<(u64, u64)> {
+    use std::os::unix::fs::MetadataExt;
+    Some((m.dev(), m.ino()))
+}
+
+#[cfg(not(unix))]
+fn inode_of(_: &fs::Metadata) -> Option<(u64, u64)> {
+    None
+}
+
+/// The paths one command reads and writes; see the module documentation.
+#[derive(Debug, Default)]
+pub struct Files {
+    entries: Vec<Entry>,
+}
+
+impl Files {
+    /// An empty set.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Registers a file the command reads; `name` is the flag or argument (`PATH`,
+    /// `--recording`). Reading it is left to the command (and its errors).
+    pub fn input(&mut self, name: &str, path: &Path) -> anyhow::Result<()> {
+        self.add(Entry::new(name, path, Role::Input))
+    }
+
+    /// Registers an input if it is given.
+    pub fn input_opt(&mut self, name: &str, path: Option<&PathBuf>) -> anyhow::Result<()> {
+        match path {
+            Some(p) => self.input(name, p),
+            None => Ok(()),
+        }
+    }
+
+    /// Plans a file the command writes: checks it can be written (see the module
+    /// documentation) and that no other path of the command is the same file.
+    pub fn output(&mut self, flag: &str, path: &Path) -> anyhow::Result<Output> {
+        let out = Output::plan(flag, path)?;
+        self.add(Entry::new(flag, path, Role::Output))?;
+        Ok(out)
+    }
+
+    /// Plans an output if it is given.
+    pub fn output_opt(
+        &mut self,
+        flag: &str,
+        path: Option<&PathBuf>,
+    ) -> anyhow::Result<Option<Output>> {
+        path.map(|p| self.output(flag, p)).transpose()
+    }
+
+    fn add(&mut self, e: Entry) -> anyhow::Result<()> {
+        for other in &self.entries {
+            if (e.role == Role::Output || other.role == Role::Output) && e.same_file(other) {
+                let what = if e.role == Role::Input || other.role == Role::Input {
+                    "the output would overwrite the input"
+                } else {
+                    "one file cannot hold both"
+                };
+                return Err(bad(format!(
+                    "{} {} and {} {} are the same file: {what}",
+                    other.name,
+                    other.given.display(),
+                    e.name,
+                    e.given.display()
+                )));
+            }
+        }
+        self.entries.push(e);
+        Ok(())
+    }
+}
+
+/// The folder a file path lies in (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// The file a path names, with every symbolic link (of the path and of its folders)
+/// resolved; for a path that does not exist yet (or a link to one), its canonical
+/// folder joined with its name.
+fn resolve(path: &Path) -> io::Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    // As the kernel does (ELOOP after 40 links).
+    for _ in 0..40 {
+        match fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let target = fs::read_link(&p)?;
+                p = if target.is_absolute() {
+                    target
+                } else {
+                    folder_of(&p).join(target)
+                };
+            }
+            Ok(_) => return fs::canonicalize(&p),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                let name = p.file_name().ok_or_else(|| {
+                    io::Error::new(io::ErrorKind::InvalidInput, "the path names no file")
+                })?;
+                return Ok(fs::canonicalize(folder_of(&p))?.join(name));
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Err(io::Error::new(
+        io::ErrorKind::InvalidInput,
+        "too many levels of symbolic links",
+    ))
+}
+
+/// What kind of non-regular file a file type is, in words.
+fn special_kind(t: &fs::FileType) -> &'static str {
     #[cfg(unix)]
     {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))
-            .with_context(|| format!("cannot set the permissions of {}", path.display()))?;
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO (named pipe)";
+        }
+        if t.is_char_device() {
+            return "a character device";
+        }
+        if t.is_block_device() {
+            return "a block device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
     }
-    #[cfg(not(unix))]
-    let _ = path;
-    Ok(())
+    let _ = t;
+    "not a regular file"
+}
+
+/// The permissions and owner an existing target keeps.
+#[derive(Debug, Clone)]
+struct Existing {
+    permissions: fs::Permissions,
+    #[cfg(unix)]
+    owner: (u32, u32),
+}
+
+/// A file the command will write, checked (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct Output {
+    flag: String,
+    given: PathBuf,
+    /// The file actually written: the path with symbolic links followed.
+    target: PathBuf,
+}
+
+impl Output {
+    /// Checks that `path` can be written as the output of `flag`.
+    pub fn plan(flag: &str, path: &Path) -> anyhow::Result<Self> {
+        let refuse = |why: String| bad(format!("{flag} {}: {why}", path.display()));
+        let target = resolve(path).map_err(|e| refuse(format!("cannot resolve it: {e}")))?;
+        let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+        let followed = if is_link {
+            format!(" (the link's target {})", target.display())
+        } else {
+            String::new()
+        };
+        match fs::metadata(&target) {
+            Ok(m) if m.is_dir() => {
+                return Err(refuse(format!("is a folder{followed}, not a file")))
+            }
+            Ok(m) if !m.is_file() => {
+                return Err(refuse(format!(
+                    "is {}{followed}; airspring writes regular files only and does not write \
+                     into or replace others (write to a file and copy it there)",
+                    special_kind(&m.file_type())
+                )))
+            }
+            Ok(m) if m.permissions().readonly() => {
+                return Err(refuse(format!(
+                    "is a read-only file{followed}; airspring does not replace it (make it \
+                     writable or choose another path)"
+                )))
+            }
+            Ok(_) => {}
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+            Err(e) => return Err(refuse(format!("cannot inspect it{followed}: {e}"))),
+        }
+        let dir = folder_of(&target);
+        match fs::metadata(dir) {
+            Ok(m) if m.is_dir() => {
+                if m.permissions().readonly() {
+                    return Err(refuse(format!(
+                        "the folder {} is read-only",
+                        folder_of(path).display()
+                    )));
+                }
+            }
+            _ => {
+                return Err(refuse(format!(
+                    "the folder {} does not exist",
+                    folder_of(path).display()
+                )))
+            }
+        }
+        // The only sure test of a folder's writability (a read-only file system, ACLs).
+        tempfile::Builder::new()
+            .prefix(".airspring-probe")
+            .tempfile_in(dir)
+            .map_err(|e| {
+                refuse(format!(
+                    "cannot create a file in the folder {}: {}",
+                    folder_of(path).display(),
+                    io_reason(&e)
+                ))
+            })?;
+        Ok(Self {
+            flag: flag.to_string(),
+            given: path.to_path_buf(),
+            target,
+        })
+    }
+
+    /// The path as the user gave it.
+    pub fn path(&self) -> &Path {
+        &self.given
+    }
+
+    /// Writes the file with what `fill` produces, then reports `wrote PATH (WHAT)`.
+    pub fn write(
+        &self,
+        what: &str,
+        fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+    ) -> anyhow::Result<()> {
+        self.write_via_path(what, "", |tmp| {
+            let file = fs::OpenOptions::new().write(true).open(tmp)?;
+            let mut w = io::BufWriter::new(file);
+            fill(&mut w)?;
+            let file = w.into_inner().map_err(|e| e.into_error())?;
+            file.sync_all()?;
+            Ok(())
+        })
+    }
+
+    /// Writes the file through `draw`, which fills the (empty) temporary file at the
+    /// path it is given, ending in `suffix` (a plotting backend picks the format by
+    /// the extension); then reports `wrote PATH (WHAT)`.
+    pub fn write_via_path(
+        &self,
+        what: &str,
+        suffix: &str,
+        draw: impl FnOnce(&Path) -> anyhow::Result<()>,
+    ) -> anyhow::Result<()> {
+        let fail = |e: &dyn std::fmt::Display| {
+            anyhow!(
+                "{} {}: cannot write it: {e}",
+                self.flag,
+                self.given.display()
+            )
+        };
+        let dir = folder_of(&self.target);
+        let tmp = tempfile::Builder::new()
+            .prefix(".airspring-")
+            .suffix(suffix)
+            .tempfile_in(dir)
+            .map_err(|e| fail(&io_reason(&e)))?;
+        draw(tmp.path()).map_err(|e| fail(&format!("{e:#}")))?;
+        // The target may have changed since it was planned.
+        let existing = match fs::metadata(&self.target) {
+            Ok(m) if !m.is_file() => {
+                return Err(bad(format!(
+                    "{} {}: became {} while airspring ran; not replaced",
+                    self.flag,
+                    self.given.display(),
+                    special_kind(&m.file_type())
+                )))
+            }
+            Ok(m) => Some(Existing {
+                permissions: m.permissions(),
+                #[cfg(unix)]
+                owner: {
+                    use std::os::unix::fs::MetadataExt;
+                    (m.uid(), m.gid())
+                },
+            }),
+            Err(_) => None,
+        };
+        keep_permissions(tmp.path(), existing.as_ref()).map_err(|e| fail(&e))?;
+        tmp.persist(&self.target)
+            .map_err(|e| fail(&io_reason(&e.error)))?;
+        note!("wrote {} ({what})", self.given.display());
+        Ok(())
+    }
+}
+
+/// Gives the temporary file the existing target's permissions (and owner, where
+/// allowed), or the usual mode of a new file, rw-r--r-- (tempfile creates it
+/// owner-only).
+fn keep_permissions(tmp: &Path, existing: Option<&Existing>) -> io::Result<()> {
+    match existing {
+        Some(e) => {
+            #[cfg(unix)]
+            {
+                // Only root may give a file away; others keep their own ownership.
+                let _ = std::os::unix::fs::chown(tmp, Some(e.owner.0), Some(e.owner.1));
+            }
+            fs::set_permissions(tmp, e.permissions.clone())
+        }
+        None => {
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                fs::set_permissions(tmp, fs::Permissions::from_mode(0o644))
+            }
+            #[cfg(not(unix))]
+            Ok(())
+        }
+    }
+}
+
+/// An I/O error without the temporary file's name that tempfile adds.
+fn io_reason(e: &io::Error) -> String {
+    match e.raw_os_error() {
+        Some(code) => io::Error::from_raw_os_error(code).to_string(),
+        None => e.kind().to_string(),
+    }
+}
+
+/// Plans a folder the command writes into (created if missing): it must be a
+/// folder, or not exist in a writable folder.
+pub fn plan_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
+    match fs::metadata(dir) {
+        Ok(m) if m.is_dir() => Ok(()),
+        Ok(_) => Err(bad(format!(
+            "{flag} {}: exists and is not a folder",
+            dir.display()
+        ))),
+        Err(_) => Output::plan(flag, dir).map(|_| ()),
+    }
+}
+
+/// Creates a planned folder.
+pub fn create_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
+    fs::create_dir_all(dir)
+        .with_context(|| format!("{flag} {}: cannot create the folder", dir.display()))
+}
+
+/// Stdout for a command that prints as it goes: `writeln!(w, …)?` gives an error
+/// naming stdout (exit 1) instead of `println!`'s panic.
+pub struct Stdout(io::StdoutLock<'static>);
+
+impl Stdout {
+    /// Locks stdout for the command.
+    pub fn lock() -> Self {
+        Self(io::stdout().lock())
+    }
+
+    /// What `writeln!` calls; each line is flushed (stdout is line-buffered).
+    pub fn write_fmt(&mut self, args: std::fmt::Arguments<'_>) -> anyhow::Result<()> {
+        self.0
+            .write_fmt(args)
+            .and_then(|()| self.0.flush())
+            .map_err(|e| anyhow!("cannot write to stdout: {e}"))
+    }
 }

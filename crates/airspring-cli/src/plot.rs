@@ -1,6 +1,6 @@
 //! Plots with plotters: transmissibility (or any per-point quantity) against
 //! driving frequency on a log axis, and time histories. PNG or SVG by the file's
-//! extension; written to a temporary file beside the target and renamed.
+//! extension; written as [`crate::output`] writes files.
 //!
 //! Text is drawn with DejaVu Sans embedded in the binary (plotters' `ab_glyph`
 //! font backend), so plots need no system fonts or fontconfig.
@@ -8,12 +8,13 @@
 use std::path::Path;
 use std::sync::OnceLock;
 
-use anyhow::{anyhow, bail, Context};
+use anyhow::{anyhow, bail};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
 use crate::input::bad;
+use crate::output::Output;
 
 /// DejaVu Sans 2.37 (licence: `assets/DejaVuSans.LICENSE`).
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
@@ -127,46 +128,35 @@ fn extent(series: &[Series], positive_x: bool) -> Option<((f64, f64), (f64, f64)
     (xs.0 <= xs.1).then_some((xs, ys))
 }
 
-/// Renders `draw` into `path` (PNG or SVG by extension), atomically.
+/// Renders `draw` into the output (PNG or SVG by its extension), as [`Output`]
+/// writes files; `what` says what it shows in the `wrote` line.
 fn render(
-    path: &Path,
+    out: &Output,
+    what: &str,
     draw: impl Fn(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,
     draw_svg: impl Fn(DrawingArea<SVGBackend<'_>, Shift>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     fonts()?;
-    let format = format_of("plot", path)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
+    let format = format_of("plot", out.path())?;
+    let (suffix, kind) = match format {
+        Format::Png => (".png", "PNG"),
+        Format::Svg => (".svg", "SVG"),
     };
-    let suffix = match format {
-        Format::Png => ".png",
-        Format::Svg => ".svg",
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".airspring-plot")
-        .suffix(suffix)
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    let tmp_path = tmp.path().to_path_buf();
-    match format {
-        Format::Png => {
-            let root = BitMapBackend::new(&tmp_path, SIZE).into_drawing_area();
-            draw(root.clone())?;
-            root.present()
-                .map_err(|e| anyhow!("cannot write {}: {e}", path.display()))?;
+    out.write_via_path(&format!("{what}, {kind}"), suffix, |tmp| {
+        match format {
+            Format::Png => {
+                let root = BitMapBackend::new(tmp, SIZE).into_drawing_area();
+                draw(root.clone())?;
+                root.present().map_err(err)?;
+            }
+            Format::Svg => {
+                let root = SVGBackend::new(tmp, SIZE).into_drawing_area();
+                draw_svg(root.clone())?;
+                root.present().map_err(err)?;
+            }
         }
-        Format::Svg => {
-            let root = SVGBackend::new(&tmp_path, SIZE).into_drawing_area();
-            draw_svg(root.clone())?;
-            root.present()
-                .map_err(|e| anyhow!("cannot write {}: {e}", path.display()))?;
-        }
-    }
-    crate::output::readable(tmp.path())?;
-    tmp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+        Ok(())
+    })
 }
 
 /// Tick marks at 1, 2, 3 and 5 per decade within `[lo, hi]`, and the ends.
@@ -322,18 +312,20 @@ fn draw_time<DB: DrawingBackend>(
 }
 
 /// Writes a plot against driving frequency (log axis).
-pub fn frequency_plot(path: &Path, plot: &FrequencyPlot<'_>) -> anyhow::Result<()> {
+pub fn frequency_plot(out: &Output, what: &str, plot: &FrequencyPlot<'_>) -> anyhow::Result<()> {
     render(
-        path,
+        out,
+        what,
         |root| draw_frequency(root, plot),
         |root| draw_frequency(root, plot),
     )
 }
 
 /// Writes a time-history plot.
-pub fn time_plot(path: &Path, plot: &TimePlot<'_>) -> anyhow::Result<()> {
+pub fn time_plot(out: &Output, what: &str, plot: &TimePlot<'_>) -> anyhow::Result<()> {
     render(
-        path,
+        out,
+        what,
         |root| draw_time(root, plot),
         |root| draw_time(root, plot),
     )

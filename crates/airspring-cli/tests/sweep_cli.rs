@@ -174,7 +174,7 @@ fn bad_sweep_input_names_the_flag_and_value_and_writes_nothing() {
 }
 
 #[test]
-fn figures_writes_plots_csv_and_summary_and_prints_where() {
+fn figures_writes_plots_csv_and_summary_and_reports_each_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("figs");
     let assert = airspring()
@@ -183,6 +183,7 @@ fn figures_writes_plots_csv_and_summary_and_prints_where() {
         .assert()
         .success();
     let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
     for stem in [
         "fig13-16-accumulated-vs-closed",
         "fig18-law1",
@@ -200,9 +201,14 @@ fn figures_writes_plots_csv_and_summary_and_prints_where() {
                 "{}",
                 p.display()
             );
-            assert!(
-                stdout.contains(&p.display().to_string()),
-                "not announced: {}",
+            // One `wrote PATH (WHAT)` line per file on stderr, as every command reports.
+            assert_eq!(
+                stderr
+                    .lines()
+                    .filter(|l| l.starts_with(&format!("wrote {} (", p.display())))
+                    .count(),
+                1,
+                "not announced once: {}\n{stderr}",
                 p.display()
             );
         }

@@ -13,6 +13,7 @@ use airspring::Parameters;
 
 use crate::cli::{ConvergeArgs, ScenarioArgs};
 use crate::input::{self, law_kind};
+use crate::output::Stdout;
 
 const ADAPTIVE_RTOL: [f64; 5] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
 const FIXED_STEPS_S: [f64; 4] = [0.0008, 0.0004, 0.0002, 0.0001];
@@ -35,48 +36,56 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
     } else {
         a.law.iter().map(|l| law_kind(*l)).collect()
     };
-    println!(
+    // Each line as soon as it is known: the reference runs take seconds.
+    let mut w = Stdout::lock();
+    writeln!(
+        w,
         "{}: orifice {:.3} in, driving {} rad/s, {} s; reference: adaptive rtol {REFERENCE_RTOL:e}, atol {:e}, full run",
         scenario.source,
         base.orifice.open_diameter_m / M_PER_IN,
         base.terrain.omega_rad_s,
         base.run.duration_s,
         REFERENCE_RTOL * 1e-3,
-    );
+    )?;
     for law in laws {
         let mut p = base;
         p.control.law = law;
         let reference = adaptive(&p, REFERENCE_RTOL, false)?;
         let t_ref = reference.measurement.transmissibility;
-        println!(
+        writeln!(
+            w,
             "\nlaw {}: reference T = {t_ref:.8} ({} evaluations, {} events)",
             law.name(),
             reference.rhs_evaluations,
             reference.events.map_or(0, |e| e.total())
-        );
-        println!(
+        )?;
+        writeln!(
+            w,
             "  {:<38} {:>12} {:>10} {:>9} {:>7}",
             "integrator", "T", "rel. diff", "rhs evals", "events"
-        );
-        let row = |name: String, r: &RunReport| {
+        )?;
+        let row = |w: &mut Stdout, name: String, r: &RunReport| {
             let t = r.measurement.transmissibility;
-            println!(
+            writeln!(
+                w,
                 "  {name:<38} {t:>12.8} {:>10.2e} {:>9} {:>7}",
                 t / t_ref - 1.0,
                 r.rhs_evaluations,
                 r.events.map_or("—".to_string(), |e| e.total().to_string())
-            );
+            )
         };
         for rtol in ADAPTIVE_RTOL {
             row(
+                &mut w,
                 format!("adaptive rtol {rtol:e}"),
                 &adaptive(&p, rtol, false)?,
-            );
+            )?;
         }
         row(
+            &mut w,
             "adaptive rtol 1e-5, steady-state stop".into(),
             &adaptive(&p, 1e-5, true)?,
-        );
+        )?;
         for kind in [IntegratorKind::Thesis, IntegratorKind::Rk4] {
             for h in FIXED_STEPS_S {
                 let mut q = p;
@@ -84,9 +93,10 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
                 q.solver.pressure_lag = Some(false);
                 q.run.step_s = h;
                 row(
+                    &mut w,
                     format!("{} h {h} s", kind.name()),
                     &simulate(&q, &mut NoRecording)?,
-                );
+                )?;
             }
         }
         let mut q = p;
@@ -94,9 +104,10 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
         q.solver.pressure_lag = Some(true);
         q.run.step_s = 0.0002;
         row(
+            &mut w,
             "thesis mode (with lag) h 0.0002 s".into(),
             &simulate(&q, &mut NoRecording)?,
-        );
+        )?;
     }
     Ok(())
 }

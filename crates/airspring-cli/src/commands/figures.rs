@@ -2,9 +2,10 @@
 //! transmissibility curves (Figs. 13/16, 18, 22, the cut-off proposal, 23), time
 //! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
 
+use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::Path;
 
 use airspring::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
 use airspring::analysis::sweep::{
@@ -21,7 +22,7 @@ use super::sweep::{
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
-use crate::output::write_atomic;
+use crate::output::{self, Files, Output};
 use crate::plot::{self, FrequencyPlot, Series, TimePlot};
 
 /// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
@@ -55,12 +56,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     }
     let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log)
         .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
-    if a.out.exists() && !a.out.is_dir() {
-        return Err(bad(format!(
-            "--out {}: exists and is not a folder",
-            a.out.display()
-        )));
-    }
+    output::plan_folder("--out", &a.out)?;
     let mut base = Parameters::thesis();
     base.solver.integrator = crate::input::integrator_kind(a.integrator);
     base.solver.pressure_lag = None;
@@ -72,15 +68,6 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| bad(format!("--out {}: cannot create it: {e}", a.out.display())))?;
-    let mut wrote: Vec<(PathBuf, String)> = Vec::new();
-
-    let all = a.out.join("transmissibility.csv");
-    write_atomic(&all, |w| sweep_csv::write(&curves, w))?;
-    wrote.push((all, "every curve's points (CSV)".into()));
-
     let d_in = DEFAULT_OPEN_DIAMETER_M / M_PER_IN;
     let figures = [
         Figure {
@@ -144,14 +131,31 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             about: "the closed air spring against the linear reference (Fig. 23)",
         },
     ];
+    let names = file_names(&figures);
+    if a.out.is_dir() {
+        // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
+        plan_files(&a.out, &names)?;
+    }
+    let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
+    output::create_folder("--out", &a.out)?;
+    let outs = plan_files(&a.out, &names)?;
+    let file = |name: &str| &outs[name];
+
+    file("transmissibility.csv").write(
+        &format!("every curve's points, CSV, {} rows", rows(&curves)),
+        |w| sweep_csv::write(&curves, w),
+    )?;
+
     for fig in &figures {
         let chosen: Vec<Curve> = fig
             .configurations
             .iter()
             .filter_map(|c| curves.iter().find(|k| k.configuration == *c).cloned())
             .collect();
-        let csv = a.out.join(format!("{}.csv", fig.stem));
-        write_atomic(&csv, |w| sweep_csv::write(&chosen, w))?;
+        file(&format!("{}.csv", fig.stem)).write(
+            &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
+            |w| sweep_csv::write(&chosen, w),
+        )?;
         let series = match fig.quantity {
             Quantity::Transmissibility => transmissibility_series(&chosen),
             Quantity::DominantRatio => chosen
@@ -172,9 +176,9 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             Quantity::DominantRatio => "dominant response / driving frequency (–)",
         };
         for ext in ["png", "svg"] {
-            let path = a.out.join(format!("{}.{ext}", fig.stem));
             plot::frequency_plot(
-                &path,
+                file(&format!("{}.{ext}", fig.stem)),
+                fig.about,
                 &FrequencyPlot {
                     title: &fig.title,
                     y_desc,
@@ -183,9 +187,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                     legend_lower_left: fig.quantity == Quantity::DominantRatio,
                 },
             )?;
-            wrote.push((path, format!("{} ({ext})", fig.about)));
         }
-        wrote.push((csv, format!("{}: the data (CSV)", fig.about)));
     }
 
     // Time histories.
@@ -193,14 +195,14 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let (law1_omega, law1_ratio) = law1_second_peak(&curves);
     let histories = [
         (
-            "fig11-12-time-history-1.3hz",
+            HISTORY_STEMS[0],
             "Figs. 11/12: non-accumulated spring",
             Configuration::Closed,
             sample_omega,
             "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
         ),
         (
-            "fig19-20-law1-high-frequency",
+            HISTORY_STEMS[1],
             "Figs. 19/20: law 1",
             Configuration::Law1,
             law1_omega,
@@ -221,8 +223,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         p.solver.steady_state_tolerance = 0.0;
         let mut samples: Vec<Sample> = Vec::new();
         let report = simulate(&p, &mut samples)?;
-        let csv = a.out.join(format!("{stem}.csv"));
-        write_atomic(&csv, |w| CsvOutput.write(&samples, w))?;
+        file(&format!("{stem}.csv")).write(
+            &format!("{about}: the whole run, CSV, {} rows", samples.len()),
+            |w| CsvOutput.write(&samples, w),
+        )?;
         let settled: Vec<&Sample> = samples
             .iter()
             .filter(|s| s.t_s >= p.run.settle_time_s)
@@ -256,18 +260,16 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             ratio.map_or(String::new(), |r| format!(", body at {r:.2}× driving"))
         );
         for ext in ["png", "svg"] {
-            let path = a.out.join(format!("{stem}.{ext}"));
             plot::time_plot(
-                &path,
+                file(&format!("{stem}.{ext}")),
+                &about,
                 &TimePlot {
                     title: &title,
                     y_desc: "displacement from equilibrium (mm)",
                     series: &series,
                 },
             )?;
-            wrote.push((path, format!("{about} ({ext})")));
         }
-        wrote.push((csv, format!("{about}: the whole run (CSV)")));
         history_lines.push(format!(
             "- `{stem}`: {about}; T = {t:.4}, sprung-mass response {} (zero crossings)",
             report
@@ -277,17 +279,43 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         ));
     }
 
-    let summary = a.out.join("summary.md");
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
-    write_atomic(&summary, |w| w.write_all(md.as_bytes()))?;
-    wrote.push((summary, "the summary (Markdown)".into()));
+    file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
-    for (path, what) in &wrote {
-        println!("wrote {}: {what}", path.display());
+    let table = summary_table(&curves);
+    output::stdout(|w| w.write_all(table.as_bytes()))
+}
+
+/// The stems of the time histories.
+const HISTORY_STEMS: [&str; 2] = [
+    "fig11-12-time-history-1.3hz",
+    "fig19-20-law1-high-frequency",
+];
+
+/// Every file `figures` writes into its folder.
+fn file_names(figures: &[Figure]) -> Vec<String> {
+    let mut names = vec!["transmissibility.csv".to_string()];
+    for stem in figures.iter().map(|f| f.stem).chain(HISTORY_STEMS) {
+        for ext in ["csv", "png", "svg"] {
+            names.push(format!("{stem}.{ext}"));
+        }
     }
-    println!();
-    print!("{}", summary_table(&curves));
-    Ok(())
+    names.push("summary.md".to_string());
+    names
+}
+
+/// Plans the files in the folder (see [`crate::output`]), by name.
+fn plan_files(dir: &Path, names: &[String]) -> anyhow::Result<HashMap<String, Output>> {
+    let mut files = Files::new();
+    names
+        .iter()
+        .map(|n| Ok((n.clone(), files.output("--out", &dir.join(n))?)))
+        .collect()
+}
+
+/// The rows of the curves' CSV.
+fn rows(curves: &[Curve]) -> usize {
+    curves.iter().map(|c| c.points.len()).sum()
 }
 
 /// The thesis's findings, checked on these curves.

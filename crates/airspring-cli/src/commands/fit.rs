@@ -1,6 +1,7 @@
 //! `airspring fit`: the model's parameters fitted to bench data.
 
-use std::io::IsTerminal;
+use std::io::{self, IsTerminal, Write};
+use std::time::{Duration, Instant};
 
 use airspring::analysis::fit::{
     fit, parse_bounds, parse_parameter_list, FitOptions, FitProblem, FitProgress, FitResult,
@@ -13,7 +14,7 @@ use serde_json::{json, Map, Value};
 
 use crate::cli::{FitArgs, ScenarioArgs};
 use crate::input::{self, bad, Scenario};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
 
 pub fn run(a: &FitArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input is checked before the first run.
@@ -27,13 +28,14 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
     if a.max_iterations == 0 {
         return Err(bad("--max-iterations 0: at least one iteration is needed"));
     }
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input("DATA", &a.data)?;
+    files.input_opt("PATH", a.path.as_ref())?;
+    let config_out = files.output_opt("--out", a.out.as_ref())?;
     if let Some(p) = &a.plot {
-        super::check_output_path("--plot", p)?;
         super::fit_plot::check_format(p)?;
     }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
     let text = super::measure::read_text(&a.data)?;
     let data =
         FitData::parse(&text).map_err(|e| bad(format!("fit data {}: {e}", a.data.display())))?;
@@ -66,7 +68,7 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
         .zip(&problem.bounds)
     {
         if start != p.get(&problem.base) {
-            eprintln!(
+            note!(
                 "warning: {} = {} {} from {} lies outside the bounds [{lo}, {hi}]; starting at their middle, {start}",
                 p.name(),
                 p.get(&problem.base),
@@ -75,20 +77,12 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
             );
         }
     }
-    let bar = progress_bar(a.max_iterations);
-    let mut on_progress = |p: &FitProgress| {
-        bar.set_length(p.max_iterations);
-        bar.set_position(p.iteration.min(p.max_iterations));
-        bar.set_message(format!(
-            "{} evaluations, best residual RMS {:.4}",
-            p.evaluations, p.best_residual_rms
-        ));
-    };
-    let result = fit(&problem, &mut on_progress);
-    bar.finish_and_clear();
+    let mut progress = Progress::new(a.max_iterations);
+    let result = fit(&problem, &mut |p: &FitProgress| progress.update(p));
+    progress.finish();
     let result = result?;
 
-    if let Some(path) = &a.out {
+    if let Some(out) = &config_out {
         let text = format!(
             "# Fitted by `airspring fit` to {} ({}; residual RMS {:.6}).\n{}",
             a.data.display(),
@@ -102,41 +96,98 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
             result.residual_rms,
             to_commented_toml(&result.fitted_parameters)
         );
-        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        out.write("TOML config of the fitted parameters", |w| {
+            w.write_all(text.as_bytes())
+        })?;
     }
-    if let Some(path) = &a.plot {
-        super::fit_plot::plot(path, &problem, &result)?;
+    if let Some(out) = &plot_out {
+        super::fit_plot::plot(out, &problem, &result)?;
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&to_json(a, &scenario, &problem, &result))?
-        );
+        let text = serde_json::to_string_pretty(&to_json(a, &scenario, &problem, &result))?;
+        output::stdout(|w| writeln!(w, "{text}"))
     } else {
-        print_report(a, &scenario, &problem, &result);
+        output::stdout(|w| print_report(w, a, &scenario, &problem, &result))
     }
-    if let Some(path) = &a.out {
-        eprintln!("wrote {}", path.display());
-    }
-    if let Some(path) = &a.plot {
-        eprintln!("wrote {}", path.display());
-    }
-    Ok(())
 }
 
-fn progress_bar(len: u64) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
+/// The interval of the progress lines when stderr is not a terminal (s); the
+/// environment variable `AIRSPRING_PROGRESS_INTERVAL_S` overrides it.
+const PROGRESS_INTERVAL_S: f64 = 5.0;
+
+/// The fit's progress on stderr: a bar on a terminal; otherwise (a log file, a CI
+/// job) a line every few seconds, so a long fit is not silent.
+enum Progress {
+    Bar(ProgressBar),
+    Lines {
+        started: Instant,
+        last: Instant,
+        interval: Duration,
+    },
+}
+
+impl Progress {
+    fn new(len: u64) -> Self {
+        if std::io::stderr().is_terminal() {
+            let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "fitting [{bar:30}] iteration {pos} (at most {len}), {msg} ({elapsed})",
+                )
+                .expect("a valid template")
+                .progress_chars("=> "),
+            );
+            return Progress::Bar(bar);
+        }
+        let interval_s = std::env::var("AIRSPRING_PROGRESS_INTERVAL_S")
+            .ok()
+            .and_then(|v| v.parse::<f64>().ok())
+            .filter(|v| v.is_finite() && *v >= 0.0)
+            .unwrap_or(PROGRESS_INTERVAL_S);
+        let now = Instant::now();
+        Progress::Lines {
+            started: now,
+            last: now,
+            interval: Duration::from_secs_f64(interval_s),
+        }
     }
-    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template(
-            "fitting [{bar:30}] iteration {pos} (at most {len}), {msg} ({elapsed})",
-        )
-        .expect("a valid template")
-        .progress_chars("=> "),
-    );
-    bar
+
+    fn update(&mut self, p: &FitProgress) {
+        match self {
+            Progress::Bar(bar) => {
+                bar.set_length(p.max_iterations);
+                bar.set_position(p.iteration.min(p.max_iterations));
+                bar.set_message(format!(
+                    "{} evaluations, best residual RMS {:.4}",
+                    p.evaluations, p.best_residual_rms
+                ));
+            }
+            Progress::Lines {
+                started,
+                last,
+                interval,
+            } => {
+                let now = Instant::now();
+                if now.duration_since(*last) >= *interval {
+                    *last = now;
+                    note!(
+                        "fit: iteration {} (at most {}), {} evaluations, best residual RMS {:.6}, {:.1} s",
+                        p.iteration,
+                        p.max_iterations,
+                        p.evaluations,
+                        p.best_residual_rms,
+                        now.duration_since(*started).as_secs_f64()
+                    );
+                }
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let Progress::Bar(bar) = self {
+            bar.finish_and_clear();
+        }
+    }
 }
 
 fn by_name(r: &FitResult, values: impl Fn(usize) -> Value) -> Value {
@@ -175,9 +226,16 @@ fn to_json(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) -> Va
     })
 }
 
-fn print_report(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) {
+fn print_report(
+    w: &mut dyn Write,
+    a: &FitArgs,
+    s: &Scenario,
+    problem: &FitProblem,
+    r: &FitResult,
+) -> io::Result<()> {
     let configs = problem.data.configurations();
-    println!(
+    writeln!(
+        w,
         "fit of {} parameter(s) to {} value(s) in {} ({} configuration(s): {}); starting from {}",
         r.parameters.len(),
         r.residuals.len(),
@@ -189,25 +247,29 @@ fn print_report(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) 
             .collect::<Vec<_>>()
             .join("; "),
         s.source
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  Nelder–Mead: {} iterations, {} evaluations ({})",
         r.iterations, r.evaluations, r.termination
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  residual RMS (relative): start {:.5}, fitted {:.5}",
         r.start_residual_rms, r.residual_rms
-    );
-    println!();
-    println!(
+    )?;
+    writeln!(w)?;
+    writeln!(
+        w,
         "  {:<22} {:>14} {:>14} {:>12} {:<9} {:>12} {:>12} {:<9} bounds (SI)",
         "parameter", "start", "fitted", "± std error", "SI unit", "fitted", "± std error", "thesis",
-    );
+    )?;
     for (i, p) in r.parameters.iter().enumerate() {
         let se = |conv: &dyn Fn(f64) -> f64| {
             r.std_error[i].map_or("—".to_string(), |e| format!("{:.4e}", conv(e)))
         };
-        println!(
+        writeln!(
+            w,
             "  {:<22} {:>14.6e} {:>14.6e} {:>12} {:<9} {:>12.6} {:>12} {:<9} [{:.4e}, {:.4e}]{}",
             p.name(),
             r.start[i],
@@ -220,28 +282,30 @@ fn print_report(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) 
             r.bounds[i].0,
             r.bounds[i].1,
             if r.at_bound[i] { "  at a bound!" } else { "" }
-        );
+        )?;
     }
     match &r.correlation {
         Some(c) if r.parameters.len() > 1 => {
-            println!();
-            println!("  correlation (approximate, from the Jacobian at the optimum):");
-            print!("  {:<22}", "");
+            writeln!(w)?;
+            writeln!(w, "  correlation (approximate, from the Jacobian at the optimum):")?;
+            write!(w, "  {:<22}", "")?;
             for p in &r.parameters {
-                print!(" {:>10.10}", p.name());
+                write!(w, " {:>10.10}", p.name())?;
             }
-            println!();
+            writeln!(w)?;
             for (i, p) in r.parameters.iter().enumerate() {
-                print!("  {:<22}", p.name());
+                write!(w, "  {:<22}", p.name())?;
                 for v in &c[i] {
-                    print!(" {v:>10.3}");
+                    write!(w, " {v:>10.3}")?;
                 }
-                println!();
+                writeln!(w)?;
             }
         }
         Some(_) => {}
-        None => println!(
+        None => writeln!(
+            w,
             "  (no standard errors: the data do not determine every parameter, or no degrees of freedom are left)"
-        ),
+        )?,
     }
+    Ok(())
 }

@@ -7,9 +7,9 @@ use std::path::Path;
 
 use airspring::analysis::fit::{transmissibility_curve, FitProblem, FitResult};
 use airspring::io::fit_data::Observation;
-use anyhow::Context;
 use plotters::prelude::*;
 
+use crate::output::Output;
 use crate::plot::{fonts, format_of, Format};
 
 /// Curve points per configuration.
@@ -27,10 +27,9 @@ struct Series {
     fitted: Vec<(f64, f64)>,
 }
 
-/// Simulates the curves and draws the plot to a temporary file beside `path`,
-/// then renames it.
-pub fn plot(path: &Path, problem: &FitProblem, result: &FitResult) -> anyhow::Result<()> {
-    let format = format_of("--plot", path)?;
+/// Simulates the curves and draws the plot (written as [`Output`] writes).
+pub fn plot(out: &Output, problem: &FitProblem, result: &FitResult) -> anyhow::Result<()> {
+    let format = format_of("--plot", out.path())?;
     fonts()?;
     let initial_params = problem.with_values(&result.start);
     let mut series = Vec::new();
@@ -71,35 +70,27 @@ pub fn plot(path: &Path, problem: &FitProblem, result: &FitResult) -> anyhow::Re
             points,
         });
     }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let suffix = if format == Format::Png {
-        ".png"
-    } else {
-        ".svg"
-    };
-    let tmp = tempfile::Builder::new()
-        .suffix(suffix)
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
     let size = (1000, 650);
-    match format {
+    let what = match format {
+        Format::Png => "plot, PNG",
+        Format::Svg => "plot, SVG",
+    };
+    let suffix = match format {
+        Format::Png => ".png",
+        Format::Svg => ".svg",
+    };
+    out.write_via_path(what, suffix, |tmp| match format {
         Format::Png => draw(
-            BitMapBackend::new(tmp.path(), size).into_drawing_area(),
+            BitMapBackend::new(tmp, size).into_drawing_area(),
             &series,
             result,
-        )?,
+        ),
         Format::Svg => draw(
-            SVGBackend::new(tmp.path(), size).into_drawing_area(),
+            SVGBackend::new(tmp, size).into_drawing_area(),
             &series,
             result,
-        )?,
-    }
-    crate::output::readable(tmp.path())?;
-    tmp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
+        ),
+    })?;
     Ok(())
 }
 

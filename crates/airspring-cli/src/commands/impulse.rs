@@ -7,10 +7,11 @@ use airspring::analysis::impulse::{
 use airspring::io::{csv::CsvOutput, Exporter};
 use airspring::Error;
 use serde_json::json;
+use std::io::{self, Write};
 
 use crate::cli::{ImpulseArgs, ScenarioArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
+use crate::output::{self, Files};
 
 pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
@@ -23,14 +24,15 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
     if a.cycles == 0 {
         return Err(bad("--cycles 0: at least one cycle is needed"));
     }
-    if let Some(p) = &a.out {
-        if a.recording.is_some() {
-            return Err(bad(
-                "--out writes the simulated response; with --recording nothing is simulated",
-            ));
-        }
-        super::check_output_path("--out", p)?;
+    if a.out.is_some() && a.recording.is_some() {
+        return Err(bad(
+            "--out writes the simulated response; with --recording nothing is simulated",
+        ));
     }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    files.input_opt("--recording", a.recording.as_ref())?;
+    let csv = files.output_opt("--out", a.out.as_ref())?;
     let excitation = match (a.velocity, a.displacement) {
         (Some(v), _) => {
             if !v.is_finite() || v == 0.0 {
@@ -74,8 +76,10 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
                 Error::Impulse(e) => bad(format!("{}: {e}", scenario.source)),
                 other => anyhow::Error::new(other),
             })?;
-            if let Some(path) = &a.out {
-                write_atomic(path, |w| CsvOutput.write(&report.samples, w))?;
+            if let Some(csv) = &csv {
+                csv.write(&format!("CSV, {} rows", report.samples.len()), |w| {
+                    CsvOutput.write(&report.samples, w)
+                })?;
             }
             let how = match excitation {
                 Excitation::Velocity(v) => format!("initial velocity {v} m/s"),
@@ -92,54 +96,71 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
             "measured": response,
             "prediction": prediction,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        let text = serde_json::to_string_pretty(&v)?;
+        output::stdout(|w| writeln!(w, "{text}"))
     } else {
-        print_table(&source, &scenario.params, &response, &prediction);
+        output::stdout(|w| print_table(w, &source, &scenario.params, &response, &prediction))
     }
-    Ok(())
 }
 
-fn print_table(source: &str, p: &airspring::Parameters, r: &FreeResponse, lin: &LinearPrediction) {
-    println!(
+fn print_table(
+    w: &mut dyn Write,
+    source: &str,
+    p: &airspring::Parameters,
+    r: &FreeResponse,
+    lin: &LinearPrediction,
+) -> io::Result<()> {
+    writeln!(
+        w,
         "impulse test: {source}; law {}, orifice {:.3} in",
         p.control.law.name(),
         p.orifice.open_diameter_m / airspring::units::M_PER_IN
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  log decrement over {} cycle(s) from t = {:.4} s (first amplitude {:.4e} m, {} extrema found)",
         r.cycles, r.first_extremum_s, r.first_amplitude_m, r.extrema_found
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "                               measured    linear, closed    linear, whole accumulator"
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  damped frequency (rad/s)   {:>10.4}    {:>14.4}",
         r.damped_frequency_rad_s, lin.closed_damped_frequency_rad_s
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  natural frequency (rad/s)  {:>10.4}    {:>14.4}    {:>14.4}",
         r.natural_frequency_rad_s,
         lin.closed_natural_frequency_rad_s,
         lin.accumulated_natural_frequency_rad_s
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  natural frequency, tire spring in series (rad/s)  {:>14.4}",
         lin.closed_series_natural_frequency_rad_s
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  damped frequency (Hz)      {:>10.4}    {:>14.4}",
         r.damped_frequency_hz,
         lin.closed_damped_frequency_rad_s / std::f64::consts::TAU
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  damping ratio              {:>10.5}    {:>14.5}    {:>14.5}",
         r.damping_ratio, lin.closed_damping_ratio, lin.accumulated_damping_ratio
-    );
-    println!("  log decrement per cycle    {:>10.5}", r.log_decrement);
-    println!(
+    )?;
+    writeln!(w, "  log decrement per cycle    {:>10.5}", r.log_decrement)?;
+    writeln!(
+        w,
         "  (the linear prediction is MODEL.md's: the sprung mass on the spring with a rigid tire;"
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "   with the tire spring in series it is a little lower, and the quarter car rings there)"
-    );
+    )?;
+    Ok(())
 }

@@ -4,23 +4,22 @@ use airspring::io::config::{default_config, to_commented_toml};
 
 use crate::cli::InitArgs;
 use crate::input::bad;
-use crate::output::write_atomic;
+use crate::output::{self, Files};
 
 pub fn run(a: &InitArgs) -> anyhow::Result<()> {
     let text = to_commented_toml(&default_config());
     match &a.file {
-        None => print!("{text}"),
+        None => output::stdout(|w| w.write_all(text.as_bytes())),
         Some(path) => {
-            if path.exists() && !a.force {
+            // A dangling symbolic link exists too: writing would create its target.
+            if std::fs::symlink_metadata(path).is_ok() && !a.force {
                 return Err(bad(format!(
                     "{} exists; pass --force to overwrite it",
                     path.display()
                 )));
             }
-            super::check_output_path("FILE", path)?;
-            write_atomic(path, |w| w.write_all(text.as_bytes()))?;
-            eprintln!("wrote {}", path.display());
+            let out = Files::new().output("FILE", path)?;
+            out.write("TOML config", |w| w.write_all(text.as_bytes()))
         }
     }
-    Ok(())
 }

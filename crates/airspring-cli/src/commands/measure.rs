@@ -1,15 +1,16 @@
 //! `airspring measure`: a bench recording through the thesis measurement.
 
+use std::io::{self, Write};
 use std::path::Path;
 
-use airspring::analysis::bench::{measure_recording, MeasureOptions};
+use airspring::analysis::bench::{measure_recording, MeasureOptions, RecordingMeasurement};
 use airspring::io::recording::Recording;
 use airspring::units::M_PER_IN;
 use serde_json::json;
 
 use crate::cli::MeasureArgs;
 use crate::input::bad;
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
 
 /// Reads a data file; a file that cannot be read is bad input.
 pub(super) fn read_text(path: &Path) -> anyhow::Result<String> {
@@ -29,9 +30,9 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
             a.settle
         )));
     }
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input("RECORDING", &a.recording)?;
+    let csv = files.output_opt("--out", a.out.as_ref())?;
     let rec = read_recording(&a.recording)?;
     let opts = MeasureOptions {
         settle_time_s: a.settle,
@@ -47,7 +48,7 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
             a.settle
         )));
     }
-    if let Some(path) = &a.out {
+    if let Some(csv) = &csv {
         let out = Recording {
             time_s: rec.time_s.clone(),
             sprung_abs_m: r.sprung_abs_m.clone(),
@@ -58,13 +59,13 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
                 .map(|(s, t)| s - t)
                 .collect(),
         };
-        write_atomic(path, |w| out.write_csv(w))?;
+        csv.write(&format!("CSV, {} rows", out.len()), |w| out.write_csv(w))?;
     }
     let m = &r.measurement;
     if !a.detrend && (m.sprung_response_hz.is_none() || m.tire_response_hz.is_none()) {
         // The thesis measurement assumes signals about zero: ranges that start at 0
         // and upward zero crossings. Potentiometer offsets break both silently.
-        eprintln!(
+        note!(
             "warning: {} has a signal with no two upward zero crossings after {} s; if the \
              potentiometers have an offset, the thesis measurement misreads it: try --detrend",
             a.recording.display(),
@@ -85,16 +86,28 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
             "sprung_response_hz": m.sprung_response_hz,
             "tire_response_hz": m.tire_response_hz,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
-        return Ok(());
+        let text = serde_json::to_string_pretty(&v)?;
+        return output::stdout(|w| writeln!(w, "{text}"));
     }
+    output::stdout(|w| print_table(w, a, &rec, &r))
+}
+
+fn print_table(
+    w: &mut dyn Write,
+    a: &MeasureArgs,
+    rec: &Recording,
+    r: &RecordingMeasurement,
+) -> io::Result<()> {
+    let m = &r.measurement;
+    let end = rec.time_s[rec.len() - 1];
     let hz = |f: Option<f64>| {
         f.map_or(
             "— (no two upward zero crossings after the settle time)".to_string(),
             |f| format!("{f:.4} Hz ({:.4} rad/s)", f * std::f64::consts::TAU),
         )
     };
-    println!(
+    writeln!(
+        w,
         "recording {}: {} samples, {:.4} s to {:.4} s; measured after {} s ({} samples){}",
         a.recording.display(),
         rec.len(),
@@ -103,32 +116,38 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
         a.settle,
         r.settled_samples,
         if a.detrend { ", detrended" } else { "" }
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
         m.transmissibility
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  transmissibility (max/min after {} s)        {:.6}",
         a.settle, m.transmissibility_maxmin
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  sprung-mass amplitude                       {:.6e} m ({:.4} in)",
         m.sprung_amplitude_m,
         m.sprung_amplitude_m / M_PER_IN
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  tire-mass amplitude (x_s − relative)        {:.6e} m ({:.4} in)",
         m.tire_amplitude_m,
         m.tire_amplitude_m / M_PER_IN
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  sprung-mass response                        {}",
         hz(m.sprung_response_hz)
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  tire-mass response                          {}",
         hz(m.tire_response_hz)
-    );
+    )?;
     Ok(())
 }

@@ -5,48 +5,42 @@ use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
 use airspring::simulation::{simulate, RunReport, Sample};
 use airspring::units::M_PER_IN;
 use serde_json::json;
+use std::io::{self, Write};
 
 use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let scenario = input::load(&a.scenario)?;
-    if let (Some(csv), Some(dat)) = (&a.out, &a.thesis_out) {
-        if super::same_target(csv, dat) {
-            return Err(input::bad(format!(
-                "--out and --thesis-out both name {}: one file cannot hold both",
-                csv.display()
-            )));
-        }
-    }
-    for (flag, path) in [("--out", &a.out), ("--thesis-out", &a.thesis_out)] {
-        if let Some(p) = path {
-            super::check_output_path(flag, p)?;
-        }
-    }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.scenario.path.as_ref())?;
+    let csv = files.output_opt("--out", a.out.as_ref())?;
+    let dat = files.output_opt("--thesis-out", a.thesis_out.as_ref())?;
     let mut samples: Vec<Sample> = Vec::new();
     let report = simulate(&scenario.params, &mut samples)?;
-    if let Some(path) = &a.out {
-        write_atomic(path, |w| CsvOutput.write(&samples, w))?;
+    if let Some(out) = &csv {
+        out.write(&format!("CSV, {} rows", samples.len()), |w| {
+            CsvOutput.write(&samples, w)
+        })?;
     }
-    if let Some(path) = &a.thesis_out {
-        write_atomic(path, |w| ThesisOutput.write(&samples, w))?;
+    if let Some(out) = &dat {
+        out.write(
+            &format!("the thesis program's output.dat, {} rows", samples.len()),
+            |w| ThesisOutput.write(&samples, w),
+        )?;
     }
     if let Some(t) = report.stroke_exceeded_at_s {
-        eprintln!(
+        note!(
             "warning: the spring left the volume law's stroke at t = {t:.4} s; the thesis clamps the volume there, so the results past it are the clamped model's"
         );
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&to_json(&scenario, &report))?
-        );
+        let text = serde_json::to_string_pretty(&to_json(&scenario, &report))?;
+        output::stdout(|w| writeln!(w, "{text}"))
     } else {
-        print_table(&scenario, &report);
+        output::stdout(|w| print_table(w, &scenario, &report))
     }
-    Ok(())
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
@@ -89,7 +83,7 @@ fn cycles(s: &Scenario, r: &RunReport) -> u64 {
     }
 }
 
-fn print_table(s: &Scenario, r: &RunReport) {
+fn print_table(w: &mut dyn Write, s: &Scenario, r: &RunReport) -> io::Result<()> {
     let p = &s.params;
     let m = &r.measurement;
     let hz = |f: Option<f64>| f.map_or("—".to_string(), |f| format!("{f:.4} Hz"));
@@ -97,7 +91,8 @@ fn print_table(s: &Scenario, r: &RunReport) {
         IntegratorKind::Adaptive => format!("rtol {:e}, atol {:e}", p.solver.rtol, p.solver.atol),
         _ => format!("h = {} s", p.run.step_s),
     };
-    println!(
+    writeln!(
+        w,
         "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, {stepping}",
         s.source,
         p.control.law.name(),
@@ -105,51 +100,60 @@ fn print_table(s: &Scenario, r: &RunReport) {
         p.terrain.omega_rad_s,
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
-    );
+    )?;
     if r.steady_state.is_some() {
         // The adaptive measurement: exact extremes over the last (steady) cycle.
-        println!(
+        writeln!(
+            w,
             "  transmissibility (max/min, last cycle)      {:.6}",
             m.transmissibility
-        );
+        )?;
     } else {
-        println!(
+        writeln!(
+            w,
             "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
             m.transmissibility
-        );
-        println!(
+        )?;
+        writeln!(
+            w,
             "  transmissibility (max/min after {} s)        {:.6}",
             p.run.settle_time_s, m.transmissibility_maxmin
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        w,
         "  sprung-mass response                        {}",
         hz(m.sprung_response_hz)
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  tire-mass response                          {}",
         hz(m.tire_response_hz)
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  air mass drift (relative)                   {:.2e}",
         r.air_mass_drift_rel
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  steps / rhs evaluations                     {} / {}",
         r.steps, r.rhs_evaluations
-    );
+    )?;
     if let Some(e) = r.events {
-        println!(
+        writeln!(
+            w,
             "  events (control / band / slide in / out)    {} ({} / {} / {} / {})",
             e.total(),
             e.control,
             e.dead_band,
             e.sliding_entries,
             e.sliding_exits
-        );
+        )?;
     }
     if let Some(st) = r.steady_state {
-        println!(
+        writeln!(
+            w,
             "  steady state                                {} after {} cycles{}",
             if st.converged {
                 "reached"
@@ -158,6 +162,7 @@ fn print_table(s: &Scenario, r: &RunReport) {
             },
             st.cycles,
             if st.subharmonic { " (subharmonic)" } else { "" }
-        );
+        )?;
     }
+    Ok(())
 }

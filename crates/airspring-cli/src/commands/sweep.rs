@@ -1,7 +1,7 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
@@ -14,7 +14,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ConfigArg, ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
 use crate::plot::{self, FrequencyPlot, Series};
 
 pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
@@ -27,13 +27,13 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     })?;
     let spacing = if a.log { Spacing::Log } else { Spacing::Linear };
     let grid = FrequencyGrid::new(a.from, a.to, a.points, spacing).map_err(|e| grid_error(&e))?;
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    let csv_out = files.output_opt("--out", a.out.as_ref())?;
     if let Some(p) = &a.plot {
-        super::check_output_path("--plot", p)?;
         plot::format_of("--plot", p)?;
     }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
     let configurations: Vec<Configuration> = if a.configs.is_empty() {
         vec![Configuration::Scenario]
     } else {
@@ -55,19 +55,21 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     };
     let curves = run_with_progress(&spec, &scenario.source.to_string())?;
 
-    let to_stdout = a.out.is_none();
-    match &a.out {
-        Some(path) => write_atomic(path, |w| sweep_csv::write(&curves, w))?,
-        None => {
-            let mut out = std::io::stdout().lock();
-            sweep_csv::write(&curves, &mut out)?;
-            out.flush()?;
-        }
+    // Files first: a closed stdout (`| head`) must not cost the user a file.
+    if let Some(out) = &csv_out {
+        out.write(
+            &format!(
+                "CSV, {} rows",
+                curves.iter().map(|c| c.points.len()).sum::<usize>()
+            ),
+            |w| sweep_csv::write(&curves, w),
+        )?;
     }
-    if let Some(path) = &a.plot {
+    if let Some(out) = &plot_out {
         let series = transmissibility_series(&curves);
         plot::frequency_plot(
-            path,
+            out,
+            "plot of transmissibility against frequency",
             &FrequencyPlot {
                 title: &format!("Transmissibility, {}", scenario.source),
                 y_desc: "transmissibility T = x_s / x_t amplitude (–)",
@@ -79,22 +81,12 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     }
     // The summary goes where it does not mix with the CSV.
     let table = summary_table(&curves);
-    if to_stdout {
-        eprint!("{table}");
+    if csv_out.is_none() {
+        note!("{}", table.trim_end());
+        output::stdout(|w| sweep_csv::write(&curves, w))
     } else {
-        print!("{table}");
+        output::stdout(|w| w.write_all(table.as_bytes()))
     }
-    if let Some(p) = &a.out {
-        eprintln!(
-            "wrote {} (CSV, {} rows)",
-            p.display(),
-            curves.len() * omegas.len()
-        );
-    }
-    if let Some(p) = &a.plot {
-        eprintln!("wrote {} (plot)", p.display());
-    }
-    Ok(())
 }
 
 /// The library's configuration for a command-line name.

@@ -10,6 +10,17 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 /// with a 0.08 ft³ accumulator, the thesis input file), run in thesis mode: the
 /// thesis program's flow formula, dead band, integrator, pressure lag and
 /// measurement, reproduced exactly.
+///
+/// Output files (--out, --plot, --thesis-out, init's FILE, figures' folder) are
+/// checked before anything runs: a FIFO, a device, a socket or a folder is
+/// refused (exit 2; airspring writes regular files only), and so is a read-only
+/// file or folder, and an output that is the same file as an input or another
+/// output (through links and relative paths). A symbolic link is followed and its
+/// target written. Each file is written to a temporary file beside its target and
+/// renamed over it, keeping the target's permissions (new files: rw-r--r--), and
+/// reported on stderr as `wrote PATH (WHAT)`. Files are written before anything is
+/// printed to stdout; a stdout that fails is an error (exit 1), a closed pipe ends
+/// the program quietly.
 #[derive(Debug, Parser)]
 #[command(name = "airspring", version, about, long_about)]
 pub struct Cli {
@@ -81,6 +92,10 @@ pub enum Command {
     /// with an empty transmissibility and `damped_frequency_rad_s` and/or
     /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
     /// default 0.1 m/s). PATH gives everything not fitted.
+    ///
+    /// Progress goes to stderr: a bar on a terminal, else a line every 5 s
+    /// (iteration, evaluations, best residual RMS; the environment variable
+    /// AIRSPRING_PROGRESS_INTERVAL_S sets another interval).
     Fit(FitArgs),
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.

@@ -185,6 +185,14 @@ fn fit_recovers_the_damping_writes_a_config_and_plots() {
         .arg(&png)
         .assert()
         .success();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    for (path, what) in [
+        (&fitted, "TOML config of the fitted parameters"),
+        (&png, "plot, PNG"),
+    ] {
+        let line = format!("wrote {} ({what})", path.display());
+        assert_eq!(stderr.lines().filter(|l| *l == line).count(), 1, "{stderr}");
+    }
     let v = json_of(&out.get_output().stdout);
     let cs = v["fitted"]["cs"].as_f64().unwrap() * 0.3048 / 4.4482216152605;
     assert!((cs - 14.0).abs() < 0.01 * 14.0, "{v}");
@@ -193,9 +201,11 @@ fn fit_recovers_the_damping_writes_a_config_and_plots() {
     assert!(fs::metadata(&png).unwrap().len() > 1000);
     // The fitted config runs.
     airspring().arg("simulate").arg(&fitted).assert().success();
-    // SVG too, and the table.
+    // SVG too, and the table; stderr is a pipe, not a terminal, so progress comes as
+    // lines (every evaluation here: the interval is set to 0 s instead of 5 s).
     let svg = dir.path().join("fit.svg");
-    airspring()
+    let out = airspring()
+        .env("AIRSPRING_PROGRESS_INTERVAL_S", "0")
         .arg("fit")
         .arg(&data_path)
         .arg(&start)
@@ -205,6 +215,30 @@ fn fit_recovers_the_damping_writes_a_config_and_plots() {
         .success()
         .stdout(predicate::str::contains("lbf·s/ft"));
     assert!(fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    // `fit: iteration I (at most M), E evaluations, best residual RMS R, T s`
+    let progress: Vec<(u64, u64, f64)> = stderr
+        .lines()
+        .filter_map(|l| l.strip_prefix("fit: iteration "))
+        .map(|l| {
+            let words: Vec<&str> = l.split([' ', ',']).filter(|w| !w.is_empty()).collect();
+            (
+                words[0].parse().unwrap(),
+                words[4].parse().unwrap(),
+                words[9].parse().unwrap(),
+            )
+        })
+        .collect();
+    assert!(progress.len() >= 10, "{stderr}");
+    for w in progress.windows(2) {
+        let ((i0, e0, r0), (i1, e1, r1)) = (w[0], w[1]);
+        assert!(i1 >= i0 && e1 == e0 + 1 && r1 <= r0, "{w:?}");
+    }
+    let best = progress.last().unwrap().2;
+    assert!(
+        best < 1e-3,
+        "the best misfit reported, {best}, is the fit's"
+    );
 }
 
 /// Runs `fit` on `data` with extra arguments; it must fail with exit code 2, say

@@ -517,3 +517,21 @@ fn every_file_written_is_reported_once_with_its_rows() {
     assert!(out.status.success());
     assert_eq!(wrote_lines(&out.stderr), ["wrote a.toml (TOML config)"]);
 }
+
+#[test]
+fn help_documents_the_refusals() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = airspring(dir.path()).arg("--help").output().unwrap();
+    let help = String::from_utf8_lossy(&out.stdout);
+    for needle in [
+        "a FIFO, a device",
+        "read-only",
+        "same file as an input",
+        "symbolic link is followed",
+    ] {
+        assert!(
+            help.contains(needle),
+            "`{needle}` missing in --help: {help}"
+        );
+    }
+}

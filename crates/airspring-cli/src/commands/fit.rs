@@ -171,7 +171,7 @@ impl Progress {
                 if now.duration_since(*last) >= *interval {
                     *last = now;
                     note!(
-                        "fit: iteration {} (at most {}), {} evaluations, best residual RMS {:.6}, {:.1} s",
+                        "fit: iteration {} (at most {}), {} evaluations, best residual RMS {:.4e}, {:.1} s",
                         p.iteration,
                         p.max_iterations,
                         p.evaluations,

@@ -64,7 +64,7 @@ pub struct Scenario {
 pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
-    if text.trim().is_empty() {
+    if text.trim_start_matches('\u{feff}').trim().is_empty() {
         return Err(bad(format!(
             "{} is empty: expected a TOML config (see `airspring init`) or a thesis input file",
             path.display()

@@ -53,8 +53,9 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
 /// Parses a TOML config; missing keys take the thesis defaults, except
 /// `[solver] integrator`, which is `adaptive` when absent (the thesis integrator
 /// stays the default of thesis input files and of [`Parameters::thesis`]). Does not
-/// validate.
+/// validate. A leading UTF-8 byte-order mark is skipped.
 pub fn parse(text: &str) -> Result<Parameters, ConfigError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let err = |e: toml::de::Error| ConfigError {
         message: e.to_string().trim_end().to_string(),
     };
@@ -137,6 +138,12 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        let p = parse("\u{feff}[terrain]\nomega_rad_s = 6.0\n").unwrap();
+        assert_eq!(p.terrain.omega_rad_s, 6.0);
     }
 
     #[test]

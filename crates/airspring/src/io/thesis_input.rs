@@ -5,7 +5,7 @@
 //! Units are the thesis's: ft, slug, lbf, s; diameters and the design height in
 //! inches. The reader converts to SI at once.
 
-use crate::error::ThesisInputError;
+use crate::error::{ThesisInputError, ThesisInputProblem};
 use crate::integrators::IntegratorKind;
 use crate::params::Parameters;
 use crate::units::{KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT, M_PER_IN, NS_M_PER_LBFS_FT};
@@ -158,78 +158,129 @@ impl ThesisInput {
     }
 }
 
+/// The UTF-8 byte-order mark some editors put first; not part of the content.
+const BOM: char = '\u{feff}';
+
 /// Whether a text looks like a thesis input file rather than a TOML config: its
-/// first non-blank line starts with a number and has no `=` or `[`.
+/// first non-blank line (after a byte-order mark) starts with something written as
+/// a number (`NaN`, `inf` and `1e400` too: they are the file's errors to report, not
+/// TOML) and has no `=` or `[`.
 pub fn looks_like_thesis_input(text: &str) -> bool {
+    let text = text.strip_prefix(BOM).unwrap_or(text);
     text.lines()
         .map(str::trim)
         .find(|l| !l.is_empty())
         .is_some_and(|l| {
             !l.contains('=')
                 && !l.starts_with('[')
-                && l.split_whitespace()
-                    .next()
-                    .is_some_and(|tok| parse_fortran_real(tok).is_some())
+                && l.split_whitespace().next().is_some_and(written_as_number)
         })
 }
 
-/// Reads a Fortran real as `f10.0` would take it: `1.5`, `-0.015`, `.055`, `1e-3`, `1.0D-3`.
-fn parse_fortran_real(tok: &str) -> Option<f64> {
-    let t = tok.replace(['d', 'D'], "e");
-    t.parse::<f64>().ok().filter(|v| v.is_finite())
+/// A token in Fortran's notation with `D` exponents written as `e`.
+fn fortran_to_rust(tok: &str) -> String {
+    tok.replace(['d', 'D'], "e")
 }
 
-/// Parses a thesis input file.
+/// Whether a token is written as a number of any value (finite or not).
+fn written_as_number(tok: &str) -> bool {
+    fortran_to_rust(tok).parse::<f64>().is_ok()
+}
+
+/// Reads a Fortran real as `f10.0` would take it (`1.5`, `-0.015`, `.055`, `1e-3`,
+/// `1.0D-3`), refusing what is no finite value: NaN, infinity, overflow (`1e400`),
+/// and a non-zero value that underflows to 0 (`1e-400`).
+fn parse_fortran_real(tok: &str) -> Result<f64, ThesisInputProblem> {
+    let t = fortran_to_rust(tok);
+    let v = t
+        .parse::<f64>()
+        .map_err(|_| ThesisInputProblem::NotANumber)?;
+    if v.is_nan() {
+        return Err(ThesisInputProblem::NaN);
+    }
+    let mantissa = t.split(['e', 'E']).next().unwrap_or("");
+    let digits = mantissa.chars().any(|c| c.is_ascii_digit());
+    if v.is_infinite() {
+        // `inf`/`infinity` are written infinite; digits that do not fit overflowed.
+        return Err(if digits {
+            ThesisInputProblem::Overflow
+        } else {
+            ThesisInputProblem::Infinite
+        });
+    }
+    if v == 0.0 && mantissa.chars().any(|c| ('1'..='9').contains(&c)) {
+        return Err(ThesisInputProblem::Underflow);
+    }
+    Ok(v)
+}
+
+/// Parses a thesis input file: the layout's lines in order, each value line one
+/// value followed by optional text (a second number on the line is an error), and
+/// after the last field only blank, text or separator lines (a value line there is
+/// an error: a duplicated line would have shifted every value). A leading
+/// byte-order mark is skipped.
 pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
+    let text = text.strip_prefix(BOM).unwrap_or(text);
     let mut lines = text.lines().enumerate();
     let mut values = Vec::with_capacity(31);
     for item in LAYOUT {
-        let (no, line) = match lines.next() {
-            Some((i, l)) => (i + 1, l),
-            None => {
-                let (field, meaning) = match item {
-                    Item::Value(f, m) => (f, m),
-                    Item::Separator => ("********", "separator line"),
-                };
-                return Err(ThesisInputError {
-                    line: text.lines().count() + 1,
-                    field,
-                    meaning,
-                    text: String::new(),
-                    reason: "the file ends before this field".into(),
-                });
-            }
+        let (field, meaning) = match item {
+            Item::Value(f, m) => (f, m),
+            Item::Separator => ("********", "separator line"),
+        };
+        let Some((i, line)) = lines.next() else {
+            return Err(ThesisInputError {
+                line: text.lines().count() + 1,
+                field,
+                meaning,
+                text: String::new(),
+                reason: ThesisInputProblem::MissingLine,
+            });
+        };
+        let bad = |reason| ThesisInputError {
+            line: i + 1,
+            field,
+            meaning,
+            text: line.to_string(),
+            reason,
         };
         match item {
             Item::Separator => {
                 if !line.trim_start().starts_with('*') {
-                    return Err(ThesisInputError {
-                        line: no,
-                        field: "********",
-                        meaning: "separator line",
-                        text: line.to_string(),
-                        reason: "expected a line of asterisks between groups".into(),
-                    });
+                    return Err(bad(ThesisInputProblem::NotASeparator));
                 }
             }
-            Item::Value(field, meaning) => {
-                let tok = line.split_whitespace().next().unwrap_or("");
-                let bad = |reason: &str| ThesisInputError {
-                    line: no,
-                    field,
-                    meaning,
-                    text: line.to_string(),
-                    reason: reason.into(),
-                };
-                if tok.is_empty() {
-                    return Err(bad("expected a number, found an empty line"));
+            Item::Value(..) => {
+                let mut tokens = line.split_whitespace();
+                let tok = tokens
+                    .next()
+                    .ok_or_else(|| bad(ThesisInputProblem::EmptyLine))?;
+                let v = parse_fortran_real(tok).map_err(bad)?;
+                if let Some(second) = tokens.next().filter(|t| written_as_number(t)) {
+                    return Err(bad(ThesisInputProblem::SecondNumber {
+                        second: second.to_string(),
+                    }));
                 }
-                let v = parse_fortran_real(tok).ok_or_else(|| bad("not a number"))?;
                 if field == "n" && v != 5.0 {
-                    return Err(bad("the thesis model has 5 equations; n must be 5"));
+                    return Err(bad(ThesisInputProblem::WrongEquationCount));
                 }
                 values.push((field, v));
             }
+        }
+    }
+    for (i, line) in lines {
+        if line
+            .split_whitespace()
+            .next()
+            .is_some_and(written_as_number)
+        {
+            return Err(ThesisInputError {
+                line: i + 1,
+                field: ThesisInputError::AFTER_LAST_FIELD,
+                meaning: "the layout ends with g, gravity",
+                text: line.to_string(),
+                reason: ThesisInputProblem::ExtraValue,
+            });
         }
     }
     Ok(ThesisInput { values })
@@ -327,5 +378,81 @@ mod tests {
         assert!(looks_like_thesis_input(THESIS));
         assert!(!looks_like_thesis_input("[vehicle]\nsprung_mass_kg = 60\n"));
         assert!(!looks_like_thesis_input("# comment\n[run]\n"));
+        // A first value that is no value is still a thesis file, to be reported as one.
+        for first in ["NaN", "nan", "inf", "-Infinity", "1e400", "1D400"] {
+            let text = THESIS.replacen("5         n", &format!("{first} n"), 1);
+            assert!(looks_like_thesis_input(&text), "{first}");
+        }
+        let bom = format!("\u{feff}{THESIS}");
+        assert!(looks_like_thesis_input(&bom));
+        assert!(!looks_like_thesis_input(
+            "\u{feff}[run]\nduration_s = 1.0\n"
+        ));
+    }
+
+    /// The line and field of the error `parse` gives for the thesis file with
+    /// `from` replaced by `to` (once).
+    fn error_for(from: &str, to: &str) -> ThesisInputError {
+        assert!(THESIS.contains(from), "{from}");
+        parse(&THESIS.replacen(from, to, 1)).unwrap_err()
+    }
+
+    #[test]
+    fn values_that_are_no_finite_number_are_named() {
+        let cases = [
+            ("4.6       ms", "NaN ms", ThesisInputProblem::NaN),
+            ("4.6       ms", "1e400 ms", ThesisInputProblem::Overflow),
+            ("4.6       ms", "-1D400 ms", ThesisInputProblem::Overflow),
+            ("4.6       ms", "inf ms", ThesisInputProblem::Infinite),
+            ("4.6       ms", "1e-400 ms", ThesisInputProblem::Underflow),
+            ("4.6       ms", "4,6 ms", ThesisInputProblem::NotANumber),
+        ];
+        for (from, to, want) in cases {
+            let e = error_for(from, to);
+            assert_eq!((e.line, e.field, &e.reason), (8, "ms", &want), "{to}: {e}");
+        }
+        let e = error_for("4.6       ms", "1e400 ms");
+        assert!(e.to_string().contains("overflows"), "{e}");
+        // 0 written as 0 is a value, not an underflow.
+        assert!(parse(&THESIS.replacen("0.0       xs", "0e-400 xs", 1)).is_ok());
+    }
+
+    #[test]
+    fn one_value_a_line_and_nothing_after_the_last() {
+        // `1 2  wt - …` read 1 before: a second number is an error.
+        let e = error_for("70.0      wt", "1 2  wt");
+        assert_eq!((e.line, e.field), (19, "wt"));
+        assert_eq!(
+            e.reason,
+            ThesisInputProblem::SecondNumber { second: "2".into() }
+        );
+        // Text after the value, with numbers later in it, stays a comment.
+        assert!(parse(&THESIS.replacen("70.0      wt -", "70.0 wt 2 -", 1)).is_ok());
+        // A duplicated line shifts every later value: the surplus is found at the end.
+        let dup = THESIS.replacen("1.4       gamma", "520.0     temp\n1.4       gamma", 1);
+        let e = parse(&dup).unwrap_err();
+        assert_eq!(
+            (e.line, &e.reason),
+            (39, &ThesisInputProblem::ExtraValue),
+            "{e}"
+        );
+        let extra = format!("{THESIS}9.81 g again\n");
+        let e = parse(&extra).unwrap_err();
+        assert_eq!(
+            (e.line, e.field, &e.reason),
+            (
+                39,
+                ThesisInputError::AFTER_LAST_FIELD,
+                &ThesisInputProblem::ExtraValue
+            )
+        );
+        // Blank lines, notes and separators after the last field are fine.
+        assert!(parse(&format!(
+            "{THESIS}\n**********\nnotes: the thesis vehicle\n\n"
+        ))
+        .is_ok());
+        // A byte-order mark is not part of the first value.
+        let p = parse(&format!("\u{feff}{THESIS}")).unwrap();
+        assert_eq!(p, parse(THESIS).unwrap());
     }
 }

@@ -1,0 +1,105 @@
+//! Writing a config and reading it back is the identity (issue 8, item 18):
+//! `io::config::to_commented_toml` (what `airspring init` and `fit --out` write)
+//! then `io::config::parse` gives the same parameters, bit for bit, over random
+//! valid parameter sets and over arbitrary finite values.
+
+use airspring::control::LawKind;
+use airspring::integrators::IntegratorKind;
+use airspring::io::config::{parse, to_commented_toml};
+use airspring::params::FlowModelKind;
+use airspring::Parameters;
+use proptest::prelude::*;
+use serde_json::Value;
+
+/// Every number of the parameter set in serialisation order, replaced by `f(old, i)`.
+fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Parameters {
+    fn walk(v: &mut Value, f: &mut dyn FnMut(f64, usize) -> f64, i: &mut usize) {
+        match v {
+            Value::Object(m) => m.values_mut().for_each(|v| walk(v, f, i)),
+            Value::Number(n) => {
+                let x = f(n.as_f64().unwrap(), *i);
+                *i += 1;
+                *v = serde_json::json!(x);
+            }
+            _ => {}
+        }
+    }
+    let mut v = serde_json::to_value(p).unwrap();
+    walk(&mut v, f, &mut 0);
+    serde_json::from_value(v).unwrap()
+}
+
+/// The parameters' numbers: every f64 field (the walk test counts them).
+const NUMBERS: usize = 36;
+
+fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
+    (
+        prop::sample::select(LawKind::ALL.to_vec()),
+        prop::sample::select(vec![
+            IntegratorKind::Thesis,
+            IntegratorKind::Rk4,
+            IntegratorKind::Adaptive,
+        ]),
+        prop::sample::select(vec![FlowModelKind::Thesis, FlowModelKind::Compressible]),
+        prop::sample::select(vec![None, Some(true), Some(false)]),
+    )
+}
+
+fn with_choices(
+    mut p: Parameters,
+    (law, integrator, flow, lag): (LawKind, IntegratorKind, FlowModelKind, Option<bool>),
+) -> Parameters {
+    p.control.law = law;
+    p.solver.integrator = integrator;
+    p.solver.flow_model = flow;
+    p.solver.pressure_lag = lag;
+    p
+}
+
+#[test]
+fn the_walk_reaches_every_number() {
+    let mut n = 0;
+    map_numbers(&Parameters::thesis(), &mut |x, _| {
+        n += 1;
+        x
+    });
+    assert_eq!(n, NUMBERS);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// Valid parameter sets near the thesis vehicle: every number scaled by its own
+    /// factor in [0.8, 1.25] (zeros moved to small non-zero values), with full
+    /// mantissas, so the text form must carry every bit.
+    #[test]
+    fn a_written_valid_config_reads_back_the_same(
+        factors in prop::collection::vec(0.8..1.25f64, NUMBERS),
+        choice in choices(),
+    ) {
+        let p = map_numbers(&Parameters::thesis(), &mut |x, i| {
+            if x == 0.0 { (factors[i] - 1.0) * 1e-3 } else { x * factors[i] }
+        });
+        let p = with_choices(p, choice);
+        prop_assume!(p.validate().is_ok());
+        let text = to_commented_toml(&p);
+        prop_assert_eq!(parse(&text).unwrap(), p, "{}", text);
+    }
+
+    /// Any finite numbers (valid or not: the config format does not validate) round-trip
+    /// too, 1e-300 and 1e300 included.
+    #[test]
+    fn any_finite_numbers_read_back_the_same(
+        values in prop::collection::vec(
+            any::<f64>().prop_filter("finite", |v| v.is_finite()), NUMBERS),
+        choice in choices(),
+    ) {
+        let p = with_choices(map_numbers(&Parameters::thesis(), &mut |_, i| values[i]), choice);
+        let text = to_commented_toml(&p);
+        let back = parse(&text).unwrap();
+        for ((k, a), (_, b)) in p.named_values().iter().zip(back.named_values().iter()) {
+            prop_assert_eq!(a.to_bits(), b.to_bits(), "{}: {} read back as {}", k, a, b);
+        }
+        prop_assert_eq!(back, p);
+    }
+}

@@ -11,6 +11,7 @@ use std::sync::OnceLock;
 use anyhow::{anyhow, bail};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{register_font, FontStyle};
 
 use crate::input::bad;
@@ -68,6 +69,31 @@ pub struct Series {
     /// A fixed colour (index into the palette), so one configuration keeps its colour
     /// across plots; by position if `None`.
     pub color: Option<usize>,
+    /// What the line is; its width and dash follow from it.
+    pub role: Role,
+}
+
+/// What a line shows. Each meaning has one line style in every plot, whatever the
+/// series' order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// What the figure is about (the controlled configuration): wide, so the lines
+    /// drawn over it show where they coincide with it.
+    Subject,
+    /// A configuration or a signal shown beside it.
+    Compared,
+    /// An analytic reference or the road input: dashed.
+    Reference,
+}
+
+impl Role {
+    /// Line width (px).
+    fn width(self) -> u32 {
+        match self {
+            Role::Subject => 5,
+            Role::Compared | Role::Reference => 2,
+        }
+    }
 }
 
 /// What a frequency plot shows.
@@ -90,6 +116,8 @@ pub struct FrequencyPlot<'a> {
 pub struct TimePlot<'a> {
     /// Title.
     pub title: &'a str,
+    /// A second title line, if any.
+    pub subtitle: Option<&'a str>,
     /// y-axis description, with its unit.
     pub y_desc: &'a str,
     /// The lines, x in seconds.
@@ -159,25 +187,114 @@ fn render(
     })
 }
 
-/// Tick marks at 1, 2, 3 and 5 per decade within `[lo, hi]`, and the ends.
+/// Tick marks of a log axis: both ends of the range (labelled, so the reader sees
+/// where the data start and stop), and 1, 2, 3 and 5 per decade within it except
+/// those within 0.06 decades (15%) of an end, whose labels would collide with it.
+/// A range with fewer than two such ticks inside gets geometric steps instead.
 fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let mut ticks = Vec::new();
+    const CLEARANCE_DECADES: f64 = 0.06;
+    let mut inner = Vec::new();
     let mut decade = 10f64.powf(lo.log10().floor());
     while decade <= hi {
         for m in [1.0, 2.0, 3.0, 5.0] {
             let v = m * decade;
-            if v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9) {
-                ticks.push(v);
+            if (v / lo).log10() > CLEARANCE_DECADES && (hi / v).log10() > CLEARANCE_DECADES {
+                inner.push(v);
             }
         }
         decade *= 10.0;
     }
-    if ticks.len() < 4 {
-        // A narrow range: label its ends and the middle too.
-        ticks.extend([lo, (lo * hi).sqrt(), hi]);
-        ticks.sort_by(f64::total_cmp);
+    if inner.len() < 2 {
+        inner = (1..4)
+            .map(|k| lo * (hi / lo).powf(k as f64 / 4.0))
+            .collect();
     }
+    let mut ticks = vec![lo];
+    ticks.extend(inner);
+    ticks.push(hi);
     ticks
+}
+
+/// A number with `digits` significant digits, in its shortest form (`50`, `0.318`).
+fn significant(v: f64, digits: usize) -> f64 {
+    format!("{:.*e}", digits.saturating_sub(1), v)
+        .parse()
+        .unwrap_or(v)
+}
+
+/// Labels for ticks: each with the fewest significant digits (at most 4) that
+/// give it to 0.1%, and more for all if two labels would read the same.
+fn tick_labels(ticks: &[f64]) -> Vec<String> {
+    let digits_for = |v: f64| {
+        (1..=4)
+            .find(|&d| (significant(v, d) - v).abs() <= 1e-3 * v.abs())
+            .unwrap_or(4)
+    };
+    let mut extra = 0;
+    loop {
+        let labels: Vec<String> = ticks
+            .iter()
+            .map(|&v| plain(significant(v, digits_for(v) + extra)))
+            .collect();
+        let distinct = labels.windows(2).all(|w| w[0] != w[1]);
+        if distinct || extra >= 6 {
+            return labels;
+        }
+        extra += 1;
+    }
+}
+
+/// A tick value of a linear axis in its shortest form: `0`, `0.5`, `1`, `50`,
+/// never `50.0`; rounding noise (`0.6000000000000001`) removed.
+pub(crate) fn plain(v: f64) -> String {
+    if v.abs() < 1e-12 {
+        return "0".to_string();
+    }
+    format!("{}", significant(v, 10))
+}
+
+/// The label of a key point of the log axis: the label of the nearest tick.
+fn label_of(ticks: &[f64], labels: &[String], v: f64) -> String {
+    ticks
+        .iter()
+        .zip(labels)
+        .min_by(|a, b| (a.0 / v).ln().abs().total_cmp(&(b.0 / v).ln().abs()))
+        .map_or_else(|| plain(v), |(_, l)| l.clone())
+}
+
+/// Draws one series in the style of its role, with its legend entry.
+fn draw_series<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    s: &Series,
+    color: RGBColor,
+    points: Vec<(f64, f64)>,
+) -> anyhow::Result<()>
+where
+    DB: DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate<From = (f64, f64)>,
+{
+    let style = color.stroke_width(s.role.width());
+    match s.role {
+        Role::Reference => {
+            chart
+                .draw_series(DashedLineSeries::new(points, 9, 6, style))
+                .map_err(err)?
+                .label(s.label.as_str())
+                .legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (9, 0)], style)
+                        + PathElement::new(vec![(15, 0), (24, 0)], style)
+                });
+        }
+        Role::Subject | Role::Compared => {
+            chart
+                .draw_series(LineSeries::new(points, style))
+                .map_err(err)?
+                .label(s.label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
+    }
+    Ok(())
 }
 
 fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
@@ -199,13 +316,15 @@ fn draw_frequency<DB: DrawingBackend>(
     // Headroom above the highest curve for the legend in the upper right.
     let y_top = (y1.max(plot.reference_y.unwrap_or(0.0)) * 1.22).max(1e-9);
     root.fill(&WHITE).map_err(err)?;
+    let ticks = log_ticks(x0, x1);
+    let labels = tick_labels(&ticks);
     let mut chart = ChartBuilder::on(&root)
         .caption(plot.title, (FAMILY, 28))
         .margin(20)
         .x_label_area_size(60)
         .y_label_area_size(80)
         .build_cartesian_2d(
-            (x0..x1).log_scale().with_key_points(log_ticks(x0, x1)),
+            (x0..x1).log_scale().with_key_points(ticks.clone()),
             0.0..y_top,
         )
         .map_err(err)?;
@@ -215,8 +334,8 @@ fn draw_frequency<DB: DrawingBackend>(
         .y_desc(plot.y_desc)
         .axis_desc_style((FAMILY, 20))
         .label_style((FAMILY, 16))
-        .x_label_formatter(&|v| format!("{}", (v * 1000.0).round() / 1000.0))
-        .y_label_formatter(&|v| format!("{v:.1}"))
+        .x_label_formatter(&|v| label_of(&ticks, &labels, *v))
+        .y_label_formatter(&|v| plain(*v))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)?;
@@ -230,25 +349,23 @@ fn draw_frequency<DB: DrawingBackend>(
             ))
             .map_err(err)?;
     }
-    for (i, s) in plot.series.iter().enumerate() {
+    // The subject first, so the lines drawn over its wide band show where they
+    // coincide with it (law 2 and its cut-off below 1.5 Hz).
+    let order = plot
+        .series
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.role == Role::Subject)
+        .chain(
+            plot.series
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| s.role != Role::Subject),
+        );
+    for (i, s) in order {
         let color = COLORS[s.color.unwrap_or(i) % COLORS.len()];
-        // The first series is the figure's subject: drawn wide, so it shows as a band
-        // around the others where they coincide (law 2 and its cut-off below 1.5 Hz).
-        let width = if i == 0 && plot.series.len() > 1 {
-            5
-        } else {
-            2
-        };
-        chart
-            .draw_series(LineSeries::new(
-                finite(&s.points).filter(|(x, _)| *x > 0.0),
-                color.stroke_width(width),
-            ))
-            .map_err(err)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-            });
+        let points = finite(&s.points).filter(|(x, _)| *x > 0.0).collect();
+        draw_series(&mut chart, s, color, points)?;
     }
     chart
         .configure_series_labels()
@@ -274,8 +391,19 @@ fn draw_time<DB: DrawingBackend>(
     };
     let pad = ((y1 - y0) * 0.25).max(1e-9);
     root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(plot.title, (FAMILY, 26))
+    // The title (and the subtitle, if any) above the chart.
+    let (head, body) = root.split_vertically(if plot.subtitle.is_some() { 78 } else { 48 });
+    let centred = |text: &str, y: i32, size: u32| {
+        let style =
+            TextStyle::from((FAMILY, size).into_font()).pos(Pos::new(HPos::Center, VPos::Top));
+        head.draw(&Text::new(text.to_string(), (SIZE.0 as i32 / 2, y), style))
+            .map_err(err)
+    };
+    centred(plot.title, 14, 26)?;
+    if let Some(sub) = plot.subtitle {
+        centred(sub, 48, 19)?;
+    }
+    let mut chart = ChartBuilder::on(&body)
         .margin(20)
         .x_label_area_size(60)
         .y_label_area_size(80)
@@ -287,18 +415,14 @@ fn draw_time<DB: DrawingBackend>(
         .y_desc(plot.y_desc)
         .axis_desc_style((FAMILY, 20))
         .label_style((FAMILY, 16))
+        .x_label_formatter(&|v| plain(*v))
+        .y_label_formatter(&|v| plain(*v))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)?;
     for (i, s) in plot.series.iter().enumerate() {
         let color = COLORS[s.color.unwrap_or(i) % COLORS.len()];
-        chart
-            .draw_series(LineSeries::new(finite(&s.points), color.stroke_width(2)))
-            .map_err(err)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-            });
+        draw_series(&mut chart, s, color, finite(&s.points).collect())?;
     }
     chart
         .configure_series_labels()
@@ -329,4 +453,43 @@ pub fn time_plot(out: &Output, what: &str, plot: &TimePlot<'_>) -> anyhow::Resul
         |root| draw_time(root, plot),
         |root| draw_time(root, plot),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_axes_label_their_ends_and_no_tick_crowds_them() {
+        // The figures' range: 2–50 rad/s.
+        let (lo, hi) = (2.0 / std::f64::consts::TAU, 50.0 / std::f64::consts::TAU);
+        let ticks = log_ticks(lo, hi);
+        assert_eq!(
+            tick_labels(&ticks),
+            ["0.318", "0.5", "1", "2", "3", "5", "7.96"]
+        );
+        // 0.3 is 0.025 decades from 0.318 and is left out; a narrow range still has
+        // labelled ends and steps between them.
+        let t = log_ticks(4.0, 5.0);
+        assert_eq!(t.first(), Some(&4.0));
+        assert_eq!(t.last(), Some(&5.0));
+        assert_eq!(t.len(), 5);
+        assert_eq!(tick_labels(&t), ["4", "4.23", "4.47", "4.73", "5"]);
+    }
+
+    #[test]
+    fn tick_labels_have_the_fewest_digits() {
+        for (v, want) in [
+            (50.0, "50"),
+            (1.0, "1"),
+            (0.5, "0.5"),
+            (0.6000000000000001, "0.6"),
+            (-2.5, "-2.5"),
+            (1e-17, "0"),
+        ] {
+            assert_eq!(plain(v), want);
+        }
+        // Two ticks that read alike at their own precision get more digits.
+        assert_eq!(tick_labels(&[1.0, 1.0004, 2.0]), ["1", "1.0004", "2"]);
+    }
 }

@@ -215,7 +215,8 @@ fn figures_writes_plots_csv_and_summary_and_reports_each_file() {
     }
     let csv = std::fs::read_to_string(out.join("transmissibility.csv")).unwrap();
     assert!(csv.starts_with(HEADER));
-    assert_eq!(csv.lines().count(), 1 + 6 * 4);
+    // 4 grid points and 12 more around each curve's peak, for 6 curves.
+    assert_eq!(csv.lines().count(), 1 + 6 * (4 + 12));
     let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(md.contains("| configuration | resonance (Hz) | peak T | T at 1 Hz | T at 2 Hz | T at 4 Hz | T < 1 (Hz) |"), "{md}");
     for name in [
@@ -236,6 +237,79 @@ fn figures_writes_plots_csv_and_summary_and_reports_each_file() {
         );
     }
     assert!(!md.contains("NaN") && !csv.contains("NaN") && !csv.contains("inf"));
+    assert!(md.contains("and 12 more around each curve's peak"), "{md}");
+
+    // Figs. 19/20: the title and summary.md give the body's frequency by the same two
+    // named measurements, with the same ratios.
+    let svg = std::fs::read_to_string(out.join("fig19-20-law1-high-frequency.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    let sub = texts
+        .iter()
+        .find(|t| t.starts_with("body (x_s): "))
+        .unwrap_or_else(|| panic!("no body line in {texts:?}"));
+    let line = md
+        .lines()
+        .find(|l| l.starts_with("- `fig19-20-law1-high-frequency`"))
+        .unwrap();
+    for how in ["by its spectrum's peak", "by its zero crossings"] {
+        let ratio = |text: &str| {
+            let before = &text[..text.find(how).unwrap_or_else(|| panic!("{how}: {text}"))];
+            let x = before.rfind('×').unwrap();
+            before[..x].rsplit(' ').next().unwrap().to_string()
+        };
+        assert_eq!(ratio(sub), ratio(line), "{how}: {sub} vs {line}");
+    }
+
+    // Log axes label both ends (0.318 and 7.96 Hz for 2–50 rad/s); no label is
+    // written with a needless `.0`.
+    let svg = std::fs::read_to_string(out.join("fig13-16-accumulated-vs-closed.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for end in ["0.318", "7.96"] {
+        assert!(
+            texts.iter().any(|t| t == end),
+            "{end} not labelled: {texts:?}"
+        );
+    }
+    for t in &texts {
+        assert!(
+            !(t.ends_with(".0") && t.parse::<f64>().is_ok()),
+            "tick label {t}"
+        );
+    }
+    assert!(
+        !svg.contains("stroke-width=\"5\""),
+        "no subject in Figs. 13/16"
+    );
+
+    // One line width per meaning: the subject (law 2, law 2 with the cut-off) wide
+    // wherever it is in the list, the mechanical reference dashed.
+    for (stem, subject_colour) in [("fig22-law2", "#9467BD"), ("law2-cutoff", "#FF7F0E")] {
+        let svg = std::fs::read_to_string(out.join(format!("{stem}.svg"))).unwrap();
+        let wide: Vec<&str> = svg
+            .split("<polyline")
+            .skip(1)
+            .filter(|p| p.contains("stroke-width=\"5\""))
+            .collect();
+        assert!(!wide.is_empty(), "{stem}: no wide line");
+        for p in wide {
+            assert!(
+                p.contains(&format!("stroke=\"{subject_colour}\"")),
+                "{stem}: {}",
+                &p[..80]
+            );
+        }
+    }
+}
+
+/// The text of every `<text>` element of an SVG, with `&apos;` decoded.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().replace("&apos;", "'"))
+        })
+        .collect()
 }
 
 #[test]

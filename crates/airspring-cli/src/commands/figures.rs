@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use airspring::analysis::spectrum::{dominant_frequency_hz, dominant_ratio};
+use airspring::analysis::spectrum::dominant_frequency_hz;
 use airspring::analysis::sweep::{
     Configuration, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
@@ -23,7 +23,7 @@ use super::sweep::{
 use crate::cli::FiguresArgs;
 use crate::input::bad;
 use crate::output::{self, Files, Output};
-use crate::plot::{self, FrequencyPlot, Series, TimePlot};
+use crate::plot::{self, FrequencyPlot, Role, Series, TimePlot};
 
 /// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
 /// above the closed one (~10 rad/s) and law 1's subharmonic branches.
@@ -37,6 +37,8 @@ struct Figure {
     stem: &'static str,
     title: String,
     configurations: Vec<Configuration>,
+    /// The configuration the figure is about, drawn as its subject.
+    subject: Option<Configuration>,
     quantity: Quantity,
     about: &'static str,
 }
@@ -76,6 +78,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 "Figs. 13/16: accumulated ({d_in} in orifice) vs non-accumulated spring"
             ),
             configurations: vec![Configuration::Closed, Configuration::Accumulated],
+            subject: None,
             quantity: Quantity::Transmissibility,
             about: "transmissibility, accumulated vs non-accumulated (Figs. 13/16)",
         },
@@ -87,6 +90,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law1),
             quantity: Quantity::Transmissibility,
             about: "law 1 against both passive cases (Fig. 18)",
         },
@@ -94,6 +98,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             stem: "fig18-law1-dominant-ratio",
             title: "Law 1: dominant response frequency / driving frequency".into(),
             configurations: vec![Configuration::Law1, Configuration::Closed],
+            subject: Some(Configuration::Law1),
             quantity: Quantity::DominantRatio,
             about: "law 1's subharmonics: dominant_ratio against frequency",
         },
@@ -105,6 +110,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law2),
             quantity: Quantity::Transmissibility,
             about: "law 2 against both passive cases (Fig. 22)",
         },
@@ -120,6 +126,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law2Cutoff),
             quantity: Quantity::Transmissibility,
             about: "law 2 with the cut-off, the conclusions' proposal",
         },
@@ -127,6 +134,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             stem: "fig23-air-vs-mechanical",
             title: "Fig. 23: air spring vs mechanical spring and dashpot".into(),
             configurations: vec![Configuration::Closed, Configuration::Mechanical],
+            subject: None,
             quantity: Quantity::Transmissibility,
             about: "the closed air spring against the linear reference (Fig. 23)",
         },
@@ -137,6 +145,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         plan_files(&a.out, &names)?;
     }
     let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
+    let curves = refine_peaks(&base, curves)?;
     output::create_folder("--out", &a.out)?;
     let outs = plan_files(&a.out, &names)?;
     let file = |name: &str| &outs[name];
@@ -157,7 +166,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             |w| sweep_csv::write(&chosen, w),
         )?;
         let series = match fig.quantity {
-            Quantity::Transmissibility => transmissibility_series(&chosen),
+            Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
             Quantity::DominantRatio => chosen
                 .iter()
                 .map(|c| Series {
@@ -168,6 +177,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                         .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
                         .collect(),
                     color: Some(super::sweep::configuration_color(c.configuration)),
+                    role: super::sweep::role_of(c.configuration, fig.subject),
                 })
                 .collect(),
         };
@@ -192,7 +202,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
 
     // Time histories.
     let sample_omega = TAU * SAMPLE_HZ;
-    let (law1_omega, law1_ratio) = law1_second_peak(&curves);
+    let (law1_omega, _) = law1_second_peak(&curves);
     let histories = [
         (
             HISTORY_STEMS[0],
@@ -207,9 +217,8 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             Configuration::Law1,
             law1_omega,
             format!(
-                "law 1 at its second peak, {:.3} Hz: the body moves at {} the driving frequency (Figs. 19/20)",
-                law1_omega / TAU,
-                law1_ratio.map_or("(no dominant frequency)".to_string(), |r| format!("{r:.3}×"))
+                "law 1 at its second peak, {:.3} Hz (Figs. 19/20)",
+                law1_omega / TAU
             ),
         ),
     ];
@@ -239,43 +248,52 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 label: "x_s, sprung mass".into(),
                 points: mm(|s| s.state[0]),
                 color: None,
+                role: Role::Compared,
             },
             Series {
                 label: "x_t, tire mass".into(),
                 points: mm(|s| s.state[2]),
                 color: None,
+                role: Role::Compared,
             },
             Series {
-                label: "z, terrain".into(),
+                label: "z, terrain (the input)".into(),
                 points: mm(|s| s.evaluation.z_m),
                 color: None,
+                role: Role::Reference,
             },
         ];
         let t = report.measurement.transmissibility;
-        let ratio = report_ratio(&settled, omega);
+        // The body's frequency measured two ways, each named: the peak of its spectrum
+        // over the settled part (what dominates the motion) and the thesis
+        // measurement's last two upward zero crossings (which a subharmonic's extra
+        // crossings shorten).
+        let body = BodyFrequency {
+            driving_hz: omega / TAU,
+            spectrum_hz: spectrum_hz(&settled),
+            zero_crossings_hz: report.measurement.sprung_response_hz,
+        };
         let title = format!(
-            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}{}",
+            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}",
             omega / TAU,
-            omega,
-            ratio.map_or(String::new(), |r| format!(", body at {r:.2}× driving"))
+            omega
         );
+        let subtitle = format!("body (x_s): {}", body.describe(2));
         for ext in ["png", "svg"] {
             plot::time_plot(
                 file(&format!("{stem}.{ext}")),
                 &about,
                 &TimePlot {
                     title: &title,
+                    subtitle: Some(&subtitle),
                     y_desc: "displacement from equilibrium (mm)",
                     series: &series,
                 },
             )?;
         }
         history_lines.push(format!(
-            "- `{stem}`: {about}; T = {t:.4}, sprung-mass response {} (zero crossings)",
-            report
-                .measurement
-                .sprung_response_hz
-                .map_or("—".to_string(), |f| format!("{f:.4} Hz"))
+            "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
+            body.describe(4)
         ));
     }
 
@@ -336,12 +354,18 @@ fn findings(curves: &[Curve]) -> Vec<String> {
         }
     }
     if let (Some(l2), Some(cut)) = (get(Configuration::Law2), get(Configuration::Law2Cutoff)) {
+        // At the frequencies both curves have (the grid; each curve's refinement
+        // around its own peak is its own).
         let above: Vec<(f64, f64)> = l2
             .points
             .iter()
-            .zip(&cut.points)
-            .filter(|(p, _)| p.frequency_hz > 1.5)
-            .map(|(p, q)| (p.transmissibility, q.transmissibility))
+            .filter(|p| p.frequency_hz > 1.5)
+            .filter_map(|p| {
+                cut.points
+                    .iter()
+                    .find(|q| q.omega_rad_s == p.omega_rad_s)
+                    .map(|q| (p.transmissibility, q.transmissibility))
+            })
             .collect();
         let at_or_below = above.iter().filter(|(l, c)| c <= l).count();
         out.push(format!(
@@ -363,11 +387,85 @@ fn findings(curves: &[Curve]) -> Vec<String> {
     out
 }
 
-/// The dominant-frequency ratio of the sprung mass over the settled samples.
-fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
+/// The peak of the sprung mass's spectrum over the settled samples (Hz).
+fn spectrum_hz(settled: &[&Sample]) -> Option<f64> {
     let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
     let x: Vec<f64> = settled.iter().map(|s| s.state[0]).collect();
-    dominant_frequency_hz(&t, &x).and_then(|f| dominant_ratio(f, omega_rad_s))
+    dominant_frequency_hz(&t, &x)
+}
+
+/// The body's response frequency of a time history, measured two ways.
+struct BodyFrequency {
+    driving_hz: f64,
+    spectrum_hz: Option<f64>,
+    zero_crossings_hz: Option<f64>,
+}
+
+impl BodyFrequency {
+    /// `1.0346 Hz = 0.50× driving by its spectrum's peak, 1.2868 Hz = 0.61× by its
+    /// zero crossings (the thesis measurement)`, with `digits` decimals of Hz.
+    fn describe(&self, digits: usize) -> String {
+        let one = |f: Option<f64>, how: &str| match f {
+            Some(f) => format!(
+                "{f:.digits$} Hz = {:.2}× driving by {how}",
+                f / self.driving_hz
+            ),
+            None => format!("none found by {how}"),
+        };
+        format!(
+            "{}, {}",
+            one(self.spectrum_hz, "its spectrum's peak"),
+            one(
+                self.zero_crossings_hz,
+                "its zero crossings (the thesis measurement)"
+            )
+        )
+    }
+}
+
+/// Frequencies added around each curve's peak.
+pub const PEAK_REFINEMENT_POINTS: usize = 12;
+
+/// Adds [`PEAK_REFINEMENT_POINTS`] frequencies around each curve's largest T,
+/// log-spaced strictly between the grid neighbours of that point, so the peak is
+/// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
+fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Curve>> {
+    let mut out = Vec::with_capacity(curves.len());
+    for mut curve in curves {
+        let pts = &curve.points;
+        let Some(i) = (0..pts.len())
+            .filter(|&i| pts[i].transmissibility.is_finite())
+            .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
+        else {
+            out.push(curve);
+            continue;
+        };
+        let lo = pts[i.saturating_sub(1)].omega_rad_s;
+        let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
+        if !(hi > lo) {
+            out.push(curve);
+            continue;
+        }
+        let n = PEAK_REFINEMENT_POINTS;
+        let omegas: Vec<f64> = (1..=n)
+            .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
+            .collect();
+        let spec = SweepSpec {
+            base,
+            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+            configurations: &[curve.configuration],
+            omegas_rad_s: &omegas,
+        };
+        let extra = run_with_progress(&spec, "the embedded thesis vehicle")?;
+        curve
+            .points
+            .extend(extra.into_iter().flat_map(|c| c.points));
+        curve
+            .points
+            .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+        out.push(curve);
+    }
+    Ok(out)
 }
 
 /// Law 1's second peak: the largest T among points whose body moves at about half
@@ -418,7 +516,10 @@ fn summary_markdown(
     let _ = writeln!(
         s,
         "The embedded thesis vehicle, {}. \
-         {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz). \
+         {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz), \
+         and {PEAK_REFINEMENT_POINTS} more around each curve's peak, log-spaced between the grid \
+         neighbours of its largest T, so the peak is drawn and located smoothly (the CSVs hold them \
+         too, sorted by frequency). \
          The orifice-opening configurations open to {} in. \
          T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude.\n",
         integration_text(base),
@@ -453,7 +554,7 @@ fn summary_markdown(
     }
     let _ = writeln!(
         s,
-        "\nResonance: the largest T on the grid, refined by a parabola through it and its neighbours in ln f. \
+        "\nResonance: the largest T on the (refined) grid, refined by a parabola through it and its neighbours in ln f. \
          T at 1, 2, 4 Hz: linear interpolation between grid points. \
          T < 1: the bands where the curve is below 1, ends where the straight line between grid points crosses 1; \
          `+` marks a band that reaches the sweep's upper end.\n"

@@ -10,7 +10,7 @@ use airspring::io::fit_data::Observation;
 use plotters::prelude::*;
 
 use crate::output::Output;
-use crate::plot::{fonts, format_of, Format};
+use crate::plot::{fonts, format_of, plain, Format};
 
 /// Curve points per configuration.
 const CURVE_POINTS: usize = 40;
@@ -145,6 +145,8 @@ where
         .x_desc("driving frequency ω (rad/s)")
         .y_desc("transmissibility (sprung / tire amplitude)")
         .label_style(("sans-serif", 15))
+        .x_label_formatter(&|v| plain(*v))
+        .y_label_formatter(&|v| plain(*v))
         .draw()
         .map_err(err)?;
     for (i, s) in series.iter().enumerate() {

@@ -15,7 +15,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::cli::{ConfigArg, ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
 use crate::output::{self, note, Files};
-use crate::plot::{self, FrequencyPlot, Series};
+use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
@@ -66,7 +66,7 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         )?;
     }
     if let Some(out) = &plot_out {
-        let series = transmissibility_series(&curves);
+        let series = transmissibility_series(&curves, None);
         plot::frequency_plot(
             out,
             "plot of transmissibility against frequency",
@@ -148,8 +148,21 @@ pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<V
     })
 }
 
-/// Each curve's thesis transmissibility against frequency (Hz).
-pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
+/// What a configuration's line is in a plot whose subject is `subject`: the
+/// mechanical reference is always a reference.
+pub fn role_of(c: Configuration, subject: Option<Configuration>) -> Role {
+    if Some(c) == subject {
+        Role::Subject
+    } else if c == Configuration::Mechanical {
+        Role::Reference
+    } else {
+        Role::Compared
+    }
+}
+
+/// Each curve's thesis transmissibility against frequency (Hz), `subject` drawn as
+/// the figure's subject.
+pub fn transmissibility_series(curves: &[Curve], subject: Option<Configuration>) -> Vec<Series> {
     curves
         .iter()
         .map(|c| Series {
@@ -160,6 +173,7 @@ pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
                 .map(|p| (p.frequency_hz, p.transmissibility))
                 .collect(),
             color: Some(configuration_color(c.configuration)),
+            role: role_of(c.configuration, subject),
         })
         .collect()
 }

@@ -442,7 +442,7 @@ fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Cur
         };
         let lo = pts[i.saturating_sub(1)].omega_rad_s;
         let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
-        if !(hi > lo) {
+        if hi <= lo || hi.is_nan() || lo.is_nan() {
             out.push(curve);
             continue;
         }

@@ -44,6 +44,7 @@ fn figures_command(c: &mut Criterion) {
                     .arg(&out)
                     .args(&args)
                     .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::null())
                     .status()
                     .unwrap();
                 assert!(status.success());

@@ -256,6 +256,12 @@ impl Output {
     /// Checks that `path` can be written as the output of `flag`.
     pub fn plan(flag: &str, path: &Path) -> anyhow::Result<Self> {
         let refuse = |why: String| bad(format!("{flag} {}: {why}", path.display()));
+        if !folder_of(path).is_dir() {
+            return Err(refuse(format!(
+                "the folder {} does not exist",
+                folder_of(path).display()
+            )));
+        }
         let target = resolve(path).map_err(|e| refuse(format!("cannot resolve it: {e}")))?;
         let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
         let followed = if is_link {

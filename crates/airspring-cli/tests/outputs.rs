@@ -180,6 +180,23 @@ fn an_existing_file_keeps_its_permissions_and_a_new_one_is_rw_r_r() {
 }
 
 #[test]
+fn a_missing_folder_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    refused(
+        dir.path(),
+        &["simulate", "--out", "nope/run.csv"],
+        &["--out nope/run.csv: the folder nope does not exist"],
+    );
+    // A dangling link into a missing folder: the link's folder exists, its target's not.
+    std::os::unix::fs::symlink("nope/run.csv", dir.path().join("link.csv")).unwrap();
+    refused(
+        dir.path(),
+        &["simulate", "--out", "link.csv"],
+        &["--out link.csv", "No such file or directory"],
+    );
+}
+
+#[test]
 fn a_read_only_file_or_folder_is_refused_before_running() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();

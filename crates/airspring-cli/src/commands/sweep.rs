@@ -1,7 +1,7 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
@@ -15,8 +15,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
-use crate::plot::{self, FrequencyPlot, Series};
+use crate::output::{self, note, Files};
+use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
@@ -36,13 +36,13 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     }
     let spacing = if a.log { Spacing::Log } else { Spacing::Linear };
     let grid = FrequencyGrid::new(a.from, a.to, a.points, spacing).map_err(|e| grid_error(&e))?;
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    let csv_out = files.output_opt("--out", a.out.as_ref())?;
     if let Some(p) = &a.plot {
-        super::check_output_path("--plot", p)?;
         plot::format_of("--plot", p)?;
     }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
     if let Some(c) = a
         .configs
         .iter()
@@ -78,19 +78,21 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         &[("--from", a.from), ("--to", a.to)],
     )?;
 
-    let to_stdout = a.out.is_none();
-    match &a.out {
-        Some(path) => write_atomic(path, |w| sweep_csv::write(&curves, w))?,
-        None => {
-            let mut out = std::io::stdout().lock();
-            sweep_csv::write(&curves, &mut out)?;
-            out.flush()?;
-        }
+    // Files first: a closed stdout (`| head`) must not cost the user a file.
+    if let Some(out) = &csv_out {
+        out.write(
+            &format!(
+                "CSV, {} rows",
+                curves.iter().map(|c| c.points.len()).sum::<usize>()
+            ),
+            |w| sweep_csv::write(&curves, w),
+        )?;
     }
-    if let Some(path) = &a.plot {
-        let series = transmissibility_series(&curves);
+    if let Some(out) = &plot_out {
+        let series = transmissibility_series(&curves, None);
         plot::frequency_plot(
-            path,
+            out,
+            "plot of transmissibility against frequency",
             &FrequencyPlot {
                 title: &format!("Transmissibility, {}", scenario.source),
                 y_desc: "transmissibility T = x_s / x_t amplitude (–)",
@@ -102,22 +104,12 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     }
     // The summary goes where it does not mix with the CSV.
     let table = summary_table(&curves);
-    if to_stdout {
-        eprint!("{table}");
+    if csv_out.is_none() {
+        note!("{}", table.trim_end());
+        output::stdout(|w| sweep_csv::write(&curves, w))
     } else {
-        print!("{table}");
+        output::stdout(|w| w.write_all(table.as_bytes()))
     }
-    if let Some(p) = &a.out {
-        eprintln!(
-            "wrote {} (CSV, {} rows)",
-            p.display(),
-            curves.len() * omegas.len()
-        );
-    }
-    if let Some(p) = &a.plot {
-        eprintln!("wrote {} (plot)", p.display());
-    }
-    Ok(())
 }
 
 /// A grid error as the user typed it: the flag and the value.
@@ -179,8 +171,21 @@ pub fn run_with_progress(
     })
 }
 
-/// Each curve's thesis transmissibility against frequency (Hz).
-pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
+/// What a configuration's line is in a plot whose subject is `subject`: the
+/// mechanical reference is always a reference.
+pub fn role_of(c: SweepCurve, subject: Option<Configuration>) -> Role {
+    if subject.is_some_and(|s| SweepCurve::from(s) == c) {
+        Role::Subject
+    } else if c == SweepCurve::from(Configuration::Mechanical) {
+        Role::Reference
+    } else {
+        Role::Compared
+    }
+}
+
+/// Each curve's thesis transmissibility against frequency (Hz), `subject` drawn as
+/// the figure's subject.
+pub fn transmissibility_series(curves: &[Curve], subject: Option<Configuration>) -> Vec<Series> {
     curves
         .iter()
         .map(|c| Series {
@@ -191,6 +196,7 @@ pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
                 .map(|p| (p.frequency_hz, p.transmissibility))
                 .collect(),
             color: Some(configuration_color(c.configuration)),
+            role: role_of(c.configuration, subject),
         })
         .collect()
 }

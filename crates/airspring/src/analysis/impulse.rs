@@ -219,11 +219,19 @@ pub fn simulate_impulse(
     }
     let rows = (opts.duration_s / p.run.output_interval_s).ceil() as usize + 2;
     let mut samples: Vec<Sample> = Vec::with_capacity(rows);
+    // The run records from its first step on; the initial instant, with the
+    // evaluation the run starts from (pressures, height, accelerations), comes first.
+    let system = crate::run::stagewise_system(&p);
+    let state = system.car.initial_state(&p);
+    let mut derivative = crate::physics::State::default();
+    let evaluation = system
+        .evaluate(p.run.start_time_s, &state, &mut derivative)
+        .map_err(crate::Error::Simulation)?;
     samples.push(Sample {
         t_s: p.run.start_time_s,
-        state: crate::physics::QuarterCar::new(&p).initial_state(&p),
-        derivative: crate::physics::State::default(),
-        evaluation: Default::default(),
+        state,
+        derivative,
+        evaluation,
         transmissibility_so_far: 0.0,
     });
     let run = simulate(&p, &mut samples)?;

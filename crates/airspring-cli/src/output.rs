@@ -355,20 +355,46 @@ impl Output {
         suffix: &str,
         draw: impl FnOnce(&Path) -> anyhow::Result<()>,
     ) -> anyhow::Result<()> {
-        let fail = |e: &dyn std::fmt::Display| {
-            anyhow!(
-                "{} {}: cannot write it: {e}",
-                self.flag,
-                self.given.display()
-            )
-        };
-        let dir = folder_of(&self.target);
-        let tmp = tempfile::Builder::new()
+        let tmp = self.temporary(suffix)?;
+        draw(tmp.path()).map_err(|e| self.fail(&format!("{e:#}")))?;
+        self.commit(tmp, what)
+    }
+
+    /// Starts writing the file as a stream (a long run's time history, row by row):
+    /// a temporary file beside the target, put in place by [`Pending::commit`] and
+    /// removed if dropped uncommitted (a failed run leaves nothing).
+    pub fn begin(&self) -> anyhow::Result<Pending<'_>> {
+        let tmp = self.temporary("")?;
+        let file = tmp
+            .as_file()
+            .try_clone()
+            .map_err(|e| self.fail(&io_reason(&e)))?;
+        Ok(Pending {
+            output: self,
+            tmp,
+            writer: io::BufWriter::new(file),
+        })
+    }
+
+    fn fail(&self, e: &dyn std::fmt::Display) -> anyhow::Error {
+        anyhow!(
+            "{} {}: cannot write it: {e}",
+            self.flag,
+            self.given.display()
+        )
+    }
+
+    fn temporary(&self, suffix: &str) -> anyhow::Result<tempfile::NamedTempFile> {
+        tempfile::Builder::new()
             .prefix(".airspring-")
             .suffix(suffix)
-            .tempfile_in(dir)
-            .map_err(|e| fail(&io_reason(&e)))?;
-        draw(tmp.path()).map_err(|e| fail(&format!("{e:#}")))?;
+            .tempfile_in(folder_of(&self.target))
+            .map_err(|e| self.fail(&io_reason(&e)))
+    }
+
+    /// Puts a filled temporary file in place of the target (keeping an existing
+    /// target's permissions) and reports `wrote PATH (WHAT)`.
+    fn commit(&self, tmp: tempfile::NamedTempFile, what: &str) -> anyhow::Result<()> {
         // The target may have changed since it was planned.
         let existing = match fs::metadata(&self.target) {
             Ok(m) if !m.is_file() => {
@@ -389,11 +415,36 @@ impl Output {
             }),
             Err(_) => None,
         };
-        keep_permissions(tmp.path(), existing.as_ref()).map_err(|e| fail(&e))?;
+        keep_permissions(tmp.path(), existing.as_ref()).map_err(|e| self.fail(&e))?;
         tmp.persist(&self.target)
-            .map_err(|e| fail(&io_reason(&e.error)))?;
+            .map_err(|e| self.fail(&io_reason(&e.error)))?;
         note!("wrote {} ({what})", self.given.display());
         Ok(())
+    }
+}
+
+/// A file being written as a stream (see [`Output::begin`]).
+pub struct Pending<'a> {
+    output: &'a Output,
+    tmp: tempfile::NamedTempFile,
+    writer: io::BufWriter<fs::File>,
+}
+
+impl Pending<'_> {
+    /// Where to write.
+    pub fn writer(&mut self) -> &mut io::BufWriter<fs::File> {
+        &mut self.writer
+    }
+
+    /// Flushes, syncs and puts the file in place; reports `wrote PATH (WHAT)`.
+    pub fn commit(self, what: &str) -> anyhow::Result<()> {
+        let o = self.output;
+        let file = self
+            .writer
+            .into_inner()
+            .map_err(|e| o.fail(&io_reason(e.error())))?;
+        file.sync_all().map_err(|e| o.fail(&io_reason(&e)))?;
+        o.commit(self.tmp, what)
     }
 }
 

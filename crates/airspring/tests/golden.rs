@@ -51,7 +51,7 @@ fn check(name: &str, law: LawKind) {
     let r = simulate(&p, &mut samples).unwrap();
     assert_eq!(samples.len(), gold.rows.len(), "{name}: row count");
     for (k, (s, g)) in samples.iter().zip(&gold.rows).enumerate() {
-        let mine = ThesisOutput::row(s);
+        let mine = ThesisOutput::values(s);
         for c in 0..9 {
             // Two units in the 7th significant digit of the printed value; a printed 0
             // (no flow, T before 7 s) must be 0 to round-off.

@@ -1,9 +1,9 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
-use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
+use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Stream};
 use airspring::measure::Window;
 use airspring::params::IntegratorKind;
-use airspring::run::{simulate, RunReport, Sample};
+use airspring::run::{simulate, RunReport};
 use airspring::units::M_PER_IN;
 use serde_json::json;
 use std::io::{self, Write};
@@ -20,22 +20,41 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     files.input_opt("PATH", a.scenario.path.as_ref())?;
     let csv = files.output_opt("--out", a.out.as_ref())?;
     let dat = files.output_opt("--thesis-out", a.thesis_out.as_ref())?;
-    let mut samples: Vec<Sample> = Vec::new();
+    // The time histories stream to their files as the run goes (nothing held in
+    // memory); a failed run leaves no file.
+    let mut csv_file = csv.as_ref().map(|o| o.begin()).transpose()?;
+    let mut dat_file = dat.as_ref().map(|o| o.begin()).transpose()?;
+    let cannot = |flag: &str, e: io::Error| anyhow::anyhow!("{flag}: cannot write it: {e}");
+    let csv_stream = csv_file
+        .as_mut()
+        .map(|f| Stream::new(CsvOutput, f.writer()))
+        .transpose()
+        .map_err(|e| cannot("--out", e))?;
+    let dat_stream = dat_file
+        .as_mut()
+        .map(|f| Stream::new(ThesisOutput, f.writer()))
+        .transpose()
+        .map_err(|e| cannot("--thesis-out", e))?;
+    let mut streams = (csv_stream, dat_stream);
     let r = &scenario.params.run;
     let report = simulate(
         &scenario.params,
-        &mut RunProgress::new(&mut samples, r.start_time_s, r.duration_s),
+        &mut RunProgress::new(&mut streams, r.start_time_s, r.duration_s),
     )?;
-    if let Some(out) = &csv {
-        out.write(&format!("CSV, {} rows", samples.len()), |w| {
-            CsvOutput.write(&samples, w)
-        })?;
+    let (csv_stream, dat_stream) = streams;
+    let csv_rows = csv_stream
+        .map(|s| s.finish().map(|(_, n)| n))
+        .transpose()
+        .map_err(|e| cannot("--out", e))?;
+    let dat_rows = dat_stream
+        .map(|s| s.finish().map(|(_, n)| n))
+        .transpose()
+        .map_err(|e| cannot("--thesis-out", e))?;
+    if let (Some(f), Some(n)) = (csv_file, csv_rows) {
+        f.commit(&format!("CSV, {n} rows"))?;
     }
-    if let Some(out) = &dat {
-        out.write(
-            &format!("the thesis program's output.dat, {} rows", samples.len()),
-            |w| ThesisOutput.write(&samples, w),
-        )?;
+    if let (Some(f), Some(n)) = (dat_file, dat_rows) {
+        f.commit(&format!("the thesis program's output.dat, {n} rows"))?;
     }
     if let Some(m) = &report.measurement {
         let p = &scenario.params;

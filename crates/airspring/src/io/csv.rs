@@ -26,37 +26,43 @@ pub const COLUMNS: [&str; 15] = [
     "transmissibility_so_far",
 ];
 
-/// Writes samples as CSV (the `csv` crate does the quoting and number formatting).
+/// Writes samples as CSV. Every cell is a number (Rust's shortest round-trip
+/// form), so no cell needs quoting: the rows are written directly, a row at a
+/// time, rather than through the `csv` crate's buffered writer.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct CsvOutput;
 
 impl Exporter for CsvOutput {
-    fn write(&self, samples: &[Sample], out: &mut dyn Write) -> std::io::Result<()> {
-        let mut w = csv::Writer::from_writer(out);
-        w.write_record(COLUMNS)?;
-        for s in samples {
-            let e = &s.evaluation;
-            // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
-            let row = [
-                s.t_s,
-                s.state.sprung_displacement_m(),
-                s.state.sprung_velocity_m_s(),
-                s.state.tire_displacement_m(),
-                s.state.tire_velocity_m_s(),
-                s.derivative.sprung_velocity_m_s(),
-                s.derivative.tire_velocity_m_s(),
-                e.z_m,
-                s.state.spring_air_kg(),
-                e.spring_pressure_pa,
-                e.accumulator_pressure_pa,
-                e.mass_flow_kg_s + 0.0,
-                e.orifice_diameter_m,
-                e.height_m,
-                s.transmissibility_so_far,
-            ];
-            w.write_record(row.iter().map(|v| v.to_string()))?;
+    fn header(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        writeln!(out, "{}", COLUMNS.join(","))
+    }
+
+    fn row(&self, s: &Sample, out: &mut dyn Write) -> std::io::Result<()> {
+        let e = &s.evaluation;
+        // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
+        let row = [
+            s.t_s,
+            s.state.sprung_displacement_m(),
+            s.state.sprung_velocity_m_s(),
+            s.state.tire_displacement_m(),
+            s.state.tire_velocity_m_s(),
+            s.derivative.sprung_velocity_m_s(),
+            s.derivative.tire_velocity_m_s(),
+            e.z_m,
+            s.state.spring_air_kg(),
+            e.spring_pressure_pa,
+            e.accumulator_pressure_pa,
+            e.mass_flow_kg_s + 0.0,
+            e.orifice_diameter_m,
+            e.height_m,
+            s.transmissibility_so_far,
+        ];
+        for (i, v) in row.iter().enumerate() {
+            if i > 0 {
+                out.write_all(b",")?;
+            }
+            write!(out, "{v}")?;
         }
-        w.flush()?;
-        Ok(())
+        out.write_all(b"\n")
     }
 }

@@ -14,7 +14,7 @@ pub struct ThesisOutput;
 
 impl ThesisOutput {
     /// One row's nine values in thesis units.
-    pub fn row(s: &Sample) -> [f64; 9] {
+    pub fn values(s: &Sample) -> [f64; 9] {
         let ev = &s.evaluation;
         [
             s.t_s,
@@ -31,20 +31,16 @@ impl ThesisOutput {
 }
 
 impl Exporter for ThesisOutput {
-    fn write(&self, samples: &[Sample], out: &mut dyn Write) -> std::io::Result<()> {
+    fn row(&self, s: &Sample, out: &mut dyn Write) -> std::io::Result<()> {
         let mut line = String::with_capacity(9 * 16 + 1);
-        for s in samples {
-            line.clear();
-            for (i, v) in Self::row(s).iter().enumerate() {
-                if i > 0 {
-                    line.push_str("  ");
-                }
-                line.push_str(&fortran_e(*v, 7));
+        for (i, v) in Self::values(s).iter().enumerate() {
+            if i > 0 {
+                line.push_str("  ");
             }
-            line.push('\n');
-            out.write_all(line.as_bytes())?;
+            line.push_str(&fortran_e(*v, 7));
         }
-        Ok(())
+        line.push('\n');
+        out.write_all(line.as_bytes())
     }
 }
 

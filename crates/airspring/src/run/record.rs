@@ -44,6 +44,29 @@ impl Recorder for Vec<Sample> {
     }
 }
 
+/// Both recorders get every sample (a CSV and an `output.dat` from one run).
+impl<A: Recorder, B: Recorder> Recorder for (A, B) {
+    fn record(&mut self, sample: &Sample) {
+        self.0.record(sample);
+        self.1.record(sample);
+    }
+}
+
+/// An optional recorder: records when there is one.
+impl<R: Recorder> Recorder for Option<R> {
+    fn record(&mut self, sample: &Sample) {
+        if let Some(r) = self {
+            r.record(sample);
+        }
+    }
+}
+
+impl<R: Recorder + ?Sized> Recorder for &mut R {
+    fn record(&mut self, sample: &Sample) {
+        (**self).record(sample);
+    }
+}
+
 /// Why a driver's `step()` returned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StepOutcome {

@@ -5,6 +5,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+use airspring::error::{InvalidParameters, Shown};
 use airspring::io::{config, thesis_input};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
@@ -56,10 +57,17 @@ pub struct Scenario {
     pub params: Parameters,
     /// Where they came from.
     pub source: Source,
+    /// The thesis input file's fields and lines, when they came from one.
+    pub thesis: Option<thesis_input::ThesisInput>,
+    /// The keys the command line set (they came from a flag, not the file).
+    pub flagged: Vec<&'static str>,
 }
 
-/// Reads parameters from a path (TOML or thesis input, told apart by content).
-pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
+/// Reads parameters from a path (TOML or thesis input, told apart by content),
+/// keeping a thesis input's fields and lines for messages.
+fn load_file(
+    path: &Path,
+) -> anyhow::Result<(Parameters, Source, Option<thesis_input::ThesisInput>)> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
     if text.trim_start_matches('\u{feff}').trim().is_empty() {
@@ -74,23 +82,26 @@ pub fn load_path(path: &Path) -> anyhow::Result<(Parameters, Source)> {
         Ok((
             input.to_parameters(),
             Source::ThesisInput(path.to_path_buf()),
+            Some(input),
         ))
     } else {
         let p = config::parse(&text).map_err(|e| bad(format!("config {}: {e}", path.display())))?;
-        Ok((p, Source::Toml(path.to_path_buf())))
+        Ok((p, Source::Toml(path.to_path_buf()), None))
     }
 }
 
 /// Loads the scenario the arguments name, applies their changes and validates it.
 pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
-    let (mut params, source) = match &args.path {
-        None => (Parameters::thesis(), Source::Embedded),
-        Some(p) => load_path(p)?,
+    let (mut params, source, thesis) = match &args.path {
+        None => (Parameters::thesis(), Source::Embedded, None),
+        Some(p) => load_file(p)?,
     };
     let mut changes = Vec::new();
+    let mut flagged = Vec::new();
     if let Some(law) = args.law {
         params.control.law = law;
         changes.push(format!("--law {}", params.control.law.name()));
+        flagged.push("control.law");
     }
     if let Some(d) = args.orifice_in {
         if !d.is_finite() || d < 0.0 {
@@ -100,6 +111,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         }
         params.orifice.open_diameter_m = d * M_PER_IN;
         changes.push(format!("--orifice-in {d}"));
+        flagged.push("orifice.open_diameter_m");
     }
     if let Some(w) = args.omega {
         if !w.is_finite() || w <= 0.0 {
@@ -109,6 +121,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         }
         params.terrain.omega_rad_s = w;
         changes.push(format!("--omega {w}"));
+        flagged.push("terrain.omega_rad_s");
     }
     if let Some(i) = args.integrator {
         params.solver.integrator = i;
@@ -117,15 +130,25 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         params.solver.pressure_lag = None;
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }
-    params.validate().map_err(|e| {
+    let scenario = Scenario {
+        params,
+        source,
+        thesis,
+        flagged,
+    };
+    scenario.params.validate().map_err(|e| {
         let with = if changes.is_empty() {
             String::new()
         } else {
             format!(" with {}", changes.join(" "))
         };
-        bad(format!("{source}{with}: {e}"))
+        bad(format!(
+            "{}{with}: {}",
+            scenario.source,
+            scenario.explain(&e)
+        ))
     })?;
-    Ok(Scenario { params, source })
+    Ok(scenario)
 }
 
 impl Scenario {
@@ -136,10 +159,36 @@ impl Scenario {
     pub fn require_measurable(&self) -> anyhow::Result<()> {
         self.params
             .check_measurable()
-            .map_err(|e| bad(format!("{}: {e}", self.source)))?;
+            .map_err(|e| bad(format!("{}: {}", self.source, self.explain(&e))))?;
         for w in self.params.measurement_warnings() {
             crate::output::note!("warning: {}: {w}", self.source);
         }
         Ok(())
+    }
+}
+
+impl Scenario {
+    /// Bad values, each named by its key and, from a thesis input file, by the
+    /// thesis field and line it was read from (unless a flag set it).
+    pub fn explain(&self, e: &InvalidParameters) -> String {
+        let mut out = String::from("invalid parameters:");
+        for p in &e.problems {
+            let origin = match &self.thesis {
+                Some(t) if !self.flagged.contains(&p.key.as_str()) => t
+                    .source_of(&p.key)
+                    .map(|(name, meaning, line)| {
+                        format!(" (thesis field `{name}`, {meaning}, line {line})")
+                    })
+                    .unwrap_or_default(),
+                _ => String::new(),
+            };
+            out.push_str(&format!(
+                "\n  {} = {}{origin}: {}",
+                p.key,
+                Shown(p.value),
+                p.requirement
+            ));
+        }
+        out
     }
 }

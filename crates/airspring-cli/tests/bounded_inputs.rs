@@ -231,3 +231,53 @@ fn a_configuration_given_twice_is_refused() {
         .code(2)
         .stderr(predicate::str::contains("--config closed is given twice"));
 }
+
+/// A thesis input file with a still terrain (`ta = 0`) or none at all (`tw = 0`):
+/// the thesis program prints T = 8.276 from amplitudes of 1e-17 m; refused,
+/// naming the thesis field and its line.
+#[test]
+fn a_thesis_file_that_cannot_be_measured_names_its_field_and_line() {
+    let thesis = include_str!("../../airspring/src/io/thesis-input.dat");
+    let dir = tempfile::tempdir().unwrap();
+    for (field, line, from, to) in [("ta", 17, "0.0416667", "0.0"), ("tw", 16, "4.0 ", "0.0 ")] {
+        let text: String = thesis
+            .lines()
+            .enumerate()
+            .map(|(i, l)| {
+                if i + 1 == line {
+                    l.replacen(from, to, 1)
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        let p = dir.path().join(format!("{field}.dat"));
+        std::fs::write(&p, text).unwrap();
+        airspring()
+            .arg("simulate")
+            .arg(&p)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!("thesis field `{field}`")))
+            .stderr(predicate::str::contains(format!("line {line}")));
+    }
+}
+
+#[test]
+fn a_recording_with_an_impossible_sample_is_refused_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("r.csv");
+    std::fs::write(
+        &rec,
+        "time_s,sprung_abs_m,relative_m\n0,0,0\n0.01,1e300,0\n0.02,0,0\n",
+    )
+    .unwrap();
+    airspring()
+        .arg("measure")
+        .arg(&rec)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("row 2 (line 3)"))
+        .stderr(predicate::str::contains("sprung_abs_m"));
+}

@@ -53,6 +53,10 @@ pub const RECORDING_COLUMNS: &str =
     "time_s|t_s, sprung_abs_m|sprung_abs_in|sprung_displacement_m, \
      relative_m|relative_in (or tire_displacement_m|tire_abs_m)";
 
+/// The largest displacement a recording may hold (m): no suspension moves a
+/// kilometre, and the simulation stops a run that does ([`crate::run::checks::DIVERGENCE_LIMIT_M`]).
+pub const MAX_DISPLACEMENT_M: f64 = crate::run::checks::DIVERGENCE_LIMIT_M;
+
 /// A bench recording in SI.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Recording {
@@ -100,6 +104,17 @@ impl Recording {
             }
             let xs = number(row, *line, cells, &s_col)?;
             let r = number(row, *line, cells, &r_col)?;
+            for (v, col) in [(xs, &s_col), (r, &r_col)] {
+                if v.abs() > MAX_DISPLACEMENT_M {
+                    return Err(crate::io::table::bad_cell(
+                        row,
+                        *line,
+                        col,
+                        cells[col.index].as_str(),
+                        &format!("a displacement beyond ±{MAX_DISPLACEMENT_M} m is no quarter car's (wrong unit or a corrupt sample)"),
+                    ));
+                }
+            }
             rec.time_s.push(t);
             rec.sprung_abs_m.push(xs);
             rec.relative_m.push(if from_tire { xs - r } else { r });

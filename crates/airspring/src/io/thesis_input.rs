@@ -117,13 +117,58 @@ fn si_field<'a>(p: &'a mut Parameters, name: &str) -> &'a mut f64 {
     }
 }
 
-/// The raw values of a thesis input file, in thesis units, by name.
+/// The config key each thesis field sets ([`si_field`], and the time span's `h`,
+/// `x`, `endva`), for messages that name what a thesis file's user typed.
+const FIELD_KEYS: [(&str, &str); 25] = [
+    ("h", "run.step_s"),
+    ("x", "run.start_time_s"),
+    ("endva", "run.duration_s"),
+    ("xout", "run.output_interval_s"),
+    ("ms", "vehicle.sprung_mass_kg"),
+    ("mt", "vehicle.tire_mass_kg"),
+    ("xs", "run.initial_sprung_displacement_m"),
+    ("vs", "run.initial_sprung_velocity_m_s"),
+    ("xt", "run.initial_tire_displacement_m"),
+    ("vt", "run.initial_tire_velocity_m_s"),
+    ("tw", "terrain.omega_rad_s"),
+    ("ta", "terrain.amplitude_m"),
+    ("wt", "vehicle.tire_frequency_rad_s"),
+    ("zt", "vehicle.tire_damping_ratio"),
+    ("cs", "vehicle.spring_damping_n_s_m"),
+    ("slope", "air_spring.volume_slope_m2"),
+    ("yint", "air_spring.volume_intercept_m3"),
+    ("bo", "orifice.open_diameter_m"),
+    ("pd", "air_spring.piston_diameter_m"),
+    ("ud", "orifice.upstream_diameter_m"),
+    ("dh", "air_spring.design_height_m"),
+    ("av", "air_spring.accumulator_volume_m3"),
+    ("dc", "orifice.discharge_coefficient"),
+    ("gamma", "air_spring.heat_capacity_ratio"),
+    ("g", "vehicle.gravity_m_s2"),
+];
+
+/// The raw values of a thesis input file, in thesis units, by name, with the
+/// line each came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThesisInput {
     values: Vec<(&'static str, f64)>,
+    lines: Vec<(&'static str, usize)>,
 }
 
 impl ThesisInput {
+    /// Where a config key came from in this file: the thesis field's name, its
+    /// meaning and its 1-based line (`("ta", "terrain amplitude (ft)", 17)` for
+    /// `terrain.amplitude_m`), if a field sets that key.
+    pub fn source_of(&self, key: &str) -> Option<(&'static str, &'static str, usize)> {
+        let name = FIELD_KEYS.iter().find(|(_, k)| *k == key)?.0;
+        let line = self.lines.iter().find(|(n, _)| *n == name)?.1;
+        let meaning = LAYOUT.iter().find_map(|it| match it {
+            Item::Value(n, m) if *n == name => Some(*m),
+            _ => None,
+        })?;
+        Some((name, meaning, line))
+    }
+
     /// The value of a field by its thesis name (`ms`, `tw`, …).
     pub fn get(&self, name: &str) -> Option<f64> {
         self.values
@@ -223,6 +268,7 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
     let text = text.strip_prefix(BOM).unwrap_or(text);
     let mut lines = text.lines().enumerate();
     let mut values = Vec::with_capacity(31);
+    let mut value_lines = Vec::with_capacity(31);
     for item in LAYOUT {
         let (field, meaning) = match item {
             Item::Value(f, m) => (f, m),
@@ -265,6 +311,7 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
                     return Err(bad(ThesisInputProblem::WrongEquationCount));
                 }
                 values.push((field, v));
+                value_lines.push((field, i + 1));
             }
         }
     }
@@ -283,7 +330,10 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
             });
         }
     }
-    Ok(ThesisInput { values })
+    Ok(ThesisInput {
+        values,
+        lines: value_lines,
+    })
 }
 
 /// Writes a parameter set back in the thesis input format (thesis units), with
@@ -338,6 +388,35 @@ fn round_sig(v: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_field_names_the_key_it_sets() {
+        // Setting a field through `si_field` changes exactly the value its key names.
+        for (name, key) in FIELD_KEYS
+            .iter()
+            .filter(|(n, _)| !["h", "x", "endva"].contains(n))
+        {
+            let mut p = Parameters::thesis();
+            *si_field(&mut p, name) = 1234.5;
+            let named: Vec<_> = p
+                .named_values()
+                .into_iter()
+                .filter(|(_, v)| *v == 1234.5)
+                .collect();
+            let all_keys: Vec<&str> = p.named_values().iter().map(|(k, _)| *k).collect();
+            if all_keys.contains(key) {
+                assert_eq!(named, vec![(*key, 1234.5)], "{name}");
+            } else {
+                // The initial velocities are validated apart from named_values.
+                assert!(key.ends_with("velocity_m_s"), "{name} → {key}");
+            }
+        }
+        let input = parse(crate::io::THESIS_INPUT).unwrap();
+        let (name, _, line) = input.source_of("terrain.amplitude_m").unwrap();
+        assert_eq!(name, "ta");
+        let text_line = crate::io::THESIS_INPUT.lines().nth(line - 1).unwrap();
+        assert!(text_line.contains("0.0416667"), "{text_line}");
+    }
 
     const THESIS: &str = include_str!("thesis-input.dat");
 

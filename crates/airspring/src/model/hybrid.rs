@@ -56,14 +56,15 @@
 //! # Ok::<(), airspring::Error>(())
 //! ```
 
-use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::control::{AnyLaw, ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
-use crate::excitation::Terrain;
+use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
+use crate::params::Parameters;
 use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
 use crate::physics::{
-    BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
-    State, StateLayout, StateVector, STATE_CAPACITY,
+    AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
+    QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -180,6 +181,20 @@ pub struct HybridCar<C, T, F> {
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
     memo: AccumulatorMemo,
+}
+
+impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
+    /// The system a parameter set describes: its terrain, law, flow law and dead band.
+    pub fn of(params: &Parameters) -> Self {
+        let terrain = AnyTerrain::of(params);
+        Self::new(
+            QuarterCar::new(params),
+            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+            terrain,
+            AnyFlow::new(params),
+            DeadBand::new(params.orifice.dead_band),
+        )
+    }
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {

@@ -66,31 +66,16 @@ pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Resu
     simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
 }
 
-/// The stagewise system a parameter set describes (its terrain, law, flow law and
-/// dead band), for driving by hand with a fixed-step integrator.
+/// The stagewise system a parameter set describes, for driving by hand with a
+/// fixed-step integrator ([`StagewiseCar::of`]).
 pub fn stagewise_system(params: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
-    let terrain = AnyTerrain::of(params);
-    StagewiseCar::new(
-        QuarterCar::new(params),
-        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-        terrain,
-        AnyFlow::new(params),
-        DeadBand::new(params.orifice.dead_band),
-        params.solver.uses_pressure_lag(),
-    )
+    StagewiseCar::of(params)
 }
 
 /// The hybrid system a parameter set describes, for driving by hand with
-/// [`AdaptiveRun`].
+/// [`AdaptiveRun`] ([`HybridCar::of`]).
 pub fn hybrid_system(params: &Parameters) -> HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
-    let terrain = AnyTerrain::of(params);
-    HybridCar::new(
-        QuarterCar::new(params),
-        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-        terrain,
-        AnyFlow::new(params),
-        DeadBand::new(params.orifice.dead_band),
-    )
+    HybridCar::of(params)
 }
 
 #[cfg(test)]

@@ -35,12 +35,8 @@ const NUMBERS: usize = 36;
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
         prop::sample::select(LawKind::ALL.to_vec()),
-        prop::sample::select(vec![
-            IntegratorKind::Thesis,
-            IntegratorKind::Rk4,
-            IntegratorKind::Adaptive,
-        ]),
-        prop::sample::select(vec![FlowModelKind::Thesis, FlowModelKind::Compressible]),
+        prop::sample::select(IntegratorKind::ALL.to_vec()),
+        prop::sample::select(FlowModelKind::ALL.to_vec()),
         prop::sample::select(vec![None, Some(true), Some(false)]),
     )
 }

@@ -362,7 +362,9 @@ impl Parameters {
         let a = &self.air_spring;
         let h0 =
             a.design_height_m + r.initial_sprung_displacement_m - r.initial_tire_displacement_m;
-        if a.stroke_min_m < a.stroke_max_m && !(h0 >= a.stroke_min_m && h0 <= a.stroke_max_m) {
+        let design_inside =
+            a.design_height_m >= a.stroke_min_m && a.design_height_m <= a.stroke_max_m;
+        if design_inside && !(h0 >= a.stroke_min_m && h0 <= a.stroke_max_m) {
             bad(
                 "run.initial_sprung_displacement_m",
                 r.initial_sprung_displacement_m,

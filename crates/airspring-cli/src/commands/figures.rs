@@ -2,15 +2,16 @@
 //! transmissibility curves (Figs. 13/16, 18, 22, the cut-off proposal, 23), time
 //! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
 
+use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::Path;
 
 use airspring::analysis::sweep::{
     Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
-use airspring::measure::spectrum::{dominant_frequency_hz, dominant_ratio};
+use airspring::measure::spectrum::dominant_frequency_hz;
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::run::{simulate, Sample};
 use airspring::units::M_PER_IN;
@@ -21,8 +22,8 @@ use super::sweep::{
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
-use crate::output::write_atomic;
-use crate::plot::{self, FrequencyPlot, Series, TimePlot};
+use crate::output::{self, Files, Output};
+use crate::plot::{self, FrequencyPlot, Role, Series, TimePlot};
 
 /// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
 /// above the closed one (~10 rad/s) and law 1's subharmonic branches.
@@ -36,6 +37,8 @@ struct Figure {
     stem: &'static str,
     title: String,
     configurations: Vec<Configuration>,
+    /// The configuration the figure is about, drawn as its subject.
+    subject: Option<Configuration>,
     quantity: Quantity,
     about: &'static str,
 }
@@ -55,12 +58,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     }
     let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log)
         .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
-    if a.out.exists() && !a.out.is_dir() {
-        return Err(bad(format!(
-            "--out {}: exists and is not a folder",
-            a.out.display()
-        )));
-    }
+    output::plan_folder("--out", &a.out)?;
     let mut base = Parameters::thesis();
     base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
@@ -72,15 +70,6 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(&spec, "the embedded thesis vehicle")?;
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| bad(format!("--out {}: cannot create it: {e}", a.out.display())))?;
-    let mut wrote: Vec<(PathBuf, String)> = Vec::new();
-
-    let all = a.out.join("transmissibility.csv");
-    write_atomic(&all, |w| sweep_csv::write(&curves, w))?;
-    wrote.push((all, "every curve's points (CSV)".into()));
-
     let d_in = DEFAULT_OPEN_DIAMETER_M / M_PER_IN;
     let figures = [
         Figure {
@@ -89,6 +78,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 "Figs. 13/16: accumulated ({d_in} in orifice) vs non-accumulated spring"
             ),
             configurations: vec![Configuration::Closed, Configuration::Accumulated],
+            subject: None,
             quantity: Quantity::Transmissibility,
             about: "transmissibility, accumulated vs non-accumulated (Figs. 13/16)",
         },
@@ -100,6 +90,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law1),
             quantity: Quantity::Transmissibility,
             about: "law 1 against both passive cases (Fig. 18)",
         },
@@ -107,6 +98,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             stem: "fig18-law1-dominant-ratio",
             title: "Law 1: dominant response frequency / driving frequency".into(),
             configurations: vec![Configuration::Law1, Configuration::Closed],
+            subject: Some(Configuration::Law1),
             quantity: Quantity::DominantRatio,
             about: "law 1's subharmonics: dominant_ratio against frequency",
         },
@@ -118,6 +110,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law2),
             quantity: Quantity::Transmissibility,
             about: "law 2 against both passive cases (Fig. 22)",
         },
@@ -133,6 +126,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 Configuration::Closed,
                 Configuration::Accumulated,
             ],
+            subject: Some(Configuration::Law2Cutoff),
             quantity: Quantity::Transmissibility,
             about: "law 2 with the cut-off, the conclusions' proposal",
         },
@@ -140,10 +134,27 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             stem: "fig23-air-vs-mechanical",
             title: "Fig. 23: air spring vs mechanical spring and dashpot".into(),
             configurations: vec![Configuration::Closed, Configuration::Mechanical],
+            subject: None,
             quantity: Quantity::Transmissibility,
             about: "the closed air spring against the linear reference (Fig. 23)",
         },
     ];
+    let names = file_names(&figures);
+    if a.out.is_dir() {
+        // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
+        plan_files(&a.out, &names)?;
+    }
+    let curves = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
+    let curves = refine_peaks(&base, curves)?;
+    output::create_folder("--out", &a.out)?;
+    let outs = plan_files(&a.out, &names)?;
+    let file = |name: &str| &outs[name];
+
+    file("transmissibility.csv").write(
+        &format!("every curve's points, CSV, {} rows", rows(&curves)),
+        |w| sweep_csv::write(&curves, w),
+    )?;
+
     for fig in &figures {
         let chosen: Vec<Curve> = fig
             .configurations
@@ -155,10 +166,12 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                     .cloned()
             })
             .collect();
-        let csv = a.out.join(format!("{}.csv", fig.stem));
-        write_atomic(&csv, |w| sweep_csv::write(&chosen, w))?;
+        file(&format!("{}.csv", fig.stem)).write(
+            &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
+            |w| sweep_csv::write(&chosen, w),
+        )?;
         let series = match fig.quantity {
-            Quantity::Transmissibility => transmissibility_series(&chosen),
+            Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
             Quantity::DominantRatio => chosen
                 .iter()
                 .map(|c| Series {
@@ -169,6 +182,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                         .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
                         .collect(),
                     color: Some(super::sweep::configuration_color(c.configuration)),
+                    role: super::sweep::role_of(c.configuration, fig.subject),
                 })
                 .collect(),
         };
@@ -177,9 +191,9 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             Quantity::DominantRatio => "dominant response / driving frequency (–)",
         };
         for ext in ["png", "svg"] {
-            let path = a.out.join(format!("{}.{ext}", fig.stem));
             plot::frequency_plot(
-                &path,
+                file(&format!("{}.{ext}", fig.stem)),
+                fig.about,
                 &FrequencyPlot {
                     title: &fig.title,
                     y_desc,
@@ -188,31 +202,28 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                     legend_lower_left: fig.quantity == Quantity::DominantRatio,
                 },
             )?;
-            wrote.push((path, format!("{} ({ext})", fig.about)));
         }
-        wrote.push((csv, format!("{}: the data (CSV)", fig.about)));
     }
 
     // Time histories.
     let sample_omega = TAU * SAMPLE_HZ;
-    let (law1_omega, law1_ratio) = law1_second_peak(&curves);
+    let (law1_omega, _) = law1_second_peak(&curves);
     let histories = [
         (
-            "fig11-12-time-history-1.3hz",
+            HISTORY_STEMS[0],
             "Figs. 11/12: non-accumulated spring",
             Configuration::Closed,
             sample_omega,
             "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
         ),
         (
-            "fig19-20-law1-high-frequency",
+            HISTORY_STEMS[1],
             "Figs. 19/20: law 1",
             Configuration::Law1,
             law1_omega,
             format!(
-                "law 1 at its second peak, {:.3} Hz: the body moves at {} the driving frequency (Figs. 19/20)",
-                law1_omega / TAU,
-                law1_ratio.map_or("(no dominant frequency)".to_string(), |r| format!("{r:.3}×"))
+                "law 1 at its second peak, {:.3} Hz (Figs. 19/20)",
+                law1_omega / TAU
             ),
         ),
     ];
@@ -226,8 +237,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         p.solver.steady_state_tolerance = 0.0;
         let mut samples: Vec<Sample> = Vec::new();
         let report = simulate(&p, &mut samples)?;
-        let csv = a.out.join(format!("{stem}.csv"));
-        write_atomic(&csv, |w| CsvOutput.write(&samples, w))?;
+        file(&format!("{stem}.csv")).write(
+            &format!("{about}: the whole run, CSV, {} rows", samples.len()),
+            |w| CsvOutput.write(&samples, w),
+        )?;
         let settled: Vec<&Sample> = samples
             .iter()
             .filter(|s| s.t_s >= p.run.settle_time_s)
@@ -240,60 +253,92 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 label: "x_s, sprung mass".into(),
                 points: mm(|s| s.state.sprung_displacement_m()),
                 color: None,
+                role: Role::Compared,
             },
             Series {
                 label: "x_t, tire mass".into(),
                 points: mm(|s| s.state.tire_displacement_m()),
                 color: None,
+                role: Role::Compared,
             },
             Series {
-                label: "z, terrain".into(),
+                label: "z, terrain (the input)".into(),
                 points: mm(|s| s.evaluation.z_m),
                 color: None,
+                role: Role::Reference,
             },
         ];
         let t = report.measurement.unwrap_or_default().transmissibility;
-        let ratio = report_ratio(&settled, omega);
+        // The body's frequency measured two ways, each named: the peak of its spectrum
+        // over the settled part (what dominates the motion) and the thesis
+        // measurement's last two upward zero crossings (which a subharmonic's extra
+        // crossings shorten).
+        let body = BodyFrequency {
+            driving_hz: omega / TAU,
+            spectrum_hz: spectrum_hz(&settled),
+            zero_crossings_hz: report.measurement.unwrap_or_default().sprung_response_hz,
+        };
         let title = format!(
-            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}{}",
+            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}",
             omega / TAU,
-            omega,
-            ratio.map_or(String::new(), |r| format!(", body at {r:.2}× driving"))
+            omega
         );
+        let subtitle = format!("body (x_s): {}", body.describe(2));
         for ext in ["png", "svg"] {
-            let path = a.out.join(format!("{stem}.{ext}"));
             plot::time_plot(
-                &path,
+                file(&format!("{stem}.{ext}")),
+                &about,
                 &TimePlot {
                     title: &title,
+                    subtitle: Some(&subtitle),
                     y_desc: "displacement from equilibrium (mm)",
                     series: &series,
                 },
             )?;
-            wrote.push((path, format!("{about} ({ext})")));
         }
-        wrote.push((csv, format!("{about}: the whole run (CSV)")));
         history_lines.push(format!(
-            "- `{stem}`: {about}; T = {t:.4}, sprung-mass response {} (zero crossings)",
-            report
-                .measurement
-                .unwrap_or_default()
-                .sprung_response_hz
-                .map_or("—".to_string(), |f| format!("{f:.4} Hz"))
+            "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
+            body.describe(4)
         ));
     }
 
-    let summary = a.out.join("summary.md");
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
-    write_atomic(&summary, |w| w.write_all(md.as_bytes()))?;
-    wrote.push((summary, "the summary (Markdown)".into()));
+    file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
-    for (path, what) in &wrote {
-        println!("wrote {}: {what}", path.display());
+    let table = summary_table(&curves);
+    output::stdout(|w| w.write_all(table.as_bytes()))
+}
+
+/// The stems of the time histories.
+const HISTORY_STEMS: [&str; 2] = [
+    "fig11-12-time-history-1.3hz",
+    "fig19-20-law1-high-frequency",
+];
+
+/// Every file `figures` writes into its folder.
+fn file_names(figures: &[Figure]) -> Vec<String> {
+    let mut names = vec!["transmissibility.csv".to_string()];
+    for stem in figures.iter().map(|f| f.stem).chain(HISTORY_STEMS) {
+        for ext in ["csv", "png", "svg"] {
+            names.push(format!("{stem}.{ext}"));
+        }
     }
-    println!();
-    print!("{}", summary_table(&curves));
-    Ok(())
+    names.push("summary.md".to_string());
+    names
+}
+
+/// Plans the files in the folder (see [`crate::output`]), by name.
+fn plan_files(dir: &Path, names: &[String]) -> anyhow::Result<HashMap<String, Output>> {
+    let mut files = Files::new();
+    names
+        .iter()
+        .map(|n| Ok((n.clone(), files.output("--out", &dir.join(n))?)))
+        .collect()
+}
+
+/// The rows of the curves' CSV.
+fn rows(curves: &[Curve]) -> usize {
+    curves.iter().map(|c| c.points.len()).sum()
 }
 
 /// The thesis's findings, checked on these curves.
@@ -318,12 +363,18 @@ fn findings(curves: &[Curve]) -> Vec<String> {
         }
     }
     if let (Some(l2), Some(cut)) = (get(Configuration::Law2), get(Configuration::Law2Cutoff)) {
+        // At the frequencies both curves have (the grid; each curve's refinement
+        // around its own peak is its own).
         let above: Vec<(f64, f64)> = l2
             .points
             .iter()
-            .zip(&cut.points)
-            .filter(|(p, _)| p.frequency_hz > 1.5)
-            .map(|(p, q)| (p.transmissibility, q.transmissibility))
+            .filter(|p| p.frequency_hz > 1.5)
+            .filter_map(|p| {
+                cut.points
+                    .iter()
+                    .find(|q| q.omega_rad_s == p.omega_rad_s)
+                    .map(|q| (p.transmissibility, q.transmissibility))
+            })
             .collect();
         let at_or_below = above.iter().filter(|(l, c)| c <= l).count();
         out.push(format!(
@@ -345,14 +396,88 @@ fn findings(curves: &[Curve]) -> Vec<String> {
     out
 }
 
-/// The dominant-frequency ratio of the sprung mass over the settled samples.
-fn report_ratio(settled: &[&Sample], omega_rad_s: f64) -> Option<f64> {
+/// The peak of the sprung mass's spectrum over the settled samples (Hz).
+fn spectrum_hz(settled: &[&Sample]) -> Option<f64> {
     let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
     let x: Vec<f64> = settled
         .iter()
         .map(|s| s.state.sprung_displacement_m())
         .collect();
-    dominant_frequency_hz(&t, &x).and_then(|f| dominant_ratio(f, omega_rad_s))
+    dominant_frequency_hz(&t, &x)
+}
+
+/// The body's response frequency of a time history, measured two ways.
+struct BodyFrequency {
+    driving_hz: f64,
+    spectrum_hz: Option<f64>,
+    zero_crossings_hz: Option<f64>,
+}
+
+impl BodyFrequency {
+    /// `1.0346 Hz = 0.50× driving by its spectrum's peak, 1.2868 Hz = 0.61× by its
+    /// zero crossings (the thesis measurement)`, with `digits` decimals of Hz.
+    fn describe(&self, digits: usize) -> String {
+        let one = |f: Option<f64>, how: &str| match f {
+            Some(f) => format!(
+                "{f:.digits$} Hz = {:.2}× driving by {how}",
+                f / self.driving_hz
+            ),
+            None => format!("none found by {how}"),
+        };
+        format!(
+            "{}, {}",
+            one(self.spectrum_hz, "its spectrum's peak"),
+            one(
+                self.zero_crossings_hz,
+                "its zero crossings (the thesis measurement)"
+            )
+        )
+    }
+}
+
+/// Frequencies added around each curve's peak.
+pub const PEAK_REFINEMENT_POINTS: usize = 12;
+
+/// Adds [`PEAK_REFINEMENT_POINTS`] frequencies around each curve's largest T,
+/// log-spaced strictly between the grid neighbours of that point, so the peak is
+/// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
+fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Curve>> {
+    let mut out = Vec::with_capacity(curves.len());
+    for mut curve in curves {
+        let pts = &curve.points;
+        let Some(i) = (0..pts.len())
+            .filter(|&i| pts[i].transmissibility.is_finite())
+            .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
+        else {
+            out.push(curve);
+            continue;
+        };
+        let lo = pts[i.saturating_sub(1)].omega_rad_s;
+        let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
+        if hi <= lo || hi.is_nan() || lo.is_nan() {
+            out.push(curve);
+            continue;
+        }
+        let n = PEAK_REFINEMENT_POINTS;
+        let omegas: Vec<f64> = (1..=n)
+            .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
+            .collect();
+        let spec = SweepSpec {
+            base,
+            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+            configurations: &[curve.configuration],
+            omegas_rad_s: &omegas,
+        };
+        let extra = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
+        curve
+            .points
+            .extend(extra.into_iter().flat_map(|c| c.points));
+        curve
+            .points
+            .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+        out.push(curve);
+    }
+    Ok(out)
 }
 
 /// Law 1's second peak: the largest T among points whose body moves at about half
@@ -403,7 +528,10 @@ fn summary_markdown(
     let _ = writeln!(
         s,
         "The embedded thesis vehicle, {}. \
-         {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz). \
+         {} driving frequencies per curve, log-spaced from {} to {} rad/s ({:.3}–{:.3} Hz), \
+         and {PEAK_REFINEMENT_POINTS} more around each curve's peak, log-spaced between the grid \
+         neighbours of its largest T, so the peak is drawn and located smoothly (the CSVs hold them \
+         too, sorted by frequency). \
          The orifice-opening configurations open to {} in. \
          T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude.\n",
         integration_text(base),
@@ -438,7 +566,7 @@ fn summary_markdown(
     }
     let _ = writeln!(
         s,
-        "\nResonance: the largest T on the grid, refined by a parabola through it and its neighbours in ln f. \
+        "\nResonance: the largest T on the (refined) grid, refined by a parabola through it and its neighbours in ln f. \
          T at 1, 2, 4 Hz: linear interpolation between grid points. \
          T < 1: the bands where the curve is below 1, ends where the straight line between grid points crosses 1; \
          `+` marks a band that reaches the sweep's upper end.\n"

@@ -1,7 +1,6 @@
 //! `airspring stiffness`: the spring's dynamic stiffness on a displacement-driven
 //! rig, |K|, loss angle and energy per cycle against frequency.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use airspring::analysis::stiffness::{
@@ -15,8 +14,8 @@ use serde_json::json;
 
 use crate::cli::{ScenarioArgs, StiffnessArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
-use crate::plot::{self, FrequencyPlot, Series};
+use crate::output::{self, note, Files};
+use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
     let scenario = input::load_with(
@@ -57,32 +56,76 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
     settings.static_height_m = a.static_height;
     let height =
         check_setup(&p, &settings).map_err(|e| bad(format!("{}: {e}", scenario.source)))?;
-    if let Some(o) = &a.out {
-        super::check_output_path("--out", o)?;
-    }
-    let loss_plot = a.plot.as_ref().map(|p| sibling(p, "-loss-angle"));
-    if let (Some(pl), Some(lp)) = (&a.plot, &loss_plot) {
-        super::check_output_path("--plot", pl)?;
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    let csv_out = files.output_opt("--out", a.out.as_ref())?;
+    if let Some(pl) = &a.plot {
         plot::format_of("--plot", pl)?;
-        if let Some(o) = &a.out {
-            if super::same_target(o, pl) || super::same_target(o, lp) {
-                return Err(bad(format!("--out and --plot both name {}", o.display())));
-            }
-        }
     }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
+    let loss_out = match &a.plot {
+        Some(pl) => Some(files.output("--plot", &sibling(pl, "-loss-angle"))?),
+        None => None,
+    };
     let freqs = log_frequencies(a.from, a.to, a.points);
     let points = stiffness_curve(&p, &settings, &freqs).map_err(|e| match e {
         Error::Stiffness(e) => bad(format!("{}: {e}", scenario.source)),
         other => anyhow::anyhow!("{}: {other}", scenario.source),
     })?;
     for pt in points.iter().filter(|p| !p.steady) {
-        eprintln!(
+        note!(
             "warning: at {} Hz the response was not steady after {} cycles; its numbers are the last cycle's",
-            pt.frequency_hz, pt.cycles
+            pt.frequency_hz,
+            pt.cycles
         );
     }
-    if let Some(path) = &a.out {
-        write_atomic(path, |w| stiffness_csv::write(&points, w))?;
+    // Files first: a closed stdout (`| head`) must not cost the user a file.
+    if let Some(out) = &csv_out {
+        out.write(&format!("CSV, {} rows", points.len()), |w| {
+            stiffness_csv::write(&points, w)
+        })?;
+    }
+    if let (Some(k_out), Some(phi_out)) = (&plot_out, &loss_out) {
+        let label = format!(
+            "{} ({}), X = {} m",
+            p.solver.flow_model.name(),
+            p.control.law.name(),
+            a.amplitude
+        );
+        let series = |f: fn(&StiffnessPoint) -> f64| {
+            [Series {
+                label: label.clone(),
+                points: points.iter().map(|p| (p.frequency_hz, f(p))).collect(),
+                color: None,
+                role: Role::Subject,
+            }]
+        };
+        let k = series(|p| p.stiffness_n_m);
+        plot::log_x_plot(
+            k_out,
+            "plot of dynamic stiffness against frequency",
+            &FrequencyPlot {
+                title: &format!("Dynamic stiffness, {}", scenario.source),
+                y_desc: "dynamic stiffness |K| (N/m)",
+                reference_y: None,
+                series: &k,
+                legend_lower_left: false,
+            },
+            "frequency f (Hz), log scale",
+        )?;
+        let phi = series(|p| p.loss_angle_deg);
+        plot::log_x_plot(
+            phi_out,
+            "plot of loss angle against frequency",
+            &FrequencyPlot {
+                title: &format!("Loss angle, {}", scenario.source),
+                y_desc: "loss angle (degrees)",
+                reference_y: None,
+                series: &phi,
+                legend_lower_left: false,
+            },
+            "frequency f (Hz), log scale",
+        )?;
     }
     if a.json {
         let col = |f: fn(&StiffnessPoint) -> f64| points.iter().map(f).collect::<Vec<_>>();
@@ -98,63 +141,13 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             "open_diameter_m": p.orifice.open_diameter_m,
             "viscous_damping": "excluded: the car's c_s acts on the masses, not in the rig's force",
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
-    } else if a.out.is_none() {
-        let mut out = std::io::stdout().lock();
-        stiffness_csv::write(&points, &mut out)?;
-        out.flush()?;
+        let text = serde_json::to_string_pretty(&v)?;
+        output::stdout(|w| writeln!(w, "{text}"))
+    } else if csv_out.is_none() {
+        output::stdout(|w| stiffness_csv::write(&points, w))
+    } else {
+        Ok(())
     }
-    if let (Some(path), Some(lp)) = (&a.plot, &loss_plot) {
-        let label = format!(
-            "{} ({}), X = {} m",
-            p.solver.flow_model.name(),
-            p.control.law.name(),
-            a.amplitude
-        );
-        let k = [Series {
-            label: label.clone(),
-            points: points
-                .iter()
-                .map(|p| (p.frequency_hz, p.stiffness_n_m))
-                .collect(),
-            color: None,
-        }];
-        plot::frequency_plot(
-            path,
-            &FrequencyPlot {
-                title: &format!("Dynamic stiffness, {}", scenario.source),
-                y_desc: "dynamic stiffness |K| (N/m)",
-                reference_y: None,
-                series: &k,
-                legend_lower_left: false,
-            },
-        )?;
-        let phi = [Series {
-            label,
-            points: points
-                .iter()
-                .map(|p| (p.frequency_hz, p.loss_angle_deg))
-                .collect(),
-            color: None,
-        }];
-        plot::frequency_plot(
-            lp,
-            &FrequencyPlot {
-                title: &format!("Loss angle, {}", scenario.source),
-                y_desc: "loss angle (degrees)",
-                reference_y: None,
-                series: &phi,
-                legend_lower_left: false,
-            },
-        )?;
-    }
-    if let Some(o) = &a.out {
-        eprintln!("wrote {} (CSV, {} rows)", o.display(), points.len());
-    }
-    if let (Some(pl), Some(lp)) = (&a.plot, &loss_plot) {
-        eprintln!("wrote {} and {} (plots)", pl.display(), lp.display());
-    }
-    Ok(())
 }
 
 /// `k.png` → `k-loss-angle.png`.

@@ -8,8 +8,8 @@ use airspring::units::M_PER_IN;
 
 use crate::cli::{AccumulatorArgs, ScenarioArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
-use crate::plot::{self, FrequencyPlot, Series};
+use crate::output::{self, Files};
+use crate::plot::{self, FrequencyPlot, Role, Series};
 
 /// The smallest and largest V_a/V_s of the study.
 const RATIO_RANGE: (f64, f64) = (0.25, 32.0);
@@ -40,6 +40,17 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
             a.out.display()
         )));
     }
+    std::fs::create_dir_all(&a.out).map_err(|e| {
+        bad(format!(
+            "--out {}: cannot create the folder: {e}",
+            a.out.display()
+        ))
+    })?;
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    let csv_out = files.output("--out", &a.out.join("accumulator.csv"))?;
+    let png_out = files.output("--out", &a.out.join("accumulator.png"))?;
+    let svg_out = files.output("--out", &a.out.join("accumulator.svg"))?;
     let ratios = log_frequencies(RATIO_RANGE.0, RATIO_RANGE.1, a.volumes);
     let omegas = log_frequencies(OMEGA_RANGE.0, OMEGA_RANGE.1, a.points);
     let total = (ratios.len() * PATHS.len() * omegas.len()) as u64;
@@ -49,62 +60,66 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
         other => anyhow::anyhow!("{}: {other}", scenario.source),
     })?;
     bar.finish_and_clear();
-    std::fs::create_dir_all(&a.out).map_err(|e| {
-        bad(format!(
-            "--out {}: cannot create the folder: {e}",
-            a.out.display()
-        ))
-    })?;
-    let csv_path = a.out.join("accumulator.csv");
-    write_atomic(&csv_path, |w| accumulator_csv::write(&rows, w))?;
+    csv_out.write(
+        &format!("CSV, {} rows", rows.len() * (PATHS.len() + 3)),
+        |w| accumulator_csv::write(&rows, w),
+    )?;
+    let line = |label: &str, points: Vec<(f64, f64)>, color: usize, role: Role| Series {
+        label: label.to_string(),
+        points,
+        color: Some(color),
+        role,
+    };
     let mut series = vec![
-        Series {
-            label: "linear, whole accumulator, with c_s".into(),
-            points: rows
-                .iter()
+        line(
+            "linear, whole accumulator, with c_s",
+            rows.iter()
                 .map(|r| (r.volume_ratio, r.linear_full_volume_hz))
                 .collect(),
-            color: Some(6),
-        },
-        Series {
-            label: "linear, closed spring, with c_s".into(),
-            points: rows
-                .iter()
+            6,
+            Role::Reference,
+        ),
+        line(
+            "linear, closed spring, with c_s",
+            rows.iter()
                 .map(|r| (r.volume_ratio, r.linear_closed_hz))
                 .collect(),
-            color: Some(5),
-        },
+            5,
+            Role::Reference,
+        ),
     ];
     for (k, path) in PATHS.iter().enumerate() {
-        series.push(Series {
-            label: path.label.to_string(),
-            points: rows
-                .iter()
+        series.push(line(
+            path.label,
+            rows.iter()
                 .filter_map(|r| r.resonance[k].0.map(|f| (r.volume_ratio, f)))
                 .collect(),
-            color: Some(k),
-        });
-    }
-    for ext in ["png", "svg"] {
-        plot::log_x_plot(
-            &a.out.join(format!("accumulator.{ext}")),
-            &FrequencyPlot {
-                title: &format!("Resonance against accumulator volume, {}", scenario.source),
-                y_desc: "resonance frequency (Hz)",
-                reference_y: None,
-                series: &series,
-                legend_lower_left: true,
+            k,
+            if k == 0 {
+                Role::Subject
+            } else {
+                Role::Compared
             },
-            "accumulator volume / spring volume V_a/V_s, log scale",
+        ));
+    }
+    let figure = FrequencyPlot {
+        title: &format!("Resonance against accumulator volume, {}", scenario.source),
+        y_desc: "resonance frequency (Hz)",
+        reference_y: None,
+        series: &series,
+        legend_lower_left: true,
+    };
+    let x_desc = "accumulator volume / spring volume V_a/V_s, log scale";
+    for out in [&png_out, &svg_out] {
+        plot::log_x_plot(
+            out,
+            "plot of resonance against accumulator volume",
+            &figure,
+            x_desc,
         )?;
     }
-    print!("{}", table(&rows));
-    eprintln!(
-        "wrote {}, accumulator.png and accumulator.svg in {}",
-        csv_path.display(),
-        a.out.display()
-    );
-    Ok(())
+    let text = table(&rows);
+    output::stdout(|w| w.write_all(text.as_bytes()))
 }
 
 fn table(rows: &[StudyRow]) -> String {

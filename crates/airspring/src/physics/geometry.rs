@@ -26,6 +26,8 @@ pub trait SpringGeometry {
 
 /// The thesis's law or a table, chosen once.
 #[derive(Debug, Clone, Copy, PartialEq)]
+// Built once per run and read in place; boxing the table would cost `Copy`.
+#[allow(clippy::large_enum_variant)]
 pub enum Geometry {
     /// `V = slope · clamp(h) + intercept`, `A_eff = π d_p²/4` ([`AirSpring`]).
     Linear(AirSpring),

@@ -15,6 +15,7 @@ pub mod quarter_car;
 pub mod spring_table;
 pub mod state;
 pub mod stops;
+pub mod time_scales;
 
 pub use air_path::{Column, ColumnLoss, OrificePipe, Pipe};
 pub use air_spring::{AirSpring, LinearSpring, StaticState};

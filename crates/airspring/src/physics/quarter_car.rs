@@ -295,7 +295,23 @@ impl QuarterCar {
         };
         let p0 = self.spring.ambient_pressure_pa;
         let spring_force = (p_force - p0) * self.spring.piston_area_m2;
-        self.mechanics(yv, road, spring_force, out);
+        // Eqs. 18–19 written out, the arithmetic of [`Self::mechanics`] (the network's
+        // car calls that; a test holds the two equal bit for bit): through the helper
+        // the fixed-step integrators inlined the right-hand side differently, 5% more
+        // instructions under RK4 (callgrind).
+        let y = yv;
+        let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
+        let (m_s, m_t, w_t) = (
+            self.sprung_mass_kg,
+            self.tire_mass_kg,
+            self.tire_frequency_rad_s,
+        );
+        out[XS] = y[VS];
+        out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
+        out[XT] = y[VT];
+        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
+            - w_t * w_t * (y[XT] - road.z_m);
         let mass_flow = flow
             .mass_flow_kg_s(&OrificeState {
                 spring_pressure_pa: ps,
@@ -328,7 +344,7 @@ impl QuarterCar {
 
     /// Eqs. 18–19, the masses' rates, given the spring's force on them (N, up on the
     /// sprung mass): writes slots x_s, v_s, x_t, v_t of `out`.
-    #[inline(always)]
+    #[inline]
     pub fn mechanics(
         &self,
         y: &StateVector,
@@ -378,6 +394,34 @@ fn non_positive_or_nan(quantity: &'static str, value: f64) -> EvalError {
 mod tests {
     use super::*;
     use crate::physics::flow::ThesisFlow;
+
+    #[test]
+    fn mechanics_is_the_right_hand_sides_arithmetic_bit_for_bit() {
+        let p = Parameters::thesis();
+        let car = QuarterCar::new(&p);
+        let mut y = car.initial_state(&p);
+        y.0[..4].copy_from_slice(&[0.01, -0.2, 0.003, 0.4]);
+        let road = RoadInput {
+            z_m: 0.002,
+            zdot_m_s: -0.05,
+        };
+        let mut full = State::default();
+        let ev = car
+            .derivatives(
+                &ThesisFlow::new(&p),
+                &y,
+                road,
+                0.0,
+                ForcePressure::Current,
+                &mut full,
+            )
+            .unwrap();
+        let mut mech = State::default();
+        let force =
+            (ev.spring_pressure_pa - car.spring.ambient_pressure_pa) * car.spring.piston_area_m2;
+        car.mechanics(&y.0, road, force, &mut mech.0);
+        assert_eq!(full.0[..4], mech.0[..4]);
+    }
 
     #[test]
     fn static_state_has_no_acceleration() {

@@ -64,6 +64,9 @@ impl Iso6358Flow {
 }
 
 impl FlowModel for Iso6358Flow {
+    // Kept out of line: inlined into `AnyFlow`'s dispatch it grows the thesis path's
+    // right-hand side enough to change how the fixed-step integrators inline it.
+    #[inline(never)]
     fn mass_flow_kg_s(&self, s: &OrificeState) -> Result<f64, FlowError> {
         if s.diameter_m == 0.0 || self.open_diameter_m == 0.0 {
             return Ok(0.0);

@@ -41,7 +41,7 @@ fn main() {
     ] {
         let sim = FixedStepRun::start(
             &p,
-            stagewise_system(&p),
+            stagewise_system(&p).unwrap(),
             ThesisIntegrator::with_coefficients(p.run.step_s, c),
         )
         .unwrap();

@@ -255,6 +255,43 @@ pub enum ImpulseError {
     BadSamples(String),
 }
 
+/// A road input that cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TerrainError {
+    /// A profile road asked for without its points.
+    #[error("terrain.kind = \"profile\" needs the profile's points: terrain.profile_file = {file:?} must be read first (io::profile::read; the CLI does)")]
+    ProfileNotLoaded {
+        /// The file named.
+        file: String,
+    },
+    /// Fewer than two points.
+    #[error("the profile has {points} point(s); it needs at least 2")]
+    TooFewPoints {
+        /// Points given.
+        points: usize,
+    },
+    /// A distance that does not increase.
+    #[error("profile point {index}: distance {distance_m} m does not increase (the point before is at {previous_m} m)")]
+    NotIncreasing {
+        /// 1-based point.
+        index: usize,
+        /// Its distance (m).
+        distance_m: f64,
+        /// The previous point's distance (m).
+        previous_m: f64,
+    },
+    /// A value that is not a finite number.
+    #[error("profile point {index}: {quantity} = {value} is not a finite number")]
+    NonFinite {
+        /// 1-based point.
+        index: usize,
+        /// `distance (m)` or `height (m)`.
+        quantity: &'static str,
+        /// The value.
+        value: f64,
+    },
+}
+
 /// Everything the library can fail with.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -270,6 +307,9 @@ pub enum Error {
     /// A bad TOML config.
     #[error(transparent)]
     Config(#[from] ConfigError),
+    /// A road input that cannot be built.
+    #[error(transparent)]
+    Terrain(#[from] TerrainError),
     /// A bad CSV file or value.
     #[error("{0}")]
     Data(String),

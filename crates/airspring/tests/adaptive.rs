@@ -188,7 +188,7 @@ fn law_1_switches_exactly_at_equilibrium() {
     p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     p.terrain.omega_rad_s = 6.0;
     p.solver.integrator = IntegratorKind::Adaptive;
-    let sys = airspring::run::hybrid_system(&p);
+    let sys = airspring::run::hybrid_system(&p).unwrap();
     let mut r = AdaptiveRun::start(&p, sys, AdaptiveSettings::of(&p)).unwrap();
     let mut control = 0;
     loop {

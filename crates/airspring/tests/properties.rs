@@ -31,7 +31,7 @@ proptest! {
     ) {
         let mut p = design(sprung_kg, accumulator_l, orifice_m, law);
         p.terrain.amplitude_m = 0.0;
-        let mut sim = FixedStepRun::start(&p, stagewise_system(&p), ThesisIntegrator::new(p.run.step_s)).unwrap();
+        let mut sim = FixedStepRun::start(&p, stagewise_system(&p).unwrap(), ThesisIntegrator::new(p.run.step_s)).unwrap();
         loop {
             let done = sim.step().unwrap() == StepOutcome::ReachedEnd;
             let y = sim.state();

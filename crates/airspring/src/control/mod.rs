@@ -3,7 +3,9 @@
 //!
 //! - [`passive`]: the orifice fixed at one diameter;
 //! - [`position`]: law 1, closed above equilibrium;
-//! - [`approach`]: law 2, closed moving away from equilibrium.
+//! - [`approach`]: law 2, closed moving away from equilibrium;
+//! - [`cutoff`]: law 2 with its cut-off on an input without a driving frequency,
+//!   on the body frequency [`frequency_estimate`] follows online.
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the
 //! derivative*, on that evaluation's (stage) state, as the thesis program does;
@@ -12,10 +14,14 @@
 //! law a parameter set names ([`crate::params::LawKind`]).
 
 mod approach;
+pub mod cutoff;
+pub mod frequency_estimate;
 mod passive;
 mod position;
 
 pub use approach::Approach;
+pub use cutoff::ApproachCutoff;
+pub use frequency_estimate::ZeroCrossingFrequency;
 pub use passive::Passive;
 pub use position::Position;
 
@@ -74,6 +80,12 @@ pub trait ControlLaw {
     ) -> usize {
         0
     }
+
+    /// Shows a law with memory (an online estimate) the state at each accepted
+    /// point of a run: every step's end and every located event, before the mode is
+    /// re-chosen there. What it learns may change its diameter only where one of its
+    /// declared switching functions changes sign. The default keeps no memory.
+    fn observe(&mut self, _s: &ControlInput) {}
 }
 
 /// The law a parameter set names, chosen at run time; enum dispatch keeps the inner loop direct.
@@ -85,6 +97,8 @@ pub enum AnyLaw {
     Position(Position),
     /// See [`Approach`].
     Approach(Approach),
+    /// See [`ApproachCutoff`].
+    ApproachCutoff(ApproachCutoff),
 }
 
 impl AnyLaw {
@@ -100,9 +114,10 @@ impl AnyLaw {
     }
 
     /// The law `kind` with orifice open at `open_diameter_m`, for a run driven at
-    /// `driving_rad_s`. The cut-off law is resolved here, once: law 2 at or below
-    /// `cutoff_rad_s`, passive-open above it (the conclusions: "terminate the control
-    /// above about 1.5 Hz").
+    /// `driving_rad_s`. On a periodic input the cut-off law is resolved here, once:
+    /// law 2 at or below `cutoff_rad_s`, passive-open above it (the conclusions:
+    /// "terminate the control above about 1.5 Hz"); without a driving frequency it
+    /// decides on an online estimate of the body's frequency ([`ApproachCutoff`]).
     pub fn new(
         kind: LawKind,
         open_diameter_m: f64,
@@ -119,7 +134,8 @@ impl AnyLaw {
                 Some(w) if w > cutoff_rad_s => AnyLaw::Passive(Passive {
                     diameter_m: open_diameter_m,
                 }),
-                _ => AnyLaw::Approach(Approach { open_diameter_m }),
+                Some(_) => AnyLaw::Approach(Approach { open_diameter_m }),
+                None => AnyLaw::ApproachCutoff(ApproachCutoff::new(open_diameter_m, cutoff_rad_s)),
             },
         }
     }
@@ -132,6 +148,7 @@ impl ControlLaw for AnyLaw {
             AnyLaw::Passive(l) => l.orifice_diameter_m(s),
             AnyLaw::Position(l) => l.orifice_diameter_m(s),
             AnyLaw::Approach(l) => l.orifice_diameter_m(s),
+            AnyLaw::ApproachCutoff(l) => l.orifice_diameter_m(s),
         }
     }
 
@@ -145,6 +162,14 @@ impl ControlLaw for AnyLaw {
             AnyLaw::Passive(l) => l.switching_functions(s, g),
             AnyLaw::Position(l) => l.switching_functions(s, g),
             AnyLaw::Approach(l) => l.switching_functions(s, g),
+            AnyLaw::ApproachCutoff(l) => l.switching_functions(s, g),
+        }
+    }
+
+    #[inline]
+    fn observe(&mut self, s: &ControlInput) {
+        if let AnyLaw::ApproachCutoff(l) = self {
+            l.observe(s);
         }
     }
 }

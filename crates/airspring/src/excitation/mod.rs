@@ -1,19 +1,34 @@
-//! Road inputs to the tire, behind the [`Terrain`] trait; one file per input:
+//! Road inputs to the tire, behind the [`Terrain`] trait; one file per input
+//! (MODEL.md "Road inputs"):
 //!
 //! - [`sine`]: the bench's offset cam (the thesis's only input);
+//! - [`iso8608`]: a random road of an ISO 8608 class, by harmonic superposition;
+//! - [`profile`]: a measured longitudinal profile;
+//! - [`bump`]: an isolated half-cosine bump or pothole, and a step;
+//! - [`chirp`]: a linear or logarithmic swept sine;
 //! - [`flat`]: level ground.
 //!
-//! [`AnyTerrain`] is the registry: the input a parameter set names.
+//! [`AnyTerrain`] is the registry: the input a parameter set names
+//! ([`crate::params::TerrainKind`]).
 
+pub mod bump;
+pub mod chirp;
 mod flat;
+pub mod iso8608;
+pub mod profile;
 mod sine;
 
+pub use bump::{BumpRoad, StepRoad};
+pub use chirp::ChirpTerrain;
 pub use flat::FlatTerrain;
+pub use iso8608::{Iso8608Spec, RandomRoad};
+pub use profile::{Profile, ProfileRoad};
 pub use sine::SineTerrain;
 
 use serde::{Deserialize, Serialize};
 
-use crate::params::Parameters;
+use crate::error::TerrainError;
+use crate::params::{Parameters, TerrainKind};
 
 /// Terrain height and its rate at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -26,8 +41,14 @@ pub struct RoadInput {
 
 /// A terrain profile under the tire. One required method.
 pub trait Terrain {
-    /// Height and rate at time `t_s`.
+    /// Height and rate at time `t_s` (at a breakpoint: the value just after it).
     fn road(&self, t_s: f64) -> RoadInput;
+
+    /// Height and rate just before `t_s`: differs from [`Self::road`] only at a
+    /// breakpoint, where a step ending there must see the side it integrated.
+    fn road_left(&self, t_s: f64) -> RoadInput {
+        self.road(t_s)
+    }
 
     /// The driving frequency of a periodic input, for laws that depend on it
     /// (the cut-off) and for the transmissibility measurement; `None` for
@@ -46,40 +67,140 @@ pub trait Terrain {
     }
 }
 
+/// The cubic Hermite interpolant on `s ∈ [0, 1]` of a cell of width `h` with end
+/// values `z0, z1` and slopes `d0, d1`: the value and its slope d/dx.
+#[inline]
+pub(crate) fn hermite(s: f64, h: f64, [z0, d0]: [f64; 2], [z1, d1]: [f64; 2]) -> (f64, f64) {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    let z = (2.0 * s3 - 3.0 * s2 + 1.0) * z0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (-2.0 * s3 + 3.0 * s2) * z1
+        + (s3 - s2) * h * d1;
+    let dz = ((6.0 * s2 - 6.0 * s) * z0
+        + (3.0 * s2 - 4.0 * s + 1.0) * h * d0
+        + (-6.0 * s2 + 6.0 * s) * z1
+        + (3.0 * s2 - 2.0 * s) * h * d1)
+        / h;
+    (z, dz)
+}
+
 /// The terrain a parameter set names.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum AnyTerrain {
     /// See [`SineTerrain`].
     Sine(SineTerrain),
+    /// See [`RandomRoad`].
+    Iso8608(RandomRoad),
+    /// See [`ProfileRoad`].
+    Profile(ProfileRoad),
+    /// See [`BumpRoad`].
+    Bump(BumpRoad),
+    /// See [`StepRoad`].
+    Step(StepRoad),
+    /// See [`ChirpTerrain`].
+    Chirp(ChirpTerrain),
 }
 
 impl AnyTerrain {
-    /// The terrain of a parameter set.
-    pub fn of(params: &Parameters) -> Self {
-        AnyTerrain::Sine(SineTerrain {
-            amplitude_m: params.terrain.amplitude_m,
-            omega_rad_s: params.terrain.omega_rad_s,
+    /// The terrain of a parameter set. A profile needs its points: see
+    /// [`Self::with_profile`] (this fails with [`TerrainError::ProfileNotLoaded`]).
+    pub fn of(params: &Parameters) -> Result<Self, TerrainError> {
+        Self::with_profile(params, None)
+    }
+
+    /// The terrain of a parameter set, with the points of its profile if it names one.
+    pub fn with_profile(
+        params: &Parameters,
+        profile: Option<&Profile>,
+    ) -> Result<Self, TerrainError> {
+        let t = &params.terrain;
+        let v = t.speed_m_s;
+        Ok(match t.kind {
+            TerrainKind::Sine => AnyTerrain::Sine(SineTerrain {
+                amplitude_m: t.amplitude_m,
+                omega_rad_s: t.omega_rad_s,
+            }),
+            TerrainKind::Iso8608 => AnyTerrain::Iso8608(RandomRoad::new(
+                Iso8608Spec {
+                    gd_n0_m3: t.gd_n0_used_m3(),
+                    waviness: t.waviness,
+                    band_cycles_m: (t.min_frequency_cycles_m, t.max_frequency_cycles_m),
+                    length_m: t.length_m,
+                    seed: t.seed,
+                },
+                v,
+            )),
+            TerrainKind::Profile => match profile {
+                Some(p) => AnyTerrain::Profile(ProfileRoad::new(p, t.interpolation, v)),
+                None => {
+                    return Err(TerrainError::ProfileNotLoaded {
+                        file: t.profile_file.as_str().to_string(),
+                    })
+                }
+            },
+            TerrainKind::Bump => AnyTerrain::Bump(BumpRoad {
+                height_m: t.height_m,
+                length_m: t.bump_length_m,
+                start_m: t.start_distance_m,
+                speed_m_s: v,
+            }),
+            TerrainKind::Step => AnyTerrain::Step(StepRoad {
+                height_m: t.height_m,
+                start_m: t.start_distance_m,
+                speed_m_s: v,
+            }),
+            TerrainKind::Chirp => AnyTerrain::Chirp(ChirpTerrain {
+                amplitude_m: t.amplitude_m,
+                start_hz: t.start_frequency_hz,
+                end_hz: t.end_frequency_hz,
+                duration_s: t.sweep_duration_s,
+                sweep: t.sweep,
+            }),
         })
     }
+
+    /// The vehicle speed of a road driven along its length (`None` for inputs in time).
+    pub fn speed_m_s(&self) -> Option<f64> {
+        match self {
+            AnyTerrain::Iso8608(r) => Some(r.speed_m_s),
+            AnyTerrain::Profile(r) => Some(r.speed_m_s()),
+            AnyTerrain::Bump(r) => Some(r.speed_m_s),
+            AnyTerrain::Step(r) => Some(r.speed_m_s),
+            AnyTerrain::Sine(_) | AnyTerrain::Chirp(_) => None,
+        }
+    }
+}
+
+macro_rules! each {
+    ($self:ident, $t:ident => $e:expr) => {
+        match $self {
+            AnyTerrain::Sine($t) => $e,
+            AnyTerrain::Iso8608($t) => $e,
+            AnyTerrain::Profile($t) => $e,
+            AnyTerrain::Bump($t) => $e,
+            AnyTerrain::Step($t) => $e,
+            AnyTerrain::Chirp($t) => $e,
+        }
+    };
 }
 
 impl Terrain for AnyTerrain {
     #[inline]
     fn road(&self, t_s: f64) -> RoadInput {
-        match self {
-            AnyTerrain::Sine(s) => s.road(t_s),
-        }
+        each!(self, t => t.road(t_s))
+    }
+
+    #[inline]
+    fn road_left(&self, t_s: f64) -> RoadInput {
+        each!(self, t => t.road_left(t_s))
     }
 
     fn driving_frequency_rad_s(&self) -> Option<f64> {
-        match self {
-            AnyTerrain::Sine(s) => s.driving_frequency_rad_s(),
-        }
+        each!(self, t => t.driving_frequency_rad_s())
     }
 
     fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
-        match self {
-            AnyTerrain::Sine(s) => s.next_breakpoint_s(t_s),
-        }
+        each!(self, t => t.next_breakpoint_s(t_s))
     }
 }

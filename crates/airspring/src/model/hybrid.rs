@@ -12,7 +12,14 @@
 //!   law 1 `x_s`, law 2 `x_s` and `v_s`);
 //! - with the orifice open, the dead band's edges `u ∓ band`, `u = 1 − p_s/p_a`
 //!   (MODEL.md "Orifice flow");
-//! - while sliding, the sliding conditions below.
+//! - while sliding, the sliding conditions below;
+//! - with a unilateral tire, its contact force `F_t` (MODEL.md "Tire contact"):
+//!   the tire lifts off where `F_t` falls through 0 and touches down where it
+//!   rises through it again.
+//!
+//! At a breakpoint of the terrain (a kink, an edge, a step) the driver ends the
+//! step; evaluations at its end see the road's left limit
+//! ([`Terrain::road_left`]), and the contact is decided anew on the far side.
 //!
 //! A step that crosses one is cut back to it (root-finding on the dense output to
 //! [`EVENT_TOLERANCE_S`]), the mode is re-chosen on the far side, and integration
@@ -58,9 +65,10 @@
 
 use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
-use crate::excitation::Terrain;
+use crate::excitation::{RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
-use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
+use crate::params::TireContact;
+use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
     BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
     State, StateLayout, StateVector, STATE_CAPACITY,
@@ -73,8 +81,8 @@ pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 /// zero to count (see [`HybridCar::margin`]).
 const MARGIN_FRACTION: f64 = 1.0;
 
-/// The most switching functions the system has at once (law + flow).
-pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 2;
+/// The most switching functions the system has at once (law + contact + flow).
+pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 3;
 
 /// The flow regime of the dead band (MODEL.md "Orifice flow"), with `u = 1 − p_s/p_a`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -123,6 +131,17 @@ pub struct Switched {
     pub control: bool,
     /// What happened to the flow regime, if it changed.
     pub band: Option<BandEvent>,
+    /// What happened to a unilateral tire's contact, if it changed.
+    pub contact: Option<ContactEvent>,
+}
+
+/// A change of a unilateral tire's contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactEvent {
+    /// The contact force fell through 0: the tire left the road.
+    LiftOff,
+    /// The contact force rose through 0 again: the tire is back on the road.
+    TouchDown,
 }
 
 /// A change of the dead band's flow regime at an event.
@@ -175,6 +194,11 @@ pub struct HybridCar<C, T, F> {
     pub layout: StateLayout,
     /// The current mode.
     pub mode: Mode,
+    /// Whether the tire touches the road (always, for a bilateral tire).
+    pub touching: bool,
+    /// The end of the current step when it is a breakpoint of the terrain:
+    /// evaluations at or after it see the road's left limit. Infinite otherwise.
+    pub breakpoint_s: f64,
     /// `q = (1 ∓ band)^(1/γ)` on the upper and lower edges.
     q_edge: [f64; 2],
     /// Right-hand-side evaluations so far.
@@ -201,9 +225,54 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 dead_band.edge_ratio(-1.0).powf(1.0 / g),
             ],
             dead_band,
+            touching: true,
+            breakpoint_s: f64::INFINITY,
             evaluations: 0,
             memo: AccumulatorMemo::new(),
         }
+    }
+
+    /// Whether the tire can leave the road.
+    #[inline]
+    fn unilateral(&self) -> bool {
+        self.car.tire_contact == TireContact::Unilateral
+    }
+
+    /// The road at `t` as the current step sees it (its left limit at a breakpoint
+    /// that ends the step).
+    #[inline]
+    pub fn road_at(&self, t: f64) -> RoadInput {
+        if t >= self.breakpoint_s {
+            self.terrain.road_left(t)
+        } else {
+            self.terrain.road(t)
+        }
+    }
+
+    /// The contact the current mode imposes on an evaluation.
+    #[inline]
+    fn contact(&self) -> Contact {
+        match (self.unilateral(), self.touching) {
+            (false, _) => Contact::Road,
+            (true, true) => Contact::Touching,
+            (true, false) => Contact::Airborne,
+        }
+    }
+
+    /// Decides the contact anew at `(t, y)` (the start of a run, the far side of a
+    /// breakpoint); says how it changed.
+    pub fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
+        if !self.unilateral() {
+            return None;
+        }
+        let touching = self.car.contact_force_n(y, self.road_at(t)) > 0.0;
+        let changed = touching != self.touching;
+        self.touching = touching;
+        changed.then_some(if touching {
+            ContactEvent::TouchDown
+        } else {
+            ContactEvent::LiftOff
+        })
     }
 
     /// `u = 1 − p_s/p_a` of a state.
@@ -243,23 +312,33 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// The right-hand side in the current mode, without counting it.
     pub fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
-        let road = self.terrain.road(t);
+        let road = self.road_at(t);
         let d = self.mode.diameter_m;
         let f = ForcePressure::Current;
+        let c = self.contact();
         let r = match self.mode.flow {
             FlowMode::Closed | FlowMode::Band => self
                 .car
-                .derivatives_memo(&NoFlow, y, road, d, f, out, &self.memo),
+                .derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo),
             FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => self
                 .car
-                .derivatives_memo(&self.flow, y, road, d, f, out, &self.memo),
+                .derivatives_in_contact(&self.flow, y, road, d, f, c, out, &self.memo),
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (m, mdot) = self.edge_air(sigma, y);
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
                 self.car
-                    .derivatives(&NoFlow, &ye, road, d, f, out)
+                    .derivatives_in_contact(
+                        &NoFlow,
+                        &ye,
+                        road,
+                        d,
+                        f,
+                        c,
+                        out,
+                        &AccumulatorMemo::new(),
+                    )
                     .map(|mut ev| {
                         out.set_spring_air_kg(mdot);
                         ev.mass_flow_kg_s = mdot;
@@ -272,6 +351,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// The switching functions of the current mode at `(t, y)`, and the side
     /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
+    /// Returns `(n_fixed, n)`: the first `n_fixed` are the law's and, with a
+    /// unilateral tire, its contact force last among them (none needs a margin);
+    /// the flow's follow up to `n`.
     pub fn switching(
         &self,
         t: f64,
@@ -287,6 +369,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         side[..n_law].fill(None);
         let band = self.dead_band;
         let mut n = n_law;
+        if self.unilateral() {
+            g[n] = self.car.contact_force_n(y, self.road_at(t));
+            side[n] = Some(self.touching);
+            n += 1;
+        }
+        let n_fixed = n;
         let mut push = |v: f64, s: bool, n: &mut usize| {
             g[*n] = v;
             side[*n] = Some(s);
@@ -317,7 +405,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 push(edge.abs() - sigma * mdot, true, &mut n);
             }
         }
-        Ok((n_law, n))
+        Ok((n_fixed, n))
     }
 
     /// How far past zero a flow function must be for its sign change to count, given
@@ -367,6 +455,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// Chooses the mode at the start of a run.
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        self.touching = true;
+        self.recheck_contact(t, y);
         let d = self
             .control
             .orifice_diameter_m(&ControlInput::of_state(t, y));
@@ -393,6 +483,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         index: usize,
         n_law: usize,
     ) -> Result<Switched, SimError> {
+        if self.unilateral() && index + 1 == n_law {
+            // The contact force changed sign: the orifice and the flow stay as they are.
+            self.touching = !self.touching;
+            return Ok(Switched {
+                control: false,
+                band: None,
+                contact: Some(if self.touching {
+                    ContactEvent::TouchDown
+                } else {
+                    ContactEvent::LiftOff
+                }),
+            });
+        }
         let prev = self.mode;
         let d = self
             .control
@@ -465,11 +568,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     (true, false) => BandEvent::SlidingExit,
                     _ => BandEvent::Crossing,
                 }),
+                contact: None,
             }
         } else {
             Switched {
                 control: true,
                 band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
+                contact: None,
             }
         };
         // On the edge the air is algebraic: entering, put the state on it; leaving,

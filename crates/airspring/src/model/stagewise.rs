@@ -125,7 +125,7 @@ mod tests {
     use crate::physics::AnyFlow;
 
     fn system(p: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
-        let terrain = AnyTerrain::of(p);
+        let terrain = AnyTerrain::of(p).unwrap();
         StagewiseCar::new(
             QuarterCar::new(p),
             AnyLaw::of(p, terrain.driving_frequency_rad_s()),

@@ -9,13 +9,18 @@
 use serde::{Deserialize, Serialize};
 
 pub mod names;
+pub mod terrain;
 mod validate;
 
 use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
-pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Named};
+pub use names::{
+    Configuration, FlowModelKind, IntegratorKind, Interpolation, LawKind, Named, RoadClass,
+    SweepKind, TerrainKind, TireContact,
+};
+pub use terrain::{FilePath, TerrainParams};
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -34,6 +39,10 @@ pub struct VehicleParams {
     pub spring_damping_n_s_m: f64,
     /// Acceleration of gravity. Thesis `g` = 32.17 ft/s².
     pub gravity_m_s2: f64,
+    /// `bilateral`: the tire spring and damper pull as well as push (the thesis's
+    /// Eq. 19); `unilateral`: the tire leaves the road when its contact force would
+    /// turn negative (MODEL.md "Tire contact").
+    pub tire_contact: TireContact,
 }
 
 impl Default for VehicleParams {
@@ -45,6 +54,7 @@ impl Default for VehicleParams {
             tire_damping_ratio: 0.15,
             spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
             gravity_m_s2: ft_to_m(32.17),
+            tire_contact: TireContact::Bilateral,
         }
     }
 }
@@ -115,25 +125,6 @@ impl Default for OrificeParams {
             upstream_diameter_m: in_to_m(1.0),
             discharge_coefficient: 0.6,
             dead_band: 0.015,
-        }
-    }
-}
-
-/// The sine terrain of the bench's offset cam, `z = a sin(ωt)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct TerrainParams {
-    /// Driving frequency ω. Thesis `tw` = 4 rad/s.
-    pub omega_rad_s: f64,
-    /// Terrain amplitude a. Thesis `ta` = 0.0416667 ft (0.5 in).
-    pub amplitude_m: f64,
-}
-
-impl Default for TerrainParams {
-    fn default() -> Self {
-        Self {
-            omega_rad_s: 4.0,
-            amplitude_m: ft_to_m(0.0416667),
         }
     }
 }
@@ -260,7 +251,7 @@ pub struct Parameters {
     pub air_spring: AirSpringParams,
     /// Orifice and its flow model.
     pub orifice: OrificeParams,
-    /// Sine terrain.
+    /// The road input (the thesis's sine by default).
     pub terrain: TerrainParams,
     /// Time span, step, output, initial state.
     pub run: RunParams,

@@ -1,5 +1,5 @@
-//! The one list of names: control laws, integrators, flow models and sweep
-//! configurations, as TOML configs and the command line spell them.
+//! The one list of names: control laws, integrators, flow models, sweep
+//! configurations, road inputs and their options, tire contact, as TOML configs and the command line spell them.
 //!
 //! Each list is an enum declared once through [`named!`], which gives it its
 //! config spelling (serde), its command-line name, a one-line description and
@@ -140,6 +140,76 @@ named! {
     }
 }
 
+named! {
+    /// The road inputs (`terrain.kind`, the kind of `--road SPEC`).
+    pub enum TerrainKind: "terrain kind" {
+        /// The bench's offset cam, z = a sin(w t) (the thesis's only input).
+        Sine = "sine",
+        /// A random road of ISO 8608 class A-H (or an explicit Gd(n0) and waviness) at a speed.
+        Iso8608 = "iso8608",
+        /// A measured longitudinal profile from a CSV file (distance_m,height_m or _mm) at a speed.
+        Profile = "profile",
+        /// An isolated half-cosine bump (or, with a negative height, a pothole) at a speed.
+        Bump = "bump",
+        /// A step up (or down) of the road at a speed.
+        Step = "step",
+        /// A swept sine from f1 to f2 over a duration, linear or logarithmic.
+        Chirp = "chirp",
+    }
+}
+
+named! {
+    /// The road classes of ISO 8608 (`terrain.road_class`), by their centre Gd(n0).
+    pub enum RoadClass: "ISO 8608 road class" {
+        /// Gd(n0) = 16e-6 m^3 (very good).
+        A = "A",
+        /// Gd(n0) = 64e-6 m^3 (good).
+        B = "B",
+        /// Gd(n0) = 256e-6 m^3 (average).
+        C = "C",
+        /// Gd(n0) = 1024e-6 m^3 (poor).
+        D = "D",
+        /// Gd(n0) = 4096e-6 m^3 (very poor).
+        E = "E",
+        /// Gd(n0) = 16384e-6 m^3.
+        F = "F",
+        /// Gd(n0) = 65536e-6 m^3.
+        G = "G",
+        /// Gd(n0) = 262144e-6 m^3.
+        H = "H",
+    }
+}
+
+named! {
+    /// How a measured profile is interpolated between its points (`terrain.interpolation`).
+    pub enum Interpolation: "profile interpolation" {
+        /// Straight lines between the points; every point is a kink the adaptive driver meets exactly.
+        Linear = "linear",
+        /// Fritsch-Carlson monotone cubic: C1, no overshoot between the points.
+        MonotoneCubic = "monotone-cubic",
+    }
+}
+
+named! {
+    /// How a chirp's frequency runs from f1 to f2 (`terrain.sweep`).
+    pub enum SweepKind: "chirp sweep" {
+        /// The frequency rises linearly in time.
+        Linear = "linear",
+        /// The frequency rises exponentially in time (equal time per octave).
+        Log = "log",
+    }
+}
+
+named! {
+    /// How the tire touches the road (`vehicle.tire_contact`).
+    pub enum TireContact: "tire contact" {
+        /// The tire spring and damper pull as well as push (the thesis's Eq. 19).
+        Bilateral = "bilateral",
+        /// The tire can only push: it leaves the road when the contact force would turn negative.
+        Unilateral = "unilateral",
+    }
+}
+
 // The thesis's defaults: the passive orifice, its integrator, its flow formula.
 // (Written out: the `named!` macro takes no `#[default]`.)
 #[allow(clippy::derivable_impls)]
@@ -153,6 +223,37 @@ impl Default for LawKind {
 impl Default for IntegratorKind {
     fn default() -> Self {
         IntegratorKind::Thesis
+    }
+}
+
+macro_rules! default_variant {
+    ($($ty:ident => $v:ident),+ $(,)?) => {
+        $(
+            #[allow(clippy::derivable_impls)]
+            impl Default for $ty {
+                fn default() -> Self {
+                    $ty::$v
+                }
+            }
+        )+
+    };
+}
+
+// The thesis's sine, the classification's average road, the thesis's bilateral tire.
+default_variant! {
+    TerrainKind => Sine,
+    RoadClass => C,
+    Interpolation => Linear,
+    SweepKind => Linear,
+    TireContact => Bilateral,
+}
+
+impl RoadClass {
+    /// The class's centre Gd(n0) (m³), the geometric mean of its limits (ISO 8608:2016
+    /// Table; docs/STANDARDS.md): 16e-6 m³ for A, ×4 each class up.
+    pub fn gd_n0_m3(self) -> f64 {
+        let index = RoadClass::ALL.iter().position(|c| *c == self).unwrap_or(0);
+        16e-6 * 4f64.powi(index as i32)
     }
 }
 
@@ -201,5 +302,19 @@ mod tests {
         check::<IntegratorKind>();
         check::<FlowModelKind>();
         check::<Configuration>();
+        check::<TerrainKind>();
+        check::<RoadClass>();
+        check::<Interpolation>();
+        check::<SweepKind>();
+        check::<TireContact>();
+    }
+
+    #[test]
+    fn road_classes_are_the_standards_centres() {
+        // ISO 8608 (docs/STANDARDS.md): A 16, ..., H 262144 (1e-6 m³).
+        let expected = [16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262144.0];
+        for (c, e) in RoadClass::ALL.iter().zip(expected) {
+            assert!((c.gd_n0_m3() / 1e-6 - e).abs() < 1e-9, "{c}");
+        }
     }
 }

@@ -182,6 +182,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.terrain.check(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(
                 "air_spring.heat_capacity_ratio",

@@ -11,5 +11,5 @@ pub mod state;
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
 pub use dead_band::{BandSide, Banded, DeadBand};
 pub use flow::{AnyFlow, CompressibleFlow, FlowError, FlowModel, OrificeState, ThesisFlow};
-pub use quarter_car::{Evaluation, ForcePressure, QuarterCar};
+pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};

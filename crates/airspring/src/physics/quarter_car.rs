@@ -11,12 +11,19 @@
 //!
 //! The tire mass's own weight is carried by the reference, so the equilibrium is
 //! `x_s = x_t = z = 0`.
+//!
+//! **Tire contact** (MODEL.md "Tire contact"). The road pushes on the tire with
+//! `F_t = (m_s + m_t) g + k_t (z − x_t) + c_t (ż − v_t)` (the static load plus
+//! Eq. 19's spring and damper). Bilateral (the thesis) lets `F_t` go negative, the
+//! road pulling the tire down; unilateral contact holds `F_t ≥ 0`: while airborne
+//! the tire mass moves under the spring and its own weight alone,
+//! `m_t a_t = c_s (v_s − v_t) − P A_p − m_t g`. In contact both are Eq. 19 exactly.
 
 use std::cell::Cell;
 
 use crate::error::SimError;
 use crate::excitation::RoadInput;
-use crate::params::Parameters;
+use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
 use crate::physics::state::{State, AIR, VS, VT, XS, XT};
@@ -77,6 +84,21 @@ pub struct Evaluation {
     pub orifice_diameter_m: f64,
     /// Terrain height at the evaluation (m).
     pub z_m: f64,
+    /// Contact force of the road on the tire, static load included (N); negative
+    /// when a bilateral tire is pulled, 0 while a unilateral one is airborne.
+    pub tire_force_n: f64,
+}
+
+/// Whether the tire touches the road in an evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Contact {
+    /// Decided by the car's [`TireContact`] at this evaluation: always for a
+    /// bilateral tire, while the contact force is positive for a unilateral one.
+    Road,
+    /// In contact whatever the force (a mode of the hybrid model).
+    Touching,
+    /// Off the road (a mode of the hybrid model).
+    Airborne,
 }
 
 /// Why an evaluation failed (the caller adds the time).
@@ -142,6 +164,8 @@ pub struct QuarterCar {
     pub total_air_kg: f64,
     /// Static absolute pressure (Pa).
     pub static_pressure_pa: f64,
+    /// Whether the tire can leave the road.
+    pub tire_contact: TireContact,
 }
 
 impl QuarterCar {
@@ -160,6 +184,7 @@ impl QuarterCar {
             gravity_m_s2: v.gravity_m_s2,
             total_air_kg: st.total_air_kg,
             static_pressure_pa: st.pressure_pa,
+            tire_contact: v.tire_contact,
         }
     }
 
@@ -187,6 +212,23 @@ impl QuarterCar {
         let rho_s = y[AIR] / self.spring.volume_m3(h);
         let rho_a = (self.total_air_kg - y[AIR]) / self.spring.accumulator_volume_m3;
         (h, rho_s, rho_a)
+    }
+
+    /// The static load on the tire `(m_s + m_t) g` (N).
+    #[inline]
+    pub fn static_tire_load_n(&self) -> f64 {
+        (self.sprung_mass_kg + self.tire_mass_kg) * self.gravity_m_s2
+    }
+
+    /// The road's push on a tire in contact, `F_t = (m_s + m_t) g + k_t (z − x_t) +
+    /// c_t (ż − v_t)` (N): the unilateral tire's switching function.
+    #[inline]
+    pub fn contact_force_n(&self, y: &State, road: RoadInput) -> f64 {
+        let (m_t, w_t) = (self.tire_mass_kg, self.tire_frequency_rad_s);
+        self.static_tire_load_n()
+            + m_t
+                * (w_t * w_t * (road.z_m - y.0[XT])
+                    + 2.0 * self.tire_damping_ratio * w_t * (road.zdot_m_s - y.0[VT]))
     }
 
     /// Spring height `h = h_d + x_s − x_t` of a state (m).
@@ -278,6 +320,32 @@ impl QuarterCar {
         out: &mut State,
         memo: &AccumulatorMemo,
     ) -> Result<Evaluation, EvalError> {
+        self.derivatives_in_contact(
+            flow,
+            y,
+            road,
+            orifice_diameter_m,
+            force_pressure,
+            Contact::Road,
+            out,
+            memo,
+        )
+    }
+
+    /// [`Self::derivatives_memo`] with the tire's contact given (see [`Contact`]).
+    #[inline]
+    #[allow(clippy::too_many_arguments)] // those of `derivatives_memo` and the contact
+    pub fn derivatives_in_contact<F: FlowModel>(
+        &self,
+        flow: &F,
+        y: &State,
+        road: RoadInput,
+        orifice_diameter_m: f64,
+        force_pressure: ForcePressure,
+        contact: Contact,
+        out: &mut State,
+        memo: &AccumulatorMemo,
+    ) -> Result<Evaluation, EvalError> {
         let (yv, out) = (&y.0, &mut out.0);
         if yv[AIR].is_nan() || yv[AIR] <= 0.0 {
             return Err(non_positive_or_nan("spring air mass (kg)", yv[AIR]));
@@ -305,9 +373,22 @@ impl QuarterCar {
         out[XS] = y[VS];
         out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
         out[XT] = y[VT];
-        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
-            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
-            - w_t * w_t * (y[XT] - road.z_m);
+        let contact_force = self.contact_force_n(State::view(y), road);
+        let touching = match contact {
+            Contact::Road => {
+                self.tire_contact == TireContact::Bilateral || contact_force > 0.0
+            }
+            Contact::Touching => true,
+            Contact::Airborne => false,
+        };
+        out[VT] = if touching {
+            // Eq. 19 as the thesis writes it (bit for bit).
+            (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+                - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
+                - w_t * w_t * (y[XT] - road.z_m)
+        } else {
+            (damper_force - spring_force) / m_t - self.gravity_m_s2
+        };
         let mass_flow = flow
             .mass_flow_kg_s(&OrificeState {
                 spring_pressure_pa: ps,
@@ -335,6 +416,7 @@ impl QuarterCar {
             height_m: h,
             orifice_diameter_m,
             z_m: road.z_m,
+            tire_force_n: if touching { contact_force } else { 0.0 },
         })
     }
 
@@ -359,6 +441,52 @@ fn non_positive_or_nan(quantity: &'static str, value: f64) -> EvalError {
 mod tests {
     use super::*;
     use crate::physics::flow::ThesisFlow;
+
+    #[test]
+    fn an_airborne_tire_falls_under_its_weight_and_the_spring() {
+        // Off the road the tire feels only the spring (here at its static force m_s g)
+        // and its own weight: a_t = (−m_s g − m_t g)/m_t.
+        let mut p = Parameters::thesis();
+        p.vehicle.tire_contact = TireContact::Unilateral;
+        let car = QuarterCar::new(&p);
+        let mut y = car.initial_state(&p);
+        y.set_tire_displacement_m(0.0);
+        // A road 1 m below the tire: the tire spring would pull.
+        let road = RoadInput {
+            z_m: -1.0,
+            zdot_m_s: 0.0,
+        };
+        let mut f = State::default();
+        let memo = AccumulatorMemo::new();
+        let ev = car
+            .derivatives_in_contact(
+                &ThesisFlow::new(&p),
+                &y,
+                road,
+                0.0,
+                ForcePressure::Current,
+                Contact::Road,
+                &mut f,
+                &memo,
+            )
+            .unwrap();
+        let v = &p.vehicle;
+        let expected = -(v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2 / v.tire_mass_kg;
+        assert!((f.tire_velocity_m_s() - expected).abs() < 1e-9 * expected.abs());
+        assert_eq!(ev.tire_force_n, 0.0);
+        // In contact at rest the road carries the whole static load.
+        let ev = car
+            .derivatives(
+                &ThesisFlow::new(&p),
+                &car.initial_state(&p),
+                RoadInput::default(),
+                0.0,
+                ForcePressure::Current,
+                &mut f,
+            )
+            .unwrap();
+        assert!((ev.tire_force_n - car.static_tire_load_n()).abs() < 1e-9);
+    }
 
     #[test]
     fn static_state_has_no_acceleration() {

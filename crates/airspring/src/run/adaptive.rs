@@ -9,13 +9,13 @@
 
 use super::checks::{check_finite, AirDrift, StrokeWatch};
 use super::record::{EventCounts, Recorder, RunReport, Sample, StepOutcome};
-use crate::control::ControlLaw;
+use crate::control::{ControlInput, ControlLaw};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
 use crate::integrators::{Dopri5, StepControl};
 use crate::measure::{Crossings, CycleDetector, Measurement, SteadyState};
-use crate::model::hybrid::{HybridCar, MAX_EVENTS};
+use crate::model::hybrid::{HybridCar, Switched, MAX_EVENTS};
 use crate::params::Parameters;
 use crate::physics::state::slot;
 use crate::physics::{FlowModel, State, STATE_CAPACITY};
@@ -161,10 +161,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         let t0 = self.t;
         let y0 = self.y;
         let mut y1 = State::default();
-        // A step ends at the terrain's next breakpoint, if it comes before the end.
+        // A step ends at the terrain's next breakpoint, if it comes before the end;
+        // evaluations there see the road's left limit.
         let stop_s = match self.system.terrain.next_breakpoint_s(t0) {
             Some(tb) if tb < self.end_s => tb,
             _ => self.end_s,
+        };
+        self.system.breakpoint_s = if stop_s < self.end_s {
+            stop_s
+        } else {
+            f64::INFINITY
         };
         let h = self
             .integrator
@@ -232,6 +238,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         self.measure(t0, t_end, &y1, recorder)?;
         self.t = t_end;
         self.y = y1;
+        self.system
+            .control
+            .observe(&ControlInput::of_state(t_end, &y1));
         self.stroke.observe(&self.system.car, t_end, &y1);
         check_finite(&self.system.layout, self.t, &self.y)?;
         let outcome = if let Some(i) = event {
@@ -260,8 +269,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             self.g_cache = Some((n_law, n, g_end));
             self.stalled = 0;
             if t_end == stop_s && stop_s < self.end_s {
-                // A breakpoint of the terrain: the derivative jumps there.
+                // A breakpoint of the terrain: the derivative jumps there, and the
+                // switching functions that see the road (the contact) may too.
+                self.system.breakpoint_s = f64::INFINITY;
                 self.integrator.restart();
+                if let Some(c) = self.system.recheck_contact(self.t, &self.y) {
+                    self.events.tally(Switched {
+                        control: false,
+                        band: None,
+                        contact: Some(c),
+                    });
+                }
+                self.g_cache = None;
+                self.refresh_sides()?;
             }
             StepOutcome::Stepped
         };

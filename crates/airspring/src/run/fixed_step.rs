@@ -4,7 +4,7 @@
 
 use super::checks::{check_divergence, check_finite, AirDrift, StrokeWatch};
 use super::record::{Recorder, RunReport, Sample, StepOutcome};
-use crate::control::ControlLaw;
+use crate::control::{ControlInput, ControlLaw};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::Integrator;
@@ -94,6 +94,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             &mut self.dydt.0,
         )?;
         self.steps += 1;
+        self.system
+            .control
+            .observe(&ControlInput::of_state(self.t, &self.y));
         check_finite(&self.system.layout, self.t, &self.y)?;
         check_divergence(self.t, &self.y)?;
         self.stroke.observe(&self.system.car, self.t, &self.y);

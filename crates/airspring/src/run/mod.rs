@@ -20,6 +20,7 @@ pub use fixed_step::FixedStepRun;
 pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutcome};
 
 use crate::control::{AnyLaw, ControlLaw};
+use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::{HybridCar, StagewiseCar};
@@ -61,36 +62,42 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
 /// law and integrator, after validating it; `recorder` gets the output rows.
 pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Result<RunReport> {
     params.validate()?;
-    let terrain = AnyTerrain::of(params);
+    let terrain = AnyTerrain::of(params)?;
     let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
     simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
 }
 
 /// The stagewise system a parameter set describes (its terrain, law, flow law and
-/// dead band), for driving by hand with a fixed-step integrator.
-pub fn stagewise_system(params: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
-    let terrain = AnyTerrain::of(params);
-    StagewiseCar::new(
+/// dead band), for driving by hand with a fixed-step integrator. Fails only for a
+/// terrain that needs data the parameters do not hold (a profile).
+pub fn stagewise_system(
+    params: &Parameters,
+) -> Result<StagewiseCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
+    let terrain = AnyTerrain::of(params)?;
+    Ok(StagewiseCar::new(
         QuarterCar::new(params),
         AnyLaw::of(params, terrain.driving_frequency_rad_s()),
         terrain,
         AnyFlow::new(params),
         DeadBand::new(params.orifice.dead_band),
         params.solver.uses_pressure_lag(),
-    )
+    ))
 }
 
 /// The hybrid system a parameter set describes, for driving by hand with
-/// [`AdaptiveRun`].
-pub fn hybrid_system(params: &Parameters) -> HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
-    let terrain = AnyTerrain::of(params);
-    HybridCar::new(
+/// [`AdaptiveRun`]. Fails only for a terrain that needs data the parameters do not
+/// hold (a profile).
+pub fn hybrid_system(
+    params: &Parameters,
+) -> Result<HybridCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
+    let terrain = AnyTerrain::of(params)?;
+    Ok(HybridCar::new(
         QuarterCar::new(params),
         AnyLaw::of(params, terrain.driving_frequency_rad_s()),
         terrain,
         AnyFlow::new(params),
         DeadBand::new(params.orifice.dead_band),
-    )
+    ))
 }
 
 #[cfg(test)]
@@ -107,7 +114,7 @@ mod tests {
         assert!(p.validate().is_err());
         let sim = FixedStepRun::start(
             &p,
-            stagewise_system(&p),
+            stagewise_system(&p).unwrap(),
             ThesisIntegrator::new(p.run.step_s),
         )
         .unwrap();

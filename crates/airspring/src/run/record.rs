@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
-use crate::model::hybrid::{BandEvent, Switched};
+use crate::model::hybrid::{BandEvent, ContactEvent, Switched};
 use crate::physics::{Evaluation, State};
 
 /// One recorded instant of a run.
@@ -75,13 +75,24 @@ pub struct EventCounts {
     pub sliding_entries: u64,
     /// Exits from sliding.
     pub sliding_exits: u64,
+    /// Lift-offs of a unilateral tire.
+    #[serde(default)]
+    pub liftoffs: u64,
+    /// Touch-downs of a unilateral tire.
+    #[serde(default)]
+    pub touchdowns: u64,
 }
 
 impl EventCounts {
     /// All located events. (An event that is both a band crossing and a sliding
     /// entry counts once, as the entry.)
     pub fn total(&self) -> u64 {
-        self.control + self.dead_band + self.sliding_entries + self.sliding_exits
+        self.control
+            + self.dead_band
+            + self.sliding_entries
+            + self.sliding_exits
+            + self.liftoffs
+            + self.touchdowns
     }
 
     /// Counts one switch.
@@ -93,6 +104,11 @@ impl EventCounts {
             Some(BandEvent::Crossing) => self.dead_band += 1,
             Some(BandEvent::SlidingEntry) => self.sliding_entries += 1,
             Some(BandEvent::SlidingExit) => self.sliding_exits += 1,
+            None => {}
+        }
+        match s.contact {
+            Some(ContactEvent::LiftOff) => self.liftoffs += 1,
+            Some(ContactEvent::TouchDown) => self.touchdowns += 1,
             None => {}
         }
     }

@@ -1,0 +1,241 @@
+//! A random road of ISO 8608 (docs/STANDARDS.md; MODEL.md "Road inputs").
+//!
+//! Displacement PSD, one-sided, in spatial frequency n (cycles/m):
+//!
+//! ```text
+//! Gd(n) = Gd(n0) (n/n0)^−w,      n0 = 0.1 cycles/m, w = 2 for the classification
+//! ```
+//!
+//! Made by harmonic superposition (ISO 8608 Annex; Cebon 1999, *Handbook of
+//! Vehicle–Road Interaction*, §4): on a road of length L the harmonics sit at
+//! `n_k = k/L`, `Δn = 1/L`, for every k with `n1 ≤ n_k ≤ n2`, and
+//!
+//! ```text
+//! z(x) = Σ_k A_k sin(2π n_k x + φ_k),     A_k = sqrt(2 Gd(n_k) Δn),     φ_k uniform on [0, 2π)
+//! ```
+//!
+//! so that `Σ A_k²/2 = Σ Gd(n_k) Δn ≈ ∫ Gd dn`, the road's variance. The phases come
+//! from rand_chacha's ChaCha8 generator seeded with `seed` (one draw per harmonic,
+//! in increasing k), so one seed gives one road on every machine.
+//!
+//! **Precomputed, not summed per evaluation.** Summing 5 600 harmonics (2 km,
+//! the standard band) at every right-hand-side evaluation would cost ~100 µs each;
+//! instead the road and its exact slope are synthesised once on a fine periodic
+//! grid by one inverse FFT (with harmonics at `k/L` the sum *is* a discrete Fourier
+//! series over the grid, exact at its nodes), and evaluated between nodes by cubic
+//! Hermite interpolation on the exact node values and slopes: O(1) per evaluation,
+//! C¹ (the slope, hence `ż`, has no jumps for the integrator), with a relative
+//! error `≈ (2π Δx n)⁴/384` — below 1e-4 at the band's top with `Δx ≤ 1/(16 n2)`.
+//! The grid is synthesised with rustfft's scalar planner, whose arithmetic does not
+//! depend on the processor's vector instructions. The road repeats after L.
+
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rustfft::num_complex::Complex64;
+use rustfft::FftPlannerScalar;
+
+use super::{hermite, RoadInput, Terrain};
+use crate::params::terrain::ISO8608_N0_CYCLES_M;
+
+/// Grid nodes per wavelength of the band's top frequency, at least.
+const NODES_PER_WAVELENGTH: f64 = 16.0;
+
+/// What an ISO 8608 road is made of.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Iso8608Spec {
+    /// Gd(n0) (m³).
+    pub gd_n0_m3: f64,
+    /// Waviness w.
+    pub waviness: f64,
+    /// Band (cycles/m), `0 < n1 < n2`.
+    pub band_cycles_m: (f64, f64),
+    /// Length L of the road (m): harmonic spacing 1/L; the road repeats after it.
+    pub length_m: f64,
+    /// Seed of the phases.
+    pub seed: u64,
+}
+
+impl Iso8608Spec {
+    /// `Gd(n) = Gd(n0) (n/n0)^−w` (m³).
+    pub fn gd_m3(&self, n_cycles_m: f64) -> f64 {
+        self.gd_n0_m3 * (n_cycles_m / ISO8608_N0_CYCLES_M).powf(-self.waviness)
+    }
+
+    /// `∫_{a}^{b} Gd(n) dn` (m²), in closed form.
+    pub fn band_variance_m2(&self, a: f64, b: f64) -> f64 {
+        let (g0, n0, w) = (self.gd_n0_m3, ISO8608_N0_CYCLES_M, self.waviness);
+        if (w - 1.0).abs() < 1e-12 {
+            g0 * n0 * (b / a).ln()
+        } else {
+            g0 * n0.powf(w) * (b.powf(1.0 - w) - a.powf(1.0 - w)) / (1.0 - w)
+        }
+    }
+
+    /// The harmonics `(n_k, A_k, φ_k)` of the road, in increasing n.
+    pub fn harmonics(&self) -> Vec<(f64, f64, f64)> {
+        let l = self.length_m;
+        let (n1, n2) = self.band_cycles_m;
+        let dn = 1.0 / l;
+        let k1 = ((n1 * l).ceil() as u64).max(1);
+        let k2 = (n2 * l).floor() as u64;
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        (k1..=k2)
+            .map(|k| {
+                let n = k as f64 / l;
+                let phase = rng.gen::<f64>() * TAU;
+                (n, (2.0 * self.gd_m3(n) * dn).sqrt(), phase)
+            })
+            .collect()
+    }
+}
+
+/// A road known on a periodic grid by its heights and slopes, interpolated by
+/// cubic Hermite polynomials.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HermiteGrid {
+    /// Node spacing (m).
+    pub dx_m: f64,
+    /// `(z, dz/dx)` at the nodes `j Δx`, j = 0…M−1; node M is node 0.
+    pub nodes: Vec<[f64; 2]>,
+}
+
+impl HermiteGrid {
+    /// Period `M Δx` (m).
+    pub fn period_m(&self) -> f64 {
+        self.dx_m * self.nodes.len() as f64
+    }
+
+    /// Height and slope at `x` (m, any value: the grid repeats).
+    #[inline]
+    pub fn at(&self, x_m: f64) -> (f64, f64) {
+        let m = self.nodes.len();
+        let u = x_m / self.dx_m;
+        let cell = u.floor();
+        let s = u - cell;
+        let i = (cell as i64).rem_euclid(m as i64) as usize;
+        let j = if i + 1 == m { 0 } else { i + 1 };
+        hermite(s, self.dx_m, self.nodes[i], self.nodes[j])
+    }
+}
+
+/// The grid of a road: heights and slopes at `M` nodes over one length, by one
+/// inverse FFT of the harmonics (see the module documentation).
+pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
+    let l = spec.length_m;
+    let n2 = spec.band_cycles_m.1;
+    let m = ((NODES_PER_WAVELENGTH * n2 * l).ceil() as usize)
+        .max(64)
+        .next_power_of_two();
+    // z_j = Σ A sin(2π k j/M + φ) is real, with spectrum Z[k] = A e^{iφ}/(2i) and
+    // Z[M−k] = conj(Z[k]); its slope Σ 2π n A cos(…) has D[k] = 2π n A e^{iφ}/2,
+    // D[M−k] = conj(D[k]). Both signals are real, so one inverse transform of
+    // Z + i D gives z in its real part and dz/dx in its imaginary part.
+    let mut spectrum = vec![Complex64::new(0.0, 0.0); m];
+    let i = Complex64::new(0.0, 1.0);
+    for (n, a, phi) in spec.harmonics() {
+        let k = (n * l).round() as usize;
+        if k == 0 || 2 * k >= m {
+            continue;
+        }
+        let e = Complex64::from_polar(1.0, phi);
+        let z = e * (a / 2.0) / i;
+        let d = e * (TAU * n * a / 2.0);
+        spectrum[k] += z + i * d;
+        spectrum[m - k] += z.conj() + i * d.conj();
+    }
+    let mut planner = FftPlannerScalar::<f64>::new();
+    planner.plan_fft_inverse(m).process(&mut spectrum);
+    HermiteGrid {
+        dx_m: l / m as f64,
+        nodes: spectrum.iter().map(|c| [c.re, c.im]).collect(),
+    }
+}
+
+/// An ISO 8608 road driven at a constant speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RandomRoad {
+    /// How it was made.
+    pub spec: Iso8608Spec,
+    /// The synthesised road, shared between runs on it.
+    pub grid: Arc<HermiteGrid>,
+    /// Vehicle speed (m/s).
+    pub speed_m_s: f64,
+}
+
+impl RandomRoad {
+    /// Synthesises the road of `spec`, to be driven at `speed_m_s`.
+    pub fn new(spec: Iso8608Spec, speed_m_s: f64) -> Self {
+        Self {
+            grid: Arc::new(synthesise(&spec)),
+            spec,
+            speed_m_s,
+        }
+    }
+
+    /// The height and slope at distance `x_m`.
+    pub fn at_distance(&self, x_m: f64) -> (f64, f64) {
+        self.grid.at(x_m)
+    }
+}
+
+impl Terrain for RandomRoad {
+    #[inline]
+    fn road(&self, t_s: f64) -> RoadInput {
+        let (z, dz) = self.grid.at(self.speed_m_s * t_s);
+        RoadInput {
+            z_m: z,
+            zdot_m_s: self.speed_m_s * dz,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> Iso8608Spec {
+        Iso8608Spec {
+            gd_n0_m3: 256e-6,
+            waviness: 2.0,
+            band_cycles_m: (0.011, 2.83),
+            length_m: 200.0,
+            seed: 7,
+        }
+    }
+
+    #[test]
+    fn the_grid_is_the_harmonic_sum_between_its_nodes_too() {
+        // The reference is the defining sum itself, evaluated directly.
+        let s = spec();
+        let h = s.harmonics();
+        let grid = synthesise(&s);
+        let sum = |x: f64| -> (f64, f64) {
+            h.iter().fold((0.0, 0.0), |(z, d), &(n, a, p)| {
+                let (sn, cs) = (TAU * n * x + p).sin_cos();
+                (z + a * sn, d + a * TAU * n * cs)
+            })
+        };
+        let rms = s.band_variance_m2(0.011, 2.83).sqrt();
+        let mut worst: f64 = 0.0;
+        for k in 0..400 {
+            let x = 0.37 * k as f64 + 0.0123;
+            let ((z, d), (ze, de)) = (grid.at(x), sum(x));
+            worst = worst.max((z - ze).abs() / rms);
+            assert!((d - de).abs() < 2e-3 * (de.abs() + 1e-3), "slope at {x}: {d} vs {de}");
+        }
+        // Hermite error bound (2π Δx n2)⁴/384 ≈ 6e-5 of the top harmonic's amplitude.
+        assert!(worst < 1e-4, "height error {worst} of the rms");
+    }
+
+    #[test]
+    fn one_seed_one_road_and_another_seed_another() {
+        let a = synthesise(&spec());
+        let b = synthesise(&spec());
+        assert_eq!(a, b);
+        let c = synthesise(&Iso8608Spec { seed: 8, ..spec() });
+        assert_ne!(a.nodes[100], c.nodes[100]);
+    }
+}

@@ -2,11 +2,15 @@
 //! driving frequency, their summaries, the
 //! mechanical reference of the thesis's appendix; bench recordings measured the
 //! same way, impulse tests (logarithmic decrement), and fitting the model to
-//! bench data.
+//! bench data; ride and road-holding metrics on roads (ISO 2631-1), and the
+//! linear random-vibration theory they are checked against.
 
 pub mod bench;
 pub mod fit;
 pub mod impulse;
+pub mod linear_ride;
 pub mod reference;
+pub mod ride;
+pub mod road_ride;
 pub mod summary;
 pub mod sweep;

@@ -4,12 +4,14 @@
 //! - [`transmissibility`]: the thesis program's own measurement (listing `compt`);
 //! - [`steady_state`]: the steady cycle of a periodic response, on exact extremes;
 //! - [`crossings`]: response frequencies from located upward zero crossings;
-//! - [`spectrum`]: the dominant frequency of a sampled signal.
+//! - [`spectrum`]: the dominant frequency of a sampled signal;
+//! - [`welch`]: Welch spectra, H1 frequency responses and coherence (rustfft).
 
 pub mod crossings;
 pub mod spectrum;
 pub mod steady_state;
 pub mod transmissibility;
+pub mod welch;
 
 pub use crossings::Crossings;
 pub use steady_state::{CycleDetector, SteadyState};

@@ -234,7 +234,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// Whether the tire can leave the road.
     #[inline]
-    fn unilateral(&self) -> bool {
+    pub fn unilateral(&self) -> bool {
         self.car.tire_contact == TireContact::Unilateral
     }
 

@@ -23,6 +23,10 @@ use crate::physics::{FlowModel, State, STATE_CAPACITY};
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
+/// Points at which the switching functions are looked at through a step when a
+/// unilateral tire's contact force is among them.
+const CONTACT_SCAN: usize = 8;
+
 /// The settings of an adaptive run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AdaptiveSettings {
@@ -180,7 +184,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         } else {
             t0 + h
         };
-        // Sign changes at the step's end or its middle; the earliest root wins.
+        // Sign changes at the step's end or its middle (or, with a unilateral tire,
+        // at CONTACT_SCAN points through the step: its contact force follows the
+        // road's fast content and can dip through 0 and back inside one step);
+        // the earliest root wins.
         let mut scratch = [None; MAX_EVENTS];
         let (n_law, n, g_start) = match self.g_cache {
             Some(c) => c,
@@ -192,10 +199,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         };
         let mut g_end = [0.0; MAX_EVENTS];
         let mut best: Option<(f64, usize)> = None;
-        let tm = 0.5 * (t0 + t1);
-        let mut ym = State::default();
-        self.integrator.interpolate(tm, &mut ym.0);
-        for (tc, yc) in [(tm, ym), (t1, y1)] {
+        let points = if self.system.unilateral() {
+            CONTACT_SCAN
+        } else {
+            2
+        };
+        let (mut t_lo, mut g_prev) = (t0, g_start);
+        for j in 1..=points {
+            let (tc, yc) = if j == points {
+                (t1, y1)
+            } else {
+                let tc = t0 + (t1 - t0) * j as f64 / points as f64;
+                let mut yc = State::default();
+                self.integrator.interpolate(tc, &mut yc.0);
+                (tc, yc)
+            };
             let mut gc = [0.0; MAX_EVENTS];
             self.system.switching(tc, &yc, &mut gc, &mut scratch)?;
             g_end = gc;
@@ -210,15 +228,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
                     continue;
                 }
                 // Keep the bracket's start on the expected side (round-off at a restart).
-                let g_lo = if (g_start[i] > 0.0) == side {
-                    g_start[i]
+                let g_lo = if (g_prev[i] > 0.0) == side {
+                    g_prev[i]
                 } else if side {
                     f64::MIN_POSITIVE
                 } else {
                     0.0
                 };
-                let b =
-                    locate_sign_change(|t| self.g_at(t, i), t0, g_lo, tc, gc[i], EVENT_TOLERANCE_S);
+                let b = locate_sign_change(
+                    |t| self.g_at(t, i),
+                    t_lo,
+                    g_lo,
+                    tc,
+                    gc[i],
+                    EVENT_TOLERANCE_S,
+                );
                 match best {
                     Some((tb, _)) if tb <= b.after_s => {}
                     _ => best = Some((b.after_s, i)),
@@ -226,6 +250,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             }
             if best.is_some() {
                 break;
+            }
+            if points > 2 {
+                // The two-point scan brackets from the step's start, as it always has.
+                (t_lo, g_prev) = (tc, gc);
             }
         }
         let (t_end, event) = match best {

@@ -1,0 +1,496 @@
+//! Ride and road-holding metrics of a run (MODEL.md "Ride metrics"), and the
+//! same comfort metrics for a measured acceleration signal.
+//!
+//! **Comfort** (ISO 2631-1:1997, docs/STANDARDS.md), on the body's vertical
+//! acceleration `a(t)` weighted by Wk:
+//!
+//! - `Wk = H_h H_l H_t H_s` (band limiting 0.4–100 Hz, acceleration–velocity
+//!   transition at 12.5 Hz, upward step at 2.37/3.35 Hz; §6.4.1, Annex A),
+//!   applied in the time domain by [`WkFilter`]: each factor is a second-order
+//!   section turned digital by the bilinear transform, prewarped at its own
+//!   characteristic frequency (Oppenheim & Schafer, *Discrete-Time Signal
+//!   Processing*, §7.1.2; the design of Rimell & Mansfield 2007, Ind. Health 45);
+//! - weighted rms `a_w = sqrt((1/T) ∫ a_w² dt)` (§6.1, Eq. 1);
+//! - running rms over τ = 1 s and its maximum, the MTVV (§6.3.1, Eqs. 2–3);
+//! - vibration dose value `VDV = (∫ a_w⁴ dt)^(1/4)` in m/s^1.75 (§6.3.2, Eq. 4);
+//! - crest factor `max |a_w| / a_w` (§6.2.1).
+//!
+//! **Suspension travel** `x_s − x_t` about its static value (0): rms, min, max,
+//! and the contacts with the volume law's stroke limits (entries beyond either end).
+//!
+//! **Road holding**: the dynamic tire force `F_t − (m_s + m_t) g`, its rms and its
+//! rms over the static load (the dynamic load coefficient, Cebon 1999, *Handbook of
+//! Vehicle–Road Interaction*, §11.2), and the lift-off fraction: the share of the
+//! time the contact force is ≤ 0 (a unilateral tire off the road; for the thesis's
+//! bilateral tire, the share of the time the road would have to pull it down).
+//!
+//! All are taken over the samples after a settle time, at the run's output
+//! interval; the filter runs over the whole record so that its own transient
+//! (the 0.4 Hz high-pass, ~2 s) is over by then.
+
+use std::f64::consts::{PI, SQRT_2, TAU};
+
+use serde::Serialize;
+
+use crate::physics::LinearSpring;
+use crate::run::{Recorder, Sample};
+use crate::Parameters;
+
+/// The ISO 2631-1 Wk constants (Annex A, Table A.2): f1 … f6 (Hz), Q4 … Q6.
+pub mod wk {
+    /// High-pass corner of the band limiting (Hz).
+    pub const F1_HZ: f64 = 0.4;
+    /// Low-pass corner of the band limiting (Hz).
+    pub const F2_HZ: f64 = 100.0;
+    /// Acceleration–velocity transition (Hz).
+    pub const F3_HZ: f64 = 12.5;
+    /// Acceleration–velocity transition (Hz).
+    pub const F4_HZ: f64 = 12.5;
+    /// Its Q.
+    pub const Q4: f64 = 0.63;
+    /// Upward step (Hz).
+    pub const F5_HZ: f64 = 2.37;
+    /// Its Q.
+    pub const Q5: f64 = 0.91;
+    /// Upward step (Hz).
+    pub const F6_HZ: f64 = 3.35;
+    /// Its Q.
+    pub const Q6: f64 = 0.91;
+}
+
+/// One analog second-order section `(b0 + b1 s + b2 s²) / (a0 + a1 s + a2 s²)` with
+/// the frequency (Hz) it is prewarped at.
+#[derive(Debug, Clone, Copy)]
+struct AnalogSection {
+    b: [f64; 3],
+    a: [f64; 3],
+    prewarp_hz: f64,
+}
+
+/// The four factors of Wk (docs/STANDARDS.md), in s.
+fn wk_sections() -> [AnalogSection; 4] {
+    use wk::*;
+    let w = |f: f64| TAU * f;
+    let (w1, w2, w3, w4, w5, w6) = (w(F1_HZ), w(F2_HZ), w(F3_HZ), w(F4_HZ), w(F5_HZ), w(F6_HZ));
+    let g = (w5 / w6) * (w5 / w6);
+    [
+        // H_h = s² / (s² + √2 ω1 s + ω1²)
+        AnalogSection {
+            b: [0.0, 0.0, 1.0],
+            a: [w1 * w1, SQRT_2 * w1, 1.0],
+            prewarp_hz: F1_HZ,
+        },
+        // H_l = ω2² / (s² + √2 ω2 s + ω2²)
+        AnalogSection {
+            b: [w2 * w2, 0.0, 0.0],
+            a: [w2 * w2, SQRT_2 * w2, 1.0],
+            prewarp_hz: F2_HZ,
+        },
+        // H_t = (1 + s/ω3) / (1 + s/(Q4 ω4) + s²/ω4²)
+        AnalogSection {
+            b: [1.0, 1.0 / w3, 0.0],
+            a: [1.0, 1.0 / (Q4 * w4), 1.0 / (w4 * w4)],
+            prewarp_hz: F4_HZ,
+        },
+        // H_s = (1 + s/(Q5 ω5) + s²/ω5²) / (1 + s/(Q6 ω6) + s²/ω6²) · (ω5/ω6)²
+        AnalogSection {
+            b: [g, g / (Q5 * w5), g / (w5 * w5)],
+            a: [1.0, 1.0 / (Q6 * w6), 1.0 / (w6 * w6)],
+            prewarp_hz: (F5_HZ * F6_HZ).sqrt(),
+        },
+    ]
+}
+
+/// |Wk(f)| of the standard's analog transfer functions.
+pub fn wk_gain(frequency_hz: f64) -> f64 {
+    let s = rustfft::num_complex::Complex64::new(0.0, TAU * frequency_hz);
+    wk_sections()
+        .iter()
+        .map(|sec| {
+            let num = sec.b[0] + s * sec.b[1] + s * s * sec.b[2];
+            let den = sec.a[0] + s * sec.a[1] + s * s * sec.a[2];
+            num / den
+        })
+        .fold(rustfft::num_complex::Complex64::new(1.0, 0.0), |h, x| h * x)
+        .norm()
+}
+
+/// A digital biquad `(b0 + b1 z⁻¹ + b2 z⁻²) / (1 + a1 z⁻¹ + a2 z⁻²)`, transposed
+/// direct form II.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Biquad {
+    b: [f64; 3],
+    a: [f64; 2],
+    s: [f64; 2],
+}
+
+impl Biquad {
+    /// The bilinear transform `s = K (1 − z⁻¹)/(1 + z⁻¹)` of an analog section, with
+    /// `K = ω_p / tan(ω_p T/2)` so that it is exact at the prewarp frequency.
+    fn bilinear(sec: &AnalogSection, sample_rate_hz: f64) -> Self {
+        let wp = TAU * sec.prewarp_hz;
+        let k = wp / (PI * sec.prewarp_hz / sample_rate_hz).tan();
+        let (k2, [b0, b1, b2], [a0, a1, a2]) = (k * k, sec.b, sec.a);
+        // Numerator and denominator in z⁻¹ after multiplying through by (1 + z⁻¹)².
+        let nb = [
+            b0 + b1 * k + b2 * k2,
+            2.0 * b0 - 2.0 * b2 * k2,
+            b0 - b1 * k + b2 * k2,
+        ];
+        let na = [
+            a0 + a1 * k + a2 * k2,
+            2.0 * a0 - 2.0 * a2 * k2,
+            a0 - a1 * k + a2 * k2,
+        ];
+        Self {
+            b: [nb[0] / na[0], nb[1] / na[0], nb[2] / na[0]],
+            a: [na[1] / na[0], na[2] / na[0]],
+            s: [0.0; 2],
+        }
+    }
+
+    #[inline]
+    fn step(&mut self, x: f64) -> f64 {
+        let y = self.b[0] * x + self.s[0];
+        self.s[0] = self.b[1] * x - self.a[0] * y + self.s[1];
+        self.s[1] = self.b[2] * x - self.a[1] * y;
+        y
+    }
+}
+
+/// The Wk weighting as a causal digital filter at one sample rate.
+///
+/// Accuracy against the analog Wk (from the bilinear transform's frequency
+/// warping, `tan(π f/f_s)` against `π f/f_s`): within 0.35% up to 80 Hz at
+/// `f_s` = 2 kHz, 1.4% at 1 kHz, 6% at 500 Hz; below `f_s/25` within 0.5%.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WkFilter {
+    sections: [Biquad; 4],
+}
+
+impl WkFilter {
+    /// The filter at `sample_rate_hz` (should exceed 2 × 100 Hz, the band's top).
+    pub fn new(sample_rate_hz: f64) -> Self {
+        let s = wk_sections();
+        Self {
+            sections: s.map(|sec| Biquad::bilinear(&sec, sample_rate_hz)),
+        }
+    }
+
+    /// Filters one sample.
+    #[inline]
+    pub fn step(&mut self, x: f64) -> f64 {
+        self.sections.iter_mut().fold(x, |v, b| b.step(v))
+    }
+
+    /// The weighted signal of `x` sampled at `sample_rate_hz`, from rest.
+    pub fn apply(x: &[f64], sample_rate_hz: f64) -> Vec<f64> {
+        let mut f = Self::new(sample_rate_hz);
+        x.iter().map(|&v| f.step(v)).collect()
+    }
+}
+
+/// Root mean square (0 for no samples).
+pub fn rms(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// `VDV = (∫ a⁴ dt)^(1/4)` by the rectangle rule at step `dt_s`.
+pub fn vdv(x: &[f64], dt_s: f64) -> f64 {
+    (x.iter().map(|v| v.powi(4)).sum::<f64>() * dt_s).powf(0.25)
+}
+
+/// The maximum of the running rms over windows of `window_s` (the MTVV with τ = 1 s):
+/// `sqrt((1/τ) ∫_{t−τ}^{t} a² dt)` for every t a whole window into the record (the
+/// rms of the whole record if it is shorter than one window).
+pub fn max_running_rms(x: &[f64], dt_s: f64, window_s: f64) -> f64 {
+    let w = ((window_s / dt_s).round() as usize).max(1);
+    if x.len() <= w {
+        return rms(x);
+    }
+    let mut sum: f64 = x[..w].iter().map(|v| v * v).sum();
+    let mut best = sum;
+    for i in w..x.len() {
+        sum += x[i] * x[i] - x[i - w] * x[i - w];
+        best = best.max(sum);
+    }
+    (best.max(0.0) / w as f64).sqrt()
+}
+
+/// The comfort metrics of an acceleration signal (ISO 2631-1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Comfort {
+    /// Unweighted rms (m/s²).
+    pub body_accel_rms_m_s2: f64,
+    /// Wk-weighted rms a_w (m/s²).
+    pub body_accel_wk_rms_m_s2: f64,
+    /// VDV of the weighted signal (m/s^1.75).
+    pub vdv_wk_m_s1_75: f64,
+    /// Crest factor of the weighted signal.
+    pub crest_factor: f64,
+    /// Maximum transient vibration value: the largest 1 s running rms of the weighted signal (m/s²).
+    pub mtvv_wk_m_s2: f64,
+    /// Length of the evaluated window (s).
+    pub duration_s: f64,
+    /// Sample rate (Hz).
+    pub sample_rate_hz: f64,
+}
+
+/// Why a signal cannot be evaluated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ComfortError {
+    /// Too few samples after the settle time.
+    #[error("{found} sample(s) after the settle time {settle_s} s; the metrics need at least {needed}")]
+    TooFewSamples {
+        /// Samples found.
+        found: usize,
+        /// Needed.
+        needed: usize,
+        /// Settle time (s).
+        settle_s: f64,
+    },
+    /// Times not evenly spaced (the weighting filter needs one sample rate).
+    #[error("the samples are not evenly spaced: interval {interval_s} s at t = {time_s} s against the mean {mean_s} s (more than 1% off)")]
+    Uneven {
+        /// Where.
+        time_s: f64,
+        /// The interval found.
+        interval_s: f64,
+        /// The mean interval.
+        mean_s: f64,
+    },
+    /// A sample rate too low for the weighting (Wk reaches 100 Hz).
+    #[error("the sample rate {rate_hz} Hz is below 250 Hz: Wk's band reaches 100 Hz")]
+    RateTooLow {
+        /// The rate (Hz).
+        rate_hz: f64,
+    },
+}
+
+/// The sample rate of evenly spaced times, checked.
+pub fn sample_rate_hz(time_s: &[f64]) -> Result<f64, ComfortError> {
+    let n = time_s.len();
+    if n < 16 {
+        return Err(ComfortError::TooFewSamples {
+            found: n,
+            needed: 16,
+            settle_s: 0.0,
+        });
+    }
+    let mean = (time_s[n - 1] - time_s[0]) / (n - 1) as f64;
+    for k in 1..n {
+        let dt = time_s[k] - time_s[k - 1];
+        if (dt - mean).abs() > 0.01 * mean {
+            return Err(ComfortError::Uneven {
+                time_s: time_s[k],
+                interval_s: dt,
+                mean_s: mean,
+            });
+        }
+    }
+    let rate = 1.0 / mean;
+    if rate < 250.0 {
+        return Err(ComfortError::RateTooLow { rate_hz: rate });
+    }
+    Ok(rate)
+}
+
+/// The comfort metrics of `accel_m_s2` at `time_s` (evenly spaced), over the
+/// samples from `settle_s` on; the weighting filter runs from the first sample.
+pub fn comfort(time_s: &[f64], accel_m_s2: &[f64], settle_s: f64) -> Result<Comfort, ComfortError> {
+    let fs = sample_rate_hz(time_s)?;
+    let weighted = WkFilter::apply(accel_m_s2, fs);
+    let first = time_s.partition_point(|&t| t < settle_s);
+    let (a, aw) = (&accel_m_s2[first..], &weighted[first..]);
+    if a.len() < 16 {
+        return Err(ComfortError::TooFewSamples {
+            found: a.len(),
+            needed: 16,
+            settle_s,
+        });
+    }
+    let dt = 1.0 / fs;
+    let aw_rms = rms(aw);
+    let peak = aw.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    Ok(Comfort {
+        body_accel_rms_m_s2: rms(a),
+        body_accel_wk_rms_m_s2: aw_rms,
+        vdv_wk_m_s1_75: vdv(aw, dt),
+        crest_factor: if aw_rms > 0.0 { peak / aw_rms } else { 0.0 },
+        mtvv_wk_m_s2: max_running_rms(aw, dt, 1.0),
+        duration_s: a.len() as f64 * dt,
+        sample_rate_hz: fs,
+    })
+}
+
+/// What the ride metrics need of each output sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct RideSample {
+    /// Time (s).
+    pub t_s: f64,
+    /// Terrain height z (m).
+    pub road_m: f64,
+    /// Body displacement x_s (m).
+    pub body_m: f64,
+    /// Tire displacement x_t (m).
+    pub tire_m: f64,
+    /// Body acceleration a_s (m/s²).
+    pub body_accel_m_s2: f64,
+    /// Suspension travel x_s − x_t (m).
+    pub travel_m: f64,
+    /// Contact force of the road on the tire, static load included (N).
+    pub tire_force_n: f64,
+}
+
+/// A recorder that keeps only what the ride metrics need (a few numbers a sample
+/// instead of the full [`Sample`]).
+#[derive(Debug, Clone, Default)]
+pub struct RideRecorder(pub Vec<RideSample>);
+
+impl Recorder for RideRecorder {
+    fn record(&mut self, s: &Sample) {
+        self.0.push(RideSample {
+            t_s: s.t_s,
+            road_m: s.evaluation.z_m,
+            body_m: s.state.sprung_displacement_m(),
+            tire_m: s.state.tire_displacement_m(),
+            body_accel_m_s2: s.derivative.sprung_velocity_m_s(),
+            travel_m: s.state.deflection_m(),
+            tire_force_n: s.evaluation.tire_force_n,
+        });
+    }
+}
+
+/// The ride and road-holding metrics of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RideMetrics {
+    /// Body comfort (ISO 2631-1).
+    #[serde(flatten)]
+    pub comfort: Comfort,
+    /// rms of the travel x_s − x_t (m).
+    pub travel_rms_m: f64,
+    /// Lowest travel (m, compression negative).
+    pub travel_min_m: f64,
+    /// Highest travel (m).
+    pub travel_max_m: f64,
+    /// Entries of the spring beyond either end of its stroke.
+    pub stroke_limit_contacts: u64,
+    /// rms of the dynamic tire force `F_t − (m_s + m_t) g` (N).
+    pub tire_force_dynamic_rms_n: f64,
+    /// That rms over the static load `(m_s + m_t) g`.
+    pub tire_load_ratio_rms: f64,
+    /// Share of the samples with a contact force ≤ 0.
+    pub liftoff_fraction: f64,
+    /// The settle time before the window (s).
+    pub settle_time_s: f64,
+}
+
+/// The default settle time of a ride: three periods of the body on the closed
+/// spring's linearised natural frequency (MODEL.md), long enough for the start
+/// transient and the Wk filter's own to fade (ζ ≈ 0.12: e^{−2π·3·0.12} ≈ 0.1) —
+/// 1.9 s on the thesis vehicle. Transient inputs (bump, step) start from the
+/// static state on level road and need none.
+pub fn default_settle_time_s(params: &Parameters) -> f64 {
+    use crate::params::TerrainKind;
+    match params.terrain.kind {
+        TerrainKind::Bump | TerrainKind::Step => 0.0,
+        _ => 3.0 * TAU / LinearSpring::of(params).closed_natural_frequency_rad_s,
+    }
+}
+
+/// The ride metrics of a run's samples after `settle_s`, for the vehicle of `params`.
+pub fn ride_metrics(
+    samples: &[RideSample],
+    params: &Parameters,
+    settle_s: f64,
+) -> Result<RideMetrics, ComfortError> {
+    let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
+    let a: Vec<f64> = samples.iter().map(|s| s.body_accel_m_s2).collect();
+    let comfort = comfort(&t, &a, settle_s)?;
+    let first = t.partition_point(|&x| x < settle_s);
+    let window = &samples[first..];
+    let travel: Vec<f64> = window.iter().map(|s| s.travel_m).collect();
+    let v = &params.vehicle;
+    let static_load = (v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2;
+    let dynamic: Vec<f64> = window.iter().map(|s| s.tire_force_n - static_load).collect();
+    let a_s = &params.air_spring;
+    let (lo, hi) = (
+        a_s.stroke_min_m - a_s.design_height_m,
+        a_s.stroke_max_m - a_s.design_height_m,
+    );
+    let mut contacts = 0;
+    let mut outside = false;
+    for &x in &travel {
+        let now = x < lo || x > hi;
+        if now && !outside {
+            contacts += 1;
+        }
+        outside = now;
+    }
+    let off = window.iter().filter(|s| s.tire_force_n <= 0.0).count();
+    let dyn_rms = rms(&dynamic);
+    Ok(RideMetrics {
+        comfort,
+        travel_rms_m: rms(&travel),
+        travel_min_m: travel.iter().copied().fold(f64::INFINITY, f64::min),
+        travel_max_m: travel.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        stroke_limit_contacts: contacts,
+        tire_force_dynamic_rms_n: dyn_rms,
+        tire_load_ratio_rms: dyn_rms / static_load,
+        liftoff_fraction: off as f64 / window.len().max(1) as f64,
+        settle_time_s: settle_s,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ISO 2631-1 Table (docs/STANDARDS.md): third-octave centre (Hz), |Wk|.
+    pub(crate) const WK_TABLE: [(f64, f64); 23] = [
+        (0.5, 0.418),
+        (0.63, 0.459),
+        (0.8, 0.477),
+        (1.0, 0.482),
+        (1.25, 0.484),
+        (1.6, 0.494),
+        (2.0, 0.531),
+        (2.5, 0.631),
+        (3.15, 0.804),
+        (4.0, 0.967),
+        (5.0, 1.039),
+        (6.3, 1.054),
+        (8.0, 1.036),
+        (10.0, 0.988),
+        (12.5, 0.902),
+        (16.0, 0.768),
+        (20.0, 0.636),
+        (25.0, 0.513),
+        (31.5, 0.405),
+        (40.0, 0.314),
+        (50.0, 0.246),
+        (63.0, 0.186),
+        (80.0, 0.132),
+    ];
+
+    #[test]
+    fn the_analog_weighting_is_the_standards_table() {
+        // The table is the transfer functions rounded to 3 digits: the largest
+        // relative difference is at 80 Hz, 0.132 against 0.1324 (0.3%).
+        for (f, w) in WK_TABLE {
+            let g = wk_gain(f);
+            assert!((g / w - 1.0).abs() < 0.003, "{f} Hz: {g} vs {w}");
+        }
+    }
+
+    #[test]
+    fn running_rms_and_vdv_of_a_constant() {
+        let x = vec![2.0; 1000];
+        assert!((max_running_rms(&x, 0.01, 1.0) - 2.0).abs() < 1e-12);
+        // ∫ 2⁴ dt over 10 s = 160.
+        assert!((vdv(&x, 0.01) - 160f64.powf(0.25)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,203 @@
+//! Rides: configurations of one vehicle driven over the same road, side by side
+//! and in parallel, and their ride metrics ([`crate::analysis::ride`]); a sweep
+//! over speed gives comfort against speed per configuration.
+//!
+//! Each run is [`simulate_with`] of the base parameters with the configuration's
+//! law and orifice, over the road the parameters name (one synthesis shared by
+//! all configurations at one speed), recorded at [`RIDE_OUTPUT_INTERVAL_S`]. The
+//! runs are independent, so the numbers do not depend on the thread count.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::analysis::ride::{ride_metrics, ComfortError, RideMetrics, RideRecorder, RideSample};
+use crate::analysis::sweep::SweepCurve;
+use crate::control::AnyLaw;
+use crate::error::{Error, TerrainError};
+use crate::excitation::{AnyTerrain, Profile, Terrain};
+use crate::params::{IntegratorKind, Parameters, TerrainKind};
+use crate::physics::AnyFlow;
+use crate::run::{simulate_with, RunReport};
+
+/// Output interval of a ride's samples: 1 kHz, ten times the top of Wk's band.
+pub const RIDE_OUTPUT_INTERVAL_S: f64 = 1e-3;
+
+/// What to ride.
+#[derive(Debug, Clone, Copy)]
+pub struct RideSpec<'a> {
+    /// The vehicle and road (its `[terrain]`).
+    pub base: &'a Parameters,
+    /// The measured profile, for `terrain.kind = "profile"`.
+    pub profile: Option<&'a Profile>,
+    /// Distance to drive (m); for inputs in time (sine, chirp) the run lasts
+    /// `distance / speed`, too (the chirp's own duration when `None`).
+    pub distance_m: Option<f64>,
+    /// Open diameter of the orifice-opening configurations (m).
+    pub open_diameter_m: f64,
+    /// Settle time before the metrics (s); `None`: [`crate::analysis::ride::default_settle_time_s`].
+    pub settle_s: Option<f64>,
+}
+
+/// One configuration's ride.
+#[derive(Debug, Clone, Serialize)]
+pub struct Ride {
+    /// The configuration.
+    pub configuration: SweepCurve,
+    /// Its label (`closed`, `law2`, …).
+    pub label: String,
+    /// Vehicle speed (m/s; 0 for inputs in time).
+    pub speed_m_s: f64,
+    /// The metrics.
+    pub metrics: RideMetrics,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// Located events (adaptive).
+    pub events: u64,
+    /// The run's report.
+    #[serde(skip)]
+    pub report: RunReport,
+    /// The samples (1 kHz).
+    #[serde(skip)]
+    pub samples: Vec<RideSample>,
+}
+
+/// Why a ride failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RideError {
+    /// The parameters of a configuration are not valid.
+    #[error("{label}: {source}")]
+    Parameters {
+        /// Which configuration.
+        label: String,
+        /// Why.
+        source: Error,
+    },
+    /// The road could not be built.
+    #[error(transparent)]
+    Terrain(#[from] TerrainError),
+    /// A run failed.
+    #[error("{label} at {speed_m_s} m/s: {source}")]
+    Run {
+        /// Which configuration.
+        label: String,
+        /// Its speed.
+        speed_m_s: f64,
+        /// Why.
+        source: Error,
+    },
+    /// The run was too short for its metrics.
+    #[error("{label}: {source}")]
+    Metrics {
+        /// Which configuration.
+        label: String,
+        /// Why.
+        source: ComfortError,
+    },
+    /// A configuration that is no simulation (the analytic mechanical reference).
+    #[error("{0} is an analytic frequency-response reference, not a vehicle to ride")]
+    NotSimulated(String),
+}
+
+/// The parameters of one ride run: the configuration's law and orifice, the
+/// duration of the distance, 1 kHz output, the adaptive integrator unless the
+/// base names a fixed-step one explicitly kept by the caller.
+pub fn ride_parameters(
+    spec: &RideSpec<'_>,
+    configuration: SweepCurve,
+) -> Result<Parameters, RideError> {
+    let label = configuration.label(spec.base);
+    let mut p = configuration
+        .parameters(spec.base, spec.open_diameter_m)
+        .ok_or_else(|| RideError::NotSimulated(label.clone()))?;
+    let t = &p.terrain;
+    let duration = match (t.kind, spec.distance_m) {
+        (TerrainKind::Chirp, _) => t.sweep_duration_s,
+        (_, Some(d)) => d / t.speed_m_s,
+        (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
+        (_, None) => p.run.duration_s,
+    };
+    p.run.duration_s = duration;
+    p.run.output_interval_s = RIDE_OUTPUT_INTERVAL_S;
+    if p.solver.integrator == IntegratorKind::Adaptive {
+        p.solver.pressure_lag = None;
+    }
+    p.validate().map_err(|e| RideError::Parameters {
+        label,
+        source: e.into(),
+    })?;
+    Ok(p)
+}
+
+/// Rides every configuration over the road of `spec.base` (one synthesis, shared),
+/// in parallel; results in the order given.
+pub fn ride(spec: &RideSpec<'_>, configurations: &[SweepCurve]) -> Result<Vec<Ride>, RideError> {
+    let terrain = AnyTerrain::with_profile(spec.base, spec.profile)?;
+    let params: Vec<Parameters> = configurations
+        .iter()
+        .map(|&c| ride_parameters(spec, c))
+        .collect::<Result<_, _>>()?;
+    configurations
+        .par_iter()
+        .zip(params.par_iter())
+        .map(|(&c, p)| ride_one(spec, c, p, terrain.clone()))
+        .collect()
+}
+
+/// Rides every configuration at every speed (the same road, driven faster):
+/// `result[speed][configuration]`.
+pub fn ride_speeds(
+    spec: &RideSpec<'_>,
+    configurations: &[SweepCurve],
+    speeds_m_s: &[f64],
+) -> Result<Vec<Vec<Ride>>, RideError> {
+    speeds_m_s
+        .iter()
+        .map(|&v| {
+            let mut base = *spec.base;
+            base.terrain.speed_m_s = v;
+            ride(
+                &RideSpec {
+                    base: &base,
+                    ..*spec
+                },
+                configurations,
+            )
+        })
+        .collect()
+}
+
+fn ride_one(
+    spec: &RideSpec<'_>,
+    configuration: SweepCurve,
+    p: &Parameters,
+    terrain: AnyTerrain,
+) -> Result<Ride, RideError> {
+    let label = configuration.label(spec.base);
+    let speed = terrain.speed_m_s().unwrap_or(0.0);
+    let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
+    let mut rec = RideRecorder::default();
+    let report = simulate_with(p, law, terrain, AnyFlow::new(p), &mut rec).map_err(|e| {
+        RideError::Run {
+            label: label.clone(),
+            speed_m_s: speed,
+            source: e,
+        }
+    })?;
+    let settle = spec
+        .settle_s
+        .unwrap_or_else(|| crate::analysis::ride::default_settle_time_s(p));
+    let metrics = ride_metrics(&rec.0, p, settle).map_err(|e| RideError::Metrics {
+        label: label.clone(),
+        source: e,
+    })?;
+    Ok(Ride {
+        configuration,
+        label,
+        speed_m_s: speed,
+        metrics,
+        rhs_evaluations: report.rhs_evaluations,
+        events: report.events.map_or(0, |e| e.total()),
+        report,
+        samples: rec.0,
+    })
+}

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::ffi::OsStr;
 use std::marker::PhantomData;
 
-use airspring::params::{Configuration, IntegratorKind, LawKind, Named};
+use airspring::params::{Configuration, IntegratorKind, LawKind, Named, TireContact};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
@@ -86,6 +86,146 @@ pub enum Command {
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
     Converge(ConvergeArgs),
+    /// Write a road as the tire sees it: time_s,distance_m,height_m,velocity_m_s.
+    ///
+    /// SPEC is a road input (see `airspring ride --help`): iso8608:C,
+    /// iso8608:gd=256e-6,w=2, profile:road.csv, bump:height=0.05,length=0.5,
+    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60,log, or sine. One seed
+    /// gives one road on every machine.
+    #[command(after_long_help = "Examples:\n  \
+        airspring road iso8608:C --speed 20 --distance 2000 --seed 1 --out road.csv\n  \
+        airspring road bump:height=0.05,length=0.5 --speed 10 --distance 20")]
+    Road(RoadCommandArgs),
+    /// Drive configurations over the same road and report ride comfort (ISO 2631-1
+    /// Wk), suspension travel and tire load, side by side.
+    ///
+    /// The road is --road SPEC at --speed for --distance: iso8608:C (class A-H),
+    /// iso8608:gd=256e-6,w=2 (Gd(n0) in m³, waviness), profile:road.csv
+    /// (distance_m,height_m or height_mm; add ,cubic for monotone-cubic),
+    /// bump:height=0.05,length=0.5 (half-cosine; negative height: pothole; at=M),
+    /// step:height=0.02 (at=M), chirp:f1=0.5,f2=20,duration=60,log (amplitude=M),
+    /// sine. Without --config the scenario runs as given (PATH, --law); each
+    /// --config adds one configuration (closed, accumulated, law1, law2,
+    /// law2-cutoff), all on the same road, in parallel. Rides run the adaptive
+    /// integrator unless --integrator says otherwise. Metrics are taken after
+    /// --settle (default: three periods of the body on its closed spring, 1.9 s on
+    /// the thesis vehicle; 0 for bump and step, which start at rest on level road).
+    #[command(after_long_help = "Examples:\n  \
+        airspring ride --road iso8608:C --speed 20 --distance 2000 --config closed --config law2\n  \
+        airspring ride --road iso8608:C --speed 20 --distance 2000 --json\n  \
+        airspring ride --road bump:height=0.05,length=0.5 --speed 10 --distance 20 --plot ride/\n  \
+        airspring ride --road iso8608:D --speeds 5:30:6 --distance 1000 --config closed --config law2 --out speeds.csv")]
+    Ride(RideArgs),
+    /// Ride comfort of a measured acceleration signal (ISO 2631-1): rms, Wk-weighted
+    /// rms, VDV, crest factor, MTVV.
+    ///
+    /// RECORDING.csv has `time_s` (evenly spaced, at least 250 Hz) and an
+    /// acceleration column in m/s² (--column NAME; by default the only column whose
+    /// name ends in _m_s2).
+    Comfort(ComfortArgs),
+}
+
+/// The road settings shared by `road`, `ride` and `simulate --road`.
+#[derive(Debug, Clone, Args)]
+pub struct RoadSettings {
+    /// Vehicle speed over the road (m/s).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Distance to drive (m): the run lasts distance/speed, and a generated
+    /// iso8608 road is this long.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub distance: Option<f64>,
+    /// Seed of an iso8608 road's random phases.
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+    /// Band of an iso8608 road, N1:N2 in cycles/m (default the standard's 0.011:2.83).
+    #[arg(long, value_name = "N1:N2", allow_hyphen_values = true)]
+    pub band: Option<String>,
+}
+
+/// The road of a scenario (`simulate`, `ride`).
+#[derive(Debug, Clone, Args)]
+pub struct RoadArgs {
+    /// The road input (see `airspring ride --help`); default the scenario's own
+    /// (the thesis's sine).
+    #[arg(long, value_name = "SPEC")]
+    pub road: Option<String>,
+    #[command(flatten)]
+    pub settings: RoadSettings,
+    /// Tire contact: bilateral (the thesis) or unilateral (can leave the road).
+    #[arg(long, value_parser = named::<TireContact>())]
+    pub tire_contact: Option<TireContact>,
+}
+
+/// `airspring road`.
+#[derive(Debug, Args)]
+pub struct RoadCommandArgs {
+    /// The road input.
+    #[arg(value_name = "SPEC")]
+    pub spec: String,
+    #[command(flatten)]
+    pub settings: RoadSettings,
+    /// Time between rows (s); default 0.01 m of road at the speed (1 ms for a chirp or sine).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub interval: Option<f64>,
+    /// Write the CSV here (default: stdout).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// `airspring ride`.
+#[derive(Debug, Args)]
+pub struct RideArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    /// A sweep over speed, FROM:TO:N (m/s, N speeds evenly spaced): comfort against
+    /// speed per configuration.
+    #[arg(long, value_name = "FROM:TO:N", conflicts_with = "speed")]
+    pub speeds: Option<String>,
+    /// Orifice control law of the single configuration (not with --config).
+    #[arg(long, value_parser = named::<LawKind>(), conflicts_with = "configs")]
+    pub law: Option<LawKind>,
+    /// A configuration to ride; repeat to compare several on the same road.
+    #[arg(long = "config", value_name = "NAME", value_parser = named::<Configuration>())]
+    pub configs: Vec<Configuration>,
+    /// Open orifice diameter in inches (with --config: default the scenario's if > 0, else 0.5 in).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Integrator (default: adaptive).
+    #[arg(long, value_parser = named::<IntegratorKind>())]
+    pub integrator: Option<IntegratorKind>,
+    /// Metrics are taken after this time (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub settle: Option<f64>,
+    /// Print JSON to stdout instead of the table (one object for one configuration).
+    #[arg(long)]
+    pub json: bool,
+    /// Write the metrics as CSV, one row per configuration (and speed).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Write plots into this folder (created if missing): acceleration PSD with Wk,
+    /// travel and tire-load histograms, time histories (over the bump, for a bump).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `airspring comfort`.
+#[derive(Debug, Args)]
+pub struct ComfortArgs {
+    /// The recording (CSV: time_s and an acceleration column in m/s²).
+    #[arg(value_name = "RECORDING.csv")]
+    pub recording: PathBuf,
+    /// The acceleration column (default: the only one ending in _m_s2).
+    #[arg(long, value_name = "NAME")]
+    pub column: Option<String>,
+    /// Metrics are taken after this time (s); the weighting filter runs from the start.
+    #[arg(long, value_name = "S", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub settle: f64,
+    /// Print one JSON object to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `airspring sweep`.
@@ -284,6 +424,8 @@ pub struct ScenarioArgs {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Print one JSON object to stdout instead of the table.
     #[arg(long)]
     pub json: bool,

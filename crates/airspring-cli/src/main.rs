@@ -5,6 +5,7 @@ mod commands;
 mod input;
 mod output;
 mod plot;
+mod road_args;
 
 use std::process::ExitCode;
 

@@ -6,6 +6,11 @@ mod init;
 mod simulate;
 mod sweep;
 
+mod comfort;
+mod ride;
+mod ride_plot;
+mod road;
+
 mod fit;
 mod fit_plot;
 mod impulse;
@@ -27,6 +32,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Impulse(a) => impulse::run(&a),
         Command::Fit(a) => fit::run(&a),
         Command::Converge(a) => converge::run(&a),
+        Command::Road(a) => road::run(&a),
+        Command::Ride(a) => ride::run(&a),
+        Command::Comfort(a) => comfort::run(&a),
     }
 }
 

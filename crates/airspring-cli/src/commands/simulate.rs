@@ -2,16 +2,23 @@
 
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
 use airspring::params::IntegratorKind;
-use airspring::run::{simulate, RunReport, Sample};
+use airspring::control::AnyLaw;
+use airspring::excitation::Terrain;
+use airspring::physics::AnyFlow;
+use airspring::run::{simulate_with, RunReport, Sample};
 use airspring::units::M_PER_IN;
 use serde_json::json;
 
 use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
 use crate::output::write_atomic;
+use crate::road_args;
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
-    let scenario = input::load(&a.scenario)?;
+    let mut scenario = input::load(&a.scenario)?;
+    let changes = road_args::apply(&mut scenario.params, &a.road)?;
+    road_args::set_duration(&mut scenario.params, a.road.settings.distance);
+    road_args::validate(&scenario.params, &scenario.source.to_string(), &changes)?;
     if let (Some(csv), Some(dat)) = (&a.out, &a.thesis_out) {
         if super::same_target(csv, dat) {
             return Err(input::bad(format!(
@@ -26,7 +33,10 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         }
     }
     let mut samples: Vec<Sample> = Vec::new();
-    let report = simulate(&scenario.params, &mut samples)?;
+    let p = &scenario.params;
+    let terrain = road_args::terrain(p)?;
+    let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
+    let report = simulate_with(p, law, terrain, AnyFlow::new(p), &mut samples)?;
     if let Some(path) = &a.out {
         write_atomic(path, |w| CsvOutput.write(&samples, w))?;
     }
@@ -50,10 +60,12 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
-    // The embedded and configured inputs are sines, always measured.
+    // A sine is always measured; a road has no driving frequency (null).
+    let measured = r.measurement.is_some();
     let m = &r.measurement.unwrap_or_default();
     json!({
-        "transmissibility": m.transmissibility,
+        "terrain": s.params.terrain.kind.name(),
+        "transmissibility": measured.then_some(m.transmissibility),
         "transmissibility_maxmin": m.transmissibility_maxmin,
         "sprung_response_hz": m.sprung_response_hz,
         "tire_response_hz": m.tire_response_hz,
@@ -108,7 +120,12 @@ fn print_table(s: &Scenario, r: &RunReport) {
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
     );
-    if r.steady_state.is_some() {
+    if r.measurement.is_none() {
+        println!(
+            "  {} road: no driving frequency, no transmissibility (see `airspring ride` for ride metrics)",
+            p.terrain.kind.name()
+        );
+    } else if r.steady_state.is_some() {
         // The adaptive measurement: exact extremes over the last (steady) cycle.
         println!(
             "  transmissibility (max/min, last cycle)      {:.6}",

@@ -14,6 +14,7 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("vehicle", "tire_damping_ratio", "Tire damping ratio, c_t = 2 zeta_t w_t m_t. Thesis zt = 0.15."),
     ("vehicle", "spring_damping_n_s_m", "Viscous loss of the air spring c_s (friction, bag wall). Thesis cs = 11 lbf s/ft (tuned 9-16)."),
     ("vehicle", "gravity_m_s2", "Acceleration of gravity. Thesis g = 32.17 ft/s^2."),
+    ("vehicle", "tire_contact", "\"bilateral\" (the thesis: the tire spring and damper pull as well as push) or \"unilateral\" (the tire leaves the road when its contact force would turn negative)."),
     ("air_spring", "piston_diameter_m", "Effective piston diameter; force = gauge pressure x pi d^2/4. Thesis pd = 2.35 in."),
     ("air_spring", "volume_slope_m2", "Slope of the volume law V(h) = slope h + intercept. Thesis 0.06 ft^3/ft."),
     ("air_spring", "volume_intercept_m3", "Intercept of the volume law. Thesis -0.015 ft^3."),
@@ -28,8 +29,26 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("orifice", "upstream_diameter_m", "Duct diameter upstream of the orifice, D in beta = d/D. Thesis ud = 1.0 in."),
     ("orifice", "discharge_coefficient", "Discharge coefficient C, in (0, 1]. Thesis dc = 0.6."),
     ("orifice", "dead_band", "No flow while |1 - p_s/p_a| is below this (the thesis's modified simulation). Listing 0.015."),
+    ("terrain", "kind", "Road input: \"sine\" (the thesis's cam, z = a sin(w t)), \"iso8608\" (random road of a class), \"profile\" (measured, from profile_file), \"bump\" (half-cosine bump or pothole), \"step\", \"chirp\" (swept sine)."),
     ("terrain", "omega_rad_s", "Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."),
-    ("terrain", "amplitude_m", "Terrain amplitude a. Thesis ta = 0.0416667 ft (0.5 in)."),
+    ("terrain", "amplitude_m", "Amplitude a of the sine and of the chirp. Thesis ta = 0.0416667 ft (0.5 in)."),
+    ("terrain", "speed_m_s", "Vehicle speed over iso8608, profile, bump and step roads (> 0)."),
+    ("terrain", "length_m", "Length of the generated iso8608 road (harmonic spacing 1/length; it repeats after it)."),
+    ("terrain", "road_class", "ISO 8608 class \"A\" ... \"H\": Gd(n0) = 16e-6 m^3 (A) times 4 per class (C = 256e-6)."),
+    ("terrain", "gd_n0_m3", "An explicit Gd(n0) at n0 = 0.1 cycles/m in m^3 instead of the class's; 0 = the class's."),
+    ("terrain", "waviness", "Waviness w of Gd(n) = Gd(n0) (n/n0)^-w. ISO 8608: 2."),
+    ("terrain", "min_frequency_cycles_m", "Lower end of the generated band (cycles/m). ISO 8608: 0.011."),
+    ("terrain", "max_frequency_cycles_m", "Upper end of the generated band (cycles/m), above the lower. ISO 8608: 2.83."),
+    ("terrain", "seed", "Seed of the random phases (ChaCha8): one seed, one road, on every machine."),
+    ("terrain", "profile_file", "Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = \"profile\"."),
+    ("terrain", "interpolation", "Between profile points: \"linear\" (kinks met exactly) or \"monotone-cubic\" (Fritsch-Carlson, C1)."),
+    ("terrain", "height_m", "Height of the bump (negative: a pothole) or of the step."),
+    ("terrain", "bump_length_m", "Length of the bump along the road (> 0)."),
+    ("terrain", "start_distance_m", "Where the bump or step starts along the road."),
+    ("terrain", "start_frequency_hz", "Chirp start frequency f1 (Hz, > 0)."),
+    ("terrain", "end_frequency_hz", "Chirp end frequency f2 (Hz, above f1)."),
+    ("terrain", "sweep_duration_s", "Time over which the chirp sweeps from f1 to f2; a ride on a chirp lasts this long."),
+    ("terrain", "sweep", "Chirp sweep: \"linear\" or \"log\" (equal time per octave)."),
     ("run", "step_s", "Fixed step of the fixed-step integrators. Thesis h = 0.0002 s."),
     ("run", "start_time_s", "Start time. Thesis x = 0."),
     ("run", "duration_s", "Length of the run (for the adaptive integrator a cap: it stops earlier at steady state). Thesis endva = 12 s."),
@@ -137,6 +156,20 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_road_table_parses() {
+        let p = parse(
+            "[terrain]\nkind = \"iso8608\"\nroad_class = \"E\"\nspeed_m_s = 25.0\nseed = 9\n\n[vehicle]\ntire_contact = \"unilateral\"\n",
+        )
+        .unwrap();
+        assert_eq!(p.terrain.kind, crate::params::TerrainKind::Iso8608);
+        assert_eq!(p.terrain.road_class, crate::params::RoadClass::E);
+        assert_eq!(p.terrain.seed, 9);
+        assert_eq!(p.vehicle.tire_contact, crate::params::TireContact::Unilateral);
+        let e = parse("[terrain]\nkind = \"gravel\"\n").unwrap_err();
+        assert!(e.message.contains("gravel"), "{e}");
     }
 
     #[test]

@@ -1,0 +1,284 @@
+//! `airspring ride`: configurations on the same road, their comfort, travel and
+//! tire load, as a table, JSON, CSV and plots; `--speeds` sweeps the speed.
+
+use airspring::analysis::road_ride::{ride, ride_speeds, Ride, RideError, RideSpec};
+use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
+use airspring::params::Configuration;
+use airspring::units::M_PER_IN;
+use serde_json::{json, Value};
+
+use crate::cli::{RideArgs, ScenarioArgs};
+use crate::input::{self, bad};
+use crate::output::write_atomic;
+use crate::road_args;
+
+/// The metrics CSV's columns, units in the names.
+const COLUMNS: [&str; 17] = [
+    "configuration",
+    "speed_m_s",
+    "body_accel_rms_m_s2",
+    "body_accel_wk_rms_m_s2",
+    "vdv_wk_m_s1_75",
+    "crest_factor",
+    "mtvv_wk_m_s2",
+    "travel_rms_m",
+    "travel_min_m",
+    "travel_max_m",
+    "stroke_limit_contacts",
+    "tire_force_dynamic_rms_n",
+    "tire_load_ratio_rms",
+    "liftoff_fraction",
+    "duration_s",
+    "rhs_evaluations",
+    "events",
+];
+
+/// `FROM:TO:N` speeds, evenly spaced, both ends included.
+fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let err = |why: &str| bad(format!("--speeds {text}: {why} (FROM:TO:N in m/s, e.g. 5:30:6)"));
+    let [a, b, n] = parts.as_slice() else {
+        return Err(err("give three numbers"));
+    };
+    let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(a), Some(b)) = (num(a), num(b)) else {
+        return Err(err("FROM and TO must be numbers"));
+    };
+    let Ok(n) = n.trim().parse::<usize>() else {
+        return Err(err("N must be a whole number"));
+    };
+    if !(a > 0.0) {
+        return Err(err("the lowest speed must be > 0"));
+    }
+    if b < a || n == 0 || (n == 1 && b != a) || (n > 1 && b == a) {
+        return Err(err("need FROM ≤ TO, N ≥ 1 (N = 1 only with FROM = TO)"));
+    }
+    Ok((0..n)
+        .map(|i| if n == 1 { a } else { a + (b - a) * i as f64 / (n - 1) as f64 })
+        .collect())
+}
+
+pub fn run(a: &RideArgs) -> anyhow::Result<()> {
+    let scenario = input::load(&ScenarioArgs {
+        path: a.path.clone(),
+        law: a.law,
+        orifice_in: a.orifice_in,
+        omega: None,
+        integrator: a.integrator,
+    })?;
+    let mut p = scenario.params;
+    let mut changes = road_args::apply(&mut p, &a.road)?;
+    road_args::adaptive_unless(&mut p, a.integrator);
+    let speeds = match &a.speeds {
+        Some(s) => {
+            let v = parse_speeds(s)?;
+            p.terrain.speed_m_s = v[0];
+            changes.push(format!("--speeds {s}"));
+            Some(v)
+        }
+        None => None,
+    };
+    if let Some(s) = a.settle {
+        if !s.is_finite() || s < 0.0 {
+            return Err(bad(format!("--settle {s}: must be a number ≥ 0 (s)")));
+        }
+    }
+    let distance = a.road.settings.distance;
+    if distance.is_none() && p.terrain.kind != airspring::params::TerrainKind::Chirp {
+        if p.terrain.kind != airspring::params::TerrainKind::Iso8608 {
+            return Err(bad("give --distance (m): how far to drive"));
+        }
+    }
+    let source = scenario.source.to_string();
+    road_args::validate(&p, &source, &changes)?;
+    let configurations: Vec<SweepCurve> = if a.configs.is_empty() {
+        vec![SweepCurve::Scenario]
+    } else {
+        if a.configs.contains(&Configuration::Mechanical) {
+            return Err(bad(
+                "--config mechanical: the mechanical reference is an analytic frequency response, not a vehicle to ride",
+            ));
+        }
+        a.configs.iter().map(|&c| c.into()).collect()
+    };
+    let open_diameter_m = match a.orifice_in {
+        Some(d) => d * M_PER_IN,
+        None if p.orifice.open_diameter_m > 0.0 => p.orifice.open_diameter_m,
+        None => DEFAULT_OPEN_DIAMETER_M,
+    };
+    if let Some(out) = &a.out {
+        super::check_output_path("--out", out)?;
+    }
+    if let Some(dir) = &a.plot {
+        if dir.exists() && !dir.is_dir() {
+            return Err(bad(format!("--plot {}: is a file, not a folder", dir.display())));
+        }
+    }
+    let profile = road_args::profile(&p)?;
+    let spec = RideSpec {
+        base: &p,
+        profile: profile.as_ref(),
+        distance_m: distance,
+        open_diameter_m,
+        settle_s: a.settle,
+    };
+    let to_err = |e: RideError| match e {
+        RideError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
+        _ => bad(format!("{source}: {e}")),
+    };
+    let rides: Vec<Vec<Ride>> = match &speeds {
+        Some(v) => ride_speeds(&spec, &configurations, v).map_err(to_err)?,
+        None => vec![ride(&spec, &configurations).map_err(to_err)?],
+    };
+    let all: Vec<&Ride> = rides.iter().flatten().collect();
+    if let Some(out) = &a.out {
+        write_atomic(out, |w| write_csv(&all, &p, w))?;
+    }
+    if let Some(dir) = &a.plot {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+        super::ride_plot::plots(dir, &p, &rides)?;
+    }
+    let road = a.road.road.clone().unwrap_or_else(|| p.terrain.kind.name().to_string());
+    if a.json {
+        let objects: Vec<Value> = all.iter().map(|r| to_json(r, &road, distance, &p)).collect();
+        let v = if objects.len() == 1 {
+            objects.into_iter().next().unwrap_or(Value::Null)
+        } else {
+            Value::Array(objects)
+        };
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print_table(&source, &road, &all);
+    }
+    if let Some(out) = &a.out {
+        eprintln!("wrote {} (CSV, {} rows)", out.display(), all.len());
+    }
+    if let Some(dir) = &a.plot {
+        eprintln!("wrote plots into {}", dir.display());
+    }
+    Ok(())
+}
+
+fn duration_s(r: &Ride, p: &airspring::Parameters) -> f64 {
+    r.report.end_time_s - p.run.start_time_s
+}
+
+fn to_json(r: &Ride, road: &str, distance: Option<f64>, p: &airspring::Parameters) -> Value {
+    let m = &r.metrics;
+    let c = &m.comfort;
+    json!({
+        "configuration": r.label,
+        "road": road,
+        "speed_m_s": r.speed_m_s,
+        "distance_m": distance,
+        "seed": p.terrain.seed,
+        "tire_contact": p.vehicle.tire_contact.name(),
+        "body_accel_rms_m_s2": c.body_accel_rms_m_s2,
+        "body_accel_wk_rms_m_s2": c.body_accel_wk_rms_m_s2,
+        "vdv_wk_m_s1_75": c.vdv_wk_m_s1_75,
+        "crest_factor": c.crest_factor,
+        "mtvv_wk_m_s2": c.mtvv_wk_m_s2,
+        "travel_rms_m": m.travel_rms_m,
+        "travel_min_m": m.travel_min_m,
+        "travel_max_m": m.travel_max_m,
+        "stroke_limit_contacts": m.stroke_limit_contacts,
+        "tire_force_dynamic_rms_n": m.tire_force_dynamic_rms_n,
+        "tire_load_ratio_rms": m.tire_load_ratio_rms,
+        "liftoff_fraction": m.liftoff_fraction,
+        "duration_s": duration_s(r, p),
+        "settle_time_s": m.settle_time_s,
+        "metrics_window_s": c.duration_s,
+        "sample_rate_hz": c.sample_rate_hz,
+        "rhs_evaluations": r.rhs_evaluations,
+        "events": r.events,
+        "event_counts": r.report.events,
+        "integrator": p.solver.integrator.name(),
+    })
+}
+
+fn write_csv(
+    rides: &[&Ride],
+    p: &airspring::Parameters,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(COLUMNS)?;
+    for r in rides {
+        let m = &r.metrics;
+        let c = &m.comfort;
+        out.write_record([
+            r.label.clone(),
+            r.speed_m_s.to_string(),
+            c.body_accel_rms_m_s2.to_string(),
+            c.body_accel_wk_rms_m_s2.to_string(),
+            c.vdv_wk_m_s1_75.to_string(),
+            c.crest_factor.to_string(),
+            c.mtvv_wk_m_s2.to_string(),
+            m.travel_rms_m.to_string(),
+            m.travel_min_m.to_string(),
+            m.travel_max_m.to_string(),
+            m.stroke_limit_contacts.to_string(),
+            m.tire_force_dynamic_rms_n.to_string(),
+            m.tire_load_ratio_rms.to_string(),
+            m.liftoff_fraction.to_string(),
+            duration_s(r, p).to_string(),
+            r.rhs_evaluations.to_string(),
+            r.events.to_string(),
+        ])?;
+    }
+    out.flush()
+}
+
+fn print_table(source: &str, road: &str, rides: &[&Ride]) {
+    println!("{source} on {road}:");
+    let heads = [
+        "configuration",
+        "speed (m/s)",
+        "Wk rms (m/s²)",
+        "VDV (m/s^1.75)",
+        "travel rms (mm)",
+        "travel max (mm)",
+        "tire load rms/static",
+        "lift-off",
+    ];
+    let rows: Vec<[String; 8]> = rides
+        .iter()
+        .map(|r| {
+            let m = &r.metrics;
+            [
+                r.label.clone(),
+                format!("{:.1}", r.speed_m_s),
+                format!("{:.4}", m.comfort.body_accel_wk_rms_m_s2),
+                format!("{:.4}", m.comfort.vdv_wk_m_s1_75),
+                format!("{:.2}", m.travel_rms_m * 1e3),
+                format!("{:.2}", m.travel_max_m.max(-m.travel_min_m) * 1e3),
+                format!("{:.4}", m.tire_load_ratio_rms),
+                format!("{:.2}%", m.liftoff_fraction * 100.0),
+            ]
+        })
+        .collect();
+    let mut widths = heads.map(|h| h.chars().count());
+    for r in &rows {
+        for (w, c) in widths.iter_mut().zip(r) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let line = |cells: &[String]| {
+        let mut s = String::new();
+        for (i, (c, w)) in cells.iter().zip(widths).enumerate() {
+            let pad = " ".repeat(w - c.chars().count());
+            if i == 0 {
+                s.push_str(&format!("{c}{pad}"));
+            } else {
+                s.push_str(&format!("  {pad}{c}"));
+            }
+        }
+        println!("{}", s.trim_end());
+    };
+    line(&heads.map(String::from));
+    for r in &rows {
+        line(r);
+    }
+    println!("(travel max: the larger of the extension and the compression; metrics after {:.2} s)", rides.first().map_or(0.0, |r| r.metrics.settle_time_s));
+}

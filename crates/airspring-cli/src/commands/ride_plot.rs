@@ -1,0 +1,394 @@
+//! The ride's plots (PNG, in the `--plot` folder): the body acceleration's PSD
+//! beside the Wk weighting, histograms of travel and tire load, time histories
+//! (over the bump, for a bump or step), and comfort against speed for a sweep.
+
+use std::path::Path;
+
+use airspring::analysis::ride::wk_gain;
+use airspring::analysis::road_ride::Ride;
+use airspring::measure::welch;
+use airspring::params::TerrainKind;
+use airspring::Parameters;
+use anyhow::{anyhow, Context};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::plot::fonts;
+
+const FAMILY: &str = "sans-serif";
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+];
+
+fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    anyhow!("plotting: {e}")
+}
+
+/// Draws into `dir/name` (PNG) through a temporary file, renamed when done.
+fn png(
+    dir: &Path,
+    name: &str,
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    let path = dir.join(name);
+    let tmp = tempfile::Builder::new()
+        .prefix(".airspring-plot")
+        .suffix(".png")
+        .tempfile_in(dir)
+        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
+    let tmp_path = tmp.path().to_path_buf();
+    {
+        let root = BitMapBackend::new(&tmp_path, size).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        draw(root.clone())?;
+        root.present().map_err(err)?;
+    }
+    crate::output::readable(tmp.path())?;
+    tmp.persist(&path)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// The samples after the settle time.
+fn settled(r: &Ride) -> &[airspring::analysis::ride::RideSample] {
+    let first = r
+        .samples
+        .partition_point(|s| s.t_s < r.metrics.settle_time_s);
+    &r.samples[first..]
+}
+
+fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    if lo < hi {
+        (lo, hi)
+    } else if lo.is_finite() {
+        (lo - 1e-9 - lo.abs() * 0.1, hi + 1e-9 + hi.abs() * 0.1)
+    } else {
+        (0.0, 1.0)
+    }
+}
+
+/// All of a ride's plots.
+pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
+    fonts()?;
+    let Some(first) = rides.first() else {
+        return Ok(());
+    };
+    psd(dir, first)?;
+    histogram(dir, first, "travel_histogram.png", "suspension travel x_s − x_t (mm)", |s| {
+        s.travel_m * 1e3
+    })?;
+    let v = &p.vehicle;
+    let load = (v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2;
+    histogram(
+        dir,
+        first,
+        "tire_load_histogram.png",
+        "tire contact force / static load (–)",
+        move |s| s.tire_force_n / load,
+    )?;
+    time_histories(dir, p, first, load)?;
+    if rides.len() > 1 {
+        comfort_vs_speed(dir, rides)?;
+    }
+    Ok(())
+}
+
+fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
+    let fs = 1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S;
+    let curves: Vec<(String, Vec<(f64, f64)>)> = rides
+        .iter()
+        .filter_map(|r| {
+            let a: Vec<f64> = settled(r).iter().map(|s| s.body_accel_m_s2).collect();
+            let seg = (8192).min(a.len());
+            let (f, g) = welch::psd(&a, fs, seg)?;
+            Some((
+                r.label.clone(),
+                f.into_iter()
+                    .zip(g)
+                    .filter(|(f, g)| *f >= 0.2 && *f <= 100.0 && *g > 0.0)
+                    .collect(),
+            ))
+        })
+        .collect();
+    png(dir, "accel_psd.png", (1100, 900), |root| {
+        let (top, bottom) = root.split_vertically(600);
+        let (g_lo, g_hi) = bounds(curves.iter().flat_map(|c| c.1.iter().map(|p| p.1)));
+        let mut chart = ChartBuilder::on(&top)
+            .caption("Body acceleration PSD (Welch, after the settle time)", (FAMILY, 26))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(90)
+            .build_cartesian_2d(
+                (0.2f64..100.0).log_scale(),
+                ((g_lo.max(g_hi * 1e-8))..(g_hi * 3.0)).log_scale(),
+            )
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency f (Hz)")
+            .y_desc("PSD of a_s ((m/s²)²/Hz)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .draw()
+            .map_err(err)?;
+        for (i, (label, pts)) in curves.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FAMILY, 16))
+            .draw()
+            .map_err(err)?;
+        let mut wk = ChartBuilder::on(&bottom)
+            .caption("ISO 2631-1 weighting Wk (vertical)", (FAMILY, 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(90)
+            .build_cartesian_2d((0.2f64..100.0).log_scale(), 0.0..1.15)
+            .map_err(err)?;
+        wk.configure_mesh()
+            .x_desc("frequency f (Hz)")
+            .y_desc("|Wk| (–)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .draw()
+            .map_err(err)?;
+        let pts: Vec<(f64, f64)> = (0..=300)
+            .map(|i| {
+                let f = 0.2 * (500f64).powf(i as f64 / 300.0);
+                (f, wk_gain(f))
+            })
+            .collect();
+        wk.draw_series(LineSeries::new(pts, BLACK.stroke_width(2)))
+            .map_err(err)?;
+        Ok(())
+    })
+}
+
+fn histogram(
+    dir: &Path,
+    rides: &[Ride],
+    name: &str,
+    x_desc: &str,
+    value: impl Fn(&airspring::analysis::ride::RideSample) -> f64 + Copy,
+) -> anyhow::Result<()> {
+    const BINS: usize = 60;
+    let (lo, hi) = bounds(rides.iter().flat_map(|r| settled(r).iter().map(value)));
+    let width = (hi - lo) / BINS as f64;
+    let hists: Vec<(String, Vec<(f64, f64)>)> = rides
+        .iter()
+        .map(|r| {
+            let s = settled(r);
+            let mut counts = vec![0usize; BINS];
+            for x in s.iter().map(value) {
+                let b = (((x - lo) / width) as usize).min(BINS - 1);
+                counts[b] += 1;
+            }
+            let n = s.len().max(1) as f64;
+            let pts = counts
+                .iter()
+                .enumerate()
+                .flat_map(|(i, &c)| {
+                    let d = c as f64 / (n * width);
+                    let x0 = lo + i as f64 * width;
+                    [(x0, d), (x0 + width, d)]
+                })
+                .collect();
+            (r.label.clone(), pts)
+        })
+        .collect();
+    let top = hists
+        .iter()
+        .flat_map(|h| h.1.iter().map(|p| p.1))
+        .fold(0.0f64, f64::max)
+        * 1.15;
+    png(dir, name, (1100, 700), |root| {
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("Distribution of {x_desc}"), (FAMILY, 24))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(90)
+            .build_cartesian_2d(lo..hi, 0.0..top.max(1e-12))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_desc)
+            .y_desc("probability density (per unit of x)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .draw()
+            .map_err(err)?;
+        for (i, (label, pts)) in hists.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FAMILY, 16))
+            .draw()
+            .map_err(err)?;
+        Ok(())
+    })
+}
+
+fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyhow::Result<()> {
+    let t = &p.terrain;
+    let (t0, t1, what) = match t.kind {
+        TerrainKind::Bump | TerrainKind::Step => {
+            let v = t.speed_m_s;
+            let edge = t.start_distance_m / v;
+            (
+                (edge - 0.5).max(0.0),
+                edge + 3.0,
+                format!("over the {}", t.kind.name()),
+            )
+        }
+        _ => {
+            let s = rides.first().map_or(0.0, |r| r.metrics.settle_time_s);
+            (s, s + 5.0, "5 s after the settle time".to_string())
+        }
+    };
+    type Pick = fn(&airspring::analysis::ride::RideSample, f64) -> f64;
+    let panels: [(&str, Pick); 4] = [
+        ("road z (mm)", |s, _| s.road_m * 1e3),
+        ("body acceleration a_s (m/s²)", |s, _| s.body_accel_m_s2),
+        ("travel x_s − x_t (mm)", |s, _| s.travel_m * 1e3),
+        ("tire force / static load (–)", |s, l| s.tire_force_n / l),
+    ];
+    png(dir, "time_history.png", (1100, 1200), |root| {
+        let areas = root.split_evenly((4, 1));
+        for (k, (area, (desc, pick))) in areas.iter().zip(panels).enumerate() {
+            let window = |r: &Ride| -> Vec<(f64, f64)> {
+                r.samples
+                    .iter()
+                    .filter(|s| s.t_s >= t0 && s.t_s <= t1)
+                    .map(|s| (s.t_s, pick(s, load)))
+                    .collect()
+            };
+            let series: Vec<(String, Vec<(f64, f64)>)> =
+                rides.iter().map(|r| (r.label.clone(), window(r))).collect();
+            let (lo, hi) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+            let pad = (hi - lo) * 0.1;
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    if k == 0 {
+                        format!("Time histories {what}")
+                    } else {
+                        String::new()
+                    },
+                    (FAMILY, 22),
+                )
+                .margin(10)
+                .x_label_area_size(35)
+                .y_label_area_size(90)
+                .build_cartesian_2d(t0..t1, (lo - pad)..(hi + pad))
+                .map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_desc("time t (s)")
+                .y_desc(desc)
+                .axis_desc_style((FAMILY, 15))
+                .label_style((FAMILY, 13))
+                .draw()
+                .map_err(err)?;
+            for (i, (label, pts)) in series.iter().enumerate() {
+                let c = COLORS[i % COLORS.len()];
+                let drawn = chart
+                    .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+                    .map_err(err)?;
+                if k == 1 {
+                    drawn.label(label.as_str()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                    });
+                }
+            }
+            if k == 1 {
+                chart
+                    .configure_series_labels()
+                    .background_style(WHITE.mix(0.9))
+                    .border_style(BLACK)
+                    .label_font((FAMILY, 14))
+                    .draw()
+                    .map_err(err)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
+    let n_conf = rides[0].len();
+    let series: Vec<(String, Vec<(f64, f64)>)> = (0..n_conf)
+        .map(|c| {
+            (
+                rides[0][c].label.clone(),
+                rides
+                    .iter()
+                    .map(|at| (at[c].speed_m_s, at[c].metrics.comfort.body_accel_wk_rms_m_s2))
+                    .collect(),
+            )
+        })
+        .collect();
+    let (x0, x1) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
+    let (_, y1) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+    png(dir, "comfort_vs_speed.png", (1100, 700), |root| {
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Ride comfort against speed", (FAMILY, 26))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(90)
+            .build_cartesian_2d(x0..x1, 0.0..(y1 * 1.2))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("speed v (m/s)")
+            .y_desc("Wk-weighted body acceleration rms a_w (m/s²)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .draw()
+            .map_err(err)?;
+        for (i, (label, pts)) in series.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FAMILY, 16))
+            .draw()
+            .map_err(err)?;
+        Ok(())
+    })
+}

@@ -1,0 +1,191 @@
+//! The road SPEC of the command line (`--road SPEC`, `airspring road SPEC`):
+//! a kind and its settings, the same as the `[terrain]` keys.
+//!
+//! ```text
+//! sine                                   the thesis's cam (omega_rad_s, amplitude_m)
+//! sine:amplitude=0.01,omega=6
+//! iso8608:C                              a class letter, A–H
+//! iso8608:gd=256e-6,w=2                  an explicit Gd(n0) (m³) and waviness
+//! iso8608:C,band=0.011:2.83              the band (cycles/m), also --band
+//! profile:road.csv                       a profile CSV (add ,cubic for monotone-cubic)
+//! bump:height=0.05,length=0.5            a half-cosine bump (negative height: pothole); at=DIST_m
+//! step:height=0.02                       a step; at=DIST_m
+//! chirp:f1=0.5,f2=20,duration=60,log     a swept sine (linear by default); amplitude=A_m
+//! ```
+
+use crate::params::{Interpolation, Named, RoadClass, SweepKind, TerrainKind, TerrainParams};
+use crate::params::FilePath;
+
+/// A SPEC that cannot be read: what and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("road {spec:?}: {reason}")]
+pub struct RoadSpecError {
+    /// The SPEC as given.
+    pub spec: String,
+    /// What is wrong.
+    pub reason: String,
+}
+
+/// The settings each kind takes, for messages.
+fn keys_of(kind: TerrainKind) -> &'static str {
+    match kind {
+        TerrainKind::Sine => "amplitude=M, omega=RAD_S",
+        TerrainKind::Iso8608 => "a class letter A-H, gd=M3, w=W, band=N1:N2",
+        TerrainKind::Profile => "the CSV path first, then linear or cubic",
+        TerrainKind::Bump => "height=M, length=M, at=M",
+        TerrainKind::Step => "height=M, at=M",
+        TerrainKind::Chirp => "f1=HZ, f2=HZ, duration=S, amplitude=M, linear or log",
+    }
+}
+
+/// Applies a SPEC to `terrain` (its kind and the settings the SPEC names; the
+/// others keep their values).
+pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecError> {
+    let err = |reason: String| RoadSpecError {
+        spec: spec.to_string(),
+        reason,
+    };
+    let (kind_text, rest) = spec.split_once(':').unwrap_or((spec, ""));
+    let kind = TerrainKind::from_name(kind_text.trim()).ok_or_else(|| {
+        err(format!(
+            "unknown road kind `{kind_text}` (known: {})",
+            TerrainKind::names()
+        ))
+    })?;
+    terrain.kind = kind;
+    let mut items: Vec<&str> = if rest.is_empty() {
+        Vec::new()
+    } else {
+        rest.split(',').map(str::trim).collect()
+    };
+    if kind == TerrainKind::Profile {
+        if items.is_empty() || items[0].is_empty() {
+            return Err(err("a profile needs its CSV file: profile:road.csv".to_string()));
+        }
+        terrain.profile_file = FilePath::new(items.remove(0));
+    }
+    let number = |key: &str, value: &str| -> Result<f64, RoadSpecError> {
+        match value.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(err(format!("{key}={value}: not a finite number"))),
+        }
+    };
+    for item in items {
+        if item.is_empty() {
+            continue;
+        }
+        match (kind, item.split_once('=')) {
+            (TerrainKind::Iso8608, None) => {
+                terrain.road_class = RoadClass::from_name(&item.to_ascii_uppercase())
+                    .ok_or_else(|| {
+                        err(format!(
+                            "unknown road class `{item}` (ISO 8608 classes: {})",
+                            RoadClass::names()
+                        ))
+                    })?;
+                terrain.gd_n0_m3 = 0.0;
+            }
+            (TerrainKind::Profile, None) => {
+                terrain.interpolation = match item {
+                    "linear" => Interpolation::Linear,
+                    "cubic" | "monotone-cubic" => Interpolation::MonotoneCubic,
+                    _ => return Err(err(format!("`{item}`: a profile takes linear or cubic"))),
+                }
+            }
+            (TerrainKind::Chirp, None) => {
+                terrain.sweep = SweepKind::from_name(item).ok_or_else(|| {
+                    err(format!("`{item}`: a chirp sweeps linear or log"))
+                })?
+            }
+            (_, Some((key, value))) => {
+                let (key, value) = (key.trim(), value.trim());
+                match (kind, key) {
+                    (TerrainKind::Sine | TerrainKind::Chirp, "amplitude") => {
+                        terrain.amplitude_m = number(key, value)?
+                    }
+                    (TerrainKind::Sine, "omega") => terrain.omega_rad_s = number(key, value)?,
+                    (TerrainKind::Iso8608, "gd") => terrain.gd_n0_m3 = number(key, value)?,
+                    (TerrainKind::Iso8608, "w") => terrain.waviness = number(key, value)?,
+                    (TerrainKind::Iso8608, "band") => {
+                        let (a, b) = value.split_once(':').ok_or_else(|| {
+                            err(format!("band={value}: give it as N1:N2 (cycles/m)"))
+                        })?;
+                        terrain.min_frequency_cycles_m = number("band n1", a)?;
+                        terrain.max_frequency_cycles_m = number("band n2", b)?;
+                    }
+                    (TerrainKind::Bump | TerrainKind::Step, "height") => {
+                        terrain.height_m = number(key, value)?
+                    }
+                    (TerrainKind::Bump, "length") => terrain.bump_length_m = number(key, value)?,
+                    (TerrainKind::Bump | TerrainKind::Step, "at") => {
+                        terrain.start_distance_m = number(key, value)?
+                    }
+                    (TerrainKind::Chirp, "f1") => terrain.start_frequency_hz = number(key, value)?,
+                    (TerrainKind::Chirp, "f2") => terrain.end_frequency_hz = number(key, value)?,
+                    (TerrainKind::Chirp, "duration") => {
+                        terrain.sweep_duration_s = number(key, value)?
+                    }
+                    _ => {
+                        return Err(err(format!(
+                            "`{key}` is not a setting of {kind} (it takes {})",
+                            keys_of(kind)
+                        )))
+                    }
+                }
+            }
+            (_, None) => {
+                return Err(err(format!(
+                    "`{item}` is not a setting of {kind} (it takes {})",
+                    keys_of(kind)
+                )))
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parsed(spec: &str) -> TerrainParams {
+        let mut t = TerrainParams::default();
+        apply(spec, &mut t).unwrap();
+        t
+    }
+
+    #[test]
+    fn the_issues_specs_parse() {
+        assert_eq!(parsed("sine"), TerrainParams::default());
+        let c = parsed("iso8608:C");
+        assert_eq!((c.kind, c.road_class), (TerrainKind::Iso8608, RoadClass::C));
+        let g = parsed("iso8608:gd=256e-6,w=2");
+        assert_eq!((g.gd_n0_m3, g.waviness), (256e-6, 2.0));
+        let p = parsed("profile:road.csv");
+        assert_eq!((p.kind, p.profile_file.as_str()), (TerrainKind::Profile, "road.csv"));
+        let b = parsed("bump:height=0.05,length=0.5");
+        assert_eq!((b.kind, b.height_m, b.bump_length_m), (TerrainKind::Bump, 0.05, 0.5));
+        let s = parsed("step:height=0.02");
+        assert_eq!((s.kind, s.height_m), (TerrainKind::Step, 0.02));
+        let ch = parsed("chirp:f1=0.5,f2=20,duration=60,log");
+        assert_eq!(
+            (ch.start_frequency_hz, ch.end_frequency_hz, ch.sweep_duration_s, ch.sweep),
+            (0.5, 20.0, 60.0, SweepKind::Log)
+        );
+    }
+
+    #[test]
+    fn bad_specs_are_named() {
+        let mut t = TerrainParams::default();
+        for (spec, says) in [
+            ("iso8608:Z", "unknown road class `Z`"),
+            ("gravel", "unknown road kind `gravel`"),
+            ("bump:height=x", "height=x"),
+            ("chirp:f3=2", "`f3` is not a setting of chirp"),
+            ("profile:", "needs its CSV file"),
+        ] {
+            let e = apply(spec, &mut t).unwrap_err().to_string();
+            assert!(e.contains(says), "{spec}: {e}");
+        }
+    }
+}

@@ -1,0 +1,237 @@
+//! The real binary on roads: the issue's examples as written (flags, JSON keys,
+//! CSV columns), and every bad-input class of issue 9 (exit 2, the value named,
+//! nothing written).
+
+use std::f64::consts::TAU;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+#[test]
+fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, seed: &str| {
+        airspring()
+            .current_dir(dir.path())
+            .args(["road", "iso8608:C", "--speed", "20", "--distance", "200"])
+            .args(["--seed", seed, "--out", name])
+            .assert()
+            .success();
+        std::fs::read_to_string(dir.path().join(name)).unwrap()
+    };
+    let a = write("a.csv", "1");
+    assert!(a.starts_with("time_s,distance_m,height_m,velocity_m_s\n"), "{}", &a[..80]);
+    assert_eq!(a, write("b.csv", "1"));
+    assert_ne!(a, write("c.csv", "2"));
+    // Distance is speed × time; rows every 0.01 m.
+    let row: Vec<f64> = a
+        .lines()
+        .nth(101)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!((row[0] - 0.05).abs() < 1e-12 && (row[1] - 1.0).abs() < 1e-9, "{row:?}");
+}
+
+#[test]
+fn ride_json_has_the_issues_keys_and_the_table_one_row_per_configuration() {
+    let out = airspring()
+        .args(["ride", "--road", "iso8608:C", "--speed", "20", "--distance", "400", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    for key in [
+        "body_accel_rms_m_s2",
+        "body_accel_wk_rms_m_s2",
+        "vdv_wk_m_s1_75",
+        "crest_factor",
+        "travel_rms_m",
+        "travel_min_m",
+        "travel_max_m",
+        "tire_force_dynamic_rms_n",
+        "tire_load_ratio_rms",
+        "liftoff_fraction",
+        "duration_s",
+        "rhs_evaluations",
+        "events",
+    ] {
+        assert!(v.get(key).is_some_and(|x| !x.is_null()), "{key} missing in {v}");
+    }
+    // 400 m at 20 m/s.
+    assert!((v["duration_s"].as_f64().unwrap() - 20.0).abs() < 1e-9);
+    airspring()
+        .args(["ride", "--road", "iso8608:C", "--speed", "20", "--distance", "400"])
+        .args(["--config", "closed", "--config", "law2"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("closed").and(predicate::str::contains("law2")));
+}
+
+#[test]
+fn ride_writes_metrics_and_plots_and_sweeps_speed() {
+    let dir = tempfile::tempdir().unwrap();
+    airspring()
+        .current_dir(dir.path())
+        .args(["ride", "--road", "bump:height=0.05,length=0.5", "--speed", "10", "--distance", "20"])
+        .args(["--config", "closed", "--config", "law2", "--out", "m.csv", "--plot", "plots"])
+        .assert()
+        .success();
+    let csv = std::fs::read_to_string(dir.path().join("m.csv")).unwrap();
+    assert!(csv.starts_with("configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75"));
+    assert_eq!(csv.lines().count(), 3);
+    for f in ["accel_psd.png", "travel_histogram.png", "tire_load_histogram.png", "time_history.png"] {
+        assert!(dir.path().join("plots").join(f).is_file(), "{f}");
+    }
+    airspring()
+        .current_dir(dir.path())
+        .args(["ride", "--road", "iso8608:D", "--speeds", "5:30:6", "--distance", "200"])
+        .args(["--config", "closed", "--config", "law2", "--out", "s.csv", "--plot", "sp"])
+        .assert()
+        .success();
+    let s = std::fs::read_to_string(dir.path().join("s.csv")).unwrap();
+    assert_eq!(s.lines().count(), 1 + 12);
+    assert!(dir.path().join("sp/comfort_vs_speed.png").is_file());
+}
+
+#[test]
+fn comfort_of_a_measured_sine_is_its_wk_weighted_rms() {
+    // 8 Hz at 2 kHz, amplitude 1 m/s²: a_w = |Wk(8 Hz)|/√2 = 1.036/√2 (ISO 2631-1
+    // table), within the table's rounding and the filter's 0.35%.
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::from("time_s,seat_m_s2,other_m_s2\n");
+    for i in 0..(30 * 2000) {
+        let t = i as f64 / 2000.0;
+        text.push_str(&format!("{t},{},0\n", (TAU * 8.0 * t).sin()));
+    }
+    std::fs::write(dir.path().join("rec.csv"), text).unwrap();
+    let out = airspring()
+        .current_dir(dir.path())
+        .args(["comfort", "rec.csv", "--column", "seat_m_s2", "--json", "--settle", "10"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let aw = v["body_accel_wk_rms_m_s2"].as_f64().unwrap();
+    assert!((aw / (1.036 / 2f64.sqrt()) - 1.0).abs() < 0.01, "{aw}");
+    // Two _m_s2 columns and no --column: ambiguous, named.
+    airspring()
+        .current_dir(dir.path())
+        .args(["comfort", "rec.csv"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--column"));
+}
+
+#[test]
+fn simulate_takes_a_road_and_reports_no_transmissibility_on_it() {
+    let out = airspring()
+        .args(["simulate", "--road", "bump:height=0.05,length=0.5", "--speed", "10"])
+        .args(["--distance", "20", "--integrator", "adaptive", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert!(v["transmissibility"].is_null(), "{v}");
+    assert_eq!(v["terrain"], "bump");
+}
+
+/// Runs `args` in a fresh folder: exit 2, stderr contains each of `says`, and the
+/// folder is still empty but for `keep`.
+fn refused(args: &[&str], says: &[&str], keep: &[(&str, &str)]) {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, text) in keep {
+        std::fs::write(dir.path().join(name), text).unwrap();
+    }
+    let assert = airspring().current_dir(dir.path()).args(args).assert().code(2);
+    let err = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    for s in says {
+        assert!(err.contains(s), "{args:?}: `{s}` not in {err}");
+    }
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .filter(|n| !keep.iter().any(|(k, _)| k == n))
+        .collect();
+    assert!(left.is_empty(), "{args:?} wrote {left:?}");
+}
+
+#[test]
+fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
+    let ride = |road: &str| {
+        vec![
+            "ride".to_string(),
+            "--road".to_string(),
+            road.to_string(),
+            "--speed".to_string(),
+            "20".to_string(),
+            "--distance".to_string(),
+            "100".to_string(),
+            "--out".to_string(),
+            "m.csv".to_string(),
+            "--plot".to_string(),
+            "plots".to_string(),
+        ]
+    };
+    let strs = |v: &[String]| v.iter().map(String::as_str).collect::<Vec<_>>().join("\u{1}");
+    let run = |v: Vec<String>, says: &[&str], keep: &[(&str, &str)]| {
+        let joined = strs(&v);
+        let args: Vec<&str> = joined.split('\u{1}').collect();
+        refused(&args, says, keep);
+    };
+    run(ride("iso8608:Z"), &["iso8608:Z", "unknown road class `Z`"], &[]);
+    let mut neg = ride("iso8608:C");
+    neg[4] = "-20".into();
+    run(neg, &["--speed -20", "> 0"], &[]);
+    let mut len = ride("iso8608:C");
+    len[6] = "-100".into();
+    run(len, &["--distance -100", "> 0"], &[]);
+    let mut band = ride("iso8608:C");
+    band.extend(["--band".into(), "2.83:0.011".into()]);
+    run(band, &["--band 2.83:0.011", "n1 < n2"], &[]);
+    run(
+        ride("profile:p.csv"),
+        &["p.csv", "row 3", "distance must increase"],
+        &[("p.csv", "distance_m,height_m\n0,0\n1,0.01\n0.5,0\n")],
+    );
+    let mut nan = ride("iso8608:C");
+    nan[4] = "nan".into();
+    run(nan, &["--speed NaN"], &[]);
+    run(
+        ride("chirp:f1=20,f2=0.5,duration=60"),
+        &["terrain.end_frequency_hz = 0.5", "above terrain.start_frequency_hz = 20"],
+        &[],
+    );
+    refused(
+        &["comfort", "rec.csv", "--column", "seat_m_s2", "--json"],
+        &["rec.csv", "missing column `seat_m_s2`", "time_s,accel_m_s2"],
+        &[("rec.csv", "time_s,accel_m_s2\n0,1\n0.001,2\n")],
+    );
+    refused(
+        &["road", "iso8608:C", "--speed", "20", "--distance", "100", "--band", "1:1", "--out", "r.csv"],
+        &["--band 1:1"],
+        &[],
+    );
+    refused(
+        &["road", "chirp:f1=5,f2=5", "--out", "r.csv"],
+        &["terrain.end_frequency_hz = 5"],
+        &[],
+    );
+    // The same through a config: the key and the file named.
+    refused(
+        &["ride", "c.toml", "--distance", "100", "--out", "m.csv"],
+        &["c.toml", "terrain.speed_m_s = -3"],
+        &[("c.toml", "[terrain]\nkind = \"iso8608\"\nspeed_m_s = -3.0\n")],
+    );
+}

@@ -271,6 +271,11 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
             (s, s + 5.0, "5 s after the settle time".to_string())
         }
     };
+    let end = rides
+        .iter()
+        .filter_map(|r| r.samples.last().map(|s| s.t_s))
+        .fold(f64::INFINITY, f64::min);
+    let t1 = if end.is_finite() && end > t0 { t1.min(end) } else { t1 };
     type Pick = fn(&airspring::analysis::ride::RideSample, f64) -> f64;
     let panels: [(&str, Pick); 4] = [
         ("road z (mm)", |s, _| s.road_m * 1e3),

@@ -175,7 +175,8 @@ fn ride_one(
     let label = configuration.label(spec.base);
     let speed = terrain.speed_m_s().unwrap_or(0.0);
     let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
-    let mut rec = RideRecorder::default();
+    let rows = (p.run.duration_s / p.run.output_interval_s).ceil() as usize + 2;
+    let mut rec = RideRecorder(Vec::with_capacity(rows.min(50_000_000)));
     let report = simulate_with(p, law, terrain, AnyFlow::new(p), &mut rec).map_err(|e| {
         RideError::Run {
             label: label.clone(),

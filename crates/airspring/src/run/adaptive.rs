@@ -23,6 +23,10 @@ use crate::physics::{FlowModel, State, STATE_CAPACITY};
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
+/// The air balance is checked at output rows at least this far apart (s): the
+/// thesis's output interval, so a run at the default interval checks every row.
+const AIR_CHECK_INTERVAL_S: f64 = 0.01;
+
 /// Points at which the switching functions are looked at through a step when a
 /// unilateral tire's contact force is among them.
 const CONTACT_SCAN: usize = 8;
@@ -72,6 +76,7 @@ pub struct AdaptiveRun<C, T, F> {
     start_s: f64,
     stroke: StrokeWatch,
     air: AirDrift,
+    next_air_check_s: f64,
     /// Consecutive events without a step longer than the event tolerance.
     stalled: u32,
     /// The switching functions at the current point, from the last step's end.
@@ -116,6 +121,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             start_s: r.start_time_s,
             stroke: StrokeWatch::default(),
             air: AirDrift::default(),
+            next_air_check_s: f64::NEG_INFINITY,
             stalled: 0,
             g_cache: None,
         };
@@ -335,7 +341,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         use slot::{SPRUNG_DISPLACEMENT as XS, TIRE_DISPLACEMENT as XT};
         const SUB: usize = 4;
         let dt = (t1 - t0) / SUB as f64;
-        for k in 0..SUB {
+        // Without a driving period nothing is measured (the measurement is `None`):
+        // only the output rows below.
+        let periodic = self.detector.is_some();
+        for k in (0..SUB).filter(|_| periodic) {
             let mut a = t0 + k as f64 * dt;
             let b = if k + 1 == SUB { t1 } else { a + dt };
             // A period end inside [a, b] closes the detector's window there.
@@ -371,7 +380,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             self.system.project(&mut y);
             let mut d = State::default();
             let evaluation = self.system.evaluate(to, &y, &mut d)?;
-            self.air.observe(&self.system.car, &y);
+            // The air balance through the gas law costs four powers: looked at
+            // every AIR_CHECK_INTERVAL_S, not at every row of a fine output.
+            if to >= self.next_air_check_s {
+                self.air.observe(&self.system.car, &y);
+                self.next_air_check_s = to + AIR_CHECK_INTERVAL_S - 1e-12;
+            }
             recorder.record(&Sample {
                 t_s: to,
                 state: y,

@@ -221,7 +221,12 @@ pub struct ComfortArgs {
     #[arg(long, value_name = "NAME")]
     pub column: Option<String>,
     /// Metrics are taken after this time (s); the weighting filter runs from the start.
-    #[arg(long, value_name = "S", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub settle: f64,
     /// Print one JSON object to stdout instead of the table.
     #[arg(long)]

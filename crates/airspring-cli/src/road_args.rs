@@ -24,7 +24,11 @@ pub fn parse_band(text: &str) -> anyhow::Result<(f64, f64)> {
     let (a, b) = text
         .split_once(':')
         .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
-        .ok_or_else(|| bad(format!("--band {text}: give the band as N1:N2 in cycles/m, e.g. 0.011:2.83")))?;
+        .ok_or_else(|| {
+            bad(format!(
+                "--band {text}: give the band as N1:N2 in cycles/m, e.g. 0.011:2.83"
+            ))
+        })?;
     if !(a > 0.0 && b > a) {
         return Err(bad(format!(
             "--band {text}: the band needs 0 < n1 < n2 (cycles/m); n1 = {a}, n2 = {b}"
@@ -68,7 +72,8 @@ pub fn apply_settings(p: &mut Parameters, s: &RoadSettings) -> anyhow::Result<Ve
 pub fn apply(p: &mut Parameters, a: &RoadArgs) -> anyhow::Result<Vec<String>> {
     let mut changes = Vec::new();
     if let Some(spec) = &a.road {
-        road_spec::apply(spec, &mut p.terrain).map_err(|e| bad(format!("--road {spec}: {}", e.reason)))?;
+        road_spec::apply(spec, &mut p.terrain)
+            .map_err(|e| bad(format!("--road {spec}: {}", e.reason)))?;
         changes.push(format!("--road {spec}"));
     }
     changes.extend(apply_settings(p, &a.settings)?);

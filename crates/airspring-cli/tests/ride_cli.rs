@@ -24,7 +24,11 @@ fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
         std::fs::read_to_string(dir.path().join(name)).unwrap()
     };
     let a = write("a.csv", "1");
-    assert!(a.starts_with("time_s,distance_m,height_m,velocity_m_s\n"), "{}", &a[..80]);
+    assert!(
+        a.starts_with("time_s,distance_m,height_m,velocity_m_s\n"),
+        "{}",
+        &a[..80]
+    );
     assert_eq!(a, write("b.csv", "1"));
     assert_ne!(a, write("c.csv", "2"));
     // Distance is speed × time; rows every 0.01 m.
@@ -35,13 +39,25 @@ fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
         .split(',')
         .map(|v| v.parse().unwrap())
         .collect();
-    assert!((row[0] - 0.05).abs() < 1e-12 && (row[1] - 1.0).abs() < 1e-9, "{row:?}");
+    assert!(
+        (row[0] - 0.05).abs() < 1e-12 && (row[1] - 1.0).abs() < 1e-9,
+        "{row:?}"
+    );
 }
 
 #[test]
 fn ride_json_has_the_issues_keys_and_the_table_one_row_per_configuration() {
     let out = airspring()
-        .args(["ride", "--road", "iso8608:C", "--speed", "20", "--distance", "400", "--json"])
+        .args([
+            "ride",
+            "--road",
+            "iso8608:C",
+            "--speed",
+            "20",
+            "--distance",
+            "400",
+            "--json",
+        ])
         .assert()
         .success()
         .get_output()
@@ -63,12 +79,23 @@ fn ride_json_has_the_issues_keys_and_the_table_one_row_per_configuration() {
         "rhs_evaluations",
         "events",
     ] {
-        assert!(v.get(key).is_some_and(|x| !x.is_null()), "{key} missing in {v}");
+        assert!(
+            v.get(key).is_some_and(|x| !x.is_null()),
+            "{key} missing in {v}"
+        );
     }
     // 400 m at 20 m/s.
     assert!((v["duration_s"].as_f64().unwrap() - 20.0).abs() < 1e-9);
     airspring()
-        .args(["ride", "--road", "iso8608:C", "--speed", "20", "--distance", "400"])
+        .args([
+            "ride",
+            "--road",
+            "iso8608:C",
+            "--speed",
+            "20",
+            "--distance",
+            "400",
+        ])
         .args(["--config", "closed", "--config", "law2"])
         .assert()
         .success()
@@ -80,20 +107,47 @@ fn ride_writes_metrics_and_plots_and_sweeps_speed() {
     let dir = tempfile::tempdir().unwrap();
     airspring()
         .current_dir(dir.path())
-        .args(["ride", "--road", "bump:height=0.05,length=0.5", "--speed", "10", "--distance", "20"])
-        .args(["--config", "closed", "--config", "law2", "--out", "m.csv", "--plot", "plots"])
+        .args([
+            "ride",
+            "--road",
+            "bump:height=0.05,length=0.5",
+            "--speed",
+            "10",
+            "--distance",
+            "20",
+        ])
+        .args([
+            "--config", "closed", "--config", "law2", "--out", "m.csv", "--plot", "plots",
+        ])
         .assert()
         .success();
     let csv = std::fs::read_to_string(dir.path().join("m.csv")).unwrap();
-    assert!(csv.starts_with("configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75"));
+    assert!(csv.starts_with(
+        "configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75"
+    ));
     assert_eq!(csv.lines().count(), 3);
-    for f in ["accel_psd.png", "travel_histogram.png", "tire_load_histogram.png", "time_history.png"] {
+    for f in [
+        "accel_psd.png",
+        "travel_histogram.png",
+        "tire_load_histogram.png",
+        "time_history.png",
+    ] {
         assert!(dir.path().join("plots").join(f).is_file(), "{f}");
     }
     airspring()
         .current_dir(dir.path())
-        .args(["ride", "--road", "iso8608:D", "--speeds", "5:30:6", "--distance", "200"])
-        .args(["--config", "closed", "--config", "law2", "--out", "s.csv", "--plot", "sp"])
+        .args([
+            "ride",
+            "--road",
+            "iso8608:D",
+            "--speeds",
+            "5:30:6",
+            "--distance",
+            "200",
+        ])
+        .args([
+            "--config", "closed", "--config", "law2", "--out", "s.csv", "--plot", "sp",
+        ])
         .assert()
         .success();
     let s = std::fs::read_to_string(dir.path().join("s.csv")).unwrap();
@@ -114,7 +168,15 @@ fn comfort_of_a_measured_sine_is_its_wk_weighted_rms() {
     std::fs::write(dir.path().join("rec.csv"), text).unwrap();
     let out = airspring()
         .current_dir(dir.path())
-        .args(["comfort", "rec.csv", "--column", "seat_m_s2", "--json", "--settle", "10"])
+        .args([
+            "comfort",
+            "rec.csv",
+            "--column",
+            "seat_m_s2",
+            "--json",
+            "--settle",
+            "10",
+        ])
         .assert()
         .success()
         .get_output()
@@ -135,7 +197,13 @@ fn comfort_of_a_measured_sine_is_its_wk_weighted_rms() {
 #[test]
 fn simulate_takes_a_road_and_reports_no_transmissibility_on_it() {
     let out = airspring()
-        .args(["simulate", "--road", "bump:height=0.05,length=0.5", "--speed", "10"])
+        .args([
+            "simulate",
+            "--road",
+            "bump:height=0.05,length=0.5",
+            "--speed",
+            "10",
+        ])
         .args(["--distance", "20", "--integrator", "adaptive", "--json"])
         .assert()
         .success()
@@ -154,7 +222,11 @@ fn refused(args: &[&str], says: &[&str], keep: &[(&str, &str)]) {
     for (name, text) in keep {
         std::fs::write(dir.path().join(name), text).unwrap();
     }
-    let assert = airspring().current_dir(dir.path()).args(args).assert().code(2);
+    let assert = airspring()
+        .current_dir(dir.path())
+        .args(args)
+        .assert()
+        .code(2);
     let err = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
     for s in says {
         assert!(err.contains(s), "{args:?}: `{s}` not in {err}");
@@ -184,13 +256,22 @@ fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
             "plots".to_string(),
         ]
     };
-    let strs = |v: &[String]| v.iter().map(String::as_str).collect::<Vec<_>>().join("\u{1}");
+    let strs = |v: &[String]| {
+        v.iter()
+            .map(String::as_str)
+            .collect::<Vec<_>>()
+            .join("\u{1}")
+    };
     let run = |v: Vec<String>, says: &[&str], keep: &[(&str, &str)]| {
         let joined = strs(&v);
         let args: Vec<&str> = joined.split('\u{1}').collect();
         refused(&args, says, keep);
     };
-    run(ride("iso8608:Z"), &["iso8608:Z", "unknown road class `Z`"], &[]);
+    run(
+        ride("iso8608:Z"),
+        &["iso8608:Z", "unknown road class `Z`"],
+        &[],
+    );
     let mut neg = ride("iso8608:C");
     neg[4] = "-20".into();
     run(neg, &["--speed -20", "> 0"], &[]);
@@ -210,7 +291,10 @@ fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
     run(nan, &["--speed NaN"], &[]);
     run(
         ride("chirp:f1=20,f2=0.5,duration=60"),
-        &["terrain.end_frequency_hz = 0.5", "above terrain.start_frequency_hz = 20"],
+        &[
+            "terrain.end_frequency_hz = 0.5",
+            "above terrain.start_frequency_hz = 20",
+        ],
         &[],
     );
     refused(
@@ -219,7 +303,18 @@ fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
         &[("rec.csv", "time_s,accel_m_s2\n0,1\n0.001,2\n")],
     );
     refused(
-        &["road", "iso8608:C", "--speed", "20", "--distance", "100", "--band", "1:1", "--out", "r.csv"],
+        &[
+            "road",
+            "iso8608:C",
+            "--speed",
+            "20",
+            "--distance",
+            "100",
+            "--band",
+            "1:1",
+            "--out",
+            "r.csv",
+        ],
         &["--band 1:1"],
         &[],
     );
@@ -232,6 +327,9 @@ fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
     refused(
         &["ride", "c.toml", "--distance", "100", "--out", "m.csv"],
         &["c.toml", "terrain.speed_m_s = -3"],
-        &[("c.toml", "[terrain]\nkind = \"iso8608\"\nspeed_m_s = -3.0\n")],
+        &[(
+            "c.toml",
+            "[terrain]\nkind = \"iso8608\"\nspeed_m_s = -3.0\n",
+        )],
     );
 }

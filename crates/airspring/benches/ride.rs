@@ -74,9 +74,10 @@ fn benches(c: &mut Criterion) {
                 simulate_with(&q, law, terrain.clone(), AnyFlow::new(&q), &mut NoRecording).unwrap()
             })
         });
-        g.bench_function(format!("{} ride (road, 1 kHz samples, metrics)", conf.name()), |b| {
-            b.iter(|| ride(&spec(&p), &[SweepCurve::Named(conf)]).unwrap())
-        });
+        g.bench_function(
+            format!("{} ride (road, 1 kHz samples, metrics)", conf.name()),
+            |b| b.iter(|| ride(&spec(&p), &[SweepCurve::Named(conf)]).unwrap()),
+        );
     }
     let mut unilateral = p;
     unilateral.vehicle.tire_contact = TireContact::Unilateral;
@@ -84,7 +85,13 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let (mut five, one) = rayon::join(
                 || ride(&spec(&p), &SIMULATED.map(SweepCurve::Named)).unwrap(),
-                || ride(&spec(&unilateral), &[SweepCurve::Named(Configuration::Closed)]).unwrap(),
+                || {
+                    ride(
+                        &spec(&unilateral),
+                        &[SweepCurve::Named(Configuration::Closed)],
+                    )
+                    .unwrap()
+                },
             );
             five.extend(one);
             black_box(five.par_iter().map(|r| r.rhs_evaluations).sum::<u64>())

@@ -28,7 +28,8 @@ fn zero_terrain_stays_at_rest_under_every_law() {
         let worst = max_displacement(thesis);
         assert!(worst < 1e-9, "{law:?} thesis: moved {worst} m");
         let q = with_integrator(&p, IntegratorKind::Rk4);
-        let rk4 = FixedStepRun::start(&q, stagewise_system(&q).unwrap(), Rk4::new(q.run.step_s)).unwrap();
+        let rk4 =
+            FixedStepRun::start(&q, stagewise_system(&q).unwrap(), Rk4::new(q.run.step_s)).unwrap();
         let worst = max_displacement(rk4);
         assert!(worst < 1e-9, "{law:?} rk4: moved {worst} m");
     }

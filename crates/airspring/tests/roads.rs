@@ -58,7 +58,9 @@ fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
             .sum();
         let expected = spec.band_variance_m2(lo, hi);
         let rel = measured / expected - 1.0;
-        println!("octave {lo:.4}–{hi:.4} cycles/m: {measured:.4e} vs ∫Gd {expected:.4e} m² ({rel:+.3})");
+        println!(
+            "octave {lo:.4}–{hi:.4} cycles/m: {measured:.4e} vs ∫Gd {expected:.4e} m² ({rel:+.3})"
+        );
         worst = worst.max(rel.abs());
         lo = hi;
     }
@@ -93,10 +95,22 @@ fn a_small_ride_on_the_closed_spring_agrees_with_linear_random_vibration_theory(
     };
     let theory = LinearQuarterCar::closed(&p).random_road_rms(&road.spec, 20.0, 4000);
     for (what, sim, lin) in [
-        ("body acceleration (m/s²)", m.comfort.body_accel_rms_m_s2, theory.body_accel_m_s2),
-        ("Wk acceleration (m/s²)", m.comfort.body_accel_wk_rms_m_s2, theory.body_accel_wk_m_s2),
+        (
+            "body acceleration (m/s²)",
+            m.comfort.body_accel_rms_m_s2,
+            theory.body_accel_m_s2,
+        ),
+        (
+            "Wk acceleration (m/s²)",
+            m.comfort.body_accel_wk_rms_m_s2,
+            theory.body_accel_wk_m_s2,
+        ),
         ("travel (m)", m.travel_rms_m, theory.travel_m),
-        ("dynamic tire force (N)", m.tire_force_dynamic_rms_n, theory.tire_force_n),
+        (
+            "dynamic tire force (N)",
+            m.tire_force_dynamic_rms_n,
+            theory.tire_force_n,
+        ),
     ] {
         let rel = sim / lin - 1.0;
         println!("{what}: simulated {sim:.5e}, linear theory {lin:.5e} ({rel:+.4})");
@@ -150,7 +164,10 @@ fn wk_of_single_sines_reproduces_the_standards_table() {
         let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
             * std::f64::consts::SQRT_2;
         let rel = gain / w - 1.0;
-        assert!(rel.abs() < 0.01, "{f} Hz: {gain:.4} vs the table's {w} ({rel:+.4})");
+        assert!(
+            rel.abs() < 0.01,
+            "{f} Hz: {gain:.4} vs the table's {w} ({rel:+.4})"
+        );
     }
 }
 
@@ -239,7 +256,10 @@ fn a_unilateral_tire_on_a_class_e_road_lifts_off_and_never_pulls() {
     assert!(r.metrics.liftoff_fraction > 0.0 && events.liftoffs > 0);
     assert!(events.touchdowns + 1 >= events.liftoffs);
     // Events are located to 1e-12 s: the force at a sample right at one is 0 to round-off.
-    assert!(min_force >= -1e-6, "the road pulled the tire: {min_force} N");
+    assert!(
+        min_force >= -1e-6,
+        "the road pulled the tire: {min_force} N"
+    );
     // The same ride with the thesis's bilateral tire is pulled where this one flies.
     let mut b = p;
     b.vehicle.tire_contact = TireContact::Bilateral;
@@ -249,7 +269,10 @@ fn a_unilateral_tire_on_a_class_e_road_lifts_off_and_never_pulls() {
     )
     .unwrap()[0];
     let pulled = rb.samples.iter().any(|s| s.tire_force_n < 0.0);
-    assert!(pulled, "the bilateral tire should be pulled somewhere on this road");
+    assert!(
+        pulled,
+        "the bilateral tire should be pulled somewhere on this road"
+    );
 }
 
 #[test]
@@ -305,4 +328,51 @@ fn h1_from_one_random_road_run_matches_the_sine_sweep_of_the_closed_spring() {
         assert!((got / t - 1.0).abs() < 0.03, "{fk} Hz: {got} vs {t}");
         assert!((hr[k].h1.norm() / body_road - 1.0).abs() < 0.05);
     }
+}
+
+#[test]
+fn law2_with_its_cutoff_on_a_road_follows_the_bodys_estimated_frequency() {
+    // No driving frequency: the cut-off decides on the body's zero-crossing
+    // frequency. With the cut-off far above any body frequency the law is law 2
+    // exactly (same events, same metrics); far below, it is passive-open from the
+    // second upward crossing on, so its ride is the accumulated spring's but for the
+    // first second or so.
+    let mut p = road_params(RoadClass::C, 20.0, 400.0);
+    p.orifice.open_diameter_m = airspring::analysis::sweep::DEFAULT_OPEN_DIAMETER_M;
+    let run = |p: &Parameters, c: Configuration| {
+        ride(
+            &RideSpec {
+                base: p,
+                profile: None,
+                distance_m: Some(400.0),
+                open_diameter_m: p.orifice.open_diameter_m,
+                settle_s: Some(4.0),
+            },
+            &[SweepCurve::Named(c)],
+        )
+        .unwrap()
+        .remove(0)
+    };
+    p.control.cutoff_rad_s = 1e3;
+    let (high, law2) = (
+        run(&p, Configuration::Law2Cutoff),
+        run(&p, Configuration::Law2),
+    );
+    assert_eq!(high.metrics, law2.metrics);
+    assert_eq!(high.report.events, law2.report.events);
+    p.control.cutoff_rad_s = 0.1;
+    let (low, acc) = (
+        run(&p, Configuration::Law2Cutoff),
+        run(&p, Configuration::Accumulated),
+    );
+    let (a, b) = (
+        low.metrics.comfort.body_accel_wk_rms_m_s2,
+        acc.metrics.comfort.body_accel_wk_rms_m_s2,
+    );
+    println!(
+        "cut-off 0.1 rad/s: Wk rms {a:.5} vs accumulated {b:.5}; law 2: {:.5}",
+        law2.metrics.comfort.body_accel_wk_rms_m_s2
+    );
+    assert!((a / b - 1.0).abs() < 0.01, "{a} vs {b}");
+    assert!((a / law2.metrics.comfort.body_accel_wk_rms_m_s2 - 1.0).abs() > 0.02);
 }

@@ -14,7 +14,10 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
     let rec = acceleration::parse(&text, a.column.as_deref())
         .map_err(|e| bad(format!("{}: {e}", path.display())))?;
     if !a.settle.is_finite() || a.settle < 0.0 {
-        return Err(bad(format!("--settle {}: must be a number ≥ 0 (s)", a.settle)));
+        return Err(bad(format!(
+            "--settle {}: must be a number ≥ 0 (s)",
+            a.settle
+        )));
     }
     let c = comfort(&rec.time_s, &rec.accel_m_s2, a.settle)
         .map_err(|e| bad(format!("{}: column {}: {e}", path.display(), rec.column)))?;
@@ -40,11 +43,23 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
             c.sample_rate_hz,
             a.settle
         );
-        println!("  acceleration rms                 {:.5} m/s²", c.body_accel_rms_m_s2);
-        println!("  Wk-weighted rms a_w              {:.5} m/s²", c.body_accel_wk_rms_m_s2);
-        println!("  VDV (Wk)                         {:.5} m/s^1.75", c.vdv_wk_m_s1_75);
+        println!(
+            "  acceleration rms                 {:.5} m/s²",
+            c.body_accel_rms_m_s2
+        );
+        println!(
+            "  Wk-weighted rms a_w              {:.5} m/s²",
+            c.body_accel_wk_rms_m_s2
+        );
+        println!(
+            "  VDV (Wk)                         {:.5} m/s^1.75",
+            c.vdv_wk_m_s1_75
+        );
         println!("  crest factor (Wk)                {:.3}", c.crest_factor);
-        println!("  MTVV (Wk, 1 s running rms)       {:.5} m/s²", c.mtvv_wk_m_s2);
+        println!(
+            "  MTVV (Wk, 1 s running rms)       {:.5} m/s²",
+            c.mtvv_wk_m_s2
+        );
         if c.sample_rate_hz < 2000.0 {
             eprintln!(
                 "note: at {:.0} Hz the digital Wk is within {} of the standard up to 80 Hz (2 kHz: 0.35%)",

@@ -36,7 +36,11 @@ const COLUMNS: [&str; 17] = [
 /// `FROM:TO:N` speeds, evenly spaced, both ends included.
 fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
     let parts: Vec<&str> = text.split(':').collect();
-    let err = |why: &str| bad(format!("--speeds {text}: {why} (FROM:TO:N in m/s, e.g. 5:30:6)"));
+    let err = |why: &str| {
+        bad(format!(
+            "--speeds {text}: {why} (FROM:TO:N in m/s, e.g. 5:30:6)"
+        ))
+    };
     let [a, b, n] = parts.as_slice() else {
         return Err(err("give three numbers"));
     };
@@ -54,7 +58,13 @@ fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
         return Err(err("need FROM ≤ TO, N ≥ 1 (N = 1 only with FROM = TO)"));
     }
     Ok((0..n)
-        .map(|i| if n == 1 { a } else { a + (b - a) * i as f64 / (n - 1) as f64 })
+        .map(|i| {
+            if n == 1 {
+                a
+            } else {
+                a + (b - a) * i as f64 / (n - 1) as f64
+            }
+        })
         .collect())
 }
 
@@ -111,7 +121,10 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     }
     if let Some(dir) = &a.plot {
         if dir.exists() && !dir.is_dir() {
-            return Err(bad(format!("--plot {}: is a file, not a folder", dir.display())));
+            return Err(bad(format!(
+                "--plot {}: is a file, not a folder",
+                dir.display()
+            )));
         }
     }
     let profile = road_args::profile(&p)?;
@@ -139,9 +152,16 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
             .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
         super::ride_plot::plots(dir, &p, &rides)?;
     }
-    let road = a.road.road.clone().unwrap_or_else(|| p.terrain.kind.name().to_string());
+    let road = a
+        .road
+        .road
+        .clone()
+        .unwrap_or_else(|| p.terrain.kind.name().to_string());
     if a.json {
-        let objects: Vec<Value> = all.iter().map(|r| to_json(r, &road, distance, &p)).collect();
+        let objects: Vec<Value> = all
+            .iter()
+            .map(|r| to_json(r, &road, distance, &p))
+            .collect();
         let v = if objects.len() == 1 {
             objects.into_iter().next().unwrap_or(Value::Null)
         } else {
@@ -280,5 +300,8 @@ fn print_table(source: &str, road: &str, rides: &[&Ride]) {
     for r in &rows {
         line(r);
     }
-    println!("(travel max: the larger of the extension and the compression; metrics after {:.2} s)", rides.first().map_or(0.0, |r| r.metrics.settle_time_s));
+    println!(
+        "(travel max: the larger of the extension and the compression; metrics after {:.2} s)",
+        rides.first().map_or(0.0, |r| r.metrics.settle_time_s)
+    );
 }

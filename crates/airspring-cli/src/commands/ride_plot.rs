@@ -66,7 +66,9 @@ fn settled(r: &Ride) -> &[airspring::analysis::ride::RideSample] {
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if lo < hi {
         (lo, hi)
     } else if lo.is_finite() {
@@ -83,9 +85,13 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
         return Ok(());
     };
     psd(dir, first)?;
-    histogram(dir, first, "travel_histogram.png", "suspension travel x_s − x_t (mm)", |s| {
-        s.travel_m * 1e3
-    })?;
+    histogram(
+        dir,
+        first,
+        "travel_histogram.png",
+        "suspension travel x_s − x_t (mm)",
+        |s| s.travel_m * 1e3,
+    )?;
     let v = &p.vehicle;
     let load = (v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2;
     histogram(
@@ -123,7 +129,10 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
         let (top, bottom) = root.split_vertically(600);
         let (g_lo, g_hi) = bounds(curves.iter().flat_map(|c| c.1.iter().map(|p| p.1)));
         let mut chart = ChartBuilder::on(&top)
-            .caption("Body acceleration PSD (Welch, after the settle time)", (FAMILY, 26))
+            .caption(
+                "Body acceleration PSD (Welch, after the settle time)",
+                (FAMILY, 26),
+            )
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(90)
@@ -147,7 +156,9 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
                 .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
                 .map_err(err)?
                 .label(label.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
         }
         chart
             .configure_series_labels()
@@ -241,7 +252,9 @@ fn histogram(
                 .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
                 .map_err(err)?
                 .label(label.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
         }
         chart
             .configure_series_labels()
@@ -275,7 +288,11 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
         .iter()
         .filter_map(|r| r.samples.last().map(|s| s.t_s))
         .fold(f64::INFINITY, f64::min);
-    let t1 = if end.is_finite() && end > t0 { t1.min(end) } else { t1 };
+    let t1 = if end.is_finite() && end > t0 {
+        t1.min(end)
+    } else {
+        t1
+    };
     type Pick = fn(&airspring::analysis::ride::RideSample, f64) -> f64;
     let panels: [(&str, Pick); 4] = [
         ("road z (mm)", |s, _| s.road_m * 1e3),
@@ -352,7 +369,12 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
                 rides[0][c].label.clone(),
                 rides
                     .iter()
-                    .map(|at| (at[c].speed_m_s, at[c].metrics.comfort.body_accel_wk_rms_m_s2))
+                    .map(|at| {
+                        (
+                            at[c].speed_m_s,
+                            at[c].metrics.comfort.body_accel_wk_rms_m_s2,
+                        )
+                    })
                     .collect(),
             )
         })
@@ -381,7 +403,9 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
                 .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
                 .map_err(err)?
                 .label(label.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
                 .map_err(err)?;

@@ -1,9 +1,9 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
-use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
-use airspring::params::IntegratorKind;
 use airspring::control::AnyLaw;
 use airspring::excitation::Terrain;
+use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
+use airspring::params::IntegratorKind;
 use airspring::physics::AnyFlow;
 use airspring::run::{simulate_with, RunReport, Sample};
 use airspring::units::M_PER_IN;

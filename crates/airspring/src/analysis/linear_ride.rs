@@ -91,7 +91,8 @@ impl LinearQuarterCar {
     /// The responses at `frequency_hz`.
     pub fn responses(&self, frequency_hz: f64) -> Responses {
         let s = Complex64::new(0.0, TAU * frequency_hz);
-        let a = self.sprung_mass_kg * s * s + self.spring_damping_n_s_m * s + self.spring_stiffness_n_m;
+        let a =
+            self.sprung_mass_kg * s * s + self.spring_damping_n_s_m * s + self.spring_stiffness_n_m;
         let b = self.tire_mass_kg * s * s
             + (self.spring_damping_n_s_m + self.tire_damping_n_s_m) * s
             + self.spring_stiffness_n_m
@@ -112,7 +113,12 @@ impl LinearQuarterCar {
 
     /// The rms responses to an ISO 8608 road at `speed_m_s`: `∫ |H|² Gd(f/v)/v df`
     /// over the road's band, by the midpoint rule on `points` log-spaced intervals.
-    pub fn random_road_rms(&self, road: &Iso8608Spec, speed_m_s: f64, points: usize) -> PredictedRms {
+    pub fn random_road_rms(
+        &self,
+        road: &Iso8608Spec,
+        speed_m_s: f64,
+        points: usize,
+    ) -> PredictedRms {
         let (n1, n2) = road.band_cycles_m;
         let (f1, f2) = (n1 * speed_m_s, n2 * speed_m_s);
         let r = (f2 / f1).powf(1.0 / points as f64);

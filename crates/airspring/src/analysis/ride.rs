@@ -243,7 +243,9 @@ pub struct Comfort {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ComfortError {
     /// Too few samples after the settle time.
-    #[error("{found} sample(s) after the settle time {settle_s} s; the metrics need at least {needed}")]
+    #[error(
+        "{found} sample(s) after the settle time {settle_s} s; the metrics need at least {needed}"
+    )]
     TooFewSamples {
         /// Samples found.
         found: usize,
@@ -415,7 +417,10 @@ pub fn ride_metrics(
     let travel: Vec<f64> = window.iter().map(|s| s.travel_m).collect();
     let v = &params.vehicle;
     let static_load = (v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2;
-    let dynamic: Vec<f64> = window.iter().map(|s| s.tire_force_n - static_load).collect();
+    let dynamic: Vec<f64> = window
+        .iter()
+        .map(|s| s.tire_force_n - static_load)
+        .collect();
     let a_s = &params.air_spring;
     let (lo, hi) = (
         a_s.stroke_min_m - a_s.design_height_m,

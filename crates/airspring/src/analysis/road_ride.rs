@@ -177,13 +177,12 @@ fn ride_one(
     let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
     let rows = (p.run.duration_s / p.run.output_interval_s).ceil() as usize + 2;
     let mut rec = RideRecorder(Vec::with_capacity(rows.min(50_000_000)));
-    let report = simulate_with(p, law, terrain, AnyFlow::new(p), &mut rec).map_err(|e| {
-        RideError::Run {
+    let report =
+        simulate_with(p, law, terrain, AnyFlow::new(p), &mut rec).map_err(|e| RideError::Run {
             label: label.clone(),
             speed_m_s: speed,
             source: e,
-        }
-    })?;
+        })?;
     let settle = spec
         .settle_s
         .unwrap_or_else(|| crate::analysis::ride::default_settle_time_s(p));

@@ -98,6 +98,10 @@ mod tests {
         for (t, x) in [(0.0, -1.0), (0.1, 1.0), (0.11, -1.0), (0.12, 1.0)] {
             c.observe(t, x);
         }
-        assert_eq!(c.estimate_rad_s(), None, "0.02 s between crossings is chatter");
+        assert_eq!(
+            c.estimate_rad_s(),
+            None,
+            "0.02 s between crossings is chatter"
+        );
     }
 }

@@ -41,7 +41,11 @@ impl BumpRoad {
 
     fn at(&self, t: f64, left: bool) -> RoadInput {
         let (t0, t1) = self.edges_s();
-        let inside = if left { t > t0 && t <= t1 } else { t >= t0 && t < t1 };
+        let inside = if left {
+            t > t0 && t <= t1
+        } else {
+            t >= t0 && t < t1
+        };
         if !inside {
             return RoadInput::default();
         }

@@ -92,7 +92,10 @@ mod tests {
                 let (f, _) = c.frequency_and_phase(t);
                 let rate = (c.frequency_and_phase(t + dt).1 - c.frequency_and_phase(t - dt).1)
                     / (2.0 * dt * TAU);
-                assert!((rate - f).abs() < 1e-5 * f, "{sweep:?} t = {t}: {rate} vs {f}");
+                assert!(
+                    (rate - f).abs() < 1e-5 * f,
+                    "{sweep:?} t = {t}: {rate} vs {f}"
+                );
             }
             assert!((c.frequency_and_phase(60.0).0 - 20.0).abs() < 1e-9);
         }

@@ -224,7 +224,10 @@ mod tests {
             let x = 0.37 * k as f64 + 0.0123;
             let ((z, d), (ze, de)) = (grid.at(x), sum(x));
             worst = worst.max((z - ze).abs() / rms);
-            assert!((d - de).abs() < 2e-3 * (de.abs() + 1e-3), "slope at {x}: {d} vs {de}");
+            assert!(
+                (d - de).abs() < 2e-3 * (de.abs() + 1e-3),
+                "slope at {x}: {d} vs {de}"
+            );
         }
         // Hermite error bound (2π Δx n2)⁴/384 ≈ 6e-5 of the top harmonic's amplitude.
         assert!(worst < 1e-4, "height error {worst} of the rms");

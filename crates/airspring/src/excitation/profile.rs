@@ -207,9 +207,9 @@ impl Terrain for ProfileRoad {
         match self.interpolation {
             Interpolation::Linear => ts.get(ts.partition_point(|&p| p <= t_s)).copied(),
             // C¹ inside: only the two ends, where the slope meets the level road.
-            Interpolation::MonotoneCubic => [ts[0], ts[ts.len() - 1]]
-                .into_iter()
-                .find(|&p| p > t_s),
+            Interpolation::MonotoneCubic => {
+                [ts[0], ts[ts.len() - 1]].into_iter().find(|&p| p > t_s)
+            }
         }
     }
 }

@@ -30,7 +30,10 @@ pub struct AccelerationRecording {
 
 /// Parses the recording, reading column `column` (or the only `_m_s2` one).
 pub fn parse(text: &str, column: Option<&str>) -> Result<AccelerationRecording, DataError> {
-    let table = Table::parse(text, "time_s and an acceleration column in m/s² (e.g. accel_m_s2)")?;
+    let table = Table::parse(
+        text,
+        "time_s and an acceleration column in m/s² (e.g. accel_m_s2)",
+    )?;
     let t_col = table.column(&TIME)?;
     let found = |name: &str| {
         table

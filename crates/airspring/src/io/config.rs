@@ -167,7 +167,10 @@ mod tests {
         assert_eq!(p.terrain.kind, crate::params::TerrainKind::Iso8608);
         assert_eq!(p.terrain.road_class, crate::params::RoadClass::E);
         assert_eq!(p.terrain.seed, 9);
-        assert_eq!(p.vehicle.tire_contact, crate::params::TireContact::Unilateral);
+        assert_eq!(
+            p.vehicle.tire_contact,
+            crate::params::TireContact::Unilateral
+        );
         let e = parse("[terrain]\nkind = \"gravel\"\n").unwrap_err();
         assert!(e.message.contains("gravel"), "{e}");
     }

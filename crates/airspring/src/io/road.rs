@@ -69,7 +69,9 @@ pub fn parse_profile(text: &str) -> Result<Profile, DataError> {
 /// paths from the working directory).
 pub fn load_terrain(params: &Parameters) -> Result<AnyTerrain, Error> {
     let profile = match params.terrain.kind {
-        TerrainKind::Profile => Some(read_profile(Path::new(params.terrain.profile_file.as_str()))?),
+        TerrainKind::Profile => Some(read_profile(Path::new(
+            params.terrain.profile_file.as_str(),
+        ))?),
         _ => None,
     };
     Ok(AnyTerrain::with_profile(params, profile.as_ref())?)
@@ -119,7 +121,10 @@ mod tests {
         assert_eq!(p.height_m(), &[0.0, 0.005, -0.005]);
         let e = parse_profile("distance_m,height_m\n0,0\n1,0\n1,0\n").unwrap_err();
         let text = e.to_string();
-        assert!(text.contains("row 3") && text.contains("distance must increase"), "{text}");
+        assert!(
+            text.contains("row 3") && text.contains("distance must increase"),
+            "{text}"
+        );
         let e = parse_profile("distance_m,height_m\n0,0\n1,nan\n").unwrap_err();
         assert!(e.to_string().contains("not a finite number"), "{e}");
         let e = parse_profile("distance_m,z\n0,0\n").unwrap_err();

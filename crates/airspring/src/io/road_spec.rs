@@ -13,8 +13,8 @@
 //! chirp:f1=0.5,f2=20,duration=60,log     a swept sine (linear by default); amplitude=A_m
 //! ```
 
-use crate::params::{Interpolation, Named, RoadClass, SweepKind, TerrainKind, TerrainParams};
 use crate::params::FilePath;
+use crate::params::{Interpolation, Named, RoadClass, SweepKind, TerrainKind, TerrainParams};
 
 /// A SPEC that cannot be read: what and why.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -60,7 +60,9 @@ pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecErro
     };
     if kind == TerrainKind::Profile {
         if items.is_empty() || items[0].is_empty() {
-            return Err(err("a profile needs its CSV file: profile:road.csv".to_string()));
+            return Err(err(
+                "a profile needs its CSV file: profile:road.csv".to_string()
+            ));
         }
         terrain.profile_file = FilePath::new(items.remove(0));
     }
@@ -76,8 +78,8 @@ pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecErro
         }
         match (kind, item.split_once('=')) {
             (TerrainKind::Iso8608, None) => {
-                terrain.road_class = RoadClass::from_name(&item.to_ascii_uppercase())
-                    .ok_or_else(|| {
+                terrain.road_class =
+                    RoadClass::from_name(&item.to_ascii_uppercase()).ok_or_else(|| {
                         err(format!(
                             "unknown road class `{item}` (ISO 8608 classes: {})",
                             RoadClass::names()
@@ -93,9 +95,8 @@ pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecErro
                 }
             }
             (TerrainKind::Chirp, None) => {
-                terrain.sweep = SweepKind::from_name(item).ok_or_else(|| {
-                    err(format!("`{item}`: a chirp sweeps linear or log"))
-                })?
+                terrain.sweep = SweepKind::from_name(item)
+                    .ok_or_else(|| err(format!("`{item}`: a chirp sweeps linear or log")))?
             }
             (_, Some((key, value))) => {
                 let (key, value) = (key.trim(), value.trim());
@@ -162,14 +163,25 @@ mod tests {
         let g = parsed("iso8608:gd=256e-6,w=2");
         assert_eq!((g.gd_n0_m3, g.waviness), (256e-6, 2.0));
         let p = parsed("profile:road.csv");
-        assert_eq!((p.kind, p.profile_file.as_str()), (TerrainKind::Profile, "road.csv"));
+        assert_eq!(
+            (p.kind, p.profile_file.as_str()),
+            (TerrainKind::Profile, "road.csv")
+        );
         let b = parsed("bump:height=0.05,length=0.5");
-        assert_eq!((b.kind, b.height_m, b.bump_length_m), (TerrainKind::Bump, 0.05, 0.5));
+        assert_eq!(
+            (b.kind, b.height_m, b.bump_length_m),
+            (TerrainKind::Bump, 0.05, 0.5)
+        );
         let s = parsed("step:height=0.02");
         assert_eq!((s.kind, s.height_m), (TerrainKind::Step, 0.02));
         let ch = parsed("chirp:f1=0.5,f2=20,duration=60,log");
         assert_eq!(
-            (ch.start_frequency_hz, ch.end_frequency_hz, ch.sweep_duration_s, ch.sweep),
+            (
+                ch.start_frequency_hz,
+                ch.end_frequency_hz,
+                ch.sweep_duration_s,
+                ch.sweep
+            ),
             (0.5, 20.0, 60.0, SweepKind::Log)
         );
     }

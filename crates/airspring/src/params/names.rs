@@ -312,7 +312,9 @@ mod tests {
     #[test]
     fn road_classes_are_the_standards_centres() {
         // ISO 8608 (docs/STANDARDS.md): A 16, ..., H 262144 (1e-6 m³).
-        let expected = [16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262144.0];
+        let expected = [
+            16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262144.0,
+        ];
         for (c, e) in RoadClass::ALL.iter().zip(expected) {
             assert!((c.gd_n0_m3() / 1e-6 - e).abs() < 1e-9, "{c}");
         }

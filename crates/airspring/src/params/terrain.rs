@@ -163,8 +163,14 @@ impl TerrainParams {
             ("terrain.length_m", self.length_m),
             ("terrain.gd_n0_m3", self.gd_n0_m3),
             ("terrain.waviness", self.waviness),
-            ("terrain.min_frequency_cycles_m", self.min_frequency_cycles_m),
-            ("terrain.max_frequency_cycles_m", self.max_frequency_cycles_m),
+            (
+                "terrain.min_frequency_cycles_m",
+                self.min_frequency_cycles_m,
+            ),
+            (
+                "terrain.max_frequency_cycles_m",
+                self.max_frequency_cycles_m,
+            ),
             ("terrain.height_m", self.height_m),
             ("terrain.bump_length_m", self.bump_length_m),
             ("terrain.start_distance_m", self.start_distance_m),
@@ -180,7 +186,10 @@ impl TerrainParams {
             ("terrain.speed_m_s", self.speed_m_s),
             ("terrain.length_m", self.length_m),
             ("terrain.bump_length_m", self.bump_length_m),
-            ("terrain.min_frequency_cycles_m", self.min_frequency_cycles_m),
+            (
+                "terrain.min_frequency_cycles_m",
+                self.min_frequency_cycles_m,
+            ),
             ("terrain.start_frequency_hz", self.start_frequency_hz),
             ("terrain.sweep_duration_s", self.sweep_duration_s),
         ];
@@ -202,7 +211,9 @@ impl TerrainParams {
             bad(
                 "terrain.max_frequency_cycles_m",
                 n2,
-                &format!("must be above terrain.min_frequency_cycles_m = {n1} cycles/m (a band n1 < n2)"),
+                &format!(
+                    "must be above terrain.min_frequency_cycles_m = {n1} cycles/m (a band n1 < n2)"
+                ),
             );
         }
         let (f1, f2) = (self.start_frequency_hz, self.end_frequency_hz);

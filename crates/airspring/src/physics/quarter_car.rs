@@ -375,9 +375,7 @@ impl QuarterCar {
         out[XT] = y[VT];
         let contact_force = self.contact_force_n(State::view(y), road);
         let touching = match contact {
-            Contact::Road => {
-                self.tire_contact == TireContact::Bilateral || contact_force > 0.0
-            }
+            Contact::Road => self.tire_contact == TireContact::Bilateral || contact_force > 0.0,
             Contact::Touching => true,
             Contact::Airborne => false,
         };

@@ -8,7 +8,7 @@ use airspring::analysis::linear_ride::LinearQuarterCar;
 use airspring::analysis::ride::{comfort, vdv, WkFilter};
 use airspring::analysis::road_ride::{ride, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
-use airspring::excitation::{AnyTerrain, Iso8608Spec, RandomRoad, Terrain};
+use airspring::excitation::{AnyTerrain, Iso8608Spec, RandomRoad};
 use airspring::measure::welch;
 use airspring::params::{
     Configuration, IntegratorKind, Parameters, RoadClass, TerrainKind, TireContact,
@@ -181,8 +181,8 @@ fn vdv_of_a_sine_is_its_closed_form() {
         .collect();
     let expected = a * (3.0 * t / 8.0).powf(0.25);
     assert!((vdv(&x, 1.0 / fs) / expected - 1.0).abs() < 1e-9);
-    // Through comfort(): the weighted sine has amplitude |Wk(3 Hz)| a.
-    let times: Vec<f64> = (0..x.len()).map(|i| i as f64 / fs).collect();
+    // Through comfort(), after the filter's 0.4 Hz transient: the weighted sine
+    // has amplitude |Wk(3 Hz)| a (the filter at 1 kHz is within 0.1% there).
     let long: Vec<f64> = (0..(40.0 * fs) as usize)
         .map(|i| a * (TAU * f * i as f64 / fs).sin())
         .collect();
@@ -196,7 +196,6 @@ fn vdv_of_a_sine_is_its_closed_form() {
         c.vdv_wk_m_s1_75
     );
     assert!((c.crest_factor - std::f64::consts::SQRT_2).abs() < 0.02);
-    assert!(times.len() == x.len());
 }
 
 #[test]

@@ -51,7 +51,7 @@ fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
     let Ok(n) = n.trim().parse::<usize>() else {
         return Err(err("N must be a whole number"));
     };
-    if !(a > 0.0) {
+    if a <= 0.0 {
         return Err(err("the lowest speed must be > 0"));
     }
     if b < a || n == 0 || (n == 1 && b != a) || (n > 1 && b == a) {
@@ -94,10 +94,17 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         }
     }
     let distance = a.road.settings.distance;
-    if distance.is_none() && p.terrain.kind != airspring::params::TerrainKind::Chirp {
-        if p.terrain.kind != airspring::params::TerrainKind::Iso8608 {
-            return Err(bad("give --distance (m): how far to drive"));
-        }
+    use airspring::params::TerrainKind;
+    if distance.is_none()
+        && matches!(
+            p.terrain.kind,
+            TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
+        )
+    {
+        return Err(bad(format!(
+            "--road {}: give --distance (m): how far to drive",
+            p.terrain.kind
+        )));
     }
     let source = scenario.source.to_string();
     road_args::validate(&p, &source, &changes)?;

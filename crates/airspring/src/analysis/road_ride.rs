@@ -70,7 +70,7 @@ pub enum RideError {
         /// Which configuration.
         label: String,
         /// Why.
-        source: Error,
+        source: Box<Error>,
     },
     /// The road could not be built.
     #[error(transparent)]
@@ -83,7 +83,7 @@ pub enum RideError {
         /// Its speed.
         speed_m_s: f64,
         /// Why.
-        source: Error,
+        source: Box<Error>,
     },
     /// The run was too short for its metrics.
     #[error("{label}: {source}")]
@@ -123,7 +123,7 @@ pub fn ride_parameters(
     }
     p.validate().map_err(|e| RideError::Parameters {
         label,
-        source: e.into(),
+        source: Box::new(e.into()),
     })?;
     Ok(p)
 }
@@ -181,7 +181,7 @@ fn ride_one(
         simulate_with(p, law, terrain, AnyFlow::new(p), &mut rec).map_err(|e| RideError::Run {
             label: label.clone(),
             speed_m_s: speed,
-            source: e,
+            source: Box::new(e),
         })?;
     let settle = spec
         .settle_s

@@ -95,13 +95,13 @@ mod tests {
         // Linear interpolation of the crossing on a 1 ms grid: error ~ (ω dt)²/8 of the period.
         assert!((got - w).abs() < 1e-4 * w, "{got}");
         let mut c = ZeroCrossingFrequency::default();
-        for (t, x) in [(0.0, -1.0), (0.1, 1.0), (0.11, -1.0), (0.12, 1.0)] {
+        for (t, x) in [(0.0, -1.0), (0.02, 1.0), (0.03, -1.0), (0.04, 1.0)] {
             c.observe(t, x);
         }
         assert_eq!(
             c.estimate_rad_s(),
             None,
-            "0.02 s between crossings is chatter"
+            "0.025 s between crossings is chatter"
         );
     }
 }

@@ -125,31 +125,7 @@ fn wk_of_single_sines_reproduces_the_standards_table() {
     // 0.0005), and the bilinear filter at 2 kHz departs from the analog Wk by up to
     // 0.35% at 80 Hz (frequency warping tan(πf/fs) vs πf/fs); the rms of 20 s of a
     // sine after the filter's 0.4 Hz transient adds < 0.1%.
-    let table: [(f64, f64); 23] = [
-        (0.5, 0.418),
-        (0.63, 0.459),
-        (0.8, 0.477),
-        (1.0, 0.482),
-        (1.25, 0.484),
-        (1.6, 0.494),
-        (2.0, 0.531),
-        (2.5, 0.631),
-        (3.15, 0.804),
-        (4.0, 0.967),
-        (5.0, 1.039),
-        (6.3, 1.054),
-        (8.0, 1.036),
-        (10.0, 0.988),
-        (12.5, 0.902),
-        (16.0, 0.768),
-        (20.0, 0.636),
-        (25.0, 0.513),
-        (31.5, 0.405),
-        (40.0, 0.314),
-        (50.0, 0.246),
-        (63.0, 0.186),
-        (80.0, 0.132),
-    ];
+    let table = airspring::analysis::ride::WK_TABLE;
     let fs = 2000.0;
     for (f, w) in table {
         // Whole periods after a 20 s settle of the 0.4 Hz high-pass.

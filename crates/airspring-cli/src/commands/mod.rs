@@ -38,6 +38,37 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// A plain-text table: the first column left-aligned, the others right-aligned,
+/// two spaces apart, one line a row.
+pub fn text_table(heads: &[String], rows: &[Vec<String>]) -> String {
+    let mut widths: Vec<usize> = heads.iter().map(|h| h.chars().count()).collect();
+    for r in rows {
+        for (w, c) in widths.iter_mut().zip(r) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let line = |cells: &[String]| {
+        let mut s = String::new();
+        for (i, (c, w)) in cells.iter().zip(&widths).enumerate() {
+            let pad = " ".repeat(w - c.chars().count());
+            if i == 0 {
+                s.push_str(c);
+                s.push_str(&pad);
+            } else {
+                s.push_str("  ");
+                s.push_str(&pad);
+                s.push_str(c);
+            }
+        }
+        s.trim_end().to_string() + "\n"
+    };
+    let mut out = line(heads);
+    for r in rows {
+        out.push_str(&line(r));
+    }
+    out
+}
+
 /// Fails early (before a long run) if an output file's folder does not exist.
 pub fn check_output_path(flag: &str, path: &Path) -> anyhow::Result<()> {
     let dir = path

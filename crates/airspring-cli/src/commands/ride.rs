@@ -285,28 +285,8 @@ fn print_table(source: &str, road: &str, rides: &[&Ride]) {
             ]
         })
         .collect();
-    let mut widths = heads.map(|h| h.chars().count());
-    for r in &rows {
-        for (w, c) in widths.iter_mut().zip(r) {
-            *w = (*w).max(c.chars().count());
-        }
-    }
-    let line = |cells: &[String]| {
-        let mut s = String::new();
-        for (i, (c, w)) in cells.iter().zip(widths).enumerate() {
-            let pad = " ".repeat(w - c.chars().count());
-            if i == 0 {
-                s.push_str(&format!("{c}{pad}"));
-            } else {
-                s.push_str(&format!("  {pad}{c}"));
-            }
-        }
-        println!("{}", s.trim_end());
-    };
-    line(&heads.map(String::from));
-    for r in &rows {
-        line(r);
-    }
+    let rows: Vec<Vec<String>> = rows.into_iter().map(|r| r.to_vec()).collect();
+    print!("{}", super::text_table(&heads.map(String::from), &rows));
     println!(
         "(travel max: the larger of the extension and the compression; metrics after {:.2} s)",
         rides.first().map_or(0.0, |r| r.metrics.settle_time_s)

@@ -55,6 +55,41 @@ fn png(
     Ok(())
 }
 
+type Lines = [(String, Vec<(f64, f64)>)];
+
+/// Draws each labelled line in its configuration's colour, and the legend at
+/// `legend` (none if `None`).
+fn draw_lines<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    series: &Lines,
+    legend: Option<SeriesLabelPosition>,
+) -> anyhow::Result<()>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (i, (label, pts)) in series.iter().enumerate() {
+        let c = COLORS[i % COLORS.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .map_err(err)?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+    }
+    if let Some(position) = legend {
+        chart
+            .configure_series_labels()
+            .position(position)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FAMILY, 16))
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
 /// The samples after the settle time.
 fn settled(r: &Ride) -> &[airspring::analysis::ride::RideSample] {
     let first = r
@@ -150,23 +185,7 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(err)?;
-        for (i, (label, pts)) in curves.iter().enumerate() {
-            let c = COLORS[i % COLORS.len()];
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FAMILY, 16))
-            .draw()
-            .map_err(err)?;
+        draw_lines(&mut chart, &curves, Some(SeriesLabelPosition::UpperRight))?;
         let mut wk = ChartBuilder::on(&bottom)
             .caption("ISO 2631-1 weighting Wk (vertical)", (FAMILY, 22))
             .margin(15)
@@ -246,23 +265,7 @@ fn histogram(
             .label_style((FAMILY, 14))
             .draw()
             .map_err(err)?;
-        for (i, (label, pts)) in hists.iter().enumerate() {
-            let c = COLORS[i % COLORS.len()];
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FAMILY, 16))
-            .draw()
-            .map_err(err)?;
+        draw_lines(&mut chart, &hists, Some(SeriesLabelPosition::UpperRight))?;
         Ok(())
     })
 }
@@ -336,26 +339,8 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
                 .label_style((FAMILY, 13))
                 .draw()
                 .map_err(err)?;
-            for (i, (label, pts)) in series.iter().enumerate() {
-                let c = COLORS[i % COLORS.len()];
-                let drawn = chart
-                    .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-                    .map_err(err)?;
-                if k == 1 {
-                    drawn.label(label.as_str()).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                    });
-                }
-            }
-            if k == 1 {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.9))
-                    .border_style(BLACK)
-                    .label_font((FAMILY, 14))
-                    .draw()
-                    .map_err(err)?;
-            }
+            let legend = (k == 1).then_some(SeriesLabelPosition::UpperRight);
+            draw_lines(&mut chart, &series, legend)?;
         }
         Ok(())
     })
@@ -397,27 +382,13 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
             .label_style((FAMILY, 14))
             .draw()
             .map_err(err)?;
-        for (i, (label, pts)) in series.iter().enumerate() {
+        draw_lines(&mut chart, &series, Some(SeriesLabelPosition::UpperLeft))?;
+        for (i, (_, pts)) in series.iter().enumerate() {
             let c = COLORS[i % COLORS.len()];
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
                 .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FAMILY, 16))
-            .draw()
-            .map_err(err)?;
         Ok(())
     })
 }

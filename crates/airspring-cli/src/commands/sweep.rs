@@ -224,34 +224,9 @@ pub const SUMMARY_HEADS: [&str; 7] = [
 
 /// A plain-text table of the curves' summaries.
 pub fn summary_table(curves: &[Curve]) -> String {
-    let rows: Vec<[String; 7]> = curves
+    let rows: Vec<Vec<String>> = curves
         .iter()
-        .map(|c| summary_cells(&c.label, &c.summary()))
+        .map(|c| summary_cells(&c.label, &c.summary()).to_vec())
         .collect();
-    let mut widths = SUMMARY_HEADS.map(|h| h.chars().count());
-    for r in &rows {
-        for (w, c) in widths.iter_mut().zip(r) {
-            *w = (*w).max(c.chars().count());
-        }
-    }
-    let line = |cells: &[String]| {
-        let mut s = String::new();
-        for (i, (c, w)) in cells.iter().zip(widths).enumerate() {
-            let pad = w - c.chars().count();
-            if i == 0 {
-                s.push_str(c);
-                s.push_str(&" ".repeat(pad));
-            } else {
-                s.push_str("  ");
-                s.push_str(&" ".repeat(pad));
-                s.push_str(c);
-            }
-        }
-        s.trim_end().to_string() + "\n"
-    };
-    let mut out = line(&SUMMARY_HEADS.map(String::from));
-    for r in &rows {
-        out.push_str(&line(r));
-    }
-    out
+    super::text_table(&SUMMARY_HEADS.map(String::from), &rows)
 }

@@ -10,9 +10,9 @@
 //!   section turned digital by the bilinear transform, prewarped at its own
 //!   characteristic frequency (Oppenheim & Schafer, *Discrete-Time Signal
 //!   Processing*, §7.1.2; the design of Rimell & Mansfield 2007, Ind. Health 45);
-//! - weighted rms `a_w = sqrt((1/T) ∫ a_w² dt)` (§6.1, Eq. 1);
-//! - running rms over τ = 1 s and its maximum, the MTVV (§6.3.1, Eqs. 2–3);
-//! - vibration dose value `VDV = (∫ a_w⁴ dt)^(1/4)` in m/s^1.75 (§6.3.2, Eq. 4);
+//! - weighted rms `a_w = sqrt((1/T) ∫ a_w² dt)` (§6.1);
+//! - running rms over τ = 1 s and its maximum, the MTVV (§6.3.1);
+//! - vibration dose value `VDV = (∫ a_w⁴ dt)^(1/4)` in m/s^1.75 (§6.3.2);
 //! - crest factor `max |a_w| / a_w` (§6.2.1).
 //!
 //! **Suspension travel** `x_s − x_t` about its static value (0): rms, min, max,
@@ -36,7 +36,7 @@ use crate::physics::LinearSpring;
 use crate::run::{Recorder, Sample};
 use crate::Parameters;
 
-/// The ISO 2631-1 Wk constants (Annex A, Table A.2): f1 … f6 (Hz), Q4 … Q6.
+/// The ISO 2631-1 Wk constants (Annex A; docs/STANDARDS.md): f1 … f6 (Hz), Q4 … Q6.
 pub mod wk {
     /// High-pass corner of the band limiting (Hz).
     pub const F1_HZ: f64 = 0.4;
@@ -114,6 +114,34 @@ pub fn wk_gain(frequency_hz: f64) -> f64 {
         .fold(rustfft::num_complex::Complex64::new(1.0, 0.0), |h, x| h * x)
         .norm()
 }
+
+/// The standard's table of |Wk| at the third-octave centres (ISO 2631-1:1997;
+/// docs/STANDARDS.md): `(frequency (Hz), weight)`.
+pub const WK_TABLE: [(f64, f64); 23] = [
+    (0.5, 0.418),
+    (0.63, 0.459),
+    (0.8, 0.477),
+    (1.0, 0.482),
+    (1.25, 0.484),
+    (1.6, 0.494),
+    (2.0, 0.531),
+    (2.5, 0.631),
+    (3.15, 0.804),
+    (4.0, 0.967),
+    (5.0, 1.039),
+    (6.3, 1.054),
+    (8.0, 1.036),
+    (10.0, 0.988),
+    (12.5, 0.902),
+    (16.0, 0.768),
+    (20.0, 0.636),
+    (25.0, 0.513),
+    (31.5, 0.405),
+    (40.0, 0.314),
+    (50.0, 0.246),
+    (63.0, 0.186),
+    (80.0, 0.132),
+];
 
 /// A digital biquad `(b0 + b1 z⁻¹ + b2 z⁻²) / (1 + a1 z⁻¹ + a2 z⁻²)`, transposed
 /// direct form II.
@@ -453,33 +481,6 @@ pub fn ride_metrics(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// ISO 2631-1 Table (docs/STANDARDS.md): third-octave centre (Hz), |Wk|.
-    pub(crate) const WK_TABLE: [(f64, f64); 23] = [
-        (0.5, 0.418),
-        (0.63, 0.459),
-        (0.8, 0.477),
-        (1.0, 0.482),
-        (1.25, 0.484),
-        (1.6, 0.494),
-        (2.0, 0.531),
-        (2.5, 0.631),
-        (3.15, 0.804),
-        (4.0, 0.967),
-        (5.0, 1.039),
-        (6.3, 1.054),
-        (8.0, 1.036),
-        (10.0, 0.988),
-        (12.5, 0.902),
-        (16.0, 0.768),
-        (20.0, 0.636),
-        (25.0, 0.513),
-        (31.5, 0.405),
-        (40.0, 0.314),
-        (50.0, 0.246),
-        (63.0, 0.186),
-        (80.0, 0.132),
-    ];
 
     #[test]
     fn the_analog_weighting_is_the_standards_table() {

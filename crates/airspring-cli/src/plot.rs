@@ -95,7 +95,7 @@ pub struct TimePlot<'a> {
     pub series: &'a [Series],
 }
 
-const COLORS: [RGBColor; 7] = [
+pub(crate) const COLORS: [RGBColor; 7] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),

@@ -178,6 +178,12 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     } else {
         print_table(&source, &road, &all);
     }
+    let hits: u64 = all.iter().map(|r| r.metrics.stroke_limit_contacts).sum();
+    if hits > 0 {
+        eprintln!(
+            "warning: the spring left the volume law's stroke {hits} time(s) (stroke_limit_contacts); the thesis clamps the volume there, so those stretches are the clamped model's"
+        );
+    }
     if let Some(out) = &a.out {
         eprintln!("wrote {} (CSV, {} rows)", out.display(), all.len());
     }

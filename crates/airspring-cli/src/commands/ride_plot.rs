@@ -13,17 +13,10 @@ use anyhow::{anyhow, Context};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::plot::fonts;
+use super::sweep::configuration_color;
+use crate::plot::{fonts, COLORS};
 
 const FAMILY: &str = "sans-serif";
-const COLORS: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
-];
 
 fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e}")
@@ -55,7 +48,8 @@ fn png(
     Ok(())
 }
 
-type Lines = [(String, Vec<(f64, f64)>)];
+/// Lines: label, palette index (one colour per configuration in every plot), points.
+type Lines = [(String, usize, Vec<(f64, f64)>)];
 
 /// Draws each labelled line in its configuration's colour, and the legend at
 /// `legend` (none if `None`).
@@ -69,8 +63,8 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    for (i, (label, pts)) in series.iter().enumerate() {
-        let c = COLORS[i % COLORS.len()];
+    for (label, color, pts) in series {
+        let c = COLORS[color % COLORS.len()];
         chart
             .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
             .map_err(err)?
@@ -145,7 +139,7 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
 
 fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
     let fs = 1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S;
-    let curves: Vec<(String, Vec<(f64, f64)>)> = rides
+    let curves: Vec<(String, usize, Vec<(f64, f64)>)> = rides
         .iter()
         .filter_map(|r| {
             let a: Vec<f64> = settled(r).iter().map(|s| s.body_accel_m_s2).collect();
@@ -153,6 +147,7 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
             let (f, g) = welch::psd(&a, fs, seg)?;
             Some((
                 r.label.clone(),
+                configuration_color(r.configuration),
                 f.into_iter()
                     .zip(g)
                     .filter(|(f, g)| *f >= 0.2 && *f <= 100.0 && *g > 0.0)
@@ -162,7 +157,7 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
         .collect();
     png(dir, "accel_psd.png", (1100, 900), |root| {
         let (top, bottom) = root.split_vertically(600);
-        let (g_lo, g_hi) = bounds(curves.iter().flat_map(|c| c.1.iter().map(|p| p.1)));
+        let (g_lo, g_hi) = bounds(curves.iter().flat_map(|c| c.2.iter().map(|p| p.1)));
         let mut chart = ChartBuilder::on(&top)
             .caption(
                 "Body acceleration PSD (Welch, after the settle time)",
@@ -222,7 +217,7 @@ fn histogram(
     const BINS: usize = 60;
     let (lo, hi) = bounds(rides.iter().flat_map(|r| settled(r).iter().map(value)));
     let width = (hi - lo) / BINS as f64;
-    let hists: Vec<(String, Vec<(f64, f64)>)> = rides
+    let hists: Vec<(String, usize, Vec<(f64, f64)>)> = rides
         .iter()
         .map(|r| {
             let s = settled(r);
@@ -241,12 +236,12 @@ fn histogram(
                     [(x0, d), (x0 + width, d)]
                 })
                 .collect();
-            (r.label.clone(), pts)
+            (r.label.clone(), configuration_color(r.configuration), pts)
         })
         .collect();
     let top = hists
         .iter()
-        .flat_map(|h| h.1.iter().map(|p| p.1))
+        .flat_map(|h| h.2.iter().map(|p| p.1))
         .fold(0.0f64, f64::max)
         * 1.15;
     png(dir, name, (1100, 700), |root| {
@@ -313,9 +308,17 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
                     .map(|s| (s.t_s, pick(s, load)))
                     .collect()
             };
-            let series: Vec<(String, Vec<(f64, f64)>)> =
-                rides.iter().map(|r| (r.label.clone(), window(r))).collect();
-            let (lo, hi) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+            let series: Vec<(String, usize, Vec<(f64, f64)>)> = rides
+                .iter()
+                .map(|r| {
+                    (
+                        r.label.clone(),
+                        configuration_color(r.configuration),
+                        window(r),
+                    )
+                })
+                .collect();
+            let (lo, hi) = bounds(series.iter().flat_map(|s| s.2.iter().map(|p| p.1)));
             let pad = (hi - lo) * 0.1;
             let mut chart = ChartBuilder::on(area)
                 .caption(
@@ -348,10 +351,11 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
 
 fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
     let n_conf = rides[0].len();
-    let series: Vec<(String, Vec<(f64, f64)>)> = (0..n_conf)
+    let series: Vec<(String, usize, Vec<(f64, f64)>)> = (0..n_conf)
         .map(|c| {
             (
                 rides[0][c].label.clone(),
+                configuration_color(rides[0][c].configuration),
                 rides
                     .iter()
                     .map(|at| {
@@ -364,8 +368,8 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
             )
         })
         .collect();
-    let (x0, x1) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
-    let (_, y1) = bounds(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+    let (x0, x1) = bounds(series.iter().flat_map(|s| s.2.iter().map(|p| p.0)));
+    let (_, y1) = bounds(series.iter().flat_map(|s| s.2.iter().map(|p| p.1)));
     png(dir, "comfort_vs_speed.png", (1100, 700), |root| {
         let mut chart = ChartBuilder::on(&root)
             .caption("Ride comfort against speed", (FAMILY, 26))
@@ -383,8 +387,8 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
             .draw()
             .map_err(err)?;
         draw_lines(&mut chart, &series, Some(SeriesLabelPosition::UpperLeft))?;
-        for (i, (_, pts)) in series.iter().enumerate() {
-            let c = COLORS[i % COLORS.len()];
+        for (_, color, pts) in &series {
+            let c = COLORS[color % COLORS.len()];
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
                 .map_err(err)?;

@@ -15,6 +15,17 @@ use clap::{Args, Parser, Subcommand};
 /// with a 0.08 ft³ accumulator, the thesis input file), run in thesis mode: the
 /// thesis program's flow formula, dead band, integrator, pressure lag and
 /// measurement, reproduced exactly.
+///
+/// Output files (--out, --plot, --thesis-out, init's FILE, figures' folder) are
+/// checked before anything runs: a FIFO, a device, a socket or a folder is
+/// refused (exit 2; airspring writes regular files only), and so is a read-only
+/// file or folder, and an output that is the same file as an input or another
+/// output (through links and relative paths). A symbolic link is followed and its
+/// target written. Each file is written to a temporary file beside its target and
+/// renamed over it, keeping the target's permissions (new files: rw-r--r--), and
+/// reported on stderr as `wrote PATH (WHAT)`. Files are written before anything is
+/// printed to stdout; a stdout that fails is an error (exit 1), a closed pipe ends
+/// the program quietly.
 #[derive(Debug, Parser)]
 #[command(name = "airspring", version, about, long_about)]
 pub struct Cli {
@@ -66,6 +77,10 @@ pub enum Command {
     /// relative displacement. The tire's absolute displacement is their
     /// difference; transmissibility and response frequencies come from the same
     /// code that measures simulated runs.
+    ///
+    /// A run's own CSV (`simulate --out`, `impulse --out`) reads as a recording
+    /// too: `t_s` is the time, `sprung_displacement_m` the sprung mass's and
+    /// `tire_displacement_m` the tire's absolute displacement (relative = x_s − x_t).
     Measure(MeasureArgs),
     /// Impulse test: the free response from an initial sprung-mass velocity or
     /// displacement, its damped natural frequency and damping ratio by
@@ -82,6 +97,10 @@ pub enum Command {
     /// with an empty transmissibility and `damped_frequency_rad_s` and/or
     /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
     /// default 0.1 m/s). PATH gives everything not fitted.
+    ///
+    /// Progress goes to stderr: a bar on a terminal, else a line every 5 s
+    /// (iteration, evaluations, best residual RMS; the environment variable
+    /// AIRSPRING_PROGRESS_INTERVAL_S sets another interval).
     Fit(FitArgs),
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
@@ -205,6 +224,10 @@ pub struct RideArgs {
     /// Write the metrics as CSV, one row per configuration (and speed).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
+    /// Write one configuration's time histories at 1 kHz as CSV: time_s, road_m,
+    /// body_m, tire_m, body_accel_m_s2, travel_m, tire_force_n.
+    #[arg(long, value_name = "FILE.csv")]
+    pub samples: Option<PathBuf>,
     /// Write plots into this folder (created if missing): acceleration PSD with Wk,
     /// travel and tire-load histograms, time histories (over the bump, for a bump).
     #[arg(long, value_name = "DIR")]
@@ -337,8 +360,10 @@ pub struct ImpulseArgs {
     /// Integrator (default: the config's).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
-    /// Analyse a bench recording's sprung-mass signal instead of simulating.
-    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement"])]
+    /// Analyse a bench recording's sprung-mass signal instead of simulating (the
+    /// columns of `measure`; a run's own CSV from `impulse --out` reads too). PATH,
+    /// if given, is the model whose linear prediction is shown beside it.
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["velocity", "displacement", "law", "integrator", "duration"])]
     pub recording: Option<PathBuf>,
     /// Cycles analysed at most.
     #[arg(long, value_name = "N", default_value_t = 3)]

@@ -8,6 +8,7 @@ use airspring::Parameters;
 
 use crate::cli::{RoadArgs, RoadSettings};
 use crate::input::bad;
+use crate::output::Files;
 
 /// A positive finite number from a flag, or a bad-input error naming it.
 fn positive(flag: &str, v: f64, unit: &str) -> anyhow::Result<f64> {
@@ -114,6 +115,17 @@ pub fn profile(p: &Parameters) -> anyhow::Result<Option<Profile>> {
     road::read_profile(std::path::Path::new(path))
         .map(Some)
         .map_err(|e| bad(format!("terrain.profile_file {path}: {e}")))
+}
+
+/// Registers the profile file the parameters read, if any, with the command's files.
+pub fn register_profile(files: &mut Files, p: &Parameters) -> anyhow::Result<()> {
+    if p.terrain.kind == TerrainKind::Profile {
+        files.input(
+            "terrain.profile_file",
+            std::path::Path::new(p.terrain.profile_file.as_str()),
+        )?;
+    }
+    Ok(())
 }
 
 /// The terrain of the parameters (reading a profile).

@@ -6,9 +6,11 @@ use serde_json::json;
 
 use crate::cli::ComfortArgs;
 use crate::input::bad;
+use crate::output::{self, note, Files};
 
 pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
     let path = &a.recording;
+    Files::new().input("RECORDING.csv", path)?;
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
     let rec = acceleration::parse(&text, a.column.as_deref())
@@ -21,6 +23,13 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
     }
     let c = comfort(&rec.time_s, &rec.accel_m_s2, a.settle)
         .map_err(|e| bad(format!("{}: column {}: {e}", path.display(), rec.column)))?;
+    if c.sample_rate_hz < 2000.0 {
+        note!(
+            "note: at {:.0} Hz the digital Wk is within {} of the standard up to 80 Hz (0.35% at 2 kHz)",
+            c.sample_rate_hz,
+            if c.sample_rate_hz >= 1000.0 { "1.4%" } else { "6%" }
+        );
+    }
     if a.json {
         let v = json!({
             "column": rec.column,
@@ -33,40 +42,28 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
             "sample_rate_hz": c.sample_rate_hz,
             "settle_time_s": a.settle,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
-    } else {
-        println!(
+        let text = serde_json::to_string_pretty(&v)?;
+        return output::stdout(|w| writeln!(w, "{text}"));
+    }
+    output::stdout(|w| {
+        writeln!(
+            w,
             "{}: column {}, {:.1} s at {:.1} Hz (after {} s)",
             path.display(),
             rec.column,
             c.duration_s,
             c.sample_rate_hz,
             a.settle
-        );
-        println!(
-            "  acceleration rms                 {:.5} m/s²",
-            c.body_accel_rms_m_s2
-        );
-        println!(
-            "  Wk-weighted rms a_w              {:.5} m/s²",
-            c.body_accel_wk_rms_m_s2
-        );
-        println!(
-            "  VDV (Wk)                         {:.5} m/s^1.75",
-            c.vdv_wk_m_s1_75
-        );
-        println!("  crest factor (Wk)                {:.3}", c.crest_factor);
-        println!(
-            "  MTVV (Wk, 1 s running rms)       {:.5} m/s²",
-            c.mtvv_wk_m_s2
-        );
-        if c.sample_rate_hz < 2000.0 {
-            eprintln!(
-                "note: at {:.0} Hz the digital Wk is within {} of the standard up to 80 Hz (2 kHz: 0.35%)",
-                c.sample_rate_hz,
-                if c.sample_rate_hz >= 1000.0 { "1.4%" } else { "6%" }
-            );
+        )?;
+        for (what, value, unit) in [
+            ("acceleration rms", c.body_accel_rms_m_s2, "m/s²"),
+            ("Wk-weighted rms a_w", c.body_accel_wk_rms_m_s2, "m/s²"),
+            ("VDV (Wk)", c.vdv_wk_m_s1_75, "m/s^1.75"),
+            ("crest factor (Wk)", c.crest_factor, ""),
+            ("MTVV (Wk, 1 s running rms)", c.mtvv_wk_m_s2, "m/s²"),
+        ] {
+            writeln!(w, "  {what:<32} {value:.5} {unit}")?;
         }
-    }
-    Ok(())
+        Ok(())
+    })
 }

@@ -6,10 +6,11 @@ use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
 use serde_json::{json, Value};
+use std::io::{self, Write};
 
 use crate::cli::{RideArgs, ScenarioArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
 use crate::road_args;
 
 /// The metrics CSV's columns, units in the names.
@@ -123,16 +124,18 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         None if p.orifice.open_diameter_m > 0.0 => p.orifice.open_diameter_m,
         None => DEFAULT_OPEN_DIAMETER_M,
     };
-    if let Some(out) = &a.out {
-        super::check_output_path("--out", out)?;
+    if a.samples.is_some() && (configurations.len() > 1 || speeds.is_some()) {
+        return Err(bad(
+            "--samples writes one ride's time histories: give one configuration and one speed",
+        ));
     }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    road_args::register_profile(&mut files, &p)?;
+    let out = files.output_opt("--out", a.out.as_ref())?;
+    let samples_out = files.output_opt("--samples", a.samples.as_ref())?;
     if let Some(dir) = &a.plot {
-        if dir.exists() && !dir.is_dir() {
-            return Err(bad(format!(
-                "--plot {}: is a file, not a folder",
-                dir.display()
-            )));
-        }
+        output::plan_folder("--plot", dir)?;
     }
     let profile = road_args::profile(&p)?;
     let spec = RideSpec {
@@ -151,12 +154,19 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         None => vec![ride(&spec, &configurations).map_err(to_err)?],
     };
     let all: Vec<&Ride> = rides.iter().flatten().collect();
-    if let Some(out) = &a.out {
-        write_atomic(out, |w| write_csv(&all, &p, w))?;
+    if let Some(o) = &out {
+        o.write(&format!("CSV, {} rows", all.len()), |w| {
+            write_csv(&all, &p, w)
+        })?;
+    }
+    if let (Some(o), Some(r)) = (&samples_out, all.first()) {
+        o.write(
+            &format!("time histories at 1 kHz, {} rows", r.samples.len()),
+            |w| write_samples(r, w),
+        )?;
     }
     if let Some(dir) = &a.plot {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+        output::create_folder("--plot", dir)?;
         super::ride_plot::plots(dir, &p, &rides)?;
     }
     let road = a
@@ -174,21 +184,16 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         } else {
             Value::Array(objects)
         };
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        let text = serde_json::to_string_pretty(&v)?;
+        output::stdout(|w| writeln!(w, "{text}"))?;
     } else {
-        print_table(&source, &road, &all);
+        output::stdout(|w| print_table(w, &source, &road, &all))?;
     }
     let hits: u64 = all.iter().map(|r| r.metrics.stroke_limit_contacts).sum();
     if hits > 0 {
-        eprintln!(
+        note!(
             "warning: the spring left the volume law's stroke {hits} time(s) (stroke_limit_contacts); the thesis clamps the volume there, so those stretches are the clamped model's"
         );
-    }
-    if let Some(out) = &a.out {
-        eprintln!("wrote {} (CSV, {} rows)", out.display(), all.len());
-    }
-    if let Some(dir) = &a.plot {
-        eprintln!("wrote plots into {}", dir.display());
     }
     Ok(())
 }
@@ -263,8 +268,8 @@ fn write_csv(
     out.flush()
 }
 
-fn print_table(source: &str, road: &str, rides: &[&Ride]) {
-    println!("{source} on {road}:");
+fn print_table(w: &mut dyn Write, source: &str, road: &str, rides: &[&Ride]) -> io::Result<()> {
+    writeln!(w, "{source} on {road}:")?;
     let heads = [
         "configuration",
         "speed (m/s)",
@@ -292,9 +297,40 @@ fn print_table(source: &str, road: &str, rides: &[&Ride]) {
         })
         .collect();
     let rows: Vec<Vec<String>> = rows.into_iter().map(|r| r.to_vec()).collect();
-    print!("{}", super::text_table(&heads.map(String::from), &rows));
-    println!(
+    write!(w, "{}", super::text_table(&heads.map(String::from), &rows))?;
+    writeln!(
+        w,
         "(travel max: the larger of the extension and the compression; metrics after {:.2} s)",
         rides.first().map_or(0.0, |r| r.metrics.settle_time_s)
-    );
+    )
+}
+
+/// One ride's samples: the road, the masses, the body's acceleration, the travel
+/// and the tire's contact force, units in every column.
+fn write_samples(r: &Ride, w: &mut dyn Write) -> io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record([
+        "time_s",
+        "road_m",
+        "body_m",
+        "tire_m",
+        "body_accel_m_s2",
+        "travel_m",
+        "tire_force_n",
+    ])?;
+    for s in &r.samples {
+        out.write_record(
+            [
+                s.t_s,
+                s.road_m,
+                s.body_m,
+                s.tire_m,
+                s.body_accel_m_s2,
+                s.travel_m,
+                s.tire_force_n,
+            ]
+            .map(|v| v.to_string()),
+        )?;
+    }
+    out.flush()
 }

@@ -9,11 +9,12 @@ use airspring::analysis::road_ride::Ride;
 use airspring::measure::welch;
 use airspring::params::TerrainKind;
 use airspring::Parameters;
-use anyhow::{anyhow, Context};
+use anyhow::anyhow;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::sweep::configuration_color;
+use crate::output::Output;
 use crate::plot::{fonts, COLORS};
 
 const FAMILY: &str = "sans-serif";
@@ -22,7 +23,8 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e}")
 }
 
-/// Draws into `dir/name` (PNG) through a temporary file, renamed when done.
+/// Draws into `dir/name` (PNG), planned and written as every output is
+/// ([`crate::output::Output`]: a temporary file beside it, renamed when done).
 fn png(
     dir: &Path,
     name: &str,
@@ -30,26 +32,18 @@ fn png(
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     let path = dir.join(name);
-    let tmp = tempfile::Builder::new()
-        .prefix(".airspring-plot")
-        .suffix(".png")
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    let tmp_path = tmp.path().to_path_buf();
-    {
-        let root = BitMapBackend::new(&tmp_path, size).into_drawing_area();
+    Output::plan("--plot", &path)?.write_via_path("plot", ".png", |tmp| {
+        let root = BitMapBackend::new(tmp, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         draw(root.clone())?;
         root.present().map_err(err)?;
-    }
-    crate::output::readable(tmp.path())?;
-    tmp.persist(&path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+        Ok(())
+    })
 }
 
-/// Lines: label, palette index (one colour per configuration in every plot), points.
-type Lines = [(String, usize, Vec<(f64, f64)>)];
+/// A line: label, palette index (one colour per configuration in every plot), points.
+type Line = (String, usize, Vec<(f64, f64)>);
+type Lines = [Line];
 
 /// Draws each labelled line in its configuration's colour, and the legend at
 /// `legend` (none if `None`).
@@ -139,7 +133,7 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
 
 fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
     let fs = 1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S;
-    let curves: Vec<(String, usize, Vec<(f64, f64)>)> = rides
+    let curves: Vec<Line> = rides
         .iter()
         .filter_map(|r| {
             let a: Vec<f64> = settled(r).iter().map(|s| s.body_accel_m_s2).collect();
@@ -217,7 +211,7 @@ fn histogram(
     const BINS: usize = 60;
     let (lo, hi) = bounds(rides.iter().flat_map(|r| settled(r).iter().map(value)));
     let width = (hi - lo) / BINS as f64;
-    let hists: Vec<(String, usize, Vec<(f64, f64)>)> = rides
+    let hists: Vec<Line> = rides
         .iter()
         .map(|r| {
             let s = settled(r);
@@ -308,7 +302,7 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
                     .map(|s| (s.t_s, pick(s, load)))
                     .collect()
             };
-            let series: Vec<(String, usize, Vec<(f64, f64)>)> = rides
+            let series: Vec<Line> = rides
                 .iter()
                 .map(|r| {
                     (
@@ -351,7 +345,7 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
 
 fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
     let n_conf = rides[0].len();
-    let series: Vec<(String, usize, Vec<(f64, f64)>)> = (0..n_conf)
+    let series: Vec<Line> = (0..n_conf)
         .map(|c| {
             (
                 rides[0][c].label.clone(),

@@ -1,14 +1,12 @@
 //! `airspring road`: a road written as the tire sees it.
 
-use std::io::Write;
-
 use airspring::io::road::write_road;
 use airspring::params::TerrainKind;
 use airspring::Parameters;
 
 use crate::cli::RoadCommandArgs;
 use crate::input::bad;
-use crate::output::write_atomic;
+use crate::output::{self, Files};
 use crate::road_args;
 
 pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
@@ -48,24 +46,18 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
             "--interval {interval}: makes {rows:.1e} rows; at most 2e7"
         )));
     }
-    if let Some(path) = &a.out {
-        super::check_output_path("--out", path)?;
-    }
+    let mut files = Files::new();
+    road_args::register_profile(&mut files, &p)?;
+    let out = files.output_opt("--out", a.out.as_ref())?;
     let terrain = road_args::terrain(&p)?;
-    match &a.out {
-        Some(path) => {
-            write_atomic(path, |w| write_road(&terrain, duration, interval, w))?;
-            eprintln!(
-                "wrote {} ({} rows: {duration} s every {interval} s)",
-                path.display(),
+    match &out {
+        Some(o) => o.write(
+            &format!(
+                "CSV, {} rows: {duration} s every {interval} s",
                 rows.round() as u64 + 1
-            );
-        }
-        None => {
-            let mut out = std::io::stdout().lock();
-            write_road(&terrain, duration, interval, &mut out)?;
-            out.flush()?;
-        }
+            ),
+            |w| write_road(&terrain, duration, interval, w),
+        ),
+        None => output::stdout(|w| write_road(&terrain, duration, interval, w)),
     }
-    Ok(())
 }

@@ -63,15 +63,16 @@
 //! # Ok::<(), airspring::Error>(())
 //! ```
 
-use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::control::{AnyLaw, ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
-use crate::excitation::{RoadInput, Terrain};
+use crate::error::TerrainError;
+use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
-use crate::params::TireContact;
+use crate::params::{Parameters, TireContact};
 use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
-    BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
-    State, StateLayout, StateVector, STATE_CAPACITY,
+    AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
+    QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -204,6 +205,20 @@ pub struct HybridCar<C, T, F> {
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
     memo: AccumulatorMemo,
+}
+
+impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
+    /// The system a parameter set describes: its terrain, law, flow law and dead band.
+    pub fn of(params: &Parameters) -> Result<Self, TerrainError> {
+        let terrain = AnyTerrain::of(params)?;
+        Ok(Self::new(
+            QuarterCar::new(params),
+            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+            terrain,
+            AnyFlow::new(params),
+            DeadBand::new(params.orifice.dead_band),
+        ))
+    }
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {

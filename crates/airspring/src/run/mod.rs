@@ -67,37 +67,22 @@ pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Resu
     simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
 }
 
-/// The stagewise system a parameter set describes (its terrain, law, flow law and
-/// dead band), for driving by hand with a fixed-step integrator. Fails only for a
-/// terrain that needs data the parameters do not hold (a profile).
+/// The stagewise system a parameter set describes, for driving by hand with a
+/// fixed-step integrator ([`StagewiseCar::of`]). Fails only for a terrain that
+/// needs data the parameters do not hold (a profile).
 pub fn stagewise_system(
     params: &Parameters,
 ) -> Result<StagewiseCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
-    let terrain = AnyTerrain::of(params)?;
-    Ok(StagewiseCar::new(
-        QuarterCar::new(params),
-        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-        terrain,
-        AnyFlow::new(params),
-        DeadBand::new(params.orifice.dead_band),
-        params.solver.uses_pressure_lag(),
-    ))
+    StagewiseCar::of(params)
 }
 
 /// The hybrid system a parameter set describes, for driving by hand with
-/// [`AdaptiveRun`]. Fails only for a terrain that needs data the parameters do not
-/// hold (a profile).
+/// [`AdaptiveRun`] ([`HybridCar::of`]). Fails only for a terrain that needs data
+/// the parameters do not hold (a profile).
 pub fn hybrid_system(
     params: &Parameters,
 ) -> Result<HybridCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
-    let terrain = AnyTerrain::of(params)?;
-    Ok(HybridCar::new(
-        QuarterCar::new(params),
-        AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-        terrain,
-        AnyFlow::new(params),
-        DeadBand::new(params.orifice.dead_band),
-    ))
+    HybridCar::of(params)
 }
 
 #[cfg(test)]

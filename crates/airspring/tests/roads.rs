@@ -251,6 +251,46 @@ fn a_unilateral_tire_on_a_class_e_road_lifts_off_and_never_pulls() {
 }
 
 #[test]
+fn the_fixed_step_model_decides_contact_at_every_evaluation_and_agrees_with_the_events() {
+    // The same class-E ride with the thesis's fixed-step integrator (h = 0.2 ms),
+    // where the stagewise model decides the contact at each evaluation: no pull
+    // ever, and a lift-off fraction within 3% of the adaptive run's located events
+    // (the fixed step resolves each flight to ±h of its ~10–50 ms).
+    let mut p = road_params(RoadClass::E, 30.0, 300.0);
+    p.vehicle.tire_contact = TireContact::Unilateral;
+    let spec = RideSpec {
+        base: &p,
+        profile: None,
+        distance_m: Some(300.0),
+        open_diameter_m: 0.0,
+        settle_s: None,
+    };
+    let closed = [SweepCurve::Named(Configuration::Closed)];
+    let adaptive = ride(&spec, &closed).unwrap().remove(0);
+    let mut f = p;
+    f.solver.integrator = IntegratorKind::Thesis;
+    f.solver.pressure_lag = Some(false);
+    let fixed = ride(&RideSpec { base: &f, ..spec }, &closed)
+        .unwrap()
+        .remove(0);
+    let least = fixed
+        .samples
+        .iter()
+        .map(|s| s.tire_force_n)
+        .fold(f64::INFINITY, f64::min);
+    let (a, b) = (
+        adaptive.metrics.liftoff_fraction,
+        fixed.metrics.liftoff_fraction,
+    );
+    println!(
+        "lift-off fraction: adaptive {a:.5} ({} evaluations), fixed step {b:.5} ({} evaluations); least force {least} N",
+        adaptive.rhs_evaluations, fixed.rhs_evaluations
+    );
+    assert!(least >= 0.0);
+    assert!(a > 0.05 && (b / a - 1.0).abs() < 0.03, "{a} vs {b}");
+}
+
+#[test]
 fn h1_from_one_random_road_run_matches_the_sine_sweep_of_the_closed_spring() {
     // One 400 s class-A ride at 20 m/s on the closed spring (linear: travel ~4 mm);
     // H1 of body/tire by Welch (32.8 s segments, Δf = 0.031 Hz: resolution bias at the

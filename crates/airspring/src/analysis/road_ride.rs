@@ -117,9 +117,17 @@ pub fn ride_parameters(
         (_, None) => p.run.duration_s,
     };
     p.run.duration_s = duration;
-    p.run.output_interval_s = RIDE_OUTPUT_INTERVAL_S;
     if p.solver.integrator == IntegratorKind::Adaptive {
+        p.run.output_interval_s = RIDE_OUTPUT_INTERVAL_S;
         p.solver.pressure_lag = None;
+    } else {
+        // The fixed-step drivers keep the thesis's output rule (a row at the first
+        // step with t ≥ t_next, then t_next = t + interval); half a step short of a
+        // whole number of steps, the rows fall every n steps exactly, evenly spaced
+        // as the weighting filter needs.
+        let h = p.run.step_s;
+        let n = (RIDE_OUTPUT_INTERVAL_S / h).round().max(1.0);
+        p.run.output_interval_s = (n - 0.5) * h;
     }
     p.validate().map_err(|e| RideError::Parameters {
         label,

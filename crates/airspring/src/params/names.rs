@@ -95,7 +95,7 @@ named! {
         Position = "position",
         /// Law 2: closed moving away from equilibrium (x_s v_s > 0), open coming back.
         Approach = "approach",
-        /// Law 2 below the cut-off frequency (control.cutoff_rad_s, 9.5 rad/s), passive-open above.
+        /// Law 2 below the cut-off frequency (control.cutoff_rad_s, 9.5 rad/s), passive-open above; on a road the body's frequency, estimated from its zero crossings, decides.
         ApproachCutoff = "approach-cutoff",
     }
 }

@@ -99,8 +99,8 @@ pub enum RideError {
 }
 
 /// The parameters of one ride run: the configuration's law and orifice, the
-/// duration of the distance, 1 kHz output, the adaptive integrator unless the
-/// base names a fixed-step one explicitly kept by the caller.
+/// duration of the distance (a chirp: its sweep), no steady-state stop, output
+/// every 1 ms, under the base's integrator.
 pub fn ride_parameters(
     spec: &RideSpec<'_>,
     configuration: SweepCurve,
@@ -117,6 +117,8 @@ pub fn ride_parameters(
         (_, None) => p.run.duration_s,
     };
     p.run.duration_s = duration;
+    // A ride lasts its distance: no stop at a steady state (which only a sine has).
+    p.solver.steady_state_tolerance = 0.0;
     if p.solver.integrator == IntegratorKind::Adaptive {
         p.run.output_interval_s = RIDE_OUTPUT_INTERVAL_S;
         p.solver.pressure_lag = None;

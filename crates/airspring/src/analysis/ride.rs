@@ -190,7 +190,7 @@ impl Biquad {
 ///
 /// Accuracy against the analog Wk (from the bilinear transform's frequency
 /// warping, `tan(π f/f_s)` against `π f/f_s`): within 0.35% up to 80 Hz at
-/// `f_s` = 2 kHz, 1.4% at 1 kHz, 6% at 500 Hz; below `f_s/25` within 0.5%.
+/// `f_s` = 2 kHz, 1.4% at 1 kHz, 6% at 500 Hz; within 0.35% up to the lower of 80 Hz and `f_s/25`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WkFilter {
     sections: [Biquad; 4],

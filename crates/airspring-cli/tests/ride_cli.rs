@@ -11,6 +11,15 @@ fn airspring() -> Command {
     Command::cargo_bin("airspring").unwrap()
 }
 
+/// Runs one command line (words split on whitespace) in `dir`; it must succeed.
+fn ok_in(dir: &std::path::Path, line: &str) {
+    airspring()
+        .current_dir(dir)
+        .args(line.split_whitespace())
+        .assert()
+        .success();
+}
+
 #[test]
 fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
     let dir = tempfile::tempdir().unwrap();
@@ -105,22 +114,11 @@ fn ride_json_has_the_issues_keys_and_the_table_one_row_per_configuration() {
 #[test]
 fn ride_writes_metrics_and_plots_and_sweeps_speed() {
     let dir = tempfile::tempdir().unwrap();
-    airspring()
-        .current_dir(dir.path())
-        .args([
-            "ride",
-            "--road",
-            "bump:height=0.05,length=0.5",
-            "--speed",
-            "10",
-            "--distance",
-            "20",
-        ])
-        .args([
-            "--config", "closed", "--config", "law2", "--out", "m.csv", "--plot", "plots",
-        ])
-        .assert()
-        .success();
+    ok_in(
+        dir.path(),
+        "ride --road bump:height=0.05,length=0.5 --speed 10 --distance 20 \
+         --config closed --config law2 --out m.csv --plot plots",
+    );
     let csv = std::fs::read_to_string(dir.path().join("m.csv")).unwrap();
     assert!(csv.starts_with(
         "configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75"
@@ -134,22 +132,11 @@ fn ride_writes_metrics_and_plots_and_sweeps_speed() {
     ] {
         assert!(dir.path().join("plots").join(f).is_file(), "{f}");
     }
-    airspring()
-        .current_dir(dir.path())
-        .args([
-            "ride",
-            "--road",
-            "iso8608:D",
-            "--speeds",
-            "5:30:6",
-            "--distance",
-            "200",
-        ])
-        .args([
-            "--config", "closed", "--config", "law2", "--out", "s.csv", "--plot", "sp",
-        ])
-        .assert()
-        .success();
+    ok_in(
+        dir.path(),
+        "ride --road iso8608:D --speeds 5:30:6 --distance 200 \
+         --config closed --config law2 --out s.csv --plot sp",
+    );
     let s = std::fs::read_to_string(dir.path().join("s.csv")).unwrap();
     assert_eq!(s.lines().count(), 1 + 12);
     assert!(dir.path().join("sp/comfort_vs_speed.png").is_file());

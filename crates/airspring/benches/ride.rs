@@ -63,6 +63,27 @@ fn benches(c: &mut Criterion) {
         b.iter(|| black_box(AnyTerrain::of(&p).unwrap()))
     });
     let terrain = AnyTerrain::of(&p).unwrap();
+    // The choice the issue asks to measure: one evaluation of the road by its
+    // defining sum over the harmonics against one lookup on the synthesised grid.
+    if let AnyTerrain::Iso8608(road) = &terrain {
+        let harmonics = road.spec.harmonics();
+        println!("{} harmonics over 2 km", harmonics.len());
+        let mut x = 0.0;
+        g.bench_function("road by its harmonic sum, one evaluation", |b| {
+            b.iter(|| {
+                x += 0.37;
+                black_box(harmonics.iter().fold(0.0, |z, &(n, a, phi)| {
+                    z + a * (std::f64::consts::TAU * n * x + phi).sin()
+                }))
+            })
+        });
+        g.bench_function("road on the Hermite grid, one evaluation", |b| {
+            b.iter(|| {
+                x += 0.37;
+                black_box(road.at_distance(x))
+            })
+        });
+    }
     for conf in SIMULATED {
         let (law, d) = conf.law_and_diameter(DEFAULT_OPEN_DIAMETER_M).unwrap();
         let mut q = p;

@@ -19,7 +19,7 @@
 //! in increasing k), so one seed gives one road on every machine.
 //!
 //! **Precomputed, not summed per evaluation.** Summing 5 600 harmonics (2 km,
-//! the standard band) at every right-hand-side evaluation would cost ~100 µs each;
+//! the standard band) at every right-hand-side evaluation costs ~200 µs each
 //! instead the road and its exact slope are synthesised once on a fine periodic
 //! grid by one inverse FFT (with harmonics at `k/L` the sum *is* a discrete Fourier
 //! series over the grid, exact at its nodes), and evaluated between nodes by cubic

@@ -258,12 +258,18 @@ fn a_state_crossing_is_located_on_the_dense_output() {
     }
 }
 
-/// Open orifice under every law, across the frequency range: the dead band's sliding
-/// is taken whole, so events per driving cycle stay few (no chattering, no Zeno),
-/// and the total air mass stays the same to round-off.
+/// Open orifice under each of the thesis's laws, across the frequency range: the dead
+/// band's sliding is taken whole, so events per driving cycle stay few (no chattering,
+/// no Zeno), and the total air mass stays the same to round-off. (The laws on the
+/// relative motion switch on the wheel's ring too; `tests/laws.rs` bounds theirs.)
 #[test]
 fn open_orifice_runs_take_few_events_and_conserve_air() {
-    for &law in LawKind::ALL {
+    for law in [
+        LawKind::Passive,
+        LawKind::Position,
+        LawKind::Approach,
+        LawKind::ApproachCutoff,
+    ] {
         for omega in [3.0, 6.0, 10.0, 20.0] {
             let r = run(law, 0.5, omega, |p| p.solver.steady_state_tolerance = 0.0);
             let e = r.events.unwrap();

@@ -2,7 +2,9 @@
 //! `x_s · v_s > 0` (moving away from equilibrium: stiff), open otherwise (coming
 //! back: soft).
 
-use super::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use super::{
+    closed_on_equal_sides, ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
+};
 
 /// Law 2 (the thesis's own): closed when `x_s · v_s > 0`, open otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,5 +32,14 @@ impl ControlLaw for Approach {
         g[0] = s.sprung_displacement_m;
         g[1] = s.sprung_velocity_m_s;
         2
+    }
+
+    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
+        q[0] = SwitchingQuantity::Displacement;
+        q[1] = SwitchingQuantity::Velocity;
+    }
+
+    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+        closed_on_equal_sides(positive, self.open_diameter_m)
     }
 }

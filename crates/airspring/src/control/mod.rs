@@ -3,21 +3,36 @@
 //!
 //! - [`passive`]: the orifice fixed at one diameter;
 //! - [`position`]: law 1, closed above equilibrium;
-//! - [`approach`]: law 2, closed moving away from equilibrium.
+//! - [`approach`]: law 2, closed moving away from equilibrium;
+//! - [`approach_relative`]: law 2 on the height sensor (x_s − x_t and its rate);
+//! - [`skyhook`], [`groundhook`], [`hybrid_hook`]: Karnopp's on–off laws and
+//!   their weighted blend (MODEL.md "Skyhook, groundhook and their hybrid").
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the
 //! derivative*, on that evaluation's (stage) state, as the thesis program does;
 //! a law that declares its switching functions is switched exactly at their
-//! located sign changes by the adaptive driver. [`AnyLaw`] is the registry: the
-//! law a parameter set names ([`crate::params::LawKind`]).
+//! located sign changes by the adaptive driver. A switching law that also gives
+//! its rule on the functions' sides can run with memory — hysteresis bands and a
+//! minimum dwell time ([`memory`], MODEL.md "Hysteresis and dwell"). [`AnyLaw`] is
+//! the registry: the law a parameter set names ([`crate::params::LawKind`]).
 
 mod approach;
+mod approach_relative;
+mod groundhook;
+mod hybrid_hook;
+pub mod memory;
 mod passive;
 mod position;
+mod skyhook;
 
 pub use approach::Approach;
+pub use approach_relative::ApproachRelative;
+pub use groundhook::Groundhook;
+pub use hybrid_hook::HybridHook;
+pub use memory::{LawMemory, SwitchingOptions};
 pub use passive::Passive;
 pub use position::Position;
+pub use skyhook::Skyhook;
 
 use crate::params::{LawKind, Parameters};
 use crate::physics::State;
@@ -39,6 +54,19 @@ pub struct ControlInput {
 
 /// The most switching functions a law may declare.
 pub const MAX_SWITCHING_FUNCTIONS: usize = 4;
+
+/// What a switching function measures, so that a hysteresis band can be given in
+/// its unit (`control.hysteresis_m`, `control.hysteresis_m_s`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SwitchingQuantity {
+    /// A displacement (m): x_s, x_s − x_t.
+    Displacement,
+    /// A velocity (m/s): v_s, v_t, v_s − v_t.
+    Velocity,
+    /// Anything else: no band applies.
+    #[default]
+    Other,
+}
 
 impl ControlInput {
     /// What the law sees of a quarter-car state at time `t_s`.
@@ -74,6 +102,19 @@ pub trait ControlLaw {
     ) -> usize {
         0
     }
+
+    /// What each declared switching function measures (for its hysteresis band).
+    /// The default: [`SwitchingQuantity::Other`], no band.
+    fn switching_quantities(&self, _q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {}
+
+    /// The law's rule on its switching functions: the diameter (m) when function `i`
+    /// is held on the side `positive[i]` (`g_i > 0`). It must agree with
+    /// [`Self::orifice_diameter_m`] wherever no `g_i` is 0. A law that gives it can
+    /// run with memory ([`LawMemory`]: hysteresis, dwell); `None` (the default) runs
+    /// it without.
+    fn orifice_diameter_on_sides_m(&self, _positive: &[bool]) -> Option<f64> {
+        None
+    }
 }
 
 /// The law a parameter set names, chosen at run time; enum dispatch keeps the inner loop direct.
@@ -85,54 +126,104 @@ pub enum AnyLaw {
     Position(Position),
     /// See [`Approach`].
     Approach(Approach),
+    /// See [`ApproachRelative`].
+    ApproachRelative(ApproachRelative),
+    /// See [`Skyhook`].
+    Skyhook(Skyhook),
+    /// See [`Groundhook`].
+    Groundhook(Groundhook),
+    /// See [`HybridHook`].
+    HybridHook(HybridHook),
+}
+
+/// The rule of a law that closes the orifice while its two switching functions
+/// have a positive product: closed when both are on one side, open otherwise.
+/// (`g₀ g₁ > 0` is `g₀ > 0 ⇔ g₁ > 0` wherever neither is 0.)
+#[inline]
+fn closed_on_equal_sides(positive: &[bool], open_diameter_m: f64) -> Option<f64> {
+    match positive {
+        [a, b] => Some(if a == b { 0.0 } else { open_diameter_m }),
+        _ => None,
+    }
+}
+
+/// The law a cut-off law runs at `driving_rad_s`: law 2 at or below `cutoff_rad_s`,
+/// passive-open above it (the conclusions: "terminate the control above about
+/// 1.5 Hz"); every other law is itself. [`AnyLaw::new`] resolves through this, once.
+pub fn resolve_cutoff(kind: LawKind, cutoff_rad_s: f64, driving_rad_s: Option<f64>) -> LawKind {
+    match (kind, driving_rad_s) {
+        (LawKind::ApproachCutoff, Some(w)) if w > cutoff_rad_s => LawKind::Passive,
+        (LawKind::ApproachCutoff, _) => LawKind::Approach,
+        (k, _) => k,
+    }
 }
 
 impl AnyLaw {
     /// The law a parameter set names, for a run driven at `driving_rad_s` (the
     /// terrain's driving frequency, if it has one).
     pub fn of(params: &Parameters, driving_rad_s: Option<f64>) -> Self {
-        Self::new(
+        let mut law = Self::new(
             params.control.law,
             params.orifice.open_diameter_m,
             params.control.cutoff_rad_s,
             driving_rad_s,
-        )
+        );
+        if let AnyLaw::HybridHook(h) = &mut law {
+            h.skyhook_weight = params.control.hybrid_weight;
+        }
+        law
     }
 
     /// The law `kind` with orifice open at `open_diameter_m`, for a run driven at
-    /// `driving_rad_s`. The cut-off law is resolved here, once: law 2 at or below
-    /// `cutoff_rad_s`, passive-open above it (the conclusions: "terminate the control
-    /// above about 1.5 Hz").
+    /// `driving_rad_s`. The cut-off law is resolved here, once ([`resolve_cutoff`]).
+    /// The hybrid law gets the default weight ([`HybridHook::DEFAULT_SKYHOOK_WEIGHT`]);
+    /// [`Self::of`] gives it the parameter set's.
     pub fn new(
         kind: LawKind,
         open_diameter_m: f64,
         cutoff_rad_s: f64,
         driving_rad_s: Option<f64>,
     ) -> Self {
-        match kind {
+        match resolve_cutoff(kind, cutoff_rad_s, driving_rad_s) {
             LawKind::Passive => AnyLaw::Passive(Passive {
                 diameter_m: open_diameter_m,
             }),
             LawKind::Position => AnyLaw::Position(Position { open_diameter_m }),
-            LawKind::Approach => AnyLaw::Approach(Approach { open_diameter_m }),
-            LawKind::ApproachCutoff => match driving_rad_s {
-                Some(w) if w > cutoff_rad_s => AnyLaw::Passive(Passive {
-                    diameter_m: open_diameter_m,
-                }),
-                _ => AnyLaw::Approach(Approach { open_diameter_m }),
-            },
+            LawKind::Approach | LawKind::ApproachCutoff => {
+                AnyLaw::Approach(Approach { open_diameter_m })
+            }
+            LawKind::ApproachRelative => {
+                AnyLaw::ApproachRelative(ApproachRelative { open_diameter_m })
+            }
+            LawKind::Skyhook => AnyLaw::Skyhook(Skyhook { open_diameter_m }),
+            LawKind::Groundhook => AnyLaw::Groundhook(Groundhook { open_diameter_m }),
+            LawKind::HybridHook => AnyLaw::HybridHook(HybridHook {
+                open_diameter_m,
+                skyhook_weight: HybridHook::DEFAULT_SKYHOOK_WEIGHT,
+            }),
         }
     }
+}
+
+/// `$l.$call` on whichever law an [`AnyLaw`] holds.
+macro_rules! each_law {
+    ($self:expr, $l:ident => $call:expr) => {
+        match $self {
+            AnyLaw::Passive($l) => $call,
+            AnyLaw::Position($l) => $call,
+            AnyLaw::Approach($l) => $call,
+            AnyLaw::ApproachRelative($l) => $call,
+            AnyLaw::Skyhook($l) => $call,
+            AnyLaw::Groundhook($l) => $call,
+            AnyLaw::HybridHook($l) => $call,
+        }
+    };
 }
 
 impl ControlLaw for AnyLaw {
     #[inline]
     fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        match self {
-            AnyLaw::Passive(l) => l.orifice_diameter_m(s),
-            AnyLaw::Position(l) => l.orifice_diameter_m(s),
-            AnyLaw::Approach(l) => l.orifice_diameter_m(s),
-        }
+        each_law!(self, l => l.orifice_diameter_m(s))
     }
 
     #[inline]
@@ -141,11 +232,16 @@ impl ControlLaw for AnyLaw {
         s: &ControlInput,
         g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
     ) -> usize {
-        match self {
-            AnyLaw::Passive(l) => l.switching_functions(s, g),
-            AnyLaw::Position(l) => l.switching_functions(s, g),
-            AnyLaw::Approach(l) => l.switching_functions(s, g),
-        }
+        each_law!(self, l => l.switching_functions(s, g))
+    }
+
+    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
+        each_law!(self, l => l.switching_quantities(q))
+    }
+
+    #[inline]
+    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+        each_law!(self, l => l.orifice_diameter_on_sides_m(positive))
     }
 }
 

@@ -1,7 +1,7 @@
 //! Law 1 (earlier research at the thesis's lab; MODEL.md "Terrain and control"):
 //! closed when `x_s > 0`, open when `x_s ≤ 0`.
 
-use super::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use super::{ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS};
 
 /// Law 1 (earlier research at the same lab): closed when `x_s > 0`, open when `x_s ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,5 +28,16 @@ impl ControlLaw for Position {
     ) -> usize {
         g[0] = s.sprung_displacement_m;
         1
+    }
+
+    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
+        q[0] = SwitchingQuantity::Displacement;
+    }
+
+    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+        match positive {
+            [above] => Some(if *above { 0.0 } else { self.open_diameter_m }),
+            _ => None,
+        }
     }
 }

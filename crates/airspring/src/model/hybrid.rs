@@ -9,7 +9,9 @@
 //! The mode changes only at located **events**, the sign changes of
 //!
 //! - the control law's switching functions ([`ControlLaw::switching_functions`]:
-//!   law 1 `x_s`, law 2 `x_s` and `v_s`);
+//!   law 1 `x_s`, law 2 `x_s` and `v_s`, skyhook `v_s` and `v_s − v_t`, …) — with
+//!   hysteresis or a dwell time, the law's memory's shifted functions `g ± band`
+//!   and the lock's end `t − t_lock` ([`LawMemory::event_functions`]);
 //! - with the orifice open, the dead band's edges `u ∓ band`, `u = 1 − p_s/p_a`
 //!   (MODEL.md "Orifice flow");
 //! - while sliding, the sliding conditions below.
@@ -56,7 +58,8 @@
 //! # Ok::<(), airspring::Error>(())
 //! ```
 
-use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::control::memory::MAX_MEMORY_FUNCTIONS;
+use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::{OdeSystem, StepControl};
@@ -73,8 +76,8 @@ pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 /// zero to count (see [`HybridCar::margin`]).
 const MARGIN_FRACTION: f64 = 1.0;
 
-/// The most switching functions the system has at once (law + flow).
-pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 2;
+/// The most switching functions the system has at once (law and its memory + flow).
+pub const MAX_EVENTS: usize = MAX_MEMORY_FUNCTIONS + 2;
 
 /// The flow regime of the dead band (MODEL.md "Orifice flow"), with `u = 1 − p_s/p_a`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -180,6 +183,10 @@ pub struct HybridCar<C, T, F> {
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
     memo: AccumulatorMemo,
+    /// Hysteresis and dwell of the law ([`Self::with_switching`]).
+    switching_options: SwitchingOptions,
+    /// The law's memory, when it runs with one (set at [`Self::choose_initial_mode`]).
+    memory: Option<LawMemory>,
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
@@ -203,7 +210,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             dead_band,
             evaluations: 0,
             memo: AccumulatorMemo::new(),
+            switching_options: SwitchingOptions::default(),
+            memory: None,
         }
+    }
+
+    /// The system with the law run under hysteresis bands and a dwell time (none:
+    /// the law as it is).
+    pub fn with_switching(mut self, options: SwitchingOptions) -> Self {
+        self.switching_options = options;
+        self
+    }
+
+    /// The law's memory, if it runs with one.
+    pub fn law_memory(&self) -> Option<&LawMemory> {
+        self.memory.as_ref()
     }
 
     /// `u = 1 − p_s/p_a` of a state.
@@ -270,6 +291,37 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         r.map_err(|e| e.at(t))
     }
 
+    /// The control law's part of [`Self::switching`]: its switching functions (or,
+    /// with memory, its memory's event functions) at `(t, y)` and their sides; returns
+    /// how many. Cheap: no pressures, no flow.
+    #[inline]
+    pub fn law_functions(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> usize {
+        let input = ControlInput::of_state(t, y);
+        match &self.memory {
+            Some(m) => {
+                let mut held = [false; MAX_MEMORY_FUNCTIONS];
+                let n = m.event_functions(&self.control, &input, &mut g[..], &mut held);
+                for (s, h) in side.iter_mut().zip(&held[..n]) {
+                    *s = Some(*h);
+                }
+                n
+            }
+            None => {
+                let mut gl = [0.0; crate::control::MAX_SWITCHING_FUNCTIONS];
+                let n = self.control.switching_functions(&input, &mut gl);
+                g[..n].copy_from_slice(&gl[..n]);
+                side[..n].fill(None);
+                n
+            }
+        }
+    }
+
     /// The switching functions of the current mode at `(t, y)`, and the side
     /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
     pub fn switching(
@@ -279,12 +331,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         g: &mut [f64; MAX_EVENTS],
         side: &mut [Option<bool>; MAX_EVENTS],
     ) -> Result<(usize, usize), SimError> {
-        let mut gl = [0.0; MAX_SWITCHING_FUNCTIONS];
-        let n_law = self
-            .control
-            .switching_functions(&ControlInput::of_state(t, y), &mut gl);
-        g[..n_law].copy_from_slice(&gl[..n_law]);
-        side[..n_law].fill(None);
+        let n_law = self.law_functions(t, y, g, side);
         let band = self.dead_band;
         let mut n = n_law;
         let mut push = |v: f64, s: bool, n: &mut usize| {
@@ -365,11 +412,14 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// Chooses the mode at the start of a run.
+    /// Chooses the mode at the start of a run (and starts the law's memory).
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
-        let d = self
-            .control
-            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let input = ControlInput::of_state(t, y);
+        self.memory = LawMemory::start(&self.control, self.switching_options, &input);
+        let d = match &self.memory {
+            Some(m) => m.diameter_m(),
+            None => self.control.orifice_diameter_m(&input),
+        };
         self.mode = if d > 0.0 {
             Mode {
                 diameter_m: d,
@@ -394,9 +444,27 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         n_law: usize,
     ) -> Result<Switched, SimError> {
         let prev = self.mode;
-        let d = self
-            .control
-            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let input = ControlInput::of_state(t, y);
+        let d = match &mut self.memory {
+            Some(m) if index < n_law => {
+                m.observe_event(&self.control, &input, index);
+                m.diameter_m()
+            }
+            Some(m) => m.diameter_m(),
+            // A law function crossed: decide on the sides the event locator counts
+            // (`g > 0`; a root landing on `g = 0` exactly is on the far side of a
+            // downward crossing), where the law gives its rule on them. The law's own
+            // test on the state can disagree exactly there: `x_s v_s > 0` is false at
+            // `x_s = 0`, and the orifice would stay open until the next event.
+            None if index < n_law => {
+                let mut g = [0.0; crate::control::MAX_SWITCHING_FUNCTIONS];
+                let n = self.control.switching_functions(&input, &mut g);
+                self.control
+                    .orifice_diameter_on_sides_m(&g.map(|g| g > 0.0)[..n])
+                    .unwrap_or_else(|| self.control.orifice_diameter_m(&input))
+            }
+            None => self.control.orifice_diameter_m(&input),
+        };
         let flow = if index < n_law {
             if d <= 0.0 {
                 FlowMode::Closed

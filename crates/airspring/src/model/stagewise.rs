@@ -5,8 +5,16 @@
 //!
 //! The fixed-step integrators run this system straight through the law's and
 //! the band's switches, as the listing's predictor–corrector does.
+//!
+//! A law run with memory (hysteresis, dwell: [`LawMemory`]) is the exception: its
+//! memory is a discrete state that only accepted states may change, so it is
+//! updated once per step, from the step's end state ([`StagewiseCar::accept_step`]),
+//! and every stage of the next step sees the diameter it holds — a controller
+//! sampled at the step rate. (Updated per evaluation, the predictor's and the
+//! Runge–Kutta stages' trial states would move it, in the order they happen to be
+//! evaluated.)
 
-use crate::control::{ControlInput, ControlLaw};
+use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
 use crate::excitation::{RoadInput, Terrain};
 use crate::integrators::OdeSystem;
@@ -41,6 +49,10 @@ pub struct StagewiseCar<C, T, F> {
     road_cache: (f64, RoadInput),
     /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
     accumulator: AccumulatorMemo,
+    /// Hysteresis and dwell of the law ([`Self::with_switching`]).
+    switching_options: SwitchingOptions,
+    /// The law's memory, when it runs with one (set at [`Self::start_law`]).
+    memory: Option<LawMemory>,
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
@@ -65,7 +77,39 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             evaluations: 0,
             road_cache: (f64::NAN, RoadInput::default()),
             accumulator: AccumulatorMemo::new(),
+            switching_options: SwitchingOptions::default(),
+            memory: None,
         }
+    }
+
+    /// The system with the law run under hysteresis bands and a dwell time (none:
+    /// the law as it is, decided at every evaluation).
+    pub fn with_switching(mut self, options: SwitchingOptions) -> Self {
+        self.switching_options = options;
+        self
+    }
+
+    /// Starts the law's memory at the run's initial state (no memory is needed
+    /// without hysteresis or dwell).
+    pub fn start_law(&mut self, t: f64, y: &State) {
+        self.memory = LawMemory::start(
+            &self.control,
+            self.switching_options,
+            &ControlInput::of_state(t, y),
+        );
+    }
+
+    /// After an accepted step ending at `(t, y)`: the law's memory reads the state.
+    #[inline]
+    pub fn accept_step(&mut self, t: f64, y: &State) {
+        if let Some(m) = &mut self.memory {
+            m.observe(&self.control, &ControlInput::of_state(t, y));
+        }
+    }
+
+    /// The law's memory, if it runs with one.
+    pub fn law_memory(&self) -> Option<&LawMemory> {
+        self.memory.as_ref()
     }
 
     /// One evaluation that changes nothing (not the lag, not the counters): for
@@ -82,9 +126,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         y: &State,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let d = self
-            .control
-            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let d = match &self.memory {
+            Some(m) => m.diameter_m(),
+            None => self
+                .control
+                .orifice_diameter_m(&ControlInput::of_state(t, y)),
+        };
         let force = match self.lagged_pressure_pa {
             Some(p) => ForcePressure::Given(p),
             None => ForcePressure::Current,

@@ -186,15 +186,31 @@ impl Default for RunParams {
 /// The cut-off of law 2 proposed in the thesis's conclusions: 1.5 Hz, "about 9.5 rad/s".
 pub const THESIS_CUTOFF_RAD_S: f64 = 9.5;
 
-/// Which control law runs the orifice.
+/// The skyhook's default weight α in `hybrid-hook`: the middle of the skyhook side
+/// ½ < α ≤ 1 (α = ½ degenerates to always closed; MODEL.md "Skyhook, groundhook and
+/// their hybrid").
+pub const DEFAULT_HYBRID_WEIGHT: f64 = 0.75;
+
+/// Which control law runs the orifice, and its options.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ControlParams {
-    /// `passive`, `position` (law 1), `approach` (law 2) or `approach-cutoff`.
+    /// `passive`, `position` (law 1), `approach` (law 2), `approach-cutoff`,
+    /// `approach-relative`, `skyhook`, `groundhook` or `hybrid-hook` ([`LawKind`]).
     pub law: LawKind,
     /// Above this driving frequency `approach-cutoff` stops controlling and stays open.
     /// Thesis conclusions: 1.5 Hz, "about 9.5 rad/s".
     pub cutoff_rad_s: f64,
+    /// α, the skyhook's weight in `hybrid-hook` (1 = skyhook, 0 = groundhook), in [0, 1].
+    /// Default [`DEFAULT_HYBRID_WEIGHT`].
+    pub hybrid_weight: f64,
+    /// Hysteresis band on the laws' displacement switching functions (x_s, x_s − x_t):
+    /// a side flips only past ±this (MODEL.md "Hysteresis and dwell"). 0: none (the thesis's laws).
+    pub hysteresis_m: f64,
+    /// Hysteresis band on the velocity switching functions (v_s, v_t, v_s − v_t). 0: none.
+    pub hysteresis_m_s: f64,
+    /// Least time the orifice stays in a state after a switch. 0: none.
+    pub min_dwell_s: f64,
 }
 
 impl Default for ControlParams {
@@ -202,6 +218,10 @@ impl Default for ControlParams {
         Self {
             law: LawKind::Passive,
             cutoff_rad_s: THESIS_CUTOFF_RAD_S,
+            hybrid_weight: DEFAULT_HYBRID_WEIGHT,
+            hysteresis_m: 0.0,
+            hysteresis_m_s: 0.0,
+            min_dwell_s: 0.0,
         }
     }
 }

@@ -97,6 +97,14 @@ named! {
         Approach = "approach",
         /// Law 2 below the cut-off frequency (control.cutoff_rad_s, 9.5 rad/s), passive-open above.
         ApproachCutoff = "approach-cutoff",
+        /// Law 2 on the height sensor: closed when (x_s - x_t)(v_s - v_t) > 0, the spring moving away from its design height.
+        ApproachRelative = "approach-relative",
+        /// On-off skyhook (Karnopp 1974): closed (stiff) when v_s (v_s - v_t) > 0, open otherwise.
+        Skyhook = "skyhook",
+        /// On-off groundhook: closed when v_t (v_s - v_t) < 0, open otherwise.
+        Groundhook = "groundhook",
+        /// Hybrid of skyhook and groundhook: closed when (a v_s - (1 - a) v_t)(v_s - v_t) > 0, a = control.hybrid_weight.
+        HybridHook = "hybrid-hook",
     }
 }
 

@@ -7,7 +7,7 @@ use crate::error::{InvalidParameters, Problem};
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
-    pub fn named_values(&self) -> [(&'static str, f64); 31] {
+    pub fn named_values(&self) -> [(&'static str, f64); 35] {
         let (v, a, o, t, r) = (
             &self.vehicle,
             &self.air_spring,
@@ -53,6 +53,10 @@ impl Parameters {
                 r.initial_tire_displacement_m,
             ),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
+            ("control.hybrid_weight", self.control.hybrid_weight),
+            ("control.hysteresis_m", self.control.hysteresis_m),
+            ("control.hysteresis_m_s", self.control.hysteresis_m_s),
+            ("control.min_dwell_s", self.control.min_dwell_s),
         ]
     }
 
@@ -118,11 +122,22 @@ impl Parameters {
             ("terrain.amplitude_m", self.terrain.amplitude_m),
             ("run.settle_time_s", r.settle_time_s),
             ("run.min_crossing_interval_s", r.min_crossing_interval_s),
+            ("control.hysteresis_m", self.control.hysteresis_m),
+            ("control.hysteresis_m_s", self.control.hysteresis_m_s),
+            ("control.min_dwell_s", self.control.min_dwell_s),
         ];
         for (key, value) in non_negative {
             if value.is_finite() && value < 0.0 {
                 bad(key, value, "must be ≥ 0");
             }
+        }
+        let w = self.control.hybrid_weight;
+        if w.is_finite() && !(0.0..=1.0).contains(&w) {
+            bad(
+                "control.hybrid_weight",
+                w,
+                "must lie in [0, 1] (1 = skyhook, 0 = groundhook)",
+            );
         }
         let sv = &self.solver;
         for (key, value) in [("solver.rtol", sv.rtol), ("solver.atol", sv.atol)] {

@@ -44,6 +44,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
     ) -> Result<Self, SimError> {
         let r = &params.run;
         let y = system.car.initial_state(params);
+        system.start_law(r.start_time_s, &y);
         let mut dydt = State::default();
         integrator.start(&mut system, r.start_time_s, &y.0, &mut dydt.0)?;
         let mut measurement = ThesisMeasurement::new(r.settle_time_s, r.min_crossing_interval_s);
@@ -96,6 +97,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
         self.steps += 1;
         check_finite(&self.system.layout, self.t, &self.y)?;
         check_divergence(self.t, &self.y)?;
+        self.system.accept_step(self.t, &self.y);
         self.stroke.observe(&self.system.car, self.t, &self.y);
         self.trans_before_step = self.measurement.transmissibility_so_far();
         self.measurement.observe(

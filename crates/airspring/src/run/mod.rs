@@ -19,7 +19,7 @@ pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;
 pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutcome};
 
-use crate::control::{AnyLaw, ControlLaw};
+use crate::control::{AnyLaw, ControlLaw, SwitchingOptions};
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::{HybridCar, StagewiseCar};
@@ -42,7 +42,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     let report = match params.solver.integrator {
         IntegratorKind::Thesis | IntegratorKind::Rk4 => {
             let lag = params.solver.uses_pressure_lag();
-            let system = StagewiseCar::new(car, law, terrain, flow, band, lag);
+            let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
+                .with_switching(SwitchingOptions::of(params));
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -50,7 +51,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
             }
         }
         IntegratorKind::Adaptive => {
-            let system = HybridCar::new(car, law, terrain, flow, band);
+            let system = HybridCar::new(car, law, terrain, flow, band)
+                .with_switching(SwitchingOptions::of(params));
             AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?
         }
     };
@@ -78,6 +80,7 @@ pub fn stagewise_system(params: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain,
         DeadBand::new(params.orifice.dead_band),
         params.solver.uses_pressure_lag(),
     )
+    .with_switching(SwitchingOptions::of(params))
 }
 
 /// The hybrid system a parameter set describes, for driving by hand with
@@ -91,6 +94,7 @@ pub fn hybrid_system(params: &Parameters) -> HybridCar<AnyLaw, AnyTerrain, AnyFl
         AnyFlow::new(params),
         DeadBand::new(params.orifice.dead_band),
     )
+    .with_switching(SwitchingOptions::of(params))
 }
 
 #[cfg(test)]

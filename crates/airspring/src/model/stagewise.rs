@@ -214,6 +214,33 @@ mod tests {
     }
 
     #[test]
+    fn the_law_memory_moves_only_at_accepted_steps() {
+        // Law 1 with a 1 mm band, starting below equilibrium (open): an evaluation at a
+        // trial state far above it leaves the orifice open; only an accepted step does
+        // (MODEL.md "Hysteresis and dwell").
+        let mut p = Parameters::thesis();
+        p.control.law = crate::params::LawKind::Position;
+        p.orifice.open_diameter_m = 0.0127;
+        p.control.hysteresis_m = 0.001;
+        let mut sys = system(&p).with_switching(SwitchingOptions::of(&p));
+        let mut y = sys.car.initial_state(&p);
+        y.set_sprung_displacement_m(-0.005);
+        sys.start_law(0.0, &y);
+        let mut f = [0.0; STATE_CAPACITY];
+        y.set_sprung_displacement_m(0.005);
+        sys.rhs(0.001, &y.0, &mut f).unwrap();
+        assert_eq!(sys.last.orifice_diameter_m, 0.0127, "a trial stage");
+        sys.accept_step(0.001, &y);
+        sys.rhs(0.002, &y.0, &mut f).unwrap();
+        assert_eq!(sys.last.orifice_diameter_m, 0.0, "after the accepted step");
+        // Inside the band on the way back: held closed.
+        y.set_sprung_displacement_m(-0.0009);
+        sys.accept_step(0.003, &y);
+        sys.rhs(0.003, &y.0, &mut f).unwrap();
+        assert_eq!(sys.last.orifice_diameter_m, 0.0, "within the band");
+    }
+
+    #[test]
     fn the_thesis_lag_uses_the_previous_pressure() {
         // Two evaluations at a compressed state: the first still pushes with the static
         // pressure (MODEL.md "A lag in the listing"), the second with the compressed one.

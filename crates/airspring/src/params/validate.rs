@@ -371,6 +371,30 @@ mod tests {
     }
 
     #[test]
+    fn bad_law_options_are_named() {
+        let mut p = Parameters::thesis();
+        p.control.hybrid_weight = 1.5;
+        p.control.hysteresis_m = -0.001;
+        p.control.hysteresis_m_s = f64::NAN;
+        p.control.min_dwell_s = -1.0;
+        let err = p.validate().unwrap_err();
+        let keys: Vec<_> = err.problems.iter().map(|q| q.key.as_str()).collect();
+        for key in [
+            "control.hybrid_weight",
+            "control.hysteresis_m",
+            "control.hysteresis_m_s",
+            "control.min_dwell_s",
+        ] {
+            assert!(keys.contains(&key), "{key} not named in {err}");
+        }
+        for w in [0.0, 1.0] {
+            p = Parameters::thesis();
+            p.control.hybrid_weight = w;
+            p.validate().unwrap();
+        }
+    }
+
+    #[test]
     fn zero_orifice_and_zero_terrain_are_allowed() {
         let mut p = Parameters::thesis();
         p.terrain.amplitude_m = 0.0;

@@ -238,6 +238,100 @@ pub enum FitError {
     Optimiser(String),
 }
 
+/// A design study (`analysis::optimize`) that cannot be set up or run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptimizeError {
+    /// `--vary` named a parameter that does not exist.
+    #[error("unknown parameter `{name}` (known: {known})")]
+    UnknownParameter {
+        /// The name given.
+        name: String,
+        /// The names that exist.
+        known: String,
+    },
+    /// A parameter varied twice (perhaps under two names).
+    #[error("`{name}` is varied twice")]
+    DuplicateParameter {
+        /// The name.
+        name: String,
+    },
+    /// The driving frequency is what the band objectives sweep.
+    #[error(
+        "`{name}` is what the band objectives sweep (give the band with --from, --to, --points)"
+    )]
+    SweptParameter {
+        /// The name.
+        name: String,
+    },
+    /// A `NAME=LO:HI` that is not a range.
+    #[error("`{spec}`: {reason}")]
+    BadRange {
+        /// The text given.
+        spec: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A bound outside the parameter's valid range.
+    #[error("`{name}` {which} bound {value} {unit}: {reason}")]
+    OutOfRange {
+        /// The parameter.
+        name: String,
+        /// `lower`, `upper` or `middle`.
+        which: &'static str,
+        /// The bound, in the name's unit.
+        value: f64,
+        /// That unit.
+        unit: &'static str,
+        /// What validation said.
+        reason: String,
+    },
+    /// Nothing to vary.
+    #[error("nothing to vary")]
+    NoParameters,
+    /// A metric name that does not exist.
+    #[error("unknown metric `{name}` (known: {known})")]
+    UnknownMetric {
+        /// The name given.
+        name: String,
+        /// The names that exist.
+        known: String,
+    },
+    /// A constraint that cannot be read.
+    #[error("constraint `{spec}`: {reason}")]
+    BadConstraint {
+        /// The text given.
+        spec: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A metric measured over a road, asked of a study on the sine terrain.
+    #[error("{role} `{metric}` is measured over a road, and the scenario's terrain is the sine of the bench; road inputs come with issue 9 (the band metrics are mean-transmissibility, max-transmissibility, wk-transmissibility)")]
+    NeedsRoad {
+        /// The metric.
+        metric: String,
+        /// `objective` or `constraint`.
+        role: &'static str,
+    },
+    /// A Pareto study of one metric against itself.
+    #[error("--pareto needs two different metrics, got `{metric}` twice")]
+    SameMetric {
+        /// The metric.
+        metric: String,
+    },
+    /// No frequency to run.
+    #[error("the frequency band is empty or not all > 0 rad/s")]
+    BadBand,
+    /// Every evaluated design failed to run.
+    #[error("every evaluated design failed to run; the first: {message}")]
+    AllFailed {
+        /// The first failure.
+        message: String,
+    },
+    /// The search itself failed.
+    #[error("the search failed: {0}")]
+    Search(String),
+}
+
 /// An impulse (free) response that cannot be analysed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ImpulseError {
@@ -282,6 +376,9 @@ pub enum Error {
     /// An impulse response that cannot be analysed.
     #[error(transparent)]
     Impulse(#[from] ImpulseError),
+    /// A design study that cannot be set up or run.
+    #[error(transparent)]
+    Optimize(#[from] OptimizeError),
     /// A file that could not be read or written.
     #[error("{path}: {source}")]
     Io {

@@ -1,12 +1,13 @@
 //! Studies built on runs, and recordings: transmissibility sweeps over the
 //! driving frequency, their summaries, the
 //! mechanical reference of the thesis's appendix; bench recordings measured the
-//! same way, impulse tests (logarithmic decrement), and fitting the model to
-//! bench data.
+//! same way, impulse tests (logarithmic decrement), fitting the model to
+//! bench data, and design optimisation.
 
 pub mod bench;
 pub mod fit;
 pub mod impulse;
+pub mod optimize;
 pub mod reference;
 pub mod summary;
 pub mod sweep;

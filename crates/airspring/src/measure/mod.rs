@@ -4,9 +4,11 @@
 //! - [`transmissibility`]: the thesis program's own measurement (listing `compt`);
 //! - [`steady_state`]: the steady cycle of a periodic response, on exact extremes;
 //! - [`crossings`]: response frequencies from located upward zero crossings;
-//! - [`spectrum`]: the dominant frequency of a sampled signal.
+//! - [`spectrum`]: the dominant frequency of a sampled signal;
+//! - [`iso2631`]: the ISO 2631-1 Wk weighting's magnitude.
 
 pub mod crossings;
+pub mod iso2631;
 pub mod spectrum;
 pub mod steady_state;
 pub mod transmissibility;

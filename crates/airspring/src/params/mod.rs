@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod keys;
 pub mod names;
 mod validate;
 
@@ -15,7 +16,8 @@ use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
-pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Named};
+pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
+pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Metric, Named};
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -1,5 +1,6 @@
-//! The one list of names: control laws, integrators, flow models and sweep
-//! configurations, as TOML configs and the command line spell them.
+//! The one list of names: control laws, integrators, flow models, sweep
+//! configurations and study metrics, as TOML configs and the command line spell
+//! them.
 //!
 //! Each list is an enum declared once through [`named!`], which gives it its
 //! config spelling (serde), its command-line name, a one-line description and
@@ -148,6 +149,40 @@ named! {
     }
 }
 
+named! {
+    /// What a design study measures (`optimize --objective`, `--constraint`, `--pareto`;
+    /// `analysis::optimize`). The transmissibility metrics run the sine terrain over a
+    /// frequency band; the others need a road input.
+    pub enum Metric: "metric" {
+        /// Mean of the transmissibility over the frequency band's points.
+        MeanTransmissibility = "mean-transmissibility",
+        /// Largest transmissibility over the band.
+        MaxTransmissibility = "max-transmissibility",
+        /// Mean of the transmissibility weighted by ISO 2631-1 Wk at each driving frequency.
+        WkTransmissibility = "wk-transmissibility",
+        /// Wk-weighted rms body acceleration over a road (m/s^2; needs a road input).
+        WkRms = "wk-rms",
+        /// Vibration dose value over a road (m/s^1.75; needs a road input).
+        Vdv = "vdv",
+        /// rms suspension travel x_s - x_t over a road (m; needs a road input).
+        TravelRms = "travel_rms_m",
+        /// Largest suspension travel over a road (m; needs a road input).
+        TravelMax = "travel_max_m",
+        /// rms of the dynamic tire load over the static one (needs a road input).
+        TireLoadRatioRms = "tire_load_ratio_rms",
+    }
+}
+
+impl Metric {
+    /// Whether the metric is measured over a road (not over the sine band).
+    pub fn needs_road(self) -> bool {
+        !matches!(
+            self,
+            Metric::MeanTransmissibility | Metric::MaxTransmissibility | Metric::WkTransmissibility
+        )
+    }
+}
+
 // The thesis's defaults: the passive orifice, its integrator, its flow formula.
 // (Written out: the `named!` macro takes no `#[default]`.)
 #[allow(clippy::derivable_impls)]
@@ -209,5 +244,6 @@ mod tests {
         check::<IntegratorKind>();
         check::<FlowModelKind>();
         check::<Configuration>();
+        check::<Metric>();
     }
 }

@@ -1,0 +1,842 @@
+//! Bounded minimisation over a box, for objectives that are rough or piecewise
+//! constant (the switched suspension's are: a law's cut-off moves the objective
+//! only when it passes a grid frequency), knowing nothing of the car.
+//!
+//! 1. **Global stage**, in parallel (rayon): a grid over the range in 1-D, a Latin
+//!    hypercube (McKay, Beckman & Conover 1979; seeded ChaCha8) above.
+//! 2. **Local stage** (argmin), bounded:
+//!    - 1-D: golden-section search on the bracket around the best grid point (its
+//!      neighbours; the whole run of tied points if several share the best value).
+//!      Golden section keeps the left part on a tie, which can discard a better step
+//!      on a piecewise-constant objective, so ties are broken by a pull of 1e-12
+//!      (relative) towards the best grid point;
+//!    - n-D: Nelder–Mead from the best few Latin-hypercube points in coordinates
+//!      scaled to the unit box (a point outside is evaluated at its projection plus
+//!      a penalty on the distance), restarted from its best point with a simplex of
+//!      half the size while that still improves.
+//! 3. **Flatness**: along each parameter's axis through the best point, the range
+//!    within which the objective stays within a relative tolerance (0.1%) of the
+//!    best: from the evaluated points on the axis, then bisection of the first step
+//!    out.
+//!
+//! Points are ranked by constraint violation first (0: feasible), then objective
+//! ([`Score`]). Every evaluation is kept with its payload, in a deterministic order
+//! (a parallel batch is logged in input order), so a search is reproducible.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::goldensectionsearch::GoldenSectionSearch;
+use argmin::solver::neldermead::NelderMead;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+/// How good a point is: the constraint violation first (0 = feasible), then the
+/// objective (lower is better).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Score {
+    /// The objective.
+    pub objective: f64,
+    /// How far the point violates the constraints (0 if it meets them).
+    pub violation: f64,
+}
+
+/// The local solvers' cost of an infeasible point: above any objective they meet.
+const INFEASIBLE_COST: f64 = 1e12;
+/// The local solvers' cost of a point whose evaluation failed.
+const FAILED_COST: f64 = 1e300;
+
+impl Score {
+    /// A point whose evaluation failed: worse than any other.
+    pub const FAILED: Score = Score {
+        objective: f64::INFINITY,
+        violation: f64::INFINITY,
+    };
+
+    /// Whether the point meets the constraints (and did not fail).
+    pub fn is_feasible(&self) -> bool {
+        self.violation == 0.0 && self.objective.is_finite()
+    }
+
+    /// Whether `self` ranks before `other`.
+    pub fn is_better_than(&self, other: &Score) -> bool {
+        if self.violation != other.violation {
+            self.violation < other.violation
+        } else {
+            self.objective < other.objective
+        }
+    }
+
+    /// One number in the same order, for the local solvers.
+    fn cost(&self) -> f64 {
+        if !(self.objective.is_finite() && self.violation.is_finite()) {
+            FAILED_COST
+        } else if self.violation > 0.0 {
+            INFEASIBLE_COST * (1.0 + self.violation)
+        } else {
+            self.objective
+        }
+    }
+}
+
+/// Which stage made an evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// The grid or Latin hypercube.
+    Global,
+    /// Golden section or Nelder–Mead.
+    Local,
+    /// The flatness probes.
+    Flatness,
+}
+
+/// One evaluated point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample<P> {
+    /// The point.
+    pub x: Vec<f64>,
+    /// Its score.
+    pub score: Score,
+    /// What the objective function returned besides the score.
+    pub payload: P,
+    /// Which stage evaluated it.
+    pub stage: Stage,
+}
+
+/// Where a search is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SearchProgress {
+    /// The stage running.
+    pub stage: Stage,
+    /// Evaluations so far.
+    pub evaluations: usize,
+    /// The global stage's size (the rest is open-ended but short).
+    pub global_samples: usize,
+}
+
+/// Settings of a search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SearchOptions {
+    /// Points of the global stage; 0 takes [`Self::default_samples`].
+    pub samples: usize,
+    /// Seed of the Latin hypercube.
+    pub seed: u64,
+    /// Iterations at most of each local run (golden section, Nelder–Mead).
+    pub local_iterations: u64,
+    /// Nelder–Mead starts, from the best distinct global points.
+    pub starts: usize,
+    /// Nelder–Mead restarts after each start, from its best point.
+    pub restarts: u32,
+    /// The local stage's resolution, as a fraction of each parameter's range.
+    pub x_tolerance: f64,
+    /// The flat range: points whose objective is within this fraction of the best's.
+    pub flat_tolerance_rel: f64,
+    /// Bisections of each end of the flat range.
+    pub flat_bisections: u32,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        Self {
+            samples: 0,
+            seed: 11,
+            local_iterations: 100,
+            starts: 2,
+            restarts: 2,
+            x_tolerance: 1e-4,
+            flat_tolerance_rel: 1e-3,
+            flat_bisections: 10,
+        }
+    }
+}
+
+impl SearchOptions {
+    /// The global stage's default size for `dims` parameters: a 21-point grid in
+    /// 1-D (a twentieth of the range between points), 15 Latin-hypercube points per
+    /// parameter above.
+    pub fn default_samples(dims: usize) -> usize {
+        if dims <= 1 {
+            21
+        } else {
+            15 * dims
+        }
+    }
+
+    fn samples_for(&self, dims: usize) -> usize {
+        if self.samples > 0 {
+            self.samples
+        } else {
+            Self::default_samples(dims)
+        }
+    }
+}
+
+/// A search that cannot run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SearchError {
+    /// A bound pair that is not a range.
+    #[error("parameter {index}: bounds [{lo}, {hi}] are not a finite range with lo < hi")]
+    BadBounds {
+        /// Which parameter (0-based).
+        index: usize,
+        /// Lower bound.
+        lo: f64,
+        /// Upper bound.
+        hi: f64,
+    },
+    /// No parameter to vary.
+    #[error("nothing to vary")]
+    NoParameters,
+    /// The global stage needs points.
+    #[error("a search needs at least 2 global points, got {0}")]
+    TooFewSamples(usize),
+    /// argmin refused.
+    #[error("the local optimiser failed: {0}")]
+    Optimiser(String),
+}
+
+/// The result of a search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchOutcome<P> {
+    /// The best point's index in `samples`.
+    pub best: usize,
+    /// Every evaluation, in order.
+    pub samples: Vec<Sample<P>>,
+    /// For each parameter, the range along its axis through the best point within
+    /// the flat tolerance of the best objective.
+    pub flat_range: Vec<(f64, f64)>,
+}
+
+impl<P> SearchOutcome<P> {
+    /// The best sample.
+    pub fn best(&self) -> &Sample<P> {
+        &self.samples[self.best]
+    }
+}
+
+/// The objective function a search calls: a point to its score and a payload.
+pub type Objective<'a, P> = dyn Fn(&[f64]) -> (Score, P) + Sync + 'a;
+
+/// Evaluates and logs.
+struct Evaluator<'a, P> {
+    f: &'a Objective<'a, P>,
+    log: Mutex<Vec<Sample<P>>>,
+    count: AtomicUsize,
+    global_samples: usize,
+    progress: &'a (dyn Fn(&SearchProgress) + Sync),
+}
+
+impl<P: Send + Clone> Evaluator<'_, P> {
+    fn tick(&self, stage: Stage) {
+        let n = self.count.fetch_add(1, Ordering::Relaxed) + 1;
+        (self.progress)(&SearchProgress {
+            stage,
+            evaluations: n,
+            global_samples: self.global_samples,
+        });
+    }
+
+    fn eval(&self, x: &[f64], stage: Stage) -> Score {
+        let (score, payload) = (self.f)(x);
+        self.tick(stage);
+        self.log
+            .lock()
+            .expect("the log is never poisoned")
+            .push(Sample {
+                x: x.to_vec(),
+                score,
+                payload,
+                stage,
+            });
+        score
+    }
+
+    fn eval_many(&self, xs: &[Vec<f64>], stage: Stage) {
+        let results: Vec<(Score, P)> = xs
+            .par_iter()
+            .map(|x| {
+                let r = (self.f)(x);
+                self.tick(stage);
+                r
+            })
+            .collect();
+        let mut log = self.log.lock().expect("the log is never poisoned");
+        for (x, (score, payload)) in xs.iter().zip(results) {
+            log.push(Sample {
+                x: x.clone(),
+                score,
+                payload,
+                stage,
+            });
+        }
+    }
+
+    fn snapshot(&self) -> Vec<(Vec<f64>, Score)> {
+        self.log
+            .lock()
+            .expect("the log is never poisoned")
+            .iter()
+            .map(|s| (s.x.clone(), s.score))
+            .collect()
+    }
+
+    fn best_index(&self) -> usize {
+        best_of(
+            self.log
+                .lock()
+                .expect("the log is never poisoned")
+                .iter()
+                .map(|s| s.score),
+        )
+    }
+
+    fn into_samples(self) -> Vec<Sample<P>> {
+        self.log.into_inner().expect("the log is never poisoned")
+    }
+}
+
+/// The index of the best score (the first among equals).
+fn best_of(scores: impl Iterator<Item = Score>) -> usize {
+    let mut best: Option<(usize, Score)> = None;
+    for (i, s) in scores.enumerate() {
+        if best.map_or(true, |(_, b)| s.is_better_than(&b)) {
+            best = Some((i, s));
+        }
+    }
+    best.map_or(0, |(i, _)| i)
+}
+
+fn check_bounds(bounds: &[(f64, f64)]) -> Result<(), SearchError> {
+    if bounds.is_empty() {
+        return Err(SearchError::NoParameters);
+    }
+    for (index, &(lo, hi)) in bounds.iter().enumerate() {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(SearchError::BadBounds { index, lo, hi });
+        }
+    }
+    Ok(())
+}
+
+/// The global stage's points: a grid in 1-D (ends included), a Latin hypercube above.
+pub fn global_points(bounds: &[(f64, f64)], n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let d = bounds.len();
+    if d == 1 {
+        let (lo, hi) = bounds[0];
+        return (0..n)
+            .map(|k| {
+                if k + 1 == n {
+                    vec![hi]
+                } else {
+                    vec![lo + (hi - lo) * k as f64 / (n - 1) as f64]
+                }
+            })
+            .collect();
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut points = vec![vec![0.0; d]; n];
+    for (j, &(lo, hi)) in bounds.iter().enumerate() {
+        let mut strata: Vec<usize> = (0..n).collect();
+        strata.shuffle(&mut rng);
+        for (point, stratum) in points.iter_mut().zip(strata) {
+            let u = (stratum as f64 + rng.gen::<f64>()) / n as f64;
+            point[j] = lo + (hi - lo) * u;
+        }
+    }
+    points
+}
+
+/// Evaluates the global stage only (a Pareto study's sampling).
+pub fn sample<P: Send + Clone>(
+    f: &Objective<'_, P>,
+    bounds: &[(f64, f64)],
+    options: &SearchOptions,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+) -> Result<Vec<Sample<P>>, SearchError> {
+    check_bounds(bounds)?;
+    let n = options.samples_for(bounds.len());
+    if n < 2 {
+        return Err(SearchError::TooFewSamples(n));
+    }
+    let ev = Evaluator {
+        f,
+        log: Mutex::new(Vec::new()),
+        count: AtomicUsize::new(0),
+        global_samples: n,
+        progress,
+    };
+    ev.eval_many(&global_points(bounds, n, options.seed), Stage::Global);
+    Ok(ev.into_samples())
+}
+
+/// Minimises `f` over the box `bounds`: global stage, local refinement, flatness.
+pub fn minimize<P: Send + Clone>(
+    f: &Objective<'_, P>,
+    bounds: &[(f64, f64)],
+    options: &SearchOptions,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+) -> Result<SearchOutcome<P>, SearchError> {
+    check_bounds(bounds)?;
+    let n = options.samples_for(bounds.len());
+    if n < 2 {
+        return Err(SearchError::TooFewSamples(n));
+    }
+    let ev = Evaluator {
+        f,
+        log: Mutex::new(Vec::new()),
+        count: AtomicUsize::new(0),
+        global_samples: n,
+        progress,
+    };
+    let points = global_points(bounds, n, options.seed);
+    ev.eval_many(&points, Stage::Global);
+    if bounds.len() == 1 {
+        golden(&ev, bounds[0], options)?;
+    } else {
+        nelder_mead(&ev, bounds, options)?;
+    }
+    let flat_range = flatness(&ev, bounds, options);
+    let best = ev.best_index();
+    Ok(SearchOutcome {
+        best,
+        samples: ev.into_samples(),
+        flat_range,
+    })
+}
+
+/// A 1-D cost for argmin, on `t ∈ [1, 2]` mapped onto the bracket `[a, b]` (so that
+/// the golden section's tolerance, relative to `|t|`, is one on the bracket).
+struct Golden<'e, 'a, P> {
+    ev: &'e Evaluator<'a, P>,
+    a: f64,
+    b: f64,
+    pull_to: f64,
+    pull: f64,
+}
+
+impl<P: Send + Clone> CostFunction for Golden<'_, '_, P> {
+    type Param = f64;
+    type Output = f64;
+
+    fn cost(&self, t: &f64) -> Result<f64, argmin::core::Error> {
+        let x = self.a + (self.b - self.a) * (t - 1.0);
+        let score = self.ev.eval(&[x], Stage::Local);
+        Ok(score.cost() + self.pull * (x - self.pull_to).abs() / (self.b - self.a))
+    }
+}
+
+fn golden<P: Send + Clone>(
+    ev: &Evaluator<'_, P>,
+    (lo, hi): (f64, f64),
+    options: &SearchOptions,
+) -> Result<(), SearchError> {
+    let grid = ev.snapshot();
+    let n = grid.len();
+    let ib = best_of(grid.iter().map(|(_, s)| *s));
+    let best = grid[ib].1;
+    // The run of grid points tied with the best, and one neighbour each side.
+    let first = (0..=ib)
+        .rev()
+        .take_while(|&k| grid[k].1 == best)
+        .last()
+        .unwrap_or(ib);
+    let last = (ib..n)
+        .take_while(|&k| grid[k].1 == best)
+        .last()
+        .unwrap_or(ib);
+    let a = grid[first.saturating_sub(1)].0[0];
+    let b = grid[(last + 1).min(n - 1)].0[0];
+    let xc = grid[ib].0[0];
+    let width = (b - a).max(f64::MIN_POSITIVE);
+    let tol = (options.x_tolerance * (hi - lo) / width / 3.0).clamp(1e-12, 0.1);
+    let init = (1.0 + (xc - a) / width).clamp(1.0, 2.0);
+    let problem = Golden {
+        ev,
+        a,
+        b,
+        pull_to: xc,
+        pull: 1e-12 * best.cost().abs().clamp(1.0, INFEASIBLE_COST),
+    };
+    let solver = GoldenSectionSearch::new(1.0, 2.0)
+        .and_then(|s| s.with_tolerance(tol))
+        .map_err(|e| SearchError::Optimiser(e.to_string()))?;
+    Executor::new(problem, solver)
+        .configure(|s| s.param(init).max_iters(options.local_iterations))
+        .run()
+        .map_err(|e| SearchError::Optimiser(e.to_string()))?;
+    Ok(())
+}
+
+/// An n-D cost for argmin in unit-box coordinates.
+struct Simplex<'e, 'a, P> {
+    ev: &'e Evaluator<'a, P>,
+    bounds: &'e [(f64, f64)],
+}
+
+impl<P: Send + Clone> CostFunction for Simplex<'_, '_, P> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        let mut outside = 0.0;
+        let x: Vec<f64> = u
+            .iter()
+            .zip(self.bounds)
+            .map(|(&u, &(lo, hi))| {
+                let c = u.clamp(0.0, 1.0);
+                outside += (u - c).abs();
+                lo + (hi - lo) * c
+            })
+            .collect();
+        let c = self.ev.eval(&x, Stage::Local).cost();
+        Ok(c + outside * (1.0 + c.abs()))
+    }
+}
+
+fn to_unit(x: &[f64], bounds: &[(f64, f64)]) -> Vec<f64> {
+    x.iter()
+        .zip(bounds)
+        .map(|(x, (lo, hi))| (x - lo) / (hi - lo))
+        .collect()
+}
+
+fn simplex_around(u0: &[f64], step: f64) -> Vec<Vec<f64>> {
+    let mut simplex = vec![u0.to_vec()];
+    for j in 0..u0.len() {
+        let mut v = u0.to_vec();
+        v[j] = if u0[j] + step <= 1.0 {
+            u0[j] + step
+        } else {
+            u0[j] - step
+        };
+        simplex.push(v);
+    }
+    simplex
+}
+
+fn nelder_mead<P: Send + Clone>(
+    ev: &Evaluator<'_, P>,
+    bounds: &[(f64, f64)],
+    options: &SearchOptions,
+) -> Result<(), SearchError> {
+    let global = ev.snapshot();
+    let mut order: Vec<usize> = (0..global.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (a, b) = (global[i].1, global[j].1);
+        if a.is_better_than(&b) {
+            std::cmp::Ordering::Less
+        } else if b.is_better_than(&a) {
+            std::cmp::Ordering::Greater
+        } else {
+            i.cmp(&j)
+        }
+    });
+    let mut starts: Vec<Vec<f64>> = Vec::new();
+    for i in order {
+        if starts.len() >= options.starts.max(1) {
+            break;
+        }
+        let u = to_unit(&global[i].0, bounds);
+        if !starts.iter().any(|s| s == &u) {
+            starts.push(u);
+        }
+    }
+    let run = |u0: &[f64], step: f64| -> Result<(Vec<f64>, f64), SearchError> {
+        let problem = Simplex { ev, bounds };
+        let scale = ev.snapshot()[ev.best_index()].1.cost().abs().max(1e-12);
+        let solver = NelderMead::new(simplex_around(u0, step))
+            .with_sd_tolerance(options.flat_tolerance_rel * 1e-2 * scale)
+            .map_err(|e| SearchError::Optimiser(e.to_string()))?;
+        let result = Executor::new(problem, solver)
+            .configure(|s| s.max_iters(options.local_iterations))
+            .run()
+            .map_err(|e| SearchError::Optimiser(e.to_string()))?;
+        let state = result.state();
+        let u = state
+            .get_best_param()
+            .cloned()
+            .unwrap_or_else(|| u0.to_vec());
+        Ok((u, state.get_best_cost()))
+    };
+    for u0 in starts {
+        let (mut u, mut cost) = run(&u0, 0.1)?;
+        let mut step = 0.05;
+        for _ in 0..options.restarts {
+            let (u2, cost2) = run(
+                &u.iter().map(|v| v.clamp(0.0, 1.0)).collect::<Vec<_>>(),
+                step,
+            )?;
+            let improved = cost - cost2;
+            if cost2 < cost {
+                (u, cost) = (u2, cost2);
+            }
+            if improved <= options.flat_tolerance_rel * cost.abs() {
+                break;
+            }
+            step *= 0.5;
+        }
+    }
+    Ok(())
+}
+
+fn flatness<P: Send + Clone>(
+    ev: &Evaluator<'_, P>,
+    bounds: &[(f64, f64)],
+    options: &SearchOptions,
+) -> Vec<(f64, f64)> {
+    let log = ev.snapshot();
+    let (x_best, best) = log[ev.best_index()].clone();
+    let threshold = best.objective + options.flat_tolerance_rel * best.objective.abs();
+    let inside = |s: &Score| s.violation <= best.violation && s.objective <= threshold;
+    let mut ranges = Vec::with_capacity(bounds.len());
+    for (j, &(lo, hi)) in bounds.iter().enumerate() {
+        let mut ends = [x_best[j]; 2];
+        for (side, bound) in [lo, hi].into_iter().enumerate() {
+            let dir = if side == 0 { -1.0 } else { 1.0 };
+            if x_best[j] == bound {
+                ends[side] = bound;
+                continue;
+            }
+            // The evaluated points on this axis, this side, nearest first.
+            let snapshot = ev.snapshot();
+            let mut axis: Vec<(f64, Score)> = snapshot
+                .iter()
+                .filter(|(x, _)| {
+                    (x[j] - x_best[j]) * dir > 0.0
+                        && x.iter().enumerate().all(|(k, v)| k == j || *v == x_best[k])
+                })
+                .map(|(x, s)| (x[j], *s))
+                .collect();
+            axis.sort_by(|a, b| ((a.0 - x_best[j]) * dir).total_cmp(&((b.0 - x_best[j]) * dir)));
+            let mut inner = x_best[j];
+            let mut outer = None;
+            for (v, s) in &axis {
+                if inside(s) {
+                    inner = *v;
+                } else {
+                    outer = Some(*v);
+                    break;
+                }
+            }
+            if outer.is_none() {
+                // Probe outward: 1/64, 1/16, 1/4 of the way to the bound, then the bound.
+                for frac in [1.0 / 64.0, 1.0 / 16.0, 0.25, 1.0] {
+                    let v = x_best[j] + frac * (bound - x_best[j]);
+                    if (v - inner) * dir <= 0.0 {
+                        continue;
+                    }
+                    let mut x = x_best.clone();
+                    x[j] = v;
+                    if inside(&ev.eval(&x, Stage::Flatness)) {
+                        inner = v;
+                    } else {
+                        outer = Some(v);
+                        break;
+                    }
+                }
+            }
+            if let Some(mut out) = outer {
+                for _ in 0..options.flat_bisections {
+                    let mid = 0.5 * (inner + out);
+                    if mid == inner || mid == out {
+                        break;
+                    }
+                    let mut x = x_best.clone();
+                    x[j] = mid;
+                    if inside(&ev.eval(&x, Stage::Flatness)) {
+                        inner = mid;
+                    } else {
+                        out = mid;
+                    }
+                }
+            }
+            ends[side] = inner;
+        }
+        ranges.push((ends[0], ends[1]));
+    }
+    ranges
+}
+
+/// The indices of the non-dominated points among `points` (both coordinates
+/// minimised), ordered by the first coordinate; equal points keep the first.
+pub fn non_dominated(points: &[(f64, f64)]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..points.len())
+        .filter(|&i| points[i].0.is_finite() && points[i].1.is_finite())
+        .collect();
+    order.sort_by(|&i, &j| {
+        points[i]
+            .0
+            .total_cmp(&points[j].0)
+            .then(points[i].1.total_cmp(&points[j].1))
+            .then(i.cmp(&j))
+    });
+    let mut front = Vec::new();
+    let mut best_second = f64::INFINITY;
+    for i in order {
+        if points[i].1 < best_second {
+            best_second = points[i].1;
+            front.push(i);
+        }
+    }
+    front
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quiet(_: &SearchProgress) {}
+
+    fn run(f: &(dyn Fn(&[f64]) -> f64 + Sync), bounds: &[(f64, f64)]) -> SearchOutcome<()> {
+        let g = |x: &[f64]| {
+            (
+                Score {
+                    objective: f(x),
+                    violation: 0.0,
+                },
+                (),
+            )
+        };
+        minimize(&g, bounds, &SearchOptions::default(), &quiet).unwrap()
+    }
+
+    /// `f = 2 + 3 (x − 0.3137)²` on [−1, 2]: the minimum at 0.3137 to the local
+    /// stage's resolution (1e-4 of the range), and the flat range where
+    /// `3 (x − x*)² ≤ 0.1% · 2`, `x* ± sqrt(2e-3/3)`.
+    #[test]
+    fn a_quadratic_in_one_dimension() {
+        let x_star = 0.3137;
+        let r = run(&|x| 2.0 + 3.0 * (x[0] - x_star).powi(2), &[(-1.0, 2.0)]);
+        let best = r.best();
+        assert!((best.x[0] - x_star).abs() < 3e-4, "{:?}", best.x);
+        let half = (2e-3f64 / 3.0).sqrt();
+        let (a, b) = r.flat_range[0];
+        assert!(
+            (a - (x_star - half)).abs() < 1e-3 && (b - (x_star + half)).abs() < 1e-3,
+            "flat range [{a}, {b}], expected ±{half} around {x_star}"
+        );
+        assert!(r.samples.len() < 80, "{} evaluations", r.samples.len());
+    }
+
+    /// A well: 1 outside [0.42, 0.47], 0.5 inside, on [0, 1]: the grid (spacing 0.05)
+    /// has exactly one point in it, 0.45; the search stays in the well, and the flat
+    /// range is the well to the bisections' resolution.
+    #[test]
+    fn a_piecewise_constant_well() {
+        let r = run(
+            &|x| {
+                if (0.42..=0.47).contains(&x[0]) {
+                    0.5
+                } else {
+                    1.0
+                }
+            },
+            &[(0.0, 1.0)],
+        );
+        assert_eq!(r.best().score.objective, 0.5);
+        let (a, b) = r.flat_range[0];
+        assert!(
+            (a - 0.42).abs() < 1e-3 && (b - 0.47).abs() < 1e-3,
+            "[{a}, {b}]"
+        );
+    }
+
+    /// A step: 1 below 0.6183, 0 from there on. The grid points from 0.65 up tie at
+    /// the best; the flat range runs from the step's edge (found by bisection between
+    /// the grid points 0.60 and 0.65) to the bound.
+    #[test]
+    fn a_step_and_its_flat_range() {
+        let r = run(&|x| if x[0] >= 0.6183 { 0.0 } else { 1.0 }, &[(0.0, 1.0)]);
+        assert_eq!(r.best().score.objective, 0.0);
+        let (a, b) = r.flat_range[0];
+        assert!((a - 0.6183).abs() < 1e-3 && b == 1.0, "[{a}, {b}]");
+    }
+
+    /// Rosenbrock-like valley in 2-D, minimum at (0.7, −0.4): Nelder–Mead from the
+    /// Latin hypercube finds it to 1e-3.
+    #[test]
+    fn a_quadratic_valley_in_two_dimensions() {
+        let r = run(
+            &|x| 1.0 + (x[0] - 0.7).powi(2) + 10.0 * (x[1] + 0.4 - 0.5 * (x[0] - 0.7)).powi(2),
+            &[(-2.0, 2.0), (-2.0, 2.0)],
+        );
+        let b = &r.best().x;
+        assert!(
+            (b[0] - 0.7).abs() < 1e-3 && (b[1] + 0.4).abs() < 1e-3,
+            "{b:?}"
+        );
+        // Along x₁'s axis through the optimum: 10 (x₁ + 0.4)² ≤ 1e-3.
+        let (lo, hi) = r.flat_range[1];
+        let half = (1e-4f64).sqrt();
+        assert!(
+            (lo + 0.4 + half).abs() < 2e-3 && (hi + 0.4 - half).abs() < 2e-3,
+            "[{lo}, {hi}]"
+        );
+    }
+
+    #[test]
+    fn constraints_rank_before_the_objective() {
+        // Minimise x on [0, 1] subject to x ≥ 0.3: the optimum is the constraint's edge.
+        let g = |x: &[f64]| {
+            (
+                Score {
+                    objective: x[0],
+                    violation: (0.3 - x[0]).max(0.0),
+                },
+                (),
+            )
+        };
+        let r = minimize(&g, &[(0.0, 1.0)], &SearchOptions::default(), &quiet).unwrap();
+        let best = r.best();
+        assert!(
+            best.score.is_feasible() && (best.x[0] - 0.3).abs() < 1e-3,
+            "{best:?}"
+        );
+    }
+
+    #[test]
+    fn the_latin_hypercube_has_one_point_in_each_stratum() {
+        let pts = global_points(&[(0.0, 1.0), (10.0, 20.0)], 8, 3);
+        for j in 0..2 {
+            let (lo, hi) = [(0.0, 1.0), (10.0, 20.0)][j];
+            let mut strata: Vec<usize> = pts
+                .iter()
+                .map(|p| ((p[j] - lo) / (hi - lo) * 8.0) as usize)
+                .collect();
+            strata.sort();
+            assert_eq!(strata, (0..8).collect::<Vec<_>>());
+        }
+        assert_eq!(pts, global_points(&[(0.0, 1.0), (10.0, 20.0)], 8, 3));
+    }
+
+    #[test]
+    fn the_front_keeps_the_non_dominated() {
+        let pts = [
+            (1.0, 5.0),
+            (2.0, 3.0),
+            (2.5, 4.0),
+            (3.0, 1.0),
+            (1.0, 6.0),
+            (4.0, 1.0),
+        ];
+        assert_eq!(non_dominated(&pts), vec![0, 1, 3]);
+    }
+
+    #[test]
+    fn bad_bounds_are_refused() {
+        let g = |_: &[f64]| (Score::FAILED, ());
+        for b in [(1.0, 1.0), (2.0, 1.0), (0.0, f64::NAN)] {
+            assert!(matches!(
+                minimize(&g, &[b], &SearchOptions::default(), &quiet),
+                Err(SearchError::BadBounds { .. })
+            ));
+        }
+        assert_eq!(
+            minimize(&g, &[], &SearchOptions::default(), &quiet).unwrap_err(),
+            SearchError::NoParameters
+        );
+    }
+}

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::ffi::OsStr;
 use std::marker::PhantomData;
 
-use airspring::params::{Configuration, IntegratorKind, LawKind, Named};
+use airspring::params::{Configuration, IntegratorKind, LawKind, Metric, Named};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
@@ -86,6 +86,106 @@ pub enum Command {
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
     Converge(ConvergeArgs),
+    /// Optimise a design: the values of chosen parameters that minimise a ride
+    /// metric over a frequency band, or the trade-off front of two metrics.
+    ///
+    /// Each design is run at every driving frequency of the band (log-spaced,
+    /// --from/--to/--points; --omega for one frequency) and scored by --objective:
+    /// mean-transmissibility (mean of T over the band), max-transmissibility, or
+    /// wk-transmissibility (T weighted by ISO 2631-1 Wk at each frequency, a weighted
+    /// mean). The search: a grid (1 parameter) or Latin hypercube (more) in parallel,
+    /// then golden section (1 parameter) or Nelder–Mead with restarts (argmin), and
+    /// the range of each parameter within 0.1% of the best objective ("flat"). The
+    /// embedded vehicle and thesis input files run the adaptive integrator here (as
+    /// `figures` does; --integrator thesis for the thesis program's); a TOML config
+    /// its own.
+    #[command(
+        after_long_help = "Parameters (--vary NAME=LO:HI, in the unit the name carries): any \
+        numeric key of the TOML config without its section, e.g. cutoff_rad_s, open_diameter_m (or \
+        orifice_in, in inches), accumulator_volume_m3, dead_band, spring_damping_n_s_m, \
+        hybrid_weight, hysteresis_m, hysteresis_m_s, min_dwell_s. Bounds are checked against \
+        each parameter's valid range.\n\n\
+        Examples:\n  \
+        # the thesis's question: law 2's cut-off for the 0.5 in orifice\n  \
+        airspring optimize --law approach-cutoff --orifice-in 0.5 --vary cutoff_rad_s=2:50 \\\n      \
+        --objective mean-transmissibility --plot cutoff/\n  \
+        airspring optimize --law skyhook --vary orifice_in=0.1:0.9 --vary hysteresis_m_s=0:0.05 \\\n      \
+        --objective wk-transmissibility --constraint max-transmissibility<=1.5 --out best.toml\n  \
+        airspring optimize --law approach --vary orifice_in=0.1:0.9 \\\n      \
+        --pareto mean-transmissibility,max-transmissibility --plot front/\n\n\
+        Road metrics (wk-rms, vdv, travel_rms_m, travel_max_m, tire_load_ratio_rms) need a road \
+        input, which this build does not have yet: they are refused."
+    )]
+    Optimize(OptimizeArgs),
+}
+
+/// `airspring optimize`.
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// A parameter to vary and its bounds, NAME=LO:HI in the unit its name carries
+    /// (repeatable).
+    #[arg(
+        long = "vary",
+        value_name = "NAME=LO:HI",
+        required = true,
+        allow_hyphen_values = true
+    )]
+    pub vary: Vec<String>,
+    /// The metric to minimise.
+    #[arg(long, value_parser = named::<Metric>(), required_unless_present = "pareto", conflicts_with = "pareto")]
+    pub objective: Option<Metric>,
+    /// Two metrics to trade off: the designs no other beats in both (OBJ1,OBJ2).
+    #[arg(long, value_name = "OBJ1,OBJ2")]
+    pub pareto: Option<String>,
+    /// Lowest driving frequency of the band (rad/s).
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 2.0,
+        allow_negative_numbers = true,
+        conflicts_with = "omega"
+    )]
+    pub from: f64,
+    /// Highest driving frequency of the band (rad/s).
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 50.0,
+        allow_negative_numbers = true,
+        conflicts_with = "omega"
+    )]
+    pub to: f64,
+    /// Driving frequencies of the band, log-spaced, both ends included.
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 100,
+        conflicts_with = "omega"
+    )]
+    pub points: usize,
+    /// A constraint on a band metric, METRIC<=VALUE or METRIC>=VALUE (repeatable).
+    #[arg(
+        long = "constraint",
+        value_name = "METRIC<=VALUE",
+        allow_hyphen_values = true
+    )]
+    pub constraints: Vec<String>,
+    /// Points of the global stage (default: 21 for one parameter, 15 per parameter
+    /// above; 41 and 30 per parameter with --pareto).
+    #[arg(long, value_name = "N")]
+    pub samples: Option<usize>,
+    /// Print one JSON object to stdout instead of the report.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the best design as a TOML config (for simulate and sweep).
+    #[arg(long, value_name = "BEST.toml", conflicts_with = "pareto")]
+    pub out: Option<PathBuf>,
+    /// Write plots (objective against each parameter, or the front) and the CSV of
+    /// every evaluated design into this folder (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
 /// `airspring sweep`.

@@ -128,7 +128,7 @@ fn extent(series: &[Series], positive_x: bool) -> Option<((f64, f64), (f64, f64)
 }
 
 /// Renders `draw` into `path` (PNG or SVG by extension), atomically.
-fn render(
+pub(crate) fn render(
     path: &Path,
     draw: impl Fn(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,
     draw_svg: impl Fn(DrawingArea<SVGBackend<'_>, Shift>) -> anyhow::Result<()>,

@@ -10,6 +10,8 @@ mod fit;
 mod fit_plot;
 mod impulse;
 mod measure;
+mod optimize;
+mod optimize_plot;
 
 use std::path::Path;
 
@@ -27,6 +29,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Impulse(a) => impulse::run(&a),
         Command::Fit(a) => fit::run(&a),
         Command::Converge(a) => converge::run(&a),
+        Command::Optimize(a) => optimize::run(&a),
     }
 }
 

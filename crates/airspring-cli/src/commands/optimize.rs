@@ -1,0 +1,508 @@
+//! `airspring optimize`: the design that minimises a ride metric over a frequency
+//! band, or the trade-off front of two (`airspring::analysis::optimize`).
+
+use std::f64::consts::TAU;
+use std::fmt::Write as _;
+use std::io::IsTerminal;
+use std::path::Path;
+
+use airspring::analysis::optimize::{
+    optimize, pareto, parse_metric, Constraint, Evaluated, Goal, OptimizeOptions, OptimizeProblem,
+    OptimizeResult, ParetoResult, SearchOptions, SearchProgress, Stage, Variable,
+};
+use airspring::analysis::sweep::{FrequencyGrid, Spacing};
+use airspring::error::OptimizeError;
+use airspring::io::config::to_commented_toml;
+use airspring::params::{IntegratorKind, LawKind, Metric};
+use airspring::units::M_PER_IN;
+use airspring::Error;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::{json, Map, Value};
+
+use crate::cli::OptimizeArgs;
+use crate::input::{self, bad, Scenario, Source};
+use crate::output::write_atomic;
+
+pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
+    // Everything that can be wrong with the input is checked before the first run,
+    // and nothing is written until the study is done.
+    let variables = a
+        .vary
+        .iter()
+        .map(|v| Variable::parse(v).map_err(|e| bad(format!("--vary {v}: {e}"))))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let constraints = a
+        .constraints
+        .iter()
+        .map(|c| Constraint::parse(c).map_err(|e| bad(format!("--constraint {c}: {e}"))))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let goal = match (&a.pareto, a.objective) {
+        (Some(p), _) => {
+            let (x, y) = p
+                .split_once(',')
+                .ok_or_else(|| bad(format!("--pareto {p}: expected two metrics, OBJ1,OBJ2")))?;
+            let metric = |m: &str| parse_metric(m).map_err(|e| bad(format!("--pareto {p}: {e}")));
+            Goal::Pareto(metric(x)?, metric(y)?)
+        }
+        (None, Some(m)) => Goal::Minimize(m),
+        (None, None) => return Err(bad("give --objective METRIC or --pareto OBJ1,OBJ2")),
+    };
+    if let Some(p) = &a.out {
+        super::check_output_path("--out", p)?;
+    }
+    if let Some(dir) = &a.plot {
+        if dir.exists() && !dir.is_dir() {
+            return Err(bad(format!(
+                "--plot {}: exists and is not a folder",
+                dir.display()
+            )));
+        }
+    }
+    let omegas = match a.scenario.omega {
+        Some(w) => vec![w],
+        None => FrequencyGrid::new(a.from, a.to, a.points, Spacing::Log)
+            .map_err(|e| {
+                bad(format!(
+                    "--from {} --to {} --points {}: {e}",
+                    a.from, a.to, a.points
+                ))
+            })?
+            .omegas_rad_s(),
+    };
+    let mut scenario = input::load(&a.scenario)?;
+    if a.scenario.integrator.is_none()
+        && matches!(scenario.source, Source::Embedded | Source::ThesisInput(_))
+    {
+        // As `figures`: converged runs with located switches by default.
+        scenario.params.solver.integrator = IntegratorKind::Adaptive;
+        scenario.params.solver.pressure_lag = None;
+    }
+    warn_unread(&variables, scenario.params.control.law);
+    let pareto_study = matches!(goal, Goal::Pareto(..));
+    let dims = variables.len();
+    let samples = a.samples.unwrap_or(match (pareto_study, dims) {
+        (true, 1) => 41,
+        (true, d) => 30 * d,
+        (false, d) => SearchOptions::default_samples(d),
+    });
+    if samples < 2 {
+        return Err(bad(format!(
+            "--samples {samples}: the global stage needs at least 2 points"
+        )));
+    }
+    let options = OptimizeOptions {
+        search: SearchOptions {
+            samples,
+            ..SearchOptions::default()
+        },
+        ..OptimizeOptions::default()
+    };
+    let problem = OptimizeProblem::new(
+        scenario.params,
+        variables,
+        goal,
+        omegas,
+        constraints,
+        options,
+    )
+    .map_err(|e| problem_error(a, &scenario, e))?;
+
+    let bar = progress_bar(samples);
+    let on_progress = |p: &SearchProgress| {
+        bar.set_position(p.evaluations as u64);
+        bar.set_message(match p.stage {
+            Stage::Global => "global stage",
+            Stage::Local => "refining",
+            Stage::Flatness => "flat range",
+        });
+        if p.evaluations as u64 > bar.length().unwrap_or(0) {
+            bar.set_length(p.evaluations as u64);
+        }
+    };
+    if pareto_study {
+        let r = pareto(&problem, &on_progress);
+        bar.finish_and_clear();
+        let r = r.map_err(|e| run_error(&scenario, e))?;
+        if let Some(dir) = &a.plot {
+            create_folder(dir)?;
+            write_csv(
+                &dir.join("evaluations.csv"),
+                &problem,
+                &r.samples,
+                Some(&r.front),
+            )?;
+            super::optimize_plot::front(&dir.join("pareto.png"), &problem, &r)?;
+        }
+        if a.json {
+            println!("{}", serde_json::to_string_pretty(&pareto_json(&r))?);
+        } else {
+            print!("{}", pareto_report(&problem, &scenario, &r));
+        }
+        if let Some(dir) = &a.plot {
+            eprintln!("wrote {} (pareto.png, evaluations.csv)", dir.display());
+        }
+        return Ok(());
+    }
+    let r = optimize(&problem, &on_progress);
+    bar.finish_and_clear();
+    let r = r.map_err(|e| run_error(&scenario, e))?;
+    if let Some(path) = &a.out {
+        let text = format!(
+            "# Written by `airspring optimize` ({} law): {} minimised over {}, at {}.\n{}",
+            problem.base.control.law.name(),
+            r.metric.name(),
+            band_text(&problem.omegas_rad_s),
+            best_text(&r),
+            to_commented_toml(&r.best_parameters)
+        );
+        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+    }
+    let mut plots = Vec::new();
+    if let Some(dir) = &a.plot {
+        create_folder(dir)?;
+        write_csv(&dir.join("evaluations.csv"), &problem, &r.samples, None)?;
+        for (i, v) in r.variables.iter().enumerate() {
+            let name = format!("objective_vs_{}.png", v.name);
+            super::optimize_plot::objective(&dir.join(&name), &problem, &r, i)?;
+            plots.push(name);
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&result_json(&r))?);
+    } else {
+        print!("{}", report(&problem, &scenario, &r));
+    }
+    if let Some(p) = &a.out {
+        eprintln!("wrote {} (the best design as a TOML config)", p.display());
+    }
+    if let Some(dir) = &a.plot {
+        eprintln!(
+            "wrote {} ({}, evaluations.csv)",
+            dir.display(),
+            plots.join(", ")
+        );
+    }
+    Ok(())
+}
+
+/// Warns of a varied law parameter the chosen law does not read (its objective is flat).
+fn warn_unread(variables: &[Variable], law: LawKind) {
+    for v in variables {
+        let reads = match v.key().key {
+            "cutoff_rad_s" => law == LawKind::ApproachCutoff,
+            "hybrid_weight" => law == LawKind::HybridHook,
+            "hysteresis_m" | "hysteresis_m_s" | "min_dwell_s" => law != LawKind::Passive,
+            _ => true,
+        };
+        if !reads {
+            eprintln!(
+                "warning: --vary {}: the {} law does not read {}; the objective will not change with it",
+                v.name,
+                law.name(),
+                v.key().dotted()
+            );
+        }
+    }
+}
+
+/// A study that cannot be set up, named by the flag it came from (exit 2).
+fn problem_error(a: &OptimizeArgs, s: &Scenario, e: Error) -> anyhow::Error {
+    let flag = match &e {
+        Error::Optimize(
+            OptimizeError::UnknownParameter { name, .. }
+            | OptimizeError::DuplicateParameter { name }
+            | OptimizeError::SweptParameter { name }
+            | OptimizeError::OutOfRange { name, .. },
+        ) => {
+            let given = a
+                .vary
+                .iter()
+                .find(|v| v.split('=').next().map(str::trim) == Some(name.as_str()));
+            given.map_or("--vary".to_string(), |v| format!("--vary {v}"))
+        }
+        Error::Optimize(OptimizeError::NeedsRoad { role, metric }) => match *role {
+            "constraint" => a
+                .constraints
+                .iter()
+                .find(|c| c.contains(metric.as_str()))
+                .map_or("--constraint".to_string(), |c| format!("--constraint {c}")),
+            _ => match &a.pareto {
+                Some(p) => format!("--pareto {p}"),
+                None => format!("--objective {metric}"),
+            },
+        },
+        Error::Optimize(OptimizeError::SameMetric { .. }) => {
+            format!("--pareto {}", a.pareto.as_deref().unwrap_or(""))
+        }
+        Error::Optimize(OptimizeError::BadBand) => "the frequency band".to_string(),
+        _ => s.source.to_string(),
+    };
+    bad(format!("{flag}: {e}"))
+}
+
+/// A study that failed while running (exit 1).
+fn run_error(s: &Scenario, e: Error) -> anyhow::Error {
+    anyhow::anyhow!("{}: {e}", s.source)
+}
+
+fn create_folder(dir: &Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| bad(format!("--plot {}: cannot create it: {e}", dir.display())))
+}
+
+fn progress_bar(samples: usize) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(samples as u64);
+    b.set_style(
+        ProgressStyle::with_template("optimizing [{bar:30}] {pos} designs ({msg}), {elapsed}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    b
+}
+
+fn band_text(omegas: &[f64]) -> String {
+    match omegas {
+        [w] => format!("ω = {w} rad/s"),
+        _ => format!(
+            "{}–{} rad/s ({} log-spaced points)",
+            omegas[0],
+            omegas[omegas.len() - 1],
+            omegas.len()
+        ),
+    }
+}
+
+fn best_text(r: &OptimizeResult) -> String {
+    r.variables
+        .iter()
+        .zip(&r.best)
+        .map(|(v, x)| format!("{} = {x:.6e}", v.name))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The thesis-unit form of a value, with Hz beside rad/s (the thesis quotes both).
+fn thesis_text(v: &Variable, x: f64) -> String {
+    let t = v.to_thesis(x);
+    let unit = v.key().thesis_unit;
+    if unit == "rad/s" {
+        format!("{t:.6} rad/s ({:.4} Hz)", t / TAU)
+    } else if unit == "1" {
+        format!("{t:.6}")
+    } else {
+        format!("{t:.6} {unit}")
+    }
+}
+
+fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String {
+    let mut out = String::new();
+    let orifice = if r.variables.iter().any(|v| v.key().key == "open_diameter_m") {
+        "orifice varied".to_string()
+    } else {
+        format!(
+            "orifice open {} in",
+            problem.base.orifice.open_diameter_m / M_PER_IN
+        )
+    };
+    let _ = writeln!(
+        out,
+        "optimize: {} law, {orifice}, {} minimised over {}; {} ({} integrator)",
+        problem.base.control.law.name(),
+        r.metric.name(),
+        band_text(&problem.omegas_rad_s),
+        s.source,
+        problem.base.solver.integrator.name()
+    );
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "  {:<24} {:>16} {:<8} {:>28} {:>32}",
+        "parameter", "best", "unit", "thesis units", "flat within 0.1%"
+    );
+    for (i, v) in r.variables.iter().enumerate() {
+        let (lo, hi) = r.flat_range[i];
+        let _ = writeln!(
+            out,
+            "  {:<24} {:>16.6} {:<8} {:>28} {:>32}",
+            v.name,
+            r.best[i],
+            v.unit,
+            thesis_text(v, r.best[i]),
+            format!("{lo:.6} – {hi:.6} {}", v.unit),
+        );
+        if v.unit != v.key().si_unit {
+            let _ = writeln!(
+                out,
+                "  {:<24} {:>16.6e} {:<8}",
+                format!("  = {}", v.key().key),
+                v.to_si(r.best[i]),
+                v.key().si_unit
+            );
+        }
+    }
+    let _ = writeln!(out);
+    let m = &r.metrics;
+    let _ = writeln!(
+        out,
+        "  {} = {:.6}{}   (mean T {:.6}, max T {:.6}, Wk-weighted T {:.6})",
+        r.metric.name(),
+        r.objective,
+        if r.feasible {
+            ""
+        } else {
+            "  — no design met the constraints; this one violates them least"
+        },
+        m.mean_transmissibility,
+        m.max_transmissibility,
+        m.wk_transmissibility
+    );
+    let failed = r.samples.iter().filter(|s| s.outcome.is_err()).count();
+    let _ = writeln!(
+        out,
+        "  {} designs evaluated ({} runs simulated{})",
+        r.evaluations,
+        r.runs,
+        if failed > 0 {
+            format!("; {failed} designs failed to run and were ranked last")
+        } else {
+            String::new()
+        }
+    );
+    out
+}
+
+fn result_json(r: &OptimizeResult) -> Value {
+    let mut best = Map::new();
+    let mut flat = Map::new();
+    for (i, v) in r.variables.iter().enumerate() {
+        best.insert(v.name.clone(), json!(r.best[i]));
+        flat.insert(
+            v.name.clone(),
+            json!([r.flat_range[i].0, r.flat_range[i].1]),
+        );
+    }
+    json!({
+        "best": best,
+        "objective": r.objective,
+        "evaluations": r.evaluations,
+        "flat_range": flat,
+    })
+}
+
+fn metric_of(e: &Evaluated, m: Metric) -> Option<f64> {
+    e.outcome.as_ref().ok().and_then(|b| b.get(m))
+}
+
+fn pareto_json(r: &ParetoResult) -> Value {
+    let (a, b) = r.metrics;
+    let front: Vec<Value> = r
+        .front
+        .iter()
+        .map(|&i| {
+            let s = &r.samples[i];
+            let mut m = Map::new();
+            for (v, x) in r.variables.iter().zip(&s.x) {
+                m.insert(v.name.clone(), json!(x));
+            }
+            m.insert(a.name().to_string(), json!(metric_of(s, a)));
+            m.insert(b.name().to_string(), json!(metric_of(s, b)));
+            Value::Object(m)
+        })
+        .collect();
+    json!({ "front": front, "evaluations": r.evaluations })
+}
+
+fn pareto_report(problem: &OptimizeProblem, s: &Scenario, r: &ParetoResult) -> String {
+    let (a, b) = r.metrics;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "optimize --pareto: {} law, {} against {} over {}; {} ({} integrator)",
+        problem.base.control.law.name(),
+        a.name(),
+        b.name(),
+        band_text(&problem.omegas_rad_s),
+        s.source,
+        problem.base.solver.integrator.name()
+    );
+    let _ = writeln!(
+        out,
+        "  {} designs evaluated ({} runs simulated); {} on the front:",
+        r.evaluations,
+        r.runs,
+        r.front.len()
+    );
+    let _ = write!(out, "\n ");
+    for v in &r.variables {
+        let _ = write!(out, " {:>22}", format!("{} ({})", v.name, v.unit));
+    }
+    let _ = writeln!(out, " {:>24} {:>24}", a.name(), b.name());
+    for &i in &r.front {
+        let e = &r.samples[i];
+        let _ = write!(out, " ");
+        for x in &e.x {
+            let _ = write!(out, " {x:>22.6}");
+        }
+        let _ = writeln!(
+            out,
+            " {:>24.6} {:>24.6}",
+            metric_of(e, a).unwrap_or(f64::NAN),
+            metric_of(e, b).unwrap_or(f64::NAN)
+        );
+    }
+    out
+}
+
+/// Every evaluated design: its values (each in its unit, named with it), its band
+/// metrics, whether it is feasible (and on the front), and which stage evaluated it.
+fn write_csv(
+    path: &Path,
+    problem: &OptimizeProblem,
+    samples: &[Evaluated],
+    front: Option<&[usize]>,
+) -> anyhow::Result<()> {
+    let mut text = String::new();
+    // The variables' names carry their units (cutoff_rad_s, orifice_in).
+    for v in &problem.variables {
+        let _ = write!(text, "{},", v.name);
+    }
+    text.push_str("mean_transmissibility,max_transmissibility,wk_transmissibility,feasible,");
+    if front.is_some() {
+        text.push_str("on_front,");
+    }
+    text.push_str("stage,error\n");
+    for (i, s) in samples.iter().enumerate() {
+        for x in &s.x {
+            let _ = write!(text, "{x},");
+        }
+        match &s.outcome {
+            Ok(m) => {
+                let _ = write!(
+                    text,
+                    "{},{},{},",
+                    m.mean_transmissibility, m.max_transmissibility, m.wk_transmissibility
+                );
+            }
+            Err(_) => text.push_str(",,,"),
+        }
+        let _ = write!(text, "{},", s.feasible);
+        if let Some(f) = front {
+            let _ = write!(text, "{},", f.contains(&i));
+        }
+        let stage = match s.stage {
+            Stage::Global => "global",
+            Stage::Local => "local",
+            Stage::Flatness => "flatness",
+        };
+        let error = s
+            .outcome
+            .as_ref()
+            .err()
+            .map_or(String::new(), |e| format!("\"{}\"", e.replace('"', "'")));
+        let _ = writeln!(text, "{stage},{error}");
+    }
+    write_atomic(path, |w| w.write_all(text.as_bytes()))
+}

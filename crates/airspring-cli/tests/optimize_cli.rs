@@ -1,0 +1,226 @@
+//! `airspring optimize` on the real binary (issue 11 §3): the command line as the
+//! issue writes it, the JSON object it names, a config that `simulate` and `sweep`
+//! take, the plots and the CSV, the Pareto front; and every class of bad input
+//! exits 2, names the value, and writes nothing.
+
+use std::fs;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use serde_json::Value;
+use tempfile::TempDir;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+fn json_of(out: &[u8]) -> Value {
+    serde_json::from_slice(out).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(out)))
+}
+
+/// The cut-off study on a 24-point band (the README's study uses 100).
+const CUTOFF: [&str; 12] = [
+    "optimize",
+    "--law",
+    "approach-cutoff",
+    "--orifice-in",
+    "0.5",
+    "--vary",
+    "cutoff_rad_s=2:50",
+    "--objective",
+    "mean-transmissibility",
+    "--points",
+    "24",
+    "--json",
+];
+
+#[test]
+fn the_json_is_the_issues_object_and_the_best_lies_in_its_flat_range() {
+    let out = airspring().args(CUTOFF).assert().success();
+    let v = json_of(&out.get_output().stdout);
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(keys, ["best", "objective", "evaluations", "flat_range"]);
+    let best = v["best"]["cutoff_rad_s"].as_f64().unwrap();
+    let range = v["flat_range"]["cutoff_rad_s"].as_array().unwrap();
+    let (lo, hi) = (range[0].as_f64().unwrap(), range[1].as_f64().unwrap());
+    assert!(lo <= best && best <= hi && lo >= 2.0 && hi <= 50.0, "{v}");
+    let t = v["objective"].as_f64().unwrap();
+    // Mean T of the 0.5 in law-2 car over 2–50 rad/s: below the thesis's 9.5 rad/s
+    // choice's and within the range the curves allow (all T between 0.05 and 1.3).
+    assert!(t > 0.3 && t < 1.0, "{t}");
+    assert!(v["evaluations"].as_u64().unwrap() >= 21);
+}
+
+#[test]
+fn the_best_design_is_a_config_that_simulate_and_sweep_take() {
+    let dir = TempDir::new().unwrap();
+    let best = dir.path().join("best.toml");
+    let plots = dir.path().join("plots");
+    airspring()
+        .args(&CUTOFF[..11])
+        .arg("--out")
+        .arg(&best)
+        .arg("--plot")
+        .arg(&plots)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("cutoff_rad_s"))
+        .stdout(predicate::str::contains("flat within 0.1%"));
+    let text = fs::read_to_string(&best).unwrap();
+    assert!(text.contains("law = \"approach-cutoff\"") && text.contains("cutoff_rad_s = "));
+    airspring()
+        .arg("simulate")
+        .arg(&best)
+        .args(["--omega", "6", "--json"])
+        .assert()
+        .success();
+    airspring()
+        .arg("sweep")
+        .arg(&best)
+        .args(["--from", "5", "--to", "6", "--points", "2"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("approach-cutoff"));
+    assert!(
+        fs::metadata(plots.join("objective_vs_cutoff_rad_s.png"))
+            .unwrap()
+            .len()
+            > 1000
+    );
+    let csv = fs::read_to_string(plots.join("evaluations.csv")).unwrap();
+    assert!(csv.starts_with(
+        "cutoff_rad_s,mean_transmissibility,max_transmissibility,wk_transmissibility,feasible,stage,error\n"
+    ));
+    assert!(csv.lines().count() > 22, "{csv}");
+}
+
+#[test]
+fn a_pareto_front_is_printed_and_plotted() {
+    let dir = TempDir::new().unwrap();
+    let plots = dir.path().join("front");
+    let out = airspring()
+        .args([
+            "optimize",
+            "--law",
+            "approach",
+            "--vary",
+            "orifice_in=0.1:0.9",
+            "--pareto",
+            "mean-transmissibility,max-transmissibility",
+            "--points",
+            "6",
+            "--samples",
+            "9",
+            "--json",
+            "--plot",
+        ])
+        .arg(&plots)
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    assert_eq!(v["evaluations"], 9);
+    let front = v["front"].as_array().unwrap();
+    assert!(!front.is_empty());
+    let mut last = f64::NEG_INFINITY;
+    for p in front {
+        let (a, b) = (
+            p["mean-transmissibility"].as_f64().unwrap(),
+            p["max-transmissibility"].as_f64().unwrap(),
+        );
+        assert!(
+            a >= last && b.is_finite() && p["orifice_in"].is_number(),
+            "{p}"
+        );
+        last = a;
+    }
+    assert!(plots.join("pareto.png").exists());
+}
+
+/// Each class of bad input: exit 2, the value named, no file written.
+#[test]
+fn bad_input_exits_2_names_the_value_and_writes_nothing() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--vary", "cutoff=2:50"], "unknown parameter `cutoff`"),
+        (&["--vary", "cutoff_rad_s=50:2"], "--vary cutoff_rad_s=50:2"),
+        (&["--vary", "cutoff_rad_s=9:9"], "LO < HI"),
+        (
+            &["--vary", "cutoff_rad_s=-2:50"],
+            "control.cutoff_rad_s = -2: must be > 0",
+        ),
+        (&["--vary", "orifice_in=0.1:1.5"], "orifice.open_diameter_m"),
+        (&["--vary", "hybrid_weight=0:1.5"], "control.hybrid_weight"),
+        (
+            &["--vary", "omega_rad_s=2:9"],
+            "what the band objectives sweep",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--objective", "wk-rms"],
+            "--objective wk-rms",
+        ),
+        (
+            &[
+                "--vary",
+                "cutoff_rad_s=2:50",
+                "--pareto",
+                "vdv,mean-transmissibility",
+            ],
+            "measured over a road",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--constraint", "comfort<=1"],
+            "--constraint comfort<=1: unknown metric `comfort`",
+        ),
+        (
+            &[
+                "--vary",
+                "cutoff_rad_s=2:50",
+                "--constraint",
+                "travel_max_m<=0.05",
+            ],
+            "--constraint travel_max_m<=0.05",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--from", "0"],
+            "the lowest driving frequency must be a number > 0",
+        ),
+    ];
+    for (args, want) in cases {
+        let dir = TempDir::new().unwrap();
+        let best = dir.path().join("best.toml");
+        let plots = dir.path().join("plots");
+        let mut cmd = airspring();
+        cmd.args([
+            "optimize",
+            "--law",
+            "approach-cutoff",
+            "--orifice-in",
+            "0.5",
+        ]);
+        cmd.args(*args);
+        if !args.contains(&"--objective") && !args.contains(&"--pareto") {
+            cmd.args(["--objective", "mean-transmissibility"]);
+        }
+        if !args.contains(&"--pareto") {
+            cmd.arg("--out").arg(&best);
+        }
+        cmd.arg("--plot").arg(&plots);
+        cmd.assert().code(2).stderr(predicate::str::contains(*want));
+        assert!(!best.exists() && !plots.exists(), "{args:?} wrote a file");
+    }
+}
+
+#[test]
+fn an_unknown_objective_is_refused_by_its_list() {
+    airspring()
+        .args([
+            "optimize",
+            "--vary",
+            "cutoff_rad_s=2:50",
+            "--objective",
+            "comfort",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("comfort"))
+        .stderr(predicate::str::contains("mean-transmissibility"));
+}

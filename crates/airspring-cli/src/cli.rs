@@ -349,7 +349,7 @@ pub struct FitArgs {
 pub struct ConvergeArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
-    /// Laws to study (repeatable); all four if absent.
+    /// Laws to study (repeatable); every law if absent.
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Vec<LawKind>,
     /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).

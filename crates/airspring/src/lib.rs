@@ -19,18 +19,20 @@
 //!   ([`physics::flow`]) and their dead band ([`physics::DeadBand`]), the quarter car —
 //!   pure functions that write into buffers.
 //! - [`control`], [`excitation`]: the orifice control laws behind
-//!   [`control::ControlLaw`]; the road behind [`excitation::Terrain`].
+//!   [`control::ControlLaw`] (the thesis's, skyhook, groundhook, their hybrid, law 2
+//!   on the height sensor; hysteresis and dwell as a law memory); the road behind
+//!   [`excitation::Terrain`].
 //! - [`integrators`]: the thesis's predictor–corrector, RK4, Dormand–Prince with
 //!   dense output, event location — generic, knowing nothing of the car.
 //! - [`model`]: what the car is as a dynamical system — evaluated stage by stage
 //!   as the thesis program does ([`model::StagewiseCar`]), or as a switched system
 //!   of modes with sliding ([`model::HybridCar`]).
 //! - [`measure`]: observers of a run: the thesis's `compt`, the steady cycle,
-//!   zero crossings, spectra.
+//!   zero crossings, spectra, the ISO 2631-1 Wk weighting.
 //! - [`run`]: the fixed-step and adaptive drivers (`step()` says why it returned),
 //!   [`run::simulate_with`] for any law, terrain and flow law, and [`run::simulate`].
 //! - [`analysis`]: studies built on runs — sweeps, summaries, the mechanical
-//!   reference, bench recordings, impulse tests, fitting.
+//!   reference, bench recordings, impulse tests, fitting, design optimisation.
 //! - [`io`]: TOML config, thesis input and output files, CSV, recordings, fit data.
 //!
 //! ## Example

@@ -47,6 +47,7 @@ fn figures_command(c: &mut Criterion) {
                     .arg(&out)
                     .args(&args)
                     .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::null())
                     .status()
                     .unwrap();
                 assert!(status.success());

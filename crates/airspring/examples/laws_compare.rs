@@ -14,7 +14,9 @@ fn main() {
     let omegas = FrequencyGrid::new(2.0, 50.0, 100, Spacing::Log)
         .expect("a valid grid")
         .omegas_rad_s();
-    println!("| law | hysteresis (m/s) | mean T | max T | Wk-weighted T | T at 4 / 6 / 10 / 20 rad/s |");
+    println!(
+        "| law | hysteresis (m/s) | mean T | max T | Wk-weighted T | T at 4 / 6 / 10 / 20 rad/s |"
+    );
     println!("|---|---|---|---|---|---|");
     for (law, band) in [
         (LawKind::Passive, 0.0),
@@ -42,7 +44,11 @@ fn main() {
             &|| {},
         )
         .expect("the sweep runs");
-        let t: Vec<f64> = curves[0].points.iter().map(|q| q.transmissibility).collect();
+        let t: Vec<f64> = curves[0]
+            .points
+            .iter()
+            .map(|q| q.transmissibility)
+            .collect();
         let m = BandMetrics::of(&omegas, &t);
         let at = |w: f64| {
             let mut q = p;

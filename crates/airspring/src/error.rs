@@ -26,9 +26,26 @@ impl fmt::Display for InvalidParameters {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "invalid parameters:")?;
         for p in &self.problems {
-            write!(f, "\n  {} = {}: {}", p.key, p.value, p.requirement)?;
+            write!(f, "\n  {} = {}: {}", p.key, Shown(p.value), p.requirement)?;
         }
         Ok(())
+    }
+}
+
+/// A number as a person reads it: plain in the everyday range, in exponent form
+/// when very large or very small (`1e300`, not three hundred digits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&a) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
     }
 }
 
@@ -84,6 +101,46 @@ pub enum SimError {
         /// The rejected step.
         step_s: f64,
     },
+    /// The adaptive run's step collapsed: the likely cause named.
+    #[error("the step size fell to {step_s:.3e} s at t = {time_s} s and the run cannot go on; the model's fastest motion has the rate {rate_per_s:.3e}/s, set by {cause_key} (a parameter that makes the equations stiff, or a state the model cannot follow)")]
+    StepCollapsed {
+        /// Simulated time.
+        time_s: f64,
+        /// The rejected step (s).
+        step_s: f64,
+        /// The fastest rate of the linearised model (1/s).
+        rate_per_s: f64,
+        /// The parameter behind it.
+        cause_key: &'static str,
+    },
+    /// The adaptive run would take more steps than its cap.
+    #[error("the run was stopped at t = {time_s:.6} s after {steps} steps: at its present step of {step_s:.3e} s it would need about {projected:.1e} steps, more than the cap of {limit}; the model's fastest motion has the rate {rate_per_s:.3e}/s, set by {cause_key} (a parameter that makes the equations stiff, or a motion the step cannot resolve)")]
+    TooManySteps {
+        /// Simulated time.
+        time_s: f64,
+        /// Steps taken.
+        steps: u64,
+        /// The present step (s).
+        step_s: f64,
+        /// Steps the run would need at that step.
+        projected: f64,
+        /// The cap ([`crate::limits::MAX_ADAPTIVE_STEPS`]).
+        limit: u64,
+        /// The fastest rate of the linearised model (1/s).
+        rate_per_s: f64,
+        /// The parameter behind it.
+        cause_key: &'static str,
+    },
+    /// The adaptive run located more events than its cap.
+    #[error("the run was stopped at t = {time_s:.6} s after {events} located events, more than the cap of {limit} (a switching function that keeps changing sign)")]
+    TooManyEvents {
+        /// Simulated time.
+        time_s: f64,
+        /// Events located.
+        events: u64,
+        /// The cap ([`crate::limits::MAX_EVENTS`]).
+        limit: u64,
+    },
 }
 
 /// A value in a thesis input file that could not be read.
@@ -92,14 +149,67 @@ pub enum SimError {
 pub struct ThesisInputError {
     /// 1-based line number in the file.
     pub line: usize,
-    /// The thesis's name for the field (`ms`, `tw`, …).
+    /// The thesis's name for the field (`ms`, `tw`, …); for a line after the last
+    /// field, [`ThesisInputError::AFTER_LAST_FIELD`].
     pub field: &'static str,
     /// What the field means.
     pub meaning: &'static str,
     /// The text found on the line (or `""` past the end of the file).
     pub text: String,
     /// What is wrong with it.
-    pub reason: String,
+    pub reason: ThesisInputProblem,
+}
+
+impl ThesisInputError {
+    /// The `field` of a value line after the layout's last field.
+    pub const AFTER_LAST_FIELD: &'static str = "(after the last field)";
+}
+
+/// What is wrong with a line of a thesis input file (one value a line, then
+/// optional text).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ThesisInputProblem {
+    /// The file has fewer lines than the layout.
+    #[error("the file ends before this field")]
+    MissingLine,
+    /// A separator line that is not one.
+    #[error("expected a line of asterisks between groups")]
+    NotASeparator,
+    /// A blank line where a value belongs.
+    #[error("expected a number, found an empty line")]
+    EmptyLine,
+    /// The value is not a number.
+    #[error("not a number")]
+    NotANumber,
+    /// The value is `NaN`.
+    #[error("NaN is not a value")]
+    NaN,
+    /// The value is written as infinite (`inf`).
+    #[error("an infinite value is not a value")]
+    Infinite,
+    /// The value's magnitude is beyond the largest double, about 1.8e308.
+    #[error(
+        "the number overflows: its magnitude is above the largest representable, about 1.8e308"
+    )]
+    Overflow,
+    /// A non-zero value too small to represent: it would read as 0.
+    #[error("the number underflows: a non-zero value below about 4.9e-324 would read as 0")]
+    Underflow,
+    /// A second number on the value's line.
+    #[error("a second number, `{second}`, follows the value: the format is one value a line, then optional text")]
+    SecondNumber {
+        /// The second number as written.
+        second: String,
+    },
+    /// A value line after the layout's last field: a duplicated or extra line
+    /// would shift every later value.
+    #[error(
+        "a value line after the last field (g, gravity): the file has a duplicated or extra line"
+    )]
+    ExtraValue,
+    /// `n` is not 5.
+    #[error("the thesis model has 5 equations; n must be 5")]
+    WrongEquationCount,
 }
 
 /// A TOML configuration that could not be read.

@@ -21,7 +21,7 @@ use serde_json::{json, Map, Value};
 
 use crate::cli::OptimizeArgs;
 use crate::input::{self, bad, Scenario, Source};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files, Output};
 
 pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input is checked before the first run,
@@ -47,16 +47,11 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         (None, Some(m)) => Goal::Minimize(m),
         (None, None) => return Err(bad("give --objective METRIC or --pareto OBJ1,OBJ2")),
     };
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.scenario.path.as_ref())?;
+    let config_out = files.output_opt("--out", a.out.as_ref())?;
     if let Some(dir) = &a.plot {
-        if dir.exists() && !dir.is_dir() {
-            return Err(bad(format!(
-                "--plot {}: exists and is not a folder",
-                dir.display()
-            )));
-        }
+        output::plan_folder("--plot", dir)?;
     }
     let omegas = match a.scenario.omega {
         Some(w) => vec![w],
@@ -124,29 +119,21 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         bar.finish_and_clear();
         let r = r.map_err(|e| run_error(&scenario, e))?;
         if let Some(dir) = &a.plot {
-            create_folder(dir)?;
-            write_csv(
-                &dir.join("evaluations.csv"),
-                &problem,
-                &r.samples,
-                Some(&r.front),
-            )?;
-            super::optimize_plot::front(&dir.join("pareto.png"), &problem, &r)?;
+            let outs = plan_plots(dir, &["evaluations.csv", "pareto.png"])?;
+            write_csv(&outs[0], &problem, &r.samples, Some(&r.front))?;
+            super::optimize_plot::front(&outs[1], &problem, &r)?;
         }
-        if a.json {
-            println!("{}", serde_json::to_string_pretty(&pareto_json(&r))?);
+        let text = if a.json {
+            serde_json::to_string_pretty(&pareto_json(&r))? + "\n"
         } else {
-            print!("{}", pareto_report(&problem, &scenario, &r));
-        }
-        if let Some(dir) = &a.plot {
-            eprintln!("wrote {} (pareto.png, evaluations.csv)", dir.display());
-        }
-        return Ok(());
+            pareto_report(&problem, &scenario, &r)
+        };
+        return output::stdout(|w| w.write_all(text.as_bytes()));
     }
     let r = optimize(&problem, &on_progress);
     bar.finish_and_clear();
     let r = r.map_err(|e| run_error(&scenario, e))?;
-    if let Some(path) = &a.out {
+    if let Some(out) = &config_out {
         let text = format!(
             "# Written by `airspring optimize` ({} law): {} minimised over {}, at {}.\n{}",
             problem.base.control.law.name(),
@@ -155,34 +142,40 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
             best_text(&r),
             to_commented_toml(&r.best_parameters)
         );
-        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        out.write("the best design as a TOML config", |w| {
+            w.write_all(text.as_bytes())
+        })?;
     }
-    let mut plots = Vec::new();
     if let Some(dir) = &a.plot {
-        create_folder(dir)?;
-        write_csv(&dir.join("evaluations.csv"), &problem, &r.samples, None)?;
-        for (i, v) in r.variables.iter().enumerate() {
-            let name = format!("objective_vs_{}.png", v.name);
-            super::optimize_plot::objective(&dir.join(&name), &problem, &r, i)?;
-            plots.push(name);
+        let mut names = vec!["evaluations.csv".to_string()];
+        names.extend(
+            r.variables
+                .iter()
+                .map(|v| format!("objective_vs_{}.png", v.name)),
+        );
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let outs = plan_plots(dir, &names)?;
+        write_csv(&outs[0], &problem, &r.samples, None)?;
+        for (i, out) in outs[1..].iter().enumerate() {
+            super::optimize_plot::objective(out, &problem, &r, i)?;
         }
     }
-    if a.json {
-        println!("{}", serde_json::to_string_pretty(&result_json(&r))?);
+    let text = if a.json {
+        serde_json::to_string_pretty(&result_json(&r))? + "\n"
     } else {
-        print!("{}", report(&problem, &scenario, &r));
-    }
-    if let Some(p) = &a.out {
-        eprintln!("wrote {} (the best design as a TOML config)", p.display());
-    }
-    if let Some(dir) = &a.plot {
-        eprintln!(
-            "wrote {} ({}, evaluations.csv)",
-            dir.display(),
-            plots.join(", ")
-        );
-    }
-    Ok(())
+        report(&problem, &scenario, &r)
+    };
+    output::stdout(|w| w.write_all(text.as_bytes()))
+}
+
+/// Creates the planned plot folder and plans its files, by name.
+fn plan_plots(dir: &Path, names: &[&str]) -> anyhow::Result<Vec<Output>> {
+    output::create_folder("--plot", dir)?;
+    let mut files = Files::new();
+    names
+        .iter()
+        .map(|n| files.output("--plot", &dir.join(n)))
+        .collect()
 }
 
 /// Warns of a varied law parameter the chosen law does not read (its objective is flat).
@@ -195,7 +188,7 @@ fn warn_unread(variables: &[Variable], law: LawKind) {
             _ => true,
         };
         if !reads {
-            eprintln!(
+            note!(
                 "warning: --vary {}: the {} law does not read {}; the objective will not change with it",
                 v.name,
                 law.name(),
@@ -243,11 +236,6 @@ fn problem_error(a: &OptimizeArgs, s: &Scenario, e: Error) -> anyhow::Error {
 /// A study that failed while running (exit 1).
 fn run_error(s: &Scenario, e: Error) -> anyhow::Error {
     anyhow::anyhow!("{}: {e}", s.source)
-}
-
-fn create_folder(dir: &Path) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| bad(format!("--plot {}: cannot create it: {e}", dir.display())))
 }
 
 fn progress_bar(samples: usize) -> ProgressBar {
@@ -459,7 +447,7 @@ fn pareto_report(problem: &OptimizeProblem, s: &Scenario, r: &ParetoResult) -> S
 /// Every evaluated design: its values (each in its unit, named with it), its band
 /// metrics, whether it is feasible (and on the front), and which stage evaluated it.
 fn write_csv(
-    path: &Path,
+    out: &Output,
     problem: &OptimizeProblem,
     samples: &[Evaluated],
     front: Option<&[usize]>,
@@ -504,5 +492,7 @@ fn write_csv(
             .map_or(String::new(), |e| format!("\"{}\"", e.replace('"', "'")));
         let _ = writeln!(text, "{stage},{error}");
     }
-    write_atomic(path, |w| w.write_all(text.as_bytes()))
+    out.write("every evaluated design, CSV", |w| {
+        w.write_all(text.as_bytes())
+    })
 }

@@ -2,12 +2,11 @@
 //! (every evaluated design; the best and the flat range marked), and the front of a
 //! Pareto study. PNG or SVG by extension, text in the embedded font of [`crate::plot`].
 
-use std::path::Path;
-
 use airspring::analysis::optimize::{OptimizeProblem, OptimizeResult, ParetoResult};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::output::Output;
 use crate::plot::render;
 
 const FAMILY: &str = "sans-serif";
@@ -28,13 +27,14 @@ fn padded(lo: f64, hi: f64) -> (f64, f64) {
 
 /// The objective against parameter `i`.
 pub fn objective(
-    path: &Path,
+    out: &Output,
     problem: &OptimizeProblem,
     r: &OptimizeResult,
     i: usize,
 ) -> anyhow::Result<()> {
     render(
-        path,
+        out,
+        &format!("{} against {}", r.metric.name(), r.variables[i].name),
         |root| draw_objective(root, problem, r, i),
         |root| draw_objective(root, problem, r, i),
     )
@@ -162,9 +162,10 @@ fn draw_objective<DB: DrawingBackend>(
 }
 
 /// The front of a Pareto study over all its designs.
-pub fn front(path: &Path, problem: &OptimizeProblem, r: &ParetoResult) -> anyhow::Result<()> {
+pub fn front(out: &Output, problem: &OptimizeProblem, r: &ParetoResult) -> anyhow::Result<()> {
     render(
-        path,
+        out,
+        "the trade-off front",
         |root| draw_front(root, problem, r),
         |root| draw_front(root, problem, r),
     )

@@ -1,52 +1,86 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
-use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Exporter};
+use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Stream};
+use airspring::measure::Window;
 use airspring::params::IntegratorKind;
-use airspring::run::{simulate, RunReport, Sample};
+use airspring::run::{simulate, RunReport};
 use airspring::units::M_PER_IN;
 use serde_json::json;
+use std::io::{self, Write};
 
 use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
-use crate::output::write_atomic;
+use crate::output::{self, note, Files};
+use crate::progress::RunProgress;
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let scenario = input::load(&a.scenario)?;
-    if let (Some(csv), Some(dat)) = (&a.out, &a.thesis_out) {
-        if super::same_target(csv, dat) {
-            return Err(input::bad(format!(
-                "--out and --thesis-out both name {}: one file cannot hold both",
-                csv.display()
-            )));
+    scenario.require_measurable()?;
+    let mut files = Files::new();
+    files.input_opt("PATH", a.scenario.path.as_ref())?;
+    let csv = files.output_opt("--out", a.out.as_ref())?;
+    let dat = files.output_opt("--thesis-out", a.thesis_out.as_ref())?;
+    // The time histories stream to their files as the run goes (nothing held in
+    // memory); a failed run leaves no file.
+    let mut csv_file = csv.as_ref().map(|o| o.begin()).transpose()?;
+    let mut dat_file = dat.as_ref().map(|o| o.begin()).transpose()?;
+    let cannot = |flag: &str, e: io::Error| anyhow::anyhow!("{flag}: cannot write it: {e}");
+    let csv_stream = csv_file
+        .as_mut()
+        .map(|f| Stream::new(CsvOutput, f.writer()))
+        .transpose()
+        .map_err(|e| cannot("--out", e))?;
+    let dat_stream = dat_file
+        .as_mut()
+        .map(|f| Stream::new(ThesisOutput, f.writer()))
+        .transpose()
+        .map_err(|e| cannot("--thesis-out", e))?;
+    let mut streams = (csv_stream, dat_stream);
+    let r = &scenario.params.run;
+    let report = simulate(
+        &scenario.params,
+        &mut RunProgress::new(&mut streams, r.start_time_s, r.duration_s),
+    )?;
+    let (csv_stream, dat_stream) = streams;
+    let csv_rows = csv_stream
+        .map(|s| s.finish().map(|(_, n)| n))
+        .transpose()
+        .map_err(|e| cannot("--out", e))?;
+    let dat_rows = dat_stream
+        .map(|s| s.finish().map(|(_, n)| n))
+        .transpose()
+        .map_err(|e| cannot("--thesis-out", e))?;
+    if let (Some(f), Some(n)) = (csv_file, csv_rows) {
+        f.commit(&format!("CSV, {n} rows"))?;
+    }
+    if let (Some(f), Some(n)) = (dat_file, dat_rows) {
+        f.commit(&format!("the thesis program's output.dat, {n} rows"))?;
+    }
+    if let Some(m) = &report.measurement {
+        let p = &scenario.params;
+        match m.window {
+            Window::SettleToEnd => note!(
+                "warning: the response did not become periodic within the run (steady_state: false): T is the range ratio over run.settle_time_s = {} s to the end, and depends on that window",
+                p.run.settle_time_s
+            ),
+            Window::LastPeriods => note!(
+                "warning: the response did not become periodic and the run ends before its settle time run.settle_time_s = {} s: T is taken over its last driving periods, and depends on that window",
+                p.run.settle_time_s
+            ),
+            Window::ThesisAfterSettle | Window::SteadyCycle => {}
         }
-    }
-    for (flag, path) in [("--out", &a.out), ("--thesis-out", &a.thesis_out)] {
-        if let Some(p) = path {
-            super::check_output_path(flag, p)?;
-        }
-    }
-    let mut samples: Vec<Sample> = Vec::new();
-    let report = simulate(&scenario.params, &mut samples)?;
-    if let Some(path) = &a.out {
-        write_atomic(path, |w| CsvOutput.write(&samples, w))?;
-    }
-    if let Some(path) = &a.thesis_out {
-        write_atomic(path, |w| ThesisOutput.write(&samples, w))?;
     }
     if let Some(t) = report.stroke_exceeded_at_s {
-        eprintln!(
+        note!(
             "warning: the spring left the volume law's stroke at t = {t:.4} s; the thesis clamps the volume there, so the results past it are the clamped model's"
         );
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&to_json(&scenario, &report))?
-        );
+        let text = serde_json::to_string_pretty(&to_json(&scenario, &report))?;
+        output::stdout(|w| writeln!(w, "{text}"))
     } else {
-        print_table(&scenario, &report);
+        output::stdout(|w| print_table(w, &scenario, &report))
     }
-    Ok(())
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
@@ -59,6 +93,7 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "tire_response_hz": m.tire_response_hz,
         "sprung_amplitude_m": m.sprung_amplitude_m,
         "tire_amplitude_m": m.tire_amplitude_m,
+        "measurement_window": m.window,
         "air_mass_drift_rel": r.air_mass_drift_rel,
         "stroke_exceeded": r.stroke_exceeded_at_s.is_some(),
         "stroke_exceeded_at_s": r.stroke_exceeded_at_s,
@@ -90,7 +125,7 @@ fn cycles(s: &Scenario, r: &RunReport) -> u64 {
     }
 }
 
-fn print_table(s: &Scenario, r: &RunReport) {
+fn print_table(w: &mut dyn Write, s: &Scenario, r: &RunReport) -> io::Result<()> {
     let p = &s.params;
     // The embedded and configured inputs are sines, always measured.
     let m = &r.measurement.unwrap_or_default();
@@ -99,7 +134,8 @@ fn print_table(s: &Scenario, r: &RunReport) {
         IntegratorKind::Adaptive => format!("rtol {:e}, atol {:e}", p.solver.rtol, p.solver.atol),
         _ => format!("h = {} s", p.run.step_s),
     };
-    println!(
+    writeln!(
+        w,
         "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, {stepping}",
         s.source,
         p.control.law.name(),
@@ -107,51 +143,62 @@ fn print_table(s: &Scenario, r: &RunReport) {
         p.terrain.omega_rad_s,
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
-    );
+    )?;
     if r.steady_state.is_some() {
-        // The adaptive measurement: exact extremes over the last (steady) cycle.
-        println!(
-            "  transmissibility (max/min, last cycle)      {:.6}",
-            m.transmissibility
-        );
+        // The adaptive measurement: exact extremes over its window.
+        let over = match m.window {
+            Window::SteadyCycle => "steady cycle".to_string(),
+            Window::SettleToEnd => format!("{} s to end", p.run.settle_time_s),
+            _ => "last periods".to_string(),
+        };
+        let label = format!("  transmissibility (max/min, {over})");
+        writeln!(w, "{label:<46}{:.6}", m.transmissibility)?;
     } else {
-        println!(
+        writeln!(
+            w,
             "  transmissibility (thesis, (tran1+tran2)/2)  {:.6}",
             m.transmissibility
-        );
-        println!(
+        )?;
+        writeln!(
+            w,
             "  transmissibility (max/min after {} s)        {:.6}",
             p.run.settle_time_s, m.transmissibility_maxmin
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        w,
         "  sprung-mass response                        {}",
         hz(m.sprung_response_hz)
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  tire-mass response                          {}",
         hz(m.tire_response_hz)
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  air mass drift (relative)                   {:.2e}",
         r.air_mass_drift_rel
-    );
-    println!(
+    )?;
+    writeln!(
+        w,
         "  steps / rhs evaluations                     {} / {}",
         r.steps, r.rhs_evaluations
-    );
+    )?;
     if let Some(e) = r.events {
-        println!(
+        writeln!(
+            w,
             "  events (control / band / slide in / out)    {} ({} / {} / {} / {})",
             e.total(),
             e.control,
             e.dead_band,
             e.sliding_entries,
             e.sliding_exits
-        );
+        )?;
     }
     if let Some(st) = r.steady_state {
-        println!(
+        writeln!(
+            w,
             "  steady state                                {} after {} cycles{}",
             if st.converged {
                 "reached"
@@ -160,6 +207,7 @@ fn print_table(s: &Scenario, r: &RunReport) {
             },
             st.cycles,
             if st.subharmonic { " (subharmonic)" } else { "" }
-        );
+        )?;
     }
+    Ok(())
 }

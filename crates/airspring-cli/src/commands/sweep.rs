@@ -1,7 +1,7 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
@@ -15,8 +15,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
-use crate::output::write_atomic;
-use crate::plot::{self, FrequencyPlot, Series};
+use crate::output::{self, note, Files};
+use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
@@ -26,14 +26,32 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         omega: None,
         integrator: a.integrator,
     })?;
+    let mut slowest = scenario.params;
+    slowest.terrain.omega_rad_s = a.from;
+    for w in slowest
+        .check_measurable()
+        .map_or(Vec::new(), |_| slowest.measurement_warnings())
+    {
+        eprintln!("warning: {}: at --from {}: {w}", scenario.source, a.from);
+    }
     let spacing = if a.log { Spacing::Log } else { Spacing::Linear };
     let grid = FrequencyGrid::new(a.from, a.to, a.points, spacing).map_err(|e| grid_error(&e))?;
-    if let Some(p) = &a.out {
-        super::check_output_path("--out", p)?;
-    }
+    let mut files = Files::new();
+    files.input_opt("PATH", a.path.as_ref())?;
+    let csv_out = files.output_opt("--out", a.out.as_ref())?;
     if let Some(p) = &a.plot {
-        super::check_output_path("--plot", p)?;
         plot::format_of("--plot", p)?;
+    }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
+    if let Some(c) = a
+        .configs
+        .iter()
+        .enumerate()
+        .find_map(|(i, c)| a.configs[..i].contains(c).then_some(c))
+    {
+        return Err(bad(format!(
+            "--config {c} is given twice: each configuration is one curve"
+        )));
     }
     let configurations: Vec<SweepCurve> = if a.configs.is_empty() {
         vec![SweepCurve::Scenario]
@@ -54,21 +72,27 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(&spec, &scenario.source.to_string())?;
+    let curves = run_with_progress(
+        &spec,
+        &scenario.source.to_string(),
+        &[("--from", a.from), ("--to", a.to)],
+    )?;
 
-    let to_stdout = a.out.is_none();
-    match &a.out {
-        Some(path) => write_atomic(path, |w| sweep_csv::write(&curves, w))?,
-        None => {
-            let mut out = std::io::stdout().lock();
-            sweep_csv::write(&curves, &mut out)?;
-            out.flush()?;
-        }
+    // Files first: a closed stdout (`| head`) must not cost the user a file.
+    if let Some(out) = &csv_out {
+        out.write(
+            &format!(
+                "CSV, {} rows",
+                curves.iter().map(|c| c.points.len()).sum::<usize>()
+            ),
+            |w| sweep_csv::write(&curves, w),
+        )?;
     }
-    if let Some(path) = &a.plot {
-        let series = transmissibility_series(&curves);
+    if let Some(out) = &plot_out {
+        let series = transmissibility_series(&curves, None);
         plot::frequency_plot(
-            path,
+            out,
+            "plot of transmissibility against frequency",
             &FrequencyPlot {
                 title: &format!("Transmissibility, {}", scenario.source),
                 y_desc: "transmissibility T = x_s / x_t amplitude (–)",
@@ -80,22 +104,12 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     }
     // The summary goes where it does not mix with the CSV.
     let table = summary_table(&curves);
-    if to_stdout {
-        eprint!("{table}");
+    if csv_out.is_none() {
+        note!("{}", table.trim_end());
+        output::stdout(|w| sweep_csv::write(&curves, w))
     } else {
-        print!("{table}");
+        output::stdout(|w| w.write_all(table.as_bytes()))
     }
-    if let Some(p) = &a.out {
-        eprintln!(
-            "wrote {} (CSV, {} rows)",
-            p.display(),
-            curves.len() * omegas.len()
-        );
-    }
-    if let Some(p) = &a.plot {
-        eprintln!("wrote {} (plot)", p.display());
-    }
-    Ok(())
 }
 
 /// A grid error as the user typed it: the flag and the value.
@@ -118,8 +132,13 @@ fn grid_error(e: &SweepError) -> anyhow::Error {
 }
 
 /// Runs a sweep with a progress bar on stderr when stderr is a terminal. Invalid
-/// configurations are bad input (exit 2); a failed run is not.
-pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
+/// configurations are bad input (exit 2); a failed run is not. `ends` names the
+/// flags behind the grid's ends, for a point that cannot run.
+pub fn run_with_progress(
+    spec: &SweepSpec<'_>,
+    source: &str,
+    ends: &[(&str, f64)],
+) -> anyhow::Result<Vec<Curve>> {
     let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(total);
@@ -138,6 +157,13 @@ pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<V
     let result = sweep(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {
+        SweepError::Point { omega_rad_s, .. } => {
+            let flag = ends
+                .iter()
+                .find(|(_, w)| *w == omega_rad_s)
+                .map_or(String::new(), |(f, w)| format!("{f} {w}: "));
+            bad(format!("{flag}{source}: {e}"))
+        }
         SweepError::Grid { .. } | SweepError::Parameters { .. } | SweepError::NoConfiguration => {
             bad(format!("{source}: {e}"))
         }
@@ -145,8 +171,21 @@ pub fn run_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<V
     })
 }
 
-/// Each curve's thesis transmissibility against frequency (Hz).
-pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
+/// What a configuration's line is in a plot whose subject is `subject`: the
+/// mechanical reference is always a reference.
+pub fn role_of(c: SweepCurve, subject: Option<Configuration>) -> Role {
+    if subject.is_some_and(|s| SweepCurve::from(s) == c) {
+        Role::Subject
+    } else if c == SweepCurve::from(Configuration::Mechanical) {
+        Role::Reference
+    } else {
+        Role::Compared
+    }
+}
+
+/// Each curve's thesis transmissibility against frequency (Hz), `subject` drawn as
+/// the figure's subject.
+pub fn transmissibility_series(curves: &[Curve], subject: Option<Configuration>) -> Vec<Series> {
     curves
         .iter()
         .map(|c| Series {
@@ -157,6 +196,7 @@ pub fn transmissibility_series(curves: &[Curve]) -> Vec<Series> {
                 .map(|p| (p.frequency_hz, p.transmissibility))
                 .collect(),
             color: Some(configuration_color(c.configuration)),
+            role: role_of(c.configuration, subject),
         })
         .collect()
 }

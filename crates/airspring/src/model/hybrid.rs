@@ -59,14 +59,15 @@
 //! ```
 
 use crate::control::memory::MAX_MEMORY_FUNCTIONS;
-use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
+use crate::control::{AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
-use crate::excitation::Terrain;
+use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
+use crate::params::Parameters;
 use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
 use crate::physics::{
-    BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState, QuarterCar,
-    State, StateLayout, StateVector, STATE_CAPACITY,
+    AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
+    QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -187,6 +188,21 @@ pub struct HybridCar<C, T, F> {
     switching_options: SwitchingOptions,
     /// The law's memory, when it runs with one (set at [`Self::choose_initial_mode`]).
     memory: Option<LawMemory>,
+}
+
+impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
+    /// The system a parameter set describes: its terrain, law, flow law and dead band.
+    pub fn of(params: &Parameters) -> Self {
+        let terrain = AnyTerrain::of(params);
+        Self::new(
+            QuarterCar::new(params),
+            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+            terrain,
+            AnyFlow::new(params),
+            DeadBand::new(params.orifice.dead_band),
+        )
+        .with_switching(SwitchingOptions::of(params))
+    }
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {

@@ -14,14 +14,15 @@
 //! Runge–Kutta stages' trial states would move it, in the order they happen to be
 //! evaluated.)
 
-use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
+use crate::control::{AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
-use crate::excitation::{RoadInput, Terrain};
+use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
+use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
-    Banded, DeadBand, Evaluation, FlowModel, ForcePressure, QuarterCar, State, StateLayout,
-    StateVector, STATE_CAPACITY,
+    AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, QuarterCar, State,
+    StateLayout, StateVector, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
@@ -53,6 +54,23 @@ pub struct StagewiseCar<C, T, F> {
     switching_options: SwitchingOptions,
     /// The law's memory, when it runs with one (set at [`Self::start_law`]).
     memory: Option<LawMemory>,
+}
+
+impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
+    /// The system a parameter set describes: its terrain, law, flow law, dead band
+    /// and pressure lag.
+    pub fn of(params: &Parameters) -> Self {
+        let terrain = AnyTerrain::of(params);
+        Self::new(
+            QuarterCar::new(params),
+            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+            terrain,
+            AnyFlow::new(params),
+            DeadBand::new(params.orifice.dead_band),
+            params.solver.uses_pressure_lag(),
+        )
+        .with_switching(SwitchingOptions::of(params))
+    }
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
@@ -166,21 +184,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for Stag
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::AnyLaw;
-    use crate::excitation::AnyTerrain;
-    use crate::params::Parameters;
-    use crate::physics::AnyFlow;
 
     fn system(p: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
-        let terrain = AnyTerrain::of(p);
-        StagewiseCar::new(
-            QuarterCar::new(p),
-            AnyLaw::of(p, terrain.driving_frequency_rad_s()),
-            terrain,
-            AnyFlow::new(p),
-            DeadBand::new(p.orifice.dead_band),
-            p.solver.uses_pressure_lag(),
-        )
+        StagewiseCar::of(p)
     }
 
     #[test]

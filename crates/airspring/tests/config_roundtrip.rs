@@ -30,7 +30,7 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
 }
 
 /// The parameters' numbers: every f64 field (the walk test counts them).
-const NUMBERS: usize = 36;
+const NUMBERS: usize = 40;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
@@ -66,7 +66,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     /// Valid parameter sets near the thesis vehicle: every number scaled by its own
-    /// factor in [0.8, 1.25] (zeros moved to small non-zero values), with full
+    /// factor in [0.8, 1.25] (zeros moved to small positive values), with full
     /// mantissas, so the text form must carry every bit.
     #[test]
     fn a_written_valid_config_reads_back_the_same(
@@ -74,7 +74,9 @@ proptest! {
         choice in choices(),
     ) {
         let p = map_numbers(&Parameters::thesis(), &mut |x, i| {
-            if x == 0.0 { (factors[i] - 1.0) * 1e-3 } else { x * factors[i] }
+            // Zeros to small positive values: several zero defaults must stay ≥ 0
+            // (the orifice, the laws' hysteresis bands and dwell time).
+            if x == 0.0 { (factors[i] - 0.79) * 1e-3 } else { x * factors[i] }
         });
         let p = with_choices(p, choice);
         prop_assume!(p.validate().is_ok());

@@ -3,6 +3,7 @@
 //! Pareto study. PNG or SVG by extension, text in the embedded font of [`crate::plot`].
 
 use airspring::analysis::optimize::{OptimizeProblem, OptimizeResult, ParetoResult};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -17,6 +18,37 @@ const FLAT: RGBColor = RGBColor(255, 221, 170);
 
 fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow::anyhow!("plotting: {e}")
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The axes, their descriptions and the light grid.
+fn mesh<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    x: &str,
+    y: &str,
+) -> anyhow::Result<()> {
+    chart
+        .configure_mesh()
+        .x_desc(x)
+        .y_desc(y)
+        .axis_desc_style((FAMILY, 20))
+        .label_style((FAMILY, 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(err)
+}
+
+/// The legend, upper right.
+fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> anyhow::Result<()> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FAMILY, 17))
+        .draw()
+        .map_err(err)
 }
 
 /// `[lo, hi]` widened by 5% (or by 1 if it is a point).
@@ -77,15 +109,11 @@ fn draw_objective<DB: DrawingBackend>(
         .y_label_area_size(90)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("{} ({})", v.name, v.unit))
-        .y_desc(r.metric.name())
-        .axis_desc_style((FAMILY, 20))
-        .label_style((FAMILY, 16))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
+    mesh(
+        &mut chart,
+        &format!("{} ({})", v.name, v.unit),
+        r.metric.name(),
+    )?;
     let (flo, fhi) = r.flat_range[i];
     chart
         .draw_series(std::iter::once(Rectangle::new(
@@ -150,15 +178,7 @@ fn draw_objective<DB: DrawingBackend>(
         .map_err(err)?
         .label(format!("best: {} = {:.4} {}", v.name, r.best[i], v.unit))
         .legend(|(x, y)| Circle::new((x + 10, y), 6, BEST.stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FAMILY, 17))
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    legend(&mut chart)
 }
 
 /// The front of a Pareto study over all its designs.
@@ -216,15 +236,7 @@ fn draw_front<DB: DrawingBackend>(
         .y_label_area_size(90)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(a.name())
-        .y_desc(b.name())
-        .axis_desc_style((FAMILY, 20))
-        .label_style((FAMILY, 16))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
+    mesh(&mut chart, a.name(), b.name())?;
     chart
         .draw_series(all.iter().map(|&p| Circle::new(p, 3, INFEASIBLE.filled())))
         .map_err(err)?
@@ -241,13 +253,5 @@ fn draw_front<DB: DrawingBackend>(
         .map_err(err)?
         .label("non-dominated (the front)")
         .legend(|(x, y)| Circle::new((x + 10, y), 5, FEASIBLE.filled()));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FAMILY, 17))
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    legend(&mut chart)
 }

@@ -611,6 +611,22 @@ pub struct ParetoResult {
 
 type Payload = Result<BandMetrics, String>;
 
+/// The search's objective: a design's band metrics and its score on `metric`.
+fn objective<'a>(
+    problem: &'a OptimizeProblem,
+    metric: Metric,
+    cache: &'a RunCache,
+) -> impl Fn(&[f64]) -> (Score, Payload) + Sync + 'a {
+    move |x: &[f64]| {
+        let outcome = band_metrics(&problem.parameters_at(x), &problem.omegas_rad_s, cache);
+        let score = match &outcome {
+            Ok(m) => problem.score(metric, m),
+            Err(_) => Score::FAILED,
+        };
+        (score, outcome)
+    }
+}
+
 fn evaluated(samples: Vec<search::Sample<Payload>>) -> Vec<Evaluated> {
     samples
         .into_iter()
@@ -645,14 +661,7 @@ pub fn optimize(
         Goal::Pareto(a, _) => a,
     };
     let cache = RunCache::new(problem.options.cache_runs);
-    let f = |x: &[f64]| -> (Score, Payload) {
-        let outcome = band_metrics(&problem.parameters_at(x), &problem.omegas_rad_s, &cache);
-        let score = match &outcome {
-            Ok(m) => problem.score(metric, m),
-            Err(_) => Score::FAILED,
-        };
-        (score, outcome)
-    };
+    let f = objective(problem, metric, &cache);
     let outcome = search::minimize(&f, &problem.bounds(), &problem.options.search, progress)
         .map_err(|e| OptimizeError::Search(e.to_string()))?;
     let best = outcome.best().clone();
@@ -691,14 +700,7 @@ pub fn pareto(
         Goal::Minimize(m) => (m, m),
     };
     let cache = RunCache::new(problem.options.cache_runs);
-    let f = |x: &[f64]| -> (Score, Payload) {
-        let outcome = band_metrics(&problem.parameters_at(x), &problem.omegas_rad_s, &cache);
-        let score = match &outcome {
-            Ok(m) => problem.score(a, m),
-            Err(_) => Score::FAILED,
-        };
-        (score, outcome)
-    };
+    let f = objective(problem, a, &cache);
     let samples = search::sample(&f, &problem.bounds(), &problem.options.search, progress)
         .map_err(|e| OptimizeError::Search(e.to_string()))?;
     let samples = evaluated(samples);

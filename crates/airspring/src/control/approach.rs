@@ -2,9 +2,7 @@
 //! `x_s · v_s > 0` (moving away from equilibrium: stiff), open otherwise (coming
 //! back: soft).
 
-use super::{
-    closed_on_equal_sides, ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
-};
+use super::{ControlInput, ProductLaw, SwitchingQuantity};
 
 /// Law 2 (the thesis's own): closed when `x_s · v_s > 0`, open otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -13,33 +11,20 @@ pub struct Approach {
     pub open_diameter_m: f64,
 }
 
-impl ControlLaw for Approach {
+impl ProductLaw for Approach {
+    const QUANTITIES: [SwitchingQuantity; 2] =
+        [SwitchingQuantity::Displacement, SwitchingQuantity::Velocity];
+    const CLOSED_ON_POSITIVE: bool = true;
+
+    /// `g₁ = x_s`, `g₂ = v_s`.
     #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        if s.sprung_displacement_m * s.sprung_velocity_m_s > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
+    fn factors(&self, s: &ControlInput) -> (f64, f64) {
+        (s.sprung_displacement_m, s.sprung_velocity_m_s)
     }
 
-    /// `g₁ = x_s`, `g₂ = v_s` (the law switches on the sign of their product).
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.sprung_displacement_m;
-        g[1] = s.sprung_velocity_m_s;
-        2
-    }
-
-    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
-        q[0] = SwitchingQuantity::Displacement;
-        q[1] = SwitchingQuantity::Velocity;
-    }
-
-    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
-        closed_on_equal_sides(positive, self.open_diameter_m)
+    fn open_diameter_m(&self) -> f64 {
+        self.open_diameter_m
     }
 }
+
+product_law!(Approach);

@@ -5,9 +5,7 @@
 //! while the spring moves away from its design height, open (soft) coming back.
 //! Both signals are exact from the state: an ideal sensor and differentiator.
 
-use super::{
-    closed_on_equal_sides, ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
-};
+use super::{ControlInput, ProductLaw, SwitchingQuantity};
 
 /// Law 2 on the relative displacement: closed when `(x_s − x_t)(v_s − v_t) > 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,35 +14,23 @@ pub struct ApproachRelative {
     pub open_diameter_m: f64,
 }
 
-impl ControlLaw for ApproachRelative {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        let deflection = s.sprung_displacement_m - s.tire_displacement_m;
-        let rate = s.sprung_velocity_m_s - s.tire_velocity_m_s;
-        if deflection * rate > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
+impl ProductLaw for ApproachRelative {
+    const QUANTITIES: [SwitchingQuantity; 2] =
+        [SwitchingQuantity::Displacement, SwitchingQuantity::Velocity];
+    const CLOSED_ON_POSITIVE: bool = true;
 
     /// `g₁ = x_s − x_t`, `g₂ = v_s − v_t`.
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.sprung_displacement_m - s.tire_displacement_m;
-        g[1] = s.sprung_velocity_m_s - s.tire_velocity_m_s;
-        2
+    #[inline]
+    fn factors(&self, s: &ControlInput) -> (f64, f64) {
+        (
+            s.sprung_displacement_m - s.tire_displacement_m,
+            s.sprung_velocity_m_s - s.tire_velocity_m_s,
+        )
     }
 
-    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
-        q[0] = SwitchingQuantity::Displacement;
-        q[1] = SwitchingQuantity::Velocity;
-    }
-
-    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
-        closed_on_equal_sides(positive, self.open_diameter_m)
+    fn open_diameter_m(&self) -> f64 {
+        self.open_diameter_m
     }
 }
+
+product_law!(ApproachRelative);

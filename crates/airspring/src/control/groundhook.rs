@@ -5,7 +5,7 @@
 //! suspension that is the closed (stiff) orifice: closed when
 //! `v_t (v_s − v_t) < 0`, open otherwise.
 
-use super::{ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS};
+use super::{ControlInput, ProductLaw, SwitchingQuantity};
 
 /// On–off groundhook: closed when `v_t (v_s − v_t) < 0`, open otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -14,38 +14,22 @@ pub struct Groundhook {
     pub open_diameter_m: f64,
 }
 
-impl ControlLaw for Groundhook {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        let vt = s.tire_velocity_m_s;
-        if vt * (s.sprung_velocity_m_s - vt) < 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
+impl ProductLaw for Groundhook {
+    const QUANTITIES: [SwitchingQuantity; 2] = [SwitchingQuantity::Velocity; 2];
+    const CLOSED_ON_POSITIVE: bool = false;
 
     /// `g₁ = v_t`, `g₂ = v_s − v_t`.
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.tire_velocity_m_s;
-        g[1] = s.sprung_velocity_m_s - s.tire_velocity_m_s;
-        2
+    #[inline]
+    fn factors(&self, s: &ControlInput) -> (f64, f64) {
+        (
+            s.tire_velocity_m_s,
+            s.sprung_velocity_m_s - s.tire_velocity_m_s,
+        )
     }
 
-    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
-        q[0] = SwitchingQuantity::Velocity;
-        q[1] = SwitchingQuantity::Velocity;
-    }
-
-    /// Closed when the two functions are on opposite sides (negative product).
-    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
-        match positive {
-            [a, b] => Some(if a != b { 0.0 } else { self.open_diameter_m }),
-            _ => None,
-        }
+    fn open_diameter_m(&self) -> f64 {
+        self.open_diameter_m
     }
 }
+
+product_law!(Groundhook);

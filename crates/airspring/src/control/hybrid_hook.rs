@@ -10,9 +10,7 @@
 //! `α = 0` is [`super::Groundhook`]; `α = ½` asks for exactly a passive damper's
 //! force, which the closed orifice gives at all times (the orifice stays closed).
 
-use super::{
-    closed_on_equal_sides, ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
-};
+use super::{ControlInput, ProductLaw, SwitchingQuantity};
 
 /// Hybrid: closed when `(α v_s − (1 − α) v_t)(v_s − v_t) > 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,41 +24,25 @@ pub struct HybridHook {
 impl HybridHook {
     /// The default weight ([`crate::params::DEFAULT_HYBRID_WEIGHT`]).
     pub const DEFAULT_SKYHOOK_WEIGHT: f64 = crate::params::DEFAULT_HYBRID_WEIGHT;
-
-    #[inline]
-    fn blend(&self, s: &ControlInput) -> f64 {
-        let a = self.skyhook_weight;
-        a * s.sprung_velocity_m_s - (1.0 - a) * s.tire_velocity_m_s
-    }
 }
 
-impl ControlLaw for HybridHook {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        if self.blend(s) * (s.sprung_velocity_m_s - s.tire_velocity_m_s) > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
+impl ProductLaw for HybridHook {
+    const QUANTITIES: [SwitchingQuantity; 2] = [SwitchingQuantity::Velocity; 2];
+    const CLOSED_ON_POSITIVE: bool = true;
 
     /// `g₁ = α v_s − (1 − α) v_t`, `g₂ = v_s − v_t`.
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = self.blend(s);
-        g[1] = s.sprung_velocity_m_s - s.tire_velocity_m_s;
-        2
+    #[inline]
+    fn factors(&self, s: &ControlInput) -> (f64, f64) {
+        let a = self.skyhook_weight;
+        (
+            a * s.sprung_velocity_m_s - (1.0 - a) * s.tire_velocity_m_s,
+            s.sprung_velocity_m_s - s.tire_velocity_m_s,
+        )
     }
 
-    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
-        q[0] = SwitchingQuantity::Velocity;
-        q[1] = SwitchingQuantity::Velocity;
-    }
-
-    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
-        closed_on_equal_sides(positive, self.open_diameter_m)
+    fn open_diameter_m(&self) -> f64 {
+        self.open_diameter_m
     }
 }
+
+product_law!(HybridHook);

@@ -16,6 +16,64 @@
 //! minimum dwell time ([`memory`], MODEL.md "Hysteresis and dwell"). [`AnyLaw`] is
 //! the registry: the law a parameter set names ([`crate::params::LawKind`]).
 
+/// The [`ControlLaw`] of a [`ProductLaw`]: its two factors are its switching
+/// functions, and the product's sign (or the factors' sides) closes the orifice.
+macro_rules! product_law {
+    ($ty:ty) => {
+        impl $crate::control::ControlLaw for $ty {
+            #[inline]
+            fn orifice_diameter_m(&self, s: &$crate::control::ControlInput) -> f64 {
+                let (a, b) = $crate::control::ProductLaw::factors(self, s);
+                let closed = if <$ty as $crate::control::ProductLaw>::CLOSED_ON_POSITIVE {
+                    a * b > 0.0
+                } else {
+                    a * b < 0.0
+                };
+                if closed {
+                    0.0
+                } else {
+                    $crate::control::ProductLaw::open_diameter_m(self)
+                }
+            }
+
+            fn switching_functions(
+                &self,
+                s: &$crate::control::ControlInput,
+                g: &mut [f64; $crate::control::MAX_SWITCHING_FUNCTIONS],
+            ) -> usize {
+                (g[0], g[1]) = $crate::control::ProductLaw::factors(self, s);
+                2
+            }
+
+            fn switching_quantities(
+                &self,
+                q: &mut [$crate::control::SwitchingQuantity;
+                         $crate::control::MAX_SWITCHING_FUNCTIONS],
+            ) {
+                q[..2].copy_from_slice(&<$ty as $crate::control::ProductLaw>::QUANTITIES);
+            }
+
+            fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+                match positive {
+                    [a, b] => {
+                        let closed = if <$ty as $crate::control::ProductLaw>::CLOSED_ON_POSITIVE {
+                            a == b
+                        } else {
+                            a != b
+                        };
+                        Some(if closed {
+                            0.0
+                        } else {
+                            $crate::control::ProductLaw::open_diameter_m(self)
+                        })
+                    }
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
 mod approach;
 mod approach_relative;
 mod groundhook;
@@ -136,15 +194,21 @@ pub enum AnyLaw {
     HybridHook(HybridHook),
 }
 
-/// The rule of a law that closes the orifice while its two switching functions
-/// have a positive product: closed when both are on one side, open otherwise.
-/// (`g₀ g₁ > 0` is `g₀ > 0 ⇔ g₁ > 0` wherever neither is 0.)
-#[inline]
-fn closed_on_equal_sides(positive: &[bool], open_diameter_m: f64) -> Option<f64> {
-    match positive {
-        [a, b] => Some(if a == b { 0.0 } else { open_diameter_m }),
-        _ => None,
-    }
+/// The shape most switching laws share (law 2, its height-sensor form, skyhook,
+/// groundhook, their hybrid): two switching functions `g₁`, `g₂`, and the orifice
+/// closed on the sign of their product. `product_law!(Type)` gives its
+/// [`ControlLaw`]: `g₁ g₂` tested on the state, and on the sides the rule "closed
+/// when both are on one side" (for a positive product; on opposite sides for a
+/// negative one), which is the product's sign wherever neither is 0.
+pub trait ProductLaw {
+    /// What `g₁` and `g₂` measure.
+    const QUANTITIES: [SwitchingQuantity; 2];
+    /// Closed when `g₁ g₂ > 0` (`true`) or when `g₁ g₂ < 0` (`false`).
+    const CLOSED_ON_POSITIVE: bool;
+    /// `(g₁, g₂)` at `s`.
+    fn factors(&self, s: &ControlInput) -> (f64, f64);
+    /// The diameter when open (m).
+    fn open_diameter_m(&self) -> f64;
 }
 
 /// The law a cut-off law runs at `driving_rad_s`: law 2 at or below `cutoff_rad_s`,

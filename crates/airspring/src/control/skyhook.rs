@@ -8,9 +8,7 @@
 //! motion is the *closed* one (stiff; MODEL.md derives it): closed when
 //! `v_s (v_s − v_t) > 0`, open otherwise.
 
-use super::{
-    closed_on_equal_sides, ControlInput, ControlLaw, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
-};
+use super::{ControlInput, ProductLaw, SwitchingQuantity};
 
 /// On–off skyhook: closed when `v_s (v_s − v_t) > 0`, open otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,34 +17,22 @@ pub struct Skyhook {
     pub open_diameter_m: f64,
 }
 
-impl ControlLaw for Skyhook {
-    #[inline]
-    fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        let v = s.sprung_velocity_m_s;
-        if v * (v - s.tire_velocity_m_s) > 0.0 {
-            0.0
-        } else {
-            self.open_diameter_m
-        }
-    }
+impl ProductLaw for Skyhook {
+    const QUANTITIES: [SwitchingQuantity; 2] = [SwitchingQuantity::Velocity; 2];
+    const CLOSED_ON_POSITIVE: bool = true;
 
     /// `g₁ = v_s`, `g₂ = v_s − v_t`.
-    fn switching_functions(
-        &self,
-        s: &ControlInput,
-        g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
-    ) -> usize {
-        g[0] = s.sprung_velocity_m_s;
-        g[1] = s.sprung_velocity_m_s - s.tire_velocity_m_s;
-        2
+    #[inline]
+    fn factors(&self, s: &ControlInput) -> (f64, f64) {
+        (
+            s.sprung_velocity_m_s,
+            s.sprung_velocity_m_s - s.tire_velocity_m_s,
+        )
     }
 
-    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
-        q[0] = SwitchingQuantity::Velocity;
-        q[1] = SwitchingQuantity::Velocity;
-    }
-
-    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
-        closed_on_equal_sides(positive, self.open_diameter_m)
+    fn open_diameter_m(&self) -> f64 {
+        self.open_diameter_m
     }
 }
+
+product_law!(Skyhook);

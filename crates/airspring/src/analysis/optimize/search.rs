@@ -229,7 +229,38 @@ struct Evaluator<'a, P> {
     progress: &'a (dyn Fn(&SearchProgress) + Sync),
 }
 
-impl<P: Send + Clone> Evaluator<'_, P> {
+impl<'a, P: Send + Clone> Evaluator<'a, P> {
+    fn new(
+        f: &'a Objective<'a, P>,
+        global_samples: usize,
+        progress: &'a (dyn Fn(&SearchProgress) + Sync),
+    ) -> Self {
+        Self {
+            f,
+            log: Mutex::new(Vec::new()),
+            count: AtomicUsize::new(0),
+            global_samples,
+            progress,
+        }
+    }
+
+    /// Checks the box and evaluates its global stage.
+    fn start(
+        f: &'a Objective<'a, P>,
+        bounds: &[(f64, f64)],
+        options: &SearchOptions,
+        progress: &'a (dyn Fn(&SearchProgress) + Sync),
+    ) -> Result<Self, SearchError> {
+        check_bounds(bounds)?;
+        let n = options.samples_for(bounds.len());
+        if n < 2 {
+            return Err(SearchError::TooFewSamples(n));
+        }
+        let ev = Self::new(f, n, progress);
+        ev.eval_many(&global_points(bounds, n, options.seed), Stage::Global);
+        Ok(ev)
+    }
+
     fn tick(&self, stage: Stage) {
         let n = self.count.fetch_add(1, Ordering::Relaxed) + 1;
         (self.progress)(&SearchProgress {
@@ -356,20 +387,7 @@ pub fn sample<P: Send + Clone>(
     options: &SearchOptions,
     progress: &(dyn Fn(&SearchProgress) + Sync),
 ) -> Result<Vec<Sample<P>>, SearchError> {
-    check_bounds(bounds)?;
-    let n = options.samples_for(bounds.len());
-    if n < 2 {
-        return Err(SearchError::TooFewSamples(n));
-    }
-    let ev = Evaluator {
-        f,
-        log: Mutex::new(Vec::new()),
-        count: AtomicUsize::new(0),
-        global_samples: n,
-        progress,
-    };
-    ev.eval_many(&global_points(bounds, n, options.seed), Stage::Global);
-    Ok(ev.into_samples())
+    Ok(Evaluator::start(f, bounds, options, progress)?.into_samples())
 }
 
 /// Minimises `f` over the box `bounds`: global stage, local refinement, flatness.
@@ -379,20 +397,7 @@ pub fn minimize<P: Send + Clone>(
     options: &SearchOptions,
     progress: &(dyn Fn(&SearchProgress) + Sync),
 ) -> Result<SearchOutcome<P>, SearchError> {
-    check_bounds(bounds)?;
-    let n = options.samples_for(bounds.len());
-    if n < 2 {
-        return Err(SearchError::TooFewSamples(n));
-    }
-    let ev = Evaluator {
-        f,
-        log: Mutex::new(Vec::new()),
-        count: AtomicUsize::new(0),
-        global_samples: n,
-        progress,
-    };
-    let points = global_points(bounds, n, options.seed);
-    ev.eval_many(&points, Stage::Global);
+    let ev = Evaluator::start(f, bounds, options, progress)?;
     if bounds.len() == 1 {
         golden(&ev, bounds[0], options)?;
     } else {

@@ -158,7 +158,7 @@ fn extent(series: &[Series], positive_x: bool) -> Option<((f64, f64), (f64, f64)
 
 /// Renders `draw` into the output (PNG or SVG by its extension), as [`Output`]
 /// writes files; `what` says what it shows in the `wrote` line.
-fn render(
+pub(crate) fn render(
     out: &Output,
     what: &str,
     draw: impl Fn(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,

@@ -1,14 +1,15 @@
 //! Studies built on runs, and recordings: transmissibility sweeps over the
 //! driving frequency, their summaries, the
 //! mechanical reference of the thesis's appendix; bench recordings measured the
-//! same way, impulse tests (logarithmic decrement), and fitting the model to
-//! bench data; ride and road-holding metrics on roads (ISO 2631-1), and the
-//! linear random-vibration theory they are checked against.
+//! same way, impulse tests (logarithmic decrement), fitting the model to
+//! bench data, and design optimisation; ride and road-holding metrics on roads
+//! (ISO 2631-1), and the linear random-vibration theory they are checked against.
 
 pub mod bench;
 pub mod fit;
 pub mod impulse;
 pub mod linear_ride;
+pub mod optimize;
 pub mod reference;
 pub mod ride;
 pub mod road_ride;

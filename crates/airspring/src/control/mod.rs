@@ -6,24 +6,97 @@
 //! - [`approach`]: law 2, closed moving away from equilibrium;
 //! - [`cutoff`]: law 2 with its cut-off on an input without a driving frequency,
 //!   on the body frequency [`frequency_estimate`] follows online.
+//! - [`approach_relative`]: law 2 on the height sensor (x_s − x_t and its rate);
+//! - [`skyhook`], [`groundhook`], [`hybrid_hook`]: Karnopp's on–off laws and
+//!   their weighted blend (MODEL.md "Skyhook, groundhook and their hybrid").
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the
 //! derivative*, on that evaluation's (stage) state, as the thesis program does;
 //! a law that declares its switching functions is switched exactly at their
-//! located sign changes by the adaptive driver. [`AnyLaw`] is the registry: the
-//! law a parameter set names ([`crate::params::LawKind`]).
+//! located sign changes by the adaptive driver. A switching law that also gives
+//! its rule on the functions' sides can run with memory — hysteresis bands and a
+//! minimum dwell time ([`memory`], MODEL.md "Hysteresis and dwell"). [`AnyLaw`] is
+//! the registry: the law a parameter set names ([`crate::params::LawKind`]).
+
+/// The [`ControlLaw`] of a [`ProductLaw`]: its two factors are its switching
+/// functions, and the product's sign (or the factors' sides) closes the orifice.
+macro_rules! product_law {
+    ($ty:ty) => {
+        impl $crate::control::ControlLaw for $ty {
+            #[inline]
+            fn orifice_diameter_m(&self, s: &$crate::control::ControlInput) -> f64 {
+                let (a, b) = $crate::control::ProductLaw::factors(self, s);
+                let closed = if <$ty as $crate::control::ProductLaw>::CLOSED_ON_POSITIVE {
+                    a * b > 0.0
+                } else {
+                    a * b < 0.0
+                };
+                if closed {
+                    0.0
+                } else {
+                    $crate::control::ProductLaw::open_diameter_m(self)
+                }
+            }
+
+            fn switching_functions(
+                &self,
+                s: &$crate::control::ControlInput,
+                g: &mut [f64; $crate::control::MAX_SWITCHING_FUNCTIONS],
+            ) -> usize {
+                (g[0], g[1]) = $crate::control::ProductLaw::factors(self, s);
+                2
+            }
+
+            fn switching_quantities(
+                &self,
+                q: &mut [$crate::control::SwitchingQuantity;
+                         $crate::control::MAX_SWITCHING_FUNCTIONS],
+            ) {
+                q[..2].copy_from_slice(&<$ty as $crate::control::ProductLaw>::QUANTITIES);
+            }
+
+            fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+                match positive {
+                    [a, b] => {
+                        let closed = if <$ty as $crate::control::ProductLaw>::CLOSED_ON_POSITIVE {
+                            a == b
+                        } else {
+                            a != b
+                        };
+                        Some(if closed {
+                            0.0
+                        } else {
+                            $crate::control::ProductLaw::open_diameter_m(self)
+                        })
+                    }
+                    _ => None,
+                }
+            }
+        }
+    };
+}
 
 mod approach;
+mod approach_relative;
 pub mod cutoff;
 pub mod frequency_estimate;
+mod groundhook;
+mod hybrid_hook;
+pub mod memory;
 mod passive;
 mod position;
+mod skyhook;
 
 pub use approach::Approach;
+pub use approach_relative::ApproachRelative;
 pub use cutoff::ApproachCutoff;
 pub use frequency_estimate::ZeroCrossingFrequency;
+pub use groundhook::Groundhook;
+pub use hybrid_hook::HybridHook;
+pub use memory::{LawMemory, SwitchingOptions};
 pub use passive::Passive;
 pub use position::Position;
+pub use skyhook::Skyhook;
 
 use crate::params::{LawKind, Parameters};
 use crate::physics::State;
@@ -45,6 +118,19 @@ pub struct ControlInput {
 
 /// The most switching functions a law may declare.
 pub const MAX_SWITCHING_FUNCTIONS: usize = 4;
+
+/// What a switching function measures, so that a hysteresis band can be given in
+/// its unit (`control.hysteresis_m`, `control.hysteresis_m_s`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SwitchingQuantity {
+    /// A displacement (m): x_s, x_s − x_t.
+    Displacement,
+    /// A velocity (m/s): v_s, v_t, v_s − v_t.
+    Velocity,
+    /// Anything else: no band applies.
+    #[default]
+    Other,
+}
 
 impl ControlInput {
     /// What the law sees of a quarter-car state at time `t_s`.
@@ -86,6 +172,19 @@ pub trait ControlLaw {
     /// re-chosen there. What it learns may change its diameter only where one of its
     /// declared switching functions changes sign. The default keeps no memory.
     fn observe(&mut self, _s: &ControlInput) {}
+
+    /// What each declared switching function measures (for its hysteresis band).
+    /// The default: [`SwitchingQuantity::Other`], no band.
+    fn switching_quantities(&self, _q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {}
+
+    /// The law's rule on its switching functions: the diameter (m) when function `i`
+    /// is held on the side `positive[i]` (`g_i > 0`). It must agree with
+    /// [`Self::orifice_diameter_m`] wherever no `g_i` is 0. A law that gives it can
+    /// run with memory ([`LawMemory`]: hysteresis, dwell); `None` (the default) runs
+    /// it without.
+    fn orifice_diameter_on_sides_m(&self, _positive: &[bool]) -> Option<f64> {
+        None
+    }
 }
 
 /// The law a parameter set names, chosen at run time; enum dispatch keeps the inner loop direct.
@@ -99,57 +198,117 @@ pub enum AnyLaw {
     Approach(Approach),
     /// See [`ApproachCutoff`].
     ApproachCutoff(ApproachCutoff),
+    /// See [`ApproachRelative`].
+    ApproachRelative(ApproachRelative),
+    /// See [`Skyhook`].
+    Skyhook(Skyhook),
+    /// See [`Groundhook`].
+    Groundhook(Groundhook),
+    /// See [`HybridHook`].
+    HybridHook(HybridHook),
+}
+
+/// The shape most switching laws share (law 2, its height-sensor form, skyhook,
+/// groundhook, their hybrid): two switching functions `g₁`, `g₂`, and the orifice
+/// closed on the sign of their product. `product_law!(Type)` gives its
+/// [`ControlLaw`]: `g₁ g₂` tested on the state, and on the sides the rule "closed
+/// when both are on one side" (for a positive product; on opposite sides for a
+/// negative one), which is the product's sign wherever neither is 0.
+pub trait ProductLaw {
+    /// What `g₁` and `g₂` measure.
+    const QUANTITIES: [SwitchingQuantity; 2];
+    /// Closed when `g₁ g₂ > 0` (`true`) or when `g₁ g₂ < 0` (`false`).
+    const CLOSED_ON_POSITIVE: bool;
+    /// `(g₁, g₂)` at `s`.
+    fn factors(&self, s: &ControlInput) -> (f64, f64);
+    /// The diameter when open (m).
+    fn open_diameter_m(&self) -> f64;
+}
+
+/// The law a cut-off law runs at `driving_rad_s`: law 2 at or below `cutoff_rad_s`,
+/// passive-open above it (the conclusions: "terminate the control above about
+/// 1.5 Hz"); without a driving frequency it stays itself, the law that decides on an
+/// online estimate ([`ApproachCutoff`]); every other law is itself. [`AnyLaw::new`]
+/// resolves through this, once.
+pub fn resolve_cutoff(kind: LawKind, cutoff_rad_s: f64, driving_rad_s: Option<f64>) -> LawKind {
+    match (kind, driving_rad_s) {
+        (LawKind::ApproachCutoff, Some(w)) if w > cutoff_rad_s => LawKind::Passive,
+        (LawKind::ApproachCutoff, Some(_)) => LawKind::Approach,
+        // Without a driving frequency: law 2 with the cut-off on an online estimate.
+        (k, _) => k,
+    }
 }
 
 impl AnyLaw {
     /// The law a parameter set names, for a run driven at `driving_rad_s` (the
     /// terrain's driving frequency, if it has one).
     pub fn of(params: &Parameters, driving_rad_s: Option<f64>) -> Self {
-        Self::new(
+        let mut law = Self::new(
             params.control.law,
             params.orifice.open_diameter_m,
             params.control.cutoff_rad_s,
             driving_rad_s,
-        )
+        );
+        if let AnyLaw::HybridHook(h) = &mut law {
+            h.skyhook_weight = params.control.hybrid_weight;
+        }
+        law
     }
 
     /// The law `kind` with orifice open at `open_diameter_m`, for a run driven at
-    /// `driving_rad_s`. On a periodic input the cut-off law is resolved here, once:
-    /// law 2 at or below `cutoff_rad_s`, passive-open above it (the conclusions:
-    /// "terminate the control above about 1.5 Hz"); without a driving frequency it
-    /// decides on an online estimate of the body's frequency ([`ApproachCutoff`]).
+    /// `driving_rad_s`. The cut-off law is resolved here, once ([`resolve_cutoff`]):
+    /// on a periodic input to law 2 or the open orifice; without a driving frequency
+    /// it decides on an online estimate of the body's frequency ([`ApproachCutoff`]).
+    /// The hybrid law gets the default weight ([`HybridHook::DEFAULT_SKYHOOK_WEIGHT`]);
+    /// [`Self::of`] gives it the parameter set's.
     pub fn new(
         kind: LawKind,
         open_diameter_m: f64,
         cutoff_rad_s: f64,
         driving_rad_s: Option<f64>,
     ) -> Self {
-        match kind {
+        match resolve_cutoff(kind, cutoff_rad_s, driving_rad_s) {
             LawKind::Passive => AnyLaw::Passive(Passive {
                 diameter_m: open_diameter_m,
             }),
             LawKind::Position => AnyLaw::Position(Position { open_diameter_m }),
             LawKind::Approach => AnyLaw::Approach(Approach { open_diameter_m }),
-            LawKind::ApproachCutoff => match driving_rad_s {
-                Some(w) if w > cutoff_rad_s => AnyLaw::Passive(Passive {
-                    diameter_m: open_diameter_m,
-                }),
-                Some(_) => AnyLaw::Approach(Approach { open_diameter_m }),
-                None => AnyLaw::ApproachCutoff(ApproachCutoff::new(open_diameter_m, cutoff_rad_s)),
-            },
+            LawKind::ApproachCutoff => {
+                AnyLaw::ApproachCutoff(ApproachCutoff::new(open_diameter_m, cutoff_rad_s))
+            }
+            LawKind::ApproachRelative => {
+                AnyLaw::ApproachRelative(ApproachRelative { open_diameter_m })
+            }
+            LawKind::Skyhook => AnyLaw::Skyhook(Skyhook { open_diameter_m }),
+            LawKind::Groundhook => AnyLaw::Groundhook(Groundhook { open_diameter_m }),
+            LawKind::HybridHook => AnyLaw::HybridHook(HybridHook {
+                open_diameter_m,
+                skyhook_weight: HybridHook::DEFAULT_SKYHOOK_WEIGHT,
+            }),
         }
     }
+}
+
+/// `$l.$call` on whichever law an [`AnyLaw`] holds.
+macro_rules! each_law {
+    ($self:expr, $l:ident => $call:expr) => {
+        match $self {
+            AnyLaw::Passive($l) => $call,
+            AnyLaw::Position($l) => $call,
+            AnyLaw::Approach($l) => $call,
+            AnyLaw::ApproachRelative($l) => $call,
+            AnyLaw::Skyhook($l) => $call,
+            AnyLaw::Groundhook($l) => $call,
+            AnyLaw::HybridHook($l) => $call,
+            AnyLaw::ApproachCutoff($l) => $call,
+        }
+    };
 }
 
 impl ControlLaw for AnyLaw {
     #[inline]
     fn orifice_diameter_m(&self, s: &ControlInput) -> f64 {
-        match self {
-            AnyLaw::Passive(l) => l.orifice_diameter_m(s),
-            AnyLaw::Position(l) => l.orifice_diameter_m(s),
-            AnyLaw::Approach(l) => l.orifice_diameter_m(s),
-            AnyLaw::ApproachCutoff(l) => l.orifice_diameter_m(s),
-        }
+        each_law!(self, l => l.orifice_diameter_m(s))
     }
 
     #[inline]
@@ -158,12 +317,16 @@ impl ControlLaw for AnyLaw {
         s: &ControlInput,
         g: &mut [f64; MAX_SWITCHING_FUNCTIONS],
     ) -> usize {
-        match self {
-            AnyLaw::Passive(l) => l.switching_functions(s, g),
-            AnyLaw::Position(l) => l.switching_functions(s, g),
-            AnyLaw::Approach(l) => l.switching_functions(s, g),
-            AnyLaw::ApproachCutoff(l) => l.switching_functions(s, g),
-        }
+        each_law!(self, l => l.switching_functions(s, g))
+    }
+
+    fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
+        each_law!(self, l => l.switching_quantities(q))
+    }
+
+    #[inline]
+    fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
+        each_law!(self, l => l.orifice_diameter_on_sides_m(positive))
     }
 
     #[inline]

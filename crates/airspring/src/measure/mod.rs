@@ -6,8 +6,10 @@
 //! - [`crossings`]: response frequencies from located upward zero crossings;
 //! - [`spectrum`]: the dominant frequency of a sampled signal;
 //! - [`welch`]: Welch spectra, H1 frequency responses and coherence (rustfft).
+//! - [`iso2631`]: the ISO 2631-1 Wk weighting's magnitude.
 
 pub mod crossings;
+pub mod iso2631;
 pub mod spectrum;
 pub mod steady_state;
 pub mod transmissibility;

@@ -12,22 +12,7 @@ use airspring::Parameters;
 
 use crate::cli::ScenarioArgs;
 
-/// Marks an error as the user's input (exit code 2).
-#[derive(Debug)]
-pub struct BadInput(pub String);
-
-impl fmt::Display for BadInput {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for BadInput {}
-
-/// Builds a bad-input error.
-pub fn bad(msg: impl Into<String>) -> anyhow::Error {
-    anyhow::Error::new(BadInput(msg.into()))
-}
+pub use crate::bad_input::{bad, BadInput};
 
 /// What kind of file the parameters came from.
 #[derive(Debug, Clone, PartialEq)]

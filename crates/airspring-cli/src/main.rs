@@ -1,5 +1,6 @@
 //! The `airspring` command: a thin front end over the `airspring` library.
 
+mod bad_input;
 mod cli;
 mod commands;
 mod input;

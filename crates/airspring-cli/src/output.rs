@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, Context};
 
-use crate::input::bad;
+use crate::bad_input::bad;
 
 /// Writes one line to stderr; a failing stderr is ignored (there is nowhere left to
 /// report it), unlike `eprintln!`, which panics.

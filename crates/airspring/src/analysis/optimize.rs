@@ -63,7 +63,7 @@ pub use search::{Score, SearchOptions, SearchProgress, Stage};
 
 use crate::control::resolve_cutoff;
 use crate::error::OptimizeError;
-use crate::measure::iso2631::wk_magnitude;
+use crate::measure::iso2631::wk_gain;
 use crate::params::{
     numeric_key, LawKind, Metric, Named, NumericKey, Parameters, DEFAULT_HYBRID_WEIGHT,
     NUMERIC_KEYS, THESIS_CUTOFF_RAD_S,
@@ -284,7 +284,7 @@ impl BandMetrics {
         let n = transmissibility.len() as f64;
         let (mut sw, mut swt) = (0.0, 0.0);
         for (w, t) in omegas_rad_s.iter().zip(transmissibility) {
-            let wk = wk_magnitude(w / TAU);
+            let wk = wk_gain(w / TAU);
             sw += wk;
             swt += wk * t;
         }

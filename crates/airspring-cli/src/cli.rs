@@ -6,7 +6,8 @@ use std::ffi::OsStr;
 use std::marker::PhantomData;
 
 use airspring::params::{
-    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Named,
+    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Metric, Named,
+    TireContact,
 };
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
@@ -110,6 +111,74 @@ pub enum Command {
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
     Converge(ConvergeArgs),
+    /// Write a road as the tire sees it: time_s,distance_m,height_m,velocity_m_s.
+    ///
+    /// SPEC is a road input (see `airspring ride --help`): iso8608:C,
+    /// iso8608:gd=256e-6,w=2, profile:road.csv, bump:height=0.05,length=0.5,
+    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60,log, or sine. One seed
+    /// gives one road on every machine.
+    #[command(after_long_help = "Examples:\n  \
+        airspring road iso8608:C --speed 20 --distance 2000 --seed 1 --out road.csv\n  \
+        airspring road bump:height=0.05,length=0.5 --speed 10 --distance 20")]
+    Road(RoadCommandArgs),
+    /// Drive configurations over the same road and report ride comfort (ISO 2631-1
+    /// Wk), suspension travel and tire load, side by side.
+    ///
+    /// The road is --road SPEC at --speed for --distance: iso8608:C (class A-H),
+    /// iso8608:gd=256e-6,w=2 (Gd(n0) in m³, waviness), profile:road.csv
+    /// (distance_m,height_m or height_mm; add ,cubic for monotone-cubic),
+    /// bump:height=0.05,length=0.5 (half-cosine; negative height: pothole; at=M),
+    /// step:height=0.02 (at=M), chirp:f1=0.5,f2=20,duration=60,log (amplitude=M),
+    /// sine. Without --config the scenario runs as given (PATH, --law); each
+    /// --config adds one configuration (closed, accumulated, law1, law2,
+    /// law2-cutoff), all on the same road, in parallel. Rides run the adaptive
+    /// integrator unless --integrator says otherwise. Metrics are taken after
+    /// --settle (default: three periods of the body on its closed spring, 1.9 s on
+    /// the thesis vehicle; 0 for bump and step, which start at rest on level road).
+    #[command(after_long_help = "Examples:\n  \
+        airspring ride --road iso8608:C --speed 20 --distance 2000 --config closed --config law2\n  \
+        airspring ride --road iso8608:C --speed 20 --distance 2000 --json\n  \
+        airspring ride --road bump:height=0.05,length=0.5 --speed 10 --distance 20 --plot ride/\n  \
+        airspring ride --road iso8608:D --speeds 5:30:6 --distance 1000 --config closed --config law2 --out speeds.csv")]
+    Ride(RideArgs),
+    /// Ride comfort of a measured acceleration signal (ISO 2631-1): rms, Wk-weighted
+    /// rms, VDV, crest factor, MTVV.
+    ///
+    /// RECORDING.csv has `time_s` (evenly spaced, at least 250 Hz) and an
+    /// acceleration column in m/s² (--column NAME; by default the only column whose
+    /// name ends in _m_s2).
+    Comfort(ComfortArgs),
+    /// Optimise a design: the values of chosen parameters that minimise a ride
+    /// metric over a frequency band, or the trade-off front of two metrics.
+    ///
+    /// Each design is run at every driving frequency of the band (log-spaced,
+    /// --from/--to/--points; --omega for one frequency) and scored by --objective:
+    /// mean-transmissibility (mean of T over the band), max-transmissibility, or
+    /// wk-transmissibility (T weighted by ISO 2631-1 Wk at each frequency, a weighted
+    /// mean). The search: a grid (1 parameter) or Latin hypercube (more) in parallel,
+    /// then golden section (1 parameter) or Nelder–Mead with restarts (argmin), and
+    /// the range of each parameter within 0.1% of the best objective ("flat"). The
+    /// embedded vehicle and thesis input files run the adaptive integrator here (as
+    /// `figures` does; --integrator thesis for the thesis program's); a TOML config
+    /// its own.
+    #[command(
+        after_long_help = "Parameters (--vary NAME=LO:HI, in the unit the name carries): any \
+        numeric key of the TOML config without its section, e.g. cutoff_rad_s, open_diameter_m (or \
+        orifice_in, in inches), accumulator_volume_m3, dead_band, spring_damping_n_s_m, \
+        hybrid_weight, hysteresis_m, hysteresis_m_s, min_dwell_s. Bounds are checked against \
+        each parameter's valid range.\n\n\
+        Examples:\n  \
+        # the thesis's question: law 2's cut-off for the 0.5 in orifice\n  \
+        airspring optimize --law approach-cutoff --orifice-in 0.5 --vary cutoff_rad_s=2:50 \\\n      \
+        --objective mean-transmissibility --plot cutoff/\n  \
+        airspring optimize --law skyhook --vary orifice_in=0.1:0.9 --vary hysteresis_m_s=0:0.05 \\\n      \
+        --objective wk-transmissibility --constraint max-transmissibility<=1.5 --out best.toml\n  \
+        airspring optimize --law approach --vary orifice_in=0.1:0.9 \\\n      \
+        --pareto mean-transmissibility,max-transmissibility --plot front/\n\n\
+        Road metrics (wk-rms, vdv, travel_rms_m, travel_max_m, tire_load_ratio_rms) need a road \
+        input, which this build does not have yet: they are refused."
+    )]
+    Optimize(OptimizeArgs),
     /// Dynamic stiffness of the spring with its accumulator and air path, as a
     /// servo-hydraulic rig measures it.
     ///
@@ -201,6 +270,187 @@ pub struct StiffnessArgs {
     pub out: Option<PathBuf>,
     /// Plot |K| against frequency (and the loss angle beside it, FILE-loss-angle.png); PNG or SVG.
     #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+/// The road settings shared by `road`, `ride` and `simulate --road`.
+#[derive(Debug, Clone, Args)]
+pub struct RoadSettings {
+    /// Vehicle speed over the road (m/s).
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Distance to drive (m): the run lasts distance/speed, and a generated
+    /// iso8608 road is this long.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub distance: Option<f64>,
+    /// Seed of an iso8608 road's random phases.
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+    /// Band of an iso8608 road, N1:N2 in cycles/m (default the standard's 0.011:2.83).
+    #[arg(long, value_name = "N1:N2", allow_hyphen_values = true)]
+    pub band: Option<String>,
+}
+
+/// The road of a scenario (`simulate`, `ride`).
+#[derive(Debug, Clone, Args)]
+pub struct RoadArgs {
+    /// The road input (see `airspring ride --help`); default the scenario's own
+    /// (the thesis's sine).
+    #[arg(long, value_name = "SPEC")]
+    pub road: Option<String>,
+    #[command(flatten)]
+    pub settings: RoadSettings,
+    /// Tire contact: bilateral (the thesis) or unilateral (can leave the road).
+    #[arg(long, value_parser = named::<TireContact>())]
+    pub tire_contact: Option<TireContact>,
+}
+
+/// `airspring road`.
+#[derive(Debug, Args)]
+pub struct RoadCommandArgs {
+    /// The road input.
+    #[arg(value_name = "SPEC")]
+    pub spec: String,
+    #[command(flatten)]
+    pub settings: RoadSettings,
+    /// Time between rows (s); default 0.01 m of road at the speed (1 ms for a chirp or sine).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub interval: Option<f64>,
+    /// Write the CSV here (default: stdout).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// `airspring ride`.
+#[derive(Debug, Args)]
+pub struct RideArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    /// A sweep over speed, FROM:TO:N (m/s, N speeds evenly spaced): comfort against
+    /// speed per configuration.
+    #[arg(long, value_name = "FROM:TO:N", conflicts_with = "speed")]
+    pub speeds: Option<String>,
+    /// Orifice control law of the single configuration (not with --config).
+    #[arg(long, value_parser = named::<LawKind>(), conflicts_with = "configs")]
+    pub law: Option<LawKind>,
+    /// A configuration to ride; repeat to compare several on the same road.
+    #[arg(long = "config", value_name = "NAME", value_parser = named::<Configuration>())]
+    pub configs: Vec<Configuration>,
+    /// Open orifice diameter in inches (with --config: default the scenario's if > 0, else 0.5 in).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Integrator (default: adaptive).
+    #[arg(long, value_parser = named::<IntegratorKind>())]
+    pub integrator: Option<IntegratorKind>,
+    /// Metrics are taken after this time (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub settle: Option<f64>,
+    /// Print JSON to stdout instead of the table (one object for one configuration).
+    #[arg(long)]
+    pub json: bool,
+    /// Write the metrics as CSV, one row per configuration (and speed).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Write one configuration's time histories at 1 kHz as CSV: time_s, road_m,
+    /// body_m, tire_m, body_accel_m_s2, travel_m, tire_force_n.
+    #[arg(long, value_name = "FILE.csv")]
+    pub samples: Option<PathBuf>,
+    /// Write plots into this folder (created if missing): acceleration PSD with Wk,
+    /// travel and tire-load histograms, time histories (over the bump, for a bump).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `airspring comfort`.
+#[derive(Debug, Args)]
+pub struct ComfortArgs {
+    /// The recording (CSV: time_s and an acceleration column in m/s²).
+    #[arg(value_name = "RECORDING.csv")]
+    pub recording: PathBuf,
+    /// The acceleration column (default: the only one ending in _m_s2).
+    #[arg(long, value_name = "NAME")]
+    pub column: Option<String>,
+    /// Metrics are taken after this time (s); the weighting filter runs from the start.
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub settle: f64,
+    /// Print one JSON object to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `airspring optimize`.
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// A parameter to vary and its bounds, NAME=LO:HI in the unit its name carries
+    /// (repeatable).
+    #[arg(
+        long = "vary",
+        value_name = "NAME=LO:HI",
+        required = true,
+        allow_hyphen_values = true
+    )]
+    pub vary: Vec<String>,
+    /// The metric to minimise.
+    #[arg(long, value_parser = named::<Metric>(), required_unless_present = "pareto", conflicts_with = "pareto")]
+    pub objective: Option<Metric>,
+    /// Two metrics to trade off: the designs no other beats in both (OBJ1,OBJ2).
+    #[arg(long, value_name = "OBJ1,OBJ2")]
+    pub pareto: Option<String>,
+    /// Lowest driving frequency of the band (rad/s).
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 2.0,
+        allow_negative_numbers = true,
+        conflicts_with = "omega"
+    )]
+    pub from: f64,
+    /// Highest driving frequency of the band (rad/s).
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 50.0,
+        allow_negative_numbers = true,
+        conflicts_with = "omega"
+    )]
+    pub to: f64,
+    /// Driving frequencies of the band, log-spaced, both ends included.
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 100,
+        conflicts_with = "omega"
+    )]
+    pub points: usize,
+    /// A constraint on a band metric, METRIC<=VALUE or METRIC>=VALUE (repeatable).
+    #[arg(
+        long = "constraint",
+        value_name = "METRIC<=VALUE",
+        allow_hyphen_values = true
+    )]
+    pub constraints: Vec<String>,
+    /// Points of the global stage (default: 21 for one parameter, 15 per parameter
+    /// above; 41 and 30 per parameter with --pareto).
+    #[arg(long, value_name = "N")]
+    pub samples: Option<usize>,
+    /// Print one JSON object to stdout instead of the report.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the best design as a TOML config (for simulate and sweep).
+    #[arg(long, value_name = "BEST.toml", conflicts_with = "pareto")]
+    pub out: Option<PathBuf>,
+    /// Write plots (objective against each parameter, or the front) and the CSV of
+    /// every evaluated design into this folder (created if missing).
+    #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
 }
 
@@ -368,7 +618,7 @@ pub struct FitArgs {
 pub struct ConvergeArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
-    /// Laws to study (repeatable); all four if absent.
+    /// Laws to study (repeatable); every law if absent.
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Vec<LawKind>,
     /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
@@ -409,6 +659,8 @@ pub struct ScenarioArgs {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Print one JSON object to stdout instead of the table.
     #[arg(long)]
     pub json: bool,

@@ -1,11 +1,13 @@
 //! The `airspring` command: a thin front end over the `airspring` library.
 
+mod bad_input;
 mod cli;
 mod commands;
 mod input;
 mod output;
 mod plot;
 mod progress;
+mod road_args;
 
 use std::process::ExitCode;
 

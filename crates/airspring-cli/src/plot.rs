@@ -124,7 +124,7 @@ pub struct TimePlot<'a> {
     pub series: &'a [Series],
 }
 
-const COLORS: [RGBColor; 7] = [
+pub(crate) const COLORS: [RGBColor; 7] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -158,7 +158,7 @@ fn extent(series: &[Series], positive_x: bool) -> Option<((f64, f64), (f64, f64)
 
 /// Renders `draw` into the output (PNG or SVG by its extension), as [`Output`]
 /// writes files; `what` says what it shows in the `wrote` line.
-fn render(
+pub(crate) fn render(
     out: &Output,
     what: &str,
     draw: impl Fn(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,

@@ -17,7 +17,8 @@ fn scaled(p: &Parameters, factors: &[Option<f64>]) -> Parameters {
         match v {
             Value::Object(m) => m.values_mut().for_each(|v| walk(v, f, i)),
             Value::Number(n) => {
-                if let Some(Some(u)) = f.get(*i) {
+                // Floating-point values only (an integer such as the road's seed stays).
+                if let (Some(Some(u)), true) = (f.get(*i), n.is_f64()) {
                     *v = serde_json::json!(n.as_f64().unwrap() * 10f64.powf(*u));
                 }
                 *i += 1;

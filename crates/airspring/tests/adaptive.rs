@@ -188,7 +188,7 @@ fn law_1_switches_exactly_at_equilibrium() {
     p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     p.terrain.omega_rad_s = 6.0;
     p.solver.integrator = IntegratorKind::Adaptive;
-    let sys = airspring::run::hybrid_system(&p);
+    let sys = airspring::run::hybrid_system(&p).unwrap();
     let mut r = AdaptiveRun::start(&p, sys, AdaptiveSettings::of(&p)).unwrap();
     let mut control = 0;
     loop {
@@ -258,12 +258,18 @@ fn a_state_crossing_is_located_on_the_dense_output() {
     }
 }
 
-/// Open orifice under every law, across the frequency range: the dead band's sliding
-/// is taken whole, so events per driving cycle stay few (no chattering, no Zeno),
-/// and the total air mass stays the same to round-off.
+/// Open orifice under each of the thesis's laws, across the frequency range: the dead
+/// band's sliding is taken whole, so events per driving cycle stay few (no chattering,
+/// no Zeno), and the total air mass stays the same to round-off. (The laws on the
+/// relative motion switch on the wheel's ring too; `tests/laws.rs` bounds theirs.)
 #[test]
 fn open_orifice_runs_take_few_events_and_conserve_air() {
-    for &law in LawKind::ALL {
+    for law in [
+        LawKind::Passive,
+        LawKind::Position,
+        LawKind::Approach,
+        LawKind::ApproachCutoff,
+    ] {
         for omega in [3.0, 6.0, 10.0, 20.0] {
             let r = run(law, 0.5, omega, |p| p.solver.steady_state_tolerance = 0.0);
             let e = r.events.unwrap();
@@ -489,7 +495,7 @@ fn a_run_past_its_step_cap_is_stopped_naming_the_likely_cause() {
         max_steps: 200,
         ..AdaptiveSettings::of(&p)
     };
-    let r = AdaptiveRun::start(&p, airspring::run::hybrid_system(&p), settings).unwrap();
+    let r = AdaptiveRun::start(&p, airspring::run::hybrid_system(&p).unwrap(), settings).unwrap();
     match r.run(&mut NoRecording) {
         Err(e @ SimError::TooManySteps { .. }) => {
             let SimError::TooManySteps {

@@ -16,7 +16,8 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
     fn walk(v: &mut Value, f: &mut dyn FnMut(f64, usize) -> f64, i: &mut usize) {
         match v {
             Value::Object(m) => m.values_mut().for_each(|v| walk(v, f, i)),
-            Value::Number(n) => {
+            // Floating-point values only (an integer such as the road's seed stays).
+            Value::Number(n) if n.is_f64() => {
                 let x = f(n.as_f64().unwrap(), *i);
                 *i += 1;
                 *v = serde_json::json!(x);
@@ -29,8 +30,10 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
     serde_json::from_value(v).unwrap()
 }
 
-/// The parameters' numbers: every f64 field (the walk test counts them).
-const NUMBERS: usize = 56;
+/// The parameters' numbers: every f64 field (the walk test counts them; 12 of
+/// them the road's keys, 4 the laws' weight, bands and dwell, 20 the air path's:
+/// gas 7, pipe 4, ISO 6358 3, stops 6).
+const NUMBERS: usize = 72;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
@@ -66,7 +69,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     /// Valid parameter sets near the thesis vehicle: every number scaled by its own
-    /// factor in [0.8, 1.25] (zeros moved to small non-zero values), with full
+    /// factor in [0.8, 1.25] (zeros moved to small positive values), with full
     /// mantissas, so the text form must carry every bit.
     #[test]
     fn a_written_valid_config_reads_back_the_same(
@@ -74,7 +77,9 @@ proptest! {
         choice in choices(),
     ) {
         let p = map_numbers(&Parameters::thesis(), &mut |x, i| {
-            if x == 0.0 { (factors[i] - 1.0) * 1e-3 } else { x * factors[i] }
+            // Zeros to small positive values: several zero defaults must stay ≥ 0
+            // (the orifice, the laws' hysteresis bands and dwell time).
+            if x == 0.0 { (factors[i] - 0.79) * 1e-3 } else { x * factors[i] }
         });
         let mut p = with_choices(p, choice);
         // The stops stay off (a stop's coefficients are ≥ 0 and switch the air network

@@ -9,10 +9,19 @@
 //! The mode changes only at located **events**, the sign changes of
 //!
 //! - the control law's switching functions ([`ControlLaw::switching_functions`]:
-//!   law 1 `x_s`, law 2 `x_s` and `v_s`);
+//!   law 1 `x_s`, law 2 `x_s` and `v_s`, skyhook `v_s` and `v_s − v_t`, …) — with
+//!   hysteresis or a dwell time, the law's memory's shifted functions `g ± band`
+//!   and the lock's end `t − t_lock` ([`LawMemory::event_functions`]);
 //! - with the orifice open, the dead band's edges `u ∓ band`, `u = 1 − p_s/p_a`
 //!   (MODEL.md "Orifice flow");
-//! - while sliding, the sliding conditions below.
+//! - while sliding, the sliding conditions below;
+//! - with a unilateral tire, its contact force `F_t` (MODEL.md "Tire contact"):
+//!   the tire lifts off where `F_t` falls through 0 and touches down where it
+//!   rises through it again.
+//!
+//! At a breakpoint of the terrain (a kink, an edge, a step) the driver ends the
+//! step; evaluations at its end see the road's left limit
+//! ([`Terrain::road_left`]), and the contact is decided anew on the far side.
 //!
 //! A step that crosses one is cut back to it (root-finding on the dense output to
 //! [`EVENT_TOLERANCE_S`]), the mode is re-chosen on the far side, and integration
@@ -56,13 +65,15 @@
 //! # Ok::<(), airspring::Error>(())
 //! ```
 
-use crate::control::{AnyLaw, ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
+use crate::control::memory::MAX_MEMORY_FUNCTIONS;
+use crate::control::{AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
-use crate::excitation::{AnyTerrain, Terrain};
+use crate::error::TerrainError;
+use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
 use crate::model::HybridSystem;
-use crate::params::Parameters;
-use crate::physics::quarter_car::{AccumulatorMemo, EvalError};
+use crate::params::{Parameters, TireContact};
+use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
     AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
     QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
@@ -75,8 +86,9 @@ pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 /// zero to count (see [`HybridCar::margin`]).
 const MARGIN_FRACTION: f64 = 1.0;
 
-/// The most switching functions the system has at once (law + flow).
-pub const MAX_EVENTS: usize = MAX_SWITCHING_FUNCTIONS + 2;
+/// The most switching functions the system has at once (the law and its memory,
+/// contact, flow).
+pub const MAX_EVENTS: usize = MAX_MEMORY_FUNCTIONS + 3;
 
 /// The flow regime of the dead band (MODEL.md "Orifice flow"), with `u = 1 − p_s/p_a`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -125,8 +137,19 @@ pub struct Switched {
     pub control: bool,
     /// What happened to the flow regime, if it changed.
     pub band: Option<BandEvent>,
-    /// A stop touched or let go.
-    pub contact: bool,
+    /// What happened to a unilateral tire's contact, if it changed.
+    pub contact: Option<ContactEvent>,
+    /// A bump or rebound stop touched or let go (the air network's car).
+    pub stop: bool,
+}
+
+/// A change of a unilateral tire's contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactEvent {
+    /// The contact force fell through 0: the tire left the road.
+    LiftOff,
+    /// The contact force rose through 0 again: the tire is back on the road.
+    TouchDown,
 }
 
 /// A change of the dead band's flow regime at an event.
@@ -179,24 +202,34 @@ pub struct HybridCar<C, T, F> {
     pub layout: StateLayout,
     /// The current mode.
     pub mode: Mode,
+    /// Whether the tire touches the road (always, for a bilateral tire).
+    pub touching: bool,
+    /// The end of the current step when it is a breakpoint of the terrain:
+    /// evaluations at or after it see the road's left limit. Infinite otherwise.
+    pub breakpoint_s: f64,
     /// `q = (1 ∓ band)^(1/γ)` on the upper and lower edges.
     q_edge: [f64; 2],
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
     memo: AccumulatorMemo,
+    /// Hysteresis and dwell of the law ([`Self::with_switching`]).
+    switching_options: SwitchingOptions,
+    /// The law's memory, when it runs with one (set at [`Self::choose_initial_mode`]).
+    memory: Option<LawMemory>,
 }
 
 impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
     /// The system a parameter set describes: its terrain, law, flow law and dead band.
-    pub fn of(params: &Parameters) -> Self {
-        let terrain = AnyTerrain::of(params);
-        Self::new(
+    pub fn of(params: &Parameters) -> Result<Self, TerrainError> {
+        let terrain = AnyTerrain::of(params)?;
+        Ok(Self::new(
             QuarterCar::new(params),
             AnyLaw::of(params, terrain.driving_frequency_rad_s()),
             terrain,
             AnyFlow::new(params),
             DeadBand::new(params.orifice.dead_band),
         )
+        .with_switching(SwitchingOptions::of(params)))
     }
 }
 
@@ -220,9 +253,68 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 dead_band.edge_ratio(-1.0).powf(1.0 / g),
             ],
             dead_band,
+            touching: true,
+            breakpoint_s: f64::INFINITY,
             evaluations: 0,
             memo: AccumulatorMemo::new(),
+            switching_options: SwitchingOptions::default(),
+            memory: None,
         }
+    }
+
+    /// Whether the tire can leave the road.
+    #[inline]
+    pub fn unilateral(&self) -> bool {
+        self.car.tire_contact == TireContact::Unilateral
+    }
+
+    /// The road at `t` as the current step sees it (its left limit at a breakpoint
+    /// that ends the step).
+    #[inline]
+    pub fn road_at(&self, t: f64) -> RoadInput {
+        if t >= self.breakpoint_s {
+            self.terrain.road_left(t)
+        } else {
+            self.terrain.road(t)
+        }
+    }
+
+    /// The contact the current mode imposes on an evaluation.
+    #[inline]
+    fn contact(&self) -> Contact {
+        match (self.unilateral(), self.touching) {
+            (false, _) => Contact::Road,
+            (true, true) => Contact::Touching,
+            (true, false) => Contact::Airborne,
+        }
+    }
+
+    /// Decides the contact anew at `(t, y)` (the start of a run, the far side of a
+    /// breakpoint); says how it changed.
+    pub fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
+        if !self.unilateral() {
+            return None;
+        }
+        let touching = self.car.contact_force_n(y, self.road_at(t)) > 0.0;
+        let changed = touching != self.touching;
+        self.touching = touching;
+        changed.then_some(if touching {
+            ContactEvent::TouchDown
+        } else {
+            ContactEvent::LiftOff
+        })
+    }
+
+    /// The system with the law run under hysteresis bands and a dwell time (none:
+    /// the law as it is).
+    pub fn with_switching(mut self, options: SwitchingOptions) -> Self {
+        self.switching_options = options;
+        self
+    }
+
+    /// The law's memory, if it runs with one.
+    pub fn law_memory(&self) -> Option<&LawMemory> {
+        self.memory.as_ref()
     }
 
     /// `u = 1 − p_s/p_a` of a state.
@@ -262,23 +354,33 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// The right-hand side in the current mode, without counting it.
     pub fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
-        let road = self.terrain.road(t);
+        let road = self.road_at(t);
         let d = self.mode.diameter_m;
         let f = ForcePressure::Current;
+        let c = self.contact();
         let r = match self.mode.flow {
             FlowMode::Closed | FlowMode::Band => self
                 .car
-                .derivatives_memo(&NoFlow, y, road, d, f, out, &self.memo),
+                .derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo),
             FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => self
                 .car
-                .derivatives_memo(&self.flow, y, road, d, f, out, &self.memo),
+                .derivatives_in_contact(&self.flow, y, road, d, f, c, out, &self.memo),
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (m, mdot) = self.edge_air(sigma, y);
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
                 self.car
-                    .derivatives(&NoFlow, &ye, road, d, f, out)
+                    .derivatives_in_contact(
+                        &NoFlow,
+                        &ye,
+                        road,
+                        d,
+                        f,
+                        c,
+                        out,
+                        &AccumulatorMemo::new(),
+                    )
                     .map(|mut ev| {
                         out.set_spring_air_kg(mdot);
                         ev.mass_flow_kg_s = mdot;
@@ -289,8 +391,42 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         r.map_err(|e| e.at(t))
     }
 
+    /// The control law's part of [`Self::switching`]: its switching functions (or,
+    /// with memory, its memory's event functions) at `(t, y)` and their sides; returns
+    /// how many. Cheap: no pressures, no flow.
+    #[inline]
+    pub fn law_functions(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> usize {
+        let input = ControlInput::of_state(t, y);
+        match &self.memory {
+            Some(m) => {
+                let mut held = [false; MAX_MEMORY_FUNCTIONS];
+                let n = m.event_functions(&self.control, &input, &mut g[..], &mut held);
+                for (s, h) in side.iter_mut().zip(&held[..n]) {
+                    *s = Some(*h);
+                }
+                n
+            }
+            None => {
+                let mut gl = [0.0; crate::control::MAX_SWITCHING_FUNCTIONS];
+                let n = self.control.switching_functions(&input, &mut gl);
+                g[..n].copy_from_slice(&gl[..n]);
+                side[..n].fill(None);
+                n
+            }
+        }
+    }
+
     /// The switching functions of the current mode at `(t, y)`, and the side
     /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
+    /// Returns `(n_fixed, n)`: the first `n_fixed` are the law's and, with a
+    /// unilateral tire, its contact force last among them (none needs a margin);
+    /// the flow's follow up to `n`.
     pub fn switching(
         &self,
         t: f64,
@@ -298,14 +434,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         g: &mut [f64; MAX_EVENTS],
         side: &mut [Option<bool>; MAX_EVENTS],
     ) -> Result<(usize, usize), SimError> {
-        let mut gl = [0.0; MAX_SWITCHING_FUNCTIONS];
-        let n_law = self
-            .control
-            .switching_functions(&ControlInput::of_state(t, y), &mut gl);
-        g[..n_law].copy_from_slice(&gl[..n_law]);
-        side[..n_law].fill(None);
+        let n_law = self.law_functions(t, y, g, side);
         let band = self.dead_band;
         let mut n = n_law;
+        if self.unilateral() {
+            g[n] = self.car.contact_force_n(y, self.road_at(t));
+            side[n] = Some(self.touching);
+            n += 1;
+        }
+        let n_fixed = n;
         let mut push = |v: f64, s: bool, n: &mut usize| {
             g[*n] = v;
             side[*n] = Some(s);
@@ -336,7 +473,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 push(edge.abs() - sigma * mdot, true, &mut n);
             }
         }
-        Ok((n_law, n))
+        Ok((n_fixed, n))
     }
 
     /// How far past zero a flow function must be for its sign change to count, given
@@ -384,11 +521,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// Chooses the mode at the start of a run.
+    /// Chooses the mode at the start of a run (and starts the law's memory).
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
-        let d = self
-            .control
-            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        self.touching = true;
+        self.recheck_contact(t, y);
+        let input = ControlInput::of_state(t, y);
+        self.memory = LawMemory::start(&self.control, self.switching_options, &input);
+        let d = match &self.memory {
+            Some(m) => m.diameter_m(),
+            None => self.control.orifice_diameter_m(&input),
+        };
         self.mode = if d > 0.0 {
             Mode {
                 diameter_m: d,
@@ -412,10 +554,42 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         index: usize,
         n_law: usize,
     ) -> Result<Switched, SimError> {
+        if self.unilateral() && index + 1 == n_law {
+            // The contact force changed sign: the orifice and the flow stay as they are.
+            self.touching = !self.touching;
+            return Ok(Switched {
+                control: false,
+                band: None,
+                contact: Some(if self.touching {
+                    ContactEvent::TouchDown
+                } else {
+                    ContactEvent::LiftOff
+                }),
+                stop: false,
+            });
+        }
         let prev = self.mode;
-        let d = self
-            .control
-            .orifice_diameter_m(&ControlInput::of_state(t, y));
+        let input = ControlInput::of_state(t, y);
+        let d = match &mut self.memory {
+            Some(m) if index < n_law => {
+                m.observe_event(&self.control, &input, index);
+                m.diameter_m()
+            }
+            Some(m) => m.diameter_m(),
+            // A law function crossed: decide on the sides the event locator counts
+            // (`g > 0`; a root landing on `g = 0` exactly is on the far side of a
+            // downward crossing), where the law gives its rule on them. The law's own
+            // test on the state can disagree exactly there: `x_s v_s > 0` is false at
+            // `x_s = 0`, and the orifice would stay open until the next event.
+            None if index < n_law => {
+                let mut g = [0.0; crate::control::MAX_SWITCHING_FUNCTIONS];
+                let n = self.control.switching_functions(&input, &mut g);
+                self.control
+                    .orifice_diameter_on_sides_m(&g.map(|g| g > 0.0)[..n])
+                    .unwrap_or_else(|| self.control.orifice_diameter_m(&input))
+            }
+            None => self.control.orifice_diameter_m(&input),
+        };
         let flow = if index < n_law {
             if d <= 0.0 {
                 FlowMode::Closed
@@ -484,13 +658,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     (true, false) => BandEvent::SlidingExit,
                     _ => BandEvent::Crossing,
                 }),
-                contact: false,
+                contact: None,
+                stop: false,
             }
         } else {
             Switched {
                 control: true,
                 band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
-                contact: false,
+                contact: None,
+                stop: false,
             }
         };
         // On the edge the air is algebraic: entering, put the state on it; leaving,
@@ -598,5 +774,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {
         self.car.air_mass_drift_rel(y)
+    }
+
+    fn set_breakpoint(&mut self, t: f64) {
+        self.breakpoint_s = t;
+    }
+
+    fn unilateral(&self) -> bool {
+        HybridCar::unilateral(self)
+    }
+
+    fn accept_step(&mut self, t: f64, y: &State) {
+        self.control.observe(&ControlInput::of_state(t, y));
+    }
+
+    fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
+        HybridCar::recheck_contact(self, t, y)
     }
 }

@@ -89,4 +89,22 @@ pub trait HybridSystem: OdeSystem<STATE_CAPACITY> {
 
     /// The relative change of the total air, recomputed from the gas law.
     fn air_mass_drift_rel(&self, y: &State) -> f64;
+
+    /// The terrain's breakpoint the current step ends at (∞: none), for a road whose
+    /// evaluations there must see its left limit.
+    fn set_breakpoint(&mut self, _t: f64) {}
+
+    /// Whether a unilateral tire's contact is among the switching functions (the
+    /// driver then scans a step at more points).
+    fn unilateral(&self) -> bool {
+        false
+    }
+
+    /// After an accepted step (or event) ending at `(t, y)`: what a law with memory learns.
+    fn accept_step(&mut self, _t: f64, _y: &State) {}
+
+    /// At a terrain breakpoint: whether a unilateral tire's contact changed there.
+    fn recheck_contact(&mut self, _t: f64, _y: &State) -> Option<hybrid::ContactEvent> {
+        None
+    }
 }

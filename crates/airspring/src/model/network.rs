@@ -18,8 +18,8 @@ use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    AirNetwork, Contact, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, Stops,
-    STATE_CAPACITY,
+    AirNetwork, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, StopContact,
+    Stops, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain on the air network.
@@ -38,7 +38,7 @@ pub struct NetworkCar<C, T, F> {
     /// The law's diameter in the current mode (0 = closed).
     pub diameter_m: f64,
     /// Which stops touch in the current mode.
-    pub contact: Contact,
+    pub contact: StopContact,
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
 }
@@ -55,7 +55,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> NetworkCar<C, T, F> {
             terrain,
             stops: Stops::of(p),
             diameter_m: 0.0,
-            contact: Contact::default(),
+            contact: StopContact::default(),
             evaluations: 0,
         })
     }
@@ -144,7 +144,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             return Ok(Switched {
                 control: false,
                 band: None,
-                contact: true,
+                contact: None,
+                stop: true,
             });
         }
         let d = self.law_diameter(t, y).max(0.0);
@@ -155,7 +156,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         Ok(Switched {
             control: true,
             band: None,
-            contact: false,
+            contact: None,
+            stop: false,
         })
     }
 
@@ -192,11 +194,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             height_m: h,
             orifice_diameter_m: self.diameter_m,
             z_m: road.z_m,
+            tire_force_n: self.car.contact_force_n(y, road),
         })
     }
 
     fn outside_stroke(&self, y: &State) -> bool {
         self.air.geometry.outside_stroke(self.car.height_m(y))
+    }
+
+    fn accept_step(&mut self, t: f64, y: &State) {
+        self.control.observe(&ControlInput::of_state(t, y));
     }
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {

@@ -8,16 +8,23 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod keys;
 pub mod names;
 pub mod spring_table;
+pub mod terrain;
 mod validate;
 
 use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
-pub use names::{Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Named};
+pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
+pub use names::{
+    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind, Metric,
+    Named, RoadClass, SweepKind, TerrainKind, TireContact,
+};
 pub use spring_table::SpringTable;
+pub use terrain::{FilePath, TerrainParams};
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -36,6 +43,10 @@ pub struct VehicleParams {
     pub spring_damping_n_s_m: f64,
     /// Acceleration of gravity. Thesis `g` = 32.17 ft/s².
     pub gravity_m_s2: f64,
+    /// `bilateral`: the tire spring and damper pull as well as push (the thesis's
+    /// Eq. 19); `unilateral`: the tire leaves the road when its contact force would
+    /// turn negative (MODEL.md "Tire contact").
+    pub tire_contact: TireContact,
 }
 
 impl Default for VehicleParams {
@@ -47,6 +58,7 @@ impl Default for VehicleParams {
             tire_damping_ratio: 0.15,
             spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
             gravity_m_s2: ft_to_m(32.17),
+            tire_contact: TireContact::Bilateral,
         }
     }
 }
@@ -278,25 +290,6 @@ impl StopParams {
     }
 }
 
-/// The sine terrain of the bench's offset cam, `z = a sin(ωt)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct TerrainParams {
-    /// Driving frequency ω. Thesis `tw` = 4 rad/s.
-    pub omega_rad_s: f64,
-    /// Terrain amplitude a. Thesis `ta` = 0.0416667 ft (0.5 in).
-    pub amplitude_m: f64,
-}
-
-impl Default for TerrainParams {
-    fn default() -> Self {
-        Self {
-            omega_rad_s: 4.0,
-            amplitude_m: ft_to_m(0.0416667),
-        }
-    }
-}
-
 /// The run: time span, step, output, measurement and initial state.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -345,15 +338,31 @@ impl Default for RunParams {
 /// The cut-off of law 2 proposed in the thesis's conclusions: 1.5 Hz, "about 9.5 rad/s".
 pub const THESIS_CUTOFF_RAD_S: f64 = 9.5;
 
-/// Which control law runs the orifice.
+/// The skyhook's default weight α in `hybrid-hook`: the middle of the skyhook side
+/// ½ < α ≤ 1 (α = ½ degenerates to always closed; MODEL.md "Skyhook, groundhook and
+/// their hybrid").
+pub const DEFAULT_HYBRID_WEIGHT: f64 = 0.75;
+
+/// Which control law runs the orifice, and its options.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ControlParams {
-    /// `passive`, `position` (law 1), `approach` (law 2) or `approach-cutoff`.
+    /// `passive`, `position` (law 1), `approach` (law 2), `approach-cutoff`,
+    /// `approach-relative`, `skyhook`, `groundhook` or `hybrid-hook` ([`LawKind`]).
     pub law: LawKind,
     /// Above this driving frequency `approach-cutoff` stops controlling and stays open.
     /// Thesis conclusions: 1.5 Hz, "about 9.5 rad/s".
     pub cutoff_rad_s: f64,
+    /// α, the skyhook's weight in `hybrid-hook` (1 = skyhook, 0 = groundhook), in [0, 1].
+    /// Default [`DEFAULT_HYBRID_WEIGHT`].
+    pub hybrid_weight: f64,
+    /// Hysteresis band on the laws' displacement switching functions (x_s, x_s − x_t):
+    /// a side flips only past ±this (MODEL.md "Hysteresis and dwell"). 0: none (the thesis's laws).
+    pub hysteresis_m: f64,
+    /// Hysteresis band on the velocity switching functions (v_s, v_t, v_s − v_t). 0: none.
+    pub hysteresis_m_s: f64,
+    /// Least time the orifice stays in a state after a switch. 0: none.
+    pub min_dwell_s: f64,
 }
 
 impl Default for ControlParams {
@@ -361,6 +370,10 @@ impl Default for ControlParams {
         Self {
             law: LawKind::Passive,
             cutoff_rad_s: THESIS_CUTOFF_RAD_S,
+            hybrid_weight: DEFAULT_HYBRID_WEIGHT,
+            hysteresis_m: 0.0,
+            hysteresis_m_s: 0.0,
+            min_dwell_s: 0.0,
         }
     }
 }
@@ -419,7 +432,7 @@ pub struct Parameters {
     pub air_spring: AirSpringParams,
     /// Orifice and its flow model.
     pub orifice: OrificeParams,
-    /// Sine terrain.
+    /// The road input (the thesis's sine by default).
     pub terrain: TerrainParams,
     /// Time span, step, output, initial state.
     pub run: RunParams,

@@ -31,7 +31,7 @@ pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
-    pub fn named_values(&self) -> [(&'static str, f64); 31] {
+    pub fn named_values(&self) -> [(&'static str, f64); 35] {
         let (v, a, o, t, r) = (
             &self.vehicle,
             &self.air_spring,
@@ -77,6 +77,10 @@ impl Parameters {
                 r.initial_tire_displacement_m,
             ),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
+            ("control.hybrid_weight", self.control.hybrid_weight),
+            ("control.hysteresis_m", self.control.hysteresis_m),
+            ("control.hysteresis_m_s", self.control.hysteresis_m_s),
+            ("control.min_dwell_s", self.control.min_dwell_s),
         ]
     }
 
@@ -142,11 +146,22 @@ impl Parameters {
             ("terrain.amplitude_m", self.terrain.amplitude_m),
             ("run.settle_time_s", r.settle_time_s),
             ("run.min_crossing_interval_s", r.min_crossing_interval_s),
+            ("control.hysteresis_m", self.control.hysteresis_m),
+            ("control.hysteresis_m_s", self.control.hysteresis_m_s),
+            ("control.min_dwell_s", self.control.min_dwell_s),
         ];
         for (key, value) in non_negative {
             if value.is_finite() && value < 0.0 {
                 bad(key, value, "must be ≥ 0");
             }
+        }
+        let w = self.control.hybrid_weight;
+        if w.is_finite() && !(0.0..=1.0).contains(&w) {
+            bad(
+                "control.hybrid_weight",
+                w,
+                "must lie in [0, 1] (1 = skyhook, 0 = groundhook)",
+            );
         }
         let sv = &self.solver;
         for (key, value) in [("solver.rtol", sv.rtol), ("solver.atol", sv.atol)] {
@@ -221,6 +236,7 @@ impl Parameters {
         }
         self.check_run_resolution(&mut bad);
         self.check_air_path(&mut bad);
+        self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(
@@ -594,6 +610,13 @@ impl Parameters {
                     ),
                 );
             }
+            if self.vehicle.tire_contact != super::TireContact::Bilateral {
+                bad(
+                    "vehicle.tire_contact",
+                    f64::NAN,
+                    &format!("must be \"bilateral\" with {why}: the air network's car keeps the tire on the road"),
+                );
+            }
             if self.orifice.dead_band != 0.0 {
                 bad(
                     "orifice.dead_band",
@@ -719,6 +742,30 @@ mod tests {
             "solver.pressure_lag",
         ] {
             assert!(keys.contains(&key), "{key} not named in {err}");
+        }
+    }
+
+    #[test]
+    fn bad_law_options_are_named() {
+        let mut p = Parameters::thesis();
+        p.control.hybrid_weight = 1.5;
+        p.control.hysteresis_m = -0.001;
+        p.control.hysteresis_m_s = f64::NAN;
+        p.control.min_dwell_s = -1.0;
+        let err = p.validate().unwrap_err();
+        let keys: Vec<_> = err.problems.iter().map(|q| q.key.as_str()).collect();
+        for key in [
+            "control.hybrid_weight",
+            "control.hysteresis_m",
+            "control.hysteresis_m_s",
+            "control.min_dwell_s",
+        ] {
+            assert!(keys.contains(&key), "{key} not named in {err}");
+        }
+        for w in [0.0, 1.0] {
+            p = Parameters::thesis();
+            p.control.hybrid_weight = w;
+            p.validate().unwrap();
         }
     }
 

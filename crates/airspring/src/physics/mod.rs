@@ -26,7 +26,7 @@ pub use flow::{
 pub use geometry::{Geometry, Shape, SpringGeometry};
 pub use heat::HeatExchange;
 pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
-pub use quarter_car::{Evaluation, ForcePressure, QuarterCar};
+pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};
-pub use stops::{Contact, Stops};
+pub use stops::{StopContact, Stops};

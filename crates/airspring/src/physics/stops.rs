@@ -6,7 +6,7 @@
 //! rebound (h > h_r):  F = −(k₁ δ + k₃ δ³), δ = h − h_r
 //! ```
 //!
-//! Contact is a mode the adaptive driver switches at located events
+//! StopContact is a mode the adaptive driver switches at located events
 //! (`h − h_b`, `h_r − h`), so the force is smooth within every step.
 
 use crate::params::Parameters;
@@ -14,7 +14,7 @@ use crate::params::Parameters;
 /// One stop's polynomial.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stop {
-    /// Contact height (m).
+    /// StopContact height (m).
     pub contact_height_m: f64,
     /// k₁ (N/m).
     pub linear_n_m: f64,
@@ -47,7 +47,7 @@ pub struct Stops {
 
 /// Which stops touch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Contact {
+pub struct StopContact {
     /// The bump stop touches.
     pub bump: bool,
     /// The rebound stop touches.
@@ -80,8 +80,8 @@ impl Stops {
     }
 
     /// Which stops touch at height `h` (from the sign of the penetration).
-    pub fn contact_at(&self, h: f64) -> Contact {
-        Contact {
+    pub fn contact_at(&self, h: f64) -> StopContact {
+        StopContact {
             bump: self.bump.is_some_and(|b| h < b.contact_height_m),
             rebound: self.rebound.is_some_and(|r| h > r.contact_height_m),
         }
@@ -89,7 +89,7 @@ impl Stops {
 
     /// The stops' force on the spring's top (N, + opening) at height `h` in contact `c`.
     #[inline]
-    pub fn force_n(&self, h: f64, c: Contact) -> f64 {
+    pub fn force_n(&self, h: f64, c: StopContact) -> f64 {
         let mut f = 0.0;
         if let (Some(b), true) = (self.bump, c.bump) {
             f += b.force_n(b.contact_height_m - h);

@@ -4,7 +4,7 @@
 
 use super::checks::{check_divergence, check_finite, AirDrift, StrokeWatch};
 use super::record::{Recorder, RunReport, Sample, StepOutcome};
-use crate::control::ControlLaw;
+use crate::control::{ControlInput, ControlLaw};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::Integrator;
@@ -44,6 +44,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
     ) -> Result<Self, SimError> {
         let r = &params.run;
         let y = system.car.initial_state(params);
+        system.start_law(r.start_time_s, &y);
         let mut dydt = State::default();
         integrator.start(&mut system, r.start_time_s, &y.0, &mut dydt.0)?;
         let mut measurement = ThesisMeasurement::new(r.settle_time_s, r.min_crossing_interval_s);
@@ -94,8 +95,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             &mut self.dydt.0,
         )?;
         self.steps += 1;
+        self.system
+            .control
+            .observe(&ControlInput::of_state(self.t, &self.y));
         check_finite(&self.system.layout, self.t, &self.y)?;
         check_divergence(self.t, &self.y)?;
+        self.system.accept_step(self.t, &self.y);
         self.stroke.observe(&self.system.car, self.t, &self.y);
         self.trans_before_step = self.measurement.transmissibility_so_far();
         self.measurement.observe(

@@ -19,7 +19,8 @@ pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;
 pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutcome};
 
-use crate::control::{AnyLaw, ControlLaw};
+use crate::control::{AnyLaw, ControlLaw, SwitchingOptions};
+use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::{HybridCar, NetworkCar, StagewiseCar};
@@ -53,7 +54,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     let report = match params.solver.integrator {
         IntegratorKind::Thesis | IntegratorKind::Rk4 => {
             let lag = params.solver.uses_pressure_lag();
-            let system = StagewiseCar::new(car, law, terrain, flow, band, lag);
+            let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
+                .with_switching(SwitchingOptions::of(params));
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -61,7 +63,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
             }
         }
         IntegratorKind::Adaptive => {
-            let system = HybridCar::new(car, law, terrain, flow, band);
+            let system = HybridCar::new(car, law, terrain, flow, band)
+                .with_switching(SwitchingOptions::of(params));
             AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?
         }
     };
@@ -72,7 +75,7 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
 /// law and integrator, after validating it; `recorder` gets the output rows.
 pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Result<RunReport> {
     params.validate()?;
-    let terrain = AnyTerrain::of(params);
+    let terrain = AnyTerrain::of(params)?;
     let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
     simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
 }
@@ -101,14 +104,20 @@ pub fn network_system<C: ControlLaw, T: Terrain, F: FlowModel>(
 }
 
 /// The stagewise system a parameter set describes, for driving by hand with a
-/// fixed-step integrator ([`StagewiseCar::of`]).
-pub fn stagewise_system(params: &Parameters) -> StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
+/// fixed-step integrator ([`StagewiseCar::of`]). Fails only for a terrain that
+/// needs data the parameters do not hold (a profile).
+pub fn stagewise_system(
+    params: &Parameters,
+) -> Result<StagewiseCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
     StagewiseCar::of(params)
 }
 
 /// The hybrid system a parameter set describes, for driving by hand with
-/// [`AdaptiveRun`] ([`HybridCar::of`]).
-pub fn hybrid_system(params: &Parameters) -> HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
+/// [`AdaptiveRun`] ([`HybridCar::of`]). Fails only for a terrain that needs data
+/// the parameters do not hold (a profile).
+pub fn hybrid_system(
+    params: &Parameters,
+) -> Result<HybridCar<AnyLaw, AnyTerrain, AnyFlow>, TerrainError> {
     HybridCar::of(params)
 }
 
@@ -126,7 +135,7 @@ mod tests {
         assert!(p.validate().is_err());
         let sim = FixedStepRun::start(
             &p,
-            stagewise_system(&p),
+            stagewise_system(&p).unwrap(),
             ThesisIntegrator::new(p.run.step_s),
         )
         .unwrap();

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
-use crate::model::hybrid::{BandEvent, Switched};
+use crate::model::hybrid::{BandEvent, ContactEvent, Switched};
 use crate::physics::{Evaluation, State};
 
 /// One recorded instant of a run.
@@ -101,6 +101,12 @@ pub struct EventCounts {
     /// Stops touching or letting go.
     #[serde(default)]
     pub stop_contacts: u64,
+    /// Lift-offs of a unilateral tire.
+    #[serde(default)]
+    pub liftoffs: u64,
+    /// Touch-downs of a unilateral tire.
+    #[serde(default)]
+    pub touchdowns: u64,
 }
 
 impl EventCounts {
@@ -112,6 +118,8 @@ impl EventCounts {
             + self.sliding_entries
             + self.sliding_exits
             + self.stop_contacts
+            + self.liftoffs
+            + self.touchdowns
     }
 
     /// Counts one switch.
@@ -119,13 +127,18 @@ impl EventCounts {
         if s.control {
             self.control += 1;
         }
-        if s.contact {
+        if s.stop {
             self.stop_contacts += 1;
         }
         match s.band {
             Some(BandEvent::Crossing) => self.dead_band += 1,
             Some(BandEvent::SlidingEntry) => self.sliding_entries += 1,
             Some(BandEvent::SlidingExit) => self.sliding_exits += 1,
+            None => {}
+        }
+        match s.contact {
+            Some(ContactEvent::LiftOff) => self.liftoffs += 1,
+            Some(ContactEvent::TouchDown) => self.touchdowns += 1,
             None => {}
         }
     }

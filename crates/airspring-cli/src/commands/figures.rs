@@ -18,7 +18,8 @@ use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    run_with_progress, summary_cells, summary_table, transmissibility_series, SUMMARY_HEADS,
+    continued_with_progress, run_with_progress, summary_cells, summary_table,
+    transmissibility_series, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
@@ -144,7 +145,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
         plan_files(&a.out, &names)?;
     }
-    let curves = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
+    let curves = sweep_figures(&spec)?;
     let curves = refine_peaks(&base, curves)?;
     output::create_folder("--out", &a.out)?;
     let outs = plan_files(&a.out, &names)?;
@@ -435,6 +436,63 @@ impl BodyFrequency {
     }
 }
 
+/// The curves `figures` sweeps as a continuation (each frequency from the one
+/// above's steady state, [`airspring::analysis::continuation`]): those whose steady
+/// response is unique at every frequency, so that the warm start changes no value
+/// (within the steady-state tolerance; `tests/continuation.rs`), only the transient
+/// it takes to reach it. Law 1, whose responses coexist (its half-frequency
+/// branch), runs from rest as the thesis did, and so does the default `sweep`.
+pub const CONTINUED: [Configuration; 4] = [
+    Configuration::Closed,
+    Configuration::Accumulated,
+    Configuration::Law2,
+    Configuration::Law2Cutoff,
+];
+
+/// Whether `figures` sweeps a curve as a continuation (adaptive runs only).
+fn continued(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
+    spec.base.solver.integrator == IntegratorKind::Adaptive
+        && CONTINUED.iter().any(|k| SweepCurve::from(*k) == c)
+}
+
+/// The figures' sweeps: the [`CONTINUED`] curves down in frequency as a
+/// continuation, the others from rest, both at once; the curves in the spec's order.
+fn sweep_figures(spec: &SweepSpec<'_>) -> anyhow::Result<Vec<Curve>> {
+    let (warm, cold): (Vec<SweepCurve>, Vec<SweepCurve>) = spec
+        .configurations
+        .iter()
+        .partition(|c| continued(spec, **c));
+    let source = "the embedded thesis vehicle";
+    let (a, b) = rayon::join(
+        || {
+            let s = SweepSpec {
+                configurations: &warm,
+                ..*spec
+            };
+            (!warm.is_empty())
+                .then(|| continued_with_progress(&s, source))
+                .unwrap_or(Ok(Vec::new()))
+        },
+        || {
+            let s = SweepSpec {
+                configurations: &cold,
+                ..*spec
+            };
+            (!cold.is_empty())
+                .then(|| run_with_progress(&s, source, &[]))
+                .unwrap_or(Ok(Vec::new()))
+        },
+    );
+    let mut all: Vec<Curve> = a?.into_iter().chain(b?).collect();
+    let mut ordered = Vec::with_capacity(all.len());
+    for c in spec.configurations {
+        if let Some(i) = all.iter().position(|k| k.configuration == *c) {
+            ordered.push(all.swap_remove(i));
+        }
+    }
+    Ok(ordered)
+}
+
 /// Frequencies added around each curve's peak.
 pub const PEAK_REFINEMENT_POINTS: usize = 12;
 
@@ -468,7 +526,11 @@ fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Cur
             configurations: &[curve.configuration],
             omegas_rad_s: &omegas,
         };
-        let extra = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
+        let extra = if continued(&spec, curve.configuration) {
+            continued_with_progress(&spec, "the embedded thesis vehicle")?
+        } else {
+            run_with_progress(&spec, "the embedded thesis vehicle", &[])?
+        };
         curve
             .points
             .extend(extra.into_iter().flat_map(|c| c.points));
@@ -503,8 +565,14 @@ fn integration_text(base: &Parameters) -> String {
     match s.integrator {
         IntegratorKind::Adaptive => format!(
             "integrated adaptively (Dormand–Prince 5(4), rtol {}, switching and dead-band edges located, \
-             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s",
-            s.rtol, s.steady_state_tolerance, r.duration_s
+             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s; \
+             the {} curves swept down in frequency as a continuation (each frequency started from the \
+             steady state of the one above, at the same phase of the drive: their steady responses are \
+             unique, so only the transient shortens), law 1 from rest at every frequency as the thesis did",
+            s.rtol,
+            s.steady_state_tolerance,
+            r.duration_s,
+            CONTINUED.map(|c| c.name()).join(", ")
         ),
         _ => format!(
             "{} ({} integrator, h = {} s, {} s runs, measured after {} s)",

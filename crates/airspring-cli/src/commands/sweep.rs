@@ -3,6 +3,7 @@
 
 use std::io::IsTerminal;
 
+use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
     sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
@@ -139,7 +140,19 @@ pub fn run_with_progress(
     source: &str,
     ends: &[(&str, f64)],
 ) -> anyhow::Result<Vec<Curve>> {
-    let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
+    with_progress(spec, 1, source, ends, |s, p| sweep(s, p))
+}
+
+/// Runs `job` (a sweep of `spec`, `chains` passes over it) with the progress bar and
+/// the error mapping of [`run_with_progress`].
+pub fn with_progress<R>(
+    spec: &SweepSpec<'_>,
+    chains: usize,
+    source: &str,
+    ends: &[(&str, f64)],
+    job: impl FnOnce(&SweepSpec<'_>, &(dyn Fn() + Sync)) -> Result<R, SweepError>,
+) -> anyhow::Result<R> {
+    let total = (chains * spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(total);
         b.set_style(
@@ -154,7 +167,7 @@ pub fn run_with_progress(
     } else {
         ProgressBar::hidden()
     };
-    let result = sweep(spec, &|| bar.inc(1));
+    let result = job(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {
         SweepError::Point { omega_rad_s, .. } => {
@@ -168,6 +181,14 @@ pub fn run_with_progress(
             bad(format!("{source}: {e}"))
         }
         SweepError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
+    })
+}
+
+/// [`run_with_progress`] as a continuation down in frequency
+/// ([`airspring::analysis::continuation`]), for `figures`.
+pub fn continued_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
+    with_progress(spec, 1, source, &[], |s, p| {
+        sweep_continued(s, Direction::Down, p)
     })
 }
 

@@ -7,6 +7,7 @@
 
 pub mod accumulator;
 pub mod bench;
+pub mod continuation;
 pub mod fit;
 pub mod impulse;
 pub mod linear_ride;

@@ -23,9 +23,12 @@ use crate::analysis::reference::MechanicalReference;
 use crate::analysis::summary::{summarize, CurveSummary};
 use crate::error::InvalidParameters;
 use crate::limits::MAX_GRID_POINTS;
-use crate::measure::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
+use crate::measure::spectrum::{
+    dominant_frequency_in_band_hz, dominant_harmonic_hz, dominant_ratio,
+};
 use crate::params::{Configuration, Parameters};
-use crate::run::{simulate, Recorder, Sample};
+use crate::physics::State;
+use crate::run::{simulate_from, Needs, Recorder, Sample};
 use crate::units::M_PER_IN;
 
 /// The open diameter the orifice-opening configurations use unless told
@@ -369,11 +372,24 @@ impl SettledSprung {
     }
 }
 
+impl SettledSprung {
+    /// Times and displacements in `[from_s, to_s)`.
+    pub fn between(&self, from_s: f64, to_s: f64) -> (&[f64], &[f64]) {
+        let i = self.times_s.partition_point(|&t| t < from_s - 1e-9);
+        let j = self.times_s.partition_point(|&t| t < to_s - 1e-9);
+        (&self.times_s[i..j], &self.sprung_displacement_m[i..j])
+    }
+}
+
 impl Recorder for SettledSprung {
     fn record(&mut self, sample: &Sample) {
         self.times_s.push(sample.t_s);
         self.sprung_displacement_m
             .push(sample.state.sprung_displacement_m());
+    }
+
+    fn needs(&self) -> Needs {
+        Needs::State
     }
 }
 
@@ -412,18 +428,49 @@ fn dominant_response_hz(
 
 /// One run at one driving frequency.
 pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPoint> {
+    run_point_from(params, omega_rad_s, None).map(|(p, _)| p)
+}
+
+/// One run at one driving frequency from the state `start` (`None`: from rest, the
+/// thesis's procedure), and the state at its last driving-period end
+/// ([`crate::run::RunReport::period_state`]), where the next frequency's warm start begins.
+pub fn run_point_from(
+    params: &Parameters,
+    omega_rad_s: f64,
+    start: Option<&State>,
+) -> crate::Result<(SweepPoint, Option<State>)> {
     let mut p = *params;
     p.terrain.omega_rad_s = omega_rad_s;
     let mut rec = SettledSprung {
         settle_time_s: p.run.settle_time_s,
         ..SettledSprung::default()
     };
-    let report = simulate(&p, &mut rec)?;
+    let report = simulate_from(&p, start, &mut rec)?;
     // A sine input always has its measurement.
     let m = report.measurement.unwrap_or_default();
-    let (times_s, sprung_m) = rec.settled();
-    let dominant_hz = dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz);
-    Ok(SweepPoint {
+    let dominant_hz = match report.steady_state {
+        // A periodic response's whole last cycle: its harmonics alone.
+        Some(s) if s.converged && s.period_multiple > 0 => {
+            let period_s = TAU / omega_rad_s;
+            let cycle_s = f64::from(s.period_multiple) * period_s;
+            let end = p.run.start_time_s + s.cycles as f64 * period_s;
+            let (times_s, sprung_m) = rec.between(end - cycle_s, end);
+            let f = omega_rad_s / TAU;
+            dominant_harmonic_hz(
+                times_s,
+                sprung_m,
+                1.0 / cycle_s,
+                f / MAX_SUBHARMONIC_ORDER,
+                MAX_HARMONIC * f,
+            )
+            .or(m.sprung_response_hz)
+        }
+        _ => {
+            let (times_s, sprung_m) = rec.settled();
+            dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz)
+        }
+    };
+    let point = SweepPoint {
         omega_rad_s,
         frequency_hz: omega_rad_s / TAU,
         transmissibility: m.transmissibility,
@@ -433,7 +480,8 @@ pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPo
         dominant_hz,
         dominant_ratio: dominant_hz.and_then(|f| dominant_ratio(f, omega_rad_s)),
         stroke_exceeded: report.stroke_exceeded_at_s.is_some(),
-    })
+    };
+    Ok((point, report.period_state))
 }
 
 /// The mechanical reference's point: its steady response is at the driving frequency.
@@ -453,10 +501,9 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
     }
 }
 
-/// Runs a sweep; `progress` is called once per finished point (from any thread).
-/// The curves come back in `spec.configurations` order, their points in
-/// `spec.omegas_rad_s` order; the first failure in that order is the error.
-pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
+/// Each configuration's plan (its parameters, or the analytic reference), every one
+/// validated at the grid's ends before anything runs.
+pub(crate) fn plan(spec: &SweepSpec<'_>) -> Result<Vec<(SweepCurve, String, Plan)>, SweepError> {
     if spec.configurations.is_empty() {
         return Err(SweepError::NoConfiguration);
     }
@@ -512,6 +559,14 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
         };
         plans.push((c, label, plan));
     }
+    Ok(plans)
+}
+
+/// Runs a sweep; `progress` is called once per finished point (from any thread).
+/// The curves come back in `spec.configurations` order, their points in
+/// `spec.omegas_rad_s` order; the first failure in that order is the error.
+pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
+    let plans = plan(spec)?;
     let n = spec.omegas_rad_s.len();
     let jobs: Vec<(usize, f64)> = (0..plans.len())
         .flat_map(|ci| spec.omegas_rad_s.iter().map(move |&w| (ci, w)))
@@ -551,8 +606,11 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
     Ok(curves)
 }
 
-enum Plan {
+/// What a curve's points are.
+pub(crate) enum Plan {
+    /// Runs of these parameters.
     Run(Box<Parameters>),
+    /// The analytic mechanical reference.
     Reference(MechanicalReference),
 }
 

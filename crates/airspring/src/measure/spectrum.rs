@@ -88,6 +88,52 @@ pub fn dominant_frequency_in_band_hz(
     Some(f)
 }
 
+/// The dominant frequency of a response known to repeat with period `1/fundamental_hz`
+/// over a window of whole periods: the harmonic `j · fundamental_hz` in
+/// `[lo_hz, hi_hz]` with the largest Fourier amplitude
+/// `|Σ_k (x_k − x̄) e^{−i 2π f_j t_k}|` over the samples. On whole periods of a
+/// periodic signal the harmonics are the only frequencies present and need no window
+/// (no leakage between them), so this takes `N · J` operations for `J` harmonics
+/// where the scan of [`dominant_frequency_in_band_hz`] takes `N` per bin over a fine
+/// grid. `None` for fewer than 4 samples, non-finite input or a signal that does not move.
+pub fn dominant_harmonic_hz(
+    times_s: &[f64],
+    values: &[f64],
+    fundamental_hz: f64,
+    lo_hz: f64,
+    hi_hz: f64,
+) -> Option<f64> {
+    let n = times_s.len().min(values.len());
+    if n < 4 || !(fundamental_hz > 0.0) || !fundamental_hz.is_finite() {
+        return None;
+    }
+    let (t, x) = (&times_s[..n], &values[..n]);
+    if t.iter().chain(x).any(|v| !v.is_finite()) {
+        return None;
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let spread = x.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+    if spread <= 1e-12 * mean.abs() {
+        return None;
+    }
+    let first = (lo_hz / fundamental_hz).ceil().max(1.0) as usize;
+    let last = (hi_hz / fundamental_hz).floor() as usize;
+    if last < first {
+        return None;
+    }
+    let t0 = t[0];
+    let w: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let rel: Vec<f64> = t.iter().map(|&tk| tk - t0).collect();
+    let power = scan(
+        &rel,
+        &w,
+        first as f64 * fundamental_hz,
+        fundamental_hz,
+        last - first + 1,
+    );
+    Some((first + argmax(&power)) as f64 * fundamental_hz)
+}
+
 /// `|X(f)|²` at `bins` frequencies `lo + j·df`, phasors advanced by recurrence.
 fn scan(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
     let mut re = vec![0.0; bins];
@@ -171,6 +217,27 @@ mod tests {
         let got = dominant_frequency_hz(&t, &x).unwrap();
         let r = dominant_ratio(got, TAU * f).unwrap();
         assert!((r - 0.5).abs() < 0.01, "ratio {r}");
+    }
+
+    #[test]
+    fn the_strongest_harmonic_of_a_periodic_signal_is_found() {
+        // A period-2 response of a 2.4 Hz drive: 1.2 Hz (0.5×) and 2.4 Hz content,
+        // sampled at 0.01 s over two whole driving periods' worth of its cycle.
+        let f = 2.4;
+        let t: Vec<f64> = (0..84).map(|k| 3.0 + 0.01 * k as f64).collect();
+        let x = |a: f64, b: f64| -> Vec<f64> {
+            t.iter()
+                .map(|&t| a * (TAU * f / 2.0 * t).sin() + b * (TAU * f * t + 0.4).cos() + 3.0)
+                .collect()
+        };
+        let sub = dominant_harmonic_hz(&t, &x(1.0, 0.3), f / 2.0, f / 8.0, 3.0 * f).unwrap();
+        assert!((sub - f / 2.0).abs() < 1e-12, "{sub}");
+        let drive = dominant_harmonic_hz(&t, &x(0.3, 1.0), f / 2.0, f / 8.0, 3.0 * f).unwrap();
+        assert!((drive - f).abs() < 1e-12, "{drive}");
+        assert_eq!(
+            dominant_harmonic_hz(&t, &vec![1.0; t.len()], f, 0.0, 10.0),
+            None
+        );
     }
 
     #[test]

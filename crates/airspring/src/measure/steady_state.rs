@@ -73,12 +73,16 @@ pub struct CycleDetector {
 const HISTORY: usize = 6;
 
 impl CycleDetector {
+    /// Fewest periods before convergence may be declared, from rest: the start-up's
+    /// first periods can repeat by accident while the transient still grows.
+    pub const DEFAULT_MIN_CYCLES: u64 = 4;
+
     /// A detector for a drive of period `period_s` starting at `start_s`.
     pub fn new(period_s: f64, start_s: f64, tolerance: f64) -> Self {
         Self {
             period_s,
             tolerance,
-            min_cycles: 4,
+            min_cycles: Self::DEFAULT_MIN_CYCLES,
             start_s,
             current: EMPTY,
             history: [EMPTY; HISTORY],

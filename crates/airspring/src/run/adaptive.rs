@@ -9,7 +9,7 @@
 //! re-chosen on the far side and integration restarts there.
 
 use super::checks::{check_finite, AirDrift, StrokeWatch};
-use super::record::{EventCounts, Recorder, RunReport, Sample, StepOutcome};
+use super::record::{EventCounts, Needs, Recorder, RunReport, Sample, StepOutcome};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
@@ -21,7 +21,7 @@ use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::slot;
 use crate::physics::time_scales::{fastest_rate, Rate};
-use crate::physics::{State, STATE_CAPACITY};
+use crate::physics::{Evaluation, State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
@@ -44,6 +44,10 @@ pub struct AdaptiveSettings {
     /// Accepted steps at most ([`MAX_ADAPTIVE_STEPS`] by default): the run stops
     /// with [`SimError::TooManySteps`] when it would take more.
     pub max_steps: u64,
+    /// Fewest driving periods before the response may be found steady
+    /// ([`CycleDetector::DEFAULT_MIN_CYCLES`] from rest; a warm start, already near
+    /// its cycle, needs only the periods the comparison itself takes).
+    pub min_cycles: u64,
 }
 
 impl AdaptiveSettings {
@@ -57,6 +61,7 @@ impl AdaptiveSettings {
             },
             steady_state_tolerance: p.solver.steady_state_tolerance,
             max_steps: MAX_ADAPTIVE_STEPS,
+            min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
         }
     }
 }
@@ -94,28 +99,57 @@ pub struct AdaptiveRun<S> {
     /// The model's fastest rate, to name the likely cause when the steps collapse.
     fastest: Rate,
     max_steps: u64,
+    /// The state at the last driving-period end the detector closed.
+    period_state: Option<(f64, State)>,
 }
 
 impl<S: HybridSystem> AdaptiveRun<S> {
     /// Starts a run of `params` (its initial state, cap and output interval).
     pub fn start(
         params: &Parameters,
-        mut system: S,
+        system: S,
         settings: AdaptiveSettings,
     ) -> Result<Self, SimError> {
-        let r = &params.run;
         let y = system.initial_state(params);
-        system.choose_initial_mode(r.start_time_s, &y);
+        Self::start_from(params, system, settings, y)
+    }
+
+    /// Starts a run of `params` from the state `y` instead of its initial state (a
+    /// warm start), the mode chosen for `y` as at any start.
+    pub fn start_from(
+        params: &Parameters,
+        mut system: S,
+        settings: AdaptiveSettings,
+        y: State,
+    ) -> Result<Self, SimError> {
+        system.choose_initial_mode(params.run.start_time_s, &y);
+        Self::resume(params, system, settings, y)
+    }
+
+    /// Starts a run of `params` from `y` with the system in the mode it is in (and its
+    /// law's memory as it is): the continuation of a run that ended there, as the
+    /// shooting method's flow map needs it. The state is put on the mode's
+    /// constraint ([`HybridSystem::project`]) first.
+    pub fn resume(
+        params: &Parameters,
+        system: S,
+        settings: AdaptiveSettings,
+        mut y: State,
+    ) -> Result<Self, SimError> {
+        let r = &params.run;
+        system.project(&mut y);
         let detector = system
             .terrain()
             .driving_frequency_rad_s()
             .filter(|w| *w > 0.0)
             .map(|w| {
-                CycleDetector::new(
+                let mut d = CycleDetector::new(
                     std::f64::consts::TAU / w,
                     r.start_time_s,
                     settings.steady_state_tolerance,
-                )
+                );
+                d.min_cycles = settings.min_cycles;
+                d
             });
         let mut run = Self {
             system,
@@ -140,6 +174,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             settled: SpanExtremes::new(r.start_time_s + r.settle_time_s),
             fastest: fastest_rate(params),
             max_steps: settings.max_steps,
+            period_state: None,
         };
         if let Some(d) = &mut run.detector {
             d.observe(y.sprung_displacement_m(), y.tire_displacement_m());
@@ -419,10 +454,10 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                 .filter(|tp| *tp > a && *tp <= b)
             {
                 self.segment(a, tp);
-                let (xs, xt) = (
-                    self.integrator.interpolate_component(tp, XS),
-                    self.integrator.interpolate_component(tp, XT),
-                );
+                let mut y = State::default();
+                self.integrator.interpolate(tp, &mut y.0);
+                let (xs, xt) = (y.0[XS], y.0[XT]);
+                self.period_state = Some((tp, y));
                 if let Some(d) = &mut self.detector {
                     d.close_period(xs, xt);
                 }
@@ -433,30 +468,47 @@ impl<S: HybridSystem> AdaptiveRun<S> {
         if let Some(d) = &mut self.detector {
             d.observe(y1.sprung_displacement_m(), y1.tire_displacement_m());
         }
-        // Output rows at start + k · interval.
+        // Output rows at start + k · interval (the right-hand side evaluated only for a
+        // recorder that reads it).
+        let needs = recorder.needs();
         loop {
             let to = self.start_s + self.next_output as f64 * self.output_interval_s;
             if to > t1 + 1e-12 {
                 break;
             }
+            let check_air = to >= self.next_air_check_s;
+            if needs == Needs::Nothing && !check_air {
+                self.next_output += 1;
+                continue;
+            }
             let mut y = State::default();
             self.integrator.interpolate(to.min(t1), &mut y.0);
             self.system.project(&mut y);
             let mut d = State::default();
-            let evaluation = self.system.evaluate(to, &y, &mut d)?;
+            let evaluation = if needs == Needs::Everything {
+                self.system.evaluate(to, &y, &mut d)?
+            } else {
+                Evaluation::default()
+            };
             // The air balance through the gas law costs four powers: looked at
             // every AIR_CHECK_INTERVAL_S, not at every row of a fine output.
-            if to >= self.next_air_check_s {
+            if check_air {
                 self.air.observe_drift(self.system.air_mass_drift_rel(&y));
                 self.next_air_check_s = to + AIR_CHECK_INTERVAL_S - 1e-12;
             }
-            recorder.record(&Sample {
-                t_s: to,
-                state: y,
-                derivative: d,
-                evaluation,
-                transmissibility_so_far: self.transmissibility(),
-            });
+            if needs != Needs::Nothing {
+                recorder.record(&Sample {
+                    t_s: to,
+                    state: y,
+                    derivative: d,
+                    evaluation,
+                    transmissibility_so_far: if needs == Needs::Everything {
+                        self.transmissibility()
+                    } else {
+                        0.0
+                    },
+                });
+            }
             self.next_output += 1;
         }
         Ok(())
@@ -545,6 +597,13 @@ impl<S: HybridSystem> AdaptiveRun<S> {
         self.detector.as_ref().map(|d| d.result())
     }
 
+    /// The time and state at the last driving-period end (start + k · 2π/ω), for a
+    /// periodic input once a period is complete: the drive's phase is 0 there, as at
+    /// the start, so a run at another frequency can start from it (a warm start).
+    pub fn period_state(&self) -> Option<(f64, State)> {
+        self.period_state
+    }
+
     /// Runs to steady state or the time cap.
     pub fn run(mut self, recorder: &mut dyn Recorder) -> Result<RunReport, SimError> {
         while !self.step(recorder)?.is_final() {}
@@ -560,6 +619,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             final_state: self.y,
             events: Some(self.events),
             steady_state: self.steady_state(),
+            period_state: self.period_state().map(|(_, y)| y),
         })
     }
 }

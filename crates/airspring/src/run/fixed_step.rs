@@ -160,6 +160,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             final_state: self.y,
             events: None,
             steady_state: None,
+            period_state: None,
         })
     }
 }

@@ -17,15 +17,16 @@ pub mod record;
 
 pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;
-pub use record::{EventCounts, NoRecording, Recorder, RunReport, Sample, StepOutcome};
+pub use record::{EventCounts, Needs, NoRecording, Recorder, RunReport, Sample, StepOutcome};
 
 use crate::control::{AnyLaw, ControlLaw, SwitchingOptions};
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
+use crate::model::HybridSystem;
 use crate::model::{HybridCar, NetworkCar, StagewiseCar};
 use crate::params::{IntegratorKind, Parameters};
-use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar};
+use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, State};
 
 /// Runs the vehicle of `params` with the given control law, terrain and flow law,
 /// under the integrator `params` names; `recorder` gets the output rows. Checks
@@ -42,17 +43,45 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     flow: F,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
+    simulate_with_start(params, law, terrain, flow, None, recorder)
+}
+
+/// [`simulate_with`] from the state `start` instead of the parameters' initial state
+/// (`None`: from it): a warm start, as a sweep run as a continuation makes from the
+/// previous frequency's [`RunReport::period_state`]. A warm start is adaptive (the
+/// fixed-step drivers start from rest, as the thesis program does: asking one for a
+/// warm start is invalid), and its steady-state test needs only the periods its
+/// comparison takes ([`WARM_START_MIN_CYCLES`]).
+pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
+    params: &Parameters,
+    law: C,
+    terrain: T,
+    flow: F,
+    start: Option<&State>,
+    recorder: &mut dyn Recorder,
+) -> crate::Result<RunReport> {
     if params.uses_air_network() {
         let system = network_system(params, law, terrain, flow)?;
-        return Ok(
-            AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?,
-        );
+        return run_adaptive(params, system, start, recorder);
     }
     let car = QuarterCar::new(params);
     let band = DeadBand::new(params.orifice.dead_band);
     let h = params.run.step_s;
     let report = match params.solver.integrator {
         IntegratorKind::Thesis | IntegratorKind::Rk4 => {
+            if start.is_some() {
+                return Err(crate::error::InvalidParameters {
+                    problems: vec![crate::error::Problem {
+                        key: "solver.integrator".to_string(),
+                        value: f64::NAN,
+                        requirement: format!(
+                            "a warm start needs the adaptive integrator (the {} integrator starts from rest, as the thesis program does)",
+                            params.solver.integrator.name()
+                        ),
+                    }],
+                }
+                .into());
+            }
             let lag = params.solver.uses_pressure_lag();
             let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
                 .with_switching(SwitchingOptions::of(params));
@@ -65,19 +94,51 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
         IntegratorKind::Adaptive => {
             let system = HybridCar::new(car, law, terrain, flow, band)
                 .with_switching(SwitchingOptions::of(params));
-            AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?
+            return run_adaptive(params, system, start, recorder);
         }
     };
     Ok(report)
 }
 
+/// Fewest driving periods a warm-started run takes before its response may be found
+/// steady: 1, so the comparison's own periods decide (three for a response at the
+/// driving period: one period against the one before it, twice).
+pub const WARM_START_MIN_CYCLES: u64 = 1;
+
+fn run_adaptive<S: HybridSystem>(
+    params: &Parameters,
+    system: S,
+    start: Option<&State>,
+    recorder: &mut dyn Recorder,
+) -> crate::Result<RunReport> {
+    let mut settings = AdaptiveSettings::of(params);
+    let run = match start {
+        None => AdaptiveRun::start(params, system, settings)?,
+        Some(y) => {
+            settings.min_cycles = WARM_START_MIN_CYCLES;
+            AdaptiveRun::start_from(params, system, settings, *y)?
+        }
+    };
+    Ok(run.run(recorder)?)
+}
+
 /// Runs one simulation of a parameter set with its own terrain, control law, flow
 /// law and integrator, after validating it; `recorder` gets the output rows.
 pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Result<RunReport> {
+    simulate_from(params, None, recorder)
+}
+
+/// [`simulate`] from the state `start` (`None`: the parameters' initial state); see
+/// [`simulate_with_start`].
+pub fn simulate_from(
+    params: &Parameters,
+    start: Option<&State>,
+    recorder: &mut dyn Recorder,
+) -> crate::Result<RunReport> {
     params.validate()?;
     let terrain = AnyTerrain::of(params)?;
     let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
-    simulate_with(params, law, terrain, AnyFlow::new(params), recorder)
+    simulate_with_start(params, law, terrain, AnyFlow::new(params), start, recorder)
 }
 
 /// The car of `params` on the air network, with this law, road and restriction.

@@ -24,10 +24,28 @@ pub struct Sample {
     pub transmissibility_so_far: f64,
 }
 
+/// What a recorder reads of its samples, so that a driver computes no more.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Needs {
+    /// Nothing: no sample is made.
+    Nothing,
+    /// The time and the state only; the adaptive driver then leaves the
+    /// derivative, the evaluation and the running transmissibility at their defaults
+    /// (it evaluates no right-hand side for the row).
+    State,
+    /// Every field.
+    Everything,
+}
+
 /// Receives the samples of a run at its output times.
 pub trait Recorder {
     /// Takes one sample.
     fn record(&mut self, sample: &Sample);
+
+    /// What it reads of a sample ([`Needs::Everything`] unless it says less).
+    fn needs(&self) -> Needs {
+        Needs::Everything
+    }
 }
 
 /// Records nothing.
@@ -36,6 +54,10 @@ pub struct NoRecording;
 
 impl Recorder for NoRecording {
     fn record(&mut self, _sample: &Sample) {}
+
+    fn needs(&self) -> Needs {
+        Needs::Nothing
+    }
 }
 
 impl Recorder for Vec<Sample> {
@@ -50,6 +72,10 @@ impl<A: Recorder, B: Recorder> Recorder for (A, B) {
         self.0.record(sample);
         self.1.record(sample);
     }
+
+    fn needs(&self) -> Needs {
+        self.0.needs().max(self.1.needs())
+    }
 }
 
 /// An optional recorder: records when there is one.
@@ -59,11 +85,19 @@ impl<R: Recorder> Recorder for Option<R> {
             r.record(sample);
         }
     }
+
+    fn needs(&self) -> Needs {
+        self.as_ref().map_or(Needs::Nothing, |r| r.needs())
+    }
 }
 
 impl<R: Recorder + ?Sized> Recorder for &mut R {
     fn record(&mut self, sample: &Sample) {
         (**self).record(sample);
+    }
+
+    fn needs(&self) -> Needs {
+        (**self).needs()
     }
 }
 
@@ -167,6 +201,10 @@ pub struct RunReport {
     pub events: Option<EventCounts>,
     /// The steady-state detector's report (adaptive integrator, periodic input).
     pub steady_state: Option<SteadyState>,
+    /// The state at the last driving-period end, where the drive's phase is 0 as at
+    /// the start (adaptive integrator, periodic input): a run at a neighbouring
+    /// frequency can start from it ([`crate::run::simulate_from`]).
+    pub period_state: Option<State>,
 }
 
 impl RunReport {

@@ -3,6 +3,8 @@
 //! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
 
 use std::collections::HashMap;
+
+use rayon::prelude::*;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -156,55 +158,61 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         |w| sweep_csv::write(&curves, w),
     )?;
 
-    for fig in &figures {
-        let chosen: Vec<Curve> = fig
-            .configurations
-            .iter()
-            .filter_map(|c| {
-                curves
+    // The figures and the time histories are independent files: drawn in parallel.
+    let draw_figures = || -> anyhow::Result<()> {
+        figures
+            .par_iter()
+            .try_for_each(|fig| -> anyhow::Result<()> {
+                let chosen: Vec<Curve> = fig
+                    .configurations
                     .iter()
-                    .find(|k| k.configuration == SweepCurve::from(*c))
-                    .cloned()
-            })
-            .collect();
-        file(&format!("{}.csv", fig.stem)).write(
-            &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
-            |w| sweep_csv::write(&chosen, w),
-        )?;
-        let series = match fig.quantity {
-            Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
-            Quantity::DominantRatio => chosen
-                .iter()
-                .map(|c| Series {
-                    label: c.description.clone(),
-                    points: c
-                        .points
+                    .filter_map(|c| {
+                        curves
+                            .iter()
+                            .find(|k| k.configuration == SweepCurve::from(*c))
+                            .cloned()
+                    })
+                    .collect();
+                file(&format!("{}.csv", fig.stem)).write(
+                    &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
+                    |w| sweep_csv::write(&chosen, w),
+                )?;
+                let series = match fig.quantity {
+                    Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
+                    Quantity::DominantRatio => chosen
                         .iter()
-                        .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                        .map(|c| Series {
+                            label: c.description.clone(),
+                            points: c
+                                .points
+                                .iter()
+                                .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                                .collect(),
+                            color: Some(super::sweep::configuration_color(c.configuration)),
+                            role: super::sweep::role_of(c.configuration, fig.subject),
+                        })
                         .collect(),
-                    color: Some(super::sweep::configuration_color(c.configuration)),
-                    role: super::sweep::role_of(c.configuration, fig.subject),
-                })
-                .collect(),
-        };
-        let y_desc = match fig.quantity {
-            Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
-            Quantity::DominantRatio => "dominant response / driving frequency (–)",
-        };
-        for ext in ["png", "svg"] {
-            plot::frequency_plot(
-                file(&format!("{}.{ext}", fig.stem)),
-                fig.about,
-                &FrequencyPlot {
-                    title: &fig.title,
-                    y_desc,
-                    reference_y: Some(1.0),
-                    series: &series,
-                    legend_lower_left: fig.quantity == Quantity::DominantRatio,
-                },
-            )?;
-        }
-    }
+                };
+                let y_desc = match fig.quantity {
+                    Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
+                    Quantity::DominantRatio => "dominant response / driving frequency (–)",
+                };
+                for ext in ["png", "svg"] {
+                    plot::frequency_plot(
+                        file(&format!("{}.{ext}", fig.stem)),
+                        fig.about,
+                        &FrequencyPlot {
+                            title: &fig.title,
+                            y_desc,
+                            reference_y: Some(1.0),
+                            series: &series,
+                            legend_lower_left: fig.quantity == Quantity::DominantRatio,
+                        },
+                    )?;
+                }
+                Ok(())
+            })
+    };
 
     // Time histories.
     let sample_omega = TAU * SAMPLE_HZ;
@@ -228,8 +236,14 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             ),
         ),
     ];
-    let mut history_lines = Vec::new();
-    for (stem, heading, config, omega, about) in histories {
+    let run_history = |(stem, heading, config, omega, about): (
+        &str,
+        &str,
+        Configuration,
+        f64,
+        String,
+    )|
+     -> anyhow::Result<String> {
         let mut p = SweepCurve::from(config)
             .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
             .expect("a simulated configuration");
@@ -297,11 +311,19 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 },
             )?;
         }
-        history_lines.push(format!(
+        Ok(format!(
             "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
             body.describe(4)
-        ));
-    }
+        ))
+    };
+    let (drawn, history_lines) = rayon::join(draw_figures, || {
+        histories
+            .into_par_iter()
+            .map(run_history)
+            .collect::<anyhow::Result<Vec<String>>>()
+    });
+    drawn?;
+    let history_lines = history_lines?;
 
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
     file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;

@@ -28,7 +28,7 @@ use crate::measure::spectrum::{
 };
 use crate::params::{Configuration, Parameters};
 use crate::physics::State;
-use crate::run::{simulate_from, Needs, Recorder, Sample};
+use crate::run::{simulate_from, Needs, Recorder, RunOptions, Sample};
 use crate::units::M_PER_IN;
 
 /// The open diameter the orifice-opening configurations use unless told
@@ -445,7 +445,12 @@ pub fn run_point_from(
         settle_time_s: p.run.settle_time_s,
         ..SettledSprung::default()
     };
-    let report = simulate_from(&p, start, &mut rec)?;
+    // A point reports no air balance: checked at the run's end only.
+    let options = RunOptions {
+        warm_start: start.copied(),
+        air_check_at_rows: false,
+    };
+    let report = simulate_from(&p, &options, &mut rec)?;
     // A sine input always has its measurement.
     let m = report.measurement.unwrap_or_default();
     let dominant_hz = match report.steady_state {

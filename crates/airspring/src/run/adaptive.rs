@@ -28,7 +28,7 @@ pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
 /// The air balance is checked at output rows at least this far apart (s): the
 /// thesis's output interval, so a run at the default interval checks every row.
-const AIR_CHECK_INTERVAL_S: f64 = 0.01;
+pub const AIR_CHECK_INTERVAL_S: f64 = 0.01;
 
 /// Points at which the switching functions are looked at through a step when a
 /// unilateral tire's contact force is among them.
@@ -48,6 +48,10 @@ pub struct AdaptiveSettings {
     /// ([`CycleDetector::DEFAULT_MIN_CYCLES`] from rest; a warm start, already near
     /// its cycle, needs only the periods the comparison itself takes).
     pub min_cycles: u64,
+    /// Whether the air balance is checked along the run (at output rows
+    /// [`AIR_CHECK_INTERVAL_S`] apart) or only at its end: a study that reports no
+    /// air balance (a sweep point) spares the check's four powers a row.
+    pub air_check_at_rows: bool,
 }
 
 impl AdaptiveSettings {
@@ -62,6 +66,7 @@ impl AdaptiveSettings {
             steady_state_tolerance: p.solver.steady_state_tolerance,
             max_steps: MAX_ADAPTIVE_STEPS,
             min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
+            air_check_at_rows: true,
         }
     }
 }
@@ -168,7 +173,11 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             start_s: r.start_time_s,
             stroke: StrokeWatch::default(),
             air: AirDrift::default(),
-            next_air_check_s: f64::NEG_INFINITY,
+            next_air_check_s: if settings.air_check_at_rows {
+                f64::NEG_INFINITY
+            } else {
+                f64::INFINITY
+            },
             stalled: 0,
             g_cache: None,
             settled: SpanExtremes::new(r.start_time_s + r.settle_time_s),

@@ -43,7 +43,28 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
     flow: F,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
-    simulate_with_start(params, law, terrain, flow, None, recorder)
+    simulate_with_start(params, law, terrain, flow, &RunOptions::default(), recorder)
+}
+
+/// How a run starts and what it checks on the way ([`simulate_with_start`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// The state to start from instead of the parameters' initial state (a warm
+    /// start; adaptive runs only).
+    pub warm_start: Option<State>,
+    /// Whether an adaptive run checks its air balance along the way
+    /// ([`AdaptiveSettings::air_check_at_rows`]) or only at the end.
+    pub air_check_at_rows: bool,
+}
+
+impl Default for RunOptions {
+    /// From the initial state, every check made.
+    fn default() -> Self {
+        Self {
+            warm_start: None,
+            air_check_at_rows: true,
+        }
+    }
 }
 
 /// [`simulate_with`] from the state `start` instead of the parameters' initial state
@@ -57,12 +78,13 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
     law: C,
     terrain: T,
     flow: F,
-    start: Option<&State>,
+    options: &RunOptions,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
+    let start = options.warm_start.as_ref();
     if params.uses_air_network() {
         let system = network_system(params, law, terrain, flow)?;
-        return run_adaptive(params, system, start, recorder);
+        return run_adaptive(params, system, options, recorder);
     }
     let car = QuarterCar::new(params);
     let band = DeadBand::new(params.orifice.dead_band);
@@ -94,7 +116,7 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
         IntegratorKind::Adaptive => {
             let system = HybridCar::new(car, law, terrain, flow, band)
                 .with_switching(SwitchingOptions::of(params));
-            return run_adaptive(params, system, start, recorder);
+            return run_adaptive(params, system, options, recorder);
         }
     };
     Ok(report)
@@ -108,11 +130,12 @@ pub const WARM_START_MIN_CYCLES: u64 = 1;
 fn run_adaptive<S: HybridSystem>(
     params: &Parameters,
     system: S,
-    start: Option<&State>,
+    options: &RunOptions,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
     let mut settings = AdaptiveSettings::of(params);
-    let run = match start {
+    settings.air_check_at_rows = options.air_check_at_rows;
+    let run = match &options.warm_start {
         None => AdaptiveRun::start(params, system, settings)?,
         Some(y) => {
             settings.min_cycles = WARM_START_MIN_CYCLES;
@@ -125,20 +148,27 @@ fn run_adaptive<S: HybridSystem>(
 /// Runs one simulation of a parameter set with its own terrain, control law, flow
 /// law and integrator, after validating it; `recorder` gets the output rows.
 pub fn simulate(params: &Parameters, recorder: &mut dyn Recorder) -> crate::Result<RunReport> {
-    simulate_from(params, None, recorder)
+    simulate_from(params, &RunOptions::default(), recorder)
 }
 
-/// [`simulate`] from the state `start` (`None`: the parameters' initial state); see
+/// [`simulate`] with these options (a warm start, fewer checks); see
 /// [`simulate_with_start`].
 pub fn simulate_from(
     params: &Parameters,
-    start: Option<&State>,
+    options: &RunOptions,
     recorder: &mut dyn Recorder,
 ) -> crate::Result<RunReport> {
     params.validate()?;
     let terrain = AnyTerrain::of(params)?;
     let law = AnyLaw::of(params, terrain.driving_frequency_rad_s());
-    simulate_with_start(params, law, terrain, AnyFlow::new(params), start, recorder)
+    simulate_with_start(
+        params,
+        law,
+        terrain,
+        AnyFlow::new(params),
+        options,
+        recorder,
+    )
 }
 
 /// The car of `params` on the air network, with this law, road and restriction.

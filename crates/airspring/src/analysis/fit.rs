@@ -578,6 +578,7 @@ struct Misfit<'a, 'p> {
     iteration: Arc<AtomicU64>,
     state: &'a RefCell<(u64, f64)>,
     progress: &'a RefCell<&'p mut dyn FnMut(&FitProgress)>,
+    stop: &'a dyn Fn() -> bool,
 }
 
 /// Misfit of a point where a run fails: far above any real misfit, finite.
@@ -588,6 +589,9 @@ impl CostFunction for Misfit<'_, '_> {
     type Output = f64;
 
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        if (self.stop)() {
+            return Err(argmin::core::Error::msg("the fit was stopped"));
+        }
         let x: Vec<f64> = u
             .iter()
             .zip(&self.problem.bounds)
@@ -635,6 +639,18 @@ pub fn fit(
     problem: &FitProblem,
     progress: &mut dyn FnMut(&FitProgress),
 ) -> crate::Result<FitResult> {
+    let result = fit_until(problem, progress, &|| false)?;
+    Ok(result.expect("a fit that is never stopped finishes"))
+}
+
+/// [`fit`], asking `stop` before every misfit evaluation: once it says yes, the
+/// fit ends there and returns `None` (for a front end that lets a person
+/// interrupt a long fit).
+pub fn fit_until(
+    problem: &FitProblem,
+    progress: &mut dyn FnMut(&FitProgress),
+    stop: &dyn Fn() -> bool,
+) -> crate::Result<Option<FitResult>> {
     let start = problem.start();
     let start_residuals = problem
         .residuals(&start)
@@ -671,6 +687,7 @@ pub fn fit(
             iteration: iteration.clone(),
             state: &counters,
             progress: &progress,
+            stop,
         };
         let solver = NelderMead::new(simplex)
             .with_sd_tolerance(problem.options.tolerance_rel * start_cost.max(f64::MIN_POSITIVE))
@@ -681,8 +698,11 @@ pub fn fit(
                 IterationCounter(iteration.clone(), iterations),
                 ObserverMode::Always,
             )
-            .run()
-            .map_err(|e| FitError::Optimiser(e.to_string()))?;
+            .run();
+        if stop() {
+            return Ok(None);
+        }
+        let result = result.map_err(|e| FitError::Optimiser(e.to_string()))?;
         let state = result.state();
         iterations += state.get_iter();
         termination = state
@@ -718,7 +738,7 @@ pub fn fit(
         .zip(&problem.bounds)
         .map(|(x, (lo, hi))| (x - lo).min(hi - x) < 1e-3 * (hi - lo))
         .collect();
-    Ok(FitResult {
+    Ok(Some(FitResult {
         parameters: problem.parameters.clone(),
         bounds: problem.bounds.clone(),
         start,
@@ -733,7 +753,7 @@ pub fn fit(
         evaluations,
         termination,
         at_bound,
-    })
+    }))
 }
 
 /// A simplex in transformed coordinates: `u` and, for each parameter, a step of
@@ -943,6 +963,31 @@ mod tests {
             let x = to_x(u, b);
             assert!((2.0..=5.0).contains(&x));
         }
+    }
+
+    #[test]
+    fn a_stopped_fit_ends_at_once() {
+        let data = FitData::parse(
+            "law,orifice_in,omega_rad_s,transmissibility\npassive,0,4,1.2\npassive,0,8,2.0\n",
+        )
+        .unwrap();
+        let mut base = Parameters::thesis();
+        base.solver.integrator = crate::params::IntegratorKind::Adaptive;
+        let problem = FitProblem::new(
+            base,
+            data,
+            vec![FitParameter::Cs],
+            &[],
+            FitOptions::default(),
+        )
+        .unwrap();
+        let evaluations = std::cell::Cell::new(0u64);
+        let out = fit_until(&problem, &mut |p| evaluations.set(p.evaluations), &|| {
+            evaluations.get() >= 3
+        })
+        .unwrap();
+        assert!(out.is_none());
+        assert_eq!(evaluations.get(), 3, "no evaluation after the stop");
     }
 
     #[test]

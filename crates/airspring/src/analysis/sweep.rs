@@ -457,98 +457,148 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
 /// The curves come back in `spec.configurations` order, their points in
 /// `spec.omegas_rad_s` order; the first failure in that order is the error.
 pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
-    if spec.configurations.is_empty() {
-        return Err(SweepError::NoConfiguration);
-    }
-    if let Some(&w) = spec
-        .omegas_rad_s
-        .iter()
-        .find(|w| !(w.is_finite() && **w > 0.0))
-    {
-        return Err(SweepError::Grid {
-            field: GridField::From,
-            value: w,
-            requirement: "every driving frequency must be a number > 0 (rad/s)".to_string(),
-        });
-    }
-    // Validate every configuration before running any.
-    let mut plans = Vec::with_capacity(spec.configurations.len());
-    for &c in spec.configurations {
-        let label = c.label(spec.base);
-        let plan = match c.parameters(spec.base, spec.open_diameter_m) {
-            Some(p) => {
-                p.validate().map_err(|error| SweepError::Parameters {
-                    configuration: label.clone(),
-                    error,
-                })?;
-                // The limits on ω (steps per period, one period in the run) are
-                // monotone in ω: the grid's ends decide for every point.
-                let (lo, hi) = spec
-                    .omegas_rad_s
-                    .iter()
-                    .fold((f64::INFINITY, 0.0f64), |(a, b), &w| (a.min(w), b.max(w)));
-                for w in [lo, hi].into_iter().filter(|w| w.is_finite()) {
-                    let mut q = p;
-                    q.terrain.omega_rad_s = w;
-                    q.validate()
-                        .and_then(|_| q.check_measurable())
-                        .map_err(|error| SweepError::Point {
-                            configuration: label.clone(),
-                            omega_rad_s: w,
-                            error,
-                        })?;
-                }
-                Plan::Run(Box::new(p))
-            }
-            None => {
-                spec.base
-                    .validate()
-                    .map_err(|error| SweepError::Parameters {
-                        configuration: label.clone(),
-                        error,
-                    })?;
-                Plan::Reference(MechanicalReference::of(spec.base))
-            }
-        };
-        plans.push((c, label, plan));
-    }
-    let n = spec.omegas_rad_s.len();
-    let jobs: Vec<(usize, f64)> = (0..plans.len())
-        .flat_map(|ci| spec.omegas_rad_s.iter().map(move |&w| (ci, w)))
-        .collect();
-    let results: Vec<crate::Result<SweepPoint>> = jobs
-        .par_iter()
-        .map(|&(ci, w)| {
-            let r = match &plans[ci].2 {
-                Plan::Run(p) => run_point(p, w),
-                Plan::Reference(r) => Ok(reference_point(r, w)),
-            };
+    let plan = SweepPlan::new(spec)?;
+    let results: Vec<crate::Result<SweepPoint>> = (0..plan.len())
+        .into_par_iter()
+        .map(|i| {
+            let r = plan.run_job(i);
             progress();
             r
         })
         .collect();
-    let mut curves: Vec<Curve> = plans
-        .iter()
-        .map(|(c, label, _)| Curve {
-            configuration: *c,
-            label: label.clone(),
-            description: c.describe(spec.base, spec.open_diameter_m),
-            points: Vec::with_capacity(n),
+    plan.assemble(results)
+}
+
+/// A validated sweep, cut into its independent runs (a configuration at a driving
+/// frequency each): for a caller that schedules the runs itself (in chunks that it
+/// can interrupt, or elsewhere) and gathers them with [`SweepPlan::assemble`].
+/// [`sweep`] is this with every job run in parallel.
+pub struct SweepPlan<'a> {
+    spec: SweepSpec<'a>,
+    plans: Vec<(SweepCurve, String, Plan)>,
+    /// (index into `plans`, ω) of every job, curve by curve.
+    jobs: Vec<(usize, f64)>,
+}
+
+impl<'a> SweepPlan<'a> {
+    /// Checks the sweep (every configuration validated at the grid's ends) before
+    /// anything runs.
+    pub fn new(spec: &SweepSpec<'a>) -> Result<Self, SweepError> {
+        if spec.configurations.is_empty() {
+            return Err(SweepError::NoConfiguration);
+        }
+        if let Some(&w) = spec
+            .omegas_rad_s
+            .iter()
+            .find(|w| !(w.is_finite() && **w > 0.0))
+        {
+            return Err(SweepError::Grid {
+                field: GridField::From,
+                value: w,
+                requirement: "every driving frequency must be a number > 0 (rad/s)".to_string(),
+            });
+        }
+        // Validate every configuration before running any.
+        let mut plans = Vec::with_capacity(spec.configurations.len());
+        for &c in spec.configurations {
+            let label = c.label(spec.base);
+            let plan = match c.parameters(spec.base, spec.open_diameter_m) {
+                Some(p) => {
+                    p.validate().map_err(|error| SweepError::Parameters {
+                        configuration: label.clone(),
+                        error,
+                    })?;
+                    // The limits on ω (steps per period, one period in the run) are
+                    // monotone in ω: the grid's ends decide for every point.
+                    let (lo, hi) = spec
+                        .omegas_rad_s
+                        .iter()
+                        .fold((f64::INFINITY, 0.0f64), |(a, b), &w| (a.min(w), b.max(w)));
+                    for w in [lo, hi].into_iter().filter(|w| w.is_finite()) {
+                        let mut q = p;
+                        q.terrain.omega_rad_s = w;
+                        q.validate()
+                            .and_then(|_| q.check_measurable())
+                            .map_err(|error| SweepError::Point {
+                                configuration: label.clone(),
+                                omega_rad_s: w,
+                                error,
+                            })?;
+                    }
+                    Plan::Run(Box::new(p))
+                }
+                None => {
+                    spec.base
+                        .validate()
+                        .map_err(|error| SweepError::Parameters {
+                            configuration: label.clone(),
+                            error,
+                        })?;
+                    Plan::Reference(MechanicalReference::of(spec.base))
+                }
+            };
+            plans.push((c, label, plan));
+        }
+        let jobs: Vec<(usize, f64)> = (0..plans.len())
+            .flat_map(|ci| spec.omegas_rad_s.iter().map(move |&w| (ci, w)))
+            .collect();
+        Ok(Self {
+            spec: *spec,
+            plans,
+            jobs,
         })
-        .collect();
-    for ((ci, w), r) in jobs.into_iter().zip(results) {
-        match r {
-            Ok(point) => curves[ci].points.push(point),
-            Err(error) => {
-                return Err(SweepError::Run {
-                    configuration: curves[ci].label.clone(),
-                    omega_rad_s: w,
-                    error: Box::new(error),
-                })
-            }
+    }
+
+    /// The number of runs (configurations × driving frequencies).
+    pub fn len(&self) -> usize {
+        self.jobs.len()
+    }
+
+    /// Whether there is nothing to run (no driving frequency).
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+
+    /// Runs job `i` (`0 ≤ i < len()`); jobs are independent of one another.
+    pub fn run_job(&self, i: usize) -> crate::Result<SweepPoint> {
+        let (ci, w) = self.jobs[i];
+        match &self.plans[ci].2 {
+            Plan::Run(p) => run_point(p, w),
+            Plan::Reference(r) => Ok(reference_point(r, w)),
         }
     }
-    Ok(curves)
+
+    /// The curves from every job's result, in job order; the first failure in that
+    /// order is the error.
+    pub fn assemble(
+        &self,
+        results: Vec<crate::Result<SweepPoint>>,
+    ) -> Result<Vec<Curve>, SweepError> {
+        let n = self.spec.omegas_rad_s.len();
+        let mut curves: Vec<Curve> = self
+            .plans
+            .iter()
+            .map(|(c, label, _)| Curve {
+                configuration: *c,
+                label: label.clone(),
+                description: c.describe(self.spec.base, self.spec.open_diameter_m),
+                points: Vec::with_capacity(n),
+            })
+            .collect();
+        for (&(ci, w), r) in self.jobs.iter().zip(results) {
+            match r {
+                Ok(point) => curves[ci].points.push(point),
+                Err(error) => {
+                    return Err(SweepError::Run {
+                        configuration: curves[ci].label.clone(),
+                        omega_rad_s: w,
+                        error: Box::new(error),
+                    })
+                }
+            }
+        }
+        Ok(curves)
+    }
 }
 
 enum Plan {

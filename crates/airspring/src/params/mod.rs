@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod dotted;
 pub mod names;
 mod validate;
 
@@ -15,6 +16,7 @@ use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
+pub use dotted::{KeyError, KeyValue};
 pub use names::{Configuration, FlowModelKind, IntegratorKind, LawKind, Named};
 
 /// The quarter vehicle: masses, tire, the spring's viscous loss, gravity.

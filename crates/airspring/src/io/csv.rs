@@ -38,25 +38,7 @@ impl Exporter for CsvOutput {
     }
 
     fn row(&self, s: &Sample, out: &mut dyn Write) -> std::io::Result<()> {
-        let e = &s.evaluation;
-        // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
-        let row = [
-            s.t_s,
-            s.state.sprung_displacement_m(),
-            s.state.sprung_velocity_m_s(),
-            s.state.tire_displacement_m(),
-            s.state.tire_velocity_m_s(),
-            s.derivative.sprung_velocity_m_s(),
-            s.derivative.tire_velocity_m_s(),
-            e.z_m,
-            s.state.spring_air_kg(),
-            e.spring_pressure_pa,
-            e.accumulator_pressure_pa,
-            e.mass_flow_kg_s + 0.0,
-            e.orifice_diameter_m,
-            e.height_m,
-            s.transmissibility_so_far,
-        ];
+        let row = row_values(s);
         for (i, v) in row.iter().enumerate() {
             if i > 0 {
                 out.write_all(b",")?;
@@ -65,4 +47,28 @@ impl Exporter for CsvOutput {
         }
         out.write_all(b"\n")
     }
+}
+
+/// A sample's values in [`COLUMNS`] order (for a front end that keeps them as
+/// numbers).
+pub fn row_values(s: &Sample) -> [f64; COLUMNS.len()] {
+    let e = &s.evaluation;
+    // +0.0 turns the thesis formula's −0 flow into a plain 0 for spreadsheets.
+    [
+        s.t_s,
+        s.state.sprung_displacement_m(),
+        s.state.sprung_velocity_m_s(),
+        s.state.tire_displacement_m(),
+        s.state.tire_velocity_m_s(),
+        s.derivative.sprung_velocity_m_s(),
+        s.derivative.tire_velocity_m_s(),
+        e.z_m,
+        s.state.spring_air_kg(),
+        e.spring_pressure_pa,
+        e.accumulator_pressure_pa,
+        e.mass_flow_kg_s + 0.0,
+        e.orifice_diameter_m,
+        e.height_m,
+        s.transmissibility_so_far,
+    ]
 }

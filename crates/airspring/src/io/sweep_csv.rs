@@ -5,7 +5,7 @@
 
 use std::io::Write;
 
-use crate::analysis::sweep::Curve;
+use crate::analysis::sweep::{Curve, SweepPoint};
 
 /// The columns, in order.
 pub const COLUMNS: [&str; 10] = [
@@ -28,24 +28,31 @@ fn cell(v: Option<f64>) -> String {
     }
 }
 
+/// A point's numbers, the columns between `configuration` and `stroke_exceeded`
+/// in [`COLUMNS`] order (`None`: an empty cell).
+pub fn numbers(p: &SweepPoint) -> [Option<f64>; COLUMNS.len() - 2] {
+    [
+        Some(p.omega_rad_s),
+        Some(p.frequency_hz),
+        Some(p.transmissibility),
+        Some(p.transmissibility_maxmin),
+        p.sprung_response_hz,
+        p.tire_response_hz,
+        p.dominant_hz,
+        p.dominant_ratio,
+    ]
+}
+
 /// Writes the curves, one after the other, as CSV.
 pub fn write(curves: &[Curve], out: &mut dyn Write) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(COLUMNS)?;
     for c in curves {
         for p in &c.points {
-            w.write_record([
-                c.label.clone(),
-                cell(Some(p.omega_rad_s)),
-                cell(Some(p.frequency_hz)),
-                cell(Some(p.transmissibility)),
-                cell(Some(p.transmissibility_maxmin)),
-                cell(p.sprung_response_hz),
-                cell(p.tire_response_hz),
-                cell(p.dominant_hz),
-                cell(p.dominant_ratio),
-                p.stroke_exceeded.to_string(),
-            ])?;
+            let mut record = vec![c.label.clone()];
+            record.extend(numbers(p).map(cell));
+            record.push(p.stroke_exceeded.to_string());
+            w.write_record(record)?;
         }
     }
     w.flush()?;

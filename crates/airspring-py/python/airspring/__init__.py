@@ -1,0 +1,61 @@
+"""airspring: an active air-spring quarter-vehicle suspension, from Python.
+
+The Rust library ``airspring`` (a sprung mass on an air spring switched onto an
+accumulator through a controlled orifice, a tire mass on a tire spring and
+damper, a sine terrain, control laws; the thesis model reproduced exactly, with
+better numerics as options) for notebooks: SI throughout, the unit in every name.
+
+>>> import airspring
+>>> p = airspring.Parameters.thesis()
+>>> p.orifice.open_diameter_m = 0.0127
+>>> r = airspring.simulate(p, law="approach")
+>>> r.transmissibility, r.to_pandas()                                # doctest: +SKIP
+>>> airspring.sweep(p, [2, 4, 6, 8], configurations=["closed", "law2"])  # doctest: +SKIP
+
+Parameter studies, here or on a Dask cluster: :mod:`airspring.study`.
+"""
+
+from . import study
+from ._native import NativeParameters as _NativeParameters  # noqa: F401
+from ._parameters import Parameters, Section, UnknownParameterError, key_doc, keys
+from ._run import (
+    CONFIGURATIONS,
+    FIT_PARAMETERS,
+    INTEGRATORS,
+    LAWS,
+    METRICS,
+    RUN_COLUMNS,
+    SWEEP_COLUMNS,
+    FitResult,
+    SimulationError,
+    SimulationResult,
+    describe,
+    fit,
+    simulate,
+    sweep,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "CONFIGURATIONS",
+    "FIT_PARAMETERS",
+    "INTEGRATORS",
+    "LAWS",
+    "METRICS",
+    "RUN_COLUMNS",
+    "SWEEP_COLUMNS",
+    "FitResult",
+    "Parameters",
+    "Section",
+    "SimulationError",
+    "SimulationResult",
+    "UnknownParameterError",
+    "describe",
+    "fit",
+    "key_doc",
+    "keys",
+    "simulate",
+    "study",
+    "sweep",
+]

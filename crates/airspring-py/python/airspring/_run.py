@@ -1,0 +1,347 @@
+"""Runs, sweeps and fits: the library's ``simulate``, ``sweep`` and ``fit`` with
+results as numpy arrays and pandas DataFrames."""
+
+from __future__ import annotations
+
+import numbers
+import os
+from typing import Any, Callable, Sequence
+
+import numpy as np
+import pandas as pd
+
+from . import _native
+from ._parameters import Parameters, _read_text
+
+_NAMES = _native.names()
+LAWS: tuple[str, ...] = tuple(n for n, _ in _NAMES["laws"])
+INTEGRATORS: tuple[str, ...] = tuple(n for n, _ in _NAMES["integrators"])
+CONFIGURATIONS: tuple[str, ...] = tuple(n for n, _ in _NAMES["configurations"])
+METRICS: tuple[str, ...] = tuple(n for n, _ in _NAMES["metrics"])
+FIT_PARAMETERS: tuple[str, ...] = tuple(n for n, _ in _NAMES["fit_parameters"])
+RUN_COLUMNS: tuple[str, ...] = tuple(_NAMES["run_columns"])
+SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
+
+SimulationError = _native.SimulationError
+
+
+def describe(what: str) -> dict[str, str]:
+    """``{name: description}`` of ``"laws"``, ``"integrators"``, ``"configurations"`` or
+    ``"metrics"`` (the library's one list of names)."""
+    if what not in ("laws", "integrators", "configurations", "metrics"):
+        raise ValueError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations' or 'metrics'")
+    return dict(_NAMES[what])
+
+
+def _params(params: Any, what: str = "params") -> Parameters:
+    if params is None:
+        return Parameters.thesis()
+    if not isinstance(params, Parameters):
+        raise TypeError(f"{what}: expected airspring.Parameters, not {type(params).__name__} ({params!r:.80})")
+    return params
+
+
+def _name(value: Any, what: str, known: Sequence[str]) -> str | None:
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        raise TypeError(f"{what}: expected a name (one of {', '.join(known)}), not {type(value).__name__} ({value!r})")
+    if value not in known:
+        raise ValueError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
+    return value
+
+
+def _flag(value: Any, what: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{what}: expected True or False, not {type(value).__name__} ({value!r})")
+    return bool(value)
+
+
+def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) -> tuple[Callable[[int], None] | None, Any]:
+    if not progress:
+        return None, None
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=total, unit=unit, desc=desc, leave=False)
+    state = {"n": 0}
+
+    def update(done: int) -> None:
+        bar.update(done - state["n"])
+        state["n"] = done
+
+    return update, bar
+
+
+class SimulationResult:
+    """One run's report, with the fields ``airspring simulate --json`` names
+    (``transmissibility``, ``transmissibility_maxmin``, ``sprung_response_hz``,
+    ``tire_response_hz``, ``sprung_amplitude_m``, ``tire_amplitude_m``,
+    ``measurement_window``, ``air_mass_drift_rel``, ``stroke_exceeded``,
+    ``stroke_exceeded_at_s``, ``steps``, ``rhs_evaluations``, ``events``,
+    ``event_counts``, ``cycles``, ``steady_state``, ``subharmonic``, ``end_time_s``,
+    ``source``, ``law``, ``integrator``, ``pressure_lag``, ``parameters``), and, if
+    recorded, the time history: ``history`` (``{column: numpy array}``, the columns
+    of ``simulate --out``, SI, pressures absolute) and ``to_pandas()``.
+    """
+
+    transmissibility: float
+    transmissibility_maxmin: float
+    sprung_response_hz: float | None
+    tire_response_hz: float | None
+    sprung_amplitude_m: float
+    tire_amplitude_m: float
+    measurement_window: str | None
+    air_mass_drift_rel: float
+    stroke_exceeded: bool
+    stroke_exceeded_at_s: float | None
+    steps: int
+    rhs_evaluations: int
+    events: int | None
+    event_counts: dict[str, int] | None
+    cycles: int
+    steady_state: bool | None
+    subharmonic: bool | None
+    end_time_s: float
+    source: str
+    law: str
+    integrator: str
+    pressure_lag: bool
+    parameters: Parameters
+    history: dict[str, np.ndarray] | None
+
+    FIELDS: tuple[str, ...] = (
+        "transmissibility",
+        "transmissibility_maxmin",
+        "sprung_response_hz",
+        "tire_response_hz",
+        "sprung_amplitude_m",
+        "tire_amplitude_m",
+        "measurement_window",
+        "air_mass_drift_rel",
+        "stroke_exceeded",
+        "stroke_exceeded_at_s",
+        "steps",
+        "rhs_evaluations",
+        "events",
+        "event_counts",
+        "cycles",
+        "steady_state",
+        "subharmonic",
+        "end_time_s",
+        "source",
+        "law",
+        "integrator",
+        "pressure_lag",
+        "parameters",
+    )
+
+    def __init__(self, fields: dict[str, Any], history: dict[str, np.ndarray] | None, parameters: Parameters) -> None:
+        self.__dict__.update(fields)
+        self.source = parameters.source
+        self.parameters = parameters
+        self.history = history
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as ``simulate --json`` prints them (``parameters`` as
+        ``{section: {key: value}}``; an optional key left unset is left out, as
+        there)."""
+        out = {k: getattr(self, k) for k in self.FIELDS}
+        out["parameters"] = {
+            s: {k: v for k, v in keys.items() if v is not None} for s, keys in self.parameters.to_dict().items()
+        }
+        return out
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The time history, a row per output time (``simulate(..., record=True)``)."""
+        if self.history is None:
+            raise ValueError("this run was not recorded: simulate(..., record=True) keeps its time history")
+        return pd.DataFrame(self.history)
+
+    def __repr__(self) -> str:
+        t = self.transmissibility
+        rows = "" if self.history is None else f", {len(self.history['t_s'])} samples"
+        return f"<airspring.SimulationResult: T = {t:.6g}, law {self.law}, {self.integrator} integrator, {self.steps} steps{rows}>"
+
+
+def simulate(
+    params: Parameters | None = None,
+    *,
+    law: str | None = None,
+    integrator: str | None = None,
+    record: bool = True,
+) -> SimulationResult:
+    """One run of a parameter set (``None``: the thesis vehicle).
+
+    ``law`` (``"passive"``, ``"position"``, ``"approach"``, …; see ``airspring.LAWS``)
+    and ``integrator`` (``"thesis"``, ``"rk4"``, ``"adaptive"``) override the
+    parameters' as ``simulate --law/--integrator`` do (choosing an integrator
+    chooses its pressure lag). ``record=True`` keeps the time history at the
+    output times (``run.output_interval_s``). The run releases the GIL.
+
+    Raises ``ValueError`` for parameters that cannot run or be measured,
+    ``airspring.SimulationError`` for a run that fails (non-finite, step collapse).
+    """
+    p = _params(params)
+    law = _name(law, "law", LAWS)
+    integrator = _name(integrator, "integrator", INTEGRATORS)
+    record = _flag(record, "record")
+    try:
+        fields, columns, ran = _native.simulate(p._native, law, integrator, record)
+    except ValueError as e:
+        raise ValueError(f"{p.source}: {e}") from None
+    history = None
+    if columns is not None:
+        history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS}
+    return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
+
+
+def _omegas(omegas: Any) -> list[float]:
+    if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__"):
+        raise TypeError(f"omegas_rad_s: expected a sequence of driving frequencies (rad/s), not {type(omegas).__name__} ({omegas!r:.80})")
+    out = []
+    for i, w in enumerate(omegas):
+        if isinstance(w, (bool, np.bool_)) or not isinstance(w, numbers.Real):
+            raise TypeError(f"omegas_rad_s[{i}] = {w!r}: expected a number (rad/s), not {type(w).__name__}")
+        out.append(float(w))
+    return out
+
+
+def sweep(
+    params: Parameters | None,
+    omegas_rad_s: Sequence[float],
+    configurations: Sequence[str] | None = None,
+    *,
+    open_diameter_m: float | None = None,
+    progress: bool = False,
+) -> pd.DataFrame:
+    """Transmissibility against driving frequency, as ``airspring sweep --out`` writes it:
+    one row per point, the columns of its CSV (``configuration``, ``omega_rad_s``,
+    ``frequency_hz``, ``transmissibility``, ``transmissibility_maxmin``,
+    ``sprung_response_hz``, ``tire_response_hz``, ``dominant_response_hz``,
+    ``dominant_ratio``, ``stroke_exceeded``; NaN where the CSV has an empty cell).
+
+    ``configurations`` (``"closed"``, ``"accumulated"``, ``"law1"``, ``"law2"``,
+    ``"law2-cutoff"``, ``"mechanical"``; ``airspring.CONFIGURATIONS``) are the curves
+    side by side; ``None`` sweeps the parameters as given. ``open_diameter_m`` is the
+    orifice of the opening configurations (default: the parameters' if open, else
+    0.5 in). Runs in parallel with the GIL released; Ctrl-C interrupts it.
+    """
+    p = _params(params)
+    omegas = _omegas(omegas_rad_s)
+    if configurations is not None:
+        if isinstance(configurations, str):
+            configurations = [configurations]
+        configurations = [_name(c, "configurations", CONFIGURATIONS) for c in configurations]  # type: ignore[misc]
+    if open_diameter_m is not None:
+        if isinstance(open_diameter_m, bool) or not isinstance(open_diameter_m, numbers.Real):
+            raise TypeError(f"open_diameter_m: expected a number (m), not {type(open_diameter_m).__name__}")
+        open_diameter_m = float(open_diameter_m)
+    total = len(omegas) * (1 if configurations is None else len(configurations))
+    callback, bar = _progress_callback(_flag(progress, "progress"), total, "run", "sweep")
+    try:
+        columns = _native.sweep(p._native, omegas, configurations, open_diameter_m, callback)
+    except ValueError as e:
+        raise ValueError(f"{p.source}: {e}") from None
+    finally:
+        if bar is not None:
+            bar.close()
+    data: dict[str, Any] = {}
+    for name in SWEEP_COLUMNS:
+        v = columns[name]
+        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v
+    return pd.DataFrame(data)
+
+
+class FitResult:
+    """A finished fit: ``parameters`` (fit names) with their config ``keys`` and SI
+    ``units``; ``fitted``, ``start``, ``std_error`` (None where the data do not
+    determine it), ``bounds`` (SI), ``correlation`` (matrix or None),
+    ``start_residual_rms`` and ``residual_rms`` (RMS of the relative residuals),
+    ``iterations``, ``evaluations``, ``termination``, ``at_bound``,
+    ``fitted_parameters`` (the base set with the fitted values: a ``Parameters``),
+    and the residuals (``residuals``, a DataFrame: row, quantity, measured,
+    simulated, relative)."""
+
+    parameters: list[str]
+    keys: list[str]
+    units: list[str]
+    fitted: list[float]
+    start: list[float]
+    std_error: list[float | None]
+    bounds: list[tuple[float, float]]
+    correlation: list[list[float]] | None
+    start_residual_rms: float
+    residual_rms: float
+    iterations: int
+    evaluations: int
+    termination: str
+    at_bound: list[bool]
+    fitted_parameters: Parameters
+    residuals: pd.DataFrame
+
+    def __init__(self, fields: dict[str, Any], source: str) -> None:
+        fields = dict(fields)
+        fields["fitted_parameters"] = Parameters._wrap(fields["fitted_parameters"], f"fit of {source}")
+        fields["residuals"] = pd.DataFrame(fields["residuals"], columns=["row", "quantity", "measured", "simulated", "relative"])
+        self.__dict__.update(fields)
+
+    def values(self) -> dict[str, float]:
+        """``{fit name: fitted value (SI)}``."""
+        return dict(zip(self.parameters, self.fitted))
+
+    def __repr__(self) -> str:
+        vals = ", ".join(f"{n} = {v:.6g} {u}" for n, v, u in zip(self.parameters, self.fitted, self.units))
+        return f"<airspring.FitResult: {vals}; residual rms {self.residual_rms:.3g} (from {self.start_residual_rms:.3g})>"
+
+
+def fit(
+    params: Parameters | None,
+    data: str | os.PathLike[str] | pd.DataFrame,
+    parameters: Sequence[str],
+    *,
+    bounds: dict[str, tuple[float, float]] | None = None,
+    max_iterations: int | None = None,
+    restarts: int | None = None,
+    progress: bool = False,
+) -> FitResult:
+    """Fits parameters to measured transmissibilities and impulse results, as
+    ``airspring fit`` does (Nelder–Mead within bounds, standard errors from the
+    Jacobian).
+
+    ``data``: a fit-data CSV path, or a DataFrame with its columns (``law``,
+    ``orifice_in``, ``omega_rad_s``, ``transmissibility``; see ``io/fit_data.rs``).
+    ``parameters``: fit names from ``airspring.FIT_PARAMETERS`` (``"cs"``,
+    ``"accumulator_volume"``, ``"dead_band"``, …); ``bounds``: ``{name: (lo, hi)}`` in
+    SI. Runs with the GIL released; Ctrl-C interrupts it.
+    """
+    p = _params(params)
+    if isinstance(data, pd.DataFrame):
+        text = data.to_csv(index=False)
+    else:
+        text = _read_text(data, "fit data")
+    if isinstance(parameters, str):
+        parameters = [parameters]
+    names = [_name(n, "parameters", FIT_PARAMETERS) for n in parameters]
+    b = []
+    for name, pair in (bounds or {}).items():
+        _name(name, "bounds", FIT_PARAMETERS)
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            raise TypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
+        lo, hi = pair
+        for v in (lo, hi):
+            if isinstance(v, bool) or not isinstance(v, numbers.Real):
+                raise TypeError(f"bounds[{name!r}]: expected numbers, not {v!r}")
+        b.append((name, float(lo), float(hi)))
+    for what, v in (("max_iterations", max_iterations), ("restarts", restarts)):
+        if v is not None and (isinstance(v, bool) or not isinstance(v, numbers.Integral)):
+            raise TypeError(f"{what}: expected a whole number, not {v!r}")
+        if v is not None and v < 0:
+            raise ValueError(f"{what} = {v}: must be ≥ 0")
+    callback, bar = _progress_callback(_flag(progress, "progress"), None, "evaluation", "fit")
+    try:
+        fields = _native.fit_data(p._native, text, names, b, max_iterations, restarts, callback)
+    finally:
+        if bar is not None:
+            bar.close()
+    return FitResult(fields, p.source)
+

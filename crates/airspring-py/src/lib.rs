@@ -1,0 +1,779 @@
+//! `airspring._native`: the Rust library as the Python package sees it.
+//!
+//! Thin on purpose: parameters by their dotted config keys
+//! (`airspring::params::dotted`), runs, sweeps, case studies and fits, each
+//! handing plain values (numbers, names, little-endian `f64` buffers that numpy
+//! reads without copying) to the Python layer (`python/airspring`), which
+//! builds the objects a notebook sees. Long calls run on a worker thread with the
+//! GIL released and in parallel inside (rayon); the calling thread checks for
+//! Ctrl-C ([`Python::check_signals`]) ten times a second and stops the work at the
+//! next run.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Condvar, Mutex};
+use std::time::Duration;
+
+use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
+use airspring::analysis::study::{MetricKind, RunMetric, Study};
+use airspring::analysis::sweep::{
+    SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+};
+use airspring::io::fit_data::FitData;
+use airspring::io::{config, csv as run_csv, sweep_csv, thesis_input};
+use airspring::params::{
+    dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Named, Parameters,
+};
+use airspring::run::{simulate as run_simulate, Sample};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString};
+use pyo3::IntoPyObjectExt;
+use rayon::prelude::*;
+
+create_exception!(
+    airspring,
+    SimulationError,
+    PyRuntimeError,
+    "A run that could not go on (it went non-finite, its step collapsed, …): the message names the time and the quantity."
+);
+
+// ---------------------------------------------------------------- errors
+
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn key_error(e: KeyError) -> PyErr {
+    match e {
+        KeyError::WrongType { .. } => PyTypeError::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
+    }
+}
+
+/// A library error as Python sees it: bad input is a `ValueError`, a failed run a
+/// `SimulationError`.
+fn library_error(e: airspring::Error) -> PyErr {
+    match e {
+        airspring::Error::Simulation(_) => SimulationError::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
+    }
+}
+
+// ---------------------------------------------------------------- values
+
+/// A Python value as a key's value: `bool`, a number, `str`, or `None` (unset).
+fn key_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<KeyValue> {
+    if v.is_none() {
+        Ok(KeyValue::Unset)
+    } else if v.is_instance_of::<PyBool>() {
+        Ok(KeyValue::Bool(v.extract()?))
+    } else if v.is_instance_of::<PyString>() {
+        Ok(KeyValue::Text(v.extract()?))
+    } else if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
+        // An int too large for a float is refused here, not rounded.
+        v.extract::<f64>().map(KeyValue::Number).map_err(|_| {
+            PyValueError::new_err(format!("{key} = {v}: not representable as a number"))
+        })
+    } else {
+        let kind = v.get_type().name()?;
+        Err(PyTypeError::new_err(format!(
+            "{key}: a value must be a number, True/False, a name (str) or None, not {kind} ({})",
+            v.repr()?
+        )))
+    }
+}
+
+fn to_python(py: Python<'_>, v: KeyValue) -> PyResult<Py<PyAny>> {
+    match v {
+        KeyValue::Number(x) => x.into_py_any(py),
+        KeyValue::Bool(b) => b.into_py_any(py),
+        KeyValue::Text(s) => s.into_py_any(py),
+        KeyValue::Unset => Ok(py.None()),
+    }
+}
+
+fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyBytes> {
+    let mut buf = Vec::with_capacity(values.len() * 8);
+    for v in values {
+        buf.extend_from_slice(&v.to_le_bytes());
+    }
+    PyBytes::new(py, &buf)
+}
+
+fn named<T: Named>(name: &str, what: &str) -> PyResult<T> {
+    T::from_name(name).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "{what} = {name:?}: unknown {} (known: {})",
+            T::WHAT,
+            T::names()
+        ))
+    })
+}
+
+// ---------------------------------------------------------------- long calls
+
+/// What a long call's worker shares with the thread that waits for it.
+#[derive(Default)]
+struct Control {
+    /// Set when the caller was interrupted: the work skips what it has not begun.
+    stop: AtomicBool,
+    /// Units of work done (runs, cases, evaluations), for progress.
+    done: AtomicUsize,
+}
+
+impl Control {
+    fn stopped(&self) -> bool {
+        self.stop.load(Ordering::Relaxed)
+    }
+
+    fn tick(&self) {
+        self.done.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+/// Runs `work` on a worker thread with the GIL released (in a rayon pool of
+/// `threads`, or the global one), checking for signals every 100 ms and calling
+/// `progress(done)` as it goes. On Ctrl-C the work is told to stop, waited for (it
+/// stops at its next run), and the `KeyboardInterrupt` raised.
+fn interruptible<T: Send>(
+    py: Python<'_>,
+    threads: Option<usize>,
+    progress: Option<&Bound<'_, PyAny>>,
+    work: impl FnOnce(&Control) -> T + Send,
+) -> PyResult<T> {
+    let pool = match threads {
+        Some(0) => {
+            return Err(PyValueError::new_err(
+                "threads = 0: give at least 1 (or None for every core)",
+            ))
+        }
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?,
+        ),
+        None => None,
+    };
+    let control = Control::default();
+    let slot: (Mutex<Option<T>>, Condvar) = (Mutex::new(None), Condvar::new());
+    std::thread::scope(|s| {
+        let worker = s.spawn(|| {
+            let v = match &pool {
+                Some(pool) => pool.install(|| work(&control)),
+                None => work(&control),
+            };
+            *slot.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(v);
+            slot.1.notify_all();
+        });
+        let mut reported = usize::MAX;
+        let outcome: PyResult<()> = loop {
+            py.detach(|| {
+                let guard = slot.0.lock().unwrap_or_else(|e| e.into_inner());
+                let _ = slot
+                    .1
+                    .wait_timeout_while(guard, Duration::from_millis(100), |v| v.is_none());
+            });
+            let finished = worker.is_finished();
+            if let Some(cb) = progress {
+                let done = control.done.load(Ordering::Relaxed);
+                if done != reported {
+                    reported = done;
+                    if let Err(e) = cb.call1((done,)) {
+                        break Err(e);
+                    }
+                }
+            }
+            if finished {
+                break Ok(());
+            }
+            if let Err(e) = py.check_signals() {
+                break Err(e);
+            }
+        };
+        if outcome.is_err() {
+            control.stop.store(true, Ordering::Relaxed);
+        }
+        let joined = py.detach(|| worker.join());
+        outcome?;
+        joined.map_err(|_| {
+            PyRuntimeError::new_err(
+                "airspring: the computation panicked (a bug: please report it with its parameters)",
+            )
+        })?;
+        slot.0
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .take()
+            .ok_or_else(|| PyRuntimeError::new_err("airspring: the computation returned nothing"))
+    })
+}
+
+// ---------------------------------------------------------------- parameters
+
+/// A parameter set (SI), always valid: the Python `airspring.Parameters` wraps it.
+#[pyclass(
+    module = "airspring._native",
+    name = "NativeParameters",
+    skip_from_py_object
+)]
+#[derive(Clone)]
+struct NativeParameters {
+    p: Parameters,
+}
+
+fn validated(p: Parameters) -> PyResult<NativeParameters> {
+    p.validate().map_err(value_error)?;
+    Ok(NativeParameters { p })
+}
+
+#[pymethods]
+impl NativeParameters {
+    /// The thesis vehicle and run, thesis integrator (the embedded default).
+    #[staticmethod]
+    fn thesis() -> Self {
+        Self {
+            p: Parameters::thesis(),
+        }
+    }
+
+    /// A TOML config (missing keys: the thesis's; no integrator: adaptive), validated.
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Self> {
+        validated(config::parse(text).map_err(value_error)?)
+    }
+
+    /// A thesis input file's text (thesis units), validated; thesis integrator.
+    #[staticmethod]
+    fn from_thesis_input(text: &str) -> PyResult<Self> {
+        let input = thesis_input::parse(text).map_err(value_error)?;
+        let p = input.to_parameters();
+        p.validate().map_err(|e| {
+            let mut msg = String::from("invalid parameters:");
+            for q in &e.problems {
+                let origin = input
+                    .source_of(&q.key)
+                    .map(|(name, meaning, line)| {
+                        format!(" (thesis field `{name}`, {meaning}, line {line})")
+                    })
+                    .unwrap_or_default();
+                msg.push_str(&format!(
+                    "\n  {} = {}{origin}: {}",
+                    q.key,
+                    airspring::error::Shown(q.value),
+                    q.requirement
+                ));
+            }
+            PyValueError::new_err(msg)
+        })?;
+        Ok(Self { p })
+    }
+
+    /// Whether a text is a thesis input file rather than a TOML config.
+    #[staticmethod]
+    fn looks_like_thesis_input(text: &str) -> bool {
+        thesis_input::looks_like_thesis_input(text)
+    }
+
+    /// Every dotted key, in config order.
+    #[staticmethod]
+    fn keys() -> Vec<String> {
+        dotted::keys()
+    }
+
+    /// The sections and their keys.
+    #[staticmethod]
+    fn sections() -> Vec<(String, Vec<String>)> {
+        dotted::sections()
+            .iter()
+            .map(|(s, f)| (s.to_string(), f.iter().map(|f| f.to_string()).collect()))
+            .collect()
+    }
+
+    /// `{dotted key: documentation}`, as `airspring init` writes above each key.
+    #[staticmethod]
+    fn key_docs() -> Vec<(String, String)> {
+        config::KEY_DOCS
+            .iter()
+            .map(|(s, k, d)| (format!("{s}.{k}"), d.to_string()))
+            .collect()
+    }
+
+    /// The value of a dotted key.
+    fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        to_python(py, self.p.get_key(key).map_err(key_error)?)
+    }
+
+    /// Sets keys `[(key, value), …]` together and validates the result; nothing
+    /// changes if a key or the result is refused.
+    fn set(&mut self, items: Vec<(String, Bound<'_, PyAny>)>) -> PyResult<()> {
+        let values = items
+            .iter()
+            .map(|(k, v)| Ok((k.as_str(), key_value(k, v)?)))
+            .collect::<PyResult<Vec<_>>>()?;
+        let p = self.p.with_keys(&values).map_err(key_error)?;
+        *self = validated(p)?;
+        Ok(())
+    }
+
+    /// The commented TOML config `airspring init` writes.
+    fn to_toml(&self) -> String {
+        config::to_commented_toml(&self.p)
+    }
+
+    /// The exact state, for pickling (TOML, every number in its shortest exact form).
+    fn state(&self) -> PyResult<String> {
+        toml::to_string(&self.p).map_err(value_error)
+    }
+
+    /// A parameter set from [`NativeParameters::state`].
+    #[staticmethod]
+    fn from_state(state: &str) -> PyResult<Self> {
+        let p: Parameters = toml::from_str(state).map_err(value_error)?;
+        validated(p)
+    }
+
+    fn __eq__(&self, other: &Self) -> bool {
+        self.p == other.p
+    }
+
+    fn copy(&self) -> Self {
+        self.clone()
+    }
+
+    /// The validation warnings of a measurement (`[]` when none).
+    fn measurement_warnings(&self) -> Vec<String> {
+        self.p.measurement_warnings()
+    }
+}
+
+// ---------------------------------------------------------------- names
+
+/// `[(name, description), …]` of a list of names.
+fn list<T: Named>() -> Vec<(&'static str, &'static str)> {
+    T::ALL.iter().map(|v| (v.name(), v.description())).collect()
+}
+
+/// The control laws, integrators, sweep configurations and run metrics:
+/// `{list: [(name, description), …]}`.
+#[pyfunction]
+fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("laws", list::<LawKind>())?;
+    d.set_item("integrators", list::<IntegratorKind>())?;
+    d.set_item("configurations", list::<Configuration>())?;
+    d.set_item("metrics", list::<RunMetric>())?;
+    let kinds: Vec<(&str, &str)> = RunMetric::ALL
+        .iter()
+        .map(|m| {
+            let k = match m.kind() {
+                MetricKind::Real => "real",
+                MetricKind::Count => "count",
+                MetricKind::Flag => "flag",
+            };
+            (m.name(), k)
+        })
+        .collect();
+    d.set_item("metric_kinds", kinds)?;
+    let fit: Vec<(&str, &str)> = FitParameter::ALL
+        .iter()
+        .map(|p| (p.name(), p.key()))
+        .collect();
+    d.set_item("fit_parameters", fit)?;
+    d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;
+    d.set_item("sweep_columns", sweep_csv::COLUMNS.to_vec())?;
+    Ok(d)
+}
+
+// ---------------------------------------------------------------- simulate
+
+/// The parameters of a run with the law and integrator changed as
+/// `airspring simulate --law/--integrator` change them.
+fn with_choices(
+    p: &Parameters,
+    law: Option<&str>,
+    integrator: Option<&str>,
+) -> PyResult<Parameters> {
+    let mut p = *p;
+    if let Some(l) = law {
+        p.control.law = named::<LawKind>(l, "law")?;
+    }
+    if let Some(i) = integrator {
+        p.solver.integrator = named::<IntegratorKind>(i, "integrator")?;
+        // Choosing an integrator chooses its pressure lag (the CLI's rule).
+        p.solver.pressure_lag = None;
+    }
+    p.validate().map_err(value_error)?;
+    p.check_measurable().map_err(value_error)?;
+    Ok(p)
+}
+
+/// One run: `(fields, columns, parameters)` with the report's fields named as
+/// `simulate --json` names them, the time history as `{column: f64 bytes}` (or
+/// `None`), and the parameters run.
+#[pyfunction]
+#[pyo3(signature = (params, law=None, integrator=None, record=true))]
+fn simulate<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    law: Option<&str>,
+    integrator: Option<&str>,
+    record: bool,
+) -> PyResult<(
+    Bound<'py, PyDict>,
+    Option<Bound<'py, PyDict>>,
+    NativeParameters,
+)> {
+    let p = with_choices(&params.p, law, integrator)?;
+    let (report, samples) = py.detach(|| {
+        let mut samples: Vec<Sample> = Vec::new();
+        let report = if record {
+            run_simulate(&p, &mut samples)
+        } else {
+            run_simulate(&p, &mut airspring::run::NoRecording)
+        };
+        (report, samples)
+    });
+    let report = report.map_err(library_error)?;
+    let d = PyDict::new(py);
+    let m = report.measurement.unwrap_or_default();
+    for metric in RunMetric::ALL {
+        let v = metric.value(&p, &report);
+        // Fields that are always numbers in `simulate --json` stay numbers; the
+        // optional ones are None where the report has none.
+        let obj = match (metric.kind(), v) {
+            (_, None) => py.None(),
+            (MetricKind::Flag, Some(x)) => (x != 0.0).into_py_any(py)?,
+            (MetricKind::Count, Some(x)) => (x as u64).into_py_any(py)?,
+            (MetricKind::Real, Some(x)) => x.into_py_any(py)?,
+        };
+        d.set_item(metric.name(), obj)?;
+    }
+    let window = serde_json::to_value(m.window)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string));
+    d.set_item("measurement_window", window)?;
+    match report.events {
+        Some(e) => {
+            let c = PyDict::new(py);
+            c.set_item("control", e.control)?;
+            c.set_item("dead_band", e.dead_band)?;
+            c.set_item("sliding_entries", e.sliding_entries)?;
+            c.set_item("sliding_exits", e.sliding_exits)?;
+            d.set_item("event_counts", c)?;
+        }
+        None => d.set_item("event_counts", py.None())?,
+    }
+    d.set_item("law", p.control.law.name())?;
+    d.set_item("integrator", p.solver.integrator.name())?;
+    d.set_item("pressure_lag", p.solver.uses_pressure_lag())?;
+    let columns = if record {
+        let c = PyDict::new(py);
+        let rows: Vec<[f64; run_csv::COLUMNS.len()]> =
+            samples.iter().map(run_csv::row_values).collect();
+        let mut column = Vec::with_capacity(rows.len());
+        for (j, name) in run_csv::COLUMNS.iter().enumerate() {
+            column.clear();
+            column.extend(rows.iter().map(|r| r[j]));
+            c.set_item(name, f64_bytes(py, &column))?;
+        }
+        Some(c)
+    } else {
+        None
+    };
+    Ok((d, columns, NativeParameters { p }))
+}
+
+// ---------------------------------------------------------------- sweep
+
+/// A sweep: `{column: values}` in the columns of `sweep --out` (f64 bytes for the
+/// numbers, NaN for an empty cell; names; flags).
+#[pyfunction]
+#[pyo3(signature = (params, omegas_rad_s, configurations=None, open_diameter_m=None, progress=None))]
+fn sweep<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    omegas_rad_s: Vec<f64>,
+    configurations: Option<Vec<String>>,
+    open_diameter_m: Option<f64>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let curves: Vec<SweepCurve> = match &configurations {
+        None => vec![SweepCurve::Scenario],
+        Some(names) => {
+            let mut out = Vec::new();
+            for n in names {
+                let c: SweepCurve = named::<Configuration>(n, "configurations")?.into();
+                if out.contains(&c) {
+                    return Err(PyValueError::new_err(format!(
+                        "configurations: {n:?} is given twice: each configuration is one curve"
+                    )));
+                }
+                out.push(c);
+            }
+            out
+        }
+    };
+    if let Some(d) = open_diameter_m {
+        if !(d.is_finite() && d >= 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "open_diameter_m = {d}: the orifice diameter must be a number ≥ 0 (m)"
+            )));
+        }
+    }
+    let open = open_diameter_m.unwrap_or(if params.p.orifice.open_diameter_m > 0.0 {
+        params.p.orifice.open_diameter_m
+    } else {
+        DEFAULT_OPEN_DIAMETER_M
+    });
+    if omegas_rad_s.len() > airspring::limits::MAX_GRID_POINTS {
+        return Err(PyValueError::new_err(format!(
+            "omegas_rad_s: {} driving frequencies; at most {} a curve",
+            omegas_rad_s.len(),
+            airspring::limits::MAX_GRID_POINTS
+        )));
+    }
+    if omegas_rad_s.is_empty() {
+        return Err(PyValueError::new_err(
+            "omegas_rad_s is empty: a sweep needs at least one driving frequency",
+        ));
+    }
+    let spec = SweepSpec {
+        base: &params.p,
+        open_diameter_m: open,
+        configurations: &curves,
+        omegas_rad_s: &omegas_rad_s,
+    };
+    let plan = SweepPlan::new(&spec).map_err(|e| match e {
+        SweepError::Grid {
+            value, requirement, ..
+        } => PyValueError::new_err(format!("omegas_rad_s: {value}: {requirement}")),
+        e => value_error(e),
+    })?;
+    let results = interruptible(py, None, progress.as_ref(), |c| {
+        (0..plan.len())
+            .into_par_iter()
+            .map(|i| {
+                if c.stopped() {
+                    return None;
+                }
+                let r = plan.run_job(i);
+                c.tick();
+                Some(r)
+            })
+            .collect::<Vec<_>>()
+    })?;
+    let results: Vec<_> = results
+        .into_iter()
+        .map(|r| r.expect("not stopped"))
+        .collect();
+    let curves = plan
+        .assemble(results)
+        .map_err(|e| SimulationError::new_err(e.to_string()))?;
+    let d = PyDict::new(py);
+    let labels: Vec<&str> = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|_| c.label.as_str()))
+        .collect();
+    d.set_item(sweep_csv::COLUMNS[0], labels)?;
+    let rows: Vec<_> = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(sweep_csv::numbers))
+        .collect();
+    for (j, name) in sweep_csv::COLUMNS[1..sweep_csv::COLUMNS.len() - 1]
+        .iter()
+        .enumerate()
+    {
+        let column: Vec<f64> = rows
+            .iter()
+            .map(|r| r[j].filter(|v| v.is_finite()).unwrap_or(f64::NAN))
+            .collect();
+        d.set_item(name, f64_bytes(py, &column))?;
+    }
+    let flags: Vec<bool> = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.stroke_exceeded))
+        .collect();
+    d.set_item(sweep_csv::COLUMNS[sweep_csv::COLUMNS.len() - 1], flags)?;
+    Ok(d)
+}
+
+// ---------------------------------------------------------------- studies
+
+/// Evaluates cases: `base` with `keys` set to each case's values (`columns[k][i]` is
+/// key k of case i), each run once, recording `metrics`. Returns the metrics as f64
+/// bytes (case-major; NaN where a case failed or the report has no value) and, per
+/// case, `None` or its error message. Raises only for what no case could run with
+/// (an unknown key or metric, ragged columns).
+#[pyfunction]
+#[pyo3(signature = (params, keys, columns, metrics, threads=None, progress=None))]
+fn evaluate_cases<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    keys: Vec<String>,
+    columns: Vec<Bound<'py, PyList>>,
+    metrics: Vec<String>,
+    threads: Option<usize>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyBytes>, Vec<Option<String>>)> {
+    if keys.len() != columns.len() {
+        return Err(PyValueError::new_err(format!(
+            "{} keys but {} columns",
+            keys.len(),
+            columns.len()
+        )));
+    }
+    let known = dotted::keys();
+    for k in &keys {
+        if !known.contains(k) {
+            // The library's message, with its suggestion.
+            return Err(key_error(
+                Parameters::thesis().get_key(k).expect_err("not a key"),
+            ));
+        }
+    }
+    let metrics: Vec<RunMetric> = metrics
+        .iter()
+        .map(|m| named::<RunMetric>(m, "metrics"))
+        .collect::<PyResult<_>>()?;
+    let n = columns.first().map_or(0, |c| c.len());
+    if let Some((k, c)) = keys.iter().zip(&columns).find(|(_, c)| c.len() != n) {
+        return Err(PyValueError::new_err(format!(
+            "column {k} has {} values, the first {n}",
+            c.len()
+        )));
+    }
+    let mut cases: Vec<Vec<KeyValue>> = vec![Vec::with_capacity(keys.len()); n];
+    for (k, c) in keys.iter().zip(&columns) {
+        for (case, v) in cases.iter_mut().zip(c.iter()) {
+            case.push(key_value(k, &v)?);
+        }
+    }
+    let study = Study {
+        base: &params.p,
+        keys: &keys,
+        metrics: &metrics,
+    };
+    let out = interruptible(py, threads, progress.as_ref(), |c| {
+        study.run(&cases, &c.stop, &|| c.tick())
+    })?;
+    let mut values = Vec::with_capacity(n * metrics.len());
+    let mut errors = Vec::with_capacity(n);
+    for r in out {
+        match r.expect("not stopped") {
+            Ok(v) => {
+                values.extend(v);
+                errors.push(None);
+            }
+            Err(e) => {
+                values.extend(std::iter::repeat_n(f64::NAN, metrics.len()));
+                errors.push(Some(e.to_string()));
+            }
+        }
+    }
+    Ok((f64_bytes(py, &values), errors))
+}
+
+// ---------------------------------------------------------------- fit
+
+/// A fit of `parameters` to measured points (`data`: the text of a fit-data CSV).
+/// Returns the result's fields as a dict (`fitted_parameters` a NativeParameters,
+/// `residuals` a list of dicts).
+#[pyfunction]
+#[pyo3(signature = (params, data, parameters, bounds=None, max_iterations=None, restarts=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn fit_data<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    data: &str,
+    parameters: Vec<String>,
+    bounds: Option<Vec<(String, f64, f64)>>,
+    max_iterations: Option<u64>,
+    restarts: Option<u32>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let data = FitData::parse(data).map_err(value_error)?;
+    let fitted: Vec<FitParameter> =
+        fit::parse_parameter_list(&parameters.join(",")).map_err(value_error)?;
+    let mut b = Vec::new();
+    for (name, lo, hi) in bounds.unwrap_or_default() {
+        b.push(fit::parse_bounds(&format!("{name}={lo:e}:{hi:e}")).map_err(value_error)?);
+    }
+    let mut options = FitOptions::default();
+    if let Some(m) = max_iterations {
+        if m == 0 || m > airspring::limits::MAX_ITERATIONS {
+            return Err(PyValueError::new_err(format!(
+                "max_iterations = {m}: must lie in 1 … {}",
+                airspring::limits::MAX_ITERATIONS
+            )));
+        }
+        options.max_iterations = m;
+    }
+    if let Some(r) = restarts {
+        if r > 100 {
+            return Err(PyValueError::new_err(format!(
+                "restarts = {r}: at most 100"
+            )));
+        }
+        options.restarts = r;
+    }
+    let problem = FitProblem::new(params.p, data, fitted, &b, options).map_err(library_error)?;
+    let result = interruptible(py, None, progress.as_ref(), |c| {
+        fit::fit_until(
+            &problem,
+            &mut |p| c.done.store(p.evaluations as usize, Ordering::Relaxed),
+            &|| c.stopped(),
+        )
+    })?
+    .map_err(library_error)?
+    .ok_or_else(|| PyRuntimeError::new_err("the fit was stopped"))?;
+    let d = PyDict::new(py);
+    let names: Vec<&str> = result.parameters.iter().map(|p| p.name()).collect();
+    let keys: Vec<&str> = result.parameters.iter().map(|p| p.key()).collect();
+    let units: Vec<&str> = result.parameters.iter().map(|p| p.si_unit()).collect();
+    d.set_item("parameters", names)?;
+    d.set_item("keys", keys)?;
+    d.set_item("units", units)?;
+    d.set_item("bounds", result.bounds.clone())?;
+    d.set_item("start", result.start.clone())?;
+    d.set_item("fitted", result.fitted.clone())?;
+    d.set_item("std_error", result.std_error.clone())?;
+    d.set_item("correlation", result.correlation.clone())?;
+    d.set_item("start_residual_rms", result.start_residual_rms)?;
+    d.set_item("residual_rms", result.residual_rms)?;
+    d.set_item("iterations", result.iterations)?;
+    d.set_item("evaluations", result.evaluations)?;
+    d.set_item("termination", result.termination.clone())?;
+    d.set_item("at_bound", result.at_bound.clone())?;
+    let residuals = PyList::empty(py);
+    for r in &result.residuals {
+        let row = PyDict::new(py);
+        row.set_item("row", r.row)?;
+        row.set_item("quantity", r.quantity)?;
+        row.set_item("measured", r.measured)?;
+        row.set_item("simulated", r.simulated)?;
+        row.set_item("relative", r.relative)?;
+        residuals.append(row)?;
+    }
+    d.set_item("residuals", residuals)?;
+    d.set_item(
+        "fitted_parameters",
+        NativeParameters {
+            p: result.fitted_parameters,
+        },
+    )?;
+    Ok(d)
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<NativeParameters>()?;
+    m.add_function(wrap_pyfunction!(names, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_data, m)?)?;
+    m.add("SimulationError", m.py().get_type::<SimulationError>())?;
+    Ok(())
+}

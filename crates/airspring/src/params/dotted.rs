@@ -93,7 +93,7 @@ pub enum KeyError {
         /// The value given.
         value: KeyValue,
         /// What the key takes.
-        expected: &'static str,
+        expected: String,
     },
     /// The key takes the kind of value, but not this one (a name that is not on its
     /// list).
@@ -210,10 +210,24 @@ impl Parameters {
                     let mut t = self.table();
                     put(&mut t, key.as_ref(), value)?;
                     if let Err(e) = Parameters::from_table(t) {
+                        let message = e.message().trim();
+                        // serde's `invalid type: …, expected X`: a value of the wrong
+                        // kind for a key the table did not show (an optional one).
+                        if let Some(expected) = message
+                            .strip_prefix("invalid type: ")
+                            .and_then(|m| m.split_once(", expected "))
+                            .map(|(_, x)| x)
+                        {
+                            return Err(KeyError::WrongType {
+                                key: key.as_ref().to_string(),
+                                value: value.clone(),
+                                expected: expected.to_string(),
+                            });
+                        }
                         return Err(KeyError::BadValue {
                             key: key.as_ref().to_string(),
                             value: value.clone(),
-                            message: e.message().trim().to_string(),
+                            message: message.to_string(),
                         });
                     }
                 }
@@ -256,11 +270,11 @@ fn put(table: &mut toml::Table, key: &str, value: &KeyValue) -> Result<(), KeyEr
         });
     };
     let number = |v: &toml::Value| matches!(v, toml::Value::Float(_) | toml::Value::Integer(_));
-    let wrong = |expected| {
+    let wrong = |expected: &str| {
         Err(KeyError::WrongType {
             key: key.to_string(),
             value: value.clone(),
-            expected,
+            expected: expected.to_string(),
         })
     };
     let new = match (section_table.get(field), value) {
@@ -544,13 +558,7 @@ mod tests {
             .set_key("orifice.open_diameter_m", KeyValue::Text("big".into()))
             .unwrap_err();
         assert!(
-            matches!(
-                &e,
-                KeyError::WrongType {
-                    expected: "a number",
-                    ..
-                }
-            ),
+            matches!(&e, KeyError::WrongType { expected, .. } if expected == "a number"),
             "{e}"
         );
         assert!(e.to_string().contains("orifice.open_diameter_m"), "{e}");
@@ -570,6 +578,13 @@ mod tests {
         for law in LawKind::ALL {
             assert!(e.to_string().contains(law.name()), "{e}");
         }
+        let e = p
+            .set_key("solver.pressure_lag", KeyValue::Number(1.0))
+            .unwrap_err();
+        assert!(
+            matches!(&e, KeyError::WrongType { expected, .. } if expected == "a boolean"),
+            "{e}"
+        );
         let e = p
             .set_key("orifice.open_diameter_m", KeyValue::Unset)
             .unwrap_err();

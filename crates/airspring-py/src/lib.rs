@@ -766,6 +766,31 @@ fn fit_data<'py>(
     Ok(d)
 }
 
+/// The median wall time (s) of `n` runs of `params` timed one by one inside Rust,
+/// without the Python layer: what `bench/speed.py` compares `simulate()` against.
+#[pyfunction]
+fn bench_simulate(py: Python<'_>, params: &NativeParameters, n: usize) -> PyResult<f64> {
+    if n == 0 || n > 1_000_000 {
+        return Err(PyValueError::new_err(format!("n = {n}: must lie in 1 … 1000000")));
+    }
+    let p = params.p;
+    let times = py.detach(|| {
+        (0..n)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                let r = run_simulate(&p, &mut airspring::run::NoRecording);
+                (t.elapsed().as_secs_f64(), r.is_ok())
+            })
+            .collect::<Vec<_>>()
+    });
+    if times.iter().any(|(_, ok)| !ok) {
+        return Err(PyValueError::new_err("the run fails: nothing to time"));
+    }
+    let mut t: Vec<f64> = times.into_iter().map(|(t, _)| t).collect();
+    t.sort_by(f64::total_cmp);
+    Ok(t[t.len() / 2])
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativeParameters>()?;
@@ -774,6 +799,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_cases, m)?)?;
     m.add_function(wrap_pyfunction!(fit_data, m)?)?;
+    m.add_function(wrap_pyfunction!(bench_simulate, m)?)?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     Ok(())
 }

@@ -771,7 +771,9 @@ fn fit_data<'py>(
 #[pyfunction]
 fn bench_simulate(py: Python<'_>, params: &NativeParameters, n: usize) -> PyResult<f64> {
     if n == 0 || n > 1_000_000 {
-        return Err(PyValueError::new_err(format!("n = {n}: must lie in 1 … 1000000")));
+        return Err(PyValueError::new_err(format!(
+            "n = {n}: must lie in 1 … 1000000"
+        )));
     }
     let p = params.p;
     let times = py.detach(|| {

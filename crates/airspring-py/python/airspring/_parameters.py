@@ -10,7 +10,7 @@ value out of range) raises with the library's message and leaves it as it was.
 from __future__ import annotations
 
 import os
-from typing import Any, Iterator, Mapping
+from typing import Any, Callable, Iterator, Mapping
 
 from . import _native
 
@@ -140,6 +140,14 @@ class Parameters:
     # ------------------------------------------------------------ constructors
 
     @classmethod
+    def _parse(cls, read: Callable[[str], _native.NativeParameters], text: str, source: str) -> Parameters:
+        """The library's reading of a text; its error prefixed with where the text came from."""
+        try:
+            return cls._wrap(read(text), source)
+        except ValueError as e:
+            raise ValueError(f"{source}: {e}") from None
+
+    @classmethod
     def thesis(cls) -> Parameters:
         """The thesis vehicle and run (the embedded default), thesis integrator."""
         return cls()
@@ -164,11 +172,7 @@ class Parameters:
             raise TypeError(
                 f"from_toml: expected a path or TOML text, not {type(path_or_text).__name__} ({path_or_text!r})"
             )
-        try:
-            native = _native.NativeParameters.from_toml(text)
-        except ValueError as e:
-            raise ValueError(f"{source}: {e}") from None
-        return cls._wrap(native, source)
+        return cls._parse(_native.NativeParameters.from_toml, text, source)
 
     @classmethod
     def from_thesis_input(cls, path: str | os.PathLike[str]) -> Parameters:
@@ -176,12 +180,7 @@ class Parameters:
         with the thesis integrator. A bad value is named with its thesis field and
         line (``ValueError``)."""
         text = _read_text(path, "from_thesis_input")
-        source = f"thesis input {os.fspath(path)}"
-        try:
-            native = _native.NativeParameters.from_thesis_input(text)
-        except ValueError as e:
-            raise ValueError(f"{source}: {e}") from None
-        return cls._wrap(native, source)
+        return cls._parse(_native.NativeParameters.from_thesis_input, text, f"thesis input {os.fspath(path)}")
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> Parameters:

@@ -6,6 +6,7 @@ mod input;
 mod output;
 mod plot;
 mod progress;
+mod road_args;
 
 use std::process::ExitCode;
 

@@ -14,18 +14,24 @@ use std::sync::{Condvar, Mutex};
 use std::time::Duration;
 
 use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
+use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::study::{MetricKind, RunMetric, Study};
 use airspring::analysis::sweep::{
     SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
+use airspring::control::AnyLaw;
+use airspring::excitation::{AnyTerrain, Profile, Terrain};
 use airspring::io::fit_data::FitData;
+use airspring::io::road;
 use airspring::io::{config, csv as run_csv, sweep_csv, thesis_input};
 use airspring::params::{
     dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Named, Parameters,
+    TerrainKind,
 };
-use airspring::run::{simulate as run_simulate, Sample};
+use airspring::physics::AnyFlow;
+use airspring::run::{simulate as run_simulate, simulate_with, Sample};
 use pyo3::create_exception;
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString};
 use pyo3::IntoPyObjectExt;
@@ -90,6 +96,37 @@ fn to_python(py: Python<'_>, v: KeyValue) -> PyResult<Py<PyAny>> {
         KeyValue::Bool(b) => b.into_py_any(py),
         KeyValue::Text(s) => s.into_py_any(py),
         KeyValue::Unset => Ok(py.None()),
+    }
+}
+
+/// A serde JSON value as the Python object `json.loads` would give.
+fn json_to_python(py: Python<'_>, v: &serde_json::Value) -> PyResult<Py<PyAny>> {
+    use serde_json::Value;
+    match v {
+        Value::Null => Ok(py.None()),
+        Value::Bool(b) => b.into_py_any(py),
+        Value::Number(n) => match n.as_u64() {
+            Some(u) => u.into_py_any(py),
+            None => match n.as_i64() {
+                Some(i) => i.into_py_any(py),
+                None => n.as_f64().unwrap_or(f64::NAN).into_py_any(py),
+            },
+        },
+        Value::String(s) => s.into_py_any(py),
+        Value::Array(a) => {
+            let l = PyList::empty(py);
+            for x in a {
+                l.append(json_to_python(py, x)?)?;
+            }
+            Ok(l.into_any().unbind())
+        }
+        Value::Object(o) => {
+            let d = PyDict::new(py);
+            for (k, x) in o {
+                d.set_item(k, json_to_python(py, x)?)?;
+            }
+            Ok(d.into_any().unbind())
+        }
     }
 }
 
@@ -405,8 +442,28 @@ fn with_choices(
         p.solver.pressure_lag = None;
     }
     p.validate().map_err(value_error)?;
-    p.check_measurable().map_err(value_error)?;
+    if p.terrain.kind == TerrainKind::Sine {
+        p.check_measurable().map_err(value_error)?;
+    }
     Ok(p)
+}
+
+/// The measured profile a parameter set names (`terrain.kind = "profile"`), read.
+fn profile_of(p: &Parameters) -> PyResult<Option<Profile>> {
+    if p.terrain.kind != TerrainKind::Profile {
+        return Ok(None);
+    }
+    let path = p.terrain.profile_file.as_str();
+    road::read_profile(std::path::Path::new(path))
+        .map(Some)
+        .map_err(|e| match e {
+            airspring::Error::Io { source, .. }
+                if source.kind() == std::io::ErrorKind::NotFound =>
+            {
+                PyFileNotFoundError::new_err(format!("terrain.profile_file: no such file: {path}"))
+            }
+            e => PyValueError::new_err(format!("terrain.profile_file {path}: {e}")),
+        })
 }
 
 /// One run: `(fields, columns, parameters)` with the report's fields named as
@@ -426,17 +483,22 @@ fn simulate<'py>(
     NativeParameters,
 )> {
     let p = with_choices(&params.p, law, integrator)?;
+    let profile = profile_of(&p)?;
+    let terrain = AnyTerrain::with_profile(&p, profile.as_ref()).map_err(value_error)?;
     let (report, samples) = py.detach(|| {
         let mut samples: Vec<Sample> = Vec::new();
+        let law = AnyLaw::of(&p, terrain.driving_frequency_rad_s());
+        let flow = AnyFlow::new(&p);
         let report = if record {
-            run_simulate(&p, &mut samples)
+            simulate_with(&p, law, terrain, flow, &mut samples)
         } else {
-            run_simulate(&p, &mut airspring::run::NoRecording)
+            simulate_with(&p, law, terrain, flow, &mut airspring::run::NoRecording)
         };
         (report, samples)
     });
     let report = report.map_err(library_error)?;
     let d = PyDict::new(py);
+    d.set_item("terrain", p.terrain.kind.name())?;
     let m = report.measurement.unwrap_or_default();
     for metric in RunMetric::ALL {
         let v = metric.value(&p, &report);
@@ -454,17 +516,9 @@ fn simulate<'py>(
         .ok()
         .and_then(|v| v.as_str().map(str::to_string));
     d.set_item("measurement_window", window)?;
-    match report.events {
-        Some(e) => {
-            let c = PyDict::new(py);
-            c.set_item("control", e.control)?;
-            c.set_item("dead_band", e.dead_band)?;
-            c.set_item("sliding_entries", e.sliding_entries)?;
-            c.set_item("sliding_exits", e.sliding_exits)?;
-            d.set_item("event_counts", c)?;
-        }
-        None => d.set_item("event_counts", py.None())?,
-    }
+    // As serde names it, so the dict follows the library's struct.
+    let counts = serde_json::to_value(report.events).map_err(value_error)?;
+    d.set_item("event_counts", json_to_python(py, &counts)?)?;
     d.set_item("law", p.control.law.name())?;
     d.set_item("integrator", p.solver.integrator.name())?;
     d.set_item("pressure_lag", p.solver.uses_pressure_lag())?;
@@ -499,34 +553,8 @@ fn sweep<'py>(
     open_diameter_m: Option<f64>,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let curves: Vec<SweepCurve> = match &configurations {
-        None => vec![SweepCurve::Scenario],
-        Some(names) => {
-            let mut out = Vec::new();
-            for n in names {
-                let c: SweepCurve = named::<Configuration>(n, "configurations")?.into();
-                if out.contains(&c) {
-                    return Err(PyValueError::new_err(format!(
-                        "configurations: {n:?} is given twice: each configuration is one curve"
-                    )));
-                }
-                out.push(c);
-            }
-            out
-        }
-    };
-    if let Some(d) = open_diameter_m {
-        if !(d.is_finite() && d >= 0.0) {
-            return Err(PyValueError::new_err(format!(
-                "open_diameter_m = {d}: the orifice diameter must be a number ≥ 0 (m)"
-            )));
-        }
-    }
-    let open = open_diameter_m.unwrap_or(if params.p.orifice.open_diameter_m > 0.0 {
-        params.p.orifice.open_diameter_m
-    } else {
-        DEFAULT_OPEN_DIAMETER_M
-    });
+    let curves = curves(configurations)?;
+    let open = open_diameter(&params.p, open_diameter_m)?;
     if omegas_rad_s.len() > airspring::limits::MAX_GRID_POINTS {
         return Err(PyValueError::new_err(format!(
             "omegas_rad_s: {} driving frequencies; at most {} a curve",
@@ -596,6 +624,224 @@ fn sweep<'py>(
         .flat_map(|c| c.points.iter().map(|p| p.stroke_exceeded))
         .collect();
     d.set_item(sweep_csv::COLUMNS[sweep_csv::COLUMNS.len() - 1], flags)?;
+    Ok(d)
+}
+
+// ---------------------------------------------------------------- rides
+
+/// The columns of `airspring ride --out`, units in the names (the CLI's
+/// `commands/ride.rs`; tests/test_ride.py checks them against its CSV).
+const RIDE_COLUMNS: [&str; 17] = [
+    "configuration",
+    "speed_m_s",
+    "body_accel_rms_m_s2",
+    "body_accel_wk_rms_m_s2",
+    "vdv_wk_m_s1_75",
+    "crest_factor",
+    "mtvv_wk_m_s2",
+    "travel_rms_m",
+    "travel_min_m",
+    "travel_max_m",
+    "stroke_limit_contacts",
+    "tire_force_dynamic_rms_n",
+    "tire_load_ratio_rms",
+    "liftoff_fraction",
+    "duration_s",
+    "rhs_evaluations",
+    "events",
+];
+
+fn curves(configurations: Option<Vec<String>>) -> PyResult<Vec<SweepCurve>> {
+    match configurations {
+        None => Ok(vec![SweepCurve::Scenario]),
+        Some(names) => {
+            let mut out = Vec::new();
+            for n in &names {
+                let c: SweepCurve = named::<Configuration>(n, "configurations")?.into();
+                if out.contains(&c) {
+                    return Err(PyValueError::new_err(format!(
+                        "configurations: {n:?} is given twice: each configuration is one curve"
+                    )));
+                }
+                out.push(c);
+            }
+            Ok(out)
+        }
+    }
+}
+
+/// The open diameter of the orifice-opening configurations: given (checked), else
+/// the parameters' if open, else 0.5 in (as `sweep`/`ride --orifice-in` choose).
+fn open_diameter(p: &Parameters, given: Option<f64>) -> PyResult<f64> {
+    match given {
+        Some(d) if !(d.is_finite() && d >= 0.0) => Err(PyValueError::new_err(format!(
+            "open_diameter_m = {d}: the orifice diameter must be a number ≥ 0 (m)"
+        ))),
+        Some(d) => Ok(d),
+        None if p.orifice.open_diameter_m > 0.0 => Ok(p.orifice.open_diameter_m),
+        None => Ok(DEFAULT_OPEN_DIAMETER_M),
+    }
+}
+
+/// Configurations driven over the road of `params` (`airspring ride`): a row per
+/// speed and configuration, `{column: values}` in the columns of `ride --out`.
+#[pyfunction]
+#[pyo3(signature = (params, configurations=None, speeds_m_s=None, distance_m=None, open_diameter_m=None, settle_s=None, integrator=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn ride<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    configurations: Option<Vec<String>>,
+    speeds_m_s: Option<Vec<f64>>,
+    distance_m: Option<f64>,
+    open_diameter_m: Option<f64>,
+    settle_s: Option<f64>,
+    integrator: Option<&str>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut p = params.p;
+    // A ride runs adaptive unless told otherwise (`ride --integrator`).
+    p.solver.integrator = match integrator {
+        Some(i) => named::<IntegratorKind>(i, "integrator")?,
+        None => IntegratorKind::Adaptive,
+    };
+    p.solver.pressure_lag = None;
+    for (what, v) in [("distance_m", distance_m), ("settle_s", settle_s)] {
+        if let Some(x) = v {
+            let ok = x.is_finite()
+                && if what == "distance_m" {
+                    x > 0.0
+                } else {
+                    x >= 0.0
+                };
+            if !ok {
+                return Err(PyValueError::new_err(format!(
+                    "{what} = {x}: must be a number {} ({})",
+                    if what == "distance_m" { "> 0" } else { "≥ 0" },
+                    if what == "distance_m" { "m" } else { "s" }
+                )));
+            }
+        }
+    }
+    if let Some(d) = distance_m {
+        p.terrain.length_m = d;
+    }
+    let speeds = match speeds_m_s {
+        Some(v) => {
+            if v.is_empty() {
+                return Err(PyValueError::new_err("speeds_m_s is empty"));
+            }
+            if let Some(s) = v.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
+                return Err(PyValueError::new_err(format!(
+                    "speeds_m_s: {s}: every speed must be a number > 0 (m/s)"
+                )));
+            }
+            p.terrain.speed_m_s = v[0];
+            v
+        }
+        None => vec![p.terrain.speed_m_s],
+    };
+    if distance_m.is_none()
+        && matches!(
+            p.terrain.kind,
+            TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
+        )
+    {
+        return Err(PyValueError::new_err(format!(
+            "terrain.kind = {:?}: give distance_m (m): how far to drive",
+            p.terrain.kind.name()
+        )));
+    }
+    p.validate().map_err(value_error)?;
+    let configurations = curves(configurations)?;
+    if configurations.contains(&SweepCurve::Named(Configuration::Mechanical)) {
+        return Err(PyValueError::new_err(
+            "configurations: \"mechanical\" is an analytic frequency response, not a vehicle to ride",
+        ));
+    }
+    let open = open_diameter(&p, open_diameter_m)?;
+    let profile = profile_of(&p)?;
+    let rides = interruptible(py, None, progress.as_ref(), |c| {
+        let mut out = Vec::new();
+        for &v in &speeds {
+            if c.stopped() {
+                break;
+            }
+            let mut base = p;
+            base.terrain.speed_m_s = v;
+            let spec = RideSpec {
+                base: &base,
+                profile: profile.as_ref(),
+                distance_m,
+                open_diameter_m: open,
+                settle_s,
+            };
+            let r = road_ride::ride(&spec, &configurations);
+            let failed = r.is_err();
+            out.push(r);
+            c.tick();
+            if failed {
+                break;
+            }
+        }
+        out
+    })?;
+    let mut rows = Vec::new();
+    for r in rides {
+        rows.extend(r.map_err(|e| match e {
+            RideError::Run { .. } => SimulationError::new_err(e.to_string()),
+            e => PyValueError::new_err(e.to_string()),
+        })?);
+    }
+    let d = PyDict::new(py);
+    let labels: Vec<&str> = rows.iter().map(|r| r.label.as_str()).collect();
+    d.set_item(RIDE_COLUMNS[0], labels)?;
+    let number = |f: &dyn Fn(&road_ride::Ride) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
+    let start = p.run.start_time_s;
+    let reals: [(&str, Vec<f64>); 12] = [
+        ("speed_m_s", number(&|r| r.speed_m_s)),
+        (
+            "body_accel_rms_m_s2",
+            number(&|r| r.metrics.comfort.body_accel_rms_m_s2),
+        ),
+        (
+            "body_accel_wk_rms_m_s2",
+            number(&|r| r.metrics.comfort.body_accel_wk_rms_m_s2),
+        ),
+        (
+            "vdv_wk_m_s1_75",
+            number(&|r| r.metrics.comfort.vdv_wk_m_s1_75),
+        ),
+        ("crest_factor", number(&|r| r.metrics.comfort.crest_factor)),
+        ("mtvv_wk_m_s2", number(&|r| r.metrics.comfort.mtvv_wk_m_s2)),
+        ("travel_rms_m", number(&|r| r.metrics.travel_rms_m)),
+        ("travel_min_m", number(&|r| r.metrics.travel_min_m)),
+        ("travel_max_m", number(&|r| r.metrics.travel_max_m)),
+        (
+            "tire_force_dynamic_rms_n",
+            number(&|r| r.metrics.tire_force_dynamic_rms_n),
+        ),
+        (
+            "tire_load_ratio_rms",
+            number(&|r| r.metrics.tire_load_ratio_rms),
+        ),
+        ("liftoff_fraction", number(&|r| r.metrics.liftoff_fraction)),
+    ];
+    for (name, v) in &reals {
+        d.set_item(*name, f64_bytes(py, v))?;
+    }
+    d.set_item(
+        "duration_s",
+        f64_bytes(py, &number(&|r| r.report.end_time_s - start)),
+    )?;
+    let counts = |f: &dyn Fn(&road_ride::Ride) -> u64| rows.iter().map(f).collect::<Vec<u64>>();
+    d.set_item(
+        "stroke_limit_contacts",
+        counts(&|r| r.metrics.stroke_limit_contacts),
+    )?;
+    d.set_item("rhs_evaluations", counts(&|r| r.rhs_evaluations))?;
+    d.set_item("events", counts(&|r| r.events))?;
+    d.set_item("columns", RIDE_COLUMNS.to_vec())?;
     Ok(d)
 }
 
@@ -802,6 +1048,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(evaluate_cases, m)?)?;
     m.add_function(wrap_pyfunction!(fit_data, m)?)?;
     m.add_function(wrap_pyfunction!(bench_simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(ride, m)?)?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     Ok(())
 }

@@ -16,7 +16,8 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
     fn walk(v: &mut Value, f: &mut dyn FnMut(f64, usize) -> f64, i: &mut usize) {
         match v {
             Value::Object(m) => m.values_mut().for_each(|v| walk(v, f, i)),
-            Value::Number(n) => {
+            // Floating-point values only (an integer such as the road's seed stays).
+            Value::Number(n) if n.is_f64() => {
                 let x = f(n.as_f64().unwrap(), *i);
                 *i += 1;
                 *v = serde_json::json!(x);
@@ -29,18 +30,15 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
     serde_json::from_value(v).unwrap()
 }
 
-/// The parameters' numbers: every f64 field (the walk test counts them).
-const NUMBERS: usize = 36;
+/// The parameters' numbers: every f64 field (the walk test counts them; 12 of
+/// them the road's keys).
+const NUMBERS: usize = 48;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
         prop::sample::select(LawKind::ALL.to_vec()),
-        prop::sample::select(vec![
-            IntegratorKind::Thesis,
-            IntegratorKind::Rk4,
-            IntegratorKind::Adaptive,
-        ]),
-        prop::sample::select(vec![FlowModelKind::Thesis, FlowModelKind::Compressible]),
+        prop::sample::select(IntegratorKind::ALL.to_vec()),
+        prop::sample::select(FlowModelKind::ALL.to_vec()),
         prop::sample::select(vec![None, Some(true), Some(false)]),
     )
 }

@@ -1,9 +1,13 @@
 //! `airspring simulate`: one run, its measurement, optionally its time history.
 
+use airspring::control::AnyLaw;
+use airspring::excitation::Terrain;
 use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Stream};
 use airspring::measure::Window;
 use airspring::params::IntegratorKind;
-use airspring::run::{simulate, RunReport};
+use airspring::params::TerrainKind;
+use airspring::physics::AnyFlow;
+use airspring::run::{simulate_with, RunReport};
 use airspring::units::M_PER_IN;
 use serde_json::json;
 use std::io::{self, Write};
@@ -12,12 +16,19 @@ use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
 use crate::output::{self, note, Files};
 use crate::progress::RunProgress;
+use crate::road_args;
 
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
-    let scenario = input::load(&a.scenario)?;
-    scenario.require_measurable()?;
+    let mut scenario = input::load(&a.scenario)?;
+    let changes = road_args::apply(&mut scenario.params, &a.road)?;
+    road_args::set_duration(&mut scenario.params, a.road.settings.distance);
+    road_args::validate(&scenario.params, &scenario.source.to_string(), &changes)?;
+    if scenario.params.terrain.kind == TerrainKind::Sine {
+        scenario.require_measurable()?;
+    }
     let mut files = Files::new();
     files.input_opt("PATH", a.scenario.path.as_ref())?;
+    road_args::register_profile(&mut files, &scenario.params)?;
     let csv = files.output_opt("--out", a.out.as_ref())?;
     let dat = files.output_opt("--thesis-out", a.thesis_out.as_ref())?;
     // The time histories stream to their files as the run goes (nothing held in
@@ -36,10 +47,15 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         .transpose()
         .map_err(|e| cannot("--thesis-out", e))?;
     let mut streams = (csv_stream, dat_stream);
-    let r = &scenario.params.run;
-    let report = simulate(
-        &scenario.params,
-        &mut RunProgress::new(&mut streams, r.start_time_s, r.duration_s),
+    let p = &scenario.params;
+    let terrain = road_args::terrain(p)?;
+    let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
+    let report = simulate_with(
+        p,
+        law,
+        terrain,
+        AnyFlow::new(p),
+        &mut RunProgress::new(&mut streams, p.run.start_time_s, p.run.duration_s),
     )?;
     let (csv_stream, dat_stream) = streams;
     let csv_rows = csv_stream
@@ -84,10 +100,12 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
-    // The embedded and configured inputs are sines, always measured.
+    // A sine is always measured; a road has no driving frequency (null).
+    let measured = r.measurement.is_some();
     let m = &r.measurement.unwrap_or_default();
     json!({
-        "transmissibility": m.transmissibility,
+        "terrain": s.params.terrain.kind.name(),
+        "transmissibility": measured.then_some(m.transmissibility),
         "transmissibility_maxmin": m.transmissibility_maxmin,
         "sprung_response_hz": m.sprung_response_hz,
         "tire_response_hz": m.tire_response_hz,
@@ -144,7 +162,13 @@ fn print_table(w: &mut dyn Write, s: &Scenario, r: &RunReport) -> io::Result<()>
         p.terrain.omega_rad_s / std::f64::consts::TAU,
         p.solver.integrator.name(),
     )?;
-    if r.steady_state.is_some() {
+    if r.measurement.is_none() {
+        writeln!(
+            w,
+            "  {} road: no driving frequency, no transmissibility (see `airspring ride` for ride metrics)",
+            p.terrain.kind.name()
+        )?;
+    } else if r.steady_state.is_some() {
         // The adaptive measurement: exact extremes over its window.
         let over = match m.window {
             Window::SteadyCycle => "steady cycle".to_string(),

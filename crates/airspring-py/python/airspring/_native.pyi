@@ -58,3 +58,13 @@ def fit_data(
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, Any]: ...
 def bench_simulate(params: NativeParameters, n: int) -> float: ...
+def ride(
+    params: NativeParameters,
+    configurations: list[str] | None = None,
+    speeds_m_s: list[float] | None = None,
+    distance_m: float | None = None,
+    open_diameter_m: float | None = None,
+    settle_s: float | None = None,
+    integrator: str | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> dict[str, Any]: ...

@@ -28,6 +28,8 @@ class VehicleSection(Section):
     """Viscous loss of the air spring c_s (friction, bag wall). Thesis cs = 11 lbf s/ft (tuned 9-16)."""
     gravity_m_s2: float
     """Acceleration of gravity. Thesis g = 32.17 ft/s^2."""
+    tire_contact: str
+    """"bilateral" (the thesis: the tire spring and damper pull as well as push) or "unilateral" (the tire leaves the road when its contact force would turn negative)."""
 
 class AirSpringSection(Section):
     """The `[air_spring]` keys."""
@@ -65,10 +67,46 @@ class OrificeSection(Section):
 
 class TerrainSection(Section):
     """The `[terrain]` keys."""
+    kind: str
+    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine)."""
     omega_rad_s: float
     """Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."""
     amplitude_m: float
-    """Terrain amplitude a. Thesis ta = 0.0416667 ft (0.5 in)."""
+    """Amplitude a of the sine and of the chirp. Thesis ta = 0.0416667 ft (0.5 in)."""
+    speed_m_s: float
+    """Vehicle speed over iso8608, profile, bump and step roads (> 0)."""
+    length_m: float
+    """Length of the generated iso8608 road (harmonic spacing 1/length; it repeats after it)."""
+    road_class: str
+    """ISO 8608 class "A" ... "H": Gd(n0) = 16e-6 m^3 (A) times 4 per class (C = 256e-6)."""
+    gd_n0_m3: float
+    """An explicit Gd(n0) at n0 = 0.1 cycles/m in m^3 instead of the class's; 0 = the class's."""
+    waviness: float
+    """Waviness w of Gd(n) = Gd(n0) (n/n0)^-w. ISO 8608: 2."""
+    min_frequency_cycles_m: float
+    """Lower end of the generated band (cycles/m). ISO 8608: 0.011."""
+    max_frequency_cycles_m: float
+    """Upper end of the generated band (cycles/m), above the lower. ISO 8608: 2.83."""
+    seed: float
+    """Seed of the random phases (ChaCha8): one seed, one road, on every machine."""
+    profile_file: str
+    """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile"."""
+    interpolation: str
+    """Between profile points: "linear" (kinks met exactly) or "monotone-cubic" (Fritsch-Carlson, C1)."""
+    height_m: float
+    """Height of the bump (negative: a pothole) or of the step."""
+    bump_length_m: float
+    """Length of the bump along the road (> 0)."""
+    start_distance_m: float
+    """Where the bump or step starts along the road."""
+    start_frequency_hz: float
+    """Chirp start frequency f1 (Hz, > 0)."""
+    end_frequency_hz: float
+    """Chirp end frequency f2 (Hz, above f1)."""
+    sweep_duration_s: float
+    """Time over which the chirp sweeps from f1 to f2; a ride on a chirp lasts this long."""
+    sweep: str
+    """Chirp sweep: "linear" or "log" (equal time per octave)."""
 
 class RunSection(Section):
     """The `[run]` keys."""

@@ -74,22 +74,24 @@ def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) 
 
 class SimulationResult:
     """One run's report, with the fields ``airspring simulate --json`` names
-    (``transmissibility``, ``transmissibility_maxmin``, ``sprung_response_hz``,
+    (``terrain``, ``transmissibility``, ``transmissibility_maxmin``, ``sprung_response_hz``,
     ``tire_response_hz``, ``sprung_amplitude_m``, ``tire_amplitude_m``,
     ``measurement_window``, ``air_mass_drift_rel``, ``stroke_exceeded``,
     ``stroke_exceeded_at_s``, ``steps``, ``rhs_evaluations``, ``events``,
     ``event_counts``, ``cycles``, ``steady_state``, ``subharmonic``, ``end_time_s``,
     ``source``, ``law``, ``integrator``, ``pressure_lag``, ``parameters``), and, if
-    recorded, the time history: ``history`` (``{column: numpy array}``, the columns
+    recorded, the time history (on a road, which has no driving frequency, the
+    transmissibility fields are ``None``): ``history`` (``{column: numpy array}``, the columns
     of ``simulate --out``, SI, pressures absolute) and ``to_pandas()``.
     """
 
-    transmissibility: float
-    transmissibility_maxmin: float
+    terrain: str
+    transmissibility: float | None
+    transmissibility_maxmin: float | None
     sprung_response_hz: float | None
     tire_response_hz: float | None
-    sprung_amplitude_m: float
-    tire_amplitude_m: float
+    sprung_amplitude_m: float | None
+    tire_amplitude_m: float | None
     measurement_window: str | None
     air_mass_drift_rel: float
     stroke_exceeded: bool
@@ -110,6 +112,7 @@ class SimulationResult:
     history: dict[str, np.ndarray] | None
 
     FIELDS: tuple[str, ...] = (
+        "terrain",
         "transmissibility",
         "transmissibility_maxmin",
         "sprung_response_hz",
@@ -159,8 +162,9 @@ class SimulationResult:
 
     def __repr__(self) -> str:
         t = self.transmissibility
+        head = f"T = {t:.6g}" if t is not None else f"{self.terrain} road"
         rows = "" if self.history is None else f", {len(self.history['t_s'])} samples"
-        return f"<airspring.SimulationResult: T = {t:.6g}, law {self.law}, {self.integrator} integrator, {self.steps} steps{rows}>"
+        return f"<airspring.SimulationResult: {head}, law {self.law}, {self.integrator} integrator, {self.steps} steps{rows}>"
 
 
 def simulate(
@@ -195,13 +199,13 @@ def simulate(
     return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
 
 
-def _omegas(omegas: Any) -> list[float]:
+def _omegas(omegas: Any, what: str = "omegas_rad_s", unit: str = "rad/s") -> list[float]:
     if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__"):
-        raise TypeError(f"omegas_rad_s: expected a sequence of driving frequencies (rad/s), not {type(omegas).__name__} ({omegas!r:.80})")
+        raise TypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
     out = []
     for i, w in enumerate(omegas):
         if isinstance(w, (bool, np.bool_)) or not isinstance(w, numbers.Real):
-            raise TypeError(f"omegas_rad_s[{i}] = {w!r}: expected a number (rad/s), not {type(w).__name__}")
+            raise TypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
         out.append(float(w))
     return out
 
@@ -247,6 +251,89 @@ def sweep(
             bar.close()
     data: dict[str, Any] = {}
     for name in SWEEP_COLUMNS:
+        v = columns[name]
+        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v
+    return pd.DataFrame(data)
+
+
+RIDE_COLUMNS: tuple[str, ...] = (
+    "configuration",
+    "speed_m_s",
+    "body_accel_rms_m_s2",
+    "body_accel_wk_rms_m_s2",
+    "vdv_wk_m_s1_75",
+    "crest_factor",
+    "mtvv_wk_m_s2",
+    "travel_rms_m",
+    "travel_min_m",
+    "travel_max_m",
+    "stroke_limit_contacts",
+    "tire_force_dynamic_rms_n",
+    "tire_load_ratio_rms",
+    "liftoff_fraction",
+    "duration_s",
+    "rhs_evaluations",
+    "events",
+)
+
+
+def _positive(v: Any, what: str) -> float | None:
+    if v is None:
+        return None
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise TypeError(f"{what}: expected a number, not {type(v).__name__} ({v!r})")
+    return float(v)
+
+
+def ride(
+    params: Parameters | None,
+    configurations: Sequence[str] | None = None,
+    *,
+    speeds_m_s: Sequence[float] | None = None,
+    distance_m: float | None = None,
+    open_diameter_m: float | None = None,
+    settle_s: float | None = None,
+    integrator: str | None = None,
+    progress: bool = False,
+) -> pd.DataFrame:
+    """Configurations driven over the road the parameters name (``terrain.kind``:
+    ``iso8608``, ``profile``, ``bump``, ``step``, ``chirp`` or ``sine``), as
+    ``airspring ride --out`` writes them: a row per speed and configuration, the
+    columns of its CSV (ISO 2631-1 Wk-weighted comfort, travel, tire load; SI).
+
+    ``configurations`` as for :func:`sweep` (not ``"mechanical"``); ``None`` rides the
+    parameters as given. ``speeds_m_s``: several speeds over the same road;
+    ``distance_m``: how far to drive (needed for a profile, bump or step);
+    ``settle_s``: the time before the metrics (default: three body periods).
+    Adaptive integrator unless ``integrator`` says otherwise. Runs in parallel with
+    the GIL released; Ctrl-C stops it between speeds.
+    """
+    p = _params(params)
+    if configurations is not None:
+        if isinstance(configurations, str):
+            configurations = [configurations]
+        configurations = [_name(c, "configurations", CONFIGURATIONS) for c in configurations]  # type: ignore[misc]
+    speeds = None if speeds_m_s is None else _omegas(speeds_m_s, "speeds_m_s", "m/s")
+    integrator = _name(integrator, "integrator", INTEGRATORS)
+    callback, bar = _progress_callback(_flag(progress, "progress"), None if speeds is None else len(speeds), "speed", "ride")
+    try:
+        columns = _native.ride(
+            p._native,
+            configurations,
+            speeds,
+            _positive(distance_m, "distance_m"),
+            _positive(open_diameter_m, "open_diameter_m"),
+            _positive(settle_s, "settle_s"),
+            integrator,
+            callback,
+        )
+    except ValueError as e:
+        raise ValueError(f"{p.source}: {e}") from None
+    finally:
+        if bar is not None:
+            bar.close()
+    data: dict[str, Any] = {}
+    for name in RIDE_COLUMNS:
         v = columns[name]
         data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v
     return pd.DataFrame(data)

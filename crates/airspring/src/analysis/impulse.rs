@@ -221,7 +221,7 @@ pub fn simulate_impulse(
     let mut samples: Vec<Sample> = Vec::with_capacity(rows);
     // The run records from its first step on; the initial instant, with the
     // evaluation the run starts from (pressures, height, accelerations), comes first.
-    let system = crate::run::stagewise_system(&p);
+    let system = crate::run::stagewise_system(&p)?;
     let state = system.car.initial_state(&p);
     let mut derivative = crate::physics::State::default();
     let evaluation = system

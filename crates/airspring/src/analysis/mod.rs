@@ -2,12 +2,17 @@
 //! driving frequency, their summaries, the
 //! mechanical reference of the thesis's appendix; bench recordings measured the
 //! same way, impulse tests (logarithmic decrement), and fitting the model to
-//! bench data; parameter studies over case tables.
+//! bench data; ride and road-holding metrics on roads (ISO 2631-1), and the
+//! linear random-vibration theory they are checked against; parameter studies
+//! over case tables.
 
 pub mod bench;
 pub mod fit;
 pub mod impulse;
+pub mod linear_ride;
 pub mod reference;
+pub mod ride;
+pub mod road_ride;
 pub mod study;
 pub mod summary;
 pub mod sweep;

@@ -15,7 +15,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 
 use crate::error::InvalidParameters;
-use crate::params::{KeyError, KeyValue, Named, Parameters};
+use crate::params::{KeyError, KeyValue, Named, Parameters, TerrainKind};
 use crate::run::{simulate, NoRecording, RunReport};
 
 /// What kind of number a metric is.
@@ -120,8 +120,9 @@ impl RunMetric {
         }
     }
 
-    /// Whether the metric comes from the transmissibility measurement (the case must
-    /// then be measurable: a moving terrain, a driving period within the run).
+    /// Whether the metric comes from the transmissibility measurement (a case on the
+    /// sine terrain must then be measurable: a moving terrain, a driving period within
+    /// the run; a road has no measurement, and these metrics are NaN there).
     pub fn is_measurement(self) -> bool {
         matches!(
             self,
@@ -183,7 +184,7 @@ impl Study<'_> {
             .collect();
         let p = self.base.with_keys(&pairs)?;
         p.validate()?;
-        if self.metrics.iter().any(|m| m.is_measurement()) {
+        if p.terrain.kind == TerrainKind::Sine && self.metrics.iter().any(|m| m.is_measurement()) {
             p.check_measurable()?;
         }
         Ok(p)

@@ -12,5 +12,5 @@ pub mod time_scales;
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
 pub use dead_band::{BandSide, Banded, DeadBand};
 pub use flow::{AnyFlow, CompressibleFlow, FlowError, FlowModel, OrificeState, ThesisFlow};
-pub use quarter_car::{Evaluation, ForcePressure, QuarterCar};
+pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};

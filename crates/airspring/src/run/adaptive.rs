@@ -9,14 +9,14 @@
 
 use super::checks::{check_finite, AirDrift, StrokeWatch};
 use super::record::{EventCounts, Recorder, RunReport, Sample, StepOutcome};
-use crate::control::ControlLaw;
+use crate::control::{ControlInput, ControlLaw};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
 use crate::integrators::{Dopri5, StepControl};
 use crate::limits::{MAX_ADAPTIVE_STEPS, MAX_EVENTS as MAX_EVENT_COUNT};
 use crate::measure::{Crossings, CycleDetector, Measurement, SpanExtremes, SteadyState, Window};
-use crate::model::hybrid::{HybridCar, MAX_EVENTS};
+use crate::model::hybrid::{HybridCar, Switched, MAX_EVENTS};
 use crate::params::Parameters;
 use crate::physics::state::slot;
 use crate::physics::time_scales::{fastest_rate, Rate};
@@ -24,6 +24,14 @@ use crate::physics::{FlowModel, State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
+
+/// The air balance is checked at output rows at least this far apart (s): the
+/// thesis's output interval, so a run at the default interval checks every row.
+const AIR_CHECK_INTERVAL_S: f64 = 0.01;
+
+/// Points at which the switching functions are looked at through a step when a
+/// unilateral tire's contact force is among them.
+const CONTACT_SCAN: usize = 8;
 
 /// The settings of an adaptive run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,6 +82,7 @@ pub struct AdaptiveRun<C, T, F> {
     start_s: f64,
     stroke: StrokeWatch,
     air: AirDrift,
+    next_air_check_s: f64,
     /// Consecutive events without a step longer than the event tolerance.
     stalled: u32,
     /// The switching functions at the current point, from the last step's end.
@@ -124,6 +133,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             start_s: r.start_time_s,
             stroke: StrokeWatch::default(),
             air: AirDrift::default(),
+            next_air_check_s: f64::NEG_INFINITY,
             stalled: 0,
             g_cache: None,
             settled: SpanExtremes::new(r.start_time_s + r.settle_time_s),
@@ -176,10 +186,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         let t0 = self.t;
         let y0 = self.y;
         let mut y1 = State::default();
-        // A step ends at the terrain's next breakpoint, if it comes before the end.
+        // A step ends at the terrain's next breakpoint, if it comes before the end;
+        // evaluations there see the road's left limit.
         let stop_s = match self.system.terrain.next_breakpoint_s(t0) {
             Some(tb) if tb < self.end_s => tb,
             _ => self.end_s,
+        };
+        self.system.breakpoint_s = if stop_s < self.end_s {
+            stop_s
+        } else {
+            f64::INFINITY
         };
         let h = self
             .integrator
@@ -190,7 +206,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         } else {
             t0 + h
         };
-        // Sign changes at the step's end or its middle; the earliest root wins.
+        // Sign changes at the step's end or its middle (or, with a unilateral tire,
+        // at CONTACT_SCAN points through the step: its contact force follows the
+        // road's fast content and can dip through 0 and back inside one step);
+        // the earliest root wins.
         let mut scratch = [None; MAX_EVENTS];
         let (n_law, n, g_start) = match self.g_cache {
             Some(c) => c,
@@ -202,10 +221,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         };
         let mut g_end = [0.0; MAX_EVENTS];
         let mut best: Option<(f64, usize)> = None;
-        let tm = 0.5 * (t0 + t1);
-        let mut ym = State::default();
-        self.integrator.interpolate(tm, &mut ym.0);
-        for (tc, yc) in [(tm, ym), (t1, y1)] {
+        let points = if self.system.unilateral() {
+            CONTACT_SCAN
+        } else {
+            2
+        };
+        let (mut t_lo, mut g_prev) = (t0, g_start);
+        for j in 1..=points {
+            let (tc, yc) = if j == points {
+                (t1, y1)
+            } else {
+                let tc = t0 + (t1 - t0) * j as f64 / points as f64;
+                let mut yc = State::default();
+                self.integrator.interpolate(tc, &mut yc.0);
+                (tc, yc)
+            };
             let mut gc = [0.0; MAX_EVENTS];
             self.system.switching(tc, &yc, &mut gc, &mut scratch)?;
             g_end = gc;
@@ -220,15 +250,21 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
                     continue;
                 }
                 // Keep the bracket's start on the expected side (round-off at a restart).
-                let g_lo = if (g_start[i] > 0.0) == side {
-                    g_start[i]
+                let g_lo = if (g_prev[i] > 0.0) == side {
+                    g_prev[i]
                 } else if side {
                     f64::MIN_POSITIVE
                 } else {
                     0.0
                 };
-                let b =
-                    locate_sign_change(|t| self.g_at(t, i), t0, g_lo, tc, gc[i], EVENT_TOLERANCE_S);
+                let b = locate_sign_change(
+                    |t| self.g_at(t, i),
+                    t_lo,
+                    g_lo,
+                    tc,
+                    gc[i],
+                    EVENT_TOLERANCE_S,
+                );
                 match best {
                     Some((tb, _)) if tb <= b.after_s => {}
                     _ => best = Some((b.after_s, i)),
@@ -236,6 +272,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             }
             if best.is_some() {
                 break;
+            }
+            if points > 2 {
+                // The two-point scan brackets from the step's start, as it always has.
+                (t_lo, g_prev) = (tc, gc);
             }
         }
         let (t_end, event) = match best {
@@ -248,6 +288,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         self.measure(t0, t_end, &y1, recorder)?;
         self.t = t_end;
         self.y = y1;
+        self.system
+            .control
+            .observe(&ControlInput::of_state(t_end, &y1));
         self.stroke.observe(&self.system.car, t_end, &y1);
         check_finite(&self.system.layout, self.t, &self.y)?;
         let outcome = if let Some(i) = event {
@@ -276,8 +319,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             self.g_cache = Some((n_law, n, g_end));
             self.stalled = 0;
             if t_end == stop_s && stop_s < self.end_s {
-                // A breakpoint of the terrain: the derivative jumps there.
+                // A breakpoint of the terrain: the derivative jumps there, and the
+                // switching functions that see the road (the contact) may too.
+                self.system.breakpoint_s = f64::INFINITY;
                 self.integrator.restart();
+                if let Some(c) = self.system.recheck_contact(self.t, &self.y) {
+                    self.events.tally(Switched {
+                        control: false,
+                        band: None,
+                        contact: Some(c),
+                    });
+                }
+                self.g_cache = None;
+                self.refresh_sides()?;
             }
             StepOutcome::Stepped
         };
@@ -350,7 +404,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
         use slot::{SPRUNG_DISPLACEMENT as XS, TIRE_DISPLACEMENT as XT};
         const SUB: usize = 4;
         let dt = (t1 - t0) / SUB as f64;
-        for k in 0..SUB {
+        // Without a driving period nothing is measured (the measurement is `None`):
+        // only the output rows below.
+        let periodic = self.detector.is_some();
+        for k in (0..SUB).filter(|_| periodic) {
             let mut a = t0 + k as f64 * dt;
             let b = if k + 1 == SUB { t1 } else { a + dt };
             // A period end inside [a, b] closes the detector's window there.
@@ -386,7 +443,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> AdaptiveRun<C, T, F> {
             self.system.project(&mut y);
             let mut d = State::default();
             let evaluation = self.system.evaluate(to, &y, &mut d)?;
-            self.air.observe(&self.system.car, &y);
+            // The air balance through the gas law costs four powers: looked at
+            // every AIR_CHECK_INTERVAL_S, not at every row of a fine output.
+            if to >= self.next_air_check_s {
+                self.air.observe(&self.system.car, &y);
+                self.next_air_check_s = to + AIR_CHECK_INTERVAL_S - 1e-12;
+            }
             recorder.record(&Sample {
                 t_s: to,
                 state: y,

@@ -14,10 +14,14 @@ use std::sync::{Condvar, Mutex};
 use std::time::Duration;
 
 use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
+use airspring::analysis::optimize::{
+    self as analysis_optimize, parse_metric, BandMetrics, Constraint, Evaluated, Goal,
+    OptimizeOptions, OptimizeProblem, SearchOptions, SearchProgress, Stage, Variable,
+};
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::study::{MetricKind, RunMetric, Study};
 use airspring::analysis::sweep::{
-    SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    FrequencyGrid, Spacing, SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::control::AnyLaw;
 use airspring::excitation::{AnyTerrain, Profile, Terrain};
@@ -25,7 +29,7 @@ use airspring::io::fit_data::FitData;
 use airspring::io::road;
 use airspring::io::{config, csv as run_csv, sweep_csv, thesis_input};
 use airspring::params::{
-    dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Named, Parameters,
+    dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Metric, Named, Parameters,
     TerrainKind,
 };
 use airspring::physics::AnyFlow;
@@ -401,6 +405,7 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("integrators", list::<IntegratorKind>())?;
     d.set_item("configurations", list::<Configuration>())?;
     d.set_item("metrics", list::<RunMetric>())?;
+    d.set_item("objectives", list::<Metric>())?;
     let kinds: Vec<(&str, &str)> = RunMetric::ALL
         .iter()
         .map(|m| {
@@ -845,6 +850,266 @@ fn ride<'py>(
     Ok(d)
 }
 
+// ---------------------------------------------------------------- optimize
+
+/// Runs `work` on a thread of its own with the GIL released, as [`interruptible`],
+/// for work that cannot be told to stop (the library's design search has no stop
+/// hook): on Ctrl-C the `KeyboardInterrupt` is raised at once and the thread
+/// finishes in the background, its result dropped.
+fn interruptible_owned<T: Send + 'static>(
+    py: Python<'_>,
+    progress: Option<&Bound<'_, PyAny>>,
+    work: impl FnOnce(&Control) -> T + Send + 'static,
+) -> PyResult<T> {
+    use std::sync::Arc;
+    let control = Arc::new(Control::default());
+    let slot: Arc<(Mutex<Option<T>>, Condvar)> = Arc::new((Mutex::new(None), Condvar::new()));
+    let worker = {
+        let (control, slot) = (control.clone(), slot.clone());
+        std::thread::spawn(move || {
+            let v = work(&control);
+            *slot.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(v);
+            slot.1.notify_all();
+        })
+    };
+    let mut reported = usize::MAX;
+    loop {
+        py.detach(|| {
+            let guard = slot.0.lock().unwrap_or_else(|e| e.into_inner());
+            let _ = slot
+                .1
+                .wait_timeout_while(guard, Duration::from_millis(100), |v| v.is_none());
+        });
+        if let Some(cb) = progress {
+            let done = control.done.load(Ordering::Relaxed);
+            if done != reported {
+                reported = done;
+                cb.call1((done,))?;
+            }
+        }
+        if worker.is_finished() {
+            break;
+        }
+        py.check_signals()?;
+    }
+    worker.join().map_err(|_| {
+        PyRuntimeError::new_err(
+            "airspring: the computation panicked (a bug: please report it with its parameters)",
+        )
+    })?;
+    let v = slot.0.lock().unwrap_or_else(|e| e.into_inner()).take();
+    v.ok_or_else(|| PyRuntimeError::new_err("airspring: the computation returned nothing"))
+}
+
+fn band_dict<'py>(py: Python<'py>, m: &BandMetrics) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item(Metric::MeanTransmissibility.name(), m.mean_transmissibility)?;
+    d.set_item(Metric::MaxTransmissibility.name(), m.max_transmissibility)?;
+    d.set_item(Metric::WkTransmissibility.name(), m.wk_transmissibility)?;
+    Ok(d)
+}
+
+/// Every evaluated design as columns: each variable, `stage`, `feasible`, the band
+/// metrics (NaN where the design failed) and `error`.
+fn samples_dict<'py>(
+    py: Python<'py>,
+    variables: &[Variable],
+    samples: &[Evaluated],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (i, v) in variables.iter().enumerate() {
+        let x: Vec<f64> = samples.iter().map(|s| s.x[i]).collect();
+        d.set_item(v.name.as_str(), f64_bytes(py, &x))?;
+    }
+    let stages: Vec<&str> = samples
+        .iter()
+        .map(|s| match s.stage {
+            Stage::Global => "global",
+            Stage::Local => "local",
+            Stage::Flatness => "flatness",
+        })
+        .collect();
+    d.set_item("stage", stages)?;
+    d.set_item(
+        "feasible",
+        samples.iter().map(|s| s.feasible).collect::<Vec<_>>(),
+    )?;
+    for m in [
+        Metric::MeanTransmissibility,
+        Metric::MaxTransmissibility,
+        Metric::WkTransmissibility,
+    ] {
+        let v: Vec<f64> = samples
+            .iter()
+            .map(|s| {
+                s.outcome
+                    .as_ref()
+                    .ok()
+                    .and_then(|b| b.get(m))
+                    .unwrap_or(f64::NAN)
+            })
+            .collect();
+        d.set_item(m.name(), f64_bytes(py, &v))?;
+    }
+    let errors: Vec<Option<&str>> = samples
+        .iter()
+        .map(|s| s.outcome.as_ref().err().map(String::as_str))
+        .collect();
+    d.set_item("error", errors)?;
+    Ok(d)
+}
+
+/// A design study (`airspring optimize`): the variables `[(name, lo, hi)]` (each in
+/// its name's unit), one objective or a Pareto pair, over the band `omegas_rad_s`.
+#[pyfunction]
+#[pyo3(signature = (params, variables, objective=None, pareto=None, omegas_rad_s=None, constraints=None, samples=None, integrator=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    variables: Vec<(String, f64, f64)>,
+    objective: Option<&str>,
+    pareto: Option<(String, String)>,
+    omegas_rad_s: Option<Vec<f64>>,
+    constraints: Option<Vec<String>>,
+    samples: Option<usize>,
+    integrator: Option<&str>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let vars = variables
+        .iter()
+        .map(|(n, lo, hi)| {
+            Variable::new(n, *lo, *hi).map_err(|e| value_error(format!("vary[{n:?}]: {e}")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let metric =
+        |m: &str, what: &str| parse_metric(m).map_err(|e| value_error(format!("{what}: {e}")));
+    let goal = match (&pareto, objective) {
+        (Some((a, b)), None) => Goal::Pareto(metric(a, "pareto")?, metric(b, "pareto")?),
+        (None, Some(m)) => Goal::Minimize(metric(m, "objective")?),
+        (Some(_), Some(_)) => {
+            return Err(PyValueError::new_err("give objective or pareto, not both"))
+        }
+        (None, None) => {
+            return Err(PyValueError::new_err(
+                "give objective=METRIC or pareto=(METRIC, METRIC)",
+            ))
+        }
+    };
+    let constraints = constraints
+        .unwrap_or_default()
+        .iter()
+        .map(|c| Constraint::parse(c).map_err(|e| value_error(format!("constraints: {c:?}: {e}"))))
+        .collect::<PyResult<Vec<_>>>()?;
+    let omegas = match omegas_rad_s {
+        Some(w) => w,
+        // `optimize`'s default band: 2–50 rad/s, 100 log-spaced points.
+        None => FrequencyGrid::new(2.0, 50.0, 100, Spacing::Log)
+            .map_err(value_error)?
+            .omegas_rad_s(),
+    };
+    if omegas.len() > airspring::limits::MAX_GRID_POINTS {
+        return Err(PyValueError::new_err(format!(
+            "omegas_rad_s: {} frequencies; at most {}",
+            omegas.len(),
+            airspring::limits::MAX_GRID_POINTS
+        )));
+    }
+    let mut base = params.p;
+    base.solver.integrator = match integrator {
+        Some(i) => named::<IntegratorKind>(i, "integrator")?,
+        None => IntegratorKind::Adaptive,
+    };
+    base.solver.pressure_lag = None;
+    let pareto_study = matches!(goal, Goal::Pareto(..));
+    let dims = vars.len();
+    // `optimize --samples`'s defaults.
+    let samples = samples.unwrap_or(match (pareto_study, dims) {
+        (true, 1) => 41,
+        (true, d) => 30 * d,
+        (false, d) => SearchOptions::default_samples(d),
+    });
+    if !(2..=1_000_000).contains(&samples) {
+        return Err(PyValueError::new_err(format!(
+            "samples = {samples}: the global stage needs 2 … 1000000 points"
+        )));
+    }
+    let options = OptimizeOptions {
+        search: SearchOptions {
+            samples,
+            ..SearchOptions::default()
+        },
+        ..OptimizeOptions::default()
+    };
+    let problem = OptimizeProblem::new(base, vars, goal, omegas, constraints, options)
+        .map_err(library_error)?;
+    let d = PyDict::new(py);
+    if pareto_study {
+        let r = interruptible_owned(py, progress.as_ref(), move |c| {
+            analysis_optimize::pareto(&problem, &|p: &SearchProgress| {
+                c.done.store(p.evaluations, Ordering::Relaxed)
+            })
+        })?
+        .map_err(library_error)?;
+        d.set_item("metrics", (r.metrics.0.name(), r.metrics.1.name()))?;
+        d.set_item("front", r.front.clone())?;
+        d.set_item("evaluations", r.evaluations)?;
+        d.set_item("runs", r.runs)?;
+        d.set_item(
+            "variables",
+            r.variables
+                .iter()
+                .map(|v| v.name.clone())
+                .collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "units",
+            r.variables.iter().map(|v| v.unit).collect::<Vec<_>>(),
+        )?;
+        d.set_item("samples", samples_dict(py, &r.variables, &r.samples)?)?;
+    } else {
+        let r = interruptible_owned(py, progress.as_ref(), move |c| {
+            analysis_optimize::optimize(&problem, &|p: &SearchProgress| {
+                c.done.store(p.evaluations, Ordering::Relaxed)
+            })
+        })?
+        .map_err(library_error)?;
+        let best = PyDict::new(py);
+        let flat = PyDict::new(py);
+        for (i, v) in r.variables.iter().enumerate() {
+            best.set_item(v.name.as_str(), r.best[i])?;
+            flat.set_item(v.name.as_str(), r.flat_range[i])?;
+        }
+        d.set_item("best", best)?;
+        d.set_item("objective", r.objective)?;
+        d.set_item("metric", r.metric.name())?;
+        d.set_item("metrics", band_dict(py, &r.metrics)?)?;
+        d.set_item("feasible", r.feasible)?;
+        d.set_item("flat_range", flat)?;
+        d.set_item("evaluations", r.evaluations)?;
+        d.set_item("runs", r.runs)?;
+        d.set_item(
+            "variables",
+            r.variables
+                .iter()
+                .map(|v| v.name.clone())
+                .collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "units",
+            r.variables.iter().map(|v| v.unit).collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "best_parameters",
+            NativeParameters {
+                p: r.best_parameters,
+            },
+        )?;
+        d.set_item("samples", samples_dict(py, &r.variables, &r.samples)?)?;
+    }
+    Ok(d)
+}
+
 // ---------------------------------------------------------------- studies
 
 /// Evaluates cases: `base` with `keys` set to each case's values (`columns[k][i]` is
@@ -1012,6 +1277,16 @@ fn fit_data<'py>(
     Ok(d)
 }
 
+/// The driving frequencies of `sweep --from --to --points [--log]` (rad/s).
+#[pyfunction]
+#[pyo3(signature = (from_rad_s, to_rad_s, points, log=false))]
+fn frequency_grid(from_rad_s: f64, to_rad_s: f64, points: usize, log: bool) -> PyResult<Vec<f64>> {
+    let spacing = if log { Spacing::Log } else { Spacing::Linear };
+    Ok(FrequencyGrid::new(from_rad_s, to_rad_s, points, spacing)
+        .map_err(value_error)?
+        .omegas_rad_s())
+}
+
 /// The median wall time (s) of `n` runs of `params` timed one by one inside Rust,
 /// without the Python layer: what `bench/speed.py` compares `simulate()` against.
 #[pyfunction]
@@ -1049,6 +1324,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_data, m)?)?;
     m.add_function(wrap_pyfunction!(bench_simulate, m)?)?;
     m.add_function(wrap_pyfunction!(ride, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency_grid, m)?)?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     Ok(())
 }

@@ -15,6 +15,8 @@ mod fit;
 mod fit_plot;
 mod impulse;
 mod measure;
+mod optimize;
+mod optimize_plot;
 
 use crate::cli::{Cli, Command};
 
@@ -32,6 +34,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Road(a) => road::run(&a),
         Command::Ride(a) => ride::run(&a),
         Command::Comfort(a) => comfort::run(&a),
+        Command::Optimize(a) => optimize::run(&a),
     }
 }
 

@@ -68,3 +68,15 @@ def ride(
     integrator: str | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, Any]: ...
+def optimize(
+    params: NativeParameters,
+    variables: list[tuple[str, float, float]],
+    objective: str | None = None,
+    pareto: tuple[str, str] | None = None,
+    omegas_rad_s: list[float] | None = None,
+    constraints: list[str] | None = None,
+    samples: int | None = None,
+    integrator: str | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> dict[str, Any]: ...
+def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, log: bool = False) -> list[float]: ...

@@ -134,9 +134,17 @@ class RunSection(Section):
 class ControlSection(Section):
     """The `[control]` keys."""
     law: str
-    """Orifice control: "passive", "position" (law 1), "approach" (law 2), "approach-cutoff"."""
+    """Orifice control: "passive", "position" (law 1), "approach" (law 2), "approach-cutoff", "approach-relative" (law 2 on the height sensor x_s - x_t), "skyhook", "groundhook", "hybrid-hook"."""
     cutoff_rad_s: float
     """Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."""
+    hybrid_weight: float
+    """Weight a of the skyhook in hybrid-hook, in [0, 1]: closed when (a v_s - (1 - a) v_t)(v_s - v_t) > 0; 1 = skyhook, 0 = groundhook; 0.5 asks for a passive damper's force and keeps the orifice closed. Default 0.75."""
+    hysteresis_m: float
+    """Hysteresis band (m) on every law's displacement switching functions (x_s, x_s - x_t): a side flips only past +-band. 0 = none (the thesis's laws)."""
+    hysteresis_m_s: float
+    """Hysteresis band (m/s) on the velocity switching functions (v_s, v_t, v_s - v_t). 0 = none."""
+    min_dwell_s: float
+    """Least time (s) the orifice stays open or closed after a switch; the law's comparators keep tracking, and at the end the orifice follows them. 0 = none."""
 
 class SolverSection(Section):
     """The `[solver]` keys."""

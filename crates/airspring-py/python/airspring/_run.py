@@ -18,6 +18,7 @@ LAWS: tuple[str, ...] = tuple(n for n, _ in _NAMES["laws"])
 INTEGRATORS: tuple[str, ...] = tuple(n for n, _ in _NAMES["integrators"])
 CONFIGURATIONS: tuple[str, ...] = tuple(n for n, _ in _NAMES["configurations"])
 METRICS: tuple[str, ...] = tuple(n for n, _ in _NAMES["metrics"])
+OBJECTIVES: tuple[str, ...] = tuple(n for n, _ in _NAMES["objectives"])
 FIT_PARAMETERS: tuple[str, ...] = tuple(n for n, _ in _NAMES["fit_parameters"])
 RUN_COLUMNS: tuple[str, ...] = tuple(_NAMES["run_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
@@ -26,10 +27,11 @@ SimulationError = _native.SimulationError
 
 
 def describe(what: str) -> dict[str, str]:
-    """``{name: description}`` of ``"laws"``, ``"integrators"``, ``"configurations"`` or
-    ``"metrics"`` (the library's one list of names)."""
-    if what not in ("laws", "integrators", "configurations", "metrics"):
-        raise ValueError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations' or 'metrics'")
+    """``{name: description}`` of ``"laws"``, ``"integrators"``, ``"configurations"``,
+    ``"metrics"`` (a study's run metrics) or ``"objectives"`` (a design study's)
+    (the library's lists of names)."""
+    if what not in ("laws", "integrators", "configurations", "metrics", "objectives"):
+        raise ValueError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
     return dict(_NAMES[what])
 
 
@@ -199,6 +201,19 @@ def simulate(
     return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
 
 
+def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool = False) -> np.ndarray:
+    """The driving frequencies (rad/s) of ``airspring sweep --from --to --points
+    [--log]``: both ends exact, evenly spaced in ω or in ln ω."""
+    for what, v in (("from_rad_s", from_rad_s), ("to_rad_s", to_rad_s)):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise TypeError(f"{what}: expected a number (rad/s), not {v!r}")
+    if isinstance(points, bool) or not isinstance(points, numbers.Integral):
+        raise TypeError(f"points: expected a whole number, not {points!r}")
+    if points < 0:
+        raise ValueError(f"points = {points}: must be at least 1")
+    return np.array(_native.frequency_grid(float(from_rad_s), float(to_rad_s), int(points), _flag(log, "log")))
+
+
 def _omegas(omegas: Any, what: str = "omegas_rad_s", unit: str = "rad/s") -> list[float]:
     if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__"):
         raise TypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
@@ -277,7 +292,7 @@ RIDE_COLUMNS: tuple[str, ...] = (
 )
 
 
-def _positive(v: Any, what: str) -> float | None:
+def _real(v: Any, what: str) -> float | None:
     if v is None:
         return None
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
@@ -321,9 +336,9 @@ def ride(
             p._native,
             configurations,
             speeds,
-            _positive(distance_m, "distance_m"),
-            _positive(open_diameter_m, "open_diameter_m"),
-            _positive(settle_s, "settle_s"),
+            _real(distance_m, "distance_m"),
+            _real(open_diameter_m, "open_diameter_m"),
+            _real(settle_s, "settle_s"),
             integrator,
             callback,
         )
@@ -432,3 +447,134 @@ def fit(
             bar.close()
     return FitResult(fields, p.source)
 
+
+
+def _samples_frame(d: dict[str, Any]) -> pd.DataFrame:
+    return pd.DataFrame({k: (np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v) for k, v in d.items()})
+
+
+class OptimizeResult:
+    """A finished design study (``airspring optimize --json``'s fields): ``best``
+    (``{variable: value}`` in the variable's unit), ``objective`` (its value there),
+    ``metric``, ``metrics`` (mean, max and Wk-weighted transmissibility there),
+    ``feasible``, ``flat_range`` (``{variable: (lo, hi)}`` within 0.1 % of the best),
+    ``evaluations`` (designs), ``runs`` (simulations), ``variables``, ``units``,
+    ``best_parameters`` (a ``Parameters``) and ``samples`` (every design evaluated, a
+    DataFrame)."""
+
+    best: dict[str, float]
+    objective: float
+    metric: str
+    metrics: dict[str, float]
+    feasible: bool
+    flat_range: dict[str, tuple[float, float]]
+    evaluations: int
+    runs: int
+    variables: list[str]
+    units: list[str]
+    best_parameters: Parameters
+    samples: pd.DataFrame
+
+    def __init__(self, fields: dict[str, Any], source: str) -> None:
+        fields = dict(fields)
+        fields["best_parameters"] = Parameters._wrap(fields["best_parameters"], f"optimum of {source}")
+        fields["samples"] = _samples_frame(fields["samples"])
+        self.__dict__.update(fields)
+
+    def __repr__(self) -> str:
+        best = ", ".join(f"{k} = {v:.6g} {u}" for (k, v), u in zip(self.best.items(), self.units))
+        return f"<airspring.OptimizeResult: {best}; {self.metric} {self.objective:.6g} ({self.evaluations} designs)>"
+
+
+class ParetoResult:
+    """A finished two-metric study: ``metrics`` (the pair, both minimised),
+    ``front`` (the non-dominated feasible designs, rows of ``samples``, by the first
+    metric), ``samples``, ``evaluations``, ``runs``, ``variables``, ``units``."""
+
+    metrics: tuple[str, str]
+    front: list[int]
+    samples: pd.DataFrame
+    evaluations: int
+    runs: int
+    variables: list[str]
+    units: list[str]
+
+    def __init__(self, fields: dict[str, Any]) -> None:
+        fields = dict(fields)
+        fields["samples"] = _samples_frame(fields["samples"])
+        self.__dict__.update(fields)
+
+    def front_frame(self) -> pd.DataFrame:
+        """The front's designs, in its order."""
+        return self.samples.iloc[self.front]
+
+    def __repr__(self) -> str:
+        return f"<airspring.ParetoResult: {len(self.front)} designs on the {self.metrics[0]}/{self.metrics[1]} front of {self.evaluations}>"
+
+
+def optimize(
+    params: Parameters | None,
+    vary: dict[str, tuple[float, float]],
+    objective: str | None = "mean-transmissibility",
+    *,
+    pareto: tuple[str, str] | None = None,
+    omegas_rad_s: Sequence[float] | None = None,
+    constraints: Sequence[str] = (),
+    samples: int | None = None,
+    integrator: str | None = None,
+    progress: bool = False,
+) -> OptimizeResult | ParetoResult:
+    """A design study, as ``airspring optimize`` runs it: the parameters in ``vary``
+    (``{name: (lo, hi)}``: a numeric key without its section, such as
+    ``"cutoff_rad_s"`` or ``"accumulator_volume_m3"``, or ``"orifice_in"``; bounds in
+    the name's unit, checked against the valid range) chosen to minimise
+    ``objective`` (``airspring.OBJECTIVES``: ``"mean-transmissibility"``,
+    ``"max-transmissibility"``, ``"wk-transmissibility"``) over the band
+    ``omegas_rad_s`` (default: 2–50 rad/s, 100 log-spaced points), subject to
+    ``constraints`` (``"max-transmissibility<=2"``). ``pareto=(m1, m2)`` returns the
+    non-dominated designs instead. A global stage (grid or Latin hypercube of
+    ``samples`` points) in parallel, then golden section or Nelder–Mead. Adaptive
+    integrator unless ``integrator`` says otherwise. Ctrl-C returns at once (the
+    search then finishes in the background and its result is dropped).
+    """
+    p = _params(params)
+    if not isinstance(vary, dict) or not vary:
+        raise TypeError(f"vary: expected a non-empty dict {{name: (lo, hi)}}, not {vary!r:.80}")
+    variables = []
+    for name, pair in vary.items():
+        if not isinstance(name, str):
+            raise TypeError(f"vary: {name!r} is not a parameter name")
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            raise TypeError(f"vary[{name!r}]: expected (lo, hi), not {pair!r}")
+        lo, hi = (_real(v, f"vary[{name!r}]") for v in pair)
+        variables.append((name, lo, hi))
+    if pareto is not None:
+        if not (isinstance(pareto, (tuple, list)) and len(pareto) == 2 and all(isinstance(m, str) for m in pareto)):
+            raise TypeError(f"pareto: expected two metric names, not {pareto!r}")
+        objective = None
+        pareto = (pareto[0], pareto[1])
+    elif objective is not None and not isinstance(objective, str):
+        raise TypeError(f"objective: expected a metric name ({', '.join(OBJECTIVES)}), not {objective!r}")
+    if isinstance(constraints, str):
+        constraints = [constraints]
+    constraints = list(constraints)
+    for c in constraints:
+        if not isinstance(c, str):
+            raise TypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
+    omegas = None if omegas_rad_s is None else _omegas(omegas_rad_s)
+    if samples is not None and (isinstance(samples, bool) or not isinstance(samples, numbers.Integral)):
+        raise TypeError(f"samples: expected a whole number, not {samples!r}")
+    if samples is not None and samples < 2:
+        raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
+    integrator = _name(integrator, "integrator", INTEGRATORS)
+    callback, bar = _progress_callback(_flag(progress, "progress"), None, "design", "optimize")
+    try:
+        fields = _native.optimize(p._native, variables, objective, pareto, omegas, constraints, samples, integrator, callback)
+    except ValueError as e:
+        raise ValueError(f"{p.source}: {e}") from None
+    finally:
+        if bar is not None:
+            bar.close()
+    if pareto is not None:
+        return ParetoResult(fields)
+    return OptimizeResult(fields, p.source)

@@ -37,7 +37,7 @@ use airspring::run::{simulate as run_simulate, simulate_with, Sample};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString};
+use pyo3::types::{PyBool, PyByteArray, PyDict, PyFloat, PyInt, PyList, PyString};
 use pyo3::IntoPyObjectExt;
 use rayon::prelude::*;
 
@@ -134,12 +134,14 @@ fn json_to_python(py: Python<'_>, v: &serde_json::Value) -> PyResult<Py<PyAny>> 
     }
 }
 
-fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyBytes> {
+/// Little-endian f64s in a `bytearray`: `numpy.frombuffer` reads it without a copy,
+/// and the array is writable.
+fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyByteArray> {
     let mut buf = Vec::with_capacity(values.len() * 8);
     for v in values {
         buf.extend_from_slice(&v.to_le_bytes());
     }
-    PyBytes::new(py, &buf)
+    PyByteArray::new(py, &buf)
 }
 
 fn named<T: Named>(name: &str, what: &str) -> PyResult<T> {
@@ -1127,7 +1129,7 @@ fn evaluate_cases<'py>(
     metrics: Vec<String>,
     threads: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
-) -> PyResult<(Bound<'py, PyBytes>, Vec<Option<String>>)> {
+) -> PyResult<(Bound<'py, PyByteArray>, Vec<Option<String>>)> {
     if keys.len() != columns.len() {
         return Err(PyValueError::new_err(format!(
             "{} keys but {} columns",

@@ -30,10 +30,11 @@ def test_a_recorded_run_has_its_history_as_numpy_arrays():
     assert set(r.history) == set(airspring.RUN_COLUMNS)
     t = r.history["t_s"]
     assert isinstance(t, np.ndarray) and t.dtype == np.float64
+    assert t.flags.writeable  # a notebook may scale or clean it in place
     assert len(t) == len(r.to_pandas())
     # The run stopped at steady state, and its last sample is at or before the end.
     assert t[-1] <= r.end_time_s < 12.0
-    # The body moves less than the road at 4 rad/s? No: T > 1 below resonance.
+    # Below the body's resonance (about 8 rad/s closed) the body moves more than the road.
     assert r.transmissibility > 1.0
     assert r.event_counts["control"] > 0 and r.events == sum(r.event_counts.values())
 

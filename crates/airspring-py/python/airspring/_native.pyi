@@ -32,7 +32,7 @@ class NativeParameters:
 def names() -> dict[str, Any]: ...
 def simulate(
     params: NativeParameters, law: str | None = None, integrator: str | None = None, record: bool = True
-) -> tuple[dict[str, Any], dict[str, bytes] | None, NativeParameters]: ...
+) -> tuple[dict[str, Any], dict[str, bytearray] | None, NativeParameters]: ...
 def sweep(
     params: NativeParameters,
     omegas_rad_s: list[float],
@@ -47,7 +47,7 @@ def evaluate_cases(
     metrics: list[str],
     threads: int | None = None,
     progress: Callable[[int], None] | None = None,
-) -> tuple[bytes, list[str | None]]: ...
+) -> tuple[bytearray, list[str | None]]: ...
 def fit_data(
     params: NativeParameters,
     data: str,

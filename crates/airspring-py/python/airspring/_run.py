@@ -267,7 +267,7 @@ def sweep(
     data: dict[str, Any] = {}
     for name in SWEEP_COLUMNS:
         v = columns[name]
-        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v
+        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v
     return pd.DataFrame(data)
 
 
@@ -350,7 +350,7 @@ def ride(
     data: dict[str, Any] = {}
     for name in RIDE_COLUMNS:
         v = columns[name]
-        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v
+        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v
     return pd.DataFrame(data)
 
 
@@ -450,7 +450,7 @@ def fit(
 
 
 def _samples_frame(d: dict[str, Any]) -> pd.DataFrame:
-    return pd.DataFrame({k: (np.frombuffer(v, dtype="<f8") if isinstance(v, bytes) else v) for k, v in d.items()})
+    return pd.DataFrame({k: (np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v) for k, v in d.items()})
 
 
 class OptimizeResult:

@@ -236,7 +236,7 @@ def _columns(cases: pd.DataFrame, base: Parameters) -> tuple[list[str], list[lis
     return keys, columns
 
 
-def _evaluate_chunk(payload: tuple[str, list[str], list[list[Any]], list[str], int | None]) -> tuple[bytes, list[str | None]]:
+def _evaluate_chunk(payload: tuple[str, list[str], list[list[Any]], list[str], int | None]) -> tuple[bytearray, list[str | None]]:
     """One Rust call: a chunk of cases (what a Dask task runs; importable on workers)."""
     state, keys, columns, metrics, threads = payload
     base = _native.NativeParameters.from_state(state)

@@ -476,10 +476,17 @@ mod tests {
             let KeyValue::Number(v) = base.get_key(&key).unwrap() else {
                 continue;
             };
-            let p = base
-                .with_keys(&[(key.as_str(), KeyValue::Number(v + 1.25))])
-                .unwrap();
-            assert_eq!(p.get_key(&key).unwrap(), KeyValue::Number(v + 1.25));
+            // An integer key (a seed) takes only whole numbers.
+            let (p, w) = match base.with_keys(&[(key.as_str(), KeyValue::Number(v + 1.25))]) {
+                Ok(p) => (p, v + 1.25),
+                Err(KeyError::WrongType { expected, .. }) if expected == "a whole number" => (
+                    base.with_keys(&[(key.as_str(), KeyValue::Number(v + 1.0))])
+                        .unwrap(),
+                    v + 1.0,
+                ),
+                Err(e) => panic!("{key}: {e}"),
+            };
+            assert_eq!(p.get_key(&key).unwrap(), KeyValue::Number(w));
             // Exactly one field changed: every other key reads the base's value.
             for other in keys().iter().filter(|o| **o != key) {
                 assert_eq!(p.get_key(other), base.get_key(other), "{key} moved {other}");
@@ -489,6 +496,18 @@ mod tests {
             .with_keys(&[("orifice.open_diameter_m", KeyValue::Number(0.0127))])
             .unwrap();
         assert_eq!(p.orifice.open_diameter_m, 0.0127);
+        let p = base
+            .with_keys(&[("terrain.seed", KeyValue::Number(7.0))])
+            .unwrap();
+        assert_eq!(p.terrain.seed, 7);
+        let e = base
+            .with_keys(&[("terrain.seed", KeyValue::Number(2.5))])
+            .unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("terrain.seed = 2.5: expected a whole number"),
+            "{e}"
+        );
     }
 
     #[test]

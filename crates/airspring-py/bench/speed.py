@@ -3,7 +3,8 @@
     python crates/airspring-py/bench/speed.py [--cases 10000] [--no-cluster]
 
 1. Per-run overhead of ``airspring.simulate`` over the same run timed inside Rust
-   (medians over many runs; the adaptive law-2 run of the README's bench table).
+   (medians over many runs; the adaptive law-2 run of the README's bench table),
+   without and with the time history (recorded into columns in both).
 2. A study of ``--cases`` adaptive sine runs here (rayon on every core).
 3. The same study on ``LocalCluster(n_workers=2, threads_per_worker=1)``, and its
    ratio to 2 (the cluster's start is timed apart).
@@ -43,10 +44,12 @@ def main() -> None:
     for name, p in [("adaptive law 2, 6 rad/s, to steady state", law2), ("thesis mode, closed, 12 s", thesis)]:
         n = a.runs if p is law2 else max(20, a.runs // 10)
         rust = min(_native.bench_simulate(p._native, n) for _ in range(3))
+        rust_rec = min(_native.bench_simulate(p._native, n, True) for _ in range(3))
         py = min(median_time(lambda: airspring.simulate(p, record=False), n) for _ in range(3))
         rec = min(median_time(lambda: airspring.simulate(p, record=True), n) for _ in range(3))
-        print(f"{name}: Rust {rust * 1e3:.3f} ms a run; simulate() {py * 1e3:.3f} ms "
-              f"(overhead {100 * (py - rust) / rust:+.1f} %); with record=True {rec * 1e3:.3f} ms ({100 * (rec - rust) / rust:+.1f} %)")
+        print(f"{name}: Rust {rust * 1e3:.3f} ms a run; simulate(record=False) {py * 1e3:.3f} ms "
+              f"(overhead {100 * (py - rust) / rust:+.1f} %); recording in Rust {rust_rec * 1e3:.3f} ms, "
+              f"simulate(record=True) {rec * 1e3:.3f} ms (overhead {100 * (rec - rust_rec) / rust_rec:+.1f} %)")
 
     cases = study.latin_hypercube(
         {"orifice.open_diameter_m": (0.004, 0.02), "air_spring.accumulator_volume_m3": (0.0008, 0.004), "terrain.omega_rad_s": (3.0, 20.0)},

@@ -33,7 +33,7 @@ use airspring::params::{
     TerrainKind,
 };
 use airspring::physics::AnyFlow;
-use airspring::run::{simulate as run_simulate, simulate_with, Sample};
+use airspring::run::{simulate as run_simulate, simulate_with, Recorder, Sample};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -136,12 +136,13 @@ fn json_to_python(py: Python<'_>, v: &serde_json::Value) -> PyResult<Py<PyAny>> 
 
 /// Little-endian f64s in a `bytearray`: `numpy.frombuffer` reads it without a copy,
 /// and the array is writable.
-fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyByteArray> {
-    let mut buf = Vec::with_capacity(values.len() * 8);
-    for v in values {
-        buf.extend_from_slice(&v.to_le_bytes());
-    }
-    PyByteArray::new(py, &buf)
+fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> PyResult<Bound<'py, PyByteArray>> {
+    PyByteArray::new_with(py, values.len() * 8, |buf| {
+        for (chunk, v) in buf.chunks_exact_mut(8).zip(values) {
+            chunk.copy_from_slice(&v.to_le_bytes());
+        }
+        Ok(())
+    })
 }
 
 fn named<T: Named>(name: &str, what: &str) -> PyResult<T> {
@@ -432,6 +433,23 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 
 // ---------------------------------------------------------------- simulate
 
+/// A run's time history as it goes, a column per `simulate --out` column.
+struct Columns([Vec<f64>; run_csv::COLUMNS.len()]);
+
+impl Default for Columns {
+    fn default() -> Self {
+        Self(std::array::from_fn(|_| Vec::new()))
+    }
+}
+
+impl Recorder for Columns {
+    fn record(&mut self, sample: &Sample) {
+        for (column, v) in self.0.iter_mut().zip(run_csv::row_values(sample)) {
+            column.push(v);
+        }
+    }
+}
+
 /// The parameters of a run with the law and integrator changed as
 /// `airspring simulate --law/--integrator` change them.
 fn with_choices(
@@ -492,16 +510,16 @@ fn simulate<'py>(
     let p = with_choices(&params.p, law, integrator)?;
     let profile = profile_of(&p)?;
     let terrain = AnyTerrain::with_profile(&p, profile.as_ref()).map_err(value_error)?;
-    let (report, samples) = py.detach(|| {
-        let mut samples: Vec<Sample> = Vec::new();
+    let (report, history) = py.detach(|| {
+        let mut history = Columns::default();
         let law = AnyLaw::of(&p, terrain.driving_frequency_rad_s());
         let flow = AnyFlow::new(&p);
         let report = if record {
-            simulate_with(&p, law, terrain, flow, &mut samples)
+            simulate_with(&p, law, terrain, flow, &mut history)
         } else {
             simulate_with(&p, law, terrain, flow, &mut airspring::run::NoRecording)
         };
-        (report, samples)
+        (report, history)
     });
     let report = report.map_err(library_error)?;
     let d = PyDict::new(py);
@@ -531,13 +549,8 @@ fn simulate<'py>(
     d.set_item("pressure_lag", p.solver.uses_pressure_lag())?;
     let columns = if record {
         let c = PyDict::new(py);
-        let rows: Vec<[f64; run_csv::COLUMNS.len()]> =
-            samples.iter().map(run_csv::row_values).collect();
-        let mut column = Vec::with_capacity(rows.len());
-        for (j, name) in run_csv::COLUMNS.iter().enumerate() {
-            column.clear();
-            column.extend(rows.iter().map(|r| r[j]));
-            c.set_item(name, f64_bytes(py, &column))?;
+        for (name, column) in run_csv::COLUMNS.iter().zip(&history.0) {
+            c.set_item(name, f64_bytes(py, column)?)?;
         }
         Some(c)
     } else {
@@ -624,7 +637,7 @@ fn sweep<'py>(
             .iter()
             .map(|r| r[j].filter(|v| v.is_finite()).unwrap_or(f64::NAN))
             .collect();
-        d.set_item(name, f64_bytes(py, &column))?;
+        d.set_item(name, f64_bytes(py, &column)?)?;
     }
     let flags: Vec<bool> = curves
         .iter()
@@ -835,11 +848,11 @@ fn ride<'py>(
         ("liftoff_fraction", number(&|r| r.metrics.liftoff_fraction)),
     ];
     for (name, v) in &reals {
-        d.set_item(*name, f64_bytes(py, v))?;
+        d.set_item(*name, f64_bytes(py, v)?)?;
     }
     d.set_item(
         "duration_s",
-        f64_bytes(py, &number(&|r| r.report.end_time_s - start)),
+        f64_bytes(py, &number(&|r| r.report.end_time_s - start))?,
     )?;
     let counts = |f: &dyn Fn(&road_ride::Ride) -> u64| rows.iter().map(f).collect::<Vec<u64>>();
     d.set_item(
@@ -921,7 +934,7 @@ fn samples_dict<'py>(
     let d = PyDict::new(py);
     for (i, v) in variables.iter().enumerate() {
         let x: Vec<f64> = samples.iter().map(|s| s.x[i]).collect();
-        d.set_item(v.name.as_str(), f64_bytes(py, &x))?;
+        d.set_item(v.name.as_str(), f64_bytes(py, &x)?)?;
     }
     let stages: Vec<&str> = samples
         .iter()
@@ -951,7 +964,7 @@ fn samples_dict<'py>(
                     .unwrap_or(f64::NAN)
             })
             .collect();
-        d.set_item(m.name(), f64_bytes(py, &v))?;
+        d.set_item(m.name(), f64_bytes(py, &v)?)?;
     }
     let errors: Vec<Option<&str>> = samples
         .iter()
@@ -1185,7 +1198,7 @@ fn evaluate_cases<'py>(
             }
         }
     }
-    Ok((f64_bytes(py, &values), errors))
+    Ok((f64_bytes(py, &values)?, errors))
 }
 
 // ---------------------------------------------------------------- fit
@@ -1290,9 +1303,16 @@ fn frequency_grid(from_rad_s: f64, to_rad_s: f64, points: usize, log: bool) -> P
 }
 
 /// The median wall time (s) of `n` runs of `params` timed one by one inside Rust,
-/// without the Python layer: what `bench/speed.py` compares `simulate()` against.
+/// without the Python layer (recording the time history into columns if
+/// `record`): what `bench/speed.py` compares `simulate()` against.
 #[pyfunction]
-fn bench_simulate(py: Python<'_>, params: &NativeParameters, n: usize) -> PyResult<f64> {
+#[pyo3(signature = (params, n, record=false))]
+fn bench_simulate(
+    py: Python<'_>,
+    params: &NativeParameters,
+    n: usize,
+    record: bool,
+) -> PyResult<f64> {
     if n == 0 || n > 1_000_000 {
         return Err(PyValueError::new_err(format!(
             "n = {n}: must lie in 1 … 1000000"
@@ -1303,7 +1323,12 @@ fn bench_simulate(py: Python<'_>, params: &NativeParameters, n: usize) -> PyResu
         (0..n)
             .map(|_| {
                 let t = std::time::Instant::now();
-                let r = run_simulate(&p, &mut airspring::run::NoRecording);
+                let r = if record {
+                    let mut history = Columns::default();
+                    run_simulate(&p, &mut history)
+                } else {
+                    run_simulate(&p, &mut airspring::run::NoRecording)
+                };
                 (t.elapsed().as_secs_f64(), r.is_ok())
             })
             .collect::<Vec<_>>()

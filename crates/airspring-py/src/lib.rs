@@ -27,7 +27,7 @@ use airspring::control::AnyLaw;
 use airspring::excitation::{AnyTerrain, Profile, Terrain};
 use airspring::io::fit_data::FitData;
 use airspring::io::road;
-use airspring::io::{config, csv as run_csv, sweep_csv, thesis_input};
+use airspring::io::{config, csv as run_csv, ride_csv, sweep_csv, thesis_input};
 use airspring::params::{
     dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Metric, Named, Parameters,
     TerrainKind,
@@ -428,6 +428,7 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("fit_parameters", fit)?;
     d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;
     d.set_item("sweep_columns", sweep_csv::COLUMNS.to_vec())?;
+    d.set_item("ride_columns", ride_csv::COLUMNS.to_vec())?;
     Ok(d)
 }
 
@@ -649,28 +650,6 @@ fn sweep<'py>(
 
 // ---------------------------------------------------------------- rides
 
-/// The columns of `airspring ride --out`, units in the names (the CLI's
-/// `commands/ride.rs`; tests/test_ride.py checks them against its CSV).
-const RIDE_COLUMNS: [&str; 17] = [
-    "configuration",
-    "speed_m_s",
-    "body_accel_rms_m_s2",
-    "body_accel_wk_rms_m_s2",
-    "vdv_wk_m_s1_75",
-    "crest_factor",
-    "mtvv_wk_m_s2",
-    "travel_rms_m",
-    "travel_min_m",
-    "travel_max_m",
-    "stroke_limit_contacts",
-    "tire_force_dynamic_rms_n",
-    "tire_load_ratio_rms",
-    "liftoff_fraction",
-    "duration_s",
-    "rhs_evaluations",
-    "events",
-];
-
 fn curves(configurations: Option<Vec<String>>) -> PyResult<Vec<SweepCurve>> {
     match configurations {
         None => Ok(vec![SweepCurve::Scenario]),
@@ -815,7 +794,7 @@ fn ride<'py>(
     }
     let d = PyDict::new(py);
     let labels: Vec<&str> = rows.iter().map(|r| r.label.as_str()).collect();
-    d.set_item(RIDE_COLUMNS[0], labels)?;
+    d.set_item(ride_csv::COLUMNS[0], labels)?;
     let number = |f: &dyn Fn(&road_ride::Ride) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     let start = p.run.start_time_s;
     let reals: [(&str, Vec<f64>); 12] = [
@@ -861,7 +840,6 @@ fn ride<'py>(
     )?;
     d.set_item("rhs_evaluations", counts(&|r| r.rhs_evaluations))?;
     d.set_item("events", counts(&|r| r.events))?;
-    d.set_item("columns", RIDE_COLUMNS.to_vec())?;
     Ok(d)
 }
 
@@ -1068,20 +1046,7 @@ fn optimize<'py>(
         .map_err(library_error)?;
         d.set_item("metrics", (r.metrics.0.name(), r.metrics.1.name()))?;
         d.set_item("front", r.front.clone())?;
-        d.set_item("evaluations", r.evaluations)?;
-        d.set_item("runs", r.runs)?;
-        d.set_item(
-            "variables",
-            r.variables
-                .iter()
-                .map(|v| v.name.clone())
-                .collect::<Vec<_>>(),
-        )?;
-        d.set_item(
-            "units",
-            r.variables.iter().map(|v| v.unit).collect::<Vec<_>>(),
-        )?;
-        d.set_item("samples", samples_dict(py, &r.variables, &r.samples)?)?;
+        study_items(&d, &r.variables, &r.samples, r.evaluations, r.runs)?;
     } else {
         let r = interruptible_owned(py, progress.as_ref(), move |c| {
             analysis_optimize::optimize(&problem, &|p: &SearchProgress| {
@@ -1101,28 +1066,33 @@ fn optimize<'py>(
         d.set_item("metrics", band_dict(py, &r.metrics)?)?;
         d.set_item("feasible", r.feasible)?;
         d.set_item("flat_range", flat)?;
-        d.set_item("evaluations", r.evaluations)?;
-        d.set_item("runs", r.runs)?;
-        d.set_item(
-            "variables",
-            r.variables
-                .iter()
-                .map(|v| v.name.clone())
-                .collect::<Vec<_>>(),
-        )?;
-        d.set_item(
-            "units",
-            r.variables.iter().map(|v| v.unit).collect::<Vec<_>>(),
-        )?;
+        study_items(&d, &r.variables, &r.samples, r.evaluations, r.runs)?;
         d.set_item(
             "best_parameters",
             NativeParameters {
                 p: r.best_parameters,
             },
         )?;
-        d.set_item("samples", samples_dict(py, &r.variables, &r.samples)?)?;
     }
     Ok(d)
+}
+
+/// What both kinds of design study report: the variables and their units, every
+/// design evaluated, the counts.
+fn study_items(
+    d: &Bound<'_, PyDict>,
+    variables: &[Variable],
+    samples: &[Evaluated],
+    evaluations: usize,
+    runs: usize,
+) -> PyResult<()> {
+    let names: Vec<&str> = variables.iter().map(|v| v.name.as_str()).collect();
+    let units: Vec<&str> = variables.iter().map(|v| v.unit).collect();
+    d.set_item("variables", names)?;
+    d.set_item("units", units)?;
+    d.set_item("samples", samples_dict(d.py(), variables, samples)?)?;
+    d.set_item("evaluations", evaluations)?;
+    d.set_item("runs", runs)
 }
 
 // ---------------------------------------------------------------- studies

@@ -13,26 +13,7 @@ use crate::input::{self, bad};
 use crate::output::{self, note, Files};
 use crate::road_args;
 
-/// The metrics CSV's columns, units in the names.
-const COLUMNS: [&str; 17] = [
-    "configuration",
-    "speed_m_s",
-    "body_accel_rms_m_s2",
-    "body_accel_wk_rms_m_s2",
-    "vdv_wk_m_s1_75",
-    "crest_factor",
-    "mtvv_wk_m_s2",
-    "travel_rms_m",
-    "travel_min_m",
-    "travel_max_m",
-    "stroke_limit_contacts",
-    "tire_force_dynamic_rms_n",
-    "tire_load_ratio_rms",
-    "liftoff_fraction",
-    "duration_s",
-    "rhs_evaluations",
-    "events",
-];
+use airspring::io::ride_csv::COLUMNS;
 
 /// `FROM:TO:N` speeds, evenly spaced, both ends included.
 fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {

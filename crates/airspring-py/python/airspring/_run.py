@@ -22,6 +22,7 @@ OBJECTIVES: tuple[str, ...] = tuple(n for n, _ in _NAMES["objectives"])
 FIT_PARAMETERS: tuple[str, ...] = tuple(n for n, _ in _NAMES["fit_parameters"])
 RUN_COLUMNS: tuple[str, ...] = tuple(_NAMES["run_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
+RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 
 SimulationError = _native.SimulationError
 
@@ -247,49 +248,43 @@ def sweep(
     """
     p = _params(params)
     omegas = _omegas(omegas_rad_s)
-    if configurations is not None:
-        if isinstance(configurations, str):
-            configurations = [configurations]
-        configurations = [_name(c, "configurations", CONFIGURATIONS) for c in configurations]  # type: ignore[misc]
+    configurations = _configurations(configurations)
     if open_diameter_m is not None:
         if isinstance(open_diameter_m, bool) or not isinstance(open_diameter_m, numbers.Real):
             raise TypeError(f"open_diameter_m: expected a number (m), not {type(open_diameter_m).__name__}")
         open_diameter_m = float(open_diameter_m)
     total = len(omegas) * (1 if configurations is None else len(configurations))
-    callback, bar = _progress_callback(_flag(progress, "progress"), total, "run", "sweep")
+    bar = (_flag(progress, "progress"), total, "run", "sweep")
+    columns = _call(p, bar, _native.sweep, omegas, configurations, open_diameter_m)
+    return _frame(columns, SWEEP_COLUMNS)
+
+
+def _configurations(configurations: Any) -> list[str] | None:
+    if configurations is None:
+        return None
+    if isinstance(configurations, str):
+        configurations = [configurations]
+    return [_name(c, "configurations", CONFIGURATIONS) for c in configurations]  # type: ignore[misc]
+
+
+def _call(p: Parameters, bar: tuple[bool, int | None, str, str], f: Callable[..., Any], *args: Any) -> Any:
+    """A native long call with a progress bar (its callback the last argument); a
+    ValueError names where the parameters came from."""
+    callback, b = _progress_callback(*bar)
     try:
-        columns = _native.sweep(p._native, omegas, configurations, open_diameter_m, callback)
+        return f(p._native, *args, callback)
     except ValueError as e:
         raise ValueError(f"{p.source}: {e}") from None
     finally:
-        if bar is not None:
-            bar.close()
-    data: dict[str, Any] = {}
-    for name in SWEEP_COLUMNS:
-        v = columns[name]
-        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v
-    return pd.DataFrame(data)
+        if b is not None:
+            b.close()
 
 
-RIDE_COLUMNS: tuple[str, ...] = (
-    "configuration",
-    "speed_m_s",
-    "body_accel_rms_m_s2",
-    "body_accel_wk_rms_m_s2",
-    "vdv_wk_m_s1_75",
-    "crest_factor",
-    "mtvv_wk_m_s2",
-    "travel_rms_m",
-    "travel_min_m",
-    "travel_max_m",
-    "stroke_limit_contacts",
-    "tire_force_dynamic_rms_n",
-    "tire_load_ratio_rms",
-    "liftoff_fraction",
-    "duration_s",
-    "rhs_evaluations",
-    "events",
-)
+def _frame(columns: dict[str, Any], names: Sequence[str]) -> pd.DataFrame:
+    """A DataFrame of native columns (f64 bytearrays as numpy arrays), in ``names`` order."""
+    return pd.DataFrame({n: (np.frombuffer(columns[n], dtype="<f8") if isinstance(columns[n], bytearray) else columns[n]) for n in names})
+
+
 
 
 def _real(v: Any, what: str) -> float | None:
@@ -324,34 +319,22 @@ def ride(
     the GIL released; Ctrl-C stops it between speeds.
     """
     p = _params(params)
-    if configurations is not None:
-        if isinstance(configurations, str):
-            configurations = [configurations]
-        configurations = [_name(c, "configurations", CONFIGURATIONS) for c in configurations]  # type: ignore[misc]
+    configurations = _configurations(configurations)
     speeds = None if speeds_m_s is None else _omegas(speeds_m_s, "speeds_m_s", "m/s")
     integrator = _name(integrator, "integrator", INTEGRATORS)
-    callback, bar = _progress_callback(_flag(progress, "progress"), None if speeds is None else len(speeds), "speed", "ride")
-    try:
-        columns = _native.ride(
-            p._native,
-            configurations,
-            speeds,
-            _real(distance_m, "distance_m"),
-            _real(open_diameter_m, "open_diameter_m"),
-            _real(settle_s, "settle_s"),
-            integrator,
-            callback,
-        )
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
-    finally:
-        if bar is not None:
-            bar.close()
-    data: dict[str, Any] = {}
-    for name in RIDE_COLUMNS:
-        v = columns[name]
-        data[name] = np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v
-    return pd.DataFrame(data)
+    bar = (_flag(progress, "progress"), None if speeds is None else len(speeds), "speed", "ride")
+    columns = _call(
+        p,
+        bar,
+        _native.ride,
+        configurations,
+        speeds,
+        _real(distance_m, "distance_m"),
+        _real(open_diameter_m, "open_diameter_m"),
+        _real(settle_s, "settle_s"),
+        integrator,
+    )
+    return _frame(columns, RIDE_COLUMNS)
 
 
 class FitResult:
@@ -439,18 +422,13 @@ def fit(
             raise TypeError(f"{what}: expected a whole number, not {v!r}")
         if v is not None and v < 0:
             raise ValueError(f"{what} = {v}: must be ≥ 0")
-    callback, bar = _progress_callback(_flag(progress, "progress"), None, "evaluation", "fit")
-    try:
-        fields = _native.fit_data(p._native, text, names, b, max_iterations, restarts, callback)
-    finally:
-        if bar is not None:
-            bar.close()
-    return FitResult(fields, p.source)
+    bar = (_flag(progress, "progress"), None, "evaluation", "fit")
+    return FitResult(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
 
 
 
 def _samples_frame(d: dict[str, Any]) -> pd.DataFrame:
-    return pd.DataFrame({k: (np.frombuffer(v, dtype="<f8") if isinstance(v, bytearray) else v) for k, v in d.items()})
+    return _frame(d, list(d))
 
 
 class OptimizeResult:
@@ -567,14 +545,8 @@ def optimize(
     if samples is not None and samples < 2:
         raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
     integrator = _name(integrator, "integrator", INTEGRATORS)
-    callback, bar = _progress_callback(_flag(progress, "progress"), None, "design", "optimize")
-    try:
-        fields = _native.optimize(p._native, variables, objective, pareto, omegas, constraints, samples, integrator, callback)
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
-    finally:
-        if bar is not None:
-            bar.close()
+    bar = (_flag(progress, "progress"), None, "design", "optimize")
+    fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator)
     if pareto is not None:
         return ParetoResult(fields)
     return OptimizeResult(fields, p.source)

@@ -11,6 +11,7 @@ pub mod config;
 pub mod csv;
 pub mod fit_data;
 pub mod recording;
+pub mod ride_csv;
 pub mod road;
 pub mod road_spec;
 pub mod sweep_csv;

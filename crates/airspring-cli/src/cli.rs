@@ -5,7 +5,10 @@ use std::path::PathBuf;
 use std::ffi::OsStr;
 use std::marker::PhantomData;
 
-use airspring::params::{Configuration, IntegratorKind, LawKind, Metric, Named, TireContact};
+use airspring::params::{
+    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Metric, Named,
+    TireContact,
+};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
@@ -96,7 +99,10 @@ pub enum Command {
     /// (`orifice_diameter_m` instead of `orifice_in` works too; 0 = closed). A row
     /// with an empty transmissibility and `damped_frequency_rad_s` and/or
     /// `damping_ratio` is an impulse result (optional `impulse_velocity_m_s`,
-    /// default 0.1 m/s). PATH gives everything not fitted.
+    /// default 0.1 m/s). A file whose header has `stiffness_n_m` is dynamic-stiffness
+    /// data from a rig: `frequency_hz,stiffness_n_m,loss_angle_deg` (optional
+    /// `amplitude_m`, default 0.001 m, `law`, `orifice_in`), fitted through the
+    /// same rig as `airspring stiffness`. PATH gives everything not fitted.
     ///
     /// Progress goes to stderr: a bar on a terminal, else a line every 5 s
     /// (iteration, evaluations, best residual RMS; the environment variable
@@ -173,6 +179,98 @@ pub enum Command {
         input, which this build does not have yet: they are refused."
     )]
     Optimize(OptimizeArgs),
+    /// Dynamic stiffness of the spring with its accumulator and air path, as a
+    /// servo-hydraulic rig measures it.
+    ///
+    /// The spring is compressed by x(t) = X sin(2πft) about its static height, no
+    /// masses; the force is the air's, gauge pressure × piston area (the car's
+    /// viscous c_s is excluded: it acts on the masses, not in the spring's force).
+    /// Per frequency, from the first harmonic of force against displacement over
+    /// the steady cycle: |K| (N/m), the loss angle (degrees, force leading
+    /// displacement) and the energy dissipated per cycle π X² |K| sin(loss angle)
+    /// (J). The path is open (passive law) unless --law names another; a closed
+    /// scenario opens to 0.5 in unless --orifice-in says otherwise. The flow model,
+    /// pipe, gas and heat exchange come from PATH ([solver] flow_model, [pipe],
+    /// [iso6358], [gas]).
+    #[command(after_long_help = "Examples:\n  \
+        airspring stiffness --amplitude 0.005 --from 0.1 --to 20 --points 30\n  \
+        airspring stiffness pipe.toml --amplitude 0.002 --from 0.01 --to 100 --points 41 --out k.csv --plot k.png\n  \
+        airspring stiffness --amplitude 0.005 --from 0.5 --to 10 --points 5 --orifice-in 0 --json")]
+    Stiffness(StiffnessArgs),
+    /// Studies that answer the thesis's open questions with the physical air path.
+    #[command(subcommand)]
+    Study(StudyCommand),
+}
+
+/// `airspring study …`.
+#[derive(Debug, Subcommand)]
+pub enum StudyCommand {
+    /// Recommendation 3: the resonance frequency against accumulator volume.
+    ///
+    /// For accumulator volumes from 1/4 to 32 times the spring's, the passive open
+    /// car is swept in driving frequency with the thesis's orifice (with and
+    /// without its dead band), with a pipe ([pipe] of PATH) and with the pipe and
+    /// heat exchange ([gas] of PATH, time-constant cooling unless it names film);
+    /// each resonance is plotted against the linear prediction with the whole
+    /// accumulator connected, sqrt(k(V_s + V_a)/m_s)/(2π). Writes
+    /// DIR/accumulator.csv, .png and .svg, and prints the table.
+    Accumulator(AccumulatorArgs),
+}
+
+/// `airspring study accumulator`.
+#[derive(Debug, Args)]
+pub struct AccumulatorArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Folder to write into (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "study")]
+    pub out: PathBuf,
+    /// Accumulator volumes, log-spaced from V_a/V_s = 1/4 to 32.
+    #[arg(long, value_name = "N", default_value_t = 12)]
+    pub volumes: usize,
+    /// Driving frequencies per resonance search, log-spaced over 1–16 rad/s.
+    #[arg(long, value_name = "N", default_value_t = 60)]
+    pub points: usize,
+    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+}
+
+/// `airspring stiffness`.
+#[derive(Debug, Args)]
+pub struct StiffnessArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Compression amplitude X (m).
+    #[arg(long, value_name = "X_M", allow_negative_numbers = true)]
+    pub amplitude: f64,
+    /// Lowest frequency (Hz).
+    #[arg(long, value_name = "F1_HZ", allow_negative_numbers = true)]
+    pub from: f64,
+    /// Highest frequency (Hz).
+    #[arg(long, value_name = "F2_HZ", allow_negative_numbers = true)]
+    pub to: f64,
+    /// Number of frequencies, log-spaced, both ends included.
+    #[arg(long, value_name = "N")]
+    pub points: usize,
+    /// Static height H (m) the spring is charged and driven at (default: the design height).
+    #[arg(long, value_name = "H_M", allow_negative_numbers = true)]
+    pub static_height: Option<f64>,
+    /// Control law opening and closing the path (default: passive, open).
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Option<LawKind>,
+    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Print one JSON object to stdout instead of the CSV.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the CSV here (default: stdout).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Plot |K| against frequency (and the loss angle beside it, FILE-loss-angle.png); PNG or SVG.
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// The road settings shared by `road`, `ride` and `simulate --road`.
@@ -494,7 +592,8 @@ pub struct FitArgs {
     /// thesis vehicle if absent. Its values are the starting point.
     pub path: Option<PathBuf>,
     /// Parameters to fit, comma-separated: cs, accumulator_volume, dead_band,
-    /// discharge_coefficient, tire_frequency, tire_damping_ratio.
+    /// discharge_coefficient, tire_frequency, tire_damping_ratio, pipe_diameter,
+    /// heat_time_constant, polytropic_exponent.
     #[arg(long, value_name = "NAMES", required = true)]
     pub params: String,
     /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable).
@@ -528,6 +627,12 @@ pub struct ConvergeArgs {
     /// Driving frequency of the sine terrain (rad/s).
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
+    /// Flow model to study (default: the scenario's); the pipe elements set the dead band to 0.
+    #[arg(long, value_parser = named::<FlowModelKind>())]
+    pub flow_model: Option<FlowModelKind>,
+    /// Heat-transfer model to study (default: the scenario's); sets the dead band to 0.
+    #[arg(long, value_parser = named::<HeatTransferKind>())]
+    pub heat_transfer: Option<HeatTransferKind>,
 }
 
 /// Where the vehicle comes from, and what to change on it.

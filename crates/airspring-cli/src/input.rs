@@ -70,13 +70,23 @@ fn load_file(
             Some(input),
         ))
     } else {
-        let p = config::parse(&text).map_err(|e| bad(format!("config {}: {e}", path.display())))?;
+        let p = config::parse_at(&text, path.parent())
+            .map_err(|e| bad(format!("config {}: {e}", path.display())))?;
         Ok((p, Source::Toml(path.to_path_buf()), None))
     }
 }
 
 /// Loads the scenario the arguments name, applies their changes and validates it.
 pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
+    load_with(args, |_| {})
+}
+
+/// [`load`] with `adjust` applied before validation (what a command sets for its
+/// own purpose, unnamed in messages: the rig's adaptive integration).
+pub fn load_with(
+    args: &ScenarioArgs,
+    adjust: impl FnOnce(&mut Parameters),
+) -> anyhow::Result<Scenario> {
     let (mut params, source, thesis) = match &args.path {
         None => (Parameters::thesis(), Source::Embedded, None),
         Some(p) => load_file(p)?,
@@ -115,6 +125,7 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
         params.solver.pressure_lag = None;
         changes.push(format!("--integrator {}", params.solver.integrator.name()));
     }
+    adjust(&mut params);
     let scenario = Scenario {
         params,
         source,

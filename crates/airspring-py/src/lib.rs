@@ -19,6 +19,9 @@ use airspring::analysis::optimize::{
     OptimizeOptions, OptimizeProblem, SearchOptions, SearchProgress, Stage, Variable,
 };
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
+use airspring::analysis::stiffness::{
+    check_setup, stiffness_at, StiffnessPoint, StiffnessSettings,
+};
 use airspring::analysis::study::{MetricKind, RunMetric, Study};
 use airspring::analysis::sweep::{
     FrequencyGrid, Spacing, SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
@@ -27,7 +30,7 @@ use airspring::control::AnyLaw;
 use airspring::excitation::{AnyTerrain, Profile, Terrain};
 use airspring::io::fit_data::FitData;
 use airspring::io::road;
-use airspring::io::{config, csv as run_csv, ride_csv, sweep_csv, thesis_input};
+use airspring::io::{config, csv as run_csv, ride_csv, stiffness_csv, sweep_csv, thesis_input};
 use airspring::params::{
     dotted, Configuration, IntegratorKind, KeyError, KeyValue, LawKind, Metric, Named, Parameters,
     TerrainKind,
@@ -429,6 +432,7 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;
     d.set_item("sweep_columns", sweep_csv::COLUMNS.to_vec())?;
     d.set_item("ride_columns", ride_csv::COLUMNS.to_vec())?;
+    d.set_item("stiffness_columns", stiffness_csv::COLUMNS.to_vec())?;
     Ok(d)
 }
 
@@ -840,6 +844,104 @@ fn ride<'py>(
     )?;
     d.set_item("rhs_evaluations", counts(&|r| r.rhs_evaluations))?;
     d.set_item("events", counts(&|r| r.events))?;
+    Ok(d)
+}
+
+// ---------------------------------------------------------------- stiffness
+
+/// The dynamic stiffness on a displacement-driven rig (`airspring stiffness`):
+/// `{column: values}`, the columns of `stiffness --out` then the other fields of
+/// each point.
+#[pyfunction]
+#[pyo3(signature = (params, frequencies_hz, amplitude_m, static_height_m=None, law=None, open_diameter_m=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn stiffness<'py>(
+    py: Python<'py>,
+    params: &NativeParameters,
+    frequencies_hz: Vec<f64>,
+    amplitude_m: f64,
+    static_height_m: Option<f64>,
+    law: Option<&str>,
+    open_diameter_m: Option<f64>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut p = params.p;
+    // The rig integrates adaptively whatever the parameters' integrator (as the CLI).
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.solver.pressure_lag = None;
+    if let Some(l) = law {
+        p.control.law = named::<LawKind>(l, "law")?;
+    }
+    match open_diameter_m {
+        Some(d) => p.orifice.open_diameter_m = open_diameter(&p, Some(d))?,
+        // A closed path has no accumulator to measure: the 0.5 in orifice (`stiffness`).
+        None if p.orifice.open_diameter_m == 0.0 => {
+            p.orifice.open_diameter_m = DEFAULT_OPEN_DIAMETER_M
+        }
+        None => {}
+    }
+    p.validate().map_err(value_error)?;
+    if frequencies_hz.is_empty() || frequencies_hz.len() > 10_000 {
+        return Err(PyValueError::new_err(format!(
+            "frequencies_hz: {} frequencies; give 1 … 10000",
+            frequencies_hz.len()
+        )));
+    }
+    if let Some(f) = frequencies_hz
+        .iter()
+        .find(|f| !(f.is_finite() && **f > 0.0))
+    {
+        return Err(PyValueError::new_err(format!(
+            "frequencies_hz: {f}: every frequency must be a number > 0 (Hz)"
+        )));
+    }
+    let mut settings = StiffnessSettings::new(amplitude_m);
+    settings.static_height_m = static_height_m;
+    check_setup(&p, &settings).map_err(value_error)?;
+    let points = interruptible(py, None, progress.as_ref(), |c| {
+        frequencies_hz
+            .par_iter()
+            .map(|&f| {
+                if c.stopped() {
+                    return None;
+                }
+                let r = stiffness_at(&p, &settings, f);
+                c.tick();
+                Some(r)
+            })
+            .collect::<Vec<_>>()
+    })?
+    .into_iter()
+    .map(|r| r.expect("not stopped"))
+    .collect::<Result<Vec<_>, _>>()
+    .map_err(|e| match e {
+        airspring::Error::Stiffness(e) => value_error(e),
+        e => SimulationError::new_err(e.to_string()),
+    })?;
+    let d = PyDict::new(py);
+    let col = |f: fn(&StiffnessPoint) -> f64| points.iter().map(f).collect::<Vec<f64>>();
+    type Field = fn(&StiffnessPoint) -> f64;
+    let reals: [(&str, Field); 8] = [
+        ("frequency_hz", |p| p.frequency_hz),
+        ("amplitude_m", |p| p.amplitude_m),
+        ("stiffness_n_m", |p| p.stiffness_n_m),
+        ("loss_angle_deg", |p| p.loss_angle_deg),
+        ("energy_per_cycle_j", |p| p.energy_per_cycle_j),
+        ("gas_work_per_cycle_j", |p| p.gas_work_per_cycle_j),
+        ("stored_energy_change_j", |p| p.stored_energy_change_j),
+        ("mean_force_n", |p| p.mean_force_n),
+    ];
+    for (name, f) in reals {
+        d.set_item(name, f64_bytes(py, &col(f))?)?;
+    }
+    d.set_item(
+        "cycles",
+        points.iter().map(|p| p.cycles).collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "steady",
+        points.iter().map(|p| p.steady).collect::<Vec<_>>(),
+    )?;
     Ok(d)
 }
 
@@ -1323,6 +1425,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ride, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(frequency_grid, m)?)?;
+    m.add_function(wrap_pyfunction!(stiffness, m)?)?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     Ok(())
 }

@@ -31,8 +31,9 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
 }
 
 /// The parameters' numbers: every f64 field (the walk test counts them; 12 of
-/// them the road's keys, 4 the laws' weight, bands and dwell).
-const NUMBERS: usize = 52;
+/// them the road's keys, 4 the laws' weight, bands and dwell, 20 the air path's:
+/// gas 7, pipe 4, ISO 6358 3, stops 6).
+const NUMBERS: usize = 72;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
@@ -80,7 +81,19 @@ proptest! {
             // (the orifice, the laws' hysteresis bands and dwell time).
             if x == 0.0 { (factors[i] - 0.79) * 1e-3 } else { x * factors[i] }
         });
-        let p = with_choices(p, choice);
+        let mut p = with_choices(p, choice);
+        // The stops stay off (a stop's coefficients are ≥ 0 and switch the air network
+        // on, which the thesis's dead band and fixed-step integrators refuse), and the
+        // pipe's loss coefficient stays ≥ 0.
+        for k in [
+            &mut p.stops.bump_linear_n_m,
+            &mut p.stops.bump_cubic_n_m3,
+            &mut p.stops.rebound_linear_n_m,
+            &mut p.stops.rebound_cubic_n_m3,
+        ] {
+            *k = 0.0;
+        }
+        p.pipe.minor_loss_coefficient = p.pipe.minor_loss_coefficient.abs();
         prop_assume!(p.validate().is_ok());
         let text = to_commented_toml(&p);
         prop_assert_eq!(parse(&text).unwrap(), p, "{}", text);

@@ -41,7 +41,7 @@ pub fn plot(out: &Output, problem: &FitProblem, result: &FitResult) -> anyhow::R
             .filter(|p| p.config == config)
             .filter_map(|p| match p.observation {
                 Observation::Transmissibility { omega_rad_s, value } => Some((omega_rad_s, value)),
-                Observation::Impulse { .. } => None,
+                Observation::Impulse { .. } | Observation::Stiffness { .. } => None,
             })
             .collect();
         if points.is_empty() {

@@ -4,6 +4,8 @@ mod converge;
 mod figures;
 mod init;
 mod simulate;
+mod stiffness;
+mod study;
 mod sweep;
 
 mod comfort;
@@ -31,11 +33,30 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Impulse(a) => impulse::run(&a),
         Command::Fit(a) => fit::run(&a),
         Command::Converge(a) => converge::run(&a),
+        Command::Stiffness(a) => stiffness::run(&a),
+        Command::Study(crate::cli::StudyCommand::Accumulator(a)) => study::accumulator(&a),
         Command::Road(a) => road::run(&a),
         Command::Ride(a) => ride::run(&a),
         Command::Comfort(a) => comfort::run(&a),
         Command::Optimize(a) => optimize::run(&a),
     }
+}
+
+/// A progress bar of `total` runs on stderr when stderr is a terminal (hidden otherwise).
+pub fn progress_bar(total: u64, message: &'static str) -> indicatif::ProgressBar {
+    use indicatif::{ProgressBar, ProgressStyle};
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(total);
+    b.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    b.set_message(message);
+    b
 }
 
 /// A plain-text table: the first column left-aligned, the others right-aligned,

@@ -27,6 +27,7 @@ from ._run import (
     OBJECTIVES,
     RIDE_COLUMNS,
     RUN_COLUMNS,
+    STIFFNESS_COLUMNS,
     SWEEP_COLUMNS,
     FitResult,
     OptimizeResult,
@@ -39,6 +40,7 @@ from ._run import (
     optimize,
     ride,
     simulate,
+    stiffness,
     sweep,
 )
 
@@ -55,6 +57,7 @@ __all__ = [
     "ParetoResult",
     "RIDE_COLUMNS",
     "RUN_COLUMNS",
+    "STIFFNESS_COLUMNS",
     "SWEEP_COLUMNS",
     "FitResult",
     "Parameters",
@@ -70,6 +73,7 @@ __all__ = [
     "optimize",
     "ride",
     "simulate",
+    "stiffness",
     "study",
     "sweep",
 ]

@@ -80,3 +80,12 @@ def optimize(
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, Any]: ...
 def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, log: bool = False) -> list[float]: ...
+def stiffness(
+    params: NativeParameters,
+    frequencies_hz: list[float],
+    amplitude_m: float,
+    static_height_m: float | None = None,
+    law: str | None = None,
+    open_diameter_m: float | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> dict[str, Any]: ...

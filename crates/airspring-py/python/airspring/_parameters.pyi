@@ -153,13 +153,78 @@ class SolverSection(Section):
     pressure_lag: bool | None
     """Force from the previous evaluation's pressure, as the thesis program. Unset: on with the thesis integrator only."""
     flow_model: str
-    """"thesis" (the listing's formula) or "compressible" (absolute pressures, choked flow)."""
+    """"thesis" (the listing's formula), "compressible" (isentropic nozzle, absolute pressures, choked), "iso6358" ([iso6358] C, b, m), "pipe" ([pipe]: friction, minor losses, the air column's inertance as a state) or "orifice+pipe" (the orifice in series with the pipe). pipe and orifice+pipe need the adaptive integrator and orifice.dead_band = 0; the control law opens and closes every one."""
     rtol: float
     """Relative tolerance of the adaptive integrator."""
     atol: float
     """Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."""
     steady_state_tolerance: float
     """Adaptive: stop once the max and min of both masses in each of the last driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods before to this fraction of their range; run.duration_s is then the cap. 0 runs the full duration."""
+
+class GasSection(Section):
+    """The `[gas]` keys."""
+    air_viscosity_pa_s: float
+    """Dynamic viscosity of air, for the pipe's Reynolds number. 1.81e-5 Pa s (15 C)."""
+    polytropic_exponent: Any
+    """Exponent n of p = p0 (rho/rho0)^n in spring and accumulator, 1 (isothermal) ... gamma (isentropic). Unset: gamma, the thesis's gas."""
+    gas_constant_j_kg_k: float
+    """Specific gas constant of air, p = rho R T. 287.05 J/(kg K). The air is an ideal gas: real-gas effects are out of scope."""
+    heat_transfer: str
+    """"none" (the polytropic law), "time-constant" or "film": gas temperatures of spring and accumulator as states, Newton cooling to the wall (needs the adaptive integrator and orifice.dead_band = 0)."""
+    heat_time_constant_s: float
+    """Thermal time constant tau of time-constant cooling: dT/dt gains (T_wall - T)/tau. 3 s (illustrative)."""
+    film_coefficient_w_m2_k: float
+    """Film coefficient h of film cooling, Q = h A (T_wall - T). 10 W/(m^2 K) (illustrative)."""
+    spring_wall_area_m2: float
+    """Wetted wall area of the spring for film cooling. 0.068 m^2 (illustrative)."""
+    accumulator_wall_area_m2: float
+    """Wetted wall area of the accumulator for film cooling. 0.096 m^2 (illustrative)."""
+    wall_temperature_k: float
+    """Wall temperature, and the gas's at rest. 288.15 K, the gas law's reference state."""
+
+class PipeSection(Section):
+    """The `[pipe]` keys."""
+    length_m: float
+    """Pipe length L (flow_model = pipe or orifice+pipe). 1 m (illustrative)."""
+    inner_diameter_m: float
+    """Pipe inner diameter d. 0.5 in (illustrative)."""
+    roughness_m: float
+    """Wall roughness for the turbulent (Haaland) friction factor. 1.5e-6 m, drawn tubing."""
+    minor_loss_coefficient: float
+    """Entry + exit + fitting loss coefficient K, dp = K rho u^2/2. Default 0."""
+
+class Iso6358Section(Section):
+    """The `[iso6358]` keys."""
+    sonic_conductance_m3_s_pa: float
+    """ISO 6358-3 sonic conductance C (flow_model = iso6358). 1.5e-7 m^3/(s Pa): a 0.5 in orifice with C_d = 0.6."""
+    critical_pressure_ratio: float
+    """ISO 6358-3 critical pressure ratio b, in (0, 1): the flow chokes below p2/p1 = b. 0.528."""
+    subsonic_index: float
+    """ISO 6358-3 subsonic index m. 0.5."""
+
+class StopsSection(Section):
+    """The `[stops]` keys."""
+    bump_height_m: float
+    """The bump stop touches below this spring height. Default: the stroke's bottom, 0.625 ft."""
+    bump_linear_n_m: float
+    """Bump stop F = k1 d + k3 d^3 beyond contact: k1. Default 0 (no stop; stops need the adaptive integrator and orifice.dead_band = 0)."""
+    bump_cubic_n_m3: float
+    """Bump stop k3. Default 0."""
+    rebound_height_m: float
+    """The rebound stop touches above this spring height. Default: the stroke's top, 1.08333 ft."""
+    rebound_linear_n_m: float
+    """Rebound stop k1. Default 0 (none)."""
+    rebound_cubic_n_m3: float
+    """Rebound stop k3. Default 0."""
+
+class SpringTableSection(Section):
+    """The `[spring_table]` keys."""
+    height_m: Any
+    """Heights of the spring table (m, increasing; the table's range is the stroke)."""
+    volume_m3: Any
+    """Volume at each height (m^3, increasing)."""
+    effective_area_m2: Any
+    """Effective area at each height (m^2, > 0)."""
 
 class Parameters:
     """The physical and run parameters of a simulation, all SI, the unit in every key."""
@@ -172,6 +237,11 @@ class Parameters:
     run: RunSection
     control: ControlSection
     solver: SolverSection
+    gas: GasSection
+    pipe: PipeSection
+    iso6358: Iso6358Section
+    stops: StopsSection
+    spring_table: SpringTableSection
 
     def __init__(self) -> None: ...
     @classmethod

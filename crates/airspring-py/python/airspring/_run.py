@@ -23,6 +23,8 @@ FIT_PARAMETERS: tuple[str, ...] = tuple(n for n, _ in _NAMES["fit_parameters"])
 RUN_COLUMNS: tuple[str, ...] = tuple(_NAMES["run_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
 RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
+STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
+_STIFFNESS_EXTRA = ("gas_work_per_cycle_j", "stored_energy_change_j", "mean_force_n", "cycles", "steady")
 
 SimulationError = _native.SimulationError
 
@@ -149,12 +151,11 @@ class SimulationResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as ``simulate --json`` prints them (``parameters`` as
-        ``{section: {key: value}}``; an optional key left unset is left out, as
-        there)."""
+        ``{section: {key: value}}``; an optional key or section left unset is left
+        out, as there)."""
         out = {k: getattr(self, k) for k in self.FIELDS}
-        out["parameters"] = {
-            s: {k: v for k, v in keys.items() if v is not None} for s, keys in self.parameters.to_dict().items()
-        }
+        sections = {s: {k: v for k, v in keys.items() if v is not None} for s, keys in self.parameters.to_dict().items()}
+        out["parameters"] = {s: keys for s, keys in sections.items() if keys}
         return out
 
     def to_pandas(self) -> pd.DataFrame:
@@ -335,6 +336,45 @@ def ride(
         integrator,
     )
     return _frame(columns, RIDE_COLUMNS)
+
+
+def stiffness(
+    params: Parameters | None,
+    frequencies_hz: Sequence[float],
+    amplitude_m: float,
+    *,
+    static_height_m: float | None = None,
+    law: str | None = None,
+    open_diameter_m: float | None = None,
+    progress: bool = False,
+) -> pd.DataFrame:
+    """The spring's dynamic stiffness on a displacement-driven rig, as ``airspring
+    stiffness`` measures it: compressed by ``x = X sin(2πft)`` about its static height
+    (default: the design height), no masses, the first harmonic of the air's force
+    over the steady cycle. A row per frequency (Hz): the columns of ``stiffness
+    --out`` (``frequency_hz``, ``amplitude_m``, ``stiffness_n_m`` |K|,
+    ``loss_angle_deg``, ``energy_per_cycle_j``), then ``gas_work_per_cycle_j``,
+    ``stored_energy_change_j``, ``mean_force_n``, ``cycles`` and ``steady``.
+
+    The path opens and closes by ``law`` (default: the parameters'); a closed orifice
+    is opened to 0.5 in unless ``open_diameter_m`` is given; the rig always runs
+    adaptive. In parallel over the frequencies; Ctrl-C stops it between them.
+    """
+    p = _params(params)
+    freqs = _omegas(frequencies_hz, "frequencies_hz", "Hz")
+    law = _name(law, "law", LAWS)
+    bar = (_flag(progress, "progress"), len(freqs), "frequency", "stiffness")
+    columns = _call(
+        p,
+        bar,
+        _native.stiffness,
+        freqs,
+        _real(amplitude_m, "amplitude_m"),
+        _real(static_height_m, "static_height_m"),
+        law,
+        _real(open_diameter_m, "open_diameter_m"),
+    )
+    return _frame(columns, STIFFNESS_COLUMNS + _STIFFNESS_EXTRA)
 
 
 class FitResult:

@@ -60,14 +60,21 @@ class Parameters:
 '''
 
 
-def _type(value: object) -> str:
+def _type(p: _native.NativeParameters, key: str) -> str:
+    value = p.get(key)
     if isinstance(value, bool):
         return "bool"
     if isinstance(value, float):
         return "float"
     if isinstance(value, str):
         return "str"
-    return "bool | None"
+    # Unset: an optional flag if it takes True, else a value the dotted keys do not
+    # set (the spring table's columns: give them in a TOML config).
+    try:
+        p.copy().set([(key, True)])
+        return "bool | None"
+    except (TypeError, ValueError):
+        return "Any"
 
 
 def _class(section: str) -> str:
@@ -85,7 +92,7 @@ def generate() -> str:
         out.append(f"\nclass {cls}(Section):\n    \"\"\"The `[{section}]` keys.\"\"\"\n")
         for f in fields:
             key = f"{section}.{f}"
-            out.append(f"    {f}: {_type(p.get(key))}\n")
+            out.append(f"    {f}: {_type(p, key)}\n")
             doc = docs.get(key, "").replace('"""', "'''")
             if doc:
                 out.append(f'    """{doc}"""\n')

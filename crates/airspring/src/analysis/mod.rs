@@ -6,6 +6,7 @@
 //! (ISO 2631-1), and the linear random-vibration theory they are checked against;
 //! parameter studies over case tables.
 
+pub mod accumulator;
 pub mod bench;
 pub mod fit;
 pub mod impulse;
@@ -14,6 +15,7 @@ pub mod optimize;
 pub mod reference;
 pub mod ride;
 pub mod road_ride;
+pub mod stiffness;
 pub mod study;
 pub mod summary;
 pub mod sweep;

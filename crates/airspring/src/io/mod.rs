@@ -7,6 +7,7 @@ use std::io::{self, Write};
 use crate::run::{Recorder, Sample};
 
 pub mod acceleration;
+pub mod accumulator_csv;
 pub mod config;
 pub mod csv;
 pub mod fit_data;
@@ -14,6 +15,8 @@ pub mod recording;
 pub mod ride_csv;
 pub mod road;
 pub mod road_spec;
+pub mod spring_table;
+pub mod stiffness_csv;
 pub mod sweep_csv;
 pub(crate) mod table;
 pub mod thesis_input;

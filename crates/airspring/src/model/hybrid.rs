@@ -33,7 +33,7 @@
 //! accumulator above the spring, inflow; σ = −1: outflow) and, while the spring's
 //! motion pushes outward, holds it there. On the edge spring and accumulator are
 //! one isentropic volume at the fixed pressure ratio `p_s/p_a = 1 − σ·band`, so
-//! with `q = (p_s/p_a)^(1/γ) = ρ_s/ρ_a` the spring's air is algebraic in the volumes,
+//! with `q = (p_s/p_a)^(1/n) = ρ_s/ρ_a` (n = γ unless `gas.polytropic_exponent` is set) the spring's air is algebraic in the volumes,
 //!
 //! ```text
 //! m = q m_tot V / (V_a + q V),      ṁ_eq = dm/dV · dV/dt = q m_tot V_a / (V_a + q V)² · dV/dt
@@ -71,6 +71,7 @@ use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
+use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
 use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
@@ -138,6 +139,8 @@ pub struct Switched {
     pub band: Option<BandEvent>,
     /// What happened to a unilateral tire's contact, if it changed.
     pub contact: Option<ContactEvent>,
+    /// A bump or rebound stop touched or let go (the air network's car).
+    pub stop: bool,
 }
 
 /// A change of a unilateral tire's contact.
@@ -233,7 +236,8 @@ impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
-        let g = car.spring.gamma;
+        // ρ_s/ρ_a at a pressure ratio, through the gas law p ∝ ρ^n.
+        let g = car.spring.exponent;
         Self {
             car,
             control,
@@ -496,7 +500,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             let m = y.spring_air_kg();
             let m_a = self.car.total_air_kg - m;
             let tol_kg = control.atol + control.rtol * m;
-            MARGIN_FRACTION * tol_kg * self.car.spring.gamma * (1.0 / m + 1.0 / m_a)
+            MARGIN_FRACTION * tol_kg * self.car.spring.exponent * (1.0 / m + 1.0 / m_a)
         }
     }
 
@@ -561,6 +565,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 } else {
                     ContactEvent::LiftOff
                 }),
+                stop: false,
             });
         }
         let prev = self.mode;
@@ -654,12 +659,14 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     _ => BandEvent::Crossing,
                 }),
                 contact: None,
+                stop: false,
             }
         } else {
             Switched {
                 control: true,
                 band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
                 contact: None,
+                stop: false,
             }
         };
         // On the edge the air is algebraic: entering, put the state on it; leaving,
@@ -696,5 +703,92 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for Hybr
     #[inline]
     fn dimension(&self) -> usize {
         self.layout.dimension()
+    }
+}
+
+impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F> {
+    type Road = T;
+
+    fn terrain(&self) -> &T {
+        &self.terrain
+    }
+
+    fn layout(&self) -> &StateLayout {
+        &self.layout
+    }
+
+    fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    fn initial_state(&self, p: &Parameters) -> State {
+        self.car.initial_state(p)
+    }
+
+    fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        HybridCar::choose_initial_mode(self, t, y)
+    }
+
+    fn switching(
+        &self,
+        t: f64,
+        y: &State,
+        g: &mut [f64; MAX_EVENTS],
+        side: &mut [Option<bool>; MAX_EVENTS],
+    ) -> Result<(usize, usize), SimError> {
+        HybridCar::switching(self, t, y, g, side)
+    }
+
+    fn margin(
+        &self,
+        index: usize,
+        n_law: usize,
+        g: &[f64; MAX_EVENTS],
+        y: &State,
+        control: &StepControl,
+    ) -> f64 {
+        HybridCar::margin(self, index, n_law, g, y, control)
+    }
+
+    fn switch_at_event(
+        &mut self,
+        t: f64,
+        y: &mut State,
+        index: usize,
+        n_law: usize,
+    ) -> Result<Switched, SimError> {
+        HybridCar::switch_at_event(self, t, y, index, n_law)
+    }
+
+    fn project(&self, y: &mut State) {
+        HybridCar::project(self, y)
+    }
+
+    fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
+        HybridCar::evaluate(self, t, y, out)
+    }
+
+    fn outside_stroke(&self, y: &State) -> bool {
+        self.car.outside_stroke(y)
+    }
+
+    fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        self.car.air_mass_drift_rel(y)
+    }
+
+    fn set_breakpoint(&mut self, t: f64) {
+        self.breakpoint_s = t;
+    }
+
+    fn unilateral(&self) -> bool {
+        HybridCar::unilateral(self)
+    }
+
+    fn accept_step(&mut self, t: f64, y: &State) {
+        self.control.observe(&ControlInput::of_state(t, y));
+    }
+
+    fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
+        HybridCar::recheck_contact(self, t, y)
     }
 }

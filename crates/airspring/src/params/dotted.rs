@@ -115,8 +115,17 @@ pub fn sections() -> &'static [(&'static str, Vec<&'static str>)] {
     SECTIONS.get_or_init(|| {
         let mut probe = FieldProbe::default();
         // The probe visits every section with an empty table; the parameters it
-        // builds are the defaults, and only the field lists are kept.
-        let _ = <Parameters as serde::Deserialize>::deserialize(&mut probe);
+        // builds are the defaults, and only the field lists are kept. A section
+        // that an empty table does not make (one without defaults) stops a pass
+        // after its fields are read; the next pass leaves it out (the parameter
+        // set's own default fills it) and goes on with the others.
+        loop {
+            let failed = probe.failed.len();
+            let done = <Parameters as serde::Deserialize>::deserialize(&mut probe).is_ok();
+            if done || probe.failed.len() == failed {
+                break;
+            }
+        }
         probe.sections
     })
 }
@@ -332,6 +341,8 @@ struct FieldProbe {
     sections: Vec<(&'static str, Vec<&'static str>)>,
     /// The section being visited.
     current: Option<&'static str>,
+    /// Sections read whose empty table made no value: left out of later passes.
+    failed: Vec<&'static str>,
 }
 
 #[derive(Debug)]
@@ -366,7 +377,9 @@ impl<'de> Deserializer<'de> for &mut FieldProbe {
     ) -> Result<V::Value, ProbeError> {
         match self.current {
             None => {
-                self.sections = fields.iter().map(|f| (*f, Vec::new())).collect();
+                if self.sections.is_empty() {
+                    self.sections = fields.iter().map(|f| (*f, Vec::new())).collect();
+                }
                 visitor.visit_map(Sections {
                     probe: self,
                     fields,
@@ -403,6 +416,13 @@ impl<'de> MapAccess<'de> for Sections<'_> {
         &mut self,
         seed: K,
     ) -> Result<Option<K::Value>, ProbeError> {
+        while self
+            .fields
+            .get(self.next)
+            .is_some_and(|f| self.probe.failed.contains(f))
+        {
+            self.next += 1;
+        }
         match self.fields.get(self.next) {
             Some(f) => seed
                 .deserialize(de::value::BorrowedStrDeserializer::new(f))
@@ -420,6 +440,9 @@ impl<'de> MapAccess<'de> for Sections<'_> {
         self.probe.current = Some(section);
         let v = seed.deserialize(&mut *self.probe);
         self.probe.current = None;
+        if v.is_err() {
+            self.probe.failed.push(section);
+        }
         v
     }
 }
@@ -458,8 +481,13 @@ mod tests {
                 assert!(keys.contains(&k), "{k} missing from {keys:?}");
             }
         }
-        // … and the optional one that the thesis set leaves out.
+        // … and the optional one that the thesis set leaves out, and the section
+        // that an empty table does not make (the spring table's three columns).
         assert!(keys.contains(&"solver.pressure_lag".to_string()));
+        assert!(
+            keys.contains(&"spring_table.height_m".to_string()),
+            "{keys:?}"
+        );
         assert!(is_optional("solver", "pressure_lag"));
         assert!(!is_optional("orifice", "open_diameter_m"));
         // Each once.

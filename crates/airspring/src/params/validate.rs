@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use super::names::IntegratorKind;
+use super::names::{HeatTransferKind, IntegratorKind};
 use super::Parameters;
 use crate::error::{InvalidParameters, Problem};
 use crate::limits::{
@@ -235,6 +235,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
@@ -458,6 +459,169 @@ impl Parameters {
                         "makes {steps:.1e} steps over run.duration_s = {} s; at most {MAX_FIXED_STEPS:e}",
                         r.duration_s
                     ),
+                );
+            }
+        }
+    }
+
+    /// The gas, the pipe and the ISO 6358 characteristics (MODEL.md "Gas and heat",
+    /// "Pipe", "ISO 6358"), and what the air network needs of the solver.
+    fn check_air_path(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let (g, pipe, iso) = (&self.gas, &self.pipe, &self.iso6358);
+        let gamma = self.air_spring.heat_capacity_ratio;
+        for (key, value) in [
+            ("gas.air_viscosity_pa_s", g.air_viscosity_pa_s),
+            ("gas.gas_constant_j_kg_k", g.gas_constant_j_kg_k),
+            ("gas.heat_time_constant_s", g.heat_time_constant_s),
+            ("gas.wall_temperature_k", g.wall_temperature_k),
+            ("gas.spring_wall_area_m2", g.spring_wall_area_m2),
+            ("gas.accumulator_wall_area_m2", g.accumulator_wall_area_m2),
+            ("pipe.length_m", pipe.length_m),
+            ("pipe.inner_diameter_m", pipe.inner_diameter_m),
+            (
+                "iso6358.sonic_conductance_m3_s_pa",
+                iso.sonic_conductance_m3_s_pa,
+            ),
+            ("iso6358.subsonic_index", iso.subsonic_index),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                bad(key, value, "must be a finite number > 0");
+            }
+        }
+        for (key, value) in [
+            ("gas.film_coefficient_w_m2_k", g.film_coefficient_w_m2_k),
+            ("pipe.roughness_m", pipe.roughness_m),
+            ("pipe.minor_loss_coefficient", pipe.minor_loss_coefficient),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                bad(key, value, "must be a finite number ≥ 0");
+            }
+        }
+        let b = iso.critical_pressure_ratio;
+        if !(b > 0.0 && b < 1.0) {
+            bad(
+                "iso6358.critical_pressure_ratio",
+                b,
+                "must lie in (0, 1) (ISO 6358-3: the ratio p2/p1 at which the flow chokes)",
+            );
+        }
+        if let Some(n) = g.polytropic_exponent {
+            if !(n >= 1.0 && n <= gamma) {
+                bad(
+                    "gas.polytropic_exponent",
+                    n,
+                    &format!("must lie in [1, γ] = [1, {gamma}] (isothermal … isentropic)"),
+                );
+            }
+            if g.heat_transfer != HeatTransferKind::None {
+                bad(
+                    "gas.polytropic_exponent",
+                    n,
+                    &format!(
+                        "is the gas law without heat states; with gas.heat_transfer = \"{}\" the temperatures are states (leave it unset)",
+                        g.heat_transfer.name()
+                    ),
+                );
+            }
+        }
+        if self.solver.flow_model == super::FlowModelKind::OrificePipe
+            && self.orifice.open_diameter_m >= pipe.inner_diameter_m
+        {
+            bad(
+                "orifice.open_diameter_m",
+                self.orifice.open_diameter_m,
+                &format!(
+                    "must be smaller than pipe.inner_diameter_m = {} m with flow_model = \"orifice+pipe\" (β = d/d_pipe < 1)",
+                    pipe.inner_diameter_m
+                ),
+            );
+        }
+        let t = &self.spring_table;
+        if !t.is_empty() {
+            if let Some((column, row, value, requirement)) = t.problem() {
+                let key = match column {
+                    "height_m" => "spring_table.height_m",
+                    "volume_m3" => "spring_table.volume_m3",
+                    _ => "spring_table.effective_area_m2",
+                };
+                bad(key, value, &format!("row {}: {requirement}", row + 1));
+            } else {
+                let (lo, hi) = (t.heights()[0], t.heights()[t.len() - 1]);
+                let h = self.air_spring.design_height_m;
+                if !(h >= lo && h <= hi) {
+                    bad(
+                        "air_spring.design_height_m",
+                        h,
+                        &format!("must lie within the spring table's heights [{lo}, {hi}] m"),
+                    );
+                }
+            }
+        }
+        let st = &self.stops;
+        for (key, value) in [
+            ("stops.bump_height_m", st.bump_height_m),
+            ("stops.rebound_height_m", st.rebound_height_m),
+        ] {
+            if !value.is_finite() {
+                bad(key, value, "must be a finite number");
+            }
+        }
+        for (key, value) in [
+            ("stops.bump_linear_n_m", st.bump_linear_n_m),
+            ("stops.bump_cubic_n_m3", st.bump_cubic_n_m3),
+            ("stops.rebound_linear_n_m", st.rebound_linear_n_m),
+            ("stops.rebound_cubic_n_m3", st.rebound_cubic_n_m3),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                bad(
+                    key,
+                    value,
+                    "must be a finite number ≥ 0 (a stop pushes back)",
+                );
+            }
+        }
+        if st.active() && st.bump_height_m >= st.rebound_height_m {
+            bad(
+                "stops.rebound_height_m",
+                st.rebound_height_m,
+                &format!(
+                    "must lie above stops.bump_height_m = {} m",
+                    st.bump_height_m
+                ),
+            );
+        }
+        if self.uses_air_network() {
+            let why = if g.heat_transfer != HeatTransferKind::None {
+                format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())
+            } else if !t.is_empty() {
+                "a spring_table".to_string()
+            } else if st.active() {
+                "stops".to_string()
+            } else {
+                format!("solver.flow_model = \"{}\"", self.solver.flow_model.name())
+            };
+            if self.solver.integrator != IntegratorKind::Adaptive {
+                bad(
+                    "solver.integrator",
+                    f64::NAN,
+                    &format!(
+                        "\"{}\" cannot run {why}: its element states need the adaptive integrator (solver.integrator = \"adaptive\")",
+                        self.solver.integrator.name()
+                    ),
+                );
+            }
+            if self.vehicle.tire_contact != super::TireContact::Bilateral {
+                bad(
+                    "vehicle.tire_contact",
+                    f64::NAN,
+                    &format!("must be \"bilateral\" with {why}: the air network's car keeps the tire on the road"),
+                );
+            }
+            if self.orifice.dead_band != 0.0 {
+                bad(
+                    "orifice.dead_band",
+                    self.orifice.dead_band,
+                    &format!("must be 0 with {why}: the thesis's dead band belongs to its two-volume orifice model (MODEL.md \"The air network\")"),
                 );
             }
         }

@@ -26,7 +26,7 @@ use crate::excitation::RoadInput;
 use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
-use crate::physics::state::{State, AIR, VS, VT, XS, XT};
+use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
 /// changes only while air flows, so on a closed orifice (or inside the dead band)
@@ -418,6 +418,41 @@ impl QuarterCar {
         })
     }
 
+    /// Eqs. 18–19 with the tire on the road (bilateral, the thesis's), given the
+    /// spring's force on the masses (N, up on the sprung mass): writes slots x_s, v_s,
+    /// x_t, v_t of `out`. The arithmetic of [`Self::derivatives_in_contact`] touching
+    /// (a test holds them equal bit for bit), for the air network's car; written out
+    /// there, not called, because through a helper the fixed-step integrators inlined
+    /// the right-hand side differently (5% more instructions under RK4, callgrind).
+    #[inline]
+    pub fn mechanics(
+        &self,
+        y: &StateVector,
+        road: RoadInput,
+        spring_force: f64,
+        out: &mut StateVector,
+    ) {
+        let damper_force = self.spring_damping_n_s_m * (y[VS] - y[VT]);
+        let (m_s, m_t, w_t) = (
+            self.sprung_mass_kg,
+            self.tire_mass_kg,
+            self.tire_frequency_rad_s,
+        );
+        out[XS] = y[VS];
+        out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
+        out[XT] = y[VT];
+        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
+            - w_t * w_t * (y[XT] - road.z_m);
+    }
+
+    /// The relative change of the total air, recomputed from the pressures
+    /// ([`Self::air_mass_from_pressures`]).
+    pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        let total = self.total_air_kg;
+        (self.air_mass_from_pressures(y) - total) / total
+    }
+
     /// Total air mass computed back from the two pressures through the gas law,
     /// `ρ(p_s) V(h) + ρ(p_a) V_acc`: an independent check of conservation.
     pub fn air_mass_from_pressures(&self, y: &State) -> f64 {
@@ -484,6 +519,34 @@ mod tests {
             )
             .unwrap();
         assert!((ev.tire_force_n - car.static_tire_load_n()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn mechanics_is_the_right_hand_sides_arithmetic_bit_for_bit() {
+        let p = Parameters::thesis();
+        let car = QuarterCar::new(&p);
+        let mut y = car.initial_state(&p);
+        y.0[..4].copy_from_slice(&[0.01, -0.2, 0.003, 0.4]);
+        let road = RoadInput {
+            z_m: 0.002,
+            zdot_m_s: -0.05,
+        };
+        let mut full = State::default();
+        let ev = car
+            .derivatives(
+                &ThesisFlow::new(&p),
+                &y,
+                road,
+                0.0,
+                ForcePressure::Current,
+                &mut full,
+            )
+            .unwrap();
+        let mut mech = State::default();
+        let force =
+            (ev.spring_pressure_pa - car.spring.ambient_pressure_pa) * car.spring.piston_area_m2;
+        car.mechanics(&y.0, road, force, &mut mech.0);
+        assert_eq!(full.0[..4], mech.0[..4]);
     }
 
     #[test]

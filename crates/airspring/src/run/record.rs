@@ -98,6 +98,9 @@ pub struct EventCounts {
     pub sliding_entries: u64,
     /// Exits from sliding.
     pub sliding_exits: u64,
+    /// Stops touching or letting go.
+    #[serde(default)]
+    pub stop_contacts: u64,
     /// Lift-offs of a unilateral tire.
     #[serde(default)]
     pub liftoffs: u64,
@@ -114,6 +117,7 @@ impl EventCounts {
             + self.dead_band
             + self.sliding_entries
             + self.sliding_exits
+            + self.stop_contacts
             + self.liftoffs
             + self.touchdowns
     }
@@ -122,6 +126,9 @@ impl EventCounts {
     pub fn tally(&mut self, s: Switched) {
         if s.control {
             self.control += 1;
+        }
+        if s.stop {
+            self.stop_contacts += 1;
         }
         match s.band {
             Some(BandEvent::Crossing) => self.dead_band += 1,

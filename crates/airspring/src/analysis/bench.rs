@@ -12,8 +12,39 @@
 //! (`t > settle time`; the whole record if fewer than two samples lie there):
 //! an offset exactly, a slow drift to first order.
 
-use crate::io::recording::Recording;
 use crate::measure::{Measurement, ThesisMeasurement};
+
+/// A bench recording in SI.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Recording {
+    /// Sample times (s), strictly increasing.
+    pub time_s: Vec<f64>,
+    /// Sprung-mass absolute displacement `x_s` (m).
+    pub sprung_abs_m: Vec<f64>,
+    /// Sprung-to-tire relative displacement `x_s − x_t` (m).
+    pub relative_m: Vec<f64>,
+}
+
+impl Recording {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// The tire's absolute displacement `x_t = x_s − relative` (m).
+    pub fn tire_abs_m(&self) -> Vec<f64> {
+        self.sprung_abs_m
+            .iter()
+            .zip(&self.relative_m)
+            .map(|(s, r)| s - r)
+            .collect()
+    }
+}
 
 /// How to measure a recording.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -46,9 +46,9 @@ use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::analysis::fit_points::{Configuration, DataPoint, FitData, Observation};
 use crate::analysis::impulse::{simulate_impulse, Excitation, ImpulseOptions};
 use crate::error::FitError;
-use crate::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use crate::params::Parameters;
 use crate::run::{simulate, NoRecording};
 use crate::units::{M3_PER_FT3, NS_M_PER_LBFS_FT};

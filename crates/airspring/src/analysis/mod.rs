@@ -8,6 +8,7 @@
 pub mod accumulator;
 pub mod bench;
 pub mod fit;
+pub mod fit_points;
 pub mod impulse;
 pub mod linear_ride;
 pub mod optimize;

@@ -57,16 +57,7 @@ pub const RECORDING_COLUMNS: &str =
 /// kilometre, and the simulation stops a run that does ([`crate::run::checks::DIVERGENCE_LIMIT_M`]).
 pub const MAX_DISPLACEMENT_M: f64 = crate::run::checks::DIVERGENCE_LIMIT_M;
 
-/// A bench recording in SI.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Recording {
-    /// Sample times (s), strictly increasing.
-    pub time_s: Vec<f64>,
-    /// Sprung-mass absolute displacement `x_s` (m).
-    pub sprung_abs_m: Vec<f64>,
-    /// Sprung-to-tire relative displacement `x_s − x_t` (m).
-    pub relative_m: Vec<f64>,
-}
+pub use crate::analysis::bench::Recording;
 
 impl Recording {
     /// Parses a recording CSV (see the module documentation).
@@ -120,25 +111,6 @@ impl Recording {
             rec.relative_m.push(if from_tire { xs - r } else { r });
         }
         Ok(rec)
-    }
-
-    /// Number of samples.
-    pub fn len(&self) -> usize {
-        self.time_s.len()
-    }
-
-    /// Whether there are no samples.
-    pub fn is_empty(&self) -> bool {
-        self.time_s.is_empty()
-    }
-
-    /// The tire's absolute displacement `x_t = x_s − relative` (m).
-    pub fn tire_abs_m(&self) -> Vec<f64> {
-        self.sprung_abs_m
-            .iter()
-            .zip(&self.relative_m)
-            .map(|(s, r)| s - r)
-            .collect()
     }
 
     /// Writes the recording as CSV in SI, with the derived tire displacement:

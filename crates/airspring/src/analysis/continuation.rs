@@ -22,7 +22,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::sweep::{
-    plan, reference_point, run_point_from, Curve, Plan, SweepError, SweepPoint, SweepSpec,
+    reference_point, run_point_from, Curve, Plan, SweepError, SweepPlan, SweepPoint, SweepSpec,
 };
 use crate::physics::State;
 
@@ -66,7 +66,7 @@ pub fn sweep_directions(
     directions: &[Direction],
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Vec<Curve>>, SweepError> {
-    let plans = plan(spec)?;
+    let plans = SweepPlan::new(spec)?.plans;
     let w = spec.omegas_rad_s;
     let mut up: Vec<usize> = (0..w.len()).collect();
     up.sort_by(|&a, &b| w[a].total_cmp(&w[b]));

@@ -12,6 +12,7 @@ pub mod config;
 pub mod csv;
 pub mod fit_data;
 pub mod recording;
+pub mod ride_csv;
 pub mod road;
 pub mod road_spec;
 pub mod spring_table;

@@ -13,6 +13,7 @@
 pub mod hybrid;
 pub mod network;
 pub mod rig;
+pub mod saltation;
 pub mod stagewise;
 
 pub use hybrid::HybridCar;

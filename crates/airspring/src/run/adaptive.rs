@@ -106,6 +106,8 @@ pub struct AdaptiveRun<S> {
     max_steps: u64,
     /// The state at the last driving-period end the detector closed.
     period_state: Option<(f64, State)>,
+    /// The switching function whose crossing ended the last step, if one did.
+    last_event: Option<usize>,
 }
 
 impl<S: HybridSystem> AdaptiveRun<S> {
@@ -184,6 +186,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             fastest: fastest_rate(params),
             max_steps: settings.max_steps,
             period_state: None,
+            last_event: None,
         };
         if let Some(d) = &mut run.detector {
             d.observe(y.sprung_displacement_m(), y.tire_displacement_m());
@@ -337,6 +340,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
         self.stroke
             .observe_outside(t_end, self.system.outside_stroke(&y1));
         check_finite(self.system.layout(), self.t, &self.y)?;
+        self.last_event = event;
         let outcome = if let Some(i) = event {
             let switched = self.system.switch_at_event(self.t, &mut self.y, i, n_law)?;
             self.events.tally(switched);
@@ -611,6 +615,14 @@ impl<S: HybridSystem> AdaptiveRun<S> {
     /// the start, so a run at another frequency can start from it (a warm start).
     pub fn period_state(&self) -> Option<(f64, State)> {
         self.period_state
+    }
+
+    /// The index (into [`HybridSystem::switching`]'s functions, in the mode before the
+    /// switch) of the function whose crossing ended the last step; `None` if none did.
+    /// The variational flow map ([`crate::run::variational`]) carries its Jacobian
+    /// through that event by the function's saltation matrix.
+    pub fn last_event(&self) -> Option<usize> {
+        self.last_event
     }
 
     /// Runs to steady state or the time cap.

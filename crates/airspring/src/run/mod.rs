@@ -14,6 +14,7 @@ pub mod adaptive;
 pub mod checks;
 pub mod fixed_step;
 pub mod record;
+pub mod variational;
 
 pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;

@@ -258,6 +258,9 @@ fn law_1_period_doubles_where_the_swept_rig_first_shows_half_the_driving_frequen
     // dominant_ratio 0.5 within one step after the period doubling.
     let mut base = Parameters::thesis();
     base.solver.integrator = IntegratorKind::Adaptive;
+    // Long enough for the rig to settle on the half-frequency orbit after it leaves
+    // the period-1 one (the 12 s default ends in that transient at 14 rad/s).
+    base.run.duration_s = 40.0;
     let spec = SweepSpec {
         base: &base,
         open_diameter_m: 0.0127,

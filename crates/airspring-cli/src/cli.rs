@@ -200,6 +200,56 @@ pub enum Command {
     /// Studies that answer the thesis's open questions with the physical air path.
     #[command(subcommand)]
     Study(StudyCommand),
+    /// Follow the periodic orbit in driving frequency: shooting, Floquet
+    /// multipliers, period doublings and folds (a bifurcation diagram).
+    ///
+    /// At each frequency of --from … --to (--points, evenly in ω) the orbit
+    /// Φ_kT(x₀) = x₀ is solved by Newton's method on the flow map of the adaptive
+    /// hybrid model, its Jacobian from the variational equations carried through
+    /// every switch, dead-band edge and sliding entry/exit by its saltation matrix
+    /// (MODEL.md "Periodic orbits"). The first orbit starts from a run from rest;
+    /// each next one from the last (natural-parameter continuation). A real
+    /// Floquet multiplier through −1 is a period doubling: the doubled branch is
+    /// shot with 2kT and followed on. A multiplier through +1, or a Newton that
+    /// fails as one nears +1, is a fold. Stable orbits (every |μ| < 1) are drawn
+    /// solid, unstable ones dashed. The orifice opens to --orifice-in, else to the
+    /// scenario's open diameter if > 0, else 0.5 in. The input must be the sine.
+    #[command(after_long_help = "Examples:\n  \
+        airspring orbits --law position --from 12 --to 14.4 --points 7 --plot orbits.png\n  \
+        airspring orbits --law position --from 12 --to 14.4 --points 7 --json\n  \
+        airspring orbits my.toml --law approach --from 4 --to 12 --points 17")]
+    Orbits(OrbitsArgs),
+}
+
+/// `airspring orbits`.
+#[derive(Debug, Args)]
+pub struct OrbitsArgs {
+    /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
+    pub path: Option<PathBuf>,
+    /// Orifice control law (default: the scenario's).
+    #[arg(long, value_parser = named::<LawKind>())]
+    pub law: Option<LawKind>,
+    /// Open orifice diameter in inches (default: the scenario's if > 0, else 0.5).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Lowest driving frequency (rad/s).
+    #[arg(long, value_name = "W1", allow_negative_numbers = true)]
+    pub from: f64,
+    /// Highest driving frequency (rad/s).
+    #[arg(long, value_name = "W2", allow_negative_numbers = true)]
+    pub to: f64,
+    /// Number of driving frequencies, evenly spaced, both ends included (at least 2).
+    #[arg(long, value_name = "N")]
+    pub points: usize,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    /// Plot transmissibility and body amplitude against frequency (stable solid,
+    /// unstable dashed); PNG or SVG by extension.
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// Print `{"branches": [...], "bifurcations": [...]}` to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `airspring study …`.

@@ -456,6 +456,31 @@ pub fn log_x_plot(
     )
 }
 
+/// Writes plots of the same kind stacked in one figure, sharing the x description.
+pub fn stacked_log_x_plot(
+    out: &Output,
+    what: &str,
+    plots: &[FrequencyPlot<'_>],
+    x_desc: &str,
+) -> anyhow::Result<()> {
+    fn draw<DB: DrawingBackend>(
+        root: DrawingArea<DB, Shift>,
+        plots: &[FrequencyPlot<'_>],
+        x_desc: &str,
+    ) -> anyhow::Result<()> {
+        for (area, plot) in root.split_evenly((plots.len(), 1)).into_iter().zip(plots) {
+            draw_frequency(area, plot, x_desc)?;
+        }
+        Ok(())
+    }
+    render(
+        out,
+        what,
+        |root| draw(root, plots, x_desc),
+        |root| draw(root, plots, x_desc),
+    )
+}
+
 /// Writes a time-history plot.
 pub fn time_plot(out: &Output, what: &str, plot: &TimePlot<'_>) -> anyhow::Result<()> {
     render(

@@ -3,6 +3,7 @@
 mod converge;
 mod figures;
 mod init;
+mod orbits;
 mod simulate;
 mod stiffness;
 mod study;
@@ -39,6 +40,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Ride(a) => ride::run(&a),
         Command::Comfort(a) => comfort::run(&a),
         Command::Optimize(a) => optimize::run(&a),
+        Command::Orbits(a) => orbits::run(&a),
     }
 }
 

@@ -494,17 +494,23 @@ struct Switch {
     multiplier: f64,
 }
 
-/// Follows one branch of period `k` from grid index `start` and guess `guess`.
+/// What every branch is followed over.
+struct Follow<'a> {
+    p: &'a Parameters,
+    omegas: &'a [f64],
+    options: &'a ShootingOptions,
+    progress: &'a dyn Fn(usize),
+}
+
+/// Follows one branch from its first orbit `first`, at grid index `start`.
 fn follow_branch(
-    p: &Parameters,
-    omegas: &[f64],
+    f: &Follow<'_>,
     start: usize,
-    k: u32,
     first: Orbit,
-    options: &ShootingOptions,
-    progress: &dyn Fn(usize),
     bifurcations: &mut Vec<Bifurcation>,
 ) -> (Branch, Vec<Switch>, usize) {
+    let (p, omegas, options, progress) = (f.p, f.omegas, f.options, f.progress);
+    let k = first.period_multiple;
     let mut points = vec![first];
     let mut switches = Vec::new();
     progress(start);
@@ -569,7 +575,7 @@ fn follow_branch(
                         orbit: o.clone(),
                         multiplier: mu,
                     });
-                } else if kind == BifurcationKind::PeriodDoubling && points.len() >= 1 {
+                } else if kind == BifurcationKind::PeriodDoubling && !points.is_empty() {
                     // Crossing back inside: the doubled branch is on the near side.
                     if let Some(m) = nearest_real(last, target).filter(|m| *m < -1.0) {
                         switches.push(Switch {
@@ -653,6 +659,12 @@ pub fn follow_orbits(
     progress: &dyn Fn(usize),
 ) -> Result<Diagram, OrbitError> {
     let mut diagram = Diagram::default();
+    let follow = Follow {
+        p: params,
+        omegas: omegas_rad_s,
+        options,
+        progress,
+    };
     let Some(&w0) = omegas_rad_s.first() else {
         return Ok(diagram);
     };
@@ -661,16 +673,8 @@ pub fn follow_orbits(
     let mut first = shoot(params, w0, 1, &x0, options)?;
     let mut pending: Vec<Switch> = Vec::new();
     loop {
-        let (branch, switches, end) = follow_branch(
-            params,
-            omegas_rad_s,
-            start,
-            1,
-            first,
-            options,
-            progress,
-            &mut diagram.bifurcations,
-        );
+        let (branch, switches, end) =
+            follow_branch(&follow, start, first, &mut diagram.bifurcations);
         diagram.branches.push(branch);
         pending.extend(switches);
         // The period-1 branch broke off: pick it up again from a run from rest.
@@ -689,17 +693,7 @@ pub fn follow_orbits(
     }
     while let Some(sw) = pending.pop() {
         if let Some(o) = doubled(params, &sw, options) {
-            let k = o.period_multiple;
-            let (branch, more, _) = follow_branch(
-                params,
-                omegas_rad_s,
-                sw.index,
-                k,
-                o,
-                options,
-                progress,
-                &mut diagram.bifurcations,
-            );
+            let (branch, more, _) = follow_branch(&follow, sw.index, o, &mut diagram.bifurcations);
             diagram.branches.push(branch);
             pending.extend(more);
         }

@@ -52,7 +52,7 @@ pub fn saltation_matrix(
     let rate = dot + dg_dt;
     let norm_g = grad_g.iter().map(|g| g * g).sum::<f64>().sqrt();
     let norm_f = f_minus.iter().map(|f| f * f).sum::<f64>().sqrt();
-    if !(rate.abs() > 1e-9 * (norm_g * norm_f + dg_dt.abs())) {
+    if rate.abs() <= 1e-9 * (norm_g * norm_f + dg_dt.abs()) || !rate.is_finite() {
         return Err(Grazing {
             index,
             time_s,

@@ -540,6 +540,12 @@ pub struct SweepArgs {
     /// Plot transmissibility against frequency (log axis); PNG or SVG by extension.
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     pub plot: Option<PathBuf>,
+    /// Sweep as a shaker rig does: each frequency starts from the previous one's
+    /// steady state (up: increasing frequency, down: decreasing, both: the two, their
+    /// hysteresis bands in the summary and marked in the plot). Adaptive integrator.
+    /// Default: every frequency from rest (the thesis's procedure).
+    #[arg(long, value_name = "DIRECTION", value_parser = ["up", "down", "both"])]
+    pub continuation: Option<String>,
 }
 
 /// `airspring figures`.

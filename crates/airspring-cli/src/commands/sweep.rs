@@ -3,14 +3,16 @@
 
 use std::io::IsTerminal;
 
-use airspring::analysis::continuation::{sweep_continued, Direction};
+use airspring::analysis::continuation::{
+    hysteresis_bands, sweep_continued, sweep_directions, Direction, HysteresisBand,
+};
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
     sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
     DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::sweep_csv;
-use airspring::params::Configuration;
+use airspring::params::{Configuration, IntegratorKind};
 use airspring::units::M_PER_IN;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -20,13 +22,32 @@ use crate::output::{self, note, Files};
 use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
-    let scenario = input::load(&ScenarioArgs {
+    let directions: Vec<Direction> = match a.continuation.as_deref() {
+        None => Vec::new(),
+        Some("up") => vec![Direction::Up],
+        Some("down") => vec![Direction::Down],
+        _ => vec![Direction::Up, Direction::Down],
+    };
+    if let (Some(d), Some(i)) = (&a.continuation, a.integrator) {
+        if i != IntegratorKind::Adaptive {
+            return Err(bad(format!(
+                "--continuation {d}: a warm start needs the adaptive integrator, not --integrator {}",
+                i.name()
+            )));
+        }
+    }
+    let mut scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: a.law,
         orifice_in: a.orifice_in,
         omega: None,
         integrator: a.integrator,
     })?;
+    if !directions.is_empty() {
+        // A warm start is adaptive (the fixed-step drivers start from rest).
+        scenario.params.solver.integrator = IntegratorKind::Adaptive;
+        scenario.params.solver.pressure_lag = None;
+    }
     let mut slowest = scenario.params;
     slowest.terrain.omega_rad_s = a.from;
     for w in slowest
@@ -73,11 +94,30 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let curves = run_with_progress(
-        &spec,
-        &scenario.source.to_string(),
-        &[("--from", a.from), ("--to", a.to)],
-    )?;
+    let ends = [("--from", a.from), ("--to", a.to)];
+    let source = scenario.source.to_string();
+    let (curves, hysteresis) = if directions.is_empty() {
+        (run_with_progress(&spec, &source, &ends)?, None)
+    } else {
+        let mut by_direction = with_progress(&spec, directions.len(), &source, &ends, |s, p| {
+            sweep_directions(s, &directions, p)
+        })?;
+        let bands: Option<Vec<(String, Vec<HysteresisBand>)>> =
+            (by_direction.len() == 2).then(|| {
+                by_direction[0]
+                    .iter()
+                    .zip(&by_direction[1])
+                    .map(|(u, d)| (u.label.clone(), hysteresis_bands(u, d)))
+                    .collect()
+            });
+        for (curves, d) in by_direction.iter_mut().zip(&directions) {
+            for c in curves.iter_mut() {
+                c.label = format!("{}-{}", c.label, d.name());
+                c.description = format!("{}, swept {}", c.description, d.name());
+            }
+        }
+        (by_direction.into_iter().flatten().collect(), bands)
+    };
 
     // Files first: a closed stdout (`| head`) must not cost the user a file.
     if let Some(out) = &csv_out {
@@ -90,7 +130,35 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         )?;
     }
     if let Some(out) = &plot_out {
-        let series = transmissibility_series(&curves, None);
+        let mut series = transmissibility_series(&curves, None);
+        if directions.len() == 2 {
+            // The down-sweeps dashed; the up-sweep's points inside a hysteresis band
+            // marked wide, where the two differ.
+            let half = series.len() / 2;
+            for s in &mut series[half..] {
+                s.role = Role::Reference;
+            }
+            for (c, (label, bands)) in curves.iter().zip(hysteresis.iter().flatten()) {
+                let inside: Vec<(f64, f64)> = c
+                    .points
+                    .iter()
+                    .filter(|p| {
+                        bands
+                            .iter()
+                            .any(|b| (b.from_rad_s..=b.to_rad_s).contains(&p.omega_rad_s))
+                    })
+                    .map(|p| (p.frequency_hz, p.transmissibility))
+                    .collect();
+                if !inside.is_empty() {
+                    series.push(Series {
+                        label: format!("{label}: up and down differ (hysteresis)"),
+                        points: inside,
+                        color: Some(configuration_color(c.configuration)),
+                        role: Role::Subject,
+                    });
+                }
+            }
+        }
         plot::frequency_plot(
             out,
             "plot of transmissibility against frequency",
@@ -104,13 +172,40 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         )?;
     }
     // The summary goes where it does not mix with the CSV.
-    let table = summary_table(&curves);
+    let mut table = summary_table(&curves);
+    if let Some(h) = &hysteresis {
+        table.push_str(&hysteresis_text(h));
+    }
     if csv_out.is_none() {
         note!("{}", table.trim_end());
         output::stdout(|w| sweep_csv::write(&curves, w))
     } else {
         output::stdout(|w| w.write_all(table.as_bytes()))
     }
+}
+
+/// The hysteresis bands of each configuration, one line each.
+fn hysteresis_text(h: &[(String, Vec<HysteresisBand>)]) -> String {
+    use std::f64::consts::TAU;
+    let mut s = String::new();
+    for (label, bands) in h {
+        if bands.is_empty() {
+            s.push_str(&format!(
+                "{label}: up- and down-sweep agree (no hysteresis band)\n"
+            ));
+        }
+        for b in bands {
+            s.push_str(&format!(
+                "{label}: hysteresis band {:.4}–{:.4} rad/s ({:.3}–{:.3} Hz): up and down differ, T by up to {:.1} %\n",
+                b.from_rad_s,
+                b.to_rad_s,
+                b.from_rad_s / TAU,
+                b.to_rad_s / TAU,
+                100.0 * b.largest_difference
+            ));
+        }
+    }
+    s
 }
 
 /// A grid error as the user typed it: the flag and the value.

@@ -1,0 +1,72 @@
+//! `airspring sweep --continuation up|down|both` on the real binary: the curves of
+//! each direction, the hysteresis bands in the summary, bad input.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn airspring() -> Command {
+    Command::cargo_bin("airspring").unwrap()
+}
+
+#[test]
+fn both_directions_name_their_curves_and_report_law_1s_hysteresis_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, plot) = (dir.path().join("b.csv"), dir.path().join("b.svg"));
+    airspring()
+        .args(["sweep", "--config", "law1", "--config", "closed"])
+        .args([
+            "--from",
+            "12",
+            "--to",
+            "15",
+            "--points",
+            "7",
+            "--continuation",
+            "both",
+        ])
+        .arg("--out")
+        .arg(&csv)
+        .arg("--plot")
+        .arg(&plot)
+        .assert()
+        .success()
+        // Law 1's period-1 and half-frequency responses coexist below 14 rad/s
+        // (tests/orbits.rs: its period doubling at 13.46 rad/s); the closed
+        // spring's response is unique.
+        .stdout(
+            predicate::str::contains("law1: hysteresis band 12.0000–")
+                .and(predicate::str::contains("closed: up- and down-sweep agree")),
+        );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    for label in ["law1-up,", "law1-down,", "closed-up,", "closed-down,"] {
+        assert_eq!(text.matches(label).count(), 7, "{label}: {text}");
+    }
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.contains("up and down differ (hysteresis)"));
+}
+
+#[test]
+fn continuation_needs_the_adaptive_integrator_and_a_known_direction() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("b.csv");
+    for (extra, named) in [
+        (
+            ["--continuation", "up", "--integrator", "thesis"],
+            "--continuation up",
+        ),
+        (
+            ["--continuation", "sideways", "--integrator", "adaptive"],
+            "sideways",
+        ),
+    ] {
+        airspring()
+            .args(["sweep", "--from", "4", "--to", "8", "--points", "3"])
+            .args(extra)
+            .arg("--out")
+            .arg(&csv)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(named));
+        assert!(!csv.exists());
+    }
+}

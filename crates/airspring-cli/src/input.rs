@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use airspring::error::{InvalidParameters, Shown};
 use airspring::io::{config, thesis_input};
+use airspring::params::{IntegratorKind, LawKind};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
@@ -79,6 +80,28 @@ fn load_file(
 /// Loads the scenario the arguments name, applies their changes and validates it.
 pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
     load_with(args, |_| {})
+}
+
+/// [`load_with`] for a command that integrates adaptively whatever the scenario's
+/// integrator (the stiffness rig, periodic orbits): PATH, --law and --orifice-in.
+pub fn load_adaptive(
+    path: Option<&PathBuf>,
+    law: Option<LawKind>,
+    orifice_in: Option<f64>,
+) -> anyhow::Result<Scenario> {
+    load_with(
+        &ScenarioArgs {
+            path: path.cloned(),
+            law,
+            orifice_in,
+            omega: None,
+            integrator: None,
+        },
+        |p| {
+            p.solver.integrator = IntegratorKind::Adaptive;
+            p.solver.pressure_lag = None;
+        },
+    )
 }
 
 /// [`load`] with `adjust` applied before validation (what a command sets for its

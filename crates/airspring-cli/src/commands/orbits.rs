@@ -3,30 +3,18 @@
 
 use airspring::analysis::orbits::{follow_orbits, Branch, Diagram, OrbitError, ShootingOptions};
 use airspring::limits::MAX_GRID_POINTS;
-use airspring::params::{IntegratorKind, TerrainKind};
+use airspring::params::TerrainKind;
 use airspring::units::M_PER_IN;
 
-use crate::cli::{OrbitsArgs, ScenarioArgs};
+use crate::cli::OrbitsArgs;
 use crate::input::{self, bad};
 use crate::output::{self, Files};
 use crate::plot::{self, FrequencyPlot, Role, Series};
 use crate::road_args;
 
 pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
-    let mut scenario = input::load_with(
-        &ScenarioArgs {
-            path: a.path.clone(),
-            law: a.law,
-            orifice_in: a.orifice_in,
-            omega: None,
-            integrator: None,
-        },
-        // Orbits are of the adaptive hybrid model, whatever the scenario integrates with.
-        |p| {
-            p.solver.integrator = IntegratorKind::Adaptive;
-            p.solver.pressure_lag = None;
-        },
-    )?;
+    // Orbits are of the adaptive hybrid model, whatever the scenario integrates with.
+    let mut scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice_in)?;
     let changes = road_args::apply(&mut scenario.params, &a.road)?;
     let mut p = scenario.params;
     if a.orifice_in.is_none() && p.orifice.open_diameter_m == 0.0 {

@@ -7,31 +7,18 @@ use airspring::analysis::stiffness::{
     check_setup, log_frequencies, stiffness_curve, StiffnessPoint, StiffnessSettings,
 };
 use airspring::io::stiffness_csv;
-use airspring::params::IntegratorKind;
 use airspring::units::M_PER_IN;
 use airspring::Error;
 use serde_json::json;
 
-use crate::cli::{ScenarioArgs, StiffnessArgs};
+use crate::cli::StiffnessArgs;
 use crate::input::{self, bad};
 use crate::output::{self, note, Files};
 use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
-    let scenario = input::load_with(
-        &ScenarioArgs {
-            path: a.path.clone(),
-            law: a.law,
-            orifice_in: a.orifice_in,
-            omega: None,
-            integrator: None,
-        },
-        // The rig integrates adaptively whatever the scenario's integrator.
-        |p| {
-            p.solver.integrator = IntegratorKind::Adaptive;
-            p.solver.pressure_lag = None;
-        },
-    )?;
+    // The rig integrates adaptively whatever the scenario's integrator.
+    let scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice_in)?;
     let mut p = scenario.params;
     if a.orifice_in.is_none() && p.orifice.open_diameter_m == 0.0 {
         p.orifice.open_diameter_m = 0.5 * M_PER_IN;

@@ -120,30 +120,35 @@ fn a_small_ride_on_the_closed_spring_agrees_with_linear_random_vibration_theory(
 
 #[test]
 fn wk_of_single_sines_reproduces_the_standards_table() {
-    // ISO 2631-1 table of |Wk| (docs/STANDARDS.md). The tolerance, 1%: the table is
-    // the transfer functions rounded to three digits (up to 0.38% at 80 Hz, 0.132 ±
-    // 0.0005), and the bilinear filter at 2 kHz departs from the analog Wk by up to
-    // 0.35% at 80 Hz (frequency warping tan(πf/fs) vs πf/fs); the rms of 20 s of a
-    // sine after the filter's 0.4 Hz transient adds < 0.1%.
+    // ISO 2631-1 table of |Wk| (docs/STANDARDS.md). The tolerance, 1% (the
+    // issue's): the table is the transfer functions rounded to three digits (up to
+    // 0.38% at 80 Hz, 0.132 ± 0.0005), and the digital filter departs from the
+    // analog Wk by frequency warping (tan(πf/fs) vs πf/fs); the rms of 20 s of a
+    // sine after the filter's 0.4 Hz transient adds < 0.1%. At the rate rides
+    // sample (1 kHz, `ride`'s samples and metrics) and at 2 kHz.
     let table = airspring::analysis::ride::WK_TABLE;
-    let fs = 2000.0;
-    for (f, w) in table {
-        // Whole periods after a 20 s settle of the 0.4 Hz high-pass.
-        let periods = (20.0 * f).ceil();
-        let n = (periods / f * fs).round() as usize;
-        let settle = (20.0 * fs) as usize;
-        let x: Vec<f64> = (0..settle + n)
-            .map(|i| (TAU * f * i as f64 / fs).sin())
-            .collect();
-        let y = WkFilter::apply(&x, fs);
-        let tail = &y[settle..];
-        let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
-            * std::f64::consts::SQRT_2;
-        let rel = gain / w - 1.0;
-        assert!(
-            rel.abs() < 0.01,
-            "{f} Hz: {gain:.4} vs the table's {w} ({rel:+.4})"
-        );
+    for fs in [
+        1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S,
+        2000.0,
+    ] {
+        for (f, w) in table {
+            // Whole periods after a 20 s settle of the 0.4 Hz high-pass.
+            let periods = (20.0 * f).ceil();
+            let n = (periods / f * fs).round() as usize;
+            let settle = (20.0 * fs) as usize;
+            let x: Vec<f64> = (0..settle + n)
+                .map(|i| (TAU * f * i as f64 / fs).sin())
+                .collect();
+            let y = WkFilter::apply(&x, fs);
+            let tail = &y[settle..];
+            let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
+                * std::f64::consts::SQRT_2;
+            let rel = gain / w - 1.0;
+            assert!(
+                rel.abs() < 0.01,
+                "{f} Hz at {fs} Hz: {gain:.4} vs the table's {w} ({rel:+.4})"
+            );
+        }
     }
 }
 

@@ -357,8 +357,16 @@ pub struct RideArgs {
     /// body_m, tire_m, body_accel_m_s2, travel_m, tire_force_n.
     #[arg(long, value_name = "FILE.csv")]
     pub samples: Option<PathBuf>,
+    /// Write each configuration's frequency response estimated from its own run as
+    /// CSV: H1 (Welch cross- over auto-spectrum) of body/road and body/tire with
+    /// gain, phase and coherence γ², 0–25 Hz, after the settle time. One random-road
+    /// or chirp ride gives the curve a sine sweep gives point by point; trust it
+    /// where γ² is near 1.
+    #[arg(long, value_name = "FILE.csv")]
+    pub response: Option<PathBuf>,
     /// Write plots into this folder (created if missing): acceleration PSD with Wk,
-    /// travel and tire-load histograms, time histories (over the bump, for a bump).
+    /// travel and tire-load histograms, time histories (over the bump, for a bump),
+    /// the frequency response with its coherence (with --response).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
 }

@@ -320,3 +320,58 @@ fn every_bad_road_input_is_named_exits_2_and_writes_nothing() {
         )],
     );
 }
+
+#[test]
+fn ride_response_writes_h1_and_coherence_and_refuses_a_ride_too_short() {
+    // A chirp on the closed spring at 1 mm (linear): the CSV's columns as
+    // io::ride_csv names them, gain near the static 1 at the lowest excited
+    // frequencies (a quasi-static body follows the road), coherence in [0, 1].
+    let dir = tempfile::tempdir().unwrap();
+    ok_in(
+        dir.path(),
+        "ride --road chirp:f1=0.5,f2=20,duration=60,log --config closed --response r.csv --plot p",
+    );
+    let text = std::fs::read_to_string(dir.path().join("r.csv")).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        airspring::io::ride_csv::RESPONSE_COLUMNS.join(",")
+    );
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    assert!(rows.len() > 100, "{} rows", rows.len());
+    let num = |r: &Vec<String>, i: usize| r[i].parse::<f64>().unwrap();
+    for r in &rows {
+        assert_eq!(r[0], "closed");
+        assert!(num(r, 2) > 0.0 && num(r, 2) <= 25.0);
+        for i in [5, 8] {
+            assert!((0.0..=1.0).contains(&num(r, i)), "coherence {}", r[i]);
+        }
+    }
+    // 0.6–0.7 Hz (inside the chirp, well below the ≈1.6 Hz resonance): the linear
+    // theory's |x_s/z| is 1.2–1.3 there (LinearQuarterCar); a loose check that the
+    // columns are gains, not dB or phases — the physics is pinned in tests/roads.rs.
+    let low = rows
+        .iter()
+        .find(|r| num(r, 2) >= 0.6 && num(r, 5) > 0.9)
+        .expect("a coherent row near 0.6 Hz");
+    assert!((0.9..1.6).contains(&num(low, 3)), "{low:?}");
+    assert!(dir.path().join("p/response.png").exists());
+
+    // Too short after the settle time: exit 2, the flag named, nothing written.
+    airspring()
+        .current_dir(dir.path())
+        .args([
+            "ride",
+            "--road",
+            "bump:height=0.05,length=0.5",
+            "--speed",
+            "10",
+        ])
+        .args(["--distance", "5", "--response", "short.csv"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--response"));
+    assert!(!dir.path().join("short.csv").exists());
+}

@@ -396,3 +396,64 @@ fn law2_with_its_cutoff_on_a_road_follows_the_bodys_estimated_frequency() {
     assert!((a / b - 1.0).abs() < 0.01, "{a} vs {b}");
     assert!((a / law2.metrics.comfort.body_accel_wk_rms_m_s2 - 1.0).abs() > 0.02);
 }
+
+#[test]
+fn one_chirp_run_gives_the_closed_springs_frequency_response() {
+    // A 1 mm logarithmic chirp 0.5–20 Hz over 300 s on the closed spring (linear
+    // at this amplitude): H1 of body/road from the one run (ride_response: Welch,
+    // 32.8 s segments) against linear theory's |x_s/z| (LinearQuarterCar, the
+    // linearised spring of MODEL.md), and body/tire against x_s/x_t of the same
+    // theory, at frequencies across the body resonance and the wheel hop's flank.
+    // Tolerance 5%: a chirp is not stationary, so near the resonance H1 is biased
+    // by the sweep (the response lags the input by its ring-down while the
+    // frequency moves; the log sweep passes 1.6 Hz at ≈ 0.02 Hz/s) and by the
+    // 0.031 Hz resolution; observed: 3.0% at 1.62 Hz, ≤ 0.5% away from it.
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.solver.pressure_lag = None;
+    p.terrain.kind = TerrainKind::Chirp;
+    p.terrain.amplitude_m = 1e-3;
+    p.terrain.start_frequency_hz = 0.5;
+    p.terrain.end_frequency_hz = 20.0;
+    p.terrain.sweep_duration_s = 300.0;
+    p.terrain.sweep = airspring::params::SweepKind::Log;
+    let r = &ride(
+        &RideSpec {
+            base: &p,
+            profile: None,
+            distance_m: None,
+            open_diameter_m: 0.0,
+            settle_s: Some(0.0),
+        },
+        &[SweepCurve::Named(Configuration::Closed)],
+    )
+    .unwrap()[0];
+    let h = airspring::analysis::road_ride::ride_response(r).unwrap();
+    assert_eq!(h.segment_len, 32_768);
+    let linear = LinearQuarterCar::closed(&p);
+    let mut worst = 0.0f64;
+    for f in [0.8, 1.0, 1.3, 1.6, 2.0, 3.0, 5.0] {
+        let k = h
+            .body_road
+            .partition_point(|q| q.frequency_hz < f)
+            .min(h.body_road.len() - 1);
+        let (road, tire) = (h.body_road[k], h.body_tire[k]);
+        let lin = linear.responses(road.frequency_hz);
+        let want_road = lin.body.norm();
+        let want_tire = (lin.body / lin.tire).norm();
+        let (er, et) = (
+            road.h1.norm() / want_road - 1.0,
+            tire.h1.norm() / want_tire - 1.0,
+        );
+        println!(
+            "{:.3} Hz: |x_s/z| {:.4} vs {want_road:.4} ({er:+.4}, γ² {:.4}); |x_s/x_t| {:.4} vs {want_tire:.4} ({et:+.4})",
+            road.frequency_hz,
+            road.h1.norm(),
+            road.coherence,
+            tire.h1.norm()
+        );
+        worst = worst.max(er.abs()).max(et.abs());
+        assert!(road.coherence > 0.9, "γ² {} at {f} Hz", road.coherence);
+    }
+    assert!(worst < 0.05, "worst {worst}");
+}

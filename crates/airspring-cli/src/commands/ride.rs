@@ -1,7 +1,10 @@
 //! `airspring ride`: configurations on the same road, their comfort, travel and
 //! tire load, as a table, JSON, CSV and plots; `--speeds` sweeps the speed.
 
-use airspring::analysis::road_ride::{ride, ride_speeds, Ride, RideError, RideSpec};
+use airspring::analysis::road_ride::{
+    ride, ride_response, ride_speeds, Ride, RideError, RideResponse, RideSpec,
+    RIDE_OUTPUT_INTERVAL_S,
+};
 use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
@@ -13,7 +16,7 @@ use crate::input::{self, bad};
 use crate::output::{self, note, Files};
 use crate::road_args;
 
-use airspring::io::ride_csv::COLUMNS;
+use airspring::io::ride_csv::{COLUMNS, RESPONSE_COLUMNS};
 
 /// `FROM:TO:N` speeds, evenly spaced, both ends included.
 fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
@@ -115,6 +118,7 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     road_args::register_profile(&mut files, &p)?;
     let out = files.output_opt("--out", a.out.as_ref())?;
     let samples_out = files.output_opt("--samples", a.samples.as_ref())?;
+    let response_out = files.output_opt("--response", a.response.as_ref())?;
     if let Some(dir) = &a.plot {
         output::plan_folder("--plot", dir)?;
     }
@@ -135,6 +139,24 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         None => vec![ride(&spec, &configurations).map_err(to_err)?],
     };
     let all: Vec<&Ride> = rides.iter().flatten().collect();
+    // The responses before anything is written: a ride too short for one is bad input.
+    let responses: Vec<(&Ride, RideResponse)> = if a.response.is_some() {
+        all.iter()
+            .map(|&r| {
+                ride_response(r).map(|h| (r, h)).ok_or_else(|| {
+                    bad(format!(
+                        "--response: {} has {:.3} s of samples after its settle time ({:.3} s); a frequency response needs at least {:.3} s (8 Welch segments of 256 samples)",
+                        r.label,
+                        duration_s(r, &p) - r.metrics.settle_time_s,
+                        r.metrics.settle_time_s,
+                        8.0 * 256.0 * RIDE_OUTPUT_INTERVAL_S
+                    ))
+                })
+            })
+            .collect::<anyhow::Result<_>>()?
+    } else {
+        Vec::new()
+    };
     if let Some(o) = &out {
         o.write(&format!("CSV, {} rows", all.len()), |w| {
             write_csv(&all, &p, w)
@@ -146,9 +168,16 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
             |w| write_samples(r, w),
         )?;
     }
+    if let Some(o) = &response_out {
+        let rows: usize = responses.iter().map(|(_, h)| h.body_road.len()).sum();
+        o.write(&format!("frequency responses, CSV, {rows} rows"), |w| {
+            write_responses(&responses, w)
+        })?;
+    }
     if let Some(dir) = &a.plot {
         output::create_folder("--plot", dir)?;
         super::ride_plot::plots(dir, &p, &rides)?;
+        super::ride_plot::responses(dir, &responses)?;
     }
     let road = a
         .road
@@ -284,6 +313,28 @@ fn print_table(w: &mut dyn Write, source: &str, road: &str, rides: &[&Ride]) -> 
         "(travel max: the larger of the extension and the compression; metrics after {:.2} s)",
         rides.first().map_or(0.0, |r| r.metrics.settle_time_s)
     )
+}
+
+/// Each ride's frequency response, one row a frequency.
+fn write_responses(responses: &[(&Ride, RideResponse)], w: &mut dyn Write) -> io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(RESPONSE_COLUMNS)?;
+    for (r, h) in responses {
+        for (road, tire) in h.body_road.iter().zip(&h.body_tire) {
+            out.write_record([
+                r.label.clone(),
+                r.speed_m_s.to_string(),
+                road.frequency_hz.to_string(),
+                road.h1.norm().to_string(),
+                road.h1.arg().to_degrees().to_string(),
+                road.coherence.to_string(),
+                tire.h1.norm().to_string(),
+                tire.h1.arg().to_degrees().to_string(),
+                tire.coherence.to_string(),
+            ])?;
+        }
+    }
+    out.flush()
 }
 
 /// One ride's samples: the road, the masses, the body's acceleration, the travel

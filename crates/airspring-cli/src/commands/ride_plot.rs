@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use airspring::analysis::ride::wk_gain;
-use airspring::analysis::road_ride::Ride;
+use airspring::analysis::road_ride::{Ride, RideResponse, RESPONSE_MAX_FREQUENCY_HZ};
 use airspring::measure::welch;
 use airspring::params::TerrainKind;
 use airspring::Parameters;
@@ -387,6 +387,103 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
                 .map_err(err)?;
         }
+        Ok(())
+    })
+}
+
+/// Below this coherence the gain is not drawn: there the road did not excite the
+/// frequency (past a chirp's end) or the response is not linear in it.
+const MIN_PLOTTED_COHERENCE: f64 = 0.5;
+
+/// The frequency responses estimated from the rides (`--response`): |x_s/z| and
+/// |x_s/x_t| on log axes above, their coherence below (`response.png`).
+pub fn responses(dir: &Path, responses: &[(&Ride, RideResponse)]) -> anyhow::Result<()> {
+    if responses.is_empty() {
+        return Ok(());
+    }
+    fonts()?;
+    let f_lo = responses
+        .iter()
+        .filter_map(|(_, h)| h.body_road.first().map(|q| q.frequency_hz))
+        .fold(f64::INFINITY, f64::min)
+        .max(0.1);
+    let f_hi = RESPONSE_MAX_FREQUENCY_HZ;
+    let road: Vec<Line> = responses
+        .iter()
+        .map(|(r, h)| {
+            (
+                r.label.clone(),
+                configuration_color(r.configuration),
+                h.body_road
+                    .iter()
+                    .filter(|q| {
+                        q.frequency_hz >= f_lo
+                            && q.h1.norm() > 0.0
+                            && q.coherence >= MIN_PLOTTED_COHERENCE
+                    })
+                    .map(|q| (q.frequency_hz, q.h1.norm()))
+                    .collect(),
+            )
+        })
+        .collect();
+    let coherence: Vec<Line> = responses
+        .iter()
+        .map(|(r, h)| {
+            (
+                r.label.clone(),
+                configuration_color(r.configuration),
+                h.body_road
+                    .iter()
+                    .filter(|q| q.frequency_hz >= f_lo)
+                    .map(|q| (q.frequency_hz, q.coherence))
+                    .collect(),
+            )
+        })
+        .collect();
+    png(dir, "response.png", (1100, 900), |root| {
+        let (top, bottom) = root.split_vertically(600);
+        let (g_lo, g_hi) = bounds(road.iter().flat_map(|c| c.2.iter().map(|p| p.1)));
+        let mut chart = ChartBuilder::on(&top)
+            .caption(
+                "Body over road |x_s/z|, H1 from the ride itself (Welch; where γ² ≥ 0.5)",
+                (FAMILY, 26),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(90)
+            .build_cartesian_2d(
+                (f_lo..f_hi).log_scale(),
+                ((g_lo.max(g_hi * 1e-6))..(g_hi * 2.0)).log_scale(),
+            )
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency f (Hz)")
+            .y_desc("|x_s / z| (–)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .y_label_formatter(&|v| format!("{v:.2}"))
+            .draw()
+            .map_err(err)?;
+        draw_lines(&mut chart, &road, Some(SeriesLabelPosition::LowerLeft))?;
+        let mut coh = ChartBuilder::on(&bottom)
+            .caption(
+                "Coherence γ² (trust the curve where it is near 1)",
+                (FAMILY, 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(90)
+            .build_cartesian_2d((f_lo..f_hi).log_scale(), 0.0..1.05)
+            .map_err(err)?;
+        coh.configure_mesh()
+            .x_desc("frequency f (Hz)")
+            .y_desc("γ² (–)")
+            .axis_desc_style((FAMILY, 18))
+            .label_style((FAMILY, 14))
+            .draw()
+            .map_err(err)?;
+        draw_lines(&mut coh, &coherence, None)?;
         Ok(())
     })
 }

@@ -15,6 +15,7 @@ use crate::analysis::sweep::SweepCurve;
 use crate::control::AnyLaw;
 use crate::error::{Error, TerrainError};
 use crate::excitation::{AnyTerrain, Profile, Terrain};
+use crate::measure::welch::{self, ResponsePoint};
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
 use crate::run::{simulate_with, RunReport};
@@ -209,5 +210,69 @@ fn ride_one(
         events: report.events.map_or(0, |e| e.total()),
         report,
         samples: rec.0,
+    })
+}
+
+/// The top of a ride's estimated frequency response (Hz): above the wheel hop
+/// (≈ 10 Hz on the thesis vehicle), below where the 1 kHz samples' road content
+/// thins out.
+pub const RESPONSE_MAX_FREQUENCY_HZ: f64 = 25.0;
+
+/// The longest Welch segment of a ride's response (samples): 32.8 s at 1 kHz,
+/// Δf = 0.031 Hz, fine enough for the body resonance's half-power band
+/// (2ζf ≈ 0.37 Hz on the thesis vehicle).
+pub const RESPONSE_MAX_SEGMENT: usize = 32_768;
+
+/// A ride's frequency response estimated from its own samples: H1 = G_xy/G_xx of
+/// body/road and body/tire with their coherence γ² (Welch; MODEL.md "Frequency
+/// response from one run"). One random-road or chirp run gives the whole curve that
+/// a sine sweep gives point by point; γ² says where the estimate can be trusted
+/// (γ² ≈ 1: the response is linear and the input excites that frequency).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideResponse {
+    /// Body over road, x_s/z (the same frequencies as `body_tire`).
+    pub body_road: Vec<ResponsePoint>,
+    /// Body over tire, x_s/x_t (the thesis's transmissibility, as a spectrum).
+    pub body_tire: Vec<ResponsePoint>,
+    /// Samples a segment.
+    pub segment_len: usize,
+}
+
+/// [`RideResponse`] of `r`'s samples after its settle time, from the first
+/// non-zero frequency up to [`RESPONSE_MAX_FREQUENCY_HZ`]. Segments: the largest
+/// power of two that gives at least 8 of them over the window (50% overlap: ≈ 15
+/// averages), at most [`RESPONSE_MAX_SEGMENT`]. `None` if the window has fewer than
+/// 8 × 256 samples.
+pub fn ride_response(r: &Ride) -> Option<RideResponse> {
+    let first = r
+        .samples
+        .partition_point(|s| s.t_s < r.metrics.settle_time_s);
+    let s = &r.samples[first..];
+    if s.len() < 8 * 256 {
+        return None;
+    }
+    let segment_len = (1usize << (s.len() / 8).ilog2()).min(RESPONSE_MAX_SEGMENT);
+    let fs = 1.0 / RIDE_OUTPUT_INTERVAL_S;
+    let road: Vec<f64> = s.iter().map(|x| x.road_m).collect();
+    let body: Vec<f64> = s.iter().map(|x| x.body_m).collect();
+    let tire: Vec<f64> = s.iter().map(|x| x.tire_m).collect();
+    let hr = welch::frequency_response(&road, &body, fs, segment_len)?;
+    let ht = welch::frequency_response(&tire, &body, fs, segment_len)?;
+    // Only frequencies where both inputs have power (finite H1s), row for row.
+    let finite = |p: &ResponsePoint| p.h1.re.is_finite() && p.h1.im.is_finite();
+    let (body_road, body_tire) = hr
+        .into_iter()
+        .zip(ht)
+        .filter(|(a, b)| {
+            a.frequency_hz > 0.0
+                && a.frequency_hz <= RESPONSE_MAX_FREQUENCY_HZ
+                && finite(a)
+                && finite(b)
+        })
+        .unzip();
+    Some(RideResponse {
+        body_road,
+        body_tire,
+        segment_len,
     })
 }

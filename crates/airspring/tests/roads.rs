@@ -8,7 +8,7 @@ use airspring::analysis::linear_ride::LinearQuarterCar;
 use airspring::analysis::ride::{comfort, vdv, WkFilter};
 use airspring::analysis::road_ride::{ride, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
-use airspring::excitation::{AnyTerrain, Iso8608Spec, RandomRoad};
+use airspring::excitation::{AnyTerrain, Iso8608Spec};
 use airspring::measure::welch;
 use airspring::params::{
     Configuration, IntegratorKind, Parameters, RoadClass, TerrainKind, TireContact,
@@ -27,11 +27,13 @@ fn road_params(class: RoadClass, speed: f64, length: f64) -> Parameters {
 
 #[test]
 fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
-    // ISO 8608 class C over the standard band, 10 km, exported at 0.02 m and
-    // analysed by Welch with 2 km segments (resolution 5e-4 cycles/m: 22 bins in
-    // the lowest octave). Amplitudes are deterministic (random phases only), so
-    // band by band the only departures are the window's leakage and the
-    // segments' phase interference.
+    // ISO 8608 class C over the standard band, 10 km at 20 m/s: the road the tire
+    // sees (the terrain a run reads, FFT-synthesised and interpolated), exported as
+    // `airspring road --out` writes it (io::road::write_road) every 1 ms = 0.02 m,
+    // read back from the CSV and analysed by Welch with 2 km segments (resolution
+    // 5e-4 cycles/m: 22 bins in the lowest octave). Amplitudes are deterministic
+    // (random phases only), so band by band the only departures are the window's
+    // leakage and the segments' phase interference.
     let spec = Iso8608Spec {
         gd_n0_m3: RoadClass::C.gd_n0_m3(),
         waviness: 2.0,
@@ -39,10 +41,22 @@ fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
         length_m: 10_000.0,
         seed: 42,
     };
-    let road = RandomRoad::new(spec, 1.0);
-    let dx = 0.02;
-    let z: Vec<f64> = (0..(spec.length_m / dx) as usize)
-        .map(|i| road.at_distance(i as f64 * dx).0)
+    let mut p = road_params(RoadClass::C, 20.0, spec.length_m);
+    p.terrain.seed = spec.seed;
+    let terrain = airspring::io::road::load_terrain(&p).unwrap();
+    let (dt, dx) = (1e-3, 0.02);
+    let mut csv = Vec::new();
+    airspring::io::road::write_road(&terrain, spec.length_m / 20.0, dt, &mut csv).unwrap();
+    let mut reader = csv::Reader::from_reader(csv.as_slice());
+    let column = reader
+        .headers()
+        .unwrap()
+        .iter()
+        .position(|h| h == "height_m")
+        .unwrap();
+    let z: Vec<f64> = reader
+        .records()
+        .map(|r| r.unwrap()[column].parse().unwrap())
         .collect();
     let (n, g) = welch::psd(&z, 1.0 / dx, (2000.0 / dx) as usize).unwrap();
     let dn = n[1] - n[0];

@@ -97,12 +97,42 @@ pub fn validate(p: &Parameters, source: &str, changes: &[String]) -> anyhow::Res
     })
 }
 
-/// The run length a distance gives (a chirp lasts its sweep), if one was asked for.
+/// The run length of a road (MODEL.md "Road inputs": a road run lasts distance /
+/// speed), as `ride` takes it: `--distance` if given, else a random road's own
+/// `length_m`; a chirp lasts its sweep; otherwise `run.duration_s` stays.
 pub fn set_duration(p: &mut Parameters, distance_m: Option<f64>) {
     match (p.terrain.kind, distance_m) {
         (TerrainKind::Chirp, _) => p.run.duration_s = p.terrain.sweep_duration_s,
+        (TerrainKind::Sine, _) => {}
         (_, Some(d)) => p.run.duration_s = d / p.terrain.speed_m_s,
+        (TerrainKind::Iso8608, None) => p.run.duration_s = p.terrain.length_m / p.terrain.speed_m_s,
         _ => {}
+    }
+}
+
+/// What drives the car, for a summary line: the sine's frequency, or the road.
+pub fn describe_input(p: &Parameters) -> String {
+    let t = &p.terrain;
+    match t.kind {
+        TerrainKind::Sine => format!(
+            "driving {:.3} rad/s ({:.3} Hz)",
+            t.omega_rad_s,
+            t.omega_rad_s / std::f64::consts::TAU
+        ),
+        TerrainKind::Chirp => format!(
+            "chirp {} → {} Hz ({}) over {} s",
+            t.start_frequency_hz,
+            t.end_frequency_hz,
+            t.sweep.name(),
+            t.sweep_duration_s
+        ),
+        kind => format!(
+            "{} road at {} m/s for {} s ({} m)",
+            kind.name(),
+            t.speed_m_s,
+            p.run.duration_s,
+            t.speed_m_s * p.run.duration_s
+        ),
     }
 }
 

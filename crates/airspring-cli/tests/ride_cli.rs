@@ -375,3 +375,37 @@ fn ride_response_writes_h1_and_coherence_and_refuses_a_ride_too_short() {
         .stderr(predicate::str::contains("--response"));
     assert!(!dir.path().join("short.csv").exists());
 }
+
+#[test]
+fn a_random_road_from_a_config_lasts_its_length_over_its_speed() {
+    // MODEL.md "Road inputs": a road run lasts distance / speed, as `ride` takes it;
+    // the summary line names the road, not a driving frequency.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("road.toml"),
+        "[terrain]\nkind = \"iso8608\"\nroad_class = \"C\"\nspeed_m_s = 20.0\nlength_m = 400.0\n",
+    )
+    .unwrap();
+    let out = airspring()
+        .current_dir(dir.path())
+        .args(["simulate", "road.toml", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["parameters"]["run"]["duration_s"].as_f64(), Some(20.0));
+    assert!(
+        (v["end_time_s"].as_f64().unwrap() - 20.0).abs() < 1e-9,
+        "{v}"
+    );
+    airspring()
+        .current_dir(dir.path())
+        .args(["simulate", "road.toml"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "iso8608 road at 20 m/s for 20 s (400 m)",
+        ));
+}

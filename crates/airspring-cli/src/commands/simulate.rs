@@ -154,12 +154,11 @@ fn print_table(w: &mut dyn Write, s: &Scenario, r: &RunReport) -> io::Result<()>
     };
     writeln!(
         w,
-        "{}: law {}, orifice {:.3} in, driving {:.3} rad/s ({:.3} Hz), {} integrator, {stepping}",
+        "{}: law {}, orifice {:.3} in, {}, {} integrator, {stepping}",
         s.source,
         p.control.law.name(),
         p.orifice.open_diameter_m / M_PER_IN,
-        p.terrain.omega_rad_s,
-        p.terrain.omega_rad_s / std::f64::consts::TAU,
+        road_args::describe_input(p),
         p.solver.integrator.name(),
     )?;
     if r.measurement.is_none() {

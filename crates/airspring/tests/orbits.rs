@@ -309,3 +309,51 @@ fn law_1_period_doubles_where_the_swept_rig_first_shows_half_the_driving_frequen
         );
     }
 }
+
+#[test]
+fn closed_spring_jump_at_large_amplitude_matches_the_folds() {
+    // At 3 cm of road (the body moves ±12 cm) the closed spring's resonance bends
+    // over to higher frequency, as a hardening spring's does: the
+    // low-amplitude branch ends between 8.1 and 8.2 rad/s and the high one turns back
+    // at a fold near 8.15 rad/s (shot on a 0.05 rad/s grid: its real multiplier
+    // 0.68 at 8.20, 0.86 at 8.15, no orbit at 8.10). The rig swept up and down jumps
+    // on either side: its hysteresis band lies within one grid step of the fold.
+    let mut p = closed(7.8);
+    p.terrain.amplitude_m = 0.03;
+    let omegas: Vec<f64> = (0..=7).map(|i| 7.8 + 0.1 * f64::from(i)).collect();
+    let d = follow_orbits(&p, &omegas, &ShootingOptions::default(), &|_| {}).unwrap();
+    let fold = d
+        .bifurcations
+        .iter()
+        .find(|b| b.kind == BifurcationKind::Fold)
+        .copied()
+        .unwrap_or_else(|| panic!("no fold: {:?}", d.bifurcations));
+    assert!((8.1..=8.2).contains(&fold.omega_rad_s), "{fold:?}");
+    assert!(fold.multiplier > 0.5 && fold.multiplier < 1.0, "{fold:?}");
+    // Two period-1 branches: the low one up to the jump, the high one from it.
+    assert_eq!(d.branches.len(), 2, "{:?}", d.branches);
+    let low_end = d.branches[0].points.last().unwrap();
+    let high_start = &d.branches[1].points[0];
+    assert!(high_start.transmissibility > 1.3 * low_end.transmissibility);
+    let spec = SweepSpec {
+        base: &p,
+        open_diameter_m: 0.0,
+        configurations: &[SweepCurve::Named(Configuration::Closed)],
+        omegas_rad_s: &omegas,
+    };
+    let c = airspring::analysis::continuation::sweep_directions(
+        &spec,
+        &[Direction::Up, Direction::Down],
+        &|| {},
+    )
+    .unwrap();
+    let bands = airspring::analysis::continuation::hysteresis_bands(&c[0][0], &c[1][0]);
+    assert_eq!(bands.len(), 1, "{bands:?}");
+    let step = 0.1 + 1e-9;
+    assert!(
+        (bands[0].from_rad_s - fold.omega_rad_s).abs() <= step
+            && (bands[0].to_rad_s - fold.omega_rad_s).abs() <= step,
+        "band {:?}, fold {fold:?}",
+        bands[0]
+    );
+}

@@ -502,20 +502,31 @@ struct Follow<'a> {
     progress: &'a dyn Fn(usize),
 }
 
-/// Follows one branch from its first orbit `first`, at grid index `start`.
+/// Follows one branch from its first orbit `first`, at grid index `start`, up the
+/// grid (or, `backward`, down it: its points then come back in decreasing ω).
 fn follow_branch(
     f: &Follow<'_>,
     start: usize,
     first: Orbit,
+    backward: bool,
     bifurcations: &mut Vec<Bifurcation>,
 ) -> (Branch, Vec<Switch>, usize) {
     let (p, omegas, options, progress) = (f.p, f.omegas, f.options, f.progress);
     let k = first.period_multiple;
     let mut points = vec![first];
     let mut switches = Vec::new();
-    progress(start);
+    if !backward {
+        progress(start);
+    }
     let mut end = start + 1;
-    for (i, &w) in omegas.iter().enumerate().skip(start + 1) {
+    let mut last_i = start;
+    let order: Vec<usize> = if backward {
+        (0..start).rev().collect()
+    } else {
+        (start + 1..omegas.len()).collect()
+    };
+    for i in order {
+        let w = omegas[i];
         let last = &points[points.len() - 1];
         let mut guess = last.state;
         if points.len() >= 2 {
@@ -527,29 +538,27 @@ fn follow_branch(
         }
         let o = shoot(p, w, k, &guess, options).or_else(|_| shoot(p, w, k, &last.state, options));
         // A period-k branch (k > 1) that has merged into the period-k/2 orbit ends.
-        let o = o.map_err(|_| ()).and_then(|o| {
-            if k > 1 && !distinct_from_half(p, &o, options) {
-                Err(())
-            } else {
-                Ok(o)
-            }
-        });
         let o = match o {
+            Ok(o) if k > 1 && !distinct_from_half(p, &o, options) => break,
             Ok(o) => o,
             Err(_) => {
-                // The branch ends: a fold when the multiplier nearest +1 was moving to it.
-                if points.len() >= 2 {
-                    let a = nearest_real(&points[points.len() - 2], 1.0);
-                    let b = nearest_real(last, 1.0);
-                    if let (Some(a), Some(b)) = (a, b) {
-                        if b > 0.0 && (b - 1.0).abs() < (a - 1.0).abs() {
-                            bifurcations.push(Bifurcation {
-                                kind: BifurcationKind::Fold,
-                                omega_rad_s: last.omega_rad_s,
-                                multiplier: b,
-                            });
-                        }
-                    }
+                // The branch ends: a fold when the real multiplier nearest +1 was
+                // moving to it (or, from a branch's first point, lies above 1/2).
+                let b = nearest_real(last, 1.0);
+                let a = (points.len() >= 2)
+                    .then(|| nearest_real(&points[points.len() - 2], 1.0))
+                    .flatten();
+                let turning = match (a, b) {
+                    (Some(a), Some(b)) => b > 0.0 && (b - 1.0).abs() < (a - 1.0).abs(),
+                    (None, Some(b)) => points.len() == 1 && b > 0.5,
+                    _ => false,
+                };
+                if let (true, Some(b)) = (turning, b) {
+                    bifurcations.push(Bifurcation {
+                        kind: BifurcationKind::Fold,
+                        omega_rad_s: last.omega_rad_s,
+                        multiplier: b,
+                    });
                 }
                 break;
             }
@@ -579,7 +588,7 @@ fn follow_branch(
                     // Crossing back inside: the doubled branch is on the near side.
                     if let Some(m) = nearest_real(last, target).filter(|m| *m < -1.0) {
                         switches.push(Switch {
-                            index: i - 1,
+                            index: last_i,
                             orbit: last.clone(),
                             multiplier: m,
                         });
@@ -588,8 +597,11 @@ fn follow_branch(
             }
         }
         points.push(o);
-        progress(i);
+        if !backward {
+            progress(i);
+        }
         end = i + 1;
+        last_i = i;
     }
     (
         Branch {
@@ -673,8 +685,29 @@ pub fn follow_orbits(
     let mut first = shoot(params, w0, 1, &x0, options)?;
     let mut pending: Vec<Switch> = Vec::new();
     loop {
-        let (branch, switches, end) =
-            follow_branch(&follow, start, first, &mut diagram.bifurcations);
+        // A branch picked up after a break is followed down the grid too, to the
+        // fold where it turns back (the jump of a sweep coming down).
+        let mut below = if start > 0 {
+            let (b, s, _) = follow_branch(
+                &follow,
+                start,
+                first.clone(),
+                true,
+                &mut diagram.bifurcations,
+            );
+            pending.extend(s);
+            b.points
+        } else {
+            Vec::new()
+        };
+        let (mut branch, switches, end) =
+            follow_branch(&follow, start, first, false, &mut diagram.bifurcations);
+        if below.len() > 1 {
+            below.reverse();
+            below.pop();
+            below.append(&mut branch.points);
+            branch.points = below;
+        }
         diagram.branches.push(branch);
         pending.extend(switches);
         // The period-1 branch broke off: pick it up again from a run from rest.
@@ -693,7 +726,8 @@ pub fn follow_orbits(
     }
     while let Some(sw) = pending.pop() {
         if let Some(o) = doubled(params, &sw, options) {
-            let (branch, more, _) = follow_branch(&follow, sw.index, o, &mut diagram.bifurcations);
+            let (branch, more, _) =
+                follow_branch(&follow, sw.index, o, false, &mut diagram.bifurcations);
             diagram.branches.push(branch);
             pending.extend(more);
         }

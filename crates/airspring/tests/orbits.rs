@@ -357,3 +357,35 @@ fn closed_spring_jump_at_large_amplitude_matches_the_folds() {
         bands[0]
     );
 }
+
+#[test]
+fn bad_orders_and_a_newton_that_fails_are_reported_not_returned() {
+    use airspring::analysis::orbits::OrbitError;
+    let p = law1(8.0);
+    let (x, _) = settle(&p, 8.0).unwrap();
+    for k in [0, 9] {
+        let e = shoot(&p, 8.0, k, &x, &ShootingOptions::default()).unwrap_err();
+        assert!(
+            matches!(e, OrbitError::Order { order } if order == k),
+            "{e}"
+        );
+    }
+    // One iteration from a state far from the orbit: not converged, with its residual.
+    let mut far = x;
+    far.0[0] += 0.02;
+    let options = ShootingOptions {
+        max_iterations: 1,
+        ..ShootingOptions::default()
+    };
+    match shoot(&p, 8.0, 1, &far, &options) {
+        Err(OrbitError::NotConverged { residual, .. }) => assert!(residual > options.tolerance),
+        other => panic!("{other:?}"),
+    }
+    // A road without a period.
+    let mut bump = law1(8.0);
+    bump.terrain.kind = airspring::params::TerrainKind::Bump;
+    assert!(matches!(
+        shoot(&bump, 8.0, 1, &x, &ShootingOptions::default()),
+        Err(OrbitError::NotPeriodic { .. })
+    ));
+}

@@ -250,24 +250,11 @@ fn every_element_under_every_law_converges_with_bounded_events() {
         (Pipe, HeatTransferKind::None),
         (OrificePipe, HeatTransferKind::None),
         (Thesis, HeatTransferKind::TimeConstant),
+        (Thesis, HeatTransferKind::Film),
         (Pipe, HeatTransferKind::Film),
     ];
     for (flow, heat) in cases {
         for law in LawKind::ALL.iter().copied() {
-            // Known exceptions, both with issue 11's laws (reported, not yet resolved;
-            // `airspring converge` shows them): on the pipe, hybrid-hook's product law
-            // crosses and re-crosses within one step of the driver's two-point scan, an
-            // event is missed at rtol 1e-5 and T is 0.65% off; the thesis orifice without
-            // its band and with heat exchange under skyhook and hybrid-hook does not settle on one
-            // response (T moves by 1–28% between tolerances).
-            let known = [
-                (Pipe, HeatTransferKind::None, LawKind::HybridHook),
-                (Thesis, HeatTransferKind::TimeConstant, LawKind::Skyhook),
-                (Thesis, HeatTransferKind::TimeConstant, LawKind::HybridHook),
-            ];
-            if known.contains(&(flow, heat, law)) {
-                continue;
-            }
             let mut p = network_case(flow, heat, law);
             if flow == OrificePipe {
                 p.orifice.open_diameter_m = 0.25 * M_PER_IN;

@@ -266,9 +266,21 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                     gc[i],
                     EVENT_TOLERANCE_S,
                 );
+                // The far side strictly past the root: `g = 0` counts as non-positive
+                // for the function, but a product law's test (x·y > 0) at a factor of
+                // exactly 0 still sees the side it came from and would not switch —
+                // the event would be lost (skyhook on the pipe, 4 rad/s, atol 1e-10).
+                let mut after_s = b.after_s;
+                if self.g_at(after_s, i) == 0.0 {
+                    let mut dt = EVENT_TOLERANCE_S;
+                    while after_s + dt < tc && self.g_at(after_s + dt, i) == 0.0 {
+                        dt *= 2.0;
+                    }
+                    after_s = (after_s + dt).min(tc);
+                }
                 match best {
-                    Some((tb, _)) if tb <= b.after_s => {}
-                    _ => best = Some((b.after_s, i)),
+                    Some((tb, _)) if tb <= after_s => {}
+                    _ => best = Some((after_s, i)),
                 }
             }
             if best.is_some() {

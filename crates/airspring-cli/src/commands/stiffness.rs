@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use airspring::analysis::stiffness::{
-    check_setup, log_frequencies, stiffness_curve, StiffnessPoint, StiffnessSettings,
+    check_setup, log_frequencies, stiffness_curve_with, StiffnessPoint, StiffnessSettings,
 };
 use airspring::io::stiffness_csv;
 use airspring::params::IntegratorKind;
@@ -68,7 +68,10 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
         None => None,
     };
     let freqs = log_frequencies(a.from, a.to, a.points);
-    let points = stiffness_curve(&p, &settings, &freqs).map_err(|e| match e {
+    let bar = super::progress_bar(freqs.len() as u64, "dynamic stiffness");
+    let points = stiffness_curve_with(&p, &settings, &freqs, &|| bar.inc(1));
+    bar.finish_and_clear();
+    let points = points.map_err(|e| match e {
         Error::Stiffness(e) => bad(format!("{}: {e}", scenario.source)),
         other => anyhow::anyhow!("{}: {other}", scenario.source),
     })?;

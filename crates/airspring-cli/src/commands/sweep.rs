@@ -1,8 +1,6 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::IsTerminal;
-
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
     sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
@@ -11,7 +9,6 @@ use airspring::analysis::sweep::{
 use airspring::io::sweep_csv;
 use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
@@ -140,20 +137,7 @@ pub fn run_with_progress(
     ends: &[(&str, f64)],
 ) -> anyhow::Result<Vec<Curve>> {
     let total = (spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
-    let bar = if std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(total);
-        b.set_style(
-            ProgressStyle::with_template(
-                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
-            )
-            .expect("a valid template")
-            .progress_chars("=> "),
-        );
-        b.set_message("sweeping");
-        b
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = super::progress_bar(total, "sweeping");
     let result = sweep(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {

@@ -316,10 +316,25 @@ pub fn stiffness_curve(
     s: &StiffnessSettings,
     frequencies_hz: &[f64],
 ) -> Result<Vec<StiffnessPoint>, Error> {
+    stiffness_curve_with(p, s, frequencies_hz, &|| {})
+}
+
+/// [`stiffness_curve`], calling `progress` once per finished frequency (from any
+/// thread): a slow element (heat exchange at a low frequency) takes seconds a point.
+pub fn stiffness_curve_with(
+    p: &Parameters,
+    s: &StiffnessSettings,
+    frequencies_hz: &[f64],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<StiffnessPoint>, Error> {
     check_setup(p, s)?;
     frequencies_hz
         .par_iter()
-        .map(|&f| stiffness_at(p, s, f))
+        .map(|&f| {
+            let r = stiffness_at(p, s, f);
+            progress();
+            r
+        })
         .collect()
 }
 

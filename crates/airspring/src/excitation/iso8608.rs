@@ -121,6 +121,21 @@ impl HermiteGrid {
     }
 }
 
+/// The inverse FFT of length `m` from one planner for the process: the planner
+/// keeps each length's plan (its twiddle factors, ~6% of a 2 km ride to compute),
+/// so the rides of a study plan once. Scalar on purpose: no SIMD path, so the same
+/// seed gives the same road, bit for bit, on every machine.
+fn inverse_fft(m: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
+    use std::sync::{Mutex, OnceLock};
+    static PLANNER: OnceLock<Mutex<FftPlannerScalar<f64>>> = OnceLock::new();
+    PLANNER
+        .get_or_init(|| Mutex::new(FftPlannerScalar::new()))
+        .lock()
+        // A panic elsewhere while planning leaves a planner that is still whole.
+        .unwrap_or_else(|e| e.into_inner())
+        .plan_fft_inverse(m)
+}
+
 /// The grid of a road: heights and slopes at `M` nodes over one length, by one
 /// inverse FFT of the harmonics (see the module documentation).
 pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
@@ -146,8 +161,7 @@ pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
         spectrum[k] += z + i * d;
         spectrum[m - k] += z.conj() + i * d.conj();
     }
-    let mut planner = FftPlannerScalar::<f64>::new();
-    planner.plan_fft_inverse(m).process(&mut spectrum);
+    inverse_fft(m).process(&mut spectrum);
     HermiteGrid {
         dx_m: l / m as f64,
         nodes: spectrum.iter().map(|c| [c.re, c.im]).collect(),

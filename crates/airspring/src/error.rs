@@ -131,6 +131,18 @@ pub enum SimError {
         /// The parameter behind it.
         cause_key: &'static str,
     },
+    /// More commands wait in the valve's delay than it holds.
+    #[error("the valve's delay valve.delay_s = {delay_s} s holds more than {capacity} commands at t = {time_s} s: the law switches faster than once per {per_switch_s:.3e} s (shorten the delay, or add hysteresis or a dwell time)")]
+    ValveDelayFull {
+        /// Simulated time.
+        time_s: f64,
+        /// The delay (s).
+        delay_s: f64,
+        /// The commands it holds at most.
+        capacity: usize,
+        /// The delay over the capacity (s).
+        per_switch_s: f64,
+    },
     /// The adaptive run located more events than its cap.
     #[error("the run was stopped at t = {time_s:.6} s after {events} located events, more than the cap of {limit} (a switching function that keeps changing sign)")]
     TooManyEvents {

@@ -339,6 +339,7 @@ proptest! {
             sprung_velocity_m_s: vs,
             tire_displacement_m: xt,
             tire_velocity_m_s: vt,
+            ..ControlInput::default()
         };
         let mut g = [0.0; MAX_SWITCHING_FUNCTIONS];
         let n = l.switching_functions(&s, &mut g);

@@ -23,7 +23,7 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
         (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
         (TerrainKind::Bump, None) => (t.start_distance_m + t.bump_length_m) * 2.0 / t.speed_m_s,
         (TerrainKind::Step, None) => t.start_distance_m * 2.0 / t.speed_m_s,
-        (TerrainKind::Profile | TerrainKind::Sine, None) => {
+        (TerrainKind::Profile | TerrainKind::Sine | TerrainKind::Flat, None) => {
             return Err(bad(format!(
                 "SPEC {}: give --distance (m) to say how much of the road to write",
                 a.spec

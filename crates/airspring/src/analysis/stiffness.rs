@@ -189,12 +189,15 @@ pub fn stiffness_at(
         for quarter in 0..4 {
             // The law for this quarter, from its middle.
             let (x, _, rate) = rig.motion(t_start + (quarter as f64 + 0.5) * period / 4.0);
+            // No body to accelerate on the rig: a law on the accelerometer's
+            // estimates sees the exact motion.
             let d = law.orifice_diameter_m(&ControlInput {
                 t_s: t,
                 sprung_displacement_m: -x,
                 sprung_velocity_m_s: rate,
-                tire_displacement_m: 0.0,
-                tire_velocity_m_s: 0.0,
+                estimated_displacement_m: -x,
+                estimated_velocity_m_s: rate,
+                ..ControlInput::default()
             });
             if d != rig.diameter_m || (cycles == 1 && quarter == 0) {
                 if d == 0.0 {

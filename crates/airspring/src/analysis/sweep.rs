@@ -210,6 +210,11 @@ impl SweepCurve {
                 "law 2, passive above {} rad/s ({d_in} in)",
                 base.control.cutoff_rad_s
             ),
+            Configuration::Law2Relative => format!("law 2 on the height sensor ({d_in} in)"),
+            Configuration::Law2Accel => format!(
+                "law 2 on the accelerometer, ω_f = {} rad/s ({d_in} in)",
+                base.control.accel_filter_rad_s
+            ),
             Configuration::Mechanical => {
                 let r = MechanicalReference::of(base);
                 format!(

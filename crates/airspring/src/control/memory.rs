@@ -233,8 +233,7 @@ mod tests {
             t_s: t,
             sprung_displacement_m: x,
             sprung_velocity_m_s: v,
-            tire_displacement_m: 0.0,
-            tire_velocity_m_s: 0.0,
+            ..ControlInput::default()
         }
     }
 

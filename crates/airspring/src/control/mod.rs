@@ -8,7 +8,9 @@
 //!   on the body frequency [`frequency_estimate`] follows online.
 //! - [`approach_relative`]: law 2 on the height sensor (x_s − x_t and its rate);
 //! - [`skyhook`], [`groundhook`], [`hybrid_hook`]: Karnopp's on–off laws and
-//!   their weighted blend (MODEL.md "Skyhook, groundhook and their hybrid").
+//!   their weighted blend (MODEL.md "Skyhook, groundhook and their hybrid");
+//! - [`approach_accel`]: law 2 on the body acceleration, integrated through a
+//!   band-pass filter whose states are the model's ([`accel_filter`]).
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the
 //! derivative*, on that evaluation's (stage) state, as the thesis program does;
@@ -55,6 +57,10 @@ macro_rules! product_law {
                 q[..2].copy_from_slice(&<$ty as $crate::control::ProductLaw>::QUANTITIES);
             }
 
+            fn accelerometer_filter_rad_s(&self) -> Option<f64> {
+                $crate::control::ProductLaw::accelerometer_filter_rad_s(self)
+            }
+
             fn orifice_diameter_on_sides_m(&self, positive: &[bool]) -> Option<f64> {
                 match positive {
                     [a, b] => {
@@ -76,7 +82,9 @@ macro_rules! product_law {
     };
 }
 
+pub mod accel_filter;
 mod approach;
+mod approach_accel;
 mod approach_relative;
 pub mod cutoff;
 pub mod frequency_estimate;
@@ -87,7 +95,9 @@ mod passive;
 mod position;
 mod skyhook;
 
+pub use accel_filter::AccelFilter;
 pub use approach::Approach;
+pub use approach_accel::ApproachAccel;
 pub use approach_relative::ApproachRelative;
 pub use cutoff::ApproachCutoff;
 pub use frequency_estimate::ZeroCrossingFrequency;
@@ -98,11 +108,11 @@ pub use passive::Passive;
 pub use position::Position;
 pub use skyhook::Skyhook;
 
-use crate::params::{LawKind, Parameters};
+use crate::params::{CutoffFrequency, LawKind, Parameters};
 use crate::physics::State;
 
 /// What a control law may look at.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ControlInput {
     /// Time (s).
     pub t_s: f64,
@@ -114,6 +124,11 @@ pub struct ControlInput {
     pub tire_displacement_m: f64,
     /// Tire-mass velocity v_t (m/s).
     pub tire_velocity_m_s: f64,
+    /// The body displacement x̂ estimated from its acceleration ([`AccelFilter`]; 0
+    /// without one) (m).
+    pub estimated_displacement_m: f64,
+    /// The body velocity v̂ estimated from its acceleration (0 without a filter) (m/s).
+    pub estimated_velocity_m_s: f64,
 }
 
 /// The most switching functions a law may declare.
@@ -142,7 +157,20 @@ impl ControlInput {
             sprung_velocity_m_s: y.sprung_velocity_m_s(),
             tire_displacement_m: y.tire_displacement_m(),
             tire_velocity_m_s: y.tire_velocity_m_s(),
+            estimated_displacement_m: 0.0,
+            estimated_velocity_m_s: 0.0,
         }
+    }
+
+    /// [`Self::of_state`] with the estimates of the accelerometer's filter, if the
+    /// model has one.
+    #[inline]
+    pub fn sensed(t_s: f64, y: &State, filter: Option<&AccelFilter>) -> Self {
+        let mut s = Self::of_state(t_s, y);
+        if let Some(f) = filter {
+            (s.estimated_displacement_m, s.estimated_velocity_m_s) = f.estimates(y);
+        }
+        s
     }
 }
 
@@ -172,6 +200,13 @@ pub trait ControlLaw {
     /// re-chosen there. What it learns may change its diameter only where one of its
     /// declared switching functions changes sign. The default keeps no memory.
     fn observe(&mut self, _s: &ControlInput) {}
+
+    /// The corner (rad/s) of the accelerometer filter the law reads its estimates
+    /// from, if it reads any ([`ControlInput::estimated_displacement_m`]); the model
+    /// then carries the filter's states. The default reads none.
+    fn accelerometer_filter_rad_s(&self) -> Option<f64> {
+        None
+    }
 
     /// What each declared switching function measures (for its hysteresis band).
     /// The default: [`SwitchingQuantity::Other`], no band.
@@ -206,6 +241,8 @@ pub enum AnyLaw {
     Groundhook(Groundhook),
     /// See [`HybridHook`].
     HybridHook(HybridHook),
+    /// See [`ApproachAccel`].
+    ApproachAccel(ApproachAccel),
 }
 
 /// The shape most switching laws share (law 2, its height-sensor form, skyhook,
@@ -223,6 +260,11 @@ pub trait ProductLaw {
     fn factors(&self, s: &ControlInput) -> (f64, f64);
     /// The diameter when open (m).
     fn open_diameter_m(&self) -> f64;
+    /// The accelerometer filter's corner, for a law on its estimates
+    /// ([`ControlLaw::accelerometer_filter_rad_s`]).
+    fn accelerometer_filter_rad_s(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// The law a cut-off law runs at `driving_rad_s`: law 2 at or below `cutoff_rad_s`,
@@ -242,15 +284,24 @@ pub fn resolve_cutoff(kind: LawKind, cutoff_rad_s: f64, driving_rad_s: Option<f6
 impl AnyLaw {
     /// The law a parameter set names, for a run driven at `driving_rad_s` (the
     /// terrain's driving frequency, if it has one).
+    ///
+    /// With `control.cutoff_frequency = "online"` the cut-off law decides on the
+    /// online estimate whatever the input ([`ApproachCutoff`]).
     pub fn of(params: &Parameters, driving_rad_s: Option<f64>) -> Self {
+        let driving = match params.control.cutoff_frequency {
+            CutoffFrequency::Driving => driving_rad_s,
+            CutoffFrequency::Online => None,
+        };
         let mut law = Self::new(
             params.control.law,
             params.orifice.open_diameter_m,
             params.control.cutoff_rad_s,
-            driving_rad_s,
+            driving,
         );
-        if let AnyLaw::HybridHook(h) = &mut law {
-            h.skyhook_weight = params.control.hybrid_weight;
+        match &mut law {
+            AnyLaw::HybridHook(h) => h.skyhook_weight = params.control.hybrid_weight,
+            AnyLaw::ApproachAccel(a) => a.filter_corner_rad_s = params.control.accel_filter_rad_s,
+            _ => {}
         }
         law
     }
@@ -259,8 +310,10 @@ impl AnyLaw {
     /// `driving_rad_s`. The cut-off law is resolved here, once ([`resolve_cutoff`]):
     /// on a periodic input to law 2 or the open orifice; without a driving frequency
     /// it decides on an online estimate of the body's frequency ([`ApproachCutoff`]).
-    /// The hybrid law gets the default weight ([`HybridHook::DEFAULT_SKYHOOK_WEIGHT`]);
-    /// [`Self::of`] gives it the parameter set's.
+    /// The hybrid law gets the default weight ([`HybridHook::DEFAULT_SKYHOOK_WEIGHT`])
+    /// and the accelerometer law the default filter
+    /// ([`crate::params::DEFAULT_ACCEL_FILTER_RAD_S`]); [`Self::of`] gives them the
+    /// parameter set's.
     pub fn new(
         kind: LawKind,
         open_diameter_m: f64,
@@ -285,6 +338,10 @@ impl AnyLaw {
                 open_diameter_m,
                 skyhook_weight: HybridHook::DEFAULT_SKYHOOK_WEIGHT,
             }),
+            LawKind::ApproachAccel => AnyLaw::ApproachAccel(ApproachAccel {
+                open_diameter_m,
+                filter_corner_rad_s: crate::params::DEFAULT_ACCEL_FILTER_RAD_S,
+            }),
         }
     }
 }
@@ -301,6 +358,7 @@ macro_rules! each_law {
             AnyLaw::Groundhook($l) => $call,
             AnyLaw::HybridHook($l) => $call,
             AnyLaw::ApproachCutoff($l) => $call,
+            AnyLaw::ApproachAccel($l) => $call,
         }
     };
 }
@@ -322,6 +380,10 @@ impl ControlLaw for AnyLaw {
 
     fn switching_quantities(&self, q: &mut [SwitchingQuantity; MAX_SWITCHING_FUNCTIONS]) {
         each_law!(self, l => l.switching_quantities(q))
+    }
+
+    fn accelerometer_filter_rad_s(&self) -> Option<f64> {
+        each_law!(self, l => ControlLaw::accelerometer_filter_rad_s(l))
     }
 
     #[inline]
@@ -346,8 +408,7 @@ mod tests {
             t_s: 0.0,
             sprung_displacement_m: x,
             sprung_velocity_m_s: v,
-            tire_displacement_m: 0.0,
-            tire_velocity_m_s: 0.0,
+            ..ControlInput::default()
         }
     }
 

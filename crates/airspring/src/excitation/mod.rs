@@ -100,6 +100,8 @@ pub enum AnyTerrain {
     Step(StepRoad),
     /// See [`ChirpTerrain`].
     Chirp(ChirpTerrain),
+    /// See [`FlatTerrain`].
+    Flat(FlatTerrain),
 }
 
 impl AnyTerrain {
@@ -157,6 +159,7 @@ impl AnyTerrain {
                 duration_s: t.sweep_duration_s,
                 sweep: t.sweep,
             }),
+            TerrainKind::Flat => AnyTerrain::Flat(FlatTerrain),
         })
     }
 
@@ -167,7 +170,7 @@ impl AnyTerrain {
             AnyTerrain::Profile(r) => Some(r.speed_m_s()),
             AnyTerrain::Bump(r) => Some(r.speed_m_s),
             AnyTerrain::Step(r) => Some(r.speed_m_s),
-            AnyTerrain::Sine(_) | AnyTerrain::Chirp(_) => None,
+            AnyTerrain::Sine(_) | AnyTerrain::Chirp(_) | AnyTerrain::Flat(_) => None,
         }
     }
 }
@@ -181,6 +184,7 @@ macro_rules! each {
             AnyTerrain::Bump($t) => $e,
             AnyTerrain::Step($t) => $e,
             AnyTerrain::Chirp($t) => $e,
+            AnyTerrain::Flat($t) => $e,
         }
     };
 }

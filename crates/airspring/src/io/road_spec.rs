@@ -11,6 +11,7 @@
 //! bump:height=0.05,length=0.5            a half-cosine bump (negative height: pothole); at=DIST_m
 //! step:height=0.02                       a step; at=DIST_m
 //! chirp:f1=0.5,f2=20,duration=60,log     a swept sine (linear by default); amplitude=A_m
+//! flat                                   level ground for run.duration_s
 //! ```
 
 use crate::params::FilePath;
@@ -35,6 +36,7 @@ fn keys_of(kind: TerrainKind) -> &'static str {
         TerrainKind::Bump => "height=M, length=M, at=M",
         TerrainKind::Step => "height=M, at=M",
         TerrainKind::Chirp => "f1=HZ, f2=HZ, duration=S, amplitude=M, linear or log",
+        TerrainKind::Flat => "nothing (level ground)",
     }
 }
 

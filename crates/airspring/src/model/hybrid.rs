@@ -17,7 +17,15 @@
 //! - while sliding, the sliding conditions below;
 //! - with a unilateral tire, its contact force `F_t` (MODEL.md "Tire contact"):
 //!   the tire lifts off where `F_t` falls through 0 and touches down where it
-//!   rises through it again.
+//!   rises through it again;
+//! - with a valve between the law and the orifice ([`ValveState`], MODEL.md "The
+//!   valve"), `t − t_next` of its next change of motion (a delayed command's
+//!   arrival, a rate-limited area reaching its target). The law's events then set
+//!   the valve's command, and the flow sees the valve's opening at each time.
+//!
+//! A law on the accelerometer ([`AccelFilter`]) carries the filter's three states
+//! after the core five; the law's switching functions are functions of them, met on
+//! the dense output like any other.
 //!
 //! At a breakpoint of the terrain (a kink, an edge, a step) the driver ends the
 //! step; evaluations at its end see the road's left limit
@@ -66,7 +74,9 @@
 //! ```
 
 use crate::control::memory::MAX_MEMORY_FUNCTIONS;
-use crate::control::{AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
+use crate::control::{
+    AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions,
+};
 use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
@@ -76,7 +86,7 @@ use crate::params::{Parameters, TireContact};
 use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
     AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
-    QuarterCar, State, StateLayout, StateVector, STATE_CAPACITY,
+    QuarterCar, State, StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -124,14 +134,15 @@ impl FlowMode {
 /// The discrete state, fixed over a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mode {
-    /// Orifice diameter the law chose at the step start (m).
+    /// Orifice diameter the law chose at the step start (m); with a valve, its
+    /// command (the opening is the valve's).
     pub diameter_m: f64,
     /// Flow regime.
     pub flow: FlowMode,
 }
 
 /// What a switch at an event was, for the driver's tally.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Switched {
     /// A control law's switching function changed sign.
     pub control: bool,
@@ -141,6 +152,21 @@ pub struct Switched {
     pub contact: Option<ContactEvent>,
     /// A bump or rebound stop touched or let go (the air network's car).
     pub stop: bool,
+    /// Another discrete element changed (the valve, the levelling loop, the load).
+    pub other: Option<DiscreteEvent>,
+}
+
+/// A change of a discrete element other than the law, the dead band, the tire's
+/// contact and the stops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DiscreteEvent {
+    /// The valve's motion changed: a delayed command arrived, or a rate-limited area
+    /// reached its target.
+    Valve,
+    /// The levelling loop changed state (armed, disarmed, filling, venting, holding).
+    Levelling,
+    /// The load step.
+    LoadStep,
 }
 
 /// A change of a unilateral tire's contact.
@@ -216,6 +242,12 @@ pub struct HybridCar<C, T, F> {
     switching_options: SwitchingOptions,
     /// The law's memory, when it runs with one (set at [`Self::choose_initial_mode`]).
     memory: Option<LawMemory>,
+    /// The accelerometer's filter, for a law on its estimates.
+    pub sensor: Option<AccelFilter>,
+    /// The valve's constants ([`Self::with_valve`]).
+    valve_spec: Option<Valve>,
+    /// The valve, when there is one (set at [`Self::choose_initial_mode`]).
+    valve: Option<ValveState>,
 }
 
 impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
@@ -229,7 +261,8 @@ impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
             AnyFlow::new(params),
             DeadBand::new(params.orifice.dead_band),
         )
-        .with_switching(SwitchingOptions::of(params)))
+        .with_switching(SwitchingOptions::of(params))
+        .with_valve(Valve::of(&params.valve)))
     }
 }
 
@@ -238,12 +271,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
         // ρ_s/ρ_a at a pressure ratio, through the gas law p ∝ ρ^n.
         let g = car.spring.exponent;
+        let mut layout = StateLayout::core();
+        let sensor = control
+            .accelerometer_filter_rad_s()
+            .map(|w| AccelFilter::after_core(w, &mut layout));
         Self {
             car,
             control,
             terrain,
             flow: FastFlow(flow),
-            layout: StateLayout::core(),
+            layout,
             mode: Mode {
                 diameter_m: 0.0,
                 flow: FlowMode::Closed,
@@ -259,6 +296,36 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             memo: AccumulatorMemo::new(),
             switching_options: SwitchingOptions::default(),
             memory: None,
+            sensor,
+            valve_spec: None,
+            valve: None,
+        }
+    }
+
+    /// The system with a valve between the law and the orifice (`None`: the orifice
+    /// follows the law, as in the thesis).
+    pub fn with_valve(mut self, valve: Option<Valve>) -> Self {
+        self.valve_spec = valve;
+        self
+    }
+
+    /// The valve, if there is one.
+    pub fn valve(&self) -> Option<&ValveState> {
+        self.valve.as_ref()
+    }
+
+    /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.
+    #[inline]
+    pub fn input(&self, t: f64, y: &State) -> ControlInput {
+        ControlInput::sensed(t, y, self.sensor.as_ref())
+    }
+
+    /// The orifice's opening at `t` (m): the mode's diameter, or the valve's.
+    #[inline]
+    pub fn opening_m(&self, t: f64) -> f64 {
+        match &self.valve {
+            Some(v) => v.diameter_m(t),
+            None => self.mode.diameter_m,
         }
     }
 
@@ -335,8 +402,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         self.car.air_at_density_ratio(q, y)
     }
 
-    /// The flow the open orifice passes at the edge σ (kg/s, signed).
-    fn edge_flow(&self, sigma: f64, y: &State) -> Result<f64, EvalError> {
+    /// The flow the open orifice passes at the edge σ at `t` (kg/s, signed).
+    fn edge_flow(&self, sigma: f64, t: f64, y: &State) -> Result<f64, EvalError> {
         let (m, _) = self.edge_air(sigma, y);
         let mut ye = *y;
         ye.set_spring_air_kg(m);
@@ -347,7 +414,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 accumulator_pressure_pa: pa,
                 spring_density_kg_m3: rho_s,
                 accumulator_density_kg_m3: rho_a,
-                diameter_m: self.mode.diameter_m,
+                diameter_m: self.opening_m(t),
             })
             .map_err(EvalError::Flow)
     }
@@ -355,7 +422,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// The right-hand side in the current mode, without counting it.
     pub fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
         let road = self.road_at(t);
-        let d = self.mode.diameter_m;
+        let d = self.opening_m(t);
         let f = ForcePressure::Current;
         let c = self.contact();
         let r = match self.mode.flow {
@@ -388,7 +455,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     })
             }
         };
-        r.map_err(|e| e.at(t))
+        let mut ev = r.map_err(|e| e.at(t))?;
+        if self.valve.is_some() {
+            ev.orifice_command_diameter_m = self.mode.diameter_m;
+        }
+        if let Some(s) = &self.sensor {
+            let a = out.sprung_velocity_m_s();
+            s.rates(y, a, out);
+        }
+        Ok(ev)
     }
 
     /// The control law's part of [`Self::switching`]: its switching functions (or,
@@ -402,7 +477,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         g: &mut [f64; MAX_EVENTS],
         side: &mut [Option<bool>; MAX_EVENTS],
     ) -> usize {
-        let input = ControlInput::of_state(t, y);
+        let input = self.input(t, y);
         match &self.memory {
             Some(m) => {
                 let mut held = [false; MAX_MEMORY_FUNCTIONS];
@@ -424,9 +499,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// The switching functions of the current mode at `(t, y)`, and the side
     /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
-    /// Returns `(n_fixed, n)`: the first `n_fixed` are the law's and, with a
-    /// unilateral tire, its contact force last among them (none needs a margin);
-    /// the flow's follow up to `n`.
+    /// Returns `(n_fixed, n)`: the first `n_fixed` are the law's, then with a
+    /// unilateral tire its contact force, then with a valve on its way `t − t_next` of
+    /// the valve (none needs a margin); the flow's follow up to `n`.
     pub fn switching(
         &self,
         t: f64,
@@ -440,6 +515,11 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         if self.unilateral() {
             g[n] = self.car.contact_force_n(y, self.road_at(t));
             side[n] = Some(self.touching);
+            n += 1;
+        }
+        if let Some(tn) = self.valve_change_s() {
+            g[n] = t - tn;
+            side[n] = Some(false);
             n += 1;
         }
         let n_fixed = n;
@@ -468,7 +548,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (_, mdot) = self.edge_air(sigma, y);
-                let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
+                let edge = self.edge_flow(sigma, t, y).map_err(|e| e.at(t))?;
                 push(sigma * mdot, true, &mut n);
                 push(edge.abs() - sigma * mdot, true, &mut n);
             }
@@ -507,7 +587,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// Whether the motion at `y` slides on the edge σ: both sides' flows point at it.
     fn slides(&self, sigma: f64, t: f64, y: &State) -> Result<bool, SimError> {
         let (_, mdot) = self.edge_air(sigma, y);
-        let edge = self.edge_flow(sigma, y).map_err(|e| e.at(t))?;
+        let edge = self.edge_flow(sigma, t, y).map_err(|e| e.at(t))?;
         Ok(sigma * mdot > 0.0 && sigma * mdot < edge.abs())
     }
 
@@ -521,16 +601,24 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// Chooses the mode at the start of a run (and starts the law's memory).
+    /// When the valve's motion next changes on its own, if there is a valve.
+    #[inline]
+    fn valve_change_s(&self) -> Option<f64> {
+        self.valve.as_ref().and_then(|v| v.next_change_s())
+    }
+
+    /// Chooses the mode at the start of a run (and starts the law's memory and the
+    /// valve, at rest at the law's command).
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
         self.touching = true;
         self.recheck_contact(t, y);
-        let input = ControlInput::of_state(t, y);
+        let input = self.input(t, y);
         self.memory = LawMemory::start(&self.control, self.switching_options, &input);
         let d = match &self.memory {
             Some(m) => m.diameter_m(),
             None => self.control.orifice_diameter_m(&input),
         };
+        self.valve = self.valve_spec.map(|v| ValveState::start(v, t, d));
         self.mode = if d > 0.0 {
             Mode {
                 diameter_m: d,
@@ -554,22 +642,24 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         index: usize,
         n_law: usize,
     ) -> Result<Switched, SimError> {
-        if self.unilateral() && index + 1 == n_law {
+        let valve_function = self.valve_change_s().is_some();
+        if valve_function && index + 1 == n_law {
+            return Ok(self.valve_event(t, y));
+        }
+        if self.unilateral() && index + 1 + usize::from(valve_function) == n_law {
             // The contact force changed sign: the orifice and the flow stay as they are.
             self.touching = !self.touching;
             return Ok(Switched {
-                control: false,
-                band: None,
                 contact: Some(if self.touching {
                     ContactEvent::TouchDown
                 } else {
                     ContactEvent::LiftOff
                 }),
-                stop: false,
+                ..Switched::default()
             });
         }
         let prev = self.mode;
-        let input = ControlInput::of_state(t, y);
+        let input = self.input(t, y);
         let d = match &mut self.memory {
             Some(m) if index < n_law => {
                 m.observe_event(&self.control, &input, index);
@@ -590,7 +680,17 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             }
             None => self.control.orifice_diameter_m(&input),
         };
-        let flow = if index < n_law {
+        let flow = if let (true, Some(v)) = (index < n_law, &mut self.valve) {
+            // The law commands the valve; the flow follows the valve's opening.
+            v.command(t, d)?;
+            if !v.passes_flow(t) {
+                FlowMode::Closed
+            } else if prev.flow == FlowMode::Closed {
+                self.open_regime(y)
+            } else {
+                prev.flow
+            }
+        } else if index < n_law {
             if d <= 0.0 {
                 FlowMode::Closed
             } else if prev.flow == FlowMode::Closed {
@@ -652,21 +752,18 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let sliding = flow.sigma().is_some();
         let switched = if index >= n_law {
             Switched {
-                control: false,
                 band: Some(match (was_sliding, sliding) {
                     (false, true) => BandEvent::SlidingEntry,
                     (true, false) => BandEvent::SlidingExit,
                     _ => BandEvent::Crossing,
                 }),
-                contact: None,
-                stop: false,
+                ..Switched::default()
             }
         } else {
             Switched {
                 control: true,
                 band: (was_sliding && !sliding).then_some(BandEvent::SlidingExit),
-                contact: None,
-                stop: false,
+                ..Switched::default()
             }
         };
         // On the edge the air is algebraic: entering, put the state on it; leaving,
@@ -676,11 +773,46 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 y.set_spring_air_kg(self.edge_air(sigma, y).0);
             }
         }
-        self.mode = Mode {
-            diameter_m: if flow == FlowMode::Closed { 0.0 } else { d },
-            flow,
+        let diameter_m = if flow == FlowMode::Closed && self.valve.is_none() {
+            0.0
+        } else {
+            d
         };
+        self.mode = Mode { diameter_m, flow };
         Ok(switched)
+    }
+
+    /// The valve's own event: its motion changed at `t` (a delayed command arrived, a
+    /// rate-limited area reached its target). The flow regime follows its opening;
+    /// the law's command stays.
+    fn valve_event(&mut self, t: f64, y: &mut State) -> Switched {
+        let prev = self.mode.flow;
+        let passes = match &mut self.valve {
+            Some(v) => {
+                let due = v.next_change_s().unwrap_or(t);
+                v.advance(due.max(t));
+                v.passes_flow(t)
+            }
+            None => prev != FlowMode::Closed,
+        };
+        let flow = if !passes {
+            FlowMode::Closed
+        } else if prev == FlowMode::Closed {
+            self.open_regime(y)
+        } else {
+            prev
+        };
+        // Closing from sliding: start from exactly where the sliding motion ended.
+        let exit = prev.sigma().filter(|_| flow != prev);
+        if let Some(sigma) = exit {
+            y.set_spring_air_kg(self.edge_air(sigma, y).0);
+        }
+        self.mode.flow = flow;
+        Switched {
+            band: exit.map(|_| BandEvent::SlidingExit),
+            other: Some(DiscreteEvent::Valve),
+            ..Switched::default()
+        }
     }
 
     /// After an accepted step in sliding, the state's air back on the edge (it
@@ -785,7 +917,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
     }
 
     fn accept_step(&mut self, t: f64, y: &State) {
-        self.control.observe(&ControlInput::of_state(t, y));
+        let input = self.input(t, y);
+        self.control.observe(&input);
     }
 
     fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {

@@ -142,10 +142,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
                 self.contact.rebound = !self.contact.rebound;
             }
             return Ok(Switched {
-                control: false,
-                band: None,
-                contact: None,
                 stop: true,
+                ..Switched::default()
             });
         }
         let d = self.law_diameter(t, y).max(0.0);
@@ -155,9 +153,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         self.diameter_m = d;
         Ok(Switched {
             control: true,
-            band: None,
-            contact: None,
-            stop: false,
+            ..Switched::default()
         })
     }
 
@@ -193,6 +189,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             mass_flow_kg_s: air.mass_flow_kg_s,
             height_m: h,
             orifice_diameter_m: self.diameter_m,
+            orifice_command_diameter_m: self.diameter_m,
             z_m: road.z_m,
             tire_force_n: self.car.contact_force_n(y, road),
         })

@@ -13,8 +13,16 @@
 //! sampled at the step rate. (Updated per evaluation, the predictor's and the
 //! Runge–Kutta stages' trial states would move it, in the order they happen to be
 //! evaluated.)
+//!
+//! A valve between the law and the orifice ([`ValveState`], MODEL.md "The valve")
+//! is driven the same way: its command is the law's decision at each accepted step's
+//! end, and every stage sees the valve's opening at its own time. A law on the
+//! accelerometer ([`AccelFilter`]) has the filter's states in the state after the
+//! core five; its rates are written from each evaluation's body acceleration.
 
-use crate::control::{AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
+use crate::control::{
+    AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions,
+};
 use crate::error::{SimError, TerrainError};
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
@@ -22,7 +30,7 @@ use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
     AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, QuarterCar, State,
-    StateLayout, StateVector, STATE_CAPACITY,
+    StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
@@ -54,6 +62,12 @@ pub struct StagewiseCar<C, T, F> {
     switching_options: SwitchingOptions,
     /// The law's memory, when it runs with one (set at [`Self::start_law`]).
     memory: Option<LawMemory>,
+    /// The accelerometer's filter, for a law on its estimates.
+    pub sensor: Option<AccelFilter>,
+    /// The valve's constants ([`Self::with_valve`]).
+    valve_spec: Option<Valve>,
+    /// The valve, when there is one (set at [`Self::start_law`]).
+    valve: Option<ValveState>,
 }
 
 impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
@@ -69,7 +83,8 @@ impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
             DeadBand::new(params.orifice.dead_band),
             params.solver.uses_pressure_lag(),
         )
-        .with_switching(SwitchingOptions::of(params)))
+        .with_switching(SwitchingOptions::of(params))
+        .with_valve(Valve::of(&params.valve)))
     }
 }
 
@@ -84,19 +99,48 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         dead_band: DeadBand,
         pressure_lag: bool,
     ) -> Self {
+        let mut layout = StateLayout::core();
+        let sensor = control
+            .accelerometer_filter_rad_s()
+            .map(|w| AccelFilter::after_core(w, &mut layout));
         Self {
             lagged_pressure_pa: pressure_lag.then_some(car.static_pressure_pa),
             car,
             control,
             terrain,
             flow: dead_band.in_front_of(flow),
-            layout: StateLayout::core(),
+            layout,
             last: Evaluation::default(),
             evaluations: 0,
             road_cache: (f64::NAN, RoadInput::default()),
             accumulator: AccumulatorMemo::new(),
             switching_options: SwitchingOptions::default(),
             memory: None,
+            sensor,
+            valve_spec: None,
+            valve: None,
+        }
+    }
+
+    /// The system with a valve between the law and the orifice (`None`: the orifice
+    /// follows the law, as in the thesis).
+    pub fn with_valve(mut self, valve: Option<Valve>) -> Self {
+        self.valve_spec = valve;
+        self
+    }
+
+    /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.
+    #[inline]
+    fn input(&self, t: f64, y: &State) -> ControlInput {
+        ControlInput::sensed(t, y, self.sensor.as_ref())
+    }
+
+    /// The diameter the law (or its memory) commands at `(t, y)`.
+    #[inline]
+    fn command_m(&self, t: f64, y: &State) -> f64 {
+        match &self.memory {
+            Some(m) => m.diameter_m(),
+            None => self.control.orifice_diameter_m(&self.input(t, y)),
         }
     }
 
@@ -107,22 +151,45 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         self
     }
 
-    /// Starts the law's memory at the run's initial state (no memory is needed
-    /// without hysteresis or dwell).
+    /// Starts the law's memory (no memory is needed without hysteresis or dwell) and
+    /// the valve, at rest at the law's command, at the run's initial state.
     pub fn start_law(&mut self, t: f64, y: &State) {
-        self.memory = LawMemory::start(
-            &self.control,
-            self.switching_options,
-            &ControlInput::of_state(t, y),
-        );
+        self.memory = LawMemory::start(&self.control, self.switching_options, &self.input(t, y));
+        self.valve = self
+            .valve_spec
+            .map(|v| ValveState::start(v, t, self.command_m(t, y)));
     }
 
-    /// After an accepted step ending at `(t, y)`: the law's memory reads the state.
-    #[inline]
-    pub fn accept_step(&mut self, t: f64, y: &State) {
-        if let Some(m) = &mut self.memory {
-            m.observe(&self.control, &ControlInput::of_state(t, y));
+    /// After an accepted step ending at `(t, y)`: the law's memory reads the state,
+    /// and the valve takes the law's command there.
+    #[inline(always)]
+    pub fn accept_step(&mut self, t: f64, y: &State) -> Result<(), SimError> {
+        if self.memory.is_none() && self.valve.is_none() {
+            return Ok(());
         }
+        self.accept_with_memory(t, y)
+    }
+
+    /// [`Self::accept_step`] for a law with memory or a valve (out of the thesis's
+    /// inner loop).
+    #[inline(never)]
+    fn accept_with_memory(&mut self, t: f64, y: &State) -> Result<(), SimError> {
+        if let Some(m) = &mut self.memory {
+            m.observe(&self.control, &ControlInput::sensed(t, y, self.sensor.as_ref()));
+        }
+        if self.valve.is_some() {
+            let d = self.command_m(t, y);
+            if let Some(v) = &mut self.valve {
+                v.advance(t);
+                v.command(t, d)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The valve, if there is one.
+    pub fn valve(&self) -> Option<&ValveState> {
+        self.valve.as_ref()
     }
 
     /// The law's memory, if it runs with one.
@@ -144,19 +211,37 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         y: &State,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let d = match &self.memory {
-            Some(m) => m.diameter_m(),
-            None => self
-                .control
-                .orifice_diameter_m(&ControlInput::of_state(t, y)),
+        let d = match (&self.valve, &self.memory) {
+            (Some(v), _) => v.diameter_m(t),
+            (None, Some(m)) => m.diameter_m(),
+            (None, None) => self.control.orifice_diameter_m(&self.input(t, y)),
         };
         let force = match self.lagged_pressure_pa {
             Some(p) => ForcePressure::Given(p),
             None => ForcePressure::Current,
         };
-        self.car
+        let r = self
+            .car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
-            .map_err(|e| e.at(t))
+            .map_err(|e| e.at(t));
+        if self.valve.is_none() && self.sensor.is_none() {
+            // The thesis's path: the evaluation as the two volumes give it.
+            return r;
+        }
+        r.map(|ev| self.with_extras(ev, y, dydt))
+    }
+
+    /// An evaluation with the valve's command recorded and the filter's rates written.
+    #[inline(never)]
+    fn with_extras(&self, mut ev: Evaluation, y: &State, dydt: &mut State) -> Evaluation {
+        if let Some(v) = &self.valve {
+            ev.orifice_command_diameter_m = v.command_diameter_m();
+        }
+        if let Some(f) = &self.sensor {
+            let a = dydt.sprung_velocity_m_s();
+            f.rates(y, a, dydt);
+        }
+        ev
     }
 }
 
@@ -236,12 +321,12 @@ mod tests {
         y.set_sprung_displacement_m(0.005);
         sys.rhs(0.001, &y.0, &mut f).unwrap();
         assert_eq!(sys.last.orifice_diameter_m, 0.0127, "a trial stage");
-        sys.accept_step(0.001, &y);
+        sys.accept_step(0.001, &y).unwrap();
         sys.rhs(0.002, &y.0, &mut f).unwrap();
         assert_eq!(sys.last.orifice_diameter_m, 0.0, "after the accepted step");
         // Inside the band on the way back: held closed.
         y.set_sprung_displacement_m(-0.0009);
-        sys.accept_step(0.003, &y);
+        sys.accept_step(0.003, &y).unwrap();
         sys.rhs(0.003, &y.0, &mut f).unwrap();
         assert_eq!(sys.last.orifice_diameter_m, 0.0, "within the band");
     }

@@ -20,8 +20,8 @@ use crate::units::{
 };
 pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
 pub use names::{
-    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind, Metric,
-    Named, RoadClass, SweepKind, TerrainKind, TireContact,
+    Configuration, CutoffFrequency, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
+    LawKind, Metric, Named, RoadClass, SweepKind, TerrainKind, TireContact,
 };
 pub use spring_table::SpringTable;
 pub use terrain::{FilePath, TerrainParams};
@@ -47,6 +47,11 @@ pub struct VehicleParams {
     /// Eq. 19); `unilateral`: the tire leaves the road when its contact force would
     /// turn negative (MODEL.md "Tire contact").
     pub tire_contact: TireContact,
+    /// A load added to the sprung mass at `load_step_time_s` (kg; negative: removed),
+    /// weight and inertia (MODEL.md "Levelling"). 0: none (the thesis's constant load).
+    pub load_step_kg: f64,
+    /// When the load step happens (s). 1 s (illustrative).
+    pub load_step_time_s: f64,
 }
 
 impl Default for VehicleParams {
@@ -59,6 +64,8 @@ impl Default for VehicleParams {
             spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
             gravity_m_s2: ft_to_m(32.17),
             tire_contact: TireContact::Bilateral,
+            load_step_kg: 0.0,
+            load_step_time_s: 1.0,
         }
     }
 }
@@ -363,6 +370,15 @@ pub struct ControlParams {
     pub hysteresis_m_s: f64,
     /// Least time the orifice stays in a state after a switch. 0: none.
     pub min_dwell_s: f64,
+    /// What decides `approach-cutoff`: `driving` (the driving frequency of a periodic
+    /// input, once; the thesis's proposal) or `online` (the body's frequency estimated
+    /// from its zero crossings, on every input).
+    pub cutoff_frequency: CutoffFrequency,
+    /// Corner ω_f of the band-pass integration of `approach-accel` (MODEL.md "Law 2 on
+    /// the accelerometer"): estimated velocity `s/(s + ω_f)²` and displacement
+    /// `s/(s + ω_f)³` of the body acceleration. 0.5 rad/s (0.08 Hz), a decade below
+    /// the body's resonance (illustrative: the thesis rig's filter is not given).
+    pub accel_filter_rad_s: f64,
 }
 
 impl Default for ControlParams {
@@ -374,7 +390,94 @@ impl Default for ControlParams {
             hysteresis_m: 0.0,
             hysteresis_m_s: 0.0,
             min_dwell_s: 0.0,
+            cutoff_frequency: CutoffFrequency::Driving,
+            accel_filter_rad_s: DEFAULT_ACCEL_FILTER_RAD_S,
         }
+    }
+}
+
+/// The corner of `approach-accel`'s band-pass integration (rad/s): a decade below
+/// the closed spring's ~10 rad/s (illustrative).
+pub const DEFAULT_ACCEL_FILTER_RAD_S: f64 = 0.5;
+
+/// The valve between the law's command and the orifice (MODEL.md "The valve"): a
+/// pure delay, then first-order opening and closing of the area or a rate limit on
+/// it. All 0 (the default): the orifice follows the command at once, as in the thesis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ValveParams {
+    /// Pure delay between the command and the valve's response (s). 0: none.
+    pub delay_s: f64,
+    /// Time constant of the area's first-order opening (s). 0: it opens at once.
+    pub opening_time_constant_s: f64,
+    /// Time constant of the area's first-order closing (s). 0: it closes at once.
+    pub closing_time_constant_s: f64,
+    /// Largest rate of change of the area (m²/s), instead of the time constants.
+    /// 0: no limit.
+    pub area_rate_limit_m2_s: f64,
+}
+
+impl Default for ValveParams {
+    fn default() -> Self {
+        Self {
+            delay_s: 0.0,
+            opening_time_constant_s: 0.0,
+            closing_time_constant_s: 0.0,
+            area_rate_limit_m2_s: 0.0,
+        }
+    }
+}
+
+impl ValveParams {
+    /// Whether the valve does anything (else the orifice is the command, bit for bit).
+    pub fn active(&self) -> bool {
+        self.delay_s != 0.0
+            || self.opening_time_constant_s != 0.0
+            || self.closing_time_constant_s != 0.0
+            || self.area_rate_limit_m2_s != 0.0
+    }
+}
+
+/// The levelling loop (MODEL.md "Levelling"): a supply and an exhaust, each through
+/// its own restriction (the compressible nozzle), opened after the spring's height
+/// has stayed outside a dead band for a delay, closed when it is back inside. Both
+/// diameters 0 (the default, the thesis's model): none.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LevellingParams {
+    /// Diameter of the supply's restriction (m). 0: no supply.
+    pub supply_diameter_m: f64,
+    /// Diameter of the exhaust's restriction to the atmosphere (m). 0: no exhaust.
+    pub exhaust_diameter_m: f64,
+    /// Absolute pressure of the supply reservoir (Pa); its air at the wall
+    /// temperature. 9e5 Pa: an 8 bar (gauge) compressor tank (illustrative).
+    pub supply_pressure_abs_pa: f64,
+    /// Discharge coefficient of both restrictions. 0.6: the thesis orifice's.
+    pub restriction_discharge_coefficient: f64,
+    /// How long the height must stay outside the dead band before the loop acts (s).
+    /// 6 s: the thesis rig's height-control valve.
+    pub levelling_delay_s: f64,
+    /// Half-width of the dead band about the design height (m). 5 mm (illustrative).
+    pub levelling_dead_band_m: f64,
+}
+
+impl Default for LevellingParams {
+    fn default() -> Self {
+        Self {
+            supply_diameter_m: 0.0,
+            exhaust_diameter_m: 0.0,
+            supply_pressure_abs_pa: 9e5,
+            restriction_discharge_coefficient: 0.6,
+            levelling_delay_s: 6.0,
+            levelling_dead_band_m: 0.005,
+        }
+    }
+}
+
+impl LevellingParams {
+    /// Whether the loop has a supply or an exhaust.
+    pub fn active(&self) -> bool {
+        self.supply_diameter_m != 0.0 || self.exhaust_diameter_m != 0.0
     }
 }
 
@@ -448,6 +551,10 @@ pub struct Parameters {
     pub iso6358: Iso6358Params,
     /// Bump and rebound stops.
     pub stops: StopParams,
+    /// The valve between the law's command and the orifice.
+    pub valve: ValveParams,
+    /// The levelling loop.
+    pub levelling: LevellingParams,
     /// Spring characteristics V(h), A_eff(h) from data (empty: the linear volume law
     /// and the piston area). In TOML, `[spring_table] csv = "file.csv"` (relative to
     /// the config) or the three columns inline.
@@ -471,6 +578,8 @@ impl Parameters {
         ) || self.gas.heat_transfer != HeatTransferKind::None
             || !self.spring_table.is_empty()
             || self.stops.active()
+            || self.levelling.active()
+            || self.vehicle.load_step_kg != 0.0
     }
 
     /// The polytropic exponent of spring and accumulator (γ unless set).

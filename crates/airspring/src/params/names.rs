@@ -106,6 +106,18 @@ named! {
         Groundhook = "groundhook",
         /// Hybrid of skyhook and groundhook: closed when (a v_s - (1 - a) v_t)(v_s - v_t) > 0, a = control.hybrid_weight.
         HybridHook = "hybrid-hook",
+        /// Law 2 on an accelerometer: body acceleration integrated through a band-pass filter (control.accel_filter_rad_s) into estimates of x_s and v_s; closed when their product is > 0.
+        ApproachAccel = "approach-accel",
+    }
+}
+
+named! {
+    /// What decides the law 2 cut-off (`control.cutoff_frequency`).
+    pub enum CutoffFrequency: "cut-off frequency source" {
+        /// The driving frequency of a periodic input, decided once per run (the thesis's proposal); on a road, the online estimate.
+        Driving = "driving",
+        /// The body's frequency estimated online from its upward zero crossings, on every input.
+        Online = "online",
     }
 }
 
@@ -164,6 +176,10 @@ named! {
         Law2Cutoff = "law2-cutoff",
         /// One-mass mechanical spring and dashpot with the closed spring's linearised natural frequency and damping (analytic, thesis Fig. 23).
         Mechanical = "mechanical",
+        /// Law 2 on the height sensor: x_s - x_t and its rate.
+        Law2Relative = "law2-relative",
+        /// Law 2 on the filtered accelerometer: x_s and v_s estimated from the body acceleration.
+        Law2Accel = "law2-accel",
     }
 }
 
@@ -182,6 +198,8 @@ named! {
         Step = "step",
         /// A swept sine from f1 to f2 over a duration, linear or logarithmic.
         Chirp = "chirp",
+        /// Level ground, z = 0, for run.duration_s: a free response, or a load step and the levelling loop.
+        Flat = "flat",
     }
 }
 
@@ -307,6 +325,7 @@ default_variant! {
     Interpolation => Linear,
     SweepKind => Linear,
     TireContact => Bilateral,
+    CutoffFrequency => Driving,
 }
 
 impl RoadClass {
@@ -343,6 +362,8 @@ impl Configuration {
             Configuration::Law1 => (LawKind::Position, open_diameter_m),
             Configuration::Law2 => (LawKind::Approach, open_diameter_m),
             Configuration::Law2Cutoff => (LawKind::ApproachCutoff, open_diameter_m),
+            Configuration::Law2Relative => (LawKind::ApproachRelative, open_diameter_m),
+            Configuration::Law2Accel => (LawKind::ApproachAccel, open_diameter_m),
             Configuration::Mechanical => return None,
         })
     }
@@ -377,6 +398,7 @@ mod tests {
         check::<SweepKind>();
         check::<TireContact>();
         check::<Metric>();
+        check::<CutoffFrequency>();
     }
 
     #[test]

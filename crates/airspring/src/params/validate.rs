@@ -31,7 +31,7 @@ pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
-    pub fn named_values(&self) -> [(&'static str, f64); 35] {
+    pub fn named_values(&self) -> [(&'static str, f64); 48] {
         let (v, a, o, t, r) = (
             &self.vehicle,
             &self.air_spring,
@@ -81,6 +81,34 @@ impl Parameters {
             ("control.hysteresis_m", self.control.hysteresis_m),
             ("control.hysteresis_m_s", self.control.hysteresis_m_s),
             ("control.min_dwell_s", self.control.min_dwell_s),
+            ("control.accel_filter_rad_s", self.control.accel_filter_rad_s),
+            ("vehicle.load_step_kg", v.load_step_kg),
+            ("vehicle.load_step_time_s", v.load_step_time_s),
+            ("valve.delay_s", self.valve.delay_s),
+            (
+                "valve.opening_time_constant_s",
+                self.valve.opening_time_constant_s,
+            ),
+            (
+                "valve.closing_time_constant_s",
+                self.valve.closing_time_constant_s,
+            ),
+            ("valve.area_rate_limit_m2_s", self.valve.area_rate_limit_m2_s),
+            ("levelling.supply_diameter_m", self.levelling.supply_diameter_m),
+            (
+                "levelling.exhaust_diameter_m",
+                self.levelling.exhaust_diameter_m,
+            ),
+            (
+                "levelling.supply_pressure_abs_pa",
+                self.levelling.supply_pressure_abs_pa,
+            ),
+            (
+                "levelling.restriction_discharge_coefficient",
+                self.levelling.restriction_discharge_coefficient,
+            ),
+            ("levelling.levelling_delay_s", self.levelling.levelling_delay_s),
+            ("levelling.levelling_dead_band_m", self.levelling.levelling_dead_band_m),
         ]
     }
 
@@ -131,6 +159,7 @@ impl Parameters {
             ("run.duration_s", r.duration_s),
             ("run.output_interval_s", r.output_interval_s),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
+            ("control.accel_filter_rad_s", self.control.accel_filter_rad_s),
             ("terrain.omega_rad_s", self.terrain.omega_rad_s),
         ];
         for (key, value) in positive {
@@ -235,6 +264,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.check_valve_and_levelling(&mut bad);
         self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
@@ -464,6 +494,91 @@ impl Parameters {
         }
     }
 
+    /// The valve, the levelling loop and the load step (MODEL.md "The valve",
+    /// "Levelling").
+    fn check_valve_and_levelling(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let va = &self.valve;
+        for (key, value, what) in [
+            ("valve.delay_s", va.delay_s, "a delay"),
+            (
+                "valve.opening_time_constant_s",
+                va.opening_time_constant_s,
+                "a time constant",
+            ),
+            (
+                "valve.closing_time_constant_s",
+                va.closing_time_constant_s,
+                "a time constant",
+            ),
+            (
+                "valve.area_rate_limit_m2_s",
+                va.area_rate_limit_m2_s,
+                "a rate (0: no limit)",
+            ),
+        ] {
+            if value.is_finite() && value < 0.0 {
+                bad(key, value, &format!("must be ≥ 0 ({what})"));
+            }
+        }
+        if va.area_rate_limit_m2_s > 0.0
+            && (va.opening_time_constant_s > 0.0 || va.closing_time_constant_s > 0.0)
+        {
+            bad(
+                "valve.area_rate_limit_m2_s",
+                va.area_rate_limit_m2_s,
+                "give the area's time constants or its rate limit, not both (set the time constants to 0)",
+            );
+        }
+        if va.active()
+            && matches!(
+                self.solver.flow_model,
+                super::FlowModelKind::Pipe | super::FlowModelKind::OrificePipe
+            )
+        {
+            bad(
+                "solver.flow_model",
+                f64::NAN,
+                &format!(
+                    "\"{}\" cannot run behind a [valve]: the valve sets an orifice's area, and a pipe's column is opened and closed whole (leave the [valve] keys at 0, or use an orifice flow model)",
+                    self.solver.flow_model.name()
+                ),
+            );
+        }
+        let l = &self.levelling;
+        for (key, value) in [
+            ("levelling.supply_diameter_m", l.supply_diameter_m),
+            ("levelling.exhaust_diameter_m", l.exhaust_diameter_m),
+            ("levelling.levelling_delay_s", l.levelling_delay_s),
+            ("levelling.levelling_dead_band_m", l.levelling_dead_band_m),
+        ] {
+            if value.is_finite() && value < 0.0 {
+                bad(key, value, "must be ≥ 0");
+            }
+        }
+        let c = l.restriction_discharge_coefficient;
+        if c.is_finite() && !(c > 0.0 && c <= 1.0) {
+            bad("levelling.restriction_discharge_coefficient", c, "must lie in (0, 1]");
+        }
+        let p0 = self.air_spring.ambient_pressure_pa;
+        if l.active() && l.supply_pressure_abs_pa.is_finite() && l.supply_pressure_abs_pa <= p0 {
+            bad(
+                "levelling.supply_pressure_abs_pa",
+                l.supply_pressure_abs_pa,
+                &format!(
+                    "must be above the ambient pressure air_spring.ambient_pressure_pa = {p0} Pa (an absolute pressure)"
+                ),
+            );
+        }
+        let (m, dm) = (self.vehicle.sprung_mass_kg, self.vehicle.load_step_kg);
+        if m.is_finite() && dm.is_finite() && m > 0.0 && dm <= -m {
+            bad(
+                "vehicle.load_step_kg",
+                dm,
+                &format!("must be above −vehicle.sprung_mass_kg = {} kg (a load removed cannot exceed the body)", -m),
+            );
+        }
+    }
+
     /// The gas, the pipe and the ISO 6358 characteristics (MODEL.md "Gas and heat",
     /// "Pipe", "ISO 6358"), and what the air network needs of the solver.
     fn check_air_path(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
@@ -591,7 +706,11 @@ impl Parameters {
             );
         }
         if self.uses_air_network() {
-            let why = if g.heat_transfer != HeatTransferKind::None {
+            let why = if self.levelling.active() {
+                "levelling".to_string()
+            } else if self.vehicle.load_step_kg != 0.0 {
+                "a load step".to_string()
+            } else if g.heat_transfer != HeatTransferKind::None {
                 format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())
             } else if !t.is_empty() {
                 "a spring_table".to_string()

@@ -16,6 +16,7 @@ pub mod spring_table;
 pub mod state;
 pub mod stops;
 pub mod time_scales;
+pub mod valve;
 
 pub use air_path::{Column, ColumnLoss, OrificePipe, Pipe};
 pub use air_spring::{AirSpring, LinearSpring, StaticState};
@@ -30,3 +31,4 @@ pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};
 pub use stops::{StopContact, Stops};
+pub use valve::{Valve, ValveState};

@@ -80,8 +80,12 @@ pub struct Evaluation {
     pub mass_flow_kg_s: f64,
     /// Spring height (m).
     pub height_m: f64,
-    /// Orifice diameter the control law chose (m).
+    /// Orifice diameter the flow passed through (m): the law's choice, or with a
+    /// valve its opening (the diameter of its area).
     pub orifice_diameter_m: f64,
+    /// The diameter the control law commanded (m): `orifice_diameter_m` unless a
+    /// valve lies between them.
+    pub orifice_command_diameter_m: f64,
     /// Terrain height at the evaluation (m).
     pub z_m: f64,
     /// Contact force of the road on the tire, static load included (N); negative
@@ -413,6 +417,7 @@ impl QuarterCar {
             mass_flow_kg_s: mass_flow,
             height_m: h,
             orifice_diameter_m,
+            orifice_command_diameter_m: orifice_diameter_m,
             z_m: road.z_m,
             tire_force_n: if touching { contact_force } else { 0.0 },
         })

@@ -325,10 +325,8 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                 self.integrator.restart();
                 if let Some(c) = self.system.recheck_contact(self.t, &self.y) {
                     self.events.tally(Switched {
-                        control: false,
-                        band: None,
                         contact: Some(c),
-                        stop: false,
+                        ..Switched::default()
                     });
                 }
                 self.g_cache = None;

@@ -100,7 +100,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             .observe(&ControlInput::of_state(self.t, &self.y));
         check_finite(&self.system.layout, self.t, &self.y)?;
         check_divergence(self.t, &self.y)?;
-        self.system.accept_step(self.t, &self.y);
+        self.system.accept_step(self.t, &self.y)?;
         self.stroke.observe(&self.system.car, self.t, &self.y);
         self.trans_before_step = self.measurement.transmissibility_so_far();
         self.measurement.observe(

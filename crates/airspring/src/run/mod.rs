@@ -25,7 +25,7 @@ use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::{HybridCar, NetworkCar, StagewiseCar};
 use crate::params::{IntegratorKind, Parameters};
-use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar};
+use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, Valve};
 
 /// Runs the vehicle of `params` with the given control law, terrain and flow law,
 /// under the integrator `params` names; `recorder` gets the output rows. Checks
@@ -55,7 +55,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
         IntegratorKind::Thesis | IntegratorKind::Rk4 => {
             let lag = params.solver.uses_pressure_lag();
             let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
-                .with_switching(SwitchingOptions::of(params));
+                .with_switching(SwitchingOptions::of(params))
+                .with_valve(Valve::of(&params.valve));
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -64,7 +65,8 @@ pub fn simulate_with<C: ControlLaw, T: Terrain, F: FlowModel>(
         }
         IntegratorKind::Adaptive => {
             let system = HybridCar::new(car, law, terrain, flow, band)
-                .with_switching(SwitchingOptions::of(params));
+                .with_switching(SwitchingOptions::of(params))
+                .with_valve(Valve::of(&params.valve));
             AdaptiveRun::start(params, system, AdaptiveSettings::of(params))?.run(recorder)?
         }
     };

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
-use crate::model::hybrid::{BandEvent, ContactEvent, Switched};
+use crate::model::hybrid::{BandEvent, ContactEvent, DiscreteEvent, Switched};
 use crate::physics::{Evaluation, State};
 
 /// One recorded instant of a run.
@@ -107,6 +107,16 @@ pub struct EventCounts {
     /// Touch-downs of a unilateral tire.
     #[serde(default)]
     pub touchdowns: u64,
+    /// Changes of the valve's motion (a delayed command's arrival, a rate-limited
+    /// area reaching its target).
+    #[serde(default)]
+    pub valve: u64,
+    /// Changes of the levelling loop's state.
+    #[serde(default)]
+    pub levelling: u64,
+    /// Load steps.
+    #[serde(default)]
+    pub load_steps: u64,
 }
 
 impl EventCounts {
@@ -120,6 +130,9 @@ impl EventCounts {
             + self.stop_contacts
             + self.liftoffs
             + self.touchdowns
+            + self.valve
+            + self.levelling
+            + self.load_steps
     }
 
     /// Counts one switch.
@@ -139,6 +152,12 @@ impl EventCounts {
         match s.contact {
             Some(ContactEvent::LiftOff) => self.liftoffs += 1,
             Some(ContactEvent::TouchDown) => self.touchdowns += 1,
+            None => {}
+        }
+        match s.other {
+            Some(DiscreteEvent::Valve) => self.valve += 1,
+            Some(DiscreteEvent::Levelling) => self.levelling += 1,
+            Some(DiscreteEvent::LoadStep) => self.load_steps += 1,
             None => {}
         }
     }

@@ -46,9 +46,9 @@ use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::analysis::fit_points::{Configuration, DataPoint, FitData, Observation};
 use crate::analysis::impulse::{simulate_impulse, Excitation, ImpulseOptions};
 use crate::error::FitError;
-use crate::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use crate::params::Parameters;
 use crate::run::{simulate, NoRecording};
 use crate::units::{M3_PER_FT3, NS_M_PER_LBFS_FT};
@@ -649,6 +649,7 @@ struct Misfit<'a, 'p> {
     iteration: Arc<AtomicU64>,
     state: &'a RefCell<(u64, f64)>,
     progress: &'a RefCell<&'p mut dyn FnMut(&FitProgress)>,
+    stop: &'a dyn Fn() -> bool,
 }
 
 /// Misfit of a point where a run fails: far above any real misfit, finite.
@@ -659,6 +660,9 @@ impl CostFunction for Misfit<'_, '_> {
     type Output = f64;
 
     fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        if (self.stop)() {
+            return Err(argmin::core::Error::msg("the fit was stopped"));
+        }
         let x: Vec<f64> = u
             .iter()
             .zip(&self.problem.bounds)
@@ -706,6 +710,18 @@ pub fn fit(
     problem: &FitProblem,
     progress: &mut dyn FnMut(&FitProgress),
 ) -> crate::Result<FitResult> {
+    let result = fit_until(problem, progress, &|| false)?;
+    Ok(result.expect("a fit that is never stopped finishes"))
+}
+
+/// [`fit`], asking `stop` before every misfit evaluation: once it says yes, the
+/// fit ends there and returns `None` (for a front end that lets a person
+/// interrupt a long fit).
+pub fn fit_until(
+    problem: &FitProblem,
+    progress: &mut dyn FnMut(&FitProgress),
+    stop: &dyn Fn() -> bool,
+) -> crate::Result<Option<FitResult>> {
     let start = problem.start();
     let start_residuals = problem
         .residuals(&start)
@@ -742,6 +758,7 @@ pub fn fit(
             iteration: iteration.clone(),
             state: &counters,
             progress: &progress,
+            stop,
         };
         let solver = NelderMead::new(simplex)
             .with_sd_tolerance(problem.options.tolerance_rel * start_cost.max(f64::MIN_POSITIVE))
@@ -752,8 +769,11 @@ pub fn fit(
                 IterationCounter(iteration.clone(), iterations),
                 ObserverMode::Always,
             )
-            .run()
-            .map_err(|e| FitError::Optimiser(e.to_string()))?;
+            .run();
+        if stop() {
+            return Ok(None);
+        }
+        let result = result.map_err(|e| FitError::Optimiser(e.to_string()))?;
         let state = result.state();
         iterations += state.get_iter();
         termination = state
@@ -789,7 +809,7 @@ pub fn fit(
         .zip(&problem.bounds)
         .map(|(x, (lo, hi))| (x - lo).min(hi - x) < 1e-3 * (hi - lo))
         .collect();
-    Ok(FitResult {
+    Ok(Some(FitResult {
         parameters: problem.parameters.clone(),
         bounds: problem.bounds.clone(),
         start,
@@ -804,7 +824,7 @@ pub fn fit(
         evaluations,
         termination,
         at_bound,
-    })
+    }))
 }
 
 /// A simplex in transformed coordinates: `u` and, for each parameter, a step of
@@ -1023,6 +1043,31 @@ mod tests {
             let x = to_x(u, b);
             assert!((2.0..=5.0).contains(&x));
         }
+    }
+
+    #[test]
+    fn a_stopped_fit_ends_at_once() {
+        let data = FitData::parse(
+            "law,orifice_in,omega_rad_s,transmissibility\npassive,0,4,1.2\npassive,0,8,2.0\n",
+        )
+        .unwrap();
+        let mut base = Parameters::thesis();
+        base.solver.integrator = crate::params::IntegratorKind::Adaptive;
+        let problem = FitProblem::new(
+            base,
+            data,
+            vec![FitParameter::Cs],
+            &[],
+            FitOptions::default(),
+        )
+        .unwrap();
+        let evaluations = std::cell::Cell::new(0u64);
+        let out = fit_until(&problem, &mut |p| evaluations.set(p.evaluations), &|| {
+            evaluations.get() >= 3
+        })
+        .unwrap();
+        assert!(out.is_none());
+        assert_eq!(evaluations.get(), 3, "no evaluation after the stop");
     }
 
     #[test]

@@ -98,3 +98,38 @@ fn the_accelerometer_law_tends_to_the_ideal_law_2() {
     assert!(gaps[0] > gaps[1] && gaps[1] > gaps[2], "{gaps:?}");
     assert!(gaps[2] < 1e-3, "{gaps:?}");
 }
+
+/// `control.cutoff_source = "online"` on a sine: the cut-off law decides on its
+/// online estimate of the body's frequency instead of the fixed driving frequency.
+/// In the steady state the body moves at the driving frequency, so the estimate
+/// makes the fixed decision: law 2 at 4 rad/s (below the 9.5 rad/s cut-off; the
+/// estimate never crosses it, so the run is law 2's), the open orifice at 20 rad/s
+/// (after a start on law 2 until the estimate exists). Each against its fixed
+/// counterpart.
+#[test]
+fn the_online_cutoff_makes_the_fixed_decision_on_a_sine() {
+    use airspring::params::CutoffSource;
+    let t_of = |omega: f64, law: LawKind, source: CutoffSource| {
+        let mut p = params(omega, 0.5);
+        p.control.law = law;
+        p.control.cutoff_source = source;
+        simulate(&p, &mut NoRecording)
+            .unwrap()
+            .measurement
+            .unwrap()
+            .transmissibility
+    };
+    let law2 = t_of(4.0, LawKind::Approach, CutoffSource::Fixed);
+    let online = t_of(4.0, LawKind::ApproachCutoff, CutoffSource::Online);
+    assert!((online - law2).abs() < 1e-9 * law2, "{online} vs law 2 {law2}");
+    let open = t_of(20.0, LawKind::Passive, CutoffSource::Fixed);
+    let fixed = t_of(20.0, LawKind::ApproachCutoff, CutoffSource::Fixed);
+    let online = t_of(20.0, LawKind::ApproachCutoff, CutoffSource::Online);
+    assert_eq!(fixed, open, "the fixed decision at 20 rad/s is the open orifice");
+    let law2 = t_of(20.0, LawKind::Approach, CutoffSource::Fixed);
+    eprintln!("20 rad/s: open {open}, online {online}, law 2 {law2}");
+    assert!(
+        (online - open).abs() < 1e-3 * open && (law2 - open).abs() > 0.05 * open,
+        "online {online}, open {open}, law 2 {law2}"
+    );
+}

@@ -108,7 +108,7 @@ pub use passive::Passive;
 pub use position::Position;
 pub use skyhook::Skyhook;
 
-use crate::params::{CutoffFrequency, LawKind, Parameters};
+use crate::params::{CutoffSource, LawKind, Parameters};
 use crate::physics::State;
 
 /// What a control law may look at.
@@ -285,12 +285,12 @@ impl AnyLaw {
     /// The law a parameter set names, for a run driven at `driving_rad_s` (the
     /// terrain's driving frequency, if it has one).
     ///
-    /// With `control.cutoff_frequency = "online"` the cut-off law decides on the
+    /// With `control.cutoff_source = "online"` the cut-off law decides on the
     /// online estimate whatever the input ([`ApproachCutoff`]).
     pub fn of(params: &Parameters, driving_rad_s: Option<f64>) -> Self {
-        let driving = match params.control.cutoff_frequency {
-            CutoffFrequency::Driving => driving_rad_s,
-            CutoffFrequency::Online => None,
+        let driving = match params.control.cutoff_source {
+            CutoffSource::Fixed => driving_rad_s,
+            CutoffSource::Online => None,
         };
         let mut law = Self::new(
             params.control.law,

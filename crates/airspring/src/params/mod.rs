@@ -22,7 +22,7 @@ use crate::units::{
 pub use dotted::{KeyError, KeyValue};
 pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
 pub use names::{
-    Configuration, CutoffFrequency, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
+    Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
     LawKind, Metric, Named, RoadClass, SweepKind, TerrainKind, TireContact,
 };
 pub use spring_table::SpringTable;
@@ -372,10 +372,10 @@ pub struct ControlParams {
     pub hysteresis_m_s: f64,
     /// Least time the orifice stays in a state after a switch. 0: none.
     pub min_dwell_s: f64,
-    /// What decides `approach-cutoff`: `driving` (the driving frequency of a periodic
+    /// What decides `approach-cutoff`: `fixed` (the driving frequency of a periodic
     /// input, once; the thesis's proposal) or `online` (the body's frequency estimated
     /// from its zero crossings, on every input).
-    pub cutoff_frequency: CutoffFrequency,
+    pub cutoff_source: CutoffSource,
     /// Corner ω_f of the band-pass integration of `approach-accel` (MODEL.md "Law 2 on
     /// the accelerometer"): estimated velocity `s/(s + ω_f)²` and displacement
     /// `s/(s + ω_f)³` of the body acceleration. 0.5 rad/s (0.08 Hz), a decade below
@@ -392,7 +392,7 @@ impl Default for ControlParams {
             hysteresis_m: 0.0,
             hysteresis_m_s: 0.0,
             min_dwell_s: 0.0,
-            cutoff_frequency: CutoffFrequency::Driving,
+            cutoff_source: CutoffSource::Fixed,
             accel_filter_rad_s: DEFAULT_ACCEL_FILTER_RAD_S,
         }
     }

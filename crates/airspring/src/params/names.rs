@@ -112,10 +112,10 @@ named! {
 }
 
 named! {
-    /// What decides the law 2 cut-off (`control.cutoff_frequency`).
-    pub enum CutoffFrequency: "cut-off frequency source" {
-        /// The driving frequency of a periodic input, decided once per run (the thesis's proposal); on a road, the online estimate.
-        Driving = "driving",
+    /// What decides the law 2 cut-off (`control.cutoff_source`).
+    pub enum CutoffSource: "cut-off frequency source" {
+        /// The fixed driving frequency of a periodic input, decided once per run (the thesis's proposal); on a road, the online estimate.
+        Fixed = "fixed",
         /// The body's frequency estimated online from its upward zero crossings, on every input.
         Online = "online",
     }
@@ -325,7 +325,7 @@ default_variant! {
     Interpolation => Linear,
     SweepKind => Linear,
     TireContact => Bilateral,
-    CutoffFrequency => Driving,
+    CutoffSource => Fixed,
 }
 
 impl RoadClass {
@@ -398,7 +398,7 @@ mod tests {
         check::<SweepKind>();
         check::<TireContact>();
         check::<Metric>();
-        check::<CutoffFrequency>();
+        check::<CutoffSource>();
     }
 
     #[test]

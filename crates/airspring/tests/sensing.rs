@@ -121,11 +121,17 @@ fn the_online_cutoff_makes_the_fixed_decision_on_a_sine() {
     };
     let law2 = t_of(4.0, LawKind::Approach, CutoffSource::Fixed);
     let online = t_of(4.0, LawKind::ApproachCutoff, CutoffSource::Online);
-    assert!((online - law2).abs() < 1e-9 * law2, "{online} vs law 2 {law2}");
+    assert!(
+        (online - law2).abs() < 1e-9 * law2,
+        "{online} vs law 2 {law2}"
+    );
     let open = t_of(20.0, LawKind::Passive, CutoffSource::Fixed);
     let fixed = t_of(20.0, LawKind::ApproachCutoff, CutoffSource::Fixed);
     let online = t_of(20.0, LawKind::ApproachCutoff, CutoffSource::Online);
-    assert_eq!(fixed, open, "the fixed decision at 20 rad/s is the open orifice");
+    assert_eq!(
+        fixed, open,
+        "the fixed decision at 20 rad/s is the open orifice"
+    );
     let law2 = t_of(20.0, LawKind::Approach, CutoffSource::Fixed);
     eprintln!("20 rad/s: open {open}, online {online}, law 2 {law2}");
     assert!(

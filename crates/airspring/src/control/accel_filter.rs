@@ -132,7 +132,10 @@ mod tests {
                 let x_hat = gain.powi(3) * (w * t + 3.0 * phase).sin();
                 let v_hat = w * gain.powi(2) * (w * t + 2.0 * phase).cos();
                 let (x, v) = f.estimates(&y);
-                worst = (worst.0.max((x - x_hat).abs()), worst.1.max((v - v_hat).abs()));
+                worst = (
+                    worst.0.max((x - x_hat).abs()),
+                    worst.1.max((v - v_hat).abs()),
+                );
             }
         }
         // The filter's slowest transient, e^{−ω_f t} t², is ~1e-8 by t = 50 s; RK4 at

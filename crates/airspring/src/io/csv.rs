@@ -8,7 +8,7 @@ use super::Exporter;
 use crate::run::Sample;
 
 /// The CSV columns, units in the names.
-pub const COLUMNS: [&str; 15] = [
+pub const COLUMNS: [&str; 16] = [
     "t_s",
     "sprung_displacement_m",
     "sprung_velocity_m_s",
@@ -22,6 +22,7 @@ pub const COLUMNS: [&str; 15] = [
     "accumulator_pressure_abs_pa",
     "mass_flow_kg_s",
     "orifice_diameter_m",
+    "orifice_command_diameter_m",
     "spring_height_m",
     "transmissibility_so_far",
 ];
@@ -68,6 +69,7 @@ pub fn row_values(s: &Sample) -> [f64; COLUMNS.len()] {
         e.accumulator_pressure_pa,
         e.mass_flow_kg_s + 0.0,
         e.orifice_diameter_m,
+        e.orifice_command_diameter_m,
         e.height_m,
         s.transmissibility_so_far,
     ]

@@ -74,9 +74,7 @@
 //! ```
 
 use crate::control::memory::MAX_MEMORY_FUNCTIONS;
-use crate::control::{
-    AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions,
-};
+use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};

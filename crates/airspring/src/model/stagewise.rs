@@ -20,9 +20,7 @@
 //! accelerometer ([`AccelFilter`]) has the filter's states in the state after the
 //! core five; its rates are written from each evaluation's body acceleration.
 
-use crate::control::{
-    AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions,
-};
+use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::{SimError, TerrainError};
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
@@ -175,7 +173,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     #[inline(never)]
     fn accept_with_memory(&mut self, t: f64, y: &State) -> Result<(), SimError> {
         if let Some(m) = &mut self.memory {
-            m.observe(&self.control, &ControlInput::sensed(t, y, self.sensor.as_ref()));
+            m.observe(
+                &self.control,
+                &ControlInput::sensed(t, y, self.sensor.as_ref()),
+            );
         }
         if self.valve.is_some() {
             let d = self.command_m(t, y);

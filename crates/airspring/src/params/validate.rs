@@ -81,7 +81,10 @@ impl Parameters {
             ("control.hysteresis_m", self.control.hysteresis_m),
             ("control.hysteresis_m_s", self.control.hysteresis_m_s),
             ("control.min_dwell_s", self.control.min_dwell_s),
-            ("control.accel_filter_rad_s", self.control.accel_filter_rad_s),
+            (
+                "control.accel_filter_rad_s",
+                self.control.accel_filter_rad_s,
+            ),
             ("vehicle.load_step_kg", v.load_step_kg),
             ("vehicle.load_step_time_s", v.load_step_time_s),
             ("valve.delay_s", self.valve.delay_s),
@@ -93,8 +96,14 @@ impl Parameters {
                 "valve.closing_time_constant_s",
                 self.valve.closing_time_constant_s,
             ),
-            ("valve.area_rate_limit_m2_s", self.valve.area_rate_limit_m2_s),
-            ("levelling.supply_diameter_m", self.levelling.supply_diameter_m),
+            (
+                "valve.area_rate_limit_m2_s",
+                self.valve.area_rate_limit_m2_s,
+            ),
+            (
+                "levelling.supply_diameter_m",
+                self.levelling.supply_diameter_m,
+            ),
             (
                 "levelling.exhaust_diameter_m",
                 self.levelling.exhaust_diameter_m,
@@ -107,8 +116,14 @@ impl Parameters {
                 "levelling.restriction_discharge_coefficient",
                 self.levelling.restriction_discharge_coefficient,
             ),
-            ("levelling.levelling_delay_s", self.levelling.levelling_delay_s),
-            ("levelling.levelling_dead_band_m", self.levelling.levelling_dead_band_m),
+            (
+                "levelling.levelling_delay_s",
+                self.levelling.levelling_delay_s,
+            ),
+            (
+                "levelling.levelling_dead_band_m",
+                self.levelling.levelling_dead_band_m,
+            ),
         ]
     }
 
@@ -159,7 +174,10 @@ impl Parameters {
             ("run.duration_s", r.duration_s),
             ("run.output_interval_s", r.output_interval_s),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
-            ("control.accel_filter_rad_s", self.control.accel_filter_rad_s),
+            (
+                "control.accel_filter_rad_s",
+                self.control.accel_filter_rad_s,
+            ),
             ("terrain.omega_rad_s", self.terrain.omega_rad_s),
         ];
         for (key, value) in positive {
@@ -557,7 +575,11 @@ impl Parameters {
         }
         let c = l.restriction_discharge_coefficient;
         if c.is_finite() && !(c > 0.0 && c <= 1.0) {
-            bad("levelling.restriction_discharge_coefficient", c, "must lie in (0, 1]");
+            bad(
+                "levelling.restriction_discharge_coefficient",
+                c,
+                "must lie in (0, 1]",
+            );
         }
         let p0 = self.air_spring.ambient_pressure_pa;
         if l.active() && l.supply_pressure_abs_pa.is_finite() && l.supply_pressure_abs_pa <= p0 {

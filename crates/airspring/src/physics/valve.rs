@@ -109,15 +109,18 @@ impl Valve {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ValveState {
     valve: Valve,
-    /// The latest command (m²), delayed or not.
+    /// The latest command (m²), delayed or not, and its diameter (m).
     command_m2: f64,
-    /// The target in force since `from_s` (m²).
+    command_d: f64,
+    /// The target in force since `from_s` (m²), and its diameter (m): an area at its
+    /// target reports the commanded diameter itself, not √(4A/π) of it (bit for bit).
     target_m2: f64,
+    target_d: f64,
     /// The area at `from_s` (m²).
     from_m2: f64,
     from_s: f64,
-    /// Delayed commands `(arrival time, area)`, a ring in arrival order.
-    pending: [(f64, f64); DELAY_CAPACITY],
+    /// Delayed commands `(arrival time, area, diameter)`, a ring in arrival order.
+    pending: [(f64, f64, f64); DELAY_CAPACITY],
     head: usize,
     len: usize,
 }
@@ -129,10 +132,12 @@ impl ValveState {
         Self {
             valve,
             command_m2: a,
+            command_d: diameter_m,
             target_m2: a,
+            target_d: diameter_m,
             from_m2: a,
             from_s: t,
-            pending: [(0.0, 0.0); DELAY_CAPACITY],
+            pending: [(0.0, 0.0, 0.0); DELAY_CAPACITY],
             head: 0,
             len: 0,
         }
@@ -140,7 +145,7 @@ impl ValveState {
 
     /// The latest commanded diameter (m).
     pub fn command_diameter_m(&self) -> f64 {
-        diameter_of_area_m(self.command_m2)
+        self.command_d
     }
 
     /// A new command at `t` (a time the run has accepted, not before the last one).
@@ -150,8 +155,9 @@ impl ValveState {
             return Ok(());
         }
         self.command_m2 = a;
+        self.command_d = diameter_m;
         if self.valve.delay_s == 0.0 {
-            self.retarget(t, a);
+            self.retarget(t, a, diameter_m);
             return Ok(());
         }
         if self.len == DELAY_CAPACITY {
@@ -162,38 +168,60 @@ impl ValveState {
                 per_switch_s: self.valve.delay_s / DELAY_CAPACITY as f64,
             });
         }
-        self.pending[(self.head + self.len) % DELAY_CAPACITY] = (t + self.valve.delay_s, a);
+        self.pending[(self.head + self.len) % DELAY_CAPACITY] =
+            (t + self.valve.delay_s, a, diameter_m);
         self.len += 1;
         Ok(())
     }
 
-    fn retarget(&mut self, t: f64, target_m2: f64) {
-        self.from_m2 = self.valve.area_m2(self.from_m2, self.from_s, self.target_m2, t);
+    fn retarget(&mut self, t: f64, target_m2: f64, target_d: f64) {
+        self.from_m2 = self
+            .valve
+            .area_m2(self.from_m2, self.from_s, self.target_m2, t);
         self.from_s = t;
         self.target_m2 = target_m2;
+        self.target_d = target_d;
     }
 
-    /// The area at `t` (m²), counting delayed commands that have arrived by then but
-    /// are not yet applied (a fixed step's stages run ahead of its end).
-    #[inline(never)]
-    pub fn area_m2(&self, t: f64) -> f64 {
-        let (mut from, mut from_s, mut target) = (self.from_m2, self.from_s, self.target_m2);
+    /// The area at `t` (m²) and the target's `(area, diameter)` then, counting
+    /// delayed commands that have arrived by then but are not yet applied (a fixed
+    /// step's stages run ahead of its end).
+    #[inline]
+    fn at(&self, t: f64) -> (f64, f64, f64) {
+        let (mut from, mut from_s) = (self.from_m2, self.from_s);
+        let (mut target, mut target_d) = (self.target_m2, self.target_d);
         for k in 0..self.len {
-            let (due, a) = self.pending[(self.head + k) % DELAY_CAPACITY];
+            let (due, a, d) = self.pending[(self.head + k) % DELAY_CAPACITY];
             if due > t {
                 break;
             }
             from = self.valve.area_m2(from, from_s, target, due);
             from_s = due;
-            target = a;
+            (target, target_d) = (a, d);
         }
-        self.valve.area_m2(from, from_s, target, t)
+        (
+            self.valve.area_m2(from, from_s, target, t),
+            target,
+            target_d,
+        )
     }
 
-    /// The opening at `t` as a diameter (m): the diameter of [`Self::area_m2`].
+    /// The area at `t` (m²).
+    #[inline(never)]
+    pub fn area_m2(&self, t: f64) -> f64 {
+        self.at(t).0
+    }
+
+    /// The opening at `t` as a diameter (m): the diameter of [`Self::area_m2`] (the
+    /// commanded diameter itself once the area has reached it).
     #[inline(never)]
     pub fn diameter_m(&self, t: f64) -> f64 {
-        diameter_of_area_m(self.area_m2(t))
+        let (a, target, d) = self.at(t);
+        if a == target {
+            d
+        } else {
+            diameter_of_area_m(a)
+        }
     }
 
     /// When the valve's motion next changes on its own: the arrival of a delayed
@@ -215,10 +243,10 @@ impl ValveState {
     pub fn advance(&mut self, t: f64) {
         while let Some(next) = self.next_change_s().filter(|n| *n <= t) {
             if self.len > 0 && self.pending[self.head].0 == next {
-                let (due, a) = self.pending[self.head];
+                let (due, a, d) = self.pending[self.head];
                 self.head = (self.head + 1) % DELAY_CAPACITY;
                 self.len -= 1;
-                self.retarget(due, a);
+                self.retarget(due, a, d);
             } else {
                 self.from_m2 = self.target_m2;
                 self.from_s = next;
@@ -264,7 +292,10 @@ mod tests {
         v.command(1.0, d).unwrap();
         v.command(1.05, 0.0).unwrap();
         assert_eq!(v.next_change_s(), Some(1.1));
-        assert_eq!((v.area_m2(1.0999), v.area_m2(1.1), v.area_m2(1.16)), (0.0, a, 0.0));
+        assert_eq!(
+            (v.area_m2(1.0999), v.area_m2(1.1), v.area_m2(1.16)),
+            (0.0, a, 0.0)
+        );
         v.advance(1.1);
         // 1.05 + 0.1 in floating point.
         assert_eq!(v.next_change_s(), Some(1.05 + 0.1));

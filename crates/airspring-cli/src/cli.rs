@@ -390,6 +390,11 @@ pub struct ComfortArgs {
 pub struct OptimizeArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The road of the road objectives (wk-rms, vdv) and constraints (travel_rms_m,
+    /// travel_max_m, tire_load_ratio_rms): --road SPEC as for `ride`, or the config's
+    /// [terrain]. One ride per design; the band metrics still run the sine.
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// A parameter to vary and its bounds, NAME=LO:HI in the unit its name carries
     /// (repeatable).
     #[arg(

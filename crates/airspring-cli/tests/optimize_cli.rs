@@ -224,3 +224,90 @@ fn an_unknown_objective_is_refused_by_its_list() {
         .stderr(predicate::str::contains("comfort"))
         .stderr(predicate::str::contains("mean-transmissibility"));
 }
+
+/// Road objectives: `wk-rms` over `--road`, under a travel constraint; the
+/// objective is the Wk-weighted rms that `ride` reports for the written best config
+/// (the same road, distance and settle time), and a 2-parameter `--pareto` on the
+/// road returns a front sorted by its first metric.
+#[test]
+fn road_objectives_are_the_rides_metrics() {
+    let dir = TempDir::new().unwrap();
+    let best = dir.path().join("best.toml");
+    let out = airspring()
+        .args([
+            "optimize",
+            "--law",
+            "skyhook",
+            "--road",
+            "iso8608:C",
+            "--distance",
+            "100",
+            "--vary",
+            "orifice_in=0.2:0.9",
+            "--objective",
+            "wk-rms",
+            "--constraint",
+            "travel_max_m<=0.1",
+            "--samples",
+            "5",
+            "--json",
+            "--out",
+            best.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let objective = v["objective"].as_f64().unwrap();
+    let ride = airspring()
+        .args([
+            "ride",
+            best.to_str().unwrap(),
+            "--distance",
+            "100",
+            "--json",
+        ])
+        .assert()
+        .success();
+    let r = json_of(&ride.get_output().stdout);
+    let r = if r.is_array() { r[0].clone() } else { r };
+    assert_eq!(
+        r["body_accel_wk_rms_m_s2"].as_f64().unwrap(),
+        objective,
+        "{r}"
+    );
+
+    let out = airspring()
+        .args([
+            "optimize",
+            "--law",
+            "hybrid-hook",
+            "--road",
+            "iso8608:C",
+            "--distance",
+            "100",
+            "--vary",
+            "hybrid_weight=0:1",
+            "--vary",
+            "orifice_in=0.2:0.9",
+            "--pareto",
+            "wk-rms,tire_load_ratio_rms",
+            "--samples",
+            "8",
+            "--json",
+        ])
+        .assert()
+        .success();
+    let v = json_of(&out.get_output().stdout);
+    let front = v["front"].as_array().unwrap();
+    assert!(!front.is_empty());
+    let mut last = (f64::NEG_INFINITY, f64::INFINITY);
+    for p in front {
+        let (a, b) = (
+            p["wk-rms"].as_f64().unwrap(),
+            p["tire_load_ratio_rms"].as_f64().unwrap(),
+        );
+        // Non-dominated, sorted by the first metric: the second falls.
+        assert!(a >= last.0 && b <= last.1, "{p}");
+        last = (a, b);
+    }
+}

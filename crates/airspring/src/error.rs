@@ -427,7 +427,7 @@ pub enum OptimizeError {
         reason: String,
     },
     /// A metric measured over a road, asked of a study on the sine terrain.
-    #[error("{role} `{metric}` is measured over a road, and the scenario's terrain is the sine of the bench; road inputs come with issue 9 (the band metrics are mean-transmissibility, max-transmissibility, wk-transmissibility)")]
+    #[error("{role} `{metric}` is measured over a road, and the scenario's terrain is the sine of the bench: give a road (--road SPEC, e.g. --road iso8608:C, or a [terrain] kind other than \"sine\"), or a band metric (mean-transmissibility, max-transmissibility, wk-transmissibility)")]
     NeedsRoad {
         /// The metric.
         metric: String,

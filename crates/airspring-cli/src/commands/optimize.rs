@@ -22,6 +22,7 @@ use serde_json::{json, Map, Value};
 use crate::cli::OptimizeArgs;
 use crate::input::{self, bad, Scenario, Source};
 use crate::output::{self, note, Files, Output};
+use crate::road_args;
 
 pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input is checked before the first run,
@@ -65,6 +66,11 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
             .omegas_rad_s(),
     };
     let mut scenario = input::load(&a.scenario)?;
+    let changes = road_args::apply(&mut scenario.params, &a.road)?;
+    road_args::set_duration(&mut scenario.params, a.road.settings.distance);
+    road_args::validate(&scenario.params, &scenario.source.to_string(), &changes)?;
+    road_args::register_profile(&mut files, &scenario.params)?;
+    let profile = road_args::profile(&scenario.params)?;
     if a.scenario.integrator.is_none()
         && matches!(scenario.source, Source::Embedded | Source::ThesisInput(_))
     {
@@ -100,7 +106,8 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         constraints,
         options,
     )
-    .map_err(|e| problem_error(a, &scenario, e))?;
+    .map_err(|e| problem_error(a, &scenario, e))?
+    .with_profile(profile);
 
     let bar = progress_bar(samples);
     let on_progress = |p: &SearchProgress| {
@@ -138,7 +145,7 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
             "# Written by `airspring optimize` ({} law): {} minimised over {}, at {}.\n{}",
             problem.base.control.law.name(),
             r.metric.name(),
-            band_text(&problem.omegas_rad_s),
+            scope_text(&problem),
             best_text(&r),
             to_commented_toml(&r.best_parameters)
         );
@@ -251,6 +258,17 @@ fn progress_bar(samples: usize) -> ProgressBar {
     b
 }
 
+/// What the study measures over: the band, the road, or both.
+fn scope_text(problem: &OptimizeProblem) -> String {
+    let t = &problem.base.terrain;
+    let road = format!("the {} road at {} m/s", t.kind.name(), t.speed_m_s);
+    match problem.needs() {
+        (true, false) => band_text(&problem.omegas_rad_s),
+        (false, _) => road,
+        (true, true) => format!("{} and {road}", band_text(&problem.omegas_rad_s)),
+    }
+}
+
 fn band_text(omegas: &[f64]) -> String {
     match omegas {
         [w] => format!("ω = {w} rad/s"),
@@ -300,7 +318,7 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
         "optimize: {} law, {orifice}, {} minimised over {}; {} ({} integrator)",
         problem.base.control.law.name(),
         r.metric.name(),
-        band_text(&problem.omegas_rad_s),
+        scope_text(problem),
         s.source,
         problem.base.solver.integrator.name()
     );
@@ -333,9 +351,22 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
     }
     let _ = writeln!(out);
     let m = &r.metrics;
+    let mut also = Vec::new();
+    if m.has_band() {
+        also.push(format!(
+            "mean T {:.6}, max T {:.6}, Wk-weighted T {:.6}",
+            m.mean_transmissibility, m.max_transmissibility, m.wk_transmissibility
+        ));
+    }
+    if let Some(q) = &m.road {
+        also.push(format!(
+            "on the road: a_w {:.6} m/s², VDV {:.6} m/s^1.75, travel rms {:.6} m, max {:.6} m, tire load rms/static {:.6}",
+            q.wk_rms_m_s2, q.vdv_m_s1_75, q.travel_rms_m, q.travel_max_m, q.tire_load_ratio_rms
+        ));
+    }
     let _ = writeln!(
         out,
-        "  {} = {:.6}{}   (mean T {:.6}, max T {:.6}, Wk-weighted T {:.6})",
+        "  {} = {:.6}{}   ({})",
         r.metric.name(),
         r.objective,
         if r.feasible {
@@ -343,9 +374,7 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
         } else {
             "  — no design met the constraints; this one violates them least"
         },
-        m.mean_transmissibility,
-        m.max_transmissibility,
-        m.wk_transmissibility
+        also.join("; ")
     );
     let failed = r.samples.iter().filter(|s| s.outcome.is_err()).count();
     let _ = writeln!(
@@ -412,7 +441,7 @@ fn pareto_report(problem: &OptimizeProblem, s: &Scenario, r: &ParetoResult) -> S
         problem.base.control.law.name(),
         a.name(),
         b.name(),
-        band_text(&problem.omegas_rad_s),
+        scope_text(problem),
         s.source,
         problem.base.solver.integrator.name()
     );
@@ -446,6 +475,9 @@ fn pareto_report(problem: &OptimizeProblem, s: &Scenario, r: &ParetoResult) -> S
 
 /// Every evaluated design: its values (each in its unit, named with it), its band
 /// metrics, whether it is feasible (and on the front), and which stage evaluated it.
+/// The road metrics' columns of `evaluations.csv`, in a road study.
+const ROAD_COLUMNS: &str = "wk_rms_m_s2,vdv_m_s1_75,travel_rms_m,travel_max_m,tire_load_ratio_rms,";
+
 fn write_csv(
     out: &Output,
     problem: &OptimizeProblem,
@@ -457,7 +489,14 @@ fn write_csv(
     for v in &problem.variables {
         let _ = write!(text, "{},", v.name);
     }
-    text.push_str("mean_transmissibility,max_transmissibility,wk_transmissibility,feasible,");
+    text.push_str("mean_transmissibility,max_transmissibility,wk_transmissibility,");
+    let road = samples
+        .iter()
+        .any(|s| s.outcome.as_ref().is_ok_and(|m| m.road.is_some()));
+    if road {
+        text.push_str(ROAD_COLUMNS);
+    }
+    text.push_str("feasible,");
     if front.is_some() {
         text.push_str("on_front,");
     }
@@ -468,13 +507,32 @@ fn write_csv(
         }
         match &s.outcome {
             Ok(m) => {
-                let _ = write!(
-                    text,
-                    "{},{},{},",
-                    m.mean_transmissibility, m.max_transmissibility, m.wk_transmissibility
-                );
+                for v in [
+                    m.mean_transmissibility,
+                    m.max_transmissibility,
+                    m.wk_transmissibility,
+                ] {
+                    // Not measured in a road-only study: an empty cell.
+                    if !v.is_nan() {
+                        let _ = write!(text, "{v}");
+                    }
+                    text.push(',');
+                }
+                if let Some(q) = m.road {
+                    let _ = write!(
+                        text,
+                        "{},{},{},{},{},",
+                        q.wk_rms_m_s2,
+                        q.vdv_m_s1_75,
+                        q.travel_rms_m,
+                        q.travel_max_m,
+                        q.tire_load_ratio_rms
+                    );
+                } else if road {
+                    text.push_str(",,,,,");
+                }
             }
-            Err(_) => text.push_str(",,,"),
+            Err(_) => text.push_str(if road { ",,,,,,,," } else { ",,," }),
         }
         let _ = write!(text, "{},", s.feasible);
         if let Some(f) = front {

@@ -11,8 +11,11 @@
 //!   each driving frequency of a grid): the mean or the largest transmissibility,
 //!   or the transmissibility weighted by ISO 2631-1's Wk at each driving frequency
 //!   (`Σ |Wk(f_i)| T_i / Σ |Wk(f_i)|`: a weighted mean, equal to T where T is
-//!   flat). The road metrics (`wk-rms`, `vdv`, travel, tire load) are named here
-//!   and refused until a road input exists (issue 9).
+//!   flat). Over the scenario's road (a `[terrain]` other than the sine, e.g.
+//!   `--road iso8608:class=C`): `wk-rms` (the Wk-weighted rms body acceleration)
+//!   and `vdv`, and the constraints `travel_rms_m`, `travel_max_m`,
+//!   `tire_load_ratio_rms` — one ride run per design ([`crate::analysis::road_ride`],
+//!   its metrics those of `airspring ride`). A road metric on the sine is refused.
 //! - **Constraints** ([`Constraint`]) `METRIC<=VALUE` on any band metric; a point's
 //!   violation is the sum of the relative excesses, and feasible points rank first.
 //! - **Method** ([`search`]): a global stage in parallel, a bounded local refinement
@@ -61,12 +64,15 @@ use serde::Serialize;
 
 pub use search::{Score, SearchOptions, SearchProgress, Stage};
 
+use crate::analysis::road_ride::{ride, RideSpec};
+use crate::analysis::sweep::SweepCurve;
 use crate::control::resolve_cutoff;
 use crate::error::OptimizeError;
+use crate::excitation::Profile;
 use crate::measure::iso2631::wk_gain;
 use crate::params::{
-    numeric_key, LawKind, Metric, Named, NumericKey, Parameters, DEFAULT_HYBRID_WEIGHT,
-    NUMERIC_KEYS, THESIS_CUTOFF_RAD_S,
+    numeric_key, LawKind, Metric, Named, NumericKey, Parameters, TerrainKind,
+    DEFAULT_HYBRID_WEIGHT, NUMERIC_KEYS, THESIS_CUTOFF_RAD_S,
 };
 use crate::run::{simulate, NoRecording};
 use crate::units::M_PER_IN;
@@ -267,7 +273,9 @@ impl Constraint {
     }
 }
 
-/// What one design gives over the frequency band.
+/// What one design gives over the frequency band and, in a road study, over the
+/// road. The band's three are NaN in a study that asks for no band metric (no band
+/// runs are made then; [`Self::has_band`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BandMetrics {
     /// Mean transmissibility over the band's points.
@@ -276,6 +284,25 @@ pub struct BandMetrics {
     pub max_transmissibility: f64,
     /// The Wk-weighted mean transmissibility.
     pub wk_transmissibility: f64,
+    /// The road's metrics, in a study that asks for one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub road: Option<RoadMetrics>,
+}
+
+/// A design's ride over the scenario's road (the metrics of `airspring ride`, MODEL.md
+/// "Ride metrics").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RoadMetrics {
+    /// Wk-weighted rms body acceleration a_w (m/s²): `wk-rms`.
+    pub wk_rms_m_s2: f64,
+    /// Vibration dose value of the weighted acceleration (m/s^1.75): `vdv`.
+    pub vdv_m_s1_75: f64,
+    /// rms suspension travel x_s − x_t (m).
+    pub travel_rms_m: f64,
+    /// Highest suspension travel (m; extension positive), as `ride` reports it.
+    pub travel_max_m: f64,
+    /// rms of the dynamic tire load over the static one.
+    pub tire_load_ratio_rms: f64,
 }
 
 impl BandMetrics {
@@ -295,16 +322,29 @@ impl BandMetrics {
                 .copied()
                 .fold(f64::NEG_INFINITY, f64::max),
             wk_transmissibility: swt / sw,
+            road: None,
         }
     }
 
-    /// A metric's value; `None` for the road metrics.
+    /// Whether the band's metrics were measured (not NaN).
+    pub fn has_band(&self) -> bool {
+        !self.mean_transmissibility.is_nan()
+    }
+
+    /// A metric's value; `None` where it was not measured (a road metric without a
+    /// road, a band metric in a road-only study).
     pub fn get(&self, m: Metric) -> Option<f64> {
+        let band = |v: f64| self.has_band().then_some(v);
+        let road = self.road;
         match m {
-            Metric::MeanTransmissibility => Some(self.mean_transmissibility),
-            Metric::MaxTransmissibility => Some(self.max_transmissibility),
-            Metric::WkTransmissibility => Some(self.wk_transmissibility),
-            _ => None,
+            Metric::MeanTransmissibility => band(self.mean_transmissibility),
+            Metric::MaxTransmissibility => band(self.max_transmissibility),
+            Metric::WkTransmissibility => band(self.wk_transmissibility),
+            Metric::WkRms => road.map(|r| r.wk_rms_m_s2),
+            Metric::Vdv => road.map(|r| r.vdv_m_s1_75),
+            Metric::TravelRms => road.map(|r| r.travel_rms_m),
+            Metric::TravelMax => road.map(|r| r.travel_max_m),
+            Metric::TireLoadRatioRms => road.map(|r| r.tire_load_ratio_rms),
         }
     }
 }
@@ -351,6 +391,8 @@ pub struct OptimizeProblem {
     pub constraints: Vec<Constraint>,
     /// Settings.
     pub options: OptimizeOptions,
+    /// The measured profile of a `terrain.kind = "profile"` road ([`Self::with_profile`]).
+    pub profile: Option<Profile>,
 }
 
 fn problems_of(p: &Parameters) -> Vec<String> {
@@ -422,8 +464,9 @@ impl OptimizeProblem {
             }
             Goal::Pareto(a, b) => vec![a, b],
         };
+        let on_road = base.terrain.kind != TerrainKind::Sine;
         for m in metrics {
-            if m.needs_road() {
+            if m.needs_road() && !on_road {
                 return Err(OptimizeError::NeedsRoad {
                     metric: m.name().to_string(),
                     role: "objective",
@@ -432,7 +475,7 @@ impl OptimizeProblem {
             }
         }
         for c in &constraints {
-            if c.metric.needs_road() {
+            if c.metric.needs_road() && !on_road {
                 return Err(OptimizeError::NeedsRoad {
                     metric: c.metric.name().to_string(),
                     role: "constraint",
@@ -450,7 +493,33 @@ impl OptimizeProblem {
             omegas_rad_s,
             constraints,
             options,
+            profile: None,
         })
+    }
+
+    /// The study with the measured profile its `profile` road reads.
+    pub fn with_profile(mut self, profile: Option<Profile>) -> Self {
+        self.profile = profile;
+        self
+    }
+
+    /// The metrics the study reads: its goal's and its constraints'.
+    fn wanted(&self) -> Vec<Metric> {
+        let mut m = match self.goal {
+            Goal::Minimize(a) => vec![a],
+            Goal::Pareto(a, b) => vec![a, b],
+        };
+        m.extend(self.constraints.iter().map(|c| c.metric));
+        m
+    }
+
+    /// Whether it needs the band's runs, and the road's.
+    pub fn needs(&self) -> (bool, bool) {
+        let w = self.wanted();
+        (
+            w.iter().any(|m| !m.needs_road()),
+            w.iter().any(|m| m.needs_road()),
+        )
     }
 
     /// The base with the variables at `x` (each in its unit).
@@ -484,6 +553,8 @@ impl OptimizeProblem {
 /// kept only for the hybrid. Simulating them gives the same run as the original.
 pub fn run_parameters(p: &Parameters, omega_rad_s: f64) -> Parameters {
     let mut q = *p;
+    // A band run drives the bench's sine, whatever road a road study names.
+    q.terrain.kind = TerrainKind::Sine;
     q.terrain.omega_rad_s = omega_rad_s;
     q.control.law = resolve_cutoff(q.control.law, q.control.cutoff_rad_s, Some(omega_rad_s));
     q.control.cutoff_rad_s = THESIS_CUTOFF_RAD_S;
@@ -549,6 +620,57 @@ fn band_metrics(p: &Parameters, omegas: &[f64], cache: &RunCache) -> Result<Band
         t.push(r.map_err(|e| format!("at ω = {w} rad/s: {e}"))?);
     }
     Ok(BandMetrics::of(omegas, &t))
+}
+
+/// The metrics of the design `p` the study asks for: the band's runs (one per
+/// frequency, in parallel) and the road's ride (one run), or why one failed.
+fn design_metrics(
+    problem: &OptimizeProblem,
+    p: &Parameters,
+    cache: &RunCache,
+) -> Result<BandMetrics, String> {
+    let (band, road) = problem.needs();
+    let mut m = if band {
+        band_metrics(p, &problem.omegas_rad_s, cache)?
+    } else {
+        BandMetrics {
+            mean_transmissibility: f64::NAN,
+            max_transmissibility: f64::NAN,
+            wk_transmissibility: f64::NAN,
+            road: None,
+        }
+    };
+    if road {
+        m.road = Some(road_metrics(p, problem.profile.as_ref(), cache)?);
+    }
+    Ok(m)
+}
+
+/// The ride of the design `p` over its road, as `airspring ride` runs it (the
+/// road's distance, samples at 1 kHz, the default settle time).
+fn road_metrics(
+    p: &Parameters,
+    profile: Option<&Profile>,
+    cache: &RunCache,
+) -> Result<RoadMetrics, String> {
+    p.validate().map_err(|e| e.to_string())?;
+    cache.runs.fetch_add(1, Ordering::Relaxed);
+    let spec = RideSpec {
+        base: p,
+        profile,
+        distance_m: None,
+        open_diameter_m: p.orifice.open_diameter_m,
+        settle_s: None,
+    };
+    let r = ride(&spec, &[SweepCurve::Scenario]).map_err(|e| e.to_string())?;
+    let m = &r[0].metrics;
+    Ok(RoadMetrics {
+        wk_rms_m_s2: m.comfort.body_accel_wk_rms_m_s2,
+        vdv_m_s1_75: m.comfort.vdv_wk_m_s1_75,
+        travel_rms_m: m.travel_rms_m,
+        travel_max_m: m.travel_max_m,
+        tire_load_ratio_rms: m.tire_load_ratio_rms,
+    })
 }
 
 /// One evaluated design.
@@ -618,7 +740,7 @@ fn objective<'a>(
     cache: &'a RunCache,
 ) -> impl Fn(&[f64]) -> (Score, Payload) + Sync + 'a {
     move |x: &[f64]| {
-        let outcome = band_metrics(&problem.parameters_at(x), &problem.omegas_rad_s, cache);
+        let outcome = design_metrics(problem, &problem.parameters_at(x), cache);
         let score = match &outcome {
             Ok(m) => problem.score(metric, m),
             Err(_) => Score::FAILED,

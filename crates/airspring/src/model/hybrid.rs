@@ -150,7 +150,7 @@ pub struct Switched {
     pub contact: Option<ContactEvent>,
     /// A bump or rebound stop touched or let go (the air network's car).
     pub stop: bool,
-    /// Another discrete element changed (the valve, the levelling loop, the load).
+    /// Another discrete element changed (the valve).
     pub other: Option<DiscreteEvent>,
 }
 
@@ -161,10 +161,6 @@ pub enum DiscreteEvent {
     /// The valve's motion changed: a delayed command arrived, or a rate-limited area
     /// reached its target.
     Valve,
-    /// The levelling loop changed state (armed, disarmed, filling, venting, holding).
-    Levelling,
-    /// The load step.
-    LoadStep,
 }
 
 /// A change of a unilateral tire's contact.

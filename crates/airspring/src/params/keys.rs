@@ -104,18 +104,10 @@ pub const NUMERIC_KEYS: &[NumericKey] = keys! {
     control.hysteresis_m_s: "m/s", "in/s", M_PER_IN;
     control.min_dwell_s: "s", "s", 1.0;
     control.accel_filter_rad_s: "rad/s", "rad/s", 1.0;
-    vehicle.load_step_kg: "kg", "slug", KG_PER_SLUG;
-    vehicle.load_step_time_s: "s", "s", 1.0;
     valve.delay_s: "s", "s", 1.0;
     valve.opening_time_constant_s: "s", "s", 1.0;
     valve.closing_time_constant_s: "s", "s", 1.0;
     valve.area_rate_limit_m2_s: "m²/s", "ft²/s", M2_PER_FT2;
-    levelling.supply_diameter_m: "m", "in", M_PER_IN;
-    levelling.exhaust_diameter_m: "m", "in", M_PER_IN;
-    levelling.supply_pressure_abs_pa: "Pa", "psf", PA_PER_PSF;
-    levelling.restriction_discharge_coefficient: "1", "1", 1.0;
-    levelling.levelling_delay_s: "s", "s", 1.0;
-    levelling.levelling_dead_band_m: "m", "in", M_PER_IN;
 };
 
 /// The parameter with this key, given without its section (`cutoff_rad_s`) or with

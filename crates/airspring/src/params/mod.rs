@@ -49,11 +49,6 @@ pub struct VehicleParams {
     /// Eq. 19); `unilateral`: the tire leaves the road when its contact force would
     /// turn negative (MODEL.md "Tire contact").
     pub tire_contact: TireContact,
-    /// A load added to the sprung mass at `load_step_time_s` (kg; negative: removed),
-    /// weight and inertia (MODEL.md "Levelling"). 0: none (the thesis's constant load).
-    pub load_step_kg: f64,
-    /// When the load step happens (s). 1 s (illustrative).
-    pub load_step_time_s: f64,
 }
 
 impl Default for VehicleParams {
@@ -66,8 +61,6 @@ impl Default for VehicleParams {
             spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
             gravity_m_s2: ft_to_m(32.17),
             tire_contact: TireContact::Bilateral,
-            load_step_kg: 0.0,
-            load_step_time_s: 1.0,
         }
     }
 }
@@ -440,49 +433,6 @@ impl ValveParams {
     }
 }
 
-/// The levelling loop (MODEL.md "Levelling"): a supply and an exhaust, each through
-/// its own restriction (the compressible nozzle), opened after the spring's height
-/// has stayed outside a dead band for a delay, closed when it is back inside. Both
-/// diameters 0 (the default, the thesis's model): none.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LevellingParams {
-    /// Diameter of the supply's restriction (m). 0: no supply.
-    pub supply_diameter_m: f64,
-    /// Diameter of the exhaust's restriction to the atmosphere (m). 0: no exhaust.
-    pub exhaust_diameter_m: f64,
-    /// Absolute pressure of the supply reservoir (Pa); its air at the wall
-    /// temperature. 9e5 Pa: an 8 bar (gauge) compressor tank (illustrative).
-    pub supply_pressure_abs_pa: f64,
-    /// Discharge coefficient of both restrictions. 0.6: the thesis orifice's.
-    pub restriction_discharge_coefficient: f64,
-    /// How long the height must stay outside the dead band before the loop acts (s).
-    /// 6 s: the thesis rig's height-control valve.
-    pub levelling_delay_s: f64,
-    /// Half-width of the dead band about the design height (m). 5 mm (illustrative).
-    pub levelling_dead_band_m: f64,
-}
-
-impl Default for LevellingParams {
-    fn default() -> Self {
-        Self {
-            supply_diameter_m: 0.0,
-            exhaust_diameter_m: 0.0,
-            supply_pressure_abs_pa: 9e5,
-            restriction_discharge_coefficient: 0.6,
-            levelling_delay_s: 6.0,
-            levelling_dead_band_m: 0.005,
-        }
-    }
-}
-
-impl LevellingParams {
-    /// Whether the loop has a supply or an exhaust.
-    pub fn active(&self) -> bool {
-        self.supply_diameter_m != 0.0 || self.exhaust_diameter_m != 0.0
-    }
-}
-
 /// How the equations are integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -555,8 +505,6 @@ pub struct Parameters {
     pub stops: StopParams,
     /// The valve between the law's command and the orifice.
     pub valve: ValveParams,
-    /// The levelling loop.
-    pub levelling: LevellingParams,
     /// Spring characteristics V(h), A_eff(h) from data (empty: the linear volume law
     /// and the piston area). In TOML, `[spring_table] csv = "file.csv"` (relative to
     /// the config) or the three columns inline.
@@ -580,8 +528,6 @@ impl Parameters {
         ) || self.gas.heat_transfer != HeatTransferKind::None
             || !self.spring_table.is_empty()
             || self.stops.active()
-            || self.levelling.active()
-            || self.vehicle.load_step_kg != 0.0
     }
 
     /// The polytropic exponent of spring and accumulator (γ unless set).

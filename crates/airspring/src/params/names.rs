@@ -198,7 +198,7 @@ named! {
         Step = "step",
         /// A swept sine from f1 to f2 over a duration, linear or logarithmic.
         Chirp = "chirp",
-        /// Level ground, z = 0, for run.duration_s: a free response, or a load step and the levelling loop.
+        /// Level ground, z = 0, for run.duration_s: a free response.
         Flat = "flat",
     }
 }

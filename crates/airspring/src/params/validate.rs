@@ -31,7 +31,7 @@ pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
-    pub fn named_values(&self) -> [(&'static str, f64); 48] {
+    pub fn named_values(&self) -> [(&'static str, f64); 40] {
         let (v, a, o, t, r) = (
             &self.vehicle,
             &self.air_spring,
@@ -85,8 +85,6 @@ impl Parameters {
                 "control.accel_filter_rad_s",
                 self.control.accel_filter_rad_s,
             ),
-            ("vehicle.load_step_kg", v.load_step_kg),
-            ("vehicle.load_step_time_s", v.load_step_time_s),
             ("valve.delay_s", self.valve.delay_s),
             (
                 "valve.opening_time_constant_s",
@@ -99,30 +97,6 @@ impl Parameters {
             (
                 "valve.area_rate_limit_m2_s",
                 self.valve.area_rate_limit_m2_s,
-            ),
-            (
-                "levelling.supply_diameter_m",
-                self.levelling.supply_diameter_m,
-            ),
-            (
-                "levelling.exhaust_diameter_m",
-                self.levelling.exhaust_diameter_m,
-            ),
-            (
-                "levelling.supply_pressure_abs_pa",
-                self.levelling.supply_pressure_abs_pa,
-            ),
-            (
-                "levelling.restriction_discharge_coefficient",
-                self.levelling.restriction_discharge_coefficient,
-            ),
-            (
-                "levelling.levelling_delay_s",
-                self.levelling.levelling_delay_s,
-            ),
-            (
-                "levelling.levelling_dead_band_m",
-                self.levelling.levelling_dead_band_m,
             ),
         ]
     }
@@ -282,7 +256,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
-        self.check_valve_and_levelling(&mut bad);
+        self.check_valve(&mut bad);
         self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
@@ -512,9 +486,8 @@ impl Parameters {
         }
     }
 
-    /// The valve, the levelling loop and the load step (MODEL.md "The valve",
-    /// "Levelling").
-    fn check_valve_and_levelling(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+    /// The valve (MODEL.md "The valve").
+    fn check_valve(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
         let va = &self.valve;
         for (key, value, what) in [
             ("valve.delay_s", va.delay_s, "a delay"),
@@ -547,56 +520,13 @@ impl Parameters {
                 "give the area's time constants or its rate limit, not both (set the time constants to 0)",
             );
         }
-        if va.active()
-            && matches!(
-                self.solver.flow_model,
-                super::FlowModelKind::Pipe | super::FlowModelKind::OrificePipe
-            )
-        {
+        if va.active() && self.uses_air_network() {
+            // The air network (pipe, heat, spring table, stops) switches its path
+            // whole; the valve sits in the two-volume orifice model only.
             bad(
-                "solver.flow_model",
-                f64::NAN,
-                &format!(
-                    "\"{}\" cannot run behind a [valve]: the valve sets an orifice's area, and a pipe's column is opened and closed whole (leave the [valve] keys at 0, or use an orifice flow model)",
-                    self.solver.flow_model.name()
-                ),
-            );
-        }
-        let l = &self.levelling;
-        for (key, value) in [
-            ("levelling.supply_diameter_m", l.supply_diameter_m),
-            ("levelling.exhaust_diameter_m", l.exhaust_diameter_m),
-            ("levelling.levelling_delay_s", l.levelling_delay_s),
-            ("levelling.levelling_dead_band_m", l.levelling_dead_band_m),
-        ] {
-            if value.is_finite() && value < 0.0 {
-                bad(key, value, "must be ≥ 0");
-            }
-        }
-        let c = l.restriction_discharge_coefficient;
-        if c.is_finite() && !(c > 0.0 && c <= 1.0) {
-            bad(
-                "levelling.restriction_discharge_coefficient",
-                c,
-                "must lie in (0, 1]",
-            );
-        }
-        let p0 = self.air_spring.ambient_pressure_pa;
-        if l.active() && l.supply_pressure_abs_pa.is_finite() && l.supply_pressure_abs_pa <= p0 {
-            bad(
-                "levelling.supply_pressure_abs_pa",
-                l.supply_pressure_abs_pa,
-                &format!(
-                    "must be above the ambient pressure air_spring.ambient_pressure_pa = {p0} Pa (an absolute pressure)"
-                ),
-            );
-        }
-        let (m, dm) = (self.vehicle.sprung_mass_kg, self.vehicle.load_step_kg);
-        if m.is_finite() && dm.is_finite() && m > 0.0 && dm <= -m {
-            bad(
-                "vehicle.load_step_kg",
-                dm,
-                &format!("must be above −vehicle.sprung_mass_kg = {} kg (a load removed cannot exceed the body)", -m),
+                "valve.delay_s",
+                va.delay_s,
+                "the [valve] runs on the two-volume orifice model only, not on the air network (a pipe flow model, gas.heat_transfer, a [spring_table] or [stops]): leave the [valve] keys at 0 there",
             );
         }
     }
@@ -728,11 +658,7 @@ impl Parameters {
             );
         }
         if self.uses_air_network() {
-            let why = if self.levelling.active() {
-                "levelling".to_string()
-            } else if self.vehicle.load_step_kg != 0.0 {
-                "a load step".to_string()
-            } else if g.heat_transfer != HeatTransferKind::None {
+            let why = if g.heat_transfer != HeatTransferKind::None {
                 format!("gas.heat_transfer = \"{}\"", g.heat_transfer.name())
             } else if !t.is_empty() {
                 "a spring_table".to_string()

@@ -111,12 +111,6 @@ pub struct EventCounts {
     /// area reaching its target).
     #[serde(default)]
     pub valve: u64,
-    /// Changes of the levelling loop's state.
-    #[serde(default)]
-    pub levelling: u64,
-    /// Load steps.
-    #[serde(default)]
-    pub load_steps: u64,
 }
 
 impl EventCounts {
@@ -131,8 +125,6 @@ impl EventCounts {
             + self.liftoffs
             + self.touchdowns
             + self.valve
-            + self.levelling
-            + self.load_steps
     }
 
     /// Counts one switch.
@@ -156,8 +148,6 @@ impl EventCounts {
         }
         match s.other {
             Some(DiscreteEvent::Valve) => self.valve += 1,
-            Some(DiscreteEvent::Levelling) => self.levelling += 1,
-            Some(DiscreteEvent::LoadStep) => self.load_steps += 1,
             None => {}
         }
     }

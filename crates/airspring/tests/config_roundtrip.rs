@@ -32,8 +32,9 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
 
 /// The parameters' numbers: every f64 field (the walk test counts them; 12 of
 /// them the road's keys, 4 the laws' weight, bands and dwell, 20 the air path's:
-/// gas 7, pipe 4, ISO 6358 3, stops 6).
-const NUMBERS: usize = 72;
+/// gas 7, pipe 4, ISO 6358 3, stops 6; the accelerometer filter's corner and the
+/// valve's 4).
+const NUMBERS: usize = 77;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (
@@ -94,6 +95,8 @@ proptest! {
             *k = 0.0;
         }
         p.pipe.minor_loss_coefficient = p.pipe.minor_loss_coefficient.abs();
+        // The valve takes time constants or a rate limit, not both.
+        p.valve.area_rate_limit_m2_s = 0.0;
         prop_assume!(p.validate().is_ok());
         let text = to_commented_toml(&p);
         prop_assert_eq!(parse(&text).unwrap(), p, "{}", text);

@@ -62,7 +62,13 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let mut base = Parameters::thesis();
     base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
-    let configurations: Vec<SweepCurve> = Configuration::ALL.iter().map(|&c| c.into()).collect();
+    // The thesis's six curves; the sensing variants of law 2 (issue 11) have their
+    // own figure (README, docs/sensing).
+    let configurations: Vec<SweepCurve> = Configuration::ALL
+        .iter()
+        .filter(|c| !matches!(c, Configuration::Law2Relative | Configuration::Law2Accel))
+        .map(|&c| c.into())
+        .collect();
     let omegas = grid.omegas_rad_s();
     let spec = SweepSpec {
         base: &base,

@@ -8,7 +8,7 @@ use airspring::analysis::linear_ride::LinearQuarterCar;
 use airspring::analysis::ride::{comfort, vdv, WkFilter};
 use airspring::analysis::road_ride::{ride, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
-use airspring::excitation::{AnyTerrain, Iso8608Spec, RandomRoad};
+use airspring::excitation::{AnyTerrain, Iso8608Spec};
 use airspring::measure::welch;
 use airspring::params::{
     Configuration, IntegratorKind, Parameters, RoadClass, TerrainKind, TireContact,
@@ -27,11 +27,13 @@ fn road_params(class: RoadClass, speed: f64, length: f64) -> Parameters {
 
 #[test]
 fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
-    // ISO 8608 class C over the standard band, 10 km, exported at 0.02 m and
-    // analysed by Welch with 2 km segments (resolution 5e-4 cycles/m: 22 bins in
-    // the lowest octave). Amplitudes are deterministic (random phases only), so
-    // band by band the only departures are the window's leakage and the
-    // segments' phase interference.
+    // ISO 8608 class C over the standard band, 10 km at 20 m/s: the road the tire
+    // sees (the terrain a run reads, FFT-synthesised and interpolated), exported as
+    // `airspring road --out` writes it (io::road::write_road) every 1 ms = 0.02 m,
+    // read back from the CSV and analysed by Welch with 2 km segments (resolution
+    // 5e-4 cycles/m: 22 bins in the lowest octave). Amplitudes are deterministic
+    // (random phases only), so band by band the only departures are the window's
+    // leakage and the segments' phase interference.
     let spec = Iso8608Spec {
         gd_n0_m3: RoadClass::C.gd_n0_m3(),
         waviness: 2.0,
@@ -39,10 +41,22 @@ fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
         length_m: 10_000.0,
         seed: 42,
     };
-    let road = RandomRoad::new(spec, 1.0);
-    let dx = 0.02;
-    let z: Vec<f64> = (0..(spec.length_m / dx) as usize)
-        .map(|i| road.at_distance(i as f64 * dx).0)
+    let mut p = road_params(RoadClass::C, 20.0, spec.length_m);
+    p.terrain.seed = spec.seed;
+    let terrain = airspring::io::road::load_terrain(&p).unwrap();
+    let (dt, dx) = (1e-3, 0.02);
+    let mut csv = Vec::new();
+    airspring::io::road::write_road(&terrain, spec.length_m / 20.0, dt, &mut csv).unwrap();
+    let mut reader = csv::Reader::from_reader(csv.as_slice());
+    let column = reader
+        .headers()
+        .unwrap()
+        .iter()
+        .position(|h| h == "height_m")
+        .unwrap();
+    let z: Vec<f64> = reader
+        .records()
+        .map(|r| r.unwrap()[column].parse().unwrap())
         .collect();
     let (n, g) = welch::psd(&z, 1.0 / dx, (2000.0 / dx) as usize).unwrap();
     let dn = n[1] - n[0];
@@ -120,30 +134,35 @@ fn a_small_ride_on_the_closed_spring_agrees_with_linear_random_vibration_theory(
 
 #[test]
 fn wk_of_single_sines_reproduces_the_standards_table() {
-    // ISO 2631-1 table of |Wk| (docs/STANDARDS.md). The tolerance, 1%: the table is
-    // the transfer functions rounded to three digits (up to 0.38% at 80 Hz, 0.132 ±
-    // 0.0005), and the bilinear filter at 2 kHz departs from the analog Wk by up to
-    // 0.35% at 80 Hz (frequency warping tan(πf/fs) vs πf/fs); the rms of 20 s of a
-    // sine after the filter's 0.4 Hz transient adds < 0.1%.
+    // ISO 2631-1 table of |Wk| (docs/STANDARDS.md). The tolerance, 1% (the
+    // issue's): the table is the transfer functions rounded to three digits (up to
+    // 0.38% at 80 Hz, 0.132 ± 0.0005), and the digital filter departs from the
+    // analog Wk by frequency warping (tan(πf/fs) vs πf/fs); the rms of 20 s of a
+    // sine after the filter's 0.4 Hz transient adds < 0.1%. At the rate rides
+    // sample (1 kHz, `ride`'s samples and metrics) and at 2 kHz.
     let table = airspring::analysis::ride::WK_TABLE;
-    let fs = 2000.0;
-    for (f, w) in table {
-        // Whole periods after a 20 s settle of the 0.4 Hz high-pass.
-        let periods = (20.0 * f).ceil();
-        let n = (periods / f * fs).round() as usize;
-        let settle = (20.0 * fs) as usize;
-        let x: Vec<f64> = (0..settle + n)
-            .map(|i| (TAU * f * i as f64 / fs).sin())
-            .collect();
-        let y = WkFilter::apply(&x, fs);
-        let tail = &y[settle..];
-        let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
-            * std::f64::consts::SQRT_2;
-        let rel = gain / w - 1.0;
-        assert!(
-            rel.abs() < 0.01,
-            "{f} Hz: {gain:.4} vs the table's {w} ({rel:+.4})"
-        );
+    for fs in [
+        1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S,
+        2000.0,
+    ] {
+        for (f, w) in table {
+            // Whole periods after a 20 s settle of the 0.4 Hz high-pass.
+            let periods = (20.0 * f).ceil();
+            let n = (periods / f * fs).round() as usize;
+            let settle = (20.0 * fs) as usize;
+            let x: Vec<f64> = (0..settle + n)
+                .map(|i| (TAU * f * i as f64 / fs).sin())
+                .collect();
+            let y = WkFilter::apply(&x, fs);
+            let tail = &y[settle..];
+            let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
+                * std::f64::consts::SQRT_2;
+            let rel = gain / w - 1.0;
+            assert!(
+                rel.abs() < 0.01,
+                "{f} Hz at {fs} Hz: {gain:.4} vs the table's {w} ({rel:+.4})"
+            );
+        }
     }
 }
 
@@ -390,4 +409,65 @@ fn law2_with_its_cutoff_on_a_road_follows_the_bodys_estimated_frequency() {
     );
     assert!((a / b - 1.0).abs() < 0.01, "{a} vs {b}");
     assert!((a / law2.metrics.comfort.body_accel_wk_rms_m_s2 - 1.0).abs() > 0.02);
+}
+
+#[test]
+fn one_chirp_run_gives_the_closed_springs_frequency_response() {
+    // A 1 mm logarithmic chirp 0.5–20 Hz over 300 s on the closed spring (linear
+    // at this amplitude): H1 of body/road from the one run (ride_response: Welch,
+    // 32.8 s segments) against linear theory's |x_s/z| (LinearQuarterCar, the
+    // linearised spring of MODEL.md), and body/tire against x_s/x_t of the same
+    // theory, at frequencies across the body resonance and the wheel hop's flank.
+    // Tolerance 5%: a chirp is not stationary, so near the resonance H1 is biased
+    // by the sweep (the response lags the input by its ring-down while the
+    // frequency moves; the log sweep passes 1.6 Hz at ≈ 0.02 Hz/s) and by the
+    // 0.031 Hz resolution; observed: 3.0% at 1.62 Hz, ≤ 0.5% away from it.
+    let mut p = Parameters::thesis();
+    p.solver.integrator = IntegratorKind::Adaptive;
+    p.solver.pressure_lag = None;
+    p.terrain.kind = TerrainKind::Chirp;
+    p.terrain.amplitude_m = 1e-3;
+    p.terrain.start_frequency_hz = 0.5;
+    p.terrain.end_frequency_hz = 20.0;
+    p.terrain.sweep_duration_s = 300.0;
+    p.terrain.sweep = airspring::params::SweepKind::Log;
+    let r = &ride(
+        &RideSpec {
+            base: &p,
+            profile: None,
+            distance_m: None,
+            open_diameter_m: 0.0,
+            settle_s: Some(0.0),
+        },
+        &[SweepCurve::Named(Configuration::Closed)],
+    )
+    .unwrap()[0];
+    let h = airspring::analysis::road_ride::ride_response(r).unwrap();
+    assert_eq!(h.segment_len, 32_768);
+    let linear = LinearQuarterCar::closed(&p);
+    let mut worst = 0.0f64;
+    for f in [0.8, 1.0, 1.3, 1.6, 2.0, 3.0, 5.0] {
+        let k = h
+            .body_road
+            .partition_point(|q| q.frequency_hz < f)
+            .min(h.body_road.len() - 1);
+        let (road, tire) = (h.body_road[k], h.body_tire[k]);
+        let lin = linear.responses(road.frequency_hz);
+        let want_road = lin.body.norm();
+        let want_tire = (lin.body / lin.tire).norm();
+        let (er, et) = (
+            road.h1.norm() / want_road - 1.0,
+            tire.h1.norm() / want_tire - 1.0,
+        );
+        println!(
+            "{:.3} Hz: |x_s/z| {:.4} vs {want_road:.4} ({er:+.4}, γ² {:.4}); |x_s/x_t| {:.4} vs {want_tire:.4} ({et:+.4})",
+            road.frequency_hz,
+            road.h1.norm(),
+            road.coherence,
+            tire.h1.norm()
+        );
+        worst = worst.max(er.abs()).max(et.abs());
+        assert!(road.coherence > 0.9, "γ² {} at {f} Hz", road.coherence);
+    }
+    assert!(worst < 0.05, "worst {worst}");
 }

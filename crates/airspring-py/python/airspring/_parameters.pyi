@@ -68,7 +68,7 @@ class OrificeSection(Section):
 class TerrainSection(Section):
     """The `[terrain]` keys."""
     kind: str
-    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine)."""
+    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine), "flat" (level ground for run.duration_s)."""
     omega_rad_s: float
     """Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."""
     amplitude_m: float
@@ -134,7 +134,7 @@ class RunSection(Section):
 class ControlSection(Section):
     """The `[control]` keys."""
     law: str
-    """Orifice control: "passive", "position" (law 1), "approach" (law 2), "approach-cutoff", "approach-relative" (law 2 on the height sensor x_s - x_t), "skyhook", "groundhook", "hybrid-hook"."""
+    """Orifice control: "passive", "position" (law 1), "approach" (law 2), "approach-cutoff", "approach-relative" (law 2 on the height sensor x_s - x_t), "skyhook", "groundhook", "hybrid-hook", "approach-accel" (law 2 on the band-pass-integrated body acceleration)."""
     cutoff_rad_s: float
     """Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."""
     hybrid_weight: float
@@ -145,6 +145,10 @@ class ControlSection(Section):
     """Hysteresis band (m/s) on the velocity switching functions (v_s, v_t, v_s - v_t). 0 = none."""
     min_dwell_s: float
     """Least time (s) the orifice stays open or closed after a switch; the law's comparators keep tracking, and at the end the orifice follows them. 0 = none."""
+    cutoff_source: str
+    """What decides approach-cutoff against control.cutoff_rad_s: "fixed" (the default: a periodic input's fixed driving frequency, once per run, the thesis's proposal; on a road, which has none, the online estimate) or "online" (the body's frequency estimated from its upward zero crossings, on every input)."""
+    accel_filter_rad_s: float
+    """Corner w_f (rad/s) of approach-accel's band-pass integration of the body acceleration: velocity s/(s + w_f)^2, displacement s/(s + w_f)^3 of it. Default 0.5."""
 
 class SolverSection(Section):
     """The `[solver]` keys."""
@@ -217,6 +221,17 @@ class StopsSection(Section):
     rebound_cubic_n_m3: float
     """Rebound stop k3. Default 0."""
 
+class ValveSection(Section):
+    """The `[valve]` keys."""
+    delay_s: float
+    """Pure delay (s) between the law's command and the valve's response. 0 = none."""
+    opening_time_constant_s: float
+    """Time constant (s) of the orifice area's first-order opening, A -> A_cmd with exp(-t/tau). 0 = opens at once."""
+    closing_time_constant_s: float
+    """Time constant (s) of the area's first-order closing. 0 = closes at once."""
+    area_rate_limit_m2_s: float
+    """Largest rate of change of the orifice area (m^2/s), instead of the time constants. 0 = no limit."""
+
 class SpringTableSection(Section):
     """The `[spring_table]` keys."""
     height_m: Any
@@ -241,6 +256,7 @@ class Parameters:
     pipe: PipeSection
     iso6358: Iso6358Section
     stops: StopsSection
+    valve: ValveSection
     spring_table: SpringTableSection
 
     def __init__(self) -> None: ...

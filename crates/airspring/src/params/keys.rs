@@ -103,6 +103,11 @@ pub const NUMERIC_KEYS: &[NumericKey] = keys! {
     control.hysteresis_m: "m", "in", M_PER_IN;
     control.hysteresis_m_s: "m/s", "in/s", M_PER_IN;
     control.min_dwell_s: "s", "s", 1.0;
+    control.accel_filter_rad_s: "rad/s", "rad/s", 1.0;
+    valve.delay_s: "s", "s", 1.0;
+    valve.opening_time_constant_s: "s", "s", 1.0;
+    valve.closing_time_constant_s: "s", "s", 1.0;
+    valve.area_rate_limit_m2_s: "m²/s", "ft²/s", M2_PER_FT2;
 };
 
 /// The parameter with this key, given without its section (`cutoff_rad_s`) or with

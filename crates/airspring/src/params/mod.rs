@@ -22,8 +22,8 @@ use crate::units::{
 pub use dotted::{KeyError, KeyValue};
 pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
 pub use names::{
-    Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind, Metric,
-    Named, RoadClass, SweepKind, TerrainKind, TireContact,
+    Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
+    LawKind, Metric, Named, RoadClass, SweepKind, TerrainKind, TireContact,
 };
 pub use spring_table::SpringTable;
 pub use terrain::{FilePath, TerrainParams};
@@ -365,6 +365,15 @@ pub struct ControlParams {
     pub hysteresis_m_s: f64,
     /// Least time the orifice stays in a state after a switch. 0: none.
     pub min_dwell_s: f64,
+    /// What decides `approach-cutoff`: `fixed` (the driving frequency of a periodic
+    /// input, once; the thesis's proposal) or `online` (the body's frequency estimated
+    /// from its zero crossings, on every input).
+    pub cutoff_source: CutoffSource,
+    /// Corner ω_f of the band-pass integration of `approach-accel` (MODEL.md "Law 2 on
+    /// the accelerometer"): estimated velocity `s/(s + ω_f)²` and displacement
+    /// `s/(s + ω_f)³` of the body acceleration. 0.5 rad/s (0.08 Hz), a decade below
+    /// the body's resonance (illustrative: the thesis rig's filter is not given).
+    pub accel_filter_rad_s: f64,
 }
 
 impl Default for ControlParams {
@@ -376,7 +385,51 @@ impl Default for ControlParams {
             hysteresis_m: 0.0,
             hysteresis_m_s: 0.0,
             min_dwell_s: 0.0,
+            cutoff_source: CutoffSource::Fixed,
+            accel_filter_rad_s: DEFAULT_ACCEL_FILTER_RAD_S,
         }
+    }
+}
+
+/// The corner of `approach-accel`'s band-pass integration (rad/s): a decade below
+/// the closed spring's ~10 rad/s (illustrative).
+pub const DEFAULT_ACCEL_FILTER_RAD_S: f64 = 0.5;
+
+/// The valve between the law's command and the orifice (MODEL.md "The valve"): a
+/// pure delay, then first-order opening and closing of the area or a rate limit on
+/// it. All 0 (the default): the orifice follows the command at once, as in the thesis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ValveParams {
+    /// Pure delay between the command and the valve's response (s). 0: none.
+    pub delay_s: f64,
+    /// Time constant of the area's first-order opening (s). 0: it opens at once.
+    pub opening_time_constant_s: f64,
+    /// Time constant of the area's first-order closing (s). 0: it closes at once.
+    pub closing_time_constant_s: f64,
+    /// Largest rate of change of the area (m²/s), instead of the time constants.
+    /// 0: no limit.
+    pub area_rate_limit_m2_s: f64,
+}
+
+impl Default for ValveParams {
+    fn default() -> Self {
+        Self {
+            delay_s: 0.0,
+            opening_time_constant_s: 0.0,
+            closing_time_constant_s: 0.0,
+            area_rate_limit_m2_s: 0.0,
+        }
+    }
+}
+
+impl ValveParams {
+    /// Whether the valve does anything (else the orifice is the command, bit for bit).
+    pub fn active(&self) -> bool {
+        self.delay_s != 0.0
+            || self.opening_time_constant_s != 0.0
+            || self.closing_time_constant_s != 0.0
+            || self.area_rate_limit_m2_s != 0.0
     }
 }
 
@@ -450,6 +503,8 @@ pub struct Parameters {
     pub iso6358: Iso6358Params,
     /// Bump and rebound stops.
     pub stops: StopParams,
+    /// The valve between the law's command and the orifice.
+    pub valve: ValveParams,
     /// Spring characteristics V(h), A_eff(h) from data (empty: the linear volume law
     /// and the piston area). In TOML, `[spring_table] csv = "file.csv"` (relative to
     /// the config) or the three columns inline.

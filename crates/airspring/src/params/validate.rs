@@ -31,7 +31,7 @@ pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
     /// Every named value, for validation and reports: `(key, value)`.
-    pub fn named_values(&self) -> [(&'static str, f64); 35] {
+    pub fn named_values(&self) -> [(&'static str, f64); 40] {
         let (v, a, o, t, r) = (
             &self.vehicle,
             &self.air_spring,
@@ -81,6 +81,23 @@ impl Parameters {
             ("control.hysteresis_m", self.control.hysteresis_m),
             ("control.hysteresis_m_s", self.control.hysteresis_m_s),
             ("control.min_dwell_s", self.control.min_dwell_s),
+            (
+                "control.accel_filter_rad_s",
+                self.control.accel_filter_rad_s,
+            ),
+            ("valve.delay_s", self.valve.delay_s),
+            (
+                "valve.opening_time_constant_s",
+                self.valve.opening_time_constant_s,
+            ),
+            (
+                "valve.closing_time_constant_s",
+                self.valve.closing_time_constant_s,
+            ),
+            (
+                "valve.area_rate_limit_m2_s",
+                self.valve.area_rate_limit_m2_s,
+            ),
         ]
     }
 
@@ -131,6 +148,10 @@ impl Parameters {
             ("run.duration_s", r.duration_s),
             ("run.output_interval_s", r.output_interval_s),
             ("control.cutoff_rad_s", self.control.cutoff_rad_s),
+            (
+                "control.accel_filter_rad_s",
+                self.control.accel_filter_rad_s,
+            ),
             ("terrain.omega_rad_s", self.terrain.omega_rad_s),
         ];
         for (key, value) in positive {
@@ -235,6 +256,7 @@ impl Parameters {
             );
         }
         self.check_run_resolution(&mut bad);
+        self.check_valve(&mut bad);
         self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
@@ -461,6 +483,51 @@ impl Parameters {
                     ),
                 );
             }
+        }
+    }
+
+    /// The valve (MODEL.md "The valve").
+    fn check_valve(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let va = &self.valve;
+        for (key, value, what) in [
+            ("valve.delay_s", va.delay_s, "a delay"),
+            (
+                "valve.opening_time_constant_s",
+                va.opening_time_constant_s,
+                "a time constant",
+            ),
+            (
+                "valve.closing_time_constant_s",
+                va.closing_time_constant_s,
+                "a time constant",
+            ),
+            (
+                "valve.area_rate_limit_m2_s",
+                va.area_rate_limit_m2_s,
+                "a rate (0: no limit)",
+            ),
+        ] {
+            if value.is_finite() && value < 0.0 {
+                bad(key, value, &format!("must be ≥ 0 ({what})"));
+            }
+        }
+        if va.area_rate_limit_m2_s > 0.0
+            && (va.opening_time_constant_s > 0.0 || va.closing_time_constant_s > 0.0)
+        {
+            bad(
+                "valve.area_rate_limit_m2_s",
+                va.area_rate_limit_m2_s,
+                "give the area's time constants or its rate limit, not both (set the time constants to 0)",
+            );
+        }
+        if va.active() && self.uses_air_network() {
+            // The air network (pipe, heat, spring table, stops) switches its path
+            // whole; the valve sits in the two-volume orifice model only.
+            bad(
+                "valve.delay_s",
+                va.delay_s,
+                "the [valve] runs on the two-volume orifice model only, not on the air network (a pipe flow model, gas.heat_transfer, a [spring_table] or [stops]): leave the [valve] keys at 0 there",
+            );
         }
     }
 

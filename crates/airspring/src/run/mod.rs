@@ -27,7 +27,7 @@ use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::HybridSystem;
 use crate::model::{HybridCar, NetworkCar, StagewiseCar};
 use crate::params::{IntegratorKind, Parameters};
-use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, State};
+use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, State, Valve};
 
 /// Runs the vehicle of `params` with the given control law, terrain and flow law,
 /// under the integrator `params` names; `recorder` gets the output rows. Checks
@@ -107,7 +107,8 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
             }
             let lag = params.solver.uses_pressure_lag();
             let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
-                .with_switching(SwitchingOptions::of(params));
+                .with_switching(SwitchingOptions::of(params))
+                .with_valve(Valve::of(&params.valve));
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -116,7 +117,8 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
         }
         IntegratorKind::Adaptive => {
             let system = HybridCar::new(car, law, terrain, flow, band)
-                .with_switching(SwitchingOptions::of(params));
+                .with_switching(SwitchingOptions::of(params))
+                .with_valve(Valve::of(&params.valve));
             return run_adaptive(params, system, options, recorder);
         }
     };

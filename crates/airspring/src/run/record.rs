@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
-use crate::model::hybrid::{BandEvent, ContactEvent, Switched};
+use crate::model::hybrid::{BandEvent, ContactEvent, DiscreteEvent, Switched};
 use crate::physics::{Evaluation, State};
 
 /// One recorded instant of a run.
@@ -141,6 +141,10 @@ pub struct EventCounts {
     /// Touch-downs of a unilateral tire.
     #[serde(default)]
     pub touchdowns: u64,
+    /// Changes of the valve's motion (a delayed command's arrival, a rate-limited
+    /// area reaching its target).
+    #[serde(default)]
+    pub valve: u64,
 }
 
 impl EventCounts {
@@ -154,6 +158,7 @@ impl EventCounts {
             + self.stop_contacts
             + self.liftoffs
             + self.touchdowns
+            + self.valve
     }
 
     /// Counts one switch.
@@ -173,6 +178,10 @@ impl EventCounts {
         match s.contact {
             Some(ContactEvent::LiftOff) => self.liftoffs += 1,
             Some(ContactEvent::TouchDown) => self.touchdowns += 1,
+            None => {}
+        }
+        match s.other {
+            Some(DiscreteEvent::Valve) => self.valve += 1,
             None => {}
         }
     }

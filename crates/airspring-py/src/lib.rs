@@ -947,53 +947,10 @@ fn stiffness<'py>(
 
 // ---------------------------------------------------------------- optimize
 
-/// Runs `work` on a thread of its own with the GIL released, as [`interruptible`],
-/// for work that cannot be told to stop (the library's design search has no stop
-/// hook): on Ctrl-C the `KeyboardInterrupt` is raised at once and the thread
-/// finishes in the background, its result dropped.
-fn interruptible_owned<T: Send + 'static>(
-    py: Python<'_>,
-    progress: Option<&Bound<'_, PyAny>>,
-    work: impl FnOnce(&Control) -> T + Send + 'static,
-) -> PyResult<T> {
-    use std::sync::Arc;
-    let control = Arc::new(Control::default());
-    let slot: Arc<(Mutex<Option<T>>, Condvar)> = Arc::new((Mutex::new(None), Condvar::new()));
-    let worker = {
-        let (control, slot) = (control.clone(), slot.clone());
-        std::thread::spawn(move || {
-            let v = work(&control);
-            *slot.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(v);
-            slot.1.notify_all();
-        })
-    };
-    let mut reported = usize::MAX;
-    loop {
-        py.detach(|| {
-            let guard = slot.0.lock().unwrap_or_else(|e| e.into_inner());
-            let _ = slot
-                .1
-                .wait_timeout_while(guard, Duration::from_millis(100), |v| v.is_none());
-        });
-        if let Some(cb) = progress {
-            let done = control.done.load(Ordering::Relaxed);
-            if done != reported {
-                reported = done;
-                cb.call1((done,))?;
-            }
-        }
-        if worker.is_finished() {
-            break;
-        }
-        py.check_signals()?;
-    }
-    worker.join().map_err(|_| {
-        PyRuntimeError::new_err(
-            "airspring: the computation panicked (a bug: please report it with its parameters)",
-        )
-    })?;
-    let v = slot.0.lock().unwrap_or_else(|e| e.into_inner()).take();
-    v.ok_or_else(|| PyRuntimeError::new_err("airspring: the computation returned nothing"))
+/// A study stopped without the interrupt being raised (cannot happen: the stop is
+/// only ever asked for by Ctrl-C, which raises).
+fn stopped() -> PyErr {
+    PyRuntimeError::new_err("airspring: the study was stopped")
 }
 
 fn band_dict<'py>(py: Python<'py>, m: &BandMetrics) -> PyResult<Bound<'py, PyDict>> {
@@ -1140,22 +1097,28 @@ fn optimize<'py>(
         .map_err(library_error)?;
     let d = PyDict::new(py);
     if pareto_study {
-        let r = interruptible_owned(py, progress.as_ref(), move |c| {
-            analysis_optimize::pareto(&problem, &|p: &SearchProgress| {
-                c.done.store(p.evaluations, Ordering::Relaxed)
-            })
+        let r = interruptible(py, None, progress.as_ref(), |c| {
+            analysis_optimize::pareto_until(
+                &problem,
+                &|p: &SearchProgress| c.done.store(p.evaluations, Ordering::Relaxed),
+                &|| c.stopped(),
+            )
         })?
-        .map_err(library_error)?;
+        .map_err(library_error)?
+        .ok_or_else(stopped)?;
         d.set_item("metrics", (r.metrics.0.name(), r.metrics.1.name()))?;
         d.set_item("front", r.front.clone())?;
         study_items(&d, &r.variables, &r.samples, r.evaluations, r.runs)?;
     } else {
-        let r = interruptible_owned(py, progress.as_ref(), move |c| {
-            analysis_optimize::optimize(&problem, &|p: &SearchProgress| {
-                c.done.store(p.evaluations, Ordering::Relaxed)
-            })
+        let r = interruptible(py, None, progress.as_ref(), |c| {
+            analysis_optimize::optimize_until(
+                &problem,
+                &|p: &SearchProgress| c.done.store(p.evaluations, Ordering::Relaxed),
+                &|| c.stopped(),
+            )
         })?
-        .map_err(library_error)?;
+        .map_err(library_error)?
+        .ok_or_else(stopped)?;
         let best = PyDict::new(py);
         let flat = PyDict::new(py);
         for (i, v) in r.variables.iter().enumerate() {

@@ -149,6 +149,23 @@ def test_ctrl_c_interrupts_a_study():
     assert time.monotonic() - start < 2.0
 
 
+def test_ctrl_c_stops_an_optimize_search_at_its_next_design():
+    # 400 designs × 100 frequencies: tens of seconds; stopped at the next design, so
+    # the interpreter is back (and no search goes on behind it) within a second or so.
+    p = Parameters.thesis().replace(**{"control.law": "approach-cutoff", "orifice.open_diameter_m": 0.0127})
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        airspring.optimize(p, {"cutoff_rad_s": (2.0, 50.0)}, objective="mean-transmissibility", samples=400)
+    timer.cancel()
+    assert time.monotonic() - start < 2.0
+    # The cores are free again: a run right after takes its usual milliseconds.
+    t0 = time.monotonic()
+    airspring.simulate(None, record=False)
+    assert time.monotonic() - t0 < 0.5
+
+
 def test_fit_recovers_the_damping_its_data_were_made_with_as_the_cli_does(cli, tmp_path):
     # Noise-free data made here: the closed spring's settled max/min T (what a fit
     # compares) at c_s = 14 lbf·s/ft; the fit starts from the thesis's 11.

@@ -552,8 +552,8 @@ def optimize(
     ``constraints`` (``"max-transmissibility<=2"``). ``pareto=(m1, m2)`` returns the
     non-dominated designs instead. A global stage (grid or Latin hypercube of
     ``samples`` points) in parallel, then golden section or Nelder–Mead. Adaptive
-    integrator unless ``integrator`` says otherwise. Ctrl-C returns at once (the
-    search then finishes in the background and its result is dropped).
+    integrator unless ``integrator`` says otherwise. Ctrl-C stops the search at
+    its next design.
     """
     p = _params(params)
     if not isinstance(vary, dict) or not vary:

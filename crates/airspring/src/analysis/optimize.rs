@@ -738,8 +738,13 @@ fn objective<'a>(
     problem: &'a OptimizeProblem,
     metric: Metric,
     cache: &'a RunCache,
+    stop: &'a (dyn Fn() -> bool + Sync),
 ) -> impl Fn(&[f64]) -> (Score, Payload) + Sync + 'a {
     move |x: &[f64]| {
+        if stop() {
+            // Asked to stop: the rest of the search runs nothing and is dropped.
+            return (Score::FAILED, Err("stopped".to_string()));
+        }
         let outcome = design_metrics(problem, &problem.parameters_at(x), cache);
         let score = match &outcome {
             Ok(m) => problem.score(metric, m),
@@ -778,14 +783,29 @@ pub fn optimize(
     problem: &OptimizeProblem,
     progress: &(dyn Fn(&SearchProgress) + Sync),
 ) -> crate::Result<OptimizeResult> {
+    let r = optimize_until(problem, progress, &|| false)?;
+    Ok(r.expect("a study that is never stopped finishes"))
+}
+
+/// [`optimize`], asking `stop` before every design's runs: once it says yes, no
+/// further design runs and the study returns `None` (for a front end that lets a
+/// person interrupt a long study).
+pub fn optimize_until(
+    problem: &OptimizeProblem,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> crate::Result<Option<OptimizeResult>> {
     let metric = match problem.goal {
         Goal::Minimize(m) => m,
         Goal::Pareto(a, _) => a,
     };
     let cache = RunCache::new(problem.options.cache_runs);
-    let f = objective(problem, metric, &cache);
+    let f = objective(problem, metric, &cache, stop);
     let outcome = search::minimize(&f, &problem.bounds(), &problem.options.search, progress)
         .map_err(|e| OptimizeError::Search(e.to_string()))?;
+    if stop() {
+        return Ok(None);
+    }
     let best = outcome.best().clone();
     let flat_range = outcome.flat_range.clone();
     let samples = evaluated(outcome.samples);
@@ -796,7 +816,7 @@ pub fn optimize(
         .payload
         .clone()
         .map_err(|message| OptimizeError::AllFailed { message })?;
-    Ok(OptimizeResult {
+    Ok(Some(OptimizeResult {
         variables: problem.variables.clone(),
         metric,
         objective: best.score.objective,
@@ -808,7 +828,7 @@ pub fn optimize(
         evaluations: samples.len(),
         runs: cache.runs.load(Ordering::Relaxed),
         samples,
-    })
+    }))
 }
 
 /// Runs a two-metric study ([`Goal::Pareto`]): the global stage's designs, and
@@ -817,14 +837,27 @@ pub fn pareto(
     problem: &OptimizeProblem,
     progress: &(dyn Fn(&SearchProgress) + Sync),
 ) -> crate::Result<ParetoResult> {
+    let r = pareto_until(problem, progress, &|| false)?;
+    Ok(r.expect("a study that is never stopped finishes"))
+}
+
+/// [`pareto`], stopped as [`optimize_until`] is.
+pub fn pareto_until(
+    problem: &OptimizeProblem,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> crate::Result<Option<ParetoResult>> {
     let (a, b) = match problem.goal {
         Goal::Pareto(a, b) => (a, b),
         Goal::Minimize(m) => (m, m),
     };
     let cache = RunCache::new(problem.options.cache_runs);
-    let f = objective(problem, a, &cache);
+    let f = objective(problem, a, &cache, stop);
     let samples = search::sample(&f, &problem.bounds(), &problem.options.search, progress)
         .map_err(|e| OptimizeError::Search(e.to_string()))?;
+    if stop() {
+        return Ok(None);
+    }
     let samples = evaluated(samples);
     if let Some(e) = all_failed(&samples) {
         return Err(e.into());
@@ -839,14 +872,14 @@ pub fn pareto(
             _ => (f64::INFINITY, f64::INFINITY),
         })
         .collect();
-    Ok(ParetoResult {
+    Ok(Some(ParetoResult {
         variables: problem.variables.clone(),
         metrics: (a, b),
         front: search::non_dominated(&points),
         evaluations: samples.len(),
         runs: cache.runs.load(Ordering::Relaxed),
         samples,
-    })
+    }))
 }
 
 #[cfg(test)]

@@ -1,36 +1,58 @@
 //! How close the `figures` sweeps (adaptive defaults, 5 simulated configurations ×
 //! N points, 2–50 rad/s) come to tight-tolerance references (rtol 1e-10): the same
 //! computation (steady-state stop and its measurement), and full 12 s runs measured
-//! after 7 s; and how close thesis mode comes:
-//! `cargo run --release --example figures_accuracy [N] [name prefix]`.
+//! after 7 s; and how close thesis mode comes. `figures' runs` are the sweeps as
+//! `figures` makes them (the unique-branch curves down in frequency as a
+//! continuation, law 1 from rest):
+//! `cargo run --release --example figures_accuracy [N] [name prefix]`
+//! (`RTOL=…` sets the adaptive runs' rtol).
 //!
 //! Where law 1 is not periodic within 12 s (bands near 12–14, 20–29 and 47 rad/s)
 //! the 12 s reference is itself unsettled: e.g. law 1 at 28.85 rad/s gives
 //! T = 0.275 over 7–12 s but 0.518 over 30–40 s, the steady-state value.
 
+use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
-    sweep, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::Parameters;
 
-fn curves(base: &Parameters, omegas: &[f64]) -> Vec<airspring::analysis::sweep::Curve> {
-    // The simulated ones: all named configurations but the analytic mechanical reference.
-    let configurations: Vec<SweepCurve> = Configuration::ALL
+/// The curves `figures` sweeps down in frequency as a continuation (its `CONTINUED`);
+/// law 1 runs from rest there.
+const CONTINUED: [Configuration; 4] = [
+    Configuration::Closed,
+    Configuration::Accumulated,
+    Configuration::Law2,
+    Configuration::Law2Cutoff,
+];
+
+fn curves(base: &Parameters, omegas: &[f64]) -> Vec<Curve> {
+    curves_as(base, omegas, false)
+}
+
+/// The simulated curves (all named configurations but the analytic mechanical
+/// reference), every point from rest, or (`as_figures`) as `figures` runs them.
+fn curves_as(base: &Parameters, omegas: &[f64], as_figures: bool) -> Vec<Curve> {
+    Configuration::ALL
         .iter()
         .filter(|c| **c != Configuration::Mechanical)
-        .map(|&c| c.into())
-        .collect();
-    sweep(
-        &SweepSpec {
-            base,
-            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-            configurations: &configurations,
-            omegas_rad_s: omegas,
-        },
-        &|| {},
-    )
-    .expect("sweep")
+        .map(|&c| {
+            let spec = SweepSpec {
+                base,
+                open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+                configurations: &[c.into()],
+                omegas_rad_s: omegas,
+            };
+            let mut one = if as_figures && CONTINUED.contains(&c) {
+                sweep_continued(&spec, Direction::Down, &|| {})
+            } else {
+                sweep(&spec, &|| {})
+            }
+            .expect("sweep");
+            one.remove(0)
+        })
+        .collect()
 }
 
 fn main() {
@@ -67,16 +89,21 @@ fn main() {
         ("full 12 s runs at rtol 1e-10", curves(&tight, &omegas)),
     ];
     let only: Option<String> = std::env::args().nth(2);
-    for (name, base) in [
-        ("adaptive defaults", fast),
-        ("adaptive, full 12 s runs", full),
-        ("adaptive, steady-state tolerance 1e-4", sst4),
-        ("thesis mode", thesis),
+    for (name, base, as_figures) in [
+        (
+            "figures' runs (adaptive defaults, the unique-branch curves continued)",
+            fast,
+            true,
+        ),
+        ("adaptive defaults", fast, false),
+        ("adaptive, full 12 s runs", full, false),
+        ("adaptive, steady-state tolerance 1e-4", sst4, false),
+        ("thesis mode", thesis, false),
     ] {
         if only.as_deref().is_some_and(|o| !name.starts_with(o)) {
             continue;
         }
-        let got = curves(&base, &omegas);
+        let got = curves_as(&base, &omegas, as_figures);
         for (ref_name, reference) in &references {
             println!("{name}: T against {ref_name}, {n} points per curve");
             for (g, r) in got.iter().zip(reference) {

@@ -9,8 +9,9 @@ use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::Path;
 
+use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
-    Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
 use airspring::measure::spectrum::dominant_frequency_hz;
@@ -21,7 +22,7 @@ use airspring::Parameters;
 
 use super::sweep::{
     continued_with_progress, run_with_progress, summary_cells, summary_table,
-    transmissibility_series, SUMMARY_HEADS,
+    transmissibility_series, with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
@@ -521,47 +522,73 @@ pub const PEAK_REFINEMENT_POINTS: usize = 12;
 /// Adds [`PEAK_REFINEMENT_POINTS`] frequencies around each curve's largest T,
 /// log-spaced strictly between the grid neighbours of that point, so the peak is
 /// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
+/// The curves are refined in parallel, under one progress bar (a continued curve's
+/// refinement is a chain).
 fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Curve>> {
-    let mut out = Vec::with_capacity(curves.len());
-    for mut curve in curves {
-        let pts = &curve.points;
-        let Some(i) = (0..pts.len())
-            .filter(|&i| pts[i].transmissibility.is_finite())
-            .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
-        else {
-            out.push(curve);
-            continue;
-        };
-        let lo = pts[i.saturating_sub(1)].omega_rad_s;
-        let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
-        if hi <= lo || hi.is_nan() || lo.is_nan() {
-            out.push(curve);
-            continue;
-        }
-        let n = PEAK_REFINEMENT_POINTS;
-        let omegas: Vec<f64> = (1..=n)
-            .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
-            .collect();
-        let spec = SweepSpec {
-            base,
-            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-            configurations: &[curve.configuration],
-            omegas_rad_s: &omegas,
-        };
-        let extra = if continued(&spec, curve.configuration) {
-            continued_with_progress(&spec, "the embedded thesis vehicle")?
-        } else {
-            run_with_progress(&spec, "the embedded thesis vehicle", &[])?
-        };
-        curve
-            .points
-            .extend(extra.into_iter().flat_map(|c| c.points));
-        curve
-            .points
-            .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
-        out.push(curve);
+    let omegas: Vec<Vec<f64>> = curves.iter().map(refinement_omegas).collect();
+    let configurations: Vec<SweepCurve> = curves.iter().map(|c| c.configuration).collect();
+    let all = SweepSpec {
+        base,
+        open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+        configurations: &configurations,
+        omegas_rad_s: &[0.0; PEAK_REFINEMENT_POINTS],
+    };
+    with_progress(
+        &all,
+        1,
+        "the embedded thesis vehicle",
+        &[],
+        |_, progress| {
+            curves
+                .into_par_iter()
+                .zip(omegas)
+                .map(|(mut curve, omegas)| {
+                    if omegas.is_empty() {
+                        return Ok(curve);
+                    }
+                    let spec = SweepSpec {
+                        configurations: &[curve.configuration],
+                        omegas_rad_s: &omegas,
+                        ..all
+                    };
+                    let extra = if continued(&spec, curve.configuration) {
+                        sweep_continued(&spec, Direction::Down, progress)?
+                    } else {
+                        sweep(&spec, progress)?
+                    };
+                    curve
+                        .points
+                        .extend(extra.into_iter().flat_map(|c| c.points));
+                    curve
+                        .points
+                        .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+                    Ok(curve)
+                })
+                .collect()
+        },
+    )
+}
+
+/// The frequencies [`refine_peaks`] adds to a curve: [`PEAK_REFINEMENT_POINTS`]
+/// log-spaced strictly between the grid neighbours of its largest T (none if it has
+/// no finite T).
+fn refinement_omegas(curve: &Curve) -> Vec<f64> {
+    let pts = &curve.points;
+    let Some(i) = (0..pts.len())
+        .filter(|&i| pts[i].transmissibility.is_finite())
+        .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
+    else {
+        return Vec::new();
+    };
+    let lo = pts[i.saturating_sub(1)].omega_rad_s;
+    let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
+    if hi <= lo || hi.is_nan() || lo.is_nan() {
+        return Vec::new();
     }
-    Ok(out)
+    let n = PEAK_REFINEMENT_POINTS;
+    (1..=n)
+        .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
+        .collect()
 }
 
 /// Law 1's second peak: the largest T among points whose body moves at about half

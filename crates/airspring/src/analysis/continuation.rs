@@ -5,9 +5,11 @@
 //! The warm start is the state at the previous run's last driving-period end
 //! ([`crate::run::RunReport::period_state`]): there the drive `z = a sin(ωt)` is at
 //! phase 0, as at the next run's start, so the state is "shifted to the new phase".
-//! The transient is then only what the change of frequency leaves, and the steady
-//! test needs only the periods its own comparison takes
-//! ([`crate::run::WARM_START_MIN_CYCLES`]).
+//! Once two consecutive runs have settled at the driving period, the start is their
+//! two period-end states extrapolated to the new frequency (a secant predictor,
+//! [`Predictor`]). The transient is then only what the change of frequency leaves
+//! (less than the predictor misses by), and the steady test needs only the periods
+//! its own comparison takes ([`crate::run::WARM_START_MIN_CYCLES`]).
 //!
 //! On a branch that is unique the steady state does not depend on where the run
 //! started, so the up, the down and the independent sweep agree (to the steady-state
@@ -22,8 +24,10 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::sweep::{
-    reference_point, run_point_from, Curve, Plan, SweepError, SweepPlan, SweepPoint, SweepSpec,
+    reference_point, run_point_warm, Curve, Plan, PointRun, SweepError, SweepPlan, SweepPoint,
+    SweepSpec,
 };
+use crate::params::Parameters;
 use crate::physics::State;
 
 /// Which way a continuation sweep runs through the frequencies.
@@ -74,37 +78,35 @@ pub fn sweep_directions(
         .iter()
         .flat_map(|&d| (0..plans.len()).map(move |ci| (ci, d)))
         .collect();
-    let chains: Vec<Result<Vec<SweepPoint>, SweepError>> =
-        jobs.par_iter()
-            .map(|&(ci, d)| {
-                let (_, label, plan) = &plans[ci];
-                let order: Vec<usize> = match d {
-                    Direction::Up => up.clone(),
-                    Direction::Down => up.iter().rev().copied().collect(),
+    let chains: Vec<Result<Vec<SweepPoint>, SweepError>> = jobs
+        .par_iter()
+        .map(|&(ci, d)| {
+            let (_, label, plan) = &plans[ci];
+            let order: Vec<usize> = match d {
+                Direction::Up => up.clone(),
+                Direction::Down => up.iter().rev().copied().collect(),
+            };
+            let mut points: Vec<Option<SweepPoint>> = vec![None; w.len()];
+            let mut predictor = Predictor::default();
+            for i in order {
+                let point = match plan {
+                    Plan::Run(p) => {
+                        let run = predictor.run(p, w[i]).map_err(|error| SweepError::Run {
+                            configuration: label.clone(),
+                            omega_rad_s: w[i],
+                            error: Box::new(error),
+                        })?;
+                        predictor.took(w[i], &run);
+                        run.point
+                    }
+                    Plan::Reference(r) => reference_point(r, w[i]),
                 };
-                let mut points: Vec<Option<SweepPoint>> = vec![None; w.len()];
-                let mut start: Option<State> = None;
-                for i in order {
-                    let point =
-                        match plan {
-                            Plan::Run(p) => {
-                                let (point, next) = run_point_from(p, w[i], start.as_ref())
-                                    .map_err(|error| SweepError::Run {
-                                        configuration: label.clone(),
-                                        omega_rad_s: w[i],
-                                        error: Box::new(error),
-                                    })?;
-                                start = next;
-                                point
-                            }
-                            Plan::Reference(r) => reference_point(r, w[i]),
-                        };
-                    points[i] = Some(point);
-                    progress();
-                }
-                Ok(points.into_iter().flatten().collect())
-            })
-            .collect();
+                points[i] = Some(point);
+                progress();
+            }
+            Ok(points.into_iter().flatten().collect())
+        })
+        .collect();
     let mut out: Vec<Vec<Curve>> = directions.iter().map(|_| Vec::new()).collect();
     for ((ci, d), chain) in jobs.into_iter().zip(chains) {
         let (c, label, _) = &plans[ci];
@@ -117,6 +119,69 @@ pub fn sweep_directions(
         });
     }
     Ok(out)
+}
+
+/// The warm start of the next frequency: the secant predictor of natural-parameter
+/// continuation (Allgower & Georg, *Introduction to Numerical Continuation Methods*,
+/// 2003, §2.2). After two consecutive runs whose responses became periodic at the
+/// driving period, the next start is their period-end states extrapolated linearly
+/// in ω, `y(ω) ≈ y₁ + (y₁ − y₀)(ω − ω₁)/(ω₁ − ω₀)`: the start then misses the new
+/// orbit by O(Δω²) instead of the O(Δω) of the previous state alone, so the transient
+/// the change of frequency leaves, which a lightly damped spring takes seconds to
+/// shed, is much smaller (MODEL.md "Sweeps as continuation"). After a subharmonic, an
+/// unsettled run or a failed one it falls back to the last period-end state.
+#[derive(Debug, Clone, Default)]
+struct Predictor {
+    /// The last period-end state, whatever the run found.
+    last: Option<State>,
+    /// `(ω, period-end state)` of the last consecutive period-1 steady runs, oldest first.
+    periodic: Vec<(f64, State)>,
+}
+
+impl Predictor {
+    /// The start for `omega_rad_s`.
+    fn predict(&self, omega_rad_s: f64) -> Option<State> {
+        match self.periodic.as_slice() {
+            [(w0, y0), (w1, y1)] if w1 != w0 => {
+                let s = (omega_rad_s - w1) / (w1 - w0);
+                let mut y = *y1;
+                for (yi, (a, b)) in y.0.iter_mut().zip(y0.0.iter().zip(y1.0.iter())) {
+                    *yi = b + (b - a) * s;
+                }
+                Some(y)
+            }
+            _ => self.last,
+        }
+    }
+
+    /// Runs `params` at `omega_rad_s` from the prediction; should the predicted start
+    /// fail (a state the model refuses), from the last period-end state instead.
+    fn run(&self, params: &Parameters, omega_rad_s: f64) -> crate::Result<PointRun> {
+        let predicted = self.predict(omega_rad_s);
+        match run_point_warm(params, omega_rad_s, predicted.as_ref()) {
+            Err(_) if predicted != self.last => {
+                run_point_warm(params, omega_rad_s, self.last.as_ref())
+            }
+            r => r,
+        }
+    }
+
+    /// Takes the run just made at `omega_rad_s`.
+    fn took(&mut self, omega_rad_s: f64, run: &PointRun) {
+        self.last = run.period_state;
+        let period_1 = run
+            .steady_state
+            .is_some_and(|s| s.converged && s.period_multiple == 1);
+        match run.period_state {
+            Some(y) if period_1 => {
+                if self.periodic.len() == 2 {
+                    self.periodic.remove(0);
+                }
+                self.periodic.push((omega_rad_s, y));
+            }
+            _ => self.periodic.clear(),
+        }
+    }
 }
 
 /// Where an up- and a down-sweep of one configuration differ by more than

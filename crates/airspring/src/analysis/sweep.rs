@@ -26,6 +26,7 @@ use crate::limits::MAX_GRID_POINTS;
 use crate::measure::spectrum::{
     dominant_frequency_in_band_hz, dominant_harmonic_hz, dominant_ratio,
 };
+use crate::measure::SteadyState;
 use crate::params::{Configuration, Parameters};
 use crate::physics::State;
 use crate::run::{simulate_from, Needs, Recorder, RunOptions, Sample};
@@ -439,6 +440,27 @@ pub fn run_point_from(
     omega_rad_s: f64,
     start: Option<&State>,
 ) -> crate::Result<(SweepPoint, Option<State>)> {
+    run_point_warm(params, omega_rad_s, start).map(|r| (r.point, r.period_state))
+}
+
+/// What one run of a continuation hands on: its point, the state at its last
+/// driving-period end and what the steady-state test found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointRun {
+    /// The point.
+    pub point: SweepPoint,
+    /// The state at the run's last driving-period end (phase 0 of the drive).
+    pub period_state: Option<State>,
+    /// The steady-state detector's report.
+    pub steady_state: Option<SteadyState>,
+}
+
+/// [`run_point_from`], with the steady-state report.
+pub fn run_point_warm(
+    params: &Parameters,
+    omega_rad_s: f64,
+    start: Option<&State>,
+) -> crate::Result<PointRun> {
     let mut p = *params;
     p.terrain.omega_rad_s = omega_rad_s;
     let mut rec = SettledSprung {
@@ -486,7 +508,11 @@ pub fn run_point_from(
         dominant_ratio: dominant_hz.and_then(|f| dominant_ratio(f, omega_rad_s)),
         stroke_exceeded: report.stroke_exceeded_at_s.is_some(),
     };
-    Ok((point, report.period_state))
+    Ok(PointRun {
+        point,
+        period_state: report.period_state,
+        steady_state: report.steady_state,
+    })
 }
 
 /// The mechanical reference's point: its steady response is at the driving frequency.

@@ -1,10 +1,11 @@
 //! Where `figures --points N`'s adaptive runs spend their steps: per configuration,
 //! the runs as figures makes them (the unique-branch curves down in frequency as a
-//! continuation, law 1 from rest), with steps, evaluations, simulated time and how
+//! continuation from the secant predictor, law 1 from rest), with steps, evaluations, simulated time and how
 //! many hit the 12 s cap; `-v` lists every run.
 //!
 //! `cargo run --release -p airspring --example figures_runs [N] [-v]`
 
+use airspring::analysis::continuation::Predictor;
 use airspring::analysis::sweep::{FrequencyGrid, SettledSprung, Spacing, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::run::{simulate_from, RunOptions};
@@ -44,7 +45,7 @@ fn main() {
         } else {
             omegas.clone()
         };
-        let mut start = None;
+        let mut predictor = Predictor::default();
         let (mut steps, mut evals, mut sim, mut cap, mut cycles) = (0, 0, 0.0, 0, 0);
         for w in order {
             let mut q = p;
@@ -54,11 +55,15 @@ fn main() {
                 ..Default::default()
             };
             let o = RunOptions {
-                warm_start: if continued { start } else { None },
+                warm_start: if continued {
+                    predictor.predict(w)
+                } else {
+                    None
+                },
                 air_check_at_rows: false,
             };
             let r = simulate_from(&q, &o, &mut rec).unwrap();
-            start = r.period_state;
+            predictor.took(w, r.period_state, r.steady_state);
             let s = r.steady_state.unwrap();
             steps += r.steps;
             evals += r.rhs_evaluations;

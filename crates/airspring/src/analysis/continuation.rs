@@ -27,6 +27,7 @@ use super::sweep::{
     reference_point, run_point_warm, Curve, Plan, PointRun, SweepError, SweepPlan, SweepPoint,
     SweepSpec,
 };
+use crate::measure::SteadyState;
 use crate::params::Parameters;
 use crate::physics::State;
 
@@ -96,7 +97,7 @@ pub fn sweep_directions(
                             omega_rad_s: w[i],
                             error: Box::new(error),
                         })?;
-                        predictor.took(w[i], &run);
+                        predictor.took(w[i], run.period_state, run.steady_state);
                         run.point
                     }
                     Plan::Reference(r) => reference_point(r, w[i]),
@@ -131,7 +132,7 @@ pub fn sweep_directions(
 /// shed, is much smaller (MODEL.md "Sweeps as continuation"). After a subharmonic, an
 /// unsettled run or a failed one it falls back to the last period-end state.
 #[derive(Debug, Clone, Default)]
-struct Predictor {
+pub struct Predictor {
     /// The last period-end state, whatever the run found.
     last: Option<State>,
     /// `(ω, period-end state)` of the last consecutive period-1 steady runs, oldest first.
@@ -139,8 +140,8 @@ struct Predictor {
 }
 
 impl Predictor {
-    /// The start for `omega_rad_s`.
-    fn predict(&self, omega_rad_s: f64) -> Option<State> {
+    /// The start for `omega_rad_s` (`None`: from rest).
+    pub fn predict(&self, omega_rad_s: f64) -> Option<State> {
         match self.periodic.as_slice() {
             [(w0, y0), (w1, y1)] if w1 != w0 => {
                 let s = (omega_rad_s - w1) / (w1 - w0);
@@ -156,7 +157,7 @@ impl Predictor {
 
     /// Runs `params` at `omega_rad_s` from the prediction; should the predicted start
     /// fail (a state the model refuses), from the last period-end state instead.
-    fn run(&self, params: &Parameters, omega_rad_s: f64) -> crate::Result<PointRun> {
+    pub fn run(&self, params: &Parameters, omega_rad_s: f64) -> crate::Result<PointRun> {
         let predicted = self.predict(omega_rad_s);
         match run_point_warm(params, omega_rad_s, predicted.as_ref()) {
             Err(_) if predicted != self.last => {
@@ -166,13 +167,17 @@ impl Predictor {
         }
     }
 
-    /// Takes the run just made at `omega_rad_s`.
-    fn took(&mut self, omega_rad_s: f64, run: &PointRun) {
-        self.last = run.period_state;
-        let period_1 = run
-            .steady_state
-            .is_some_and(|s| s.converged && s.period_multiple == 1);
-        match run.period_state {
+    /// Takes what the run just made at `omega_rad_s` ended with: its state at its last
+    /// driving-period end and its steady-state report.
+    pub fn took(
+        &mut self,
+        omega_rad_s: f64,
+        period_state: Option<State>,
+        steady_state: Option<SteadyState>,
+    ) {
+        self.last = period_state;
+        let period_1 = steady_state.is_some_and(|s| s.converged && s.period_multiple == 1);
+        match period_state {
             Some(y) if period_1 => {
                 if self.periodic.len() == 2 {
                     self.periodic.remove(0);

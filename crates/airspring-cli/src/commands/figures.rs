@@ -615,9 +615,10 @@ fn integration_text(base: &Parameters) -> String {
         IntegratorKind::Adaptive => format!(
             "integrated adaptively (Dormand–Prince 5(4), rtol {}, switching and dead-band edges located, \
              sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s; \
-             the {} curves swept down in frequency as a continuation (each frequency started from the \
-             steady state of the one above, at the same phase of the drive: their steady responses are \
-             unique, so only the transient shortens), law 1 from rest at every frequency as the thesis did",
+             the {} curves swept down in frequency as a continuation (each frequency started at the same \
+             phase of the drive from the steady states of the two above, extrapolated, and found steady \
+             when its state repeats a period later: their steady responses are unique, so only the \
+             transient shortens), law 1 from rest at every frequency as the thesis did",
             s.rtol,
             s.steady_state_tolerance,
             r.duration_s,

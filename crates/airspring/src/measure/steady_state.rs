@@ -16,6 +16,17 @@
 //!
 //! The transmissibility is the range ratio `(max x_s − min x_s) / (max x_t − min x_t)`
 //! over that window (the thesis's max/min ratio, on one steady cycle).
+//!
+//! A run that starts near its cycle (a continuation's warm start) can also be found
+//! steady by the state itself ([`CycleDetector::with_state_test`]): the drive has
+//! the same phase at every period end, so a state that repeats there repeats for
+//! ever — the cycle is a fixed point of the period map (the Poincaré map of the
+//! forced system; Guckenheimer & Holmes 1983, §1.5). When `x_s, v_s, x_t, v_t` and
+//! the spring's air at a period end equal those at the period end before (or at the
+//! start) to the tolerance — positions to `tolerance × range` over the period,
+//! velocities to `tolerance × ω × range`, the air to `tolerance ×` its range over the
+//! period — the period just ended is the steady cycle: one period instead of the
+//! three the extremes' comparison takes.
 
 use serde::{Deserialize, Serialize};
 
@@ -68,7 +79,24 @@ pub struct CycleDetector {
     completed: u64,
     converged: bool,
     window_periods: usize,
+    repeat: Option<StateRepeat>,
 }
+
+/// The state at the last period end and the air's extremes over the current period,
+/// for [`CycleDetector::with_state_test`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StateRepeat {
+    /// Driving frequency (rad/s): the velocities' scale is ω × range.
+    omega_rad_s: f64,
+    /// `x_s, v_s, x_t, v_t`, spring air at the last period end (or the start).
+    last: [f64; STATE_TESTED],
+    /// The spring air's (max, min) over the current period.
+    air: (f64, f64),
+}
+
+/// How many state slots the state test compares: `x_s, v_s, x_t, v_t` and the
+/// spring's air (the thesis's five; an element's own fast states follow them).
+pub const STATE_TESTED: usize = 5;
 
 const HISTORY: usize = 6;
 
@@ -89,7 +117,58 @@ impl CycleDetector {
             completed: 0,
             converged: false,
             window_periods: 1,
+            repeat: None,
         }
+    }
+
+    /// The detector with the state test as well (see the module documentation),
+    /// starting from `start` (`x_s, v_s, x_t, v_t`, spring air) under a drive of
+    /// `omega_rad_s`.
+    pub fn with_state_test(mut self, start: [f64; STATE_TESTED], omega_rad_s: f64) -> Self {
+        self.repeat = Some(StateRepeat {
+            omega_rad_s,
+            last: start,
+            air: (start[4], start[4]),
+        });
+        self
+    }
+
+    /// Whether the state test is on.
+    pub fn tests_state(&self) -> bool {
+        self.repeat.is_some()
+    }
+
+    /// Takes the spring's air at a point of the current period (state test only).
+    #[inline]
+    pub fn observe_air(&mut self, air_kg: f64) {
+        if let Some(r) = &mut self.repeat {
+            r.air = (r.air.0.max(air_kg), r.air.1.min(air_kg));
+        }
+    }
+
+    /// [`Self::close_period`] with the state at the period end, for the state test.
+    pub fn close_period_state(&mut self, state: [f64; STATE_TESTED]) -> bool {
+        let (xs, xt) = (state[0], state[2]);
+        self.observe(xs, xt);
+        self.observe_air(state[4]);
+        let repeats = self.repeat.as_ref().is_some_and(|r| {
+            let c = &self.current;
+            let tol = self.tolerance;
+            let (rs, rt, ra) = (c[0] - c[1], c[2] - c[3], r.air.0 - r.air.1);
+            let scale = [rs, r.omega_rad_s * rs, rt, r.omega_rad_s * rt, ra];
+            (0..STATE_TESTED).all(|i| (state[i] - r.last[i]).abs() <= tol * scale[i])
+        });
+        if let Some(r) = &mut self.repeat {
+            r.last = state;
+            r.air = (state[4], state[4]);
+        }
+        let converged_before = self.converged;
+        let by_extremes = self.close_period(xs, xt);
+        if repeats && !converged_before && !by_extremes {
+            self.converged = true;
+            self.window_periods = 1;
+        }
+        self.converged
     }
 
     /// The end of the current period (s).
@@ -258,6 +337,63 @@ mod tests {
         assert_eq!(
             feed(&mut d, |t| (t * (w * t).sin(), (w * t).cos()), 40),
             None
+        );
+    }
+
+    /// `x_s, v_s, x_t, v_t, air` of a response at the drive `w` with a transient of
+    /// size `e` at 9 rad/s decaying at 1/s.
+    fn state(w: f64, e: f64, t: f64) -> [f64; STATE_TESTED] {
+        let d = e * (-t).exp();
+        [
+            (w * t).sin() + d * (9.0 * t).sin(),
+            w * (w * t).cos() + d * (9.0 * (9.0 * t).cos() - (9.0 * t).sin()),
+            0.5 * (w * t).sin(),
+            0.5 * w * (w * t).cos(),
+            1.0 + 0.01 * (w * t).cos(),
+        ]
+    }
+
+    /// Feeds whole periods of [`state`] through the state test; the period it
+    /// converged in.
+    fn feed_states(w: f64, e: f64, periods: u64) -> (Option<u64>, CycleDetector) {
+        let p = std::f64::consts::TAU / w;
+        let mut d = CycleDetector::new(p, 0.0, 1e-3).with_state_test(state(w, e, 0.0), w);
+        d.min_cycles = 1;
+        for k in 0..periods {
+            for j in 0..200 {
+                let y = state(w, e, (k as f64 + j as f64 / 200.0) * p);
+                d.observe(y[0], y[2]);
+                d.observe_air(y[4]);
+            }
+            if d.close_period_state(state(w, e, (k + 1) as f64 * p)) {
+                return (Some(k + 1), d);
+            }
+        }
+        (None, d)
+    }
+
+    #[test]
+    fn a_state_that_repeats_at_the_period_end_is_steady_after_one_period() {
+        let (n, d) = feed_states(4.0, 0.0, 10);
+        assert_eq!(n, Some(1));
+        assert_eq!(d.result().period_multiple, 1);
+        let (rs, rt) = d.ranges_m();
+        assert!(
+            (rs - 2.0).abs() < 1e-3 && (rt - 1.0).abs() < 1e-3,
+            "{rs} {rt}"
+        );
+        // A transient of 0.2 (a tenth of the range), decaying by e^{-π/2} = 0.21 a
+        // period: the state changes by ~0.8 of its size over a period, so the test
+        // (1e-3 of the range 2 in x_s) passes once it is below ~2.5e-3 at the
+        // period's start, and not before it is below ~1e-2.
+        let (n, _) = feed_states(4.0, 0.2, 40);
+        let n = n.expect("converges once the transient is gone");
+        let p = std::f64::consts::TAU / 4.0;
+        let at_start = 0.2 * (-((n - 1) as f64) * p).exp();
+        let one_before = at_start / (-p).exp();
+        assert!(
+            at_start < 1e-2 && one_before > 2.5e-3,
+            "converged after {n} periods, the transient {at_start:.2e} at the last one's start"
         );
     }
 

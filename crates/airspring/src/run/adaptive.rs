@@ -15,6 +15,7 @@ use crate::excitation::Terrain;
 use crate::integrators::events::locate_sign_change;
 use crate::integrators::{Dopri5, StepControl};
 use crate::limits::{MAX_ADAPTIVE_STEPS, MAX_EVENTS as MAX_EVENT_COUNT};
+use crate::measure::steady_state::STATE_TESTED;
 use crate::measure::{Crossings, CycleDetector, Measurement, SpanExtremes, SteadyState, Window};
 use crate::model::hybrid::{Switched, MAX_EVENTS};
 use crate::model::HybridSystem;
@@ -52,6 +53,11 @@ pub struct AdaptiveSettings {
     /// [`AIR_CHECK_INTERVAL_S`] apart) or only at its end: a study that reports no
     /// air balance (a sweep point) spares the check's four powers a row.
     pub air_check_at_rows: bool,
+    /// Whether the response may also be found steady by its state repeating at a
+    /// period end ([`CycleDetector::with_state_test`]): one period for a run started
+    /// on its cycle (a continuation's warm start), where the extremes' comparison
+    /// takes three. Off by default.
+    pub state_test: bool,
 }
 
 impl AdaptiveSettings {
@@ -67,8 +73,16 @@ impl AdaptiveSettings {
             max_steps: MAX_ADAPTIVE_STEPS,
             min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
             air_check_at_rows: true,
+            state_test: false,
         }
     }
+}
+
+/// The slots the steady state's state test compares ([`STATE_TESTED`]).
+fn core_state(y: &State) -> [f64; STATE_TESTED] {
+    let mut c = [0.0; STATE_TESTED];
+    c.copy_from_slice(&y.0[..STATE_TESTED]);
+    c
 }
 
 /// An adaptive run in progress.
@@ -154,6 +168,9 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                     settings.steady_state_tolerance,
                 );
                 d.min_cycles = settings.min_cycles;
+                if settings.state_test {
+                    d = d.with_state_test(core_state(&y), w);
+                }
                 d
             });
         let mut run = Self {
@@ -468,7 +485,11 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                 let (xs, xt) = (y.0[XS], y.0[XT]);
                 self.period_state = Some((tp, y));
                 if let Some(d) = &mut self.detector {
-                    d.close_period(xs, xt);
+                    if d.tests_state() {
+                        d.close_period_state(core_state(&y));
+                    } else {
+                        d.close_period(xs, xt);
+                    }
                 }
                 a = tp;
             }
@@ -554,6 +575,9 @@ impl<S: HybridSystem> AdaptiveRun<S> {
         let (xs, xt) = (at(b, XS), at(b, XT));
         if let Some(d) = &mut self.detector {
             d.observe(xs, xt);
+            if d.tests_state() {
+                d.observe_air(at(b, slot::SPRING_AIR));
+            }
         }
         self.settled.observe(b, xs, xt);
     }

@@ -124,7 +124,9 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
 
 /// Fewest driving periods a warm-started run takes before its response may be found
 /// steady: 1, so the comparison's own periods decide (three for a response at the
-/// driving period: one period against the one before it, twice).
+/// driving period: one period against the one before it, twice; one when the state
+/// at the period end repeats the start's, the state test warm starts run with,
+/// [`AdaptiveSettings::state_test`]).
 pub const WARM_START_MIN_CYCLES: u64 = 1;
 
 fn run_adaptive<S: HybridSystem>(
@@ -139,6 +141,7 @@ fn run_adaptive<S: HybridSystem>(
         None => AdaptiveRun::start(params, system, settings)?,
         Some(y) => {
             settings.min_cycles = WARM_START_MIN_CYCLES;
+            settings.state_test = true;
             AdaptiveRun::start_from(params, system, settings, *y)?
         }
     };

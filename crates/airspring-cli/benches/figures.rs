@@ -1,13 +1,14 @@
 //! The full `airspring figures` run on the real binary (6 curves, 5 of them
 //! simulated, two time histories, 16 plots, CSVs, summary) at 100 and 200
 //! points, adaptive (the default) and in thesis mode; and the sweeps behind it
-//! through the library alone.
+//! through the library alone: every point from rest, and as figures makes them.
 //!
 //! `cargo bench -p airspring-cli --bench figures`
 
 use std::process::Command;
 use std::time::Duration;
 
+use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
     sweep, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
@@ -84,6 +85,57 @@ fn figures_command(c: &mut Criterion) {
                     &|| {},
                 )
                 .unwrap()
+            })
+        });
+    }
+    // The sweeps as figures makes them: the unique-branch curves down in frequency
+    // as a continuation (secant warm starts, the state test), law 1 from rest, both
+    // at once.
+    let mut base = Parameters::thesis();
+    base.solver.integrator = IntegratorKind::Adaptive;
+    base.solver.pressure_lag = None;
+    let omegas = FrequencyGrid::new(2.0, 50.0, 200, Spacing::Log)
+        .unwrap()
+        .omegas_rad_s();
+    let continued: Vec<SweepCurve> = [
+        Configuration::Closed,
+        Configuration::Accumulated,
+        Configuration::Law2,
+        Configuration::Law2Cutoff,
+    ]
+    .iter()
+    .map(|&c| c.into())
+    .collect();
+    let law1 = [SweepCurve::from(Configuration::Law1)];
+    let spec = |configurations| SweepSpec {
+        base: &base,
+        open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+        configurations,
+        omegas_rad_s: &omegas,
+    };
+    for (name, continuation, from_rest) in [
+        ("library, figures' sweeps (x 200): all of them", true, true),
+        (
+            "library, figures' sweeps (x 200): the 4 continued curves",
+            true,
+            false,
+        ),
+        (
+            "library, figures' sweeps (x 200): law 1 from rest",
+            false,
+            true,
+        ),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                rayon::join(
+                    || {
+                        continuation.then(|| {
+                            sweep_continued(&spec(&continued), Direction::Down, &|| {}).unwrap()
+                        })
+                    },
+                    || from_rest.then(|| sweep(&spec(&law1), &|| {}).unwrap()),
+                )
             })
         });
     }

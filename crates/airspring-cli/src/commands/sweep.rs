@@ -1,8 +1,6 @@
 //! `airspring sweep`: transmissibility against driving frequency, for one
 //! scenario or several configurations side by side, as CSV and a plot.
 
-use std::io::IsTerminal;
-
 use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
@@ -12,7 +10,6 @@ use airspring::analysis::sweep::{
 use airspring::io::sweep_csv;
 use airspring::params::Configuration;
 use airspring::units::M_PER_IN;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
@@ -153,20 +150,7 @@ pub fn with_progress<R>(
     job: impl FnOnce(&SweepSpec<'_>, &(dyn Fn() + Sync)) -> Result<R, SweepError>,
 ) -> anyhow::Result<R> {
     let total = (chains * spec.configurations.len() * spec.omegas_rad_s.len()) as u64;
-    let bar = if std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(total);
-        b.set_style(
-            ProgressStyle::with_template(
-                "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} (eta {eta})",
-            )
-            .expect("a valid template")
-            .progress_chars("=> "),
-        );
-        b.set_message("sweeping");
-        b
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = super::progress_bar(total, "sweeping");
     let result = job(spec, &|| bar.inc(1));
     bar.finish_and_clear();
     result.map_err(|e| match e {

@@ -492,18 +492,22 @@ fn sweep_figures(spec: &SweepSpec<'_>) -> anyhow::Result<Vec<Curve>> {
                 configurations: &warm,
                 ..*spec
             };
-            (!warm.is_empty())
-                .then(|| continued_with_progress(&s, source))
-                .unwrap_or(Ok(Vec::new()))
+            if warm.is_empty() {
+                Ok(Vec::new())
+            } else {
+                continued_with_progress(&s, source)
+            }
         },
         || {
             let s = SweepSpec {
                 configurations: &cold,
                 ..*spec
             };
-            (!cold.is_empty())
-                .then(|| run_with_progress(&s, source, &[]))
-                .unwrap_or(Ok(Vec::new()))
+            if cold.is_empty() {
+                Ok(Vec::new())
+            } else {
+                run_with_progress(&s, source, &[])
+            }
         },
     );
     let mut all: Vec<Curve> = a?.into_iter().chain(b?).collect();

@@ -104,7 +104,7 @@ pub fn dominant_harmonic_hz(
     hi_hz: f64,
 ) -> Option<f64> {
     let n = times_s.len().min(values.len());
-    if n < 4 || !(fundamental_hz > 0.0) || !fundamental_hz.is_finite() {
+    if n < 4 || fundamental_hz <= 0.0 || !fundamental_hz.is_finite() {
         return None;
     }
     let (t, x) = (&times_s[..n], &values[..n]);

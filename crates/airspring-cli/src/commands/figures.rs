@@ -3,12 +3,15 @@
 //! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
 
 use std::collections::HashMap;
+
+use rayon::prelude::*;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::Path;
 
+use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
-    Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
 use airspring::measure::spectrum::dominant_frequency_hz;
@@ -18,7 +21,8 @@ use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    run_with_progress, summary_cells, summary_table, transmissibility_series, SUMMARY_HEADS,
+    continued_with_progress, run_with_progress, summary_cells, summary_table,
+    transmissibility_series, with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
@@ -150,7 +154,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
         plan_files(&a.out, &names)?;
     }
-    let curves = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
+    let curves = sweep_figures(&spec)?;
     let curves = refine_peaks(&base, curves)?;
     output::create_folder("--out", &a.out)?;
     let outs = plan_files(&a.out, &names)?;
@@ -161,55 +165,61 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         |w| sweep_csv::write(&curves, w),
     )?;
 
-    for fig in &figures {
-        let chosen: Vec<Curve> = fig
-            .configurations
-            .iter()
-            .filter_map(|c| {
-                curves
+    // The figures and the time histories are independent files: drawn in parallel.
+    let draw_figures = || -> anyhow::Result<()> {
+        figures
+            .par_iter()
+            .try_for_each(|fig| -> anyhow::Result<()> {
+                let chosen: Vec<Curve> = fig
+                    .configurations
                     .iter()
-                    .find(|k| k.configuration == SweepCurve::from(*c))
-                    .cloned()
-            })
-            .collect();
-        file(&format!("{}.csv", fig.stem)).write(
-            &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
-            |w| sweep_csv::write(&chosen, w),
-        )?;
-        let series = match fig.quantity {
-            Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
-            Quantity::DominantRatio => chosen
-                .iter()
-                .map(|c| Series {
-                    label: c.description.clone(),
-                    points: c
-                        .points
+                    .filter_map(|c| {
+                        curves
+                            .iter()
+                            .find(|k| k.configuration == SweepCurve::from(*c))
+                            .cloned()
+                    })
+                    .collect();
+                file(&format!("{}.csv", fig.stem)).write(
+                    &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
+                    |w| sweep_csv::write(&chosen, w),
+                )?;
+                let series = match fig.quantity {
+                    Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
+                    Quantity::DominantRatio => chosen
                         .iter()
-                        .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                        .map(|c| Series {
+                            label: c.description.clone(),
+                            points: c
+                                .points
+                                .iter()
+                                .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                                .collect(),
+                            color: Some(super::sweep::configuration_color(c.configuration)),
+                            role: super::sweep::role_of(c.configuration, fig.subject),
+                        })
                         .collect(),
-                    color: Some(super::sweep::configuration_color(c.configuration)),
-                    role: super::sweep::role_of(c.configuration, fig.subject),
-                })
-                .collect(),
-        };
-        let y_desc = match fig.quantity {
-            Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
-            Quantity::DominantRatio => "dominant response / driving frequency (–)",
-        };
-        for ext in ["png", "svg"] {
-            plot::frequency_plot(
-                file(&format!("{}.{ext}", fig.stem)),
-                fig.about,
-                &FrequencyPlot {
-                    title: &fig.title,
-                    y_desc,
-                    reference_y: Some(1.0),
-                    series: &series,
-                    legend_lower_left: fig.quantity == Quantity::DominantRatio,
-                },
-            )?;
-        }
-    }
+                };
+                let y_desc = match fig.quantity {
+                    Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
+                    Quantity::DominantRatio => "dominant response / driving frequency (–)",
+                };
+                for ext in ["png", "svg"] {
+                    plot::frequency_plot(
+                        file(&format!("{}.{ext}", fig.stem)),
+                        fig.about,
+                        &FrequencyPlot {
+                            title: &fig.title,
+                            y_desc,
+                            reference_y: Some(1.0),
+                            series: &series,
+                            legend_lower_left: fig.quantity == Quantity::DominantRatio,
+                        },
+                    )?;
+                }
+                Ok(())
+            })
+    };
 
     // Time histories.
     let sample_omega = TAU * SAMPLE_HZ;
@@ -233,8 +243,14 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             ),
         ),
     ];
-    let mut history_lines = Vec::new();
-    for (stem, heading, config, omega, about) in histories {
+    let run_history = |(stem, heading, config, omega, about): (
+        &str,
+        &str,
+        Configuration,
+        f64,
+        String,
+    )|
+     -> anyhow::Result<String> {
         let mut p = SweepCurve::from(config)
             .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
             .expect("a simulated configuration");
@@ -302,11 +318,19 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 },
             )?;
         }
-        history_lines.push(format!(
+        Ok(format!(
             "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
             body.describe(4)
-        ));
-    }
+        ))
+    };
+    let (drawn, history_lines) = rayon::join(draw_figures, || {
+        histories
+            .into_par_iter()
+            .map(run_history)
+            .collect::<anyhow::Result<Vec<String>>>()
+    });
+    drawn?;
+    let history_lines = history_lines?;
 
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
     file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
@@ -441,49 +465,140 @@ impl BodyFrequency {
     }
 }
 
+/// The curves `figures` sweeps as a continuation (each frequency from the one
+/// above's steady state, [`airspring::analysis::continuation`]): those whose steady
+/// response is unique at every frequency, so that the warm start changes no value
+/// (within the steady-state tolerance; `tests/continuation.rs`), only the transient
+/// it takes to reach it. Law 1, whose responses coexist (its half-frequency
+/// branch), runs from rest as the thesis did, and so does the default `sweep`.
+pub const CONTINUED: [Configuration; 4] = [
+    Configuration::Closed,
+    Configuration::Accumulated,
+    Configuration::Law2,
+    Configuration::Law2Cutoff,
+];
+
+/// Whether `figures` sweeps a curve as a continuation (adaptive runs only).
+fn continued(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
+    spec.base.solver.integrator == IntegratorKind::Adaptive
+        && CONTINUED.iter().any(|k| SweepCurve::from(*k) == c)
+}
+
+/// The figures' sweeps: the [`CONTINUED`] curves down in frequency as a
+/// continuation, the others from rest, both at once; the curves in the spec's order.
+fn sweep_figures(spec: &SweepSpec<'_>) -> anyhow::Result<Vec<Curve>> {
+    let (warm, cold): (Vec<SweepCurve>, Vec<SweepCurve>) = spec
+        .configurations
+        .iter()
+        .partition(|c| continued(spec, **c));
+    let source = "the embedded thesis vehicle";
+    let (a, b) = rayon::join(
+        || {
+            let s = SweepSpec {
+                configurations: &warm,
+                ..*spec
+            };
+            if warm.is_empty() {
+                Ok(Vec::new())
+            } else {
+                continued_with_progress(&s, source)
+            }
+        },
+        || {
+            let s = SweepSpec {
+                configurations: &cold,
+                ..*spec
+            };
+            if cold.is_empty() {
+                Ok(Vec::new())
+            } else {
+                run_with_progress(&s, source, &[])
+            }
+        },
+    );
+    let mut all: Vec<Curve> = a?.into_iter().chain(b?).collect();
+    let mut ordered = Vec::with_capacity(all.len());
+    for c in spec.configurations {
+        if let Some(i) = all.iter().position(|k| k.configuration == *c) {
+            ordered.push(all.swap_remove(i));
+        }
+    }
+    Ok(ordered)
+}
+
 /// Frequencies added around each curve's peak.
 pub const PEAK_REFINEMENT_POINTS: usize = 12;
 
 /// Adds [`PEAK_REFINEMENT_POINTS`] frequencies around each curve's largest T,
 /// log-spaced strictly between the grid neighbours of that point, so the peak is
 /// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
+/// The curves are refined in parallel, under one progress bar (a continued curve's
+/// refinement is a chain).
 fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Curve>> {
-    let mut out = Vec::with_capacity(curves.len());
-    for mut curve in curves {
-        let pts = &curve.points;
-        let Some(i) = (0..pts.len())
-            .filter(|&i| pts[i].transmissibility.is_finite())
-            .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
-        else {
-            out.push(curve);
-            continue;
-        };
-        let lo = pts[i.saturating_sub(1)].omega_rad_s;
-        let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
-        if hi <= lo || hi.is_nan() || lo.is_nan() {
-            out.push(curve);
-            continue;
-        }
-        let n = PEAK_REFINEMENT_POINTS;
-        let omegas: Vec<f64> = (1..=n)
-            .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
-            .collect();
-        let spec = SweepSpec {
-            base,
-            open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-            configurations: &[curve.configuration],
-            omegas_rad_s: &omegas,
-        };
-        let extra = run_with_progress(&spec, "the embedded thesis vehicle", &[])?;
-        curve
-            .points
-            .extend(extra.into_iter().flat_map(|c| c.points));
-        curve
-            .points
-            .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
-        out.push(curve);
+    let omegas: Vec<Vec<f64>> = curves.iter().map(refinement_omegas).collect();
+    let configurations: Vec<SweepCurve> = curves.iter().map(|c| c.configuration).collect();
+    let all = SweepSpec {
+        base,
+        open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
+        configurations: &configurations,
+        omegas_rad_s: &[0.0; PEAK_REFINEMENT_POINTS],
+    };
+    with_progress(
+        &all,
+        1,
+        "the embedded thesis vehicle",
+        &[],
+        |_, progress| {
+            curves
+                .into_par_iter()
+                .zip(omegas)
+                .map(|(mut curve, omegas)| {
+                    if omegas.is_empty() {
+                        return Ok(curve);
+                    }
+                    let spec = SweepSpec {
+                        configurations: &[curve.configuration],
+                        omegas_rad_s: &omegas,
+                        ..all
+                    };
+                    let extra = if continued(&spec, curve.configuration) {
+                        sweep_continued(&spec, Direction::Down, progress)?
+                    } else {
+                        sweep(&spec, progress)?
+                    };
+                    curve
+                        .points
+                        .extend(extra.into_iter().flat_map(|c| c.points));
+                    curve
+                        .points
+                        .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+                    Ok(curve)
+                })
+                .collect()
+        },
+    )
+}
+
+/// The frequencies [`refine_peaks`] adds to a curve: [`PEAK_REFINEMENT_POINTS`]
+/// log-spaced strictly between the grid neighbours of its largest T (none if it has
+/// no finite T).
+fn refinement_omegas(curve: &Curve) -> Vec<f64> {
+    let pts = &curve.points;
+    let Some(i) = (0..pts.len())
+        .filter(|&i| pts[i].transmissibility.is_finite())
+        .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
+    else {
+        return Vec::new();
+    };
+    let lo = pts[i.saturating_sub(1)].omega_rad_s;
+    let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
+    if hi <= lo || hi.is_nan() || lo.is_nan() {
+        return Vec::new();
     }
-    Ok(out)
+    let n = PEAK_REFINEMENT_POINTS;
+    (1..=n)
+        .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
+        .collect()
 }
 
 /// Law 1's second peak: the largest T among points whose body moves at about half
@@ -509,8 +624,15 @@ fn integration_text(base: &Parameters) -> String {
     match s.integrator {
         IntegratorKind::Adaptive => format!(
             "integrated adaptively (Dormand–Prince 5(4), rtol {}, switching and dead-band edges located, \
-             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s",
-            s.rtol, s.steady_state_tolerance, r.duration_s
+             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s; \
+             the {} curves swept down in frequency as a continuation (each frequency started at the same \
+             phase of the drive from the steady states of the two above, extrapolated, and found steady \
+             when its state repeats a period later: their steady responses are unique, so only the \
+             transient shortens), law 1 from rest at every frequency as the thesis did",
+            s.rtol,
+            s.steady_state_tolerance,
+            r.duration_s,
+            CONTINUED.map(|c| c.name()).join(", ")
         ),
         _ => format!(
             "{} ({} integrator, h = {} s, {} s runs, measured after {} s)",

@@ -8,6 +8,7 @@
 
 pub mod accumulator;
 pub mod bench;
+pub mod continuation;
 pub mod fit;
 pub mod fit_points;
 pub mod impulse;

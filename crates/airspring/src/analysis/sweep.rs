@@ -23,9 +23,13 @@ use crate::analysis::reference::MechanicalReference;
 use crate::analysis::summary::{summarize, CurveSummary};
 use crate::error::InvalidParameters;
 use crate::limits::MAX_GRID_POINTS;
-use crate::measure::spectrum::{dominant_frequency_in_band_hz, dominant_ratio};
+use crate::measure::spectrum::{
+    dominant_frequency_in_band_hz, dominant_harmonic_hz, dominant_ratio,
+};
+use crate::measure::SteadyState;
 use crate::params::{Configuration, Parameters};
-use crate::run::{simulate, Recorder, Sample};
+use crate::physics::State;
+use crate::run::{simulate_from, Needs, Recorder, RunOptions, Sample};
 use crate::units::M_PER_IN;
 
 /// The open diameter the orifice-opening configurations use unless told
@@ -374,11 +378,24 @@ impl SettledSprung {
     }
 }
 
+impl SettledSprung {
+    /// Times and displacements in `[from_s, to_s)`.
+    pub fn between(&self, from_s: f64, to_s: f64) -> (&[f64], &[f64]) {
+        let i = self.times_s.partition_point(|&t| t < from_s - 1e-9);
+        let j = self.times_s.partition_point(|&t| t < to_s - 1e-9);
+        (&self.times_s[i..j], &self.sprung_displacement_m[i..j])
+    }
+}
+
 impl Recorder for SettledSprung {
     fn record(&mut self, sample: &Sample) {
         self.times_s.push(sample.t_s);
         self.sprung_displacement_m
             .push(sample.state.sprung_displacement_m());
+    }
+
+    fn needs(&self) -> Needs {
+        Needs::State
     }
 }
 
@@ -417,18 +434,75 @@ fn dominant_response_hz(
 
 /// One run at one driving frequency.
 pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPoint> {
+    run_point_from(params, omega_rad_s, None).map(|(p, _)| p)
+}
+
+/// One run at one driving frequency from the state `start` (`None`: from rest, the
+/// thesis's procedure), and the state at its last driving-period end
+/// ([`crate::run::RunReport::period_state`]), where the next frequency's warm start begins.
+pub fn run_point_from(
+    params: &Parameters,
+    omega_rad_s: f64,
+    start: Option<&State>,
+) -> crate::Result<(SweepPoint, Option<State>)> {
+    run_point_warm(params, omega_rad_s, start).map(|r| (r.point, r.period_state))
+}
+
+/// What one run of a continuation hands on: its point, the state at its last
+/// driving-period end and what the steady-state test found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointRun {
+    /// The point.
+    pub point: SweepPoint,
+    /// The state at the run's last driving-period end (phase 0 of the drive).
+    pub period_state: Option<State>,
+    /// The steady-state detector's report.
+    pub steady_state: Option<SteadyState>,
+}
+
+/// [`run_point_from`], with the steady-state report.
+pub fn run_point_warm(
+    params: &Parameters,
+    omega_rad_s: f64,
+    start: Option<&State>,
+) -> crate::Result<PointRun> {
     let mut p = *params;
     p.terrain.omega_rad_s = omega_rad_s;
     let mut rec = SettledSprung {
         settle_time_s: p.run.settle_time_s,
         ..SettledSprung::default()
     };
-    let report = simulate(&p, &mut rec)?;
+    // A point reports no air balance: checked at the run's end only.
+    let options = RunOptions {
+        warm_start: start.copied(),
+        air_check_at_rows: false,
+    };
+    let report = simulate_from(&p, &options, &mut rec)?;
     // A sine input always has its measurement.
     let m = report.measurement.unwrap_or_default();
-    let (times_s, sprung_m) = rec.settled();
-    let dominant_hz = dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz);
-    Ok(SweepPoint {
+    let dominant_hz = match report.steady_state {
+        // A periodic response's whole last cycle: its harmonics alone.
+        Some(s) if s.converged && s.period_multiple > 0 => {
+            let period_s = TAU / omega_rad_s;
+            let cycle_s = f64::from(s.period_multiple) * period_s;
+            let end = p.run.start_time_s + s.cycles as f64 * period_s;
+            let (times_s, sprung_m) = rec.between(end - cycle_s, end);
+            let f = omega_rad_s / TAU;
+            dominant_harmonic_hz(
+                times_s,
+                sprung_m,
+                1.0 / cycle_s,
+                f / MAX_SUBHARMONIC_ORDER,
+                MAX_HARMONIC * f,
+            )
+            .or(m.sprung_response_hz)
+        }
+        _ => {
+            let (times_s, sprung_m) = rec.settled();
+            dominant_response_hz(times_s, sprung_m, omega_rad_s, m.sprung_response_hz)
+        }
+    };
+    let point = SweepPoint {
         omega_rad_s,
         frequency_hz: omega_rad_s / TAU,
         transmissibility: m.transmissibility,
@@ -438,6 +512,11 @@ pub fn run_point(params: &Parameters, omega_rad_s: f64) -> crate::Result<SweepPo
         dominant_hz,
         dominant_ratio: dominant_hz.and_then(|f| dominant_ratio(f, omega_rad_s)),
         stroke_exceeded: report.stroke_exceeded_at_s.is_some(),
+    };
+    Ok(PointRun {
+        point,
+        period_state: report.period_state,
+        steady_state: report.steady_state,
     })
 }
 
@@ -480,7 +559,7 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
 /// [`sweep`] is this with every job run in parallel.
 pub struct SweepPlan<'a> {
     spec: SweepSpec<'a>,
-    plans: Vec<(SweepCurve, String, Plan)>,
+    pub(crate) plans: Vec<(SweepCurve, String, Plan)>,
     /// (index into `plans`, ω) of every job, curve by curve.
     jobs: Vec<(usize, f64)>,
 }
@@ -606,8 +685,11 @@ impl<'a> SweepPlan<'a> {
     }
 }
 
-enum Plan {
+/// What a curve's points are.
+pub(crate) enum Plan {
+    /// Runs of these parameters.
     Run(Box<Parameters>),
+    /// The analytic mechanical reference.
     Reference(MechanicalReference),
 }
 

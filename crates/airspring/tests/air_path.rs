@@ -254,7 +254,12 @@ fn every_element_under_every_law_converges_with_bounded_events() {
         (Pipe, HeatTransferKind::Film),
     ];
     for (flow, heat) in cases {
-        for law in LawKind::ALL.iter().copied() {
+        // approach-accel is refused on the air network (its filter lives in the two-volume model).
+        for law in LawKind::ALL
+            .iter()
+            .copied()
+            .filter(|&l| l != LawKind::ApproachAccel)
+        {
             let mut p = network_case(flow, heat, law);
             if flow == OrificePipe {
                 p.orifice.open_diameter_m = 0.25 * M_PER_IN;
@@ -398,4 +403,57 @@ fn stops_are_met_as_events_and_converge() {
     );
     assert!((t / t_ref - 1.0).abs() < 0.005);
     assert!(r.air_mass_drift_rel.abs() < 1e-13);
+}
+
+#[test]
+fn a_spring_table_and_the_stops_under_every_law_converge_with_bounded_events() {
+    // The remaining elements of issue 10 under every law, as
+    // every_element_under_every_law_converges_with_bounded_events runs the flows: a
+    // spring table with a dA/dh term (0.002 m²/m: at 0.01 the spring softens onto
+    // the 6 rad/s drive, T ≈ 42) on the thesis orifice, and bump and rebound
+    // stops (5 mm from the design height, met every cycle) on the pipe; the default
+    // run (rtol 1e-5, steady-state stop) against rtol 1e-10 over the full 12 s.
+    // approach-accel is refused on the air network (its filter lives in the two-volume model).
+    for law in LawKind::ALL
+        .iter()
+        .copied()
+        .filter(|&l| l != LawKind::ApproachAccel)
+    {
+        let mut table = network_case(FlowModelKind::Thesis, HeatTransferKind::None, law);
+        table.spring_table = linear_table(&table, 0.002);
+        let mut stops = network_case(FlowModelKind::Pipe, HeatTransferKind::None, law);
+        let h = stops.air_spring.design_height_m;
+        stops.stops.bump_height_m = h - 0.005;
+        stops.stops.rebound_height_m = h + 0.005;
+        stops.stops.bump_linear_n_m = 2.0e4;
+        stops.stops.rebound_linear_n_m = 2.0e4;
+        stops.stops.bump_cubic_n_m3 = 1.0e8;
+        for (what, p) in [("table", table), ("stops", stops)] {
+            p.validate().unwrap();
+            let r = simulate(&p, &mut NoRecording).unwrap();
+            let mut q = p;
+            q.solver.rtol = 1e-10;
+            q.solver.atol = 1e-13;
+            q.solver.steady_state_tolerance = 0.0;
+            let reference = simulate(&q, &mut NoRecording).unwrap();
+            let (t, t_ref) = (
+                r.transmissibility().unwrap(),
+                reference.transmissibility().unwrap(),
+            );
+            let rate = |r: &airspring::run::RunReport| {
+                let cycles = r.end_time_s * p.terrain.omega_rad_s / std::f64::consts::TAU;
+                r.events.unwrap().total() as f64 / cycles
+            };
+            let (per_cycle, per_cycle_ref) = (rate(&r), rate(&reference));
+            eprintln!(
+                "{what} {law}: T {t:.6} vs {t_ref:.6} ({:+.1e}), {per_cycle:.2} events/cycle ({per_cycle_ref:.2} at rtol 1e-10)",
+                t / t_ref - 1.0
+            );
+            assert!((t / t_ref - 1.0).abs() < 0.005, "{what} {law}");
+            assert!(
+                (per_cycle - per_cycle_ref).abs() <= 0.1 * per_cycle_ref + 0.5 && per_cycle < 40.0,
+                "{what} {law}: {per_cycle} events a cycle against {per_cycle_ref}"
+            );
+        }
+    }
 }

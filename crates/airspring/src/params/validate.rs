@@ -691,6 +691,15 @@ impl Parameters {
                     &format!("must be 0 with {why}: the thesis's dead band belongs to its two-volume orifice model (MODEL.md \"The air network\")"),
                 );
             }
+            if self.control.law == super::LawKind::ApproachAccel {
+                // The network's layout has no slots for the accelerometer's filter: its
+                // estimates would read 0 and the law would never close the orifice.
+                bad(
+                    "control.law",
+                    f64::NAN,
+                    &format!("\"approach-accel\" cannot run {why}: its accelerometer filter runs on the two-volume orifice model only (choose another law, or leave the air network)"),
+                );
+            }
         }
     }
 

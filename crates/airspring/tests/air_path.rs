@@ -239,10 +239,43 @@ fn gas_temperature_returns_to_the_wall_at_rest() {
     }
 }
 
+/// The adaptive run at its defaults (rtol 1e-5, steady-state stop) against the same
+/// model at rtol 1e-10 over the full 12 s (what `airspring converge` prints): T within
+/// 0.5%, and events bounded — the events are the motion's (law 2: x_s and v_s each
+/// cross zero twice a cycle, 4; a law on the relative motion also sees the tire's
+/// ripple), the same at the default tolerance as at 1e-10, not a chatter that grows
+/// as the tolerance loosens.
+fn converges_with_bounded_events(what: &str, p: &Parameters) {
+    p.validate().unwrap();
+    let r = simulate(p, &mut NoRecording).unwrap();
+    let mut q = *p;
+    q.solver.rtol = 1e-10;
+    q.solver.atol = 1e-13;
+    q.solver.steady_state_tolerance = 0.0;
+    let reference = simulate(&q, &mut NoRecording).unwrap();
+    let (t, t_ref) = (
+        r.transmissibility().unwrap(),
+        reference.transmissibility().unwrap(),
+    );
+    let rate = |r: &airspring::run::RunReport| {
+        let cycles = r.end_time_s * p.terrain.omega_rad_s / std::f64::consts::TAU;
+        r.events.unwrap().total() as f64 / cycles
+    };
+    let (per_cycle, per_cycle_ref) = (rate(&r), rate(&reference));
+    eprintln!(
+        "{what}: T {t:.6} vs {t_ref:.6} ({:+.1e}), {per_cycle:.2} events/cycle ({per_cycle_ref:.2} at rtol 1e-10), {} evals",
+        t / t_ref - 1.0,
+        r.rhs_evaluations
+    );
+    assert!((t / t_ref - 1.0).abs() < 0.005, "{what}");
+    assert!(
+        (per_cycle - per_cycle_ref).abs() <= 0.1 * per_cycle_ref + 0.5 && per_cycle < 40.0,
+        "{what}: {per_cycle} events a cycle against {per_cycle_ref}"
+    );
+}
+
 #[test]
 fn every_element_under_every_law_converges_with_bounded_events() {
-    // The adaptive run at its defaults (rtol 1e-5, steady-state stop) against the same
-    // model at rtol 1e-10 over the full 12 s (what `airspring converge` prints).
     use FlowModelKind::*;
     let cases = [
         (Compressible, HeatTransferKind::None),
@@ -264,35 +297,7 @@ fn every_element_under_every_law_converges_with_bounded_events() {
             if flow == OrificePipe {
                 p.orifice.open_diameter_m = 0.25 * M_PER_IN;
             }
-            let r = simulate(&p, &mut NoRecording).unwrap();
-            let mut q = p;
-            q.solver.rtol = 1e-10;
-            q.solver.atol = 1e-13;
-            q.solver.steady_state_tolerance = 0.0;
-            let reference = simulate(&q, &mut NoRecording).unwrap();
-            let (t, t_ref) = (
-                r.transmissibility().unwrap(),
-                reference.transmissibility().unwrap(),
-            );
-            let rate = |r: &airspring::run::RunReport| {
-                let cycles = r.end_time_s * p.terrain.omega_rad_s / std::f64::consts::TAU;
-                r.events.unwrap().total() as f64 / cycles
-            };
-            let (per_cycle, per_cycle_ref) = (rate(&r), rate(&reference));
-            eprintln!(
-                "{flow} {heat} {law}: T {t:.6} vs {t_ref:.6} ({:+.1e}), {per_cycle:.2} events/cycle ({per_cycle_ref:.2} at rtol 1e-10), {} evals",
-                t / t_ref - 1.0,
-                r.rhs_evaluations
-            );
-            assert!((t / t_ref - 1.0).abs() < 0.005, "{flow} {heat} {law}");
-            // Bounded: the events are the motion's (law 2: x_s and v_s each cross zero
-            // twice a cycle, 4; a law on the relative motion also sees the tire's
-            // ripple), the same at the default tolerance as at 1e-10, not a chatter
-            // that grows as the tolerance loosens.
-            assert!(
-                (per_cycle - per_cycle_ref).abs() <= 0.1 * per_cycle_ref + 0.5 && per_cycle < 40.0,
-                "{flow} {heat} {law}: {per_cycle} events a cycle against {per_cycle_ref}"
-            );
+            converges_with_bounded_events(&format!("{flow} {heat} {law}"), &p);
         }
     }
 }
@@ -428,32 +433,7 @@ fn a_spring_table_and_the_stops_under_every_law_converge_with_bounded_events() {
         stops.stops.bump_linear_n_m = 2.0e4;
         stops.stops.rebound_linear_n_m = 2.0e4;
         stops.stops.bump_cubic_n_m3 = 1.0e8;
-        for (what, p) in [("table", table), ("stops", stops)] {
-            p.validate().unwrap();
-            let r = simulate(&p, &mut NoRecording).unwrap();
-            let mut q = p;
-            q.solver.rtol = 1e-10;
-            q.solver.atol = 1e-13;
-            q.solver.steady_state_tolerance = 0.0;
-            let reference = simulate(&q, &mut NoRecording).unwrap();
-            let (t, t_ref) = (
-                r.transmissibility().unwrap(),
-                reference.transmissibility().unwrap(),
-            );
-            let rate = |r: &airspring::run::RunReport| {
-                let cycles = r.end_time_s * p.terrain.omega_rad_s / std::f64::consts::TAU;
-                r.events.unwrap().total() as f64 / cycles
-            };
-            let (per_cycle, per_cycle_ref) = (rate(&r), rate(&reference));
-            eprintln!(
-                "{what} {law}: T {t:.6} vs {t_ref:.6} ({:+.1e}), {per_cycle:.2} events/cycle ({per_cycle_ref:.2} at rtol 1e-10)",
-                t / t_ref - 1.0
-            );
-            assert!((t / t_ref - 1.0).abs() < 0.005, "{what} {law}");
-            assert!(
-                (per_cycle - per_cycle_ref).abs() <= 0.1 * per_cycle_ref + 0.5 && per_cycle < 40.0,
-                "{what} {law}: {per_cycle} events a cycle against {per_cycle_ref}"
-            );
-        }
+        converges_with_bounded_events(&format!("table {law}"), &table);
+        converges_with_bounded_events(&format!("stops {law}"), &stops);
     }
 }

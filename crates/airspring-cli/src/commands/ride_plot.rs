@@ -78,14 +78,6 @@ where
     Ok(())
 }
 
-/// The samples after the settle time.
-fn settled(r: &Ride) -> &[airspring::analysis::ride::RideSample] {
-    let first = r
-        .samples
-        .partition_point(|s| s.t_s < r.metrics.settle_time_s);
-    &r.samples[first..]
-}
-
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
@@ -136,7 +128,11 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
     let curves: Vec<Line> = rides
         .iter()
         .filter_map(|r| {
-            let a: Vec<f64> = settled(r).iter().map(|s| s.body_accel_m_s2).collect();
+            let a: Vec<f64> = r
+                .settled_samples()
+                .iter()
+                .map(|s| s.body_accel_m_s2)
+                .collect();
             let seg = (8192).min(a.len());
             let (f, g) = welch::psd(&a, fs, seg)?;
             Some((
@@ -209,12 +205,16 @@ fn histogram(
     value: impl Fn(&airspring::analysis::ride::RideSample) -> f64 + Copy,
 ) -> anyhow::Result<()> {
     const BINS: usize = 60;
-    let (lo, hi) = bounds(rides.iter().flat_map(|r| settled(r).iter().map(value)));
+    let (lo, hi) = bounds(
+        rides
+            .iter()
+            .flat_map(|r| r.settled_samples().iter().map(value)),
+    );
     let width = (hi - lo) / BINS as f64;
     let hists: Vec<Line> = rides
         .iter()
         .map(|r| {
-            let s = settled(r);
+            let s = r.settled_samples();
             let mut counts = vec![0usize; BINS];
             for x in s.iter().map(value) {
                 let b = (((x - lo) / width) as usize).min(BINS - 1);

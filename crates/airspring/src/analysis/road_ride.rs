@@ -99,6 +99,16 @@ pub enum RideError {
     NotSimulated(String),
 }
 
+impl Ride {
+    /// The samples after the settle time: what the metrics and the response see.
+    pub fn settled_samples(&self) -> &[RideSample] {
+        let first = self
+            .samples
+            .partition_point(|s| s.t_s < self.metrics.settle_time_s);
+        &self.samples[first..]
+    }
+}
+
 /// The parameters of one ride run: the configuration's law and orifice, the
 /// duration of the distance (a chirp: its sweep), no steady-state stop, output
 /// every 1 ms, under the base's integrator.
@@ -244,10 +254,7 @@ pub struct RideResponse {
 /// averages), at most [`RESPONSE_MAX_SEGMENT`]. `None` if the window has fewer than
 /// 8 × 256 samples.
 pub fn ride_response(r: &Ride) -> Option<RideResponse> {
-    let first = r
-        .samples
-        .partition_point(|s| s.t_s < r.metrics.settle_time_s);
-    let s = &r.samples[first..];
+    let s = r.settled_samples();
     if s.len() < 8 * 256 {
         return None;
     }

@@ -540,10 +540,18 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
 /// Runs a sweep; `progress` is called once per finished point (from any thread).
 /// The curves come back in `spec.configurations` order, their points in
 /// `spec.omegas_rad_s` order; the first failure in that order is the error.
+///
+/// Every run is its own task (`with_max_len(1)`): rayon otherwise cuts the jobs into
+/// as many chunks as there are threads and splits a chunk again only once it has
+/// been stolen, so a thread that comes free late (from a sweep beside this one, as
+/// `figures` runs them) finds nothing left to take and the other thread runs the
+/// rest alone — half of law 1's 200 runs in `figures`. A run is ≥ 0.1 ms; a task
+/// costs microseconds.
 pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
     let plan = SweepPlan::new(spec)?;
     let results: Vec<crate::Result<SweepPoint>> = (0..plan.len())
         .into_par_iter()
+        .with_max_len(1)
         .map(|i| {
             let r = plan.run_job(i);
             progress();

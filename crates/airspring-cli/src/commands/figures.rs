@@ -11,7 +11,7 @@ use std::path::Path;
 
 use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
 use airspring::measure::spectrum::dominant_frequency_hz;
@@ -21,7 +21,7 @@ use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    continued_with_progress, run_with_progress, summary_cells, summary_table,
+    continued_with_progress, run_with_progress, summary_cells, summary_table, sweep_error,
     transmissibility_series, with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
@@ -154,189 +154,249 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
         plan_files(&a.out, &names)?;
     }
-    let curves = sweep_figures(&spec)?;
-    let curves = refine_peaks(&base, curves)?;
+    // Every configuration checked before anything runs or is written: the files of
+    // one side are written while the other side still runs.
+    SweepPlan::new(&spec).map_err(|e| sweep_error(e, SOURCE, &[]))?;
     output::create_folder("--out", &a.out)?;
     let outs = plan_files(&a.out, &names)?;
-    let file = |name: &str| &outs[name];
 
-    file("transmissibility.csv").write(
-        &format!("every curve's points, CSV, {} rows", rows(&curves)),
-        |w| sweep_csv::write(&curves, w),
-    )?;
-
-    // The figures and the time histories are independent files: drawn in parallel.
-    let draw_figures = || -> anyhow::Result<()> {
-        figures
-            .par_iter()
-            .try_for_each(|fig| -> anyhow::Result<()> {
-                let chosen: Vec<Curve> = fig
-                    .configurations
-                    .iter()
-                    .filter_map(|c| {
-                        curves
-                            .iter()
-                            .find(|k| k.configuration == SweepCurve::from(*c))
-                            .cloned()
-                    })
-                    .collect();
-                file(&format!("{}.csv", fig.stem)).write(
-                    &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
-                    |w| sweep_csv::write(&chosen, w),
-                )?;
-                let series = match fig.quantity {
-                    Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
-                    Quantity::DominantRatio => chosen
-                        .iter()
-                        .map(|c| Series {
-                            label: c.description.clone(),
-                            points: c
-                                .points
-                                .iter()
-                                .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
-                                .collect(),
-                            color: Some(super::sweep::configuration_color(c.configuration)),
-                            role: super::sweep::role_of(c.configuration, fig.subject),
-                        })
-                        .collect(),
-                };
-                let y_desc = match fig.quantity {
-                    Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
-                    Quantity::DominantRatio => "dominant response / driving frequency (–)",
-                };
-                for ext in ["png", "svg"] {
-                    plot::frequency_plot(
-                        file(&format!("{}.{ext}", fig.stem)),
-                        fig.about,
-                        &FrequencyPlot {
-                            title: &fig.title,
-                            y_desc,
-                            reference_y: Some(1.0),
-                            series: &series,
-                            legend_lower_left: fig.quantity == Quantity::DominantRatio,
-                        },
-                    )?;
-                }
-                Ok(())
-            })
-    };
-
-    // Time histories.
+    // The runs and the files as one parallel job, so that neither core waits for the
+    // other (README "Speed of `figures`"): on one side the curves swept as a
+    // continuation (and the analytic reference), their refinement, the figures that
+    // need only them and the 1.3 Hz time history; on the other the curves run from
+    // rest (law 1), which take the most. Law 1's figures and its time history, at a
+    // frequency its curve picks, follow once both are done.
+    let (near, from_rest): (Vec<SweepCurve>, Vec<SweepCurve>) = configurations
+        .iter()
+        .partition(|c| !runs_from_rest(&spec, **c));
     let sample_omega = TAU * SAMPLE_HZ;
-    let (law1_omega, _) = law1_second_peak(&curves);
-    let histories = [
-        (
-            HISTORY_STEMS[0],
-            "Figs. 11/12: non-accumulated spring",
-            Configuration::Closed,
-            sample_omega,
-            "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
-        ),
-        (
-            HISTORY_STEMS[1],
-            "Figs. 19/20: law 1",
-            Configuration::Law1,
-            law1_omega,
-            format!(
-                "law 1 at its second peak, {:.3} Hz (Figs. 19/20)",
-                law1_omega / TAU
-            ),
-        ),
-    ];
-    let run_history = |(stem, heading, config, omega, about): (
-        &str,
-        &str,
-        Configuration,
-        f64,
-        String,
-    )|
-     -> anyhow::Result<String> {
-        let mut p = SweepCurve::from(config)
-            .parameters(&base, DEFAULT_OPEN_DIAMETER_M)
-            .expect("a simulated configuration");
-        p.terrain.omega_rad_s = omega;
-        // A time history runs its whole length, steady or not.
-        p.solver.steady_state_tolerance = 0.0;
-        let mut samples: Vec<Sample> = Vec::new();
-        let report = simulate(&p, &mut samples)?;
-        file(&format!("{stem}.csv")).write(
-            &format!("{about}: the whole run, CSV, {} rows", samples.len()),
-            |w| CsvOutput.write(&samples, w),
-        )?;
-        let settled: Vec<&Sample> = samples
-            .iter()
-            .filter(|s| s.t_s >= p.run.settle_time_s)
-            .collect();
-        let mm = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
-            settled.iter().map(|s| (s.t_s, 1000.0 * f(s))).collect()
-        };
-        let series = [
-            Series {
-                label: "x_s, sprung mass".into(),
-                points: mm(|s| s.state.sprung_displacement_m()),
-                color: None,
-                role: Role::Compared,
-            },
-            Series {
-                label: "x_t, tire mass".into(),
-                points: mm(|s| s.state.tire_displacement_m()),
-                color: None,
-                role: Role::Compared,
-            },
-            Series {
-                label: "z, terrain (the input)".into(),
-                points: mm(|s| s.evaluation.z_m),
-                color: None,
-                role: Role::Reference,
-            },
-        ];
-        let t = report.measurement.unwrap_or_default().transmissibility;
-        // The body's frequency measured two ways, each named: the peak of its spectrum
-        // over the settled part (what dominates the motion) and the thesis
-        // measurement's last two upward zero crossings (which a subharmonic's extra
-        // crossings shorten).
-        let body = BodyFrequency {
-            driving_hz: omega / TAU,
-            spectrum_hz: spectrum_hz(&settled),
-            zero_crossings_hz: report.measurement.unwrap_or_default().sprung_response_hz,
-        };
-        let title = format!(
-            "{heading} at {:.3} Hz ({:.2} rad/s), T = {t:.3}",
-            omega / TAU,
-            omega
-        );
-        let subtitle = format!("body (x_s): {}", body.describe(2));
-        for ext in ["png", "svg"] {
-            plot::time_plot(
-                file(&format!("{stem}.{ext}")),
-                &about,
-                &TimePlot {
-                    title: &title,
-                    subtitle: Some(&subtitle),
-                    y_desc: "displacement from equilibrium (mm)",
-                    series: &series,
-                },
-            )?;
-        }
-        Ok(format!(
-            "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
-            body.describe(4)
-        ))
+    let closed_history = History {
+        stem: HISTORY_STEMS[0],
+        heading: "Figs. 11/12: non-accumulated spring",
+        configuration: Configuration::Closed,
+        omega_rad_s: sample_omega,
+        about: "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
     };
-    let (drawn, history_lines) = rayon::join(draw_figures, || {
-        histories
-            .into_par_iter()
-            .map(run_history)
-            .collect::<anyhow::Result<Vec<String>>>()
-    });
-    drawn?;
-    let history_lines = history_lines?;
+    let (near_side, rest_side) = rayon::join(
+        || -> anyhow::Result<(Vec<Curve>, String)> {
+            let (curves, line) = rayon::join(
+                || swept_and_refined(&spec, &near),
+                || run_history(&base, &closed_history, &outs),
+            );
+            let curves = curves?;
+            figures
+                .par_iter()
+                .filter(|f| covered(f, &curves))
+                .try_for_each(|f| draw_figure(f, &curves, &outs))?;
+            Ok((curves, line?))
+        },
+        || swept_and_refined(&spec, &from_rest),
+    );
+    let (near_curves, closed_line) = near_side?;
+    let from_rest_curves = rest_side?;
+    let drawn_before: Vec<bool> = figures.iter().map(|f| covered(f, &near_curves)).collect();
+    // The curves in the configurations' order.
+    let mut all: Vec<Curve> = near_curves.into_iter().chain(from_rest_curves).collect();
+    let mut curves = Vec::with_capacity(all.len());
+    for c in &configurations {
+        if let Some(i) = all.iter().position(|k| k.configuration == *c) {
+            curves.push(all.swap_remove(i));
+        }
+    }
+
+    let (law1_omega, _) = law1_second_peak(&curves);
+    let law1_history = History {
+        stem: HISTORY_STEMS[1],
+        heading: "Figs. 19/20: law 1",
+        configuration: Configuration::Law1,
+        omega_rad_s: law1_omega,
+        about: format!(
+            "law 1 at its second peak, {:.3} Hz (Figs. 19/20)",
+            law1_omega / TAU
+        ),
+    };
+    let file = |name: &str| &outs[name];
+    let (rest, law1_line) = rayon::join(
+        || -> anyhow::Result<()> {
+            file("transmissibility.csv").write(
+                &format!("every curve's points, CSV, {} rows", rows(&curves)),
+                |w| sweep_csv::write(&curves, w),
+            )?;
+            figures
+                .par_iter()
+                .zip(&drawn_before)
+                .filter(|(_, done)| !**done)
+                .try_for_each(|(f, _)| draw_figure(f, &curves, &outs))
+        },
+        || run_history(&base, &law1_history, &outs),
+    );
+    rest?;
+    let history_lines = [closed_line, law1_line?];
 
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
     file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
     let table = summary_table(&curves);
     output::stdout(|w| w.write_all(table.as_bytes()))
+}
+
+/// Where the figures' configurations come from, for the messages.
+const SOURCE: &str = "the embedded thesis vehicle";
+
+/// Whether every configuration of `fig` is among `curves`.
+fn covered(fig: &Figure, curves: &[Curve]) -> bool {
+    fig.configurations.iter().all(|c| {
+        curves
+            .iter()
+            .any(|k| k.configuration == SweepCurve::from(*c))
+    })
+}
+
+/// A figure's CSV, PNG and SVG from the curves.
+fn draw_figure(
+    fig: &Figure,
+    curves: &[Curve],
+    outs: &HashMap<String, Output>,
+) -> anyhow::Result<()> {
+    let file = |name: &str| &outs[name];
+    let chosen: Vec<Curve> = fig
+        .configurations
+        .iter()
+        .filter_map(|c| {
+            curves
+                .iter()
+                .find(|k| k.configuration == SweepCurve::from(*c))
+                .cloned()
+        })
+        .collect();
+    file(&format!("{}.csv", fig.stem)).write(
+        &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
+        |w| sweep_csv::write(&chosen, w),
+    )?;
+    let series = match fig.quantity {
+        Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
+        Quantity::DominantRatio => chosen
+            .iter()
+            .map(|c| Series {
+                label: c.description.clone(),
+                points: c
+                    .points
+                    .iter()
+                    .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
+                    .collect(),
+                color: Some(super::sweep::configuration_color(c.configuration)),
+                role: super::sweep::role_of(c.configuration, fig.subject),
+            })
+            .collect(),
+    };
+    let y_desc = match fig.quantity {
+        Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
+        Quantity::DominantRatio => "dominant response / driving frequency (–)",
+    };
+    ["png", "svg"].par_iter().try_for_each(|ext| {
+        plot::frequency_plot(
+            file(&format!("{}.{ext}", fig.stem)),
+            fig.about,
+            &FrequencyPlot {
+                title: &fig.title,
+                y_desc,
+                reference_y: Some(1.0),
+                series: &series,
+                legend_lower_left: fig.quantity == Quantity::DominantRatio,
+            },
+        )
+    })
+}
+
+/// A time history `figures` draws: a whole 12 s run of one configuration.
+struct History {
+    stem: &'static str,
+    heading: &'static str,
+    configuration: Configuration,
+    omega_rad_s: f64,
+    about: String,
+}
+
+/// Runs a time history and writes its CSV, PNG and SVG; its line for the summary.
+fn run_history(
+    base: &Parameters,
+    h: &History,
+    outs: &HashMap<String, Output>,
+) -> anyhow::Result<String> {
+    let file = |name: &str| &outs[name];
+    let (stem, about, omega) = (h.stem, &h.about, h.omega_rad_s);
+    let mut p = SweepCurve::from(h.configuration)
+        .parameters(base, DEFAULT_OPEN_DIAMETER_M)
+        .expect("a simulated configuration");
+    p.terrain.omega_rad_s = omega;
+    // A time history runs its whole length, steady or not.
+    p.solver.steady_state_tolerance = 0.0;
+    let mut samples: Vec<Sample> = Vec::new();
+    let report = simulate(&p, &mut samples)?;
+    file(&format!("{stem}.csv")).write(
+        &format!("{about}: the whole run, CSV, {} rows", samples.len()),
+        |w| CsvOutput.write(&samples, w),
+    )?;
+    let settled: Vec<&Sample> = samples
+        .iter()
+        .filter(|s| s.t_s >= p.run.settle_time_s)
+        .collect();
+    let mm = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        settled.iter().map(|s| (s.t_s, 1000.0 * f(s))).collect()
+    };
+    let series = [
+        Series {
+            label: "x_s, sprung mass".into(),
+            points: mm(|s| s.state.sprung_displacement_m()),
+            color: None,
+            role: Role::Compared,
+        },
+        Series {
+            label: "x_t, tire mass".into(),
+            points: mm(|s| s.state.tire_displacement_m()),
+            color: None,
+            role: Role::Compared,
+        },
+        Series {
+            label: "z, terrain (the input)".into(),
+            points: mm(|s| s.evaluation.z_m),
+            color: None,
+            role: Role::Reference,
+        },
+    ];
+    let t = report.measurement.unwrap_or_default().transmissibility;
+    // The body's frequency measured two ways, each named: the peak of its spectrum
+    // over the settled part (what dominates the motion) and the thesis
+    // measurement's last two upward zero crossings (which a subharmonic's extra
+    // crossings shorten).
+    let body = BodyFrequency {
+        driving_hz: omega / TAU,
+        spectrum_hz: spectrum_hz(&settled),
+        zero_crossings_hz: report.measurement.unwrap_or_default().sprung_response_hz,
+    };
+    let title = format!(
+        "{} at {:.3} Hz ({:.2} rad/s), T = {t:.3}",
+        h.heading,
+        omega / TAU,
+        omega
+    );
+    let subtitle = format!("body (x_s): {}", body.describe(2));
+    ["png", "svg"].par_iter().try_for_each(|ext| {
+        plot::time_plot(
+            file(&format!("{stem}.{ext}")),
+            about,
+            &TimePlot {
+                title: &title,
+                subtitle: Some(&subtitle),
+                y_desc: "displacement from equilibrium (mm)",
+                series: &series,
+            },
+        )
+    })?;
+    Ok(format!(
+        "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
+        body.describe(4)
+    ))
 }
 
 /// The stems of the time histories.
@@ -478,6 +538,28 @@ pub const CONTINUED: [Configuration; 4] = [
     Configuration::Law2Cutoff,
 ];
 
+/// Whether a curve of `figures` is simulated from rest at every frequency (not
+/// continued, not the analytic reference).
+fn runs_from_rest(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
+    !continued(spec, c) && c.parameters(spec.base, spec.open_diameter_m).is_some()
+}
+
+/// The curves of `configurations` ([`sweep_figures`]), each refined around its peak
+/// ([`refine_peaks`]); none for none.
+fn swept_and_refined(
+    spec: &SweepSpec<'_>,
+    configurations: &[SweepCurve],
+) -> anyhow::Result<Vec<Curve>> {
+    if configurations.is_empty() {
+        return Ok(Vec::new());
+    }
+    let curves = sweep_figures(&SweepSpec {
+        configurations,
+        ..*spec
+    })?;
+    refine_peaks(spec.base, curves)
+}
+
 /// Whether `figures` sweeps a curve as a continuation (adaptive runs only).
 fn continued(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
     spec.base.solver.integrator == IntegratorKind::Adaptive
@@ -491,7 +573,7 @@ fn sweep_figures(spec: &SweepSpec<'_>) -> anyhow::Result<Vec<Curve>> {
         .configurations
         .iter()
         .partition(|c| continued(spec, **c));
-    let source = "the embedded thesis vehicle";
+    let source = SOURCE;
     let (a, b) = rayon::join(
         || {
             let s = SweepSpec {
@@ -543,40 +625,34 @@ fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Cur
         configurations: &configurations,
         omegas_rad_s: &[0.0; PEAK_REFINEMENT_POINTS],
     };
-    with_progress(
-        &all,
-        1,
-        "the embedded thesis vehicle",
-        &[],
-        |_, progress| {
-            curves
-                .into_par_iter()
-                .zip(omegas)
-                .map(|(mut curve, omegas)| {
-                    if omegas.is_empty() {
-                        return Ok(curve);
-                    }
-                    let spec = SweepSpec {
-                        configurations: &[curve.configuration],
-                        omegas_rad_s: &omegas,
-                        ..all
-                    };
-                    let extra = if continued(&spec, curve.configuration) {
-                        sweep_continued(&spec, Direction::Down, progress)?
-                    } else {
-                        sweep(&spec, progress)?
-                    };
-                    curve
-                        .points
-                        .extend(extra.into_iter().flat_map(|c| c.points));
-                    curve
-                        .points
-                        .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
-                    Ok(curve)
-                })
-                .collect()
-        },
-    )
+    with_progress(&all, 1, SOURCE, &[], |_, progress| {
+        curves
+            .into_par_iter()
+            .zip(omegas)
+            .map(|(mut curve, omegas)| {
+                if omegas.is_empty() {
+                    return Ok(curve);
+                }
+                let spec = SweepSpec {
+                    configurations: &[curve.configuration],
+                    omegas_rad_s: &omegas,
+                    ..all
+                };
+                let extra = if continued(&spec, curve.configuration) {
+                    sweep_continued(&spec, Direction::Down, progress)?
+                } else {
+                    sweep(&spec, progress)?
+                };
+                curve
+                    .points
+                    .extend(extra.into_iter().flat_map(|c| c.points));
+                curve
+                    .points
+                    .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+                Ok(curve)
+            })
+            .collect()
+    })
 }
 
 /// The frequencies [`refine_peaks`] adds to a curve: [`PEAK_REFINEMENT_POINTS`]

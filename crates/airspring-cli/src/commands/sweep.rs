@@ -248,7 +248,14 @@ pub fn with_progress<R>(
     let bar = super::progress_bar(total, "sweeping");
     let result = job(spec, &|| bar.inc(1));
     bar.finish_and_clear();
-    result.map_err(|e| match e {
+    result.map_err(|e| sweep_error(e, source, ends))
+}
+
+/// A sweep's error as the commands report it: bad input (exit 2) naming the flag
+/// of the frequency (`ends`: flag and value of each given end) and the source, or a
+/// run's failure (exit 1).
+pub fn sweep_error(e: SweepError, source: &str, ends: &[(&str, f64)]) -> anyhow::Error {
+    match e {
         SweepError::Point { omega_rad_s, .. } => {
             let flag = ends
                 .iter()
@@ -260,7 +267,7 @@ pub fn with_progress<R>(
             bad(format!("{source}: {e}"))
         }
         SweepError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
-    })
+    }
 }
 
 /// [`run_with_progress`] as a continuation down in frequency

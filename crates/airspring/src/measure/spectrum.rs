@@ -135,13 +135,48 @@ pub fn dominant_harmonic_hz(
 }
 
 /// `|X(f)|²` at `bins` frequencies `lo + j·df`, phasors advanced by recurrence.
+///
+/// The samples are taken [`LANES`] at a time: their phasors are advanced side by
+/// side, so the recurrences (each a multiply and an add long per bin) overlap
+/// instead of waiting on one another, and each bin's sums are loaded and stored once
+/// per group. The sums take the samples in their order, so the result is the
+/// one-sample-at-a-time loop's to the bit.
 fn scan(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
     let mut re = vec![0.0; bins];
     let mut im = vec![0.0; bins];
-    for (&tk, &wk) in t.iter().zip(w) {
-        if wk == 0.0 {
-            continue;
+    // A zero weight adds nothing (the window's ends).
+    let moving: Vec<(f64, f64)> = t
+        .iter()
+        .zip(w)
+        .filter(|(_, &wk)| wk != 0.0)
+        .map(|(&tk, &wk)| (tk, wk))
+        .collect();
+    let mut groups = moving.chunks_exact(LANES);
+    for g in &mut groups {
+        let mut wk = [0.0; LANES];
+        let (mut c, mut s) = ([0.0; LANES], [0.0; LANES]);
+        let (mut dc, mut ds) = ([0.0; LANES], [0.0; LANES]);
+        for (q, &(tk, w)) in g.iter().enumerate() {
+            wk[q] = w;
+            (s[q], c[q]) = (TAU * lo_hz * tk).sin_cos();
+            (ds[q], dc[q]) = (TAU * df_hz * tk).sin_cos();
         }
+        for j in 0..bins {
+            let (mut r, mut i) = (re[j], im[j]);
+            for q in 0..LANES {
+                r += wk[q] * c[q];
+                i -= wk[q] * s[q];
+            }
+            re[j] = r;
+            im[j] = i;
+            for q in 0..LANES {
+                let c_next = c[q] * dc[q] - s[q] * ds[q];
+                s[q] = s[q] * dc[q] + c[q] * ds[q];
+                c[q] = c_next;
+            }
+        }
+    }
+    for &(tk, wk) in groups.remainder() {
         let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
         let (ds, dc) = (TAU * df_hz * tk).sin_cos();
         let (mut c, mut s) = (c0, s0);
@@ -155,6 +190,9 @@ fn scan(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
     }
     re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()
 }
+
+/// Samples [`scan`] advances side by side.
+const LANES: usize = 4;
 
 fn argmax(v: &[f64]) -> usize {
     let mut best = 0;
@@ -238,6 +276,56 @@ mod tests {
             dominant_harmonic_hz(&t, &vec![1.0; t.len()], f, 0.0, 10.0),
             None
         );
+    }
+
+    /// The one-sample-at-a-time transform [`scan`] reorganises.
+    fn scan_one_at_a_time(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
+        let mut re = vec![0.0; bins];
+        let mut im = vec![0.0; bins];
+        for (&tk, &wk) in t.iter().zip(w) {
+            if wk == 0.0 {
+                continue;
+            }
+            let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
+            let (ds, dc) = (TAU * df_hz * tk).sin_cos();
+            let (mut c, mut s) = (c0, s0);
+            for j in 0..bins {
+                re[j] += wk * c;
+                im[j] -= wk * s;
+                let c_next = c * dc - s * ds;
+                s = s * dc + c * ds;
+                c = c_next;
+            }
+        }
+        re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()
+    }
+
+    #[test]
+    fn the_grouped_scan_is_the_plain_one_to_the_bit() {
+        // Zero weights among the samples (skipped by both) and a count that leaves a
+        // remainder after the groups.
+        let t = thesis_times();
+        for n in [t.len(), t.len() - 1, 7, 3] {
+            let w: Vec<f64> = t[..n]
+                .iter()
+                .enumerate()
+                .map(|(k, &t)| {
+                    if k % 5 == 0 {
+                        0.0
+                    } else {
+                        (3.1 * t).sin() + 0.2
+                    }
+                })
+                .collect();
+            let got = scan(&t[..n], &w, 0.1, 0.05, 300);
+            let want = scan_one_at_a_time(&t[..n], &w, 0.1, 0.05, 300);
+            assert!(
+                got.iter()
+                    .zip(&want)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "n = {n}"
+            );
+        }
     }
 
     #[test]

@@ -94,6 +94,8 @@ fn figures_command(c: &mut Criterion) {
     let mut base = Parameters::thesis();
     base.solver.integrator = IntegratorKind::Adaptive;
     base.solver.pressure_lag = None;
+    // Cycles of up to 12 driving periods looked for, as figures does.
+    base.solver.max_period_multiple = 12;
     let omegas = FrequencyGrid::new(2.0, 50.0, 200, Spacing::Log)
         .unwrap()
         .omegas_rad_s();

@@ -18,6 +18,10 @@ use airspring::analysis::sweep::{
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::Parameters;
 
+/// The longest cycle `figures` looks for (its `MAX_PERIOD_MULTIPLE`, in driving
+/// periods; the default is 3).
+const FIGURES_MAX_PERIOD_MULTIPLE: u8 = 12;
+
 /// The curves `figures` sweeps down in frequency as a continuation (its `CONTINUED`);
 /// law 1 runs from rest there.
 const CONTINUED: [Configuration; 4] = [
@@ -34,9 +38,16 @@ fn curves(base: &Parameters, omegas: &[f64]) -> Vec<Curve> {
 /// The simulated curves (all named configurations but the analytic mechanical
 /// reference), every point from rest, or (`as_figures`) as `figures` runs them.
 fn curves_as(base: &Parameters, omegas: &[f64], as_figures: bool) -> Vec<Curve> {
+    // The thesis's curves, as figures draws them (the sensing variants of law 2 have
+    // their own figure).
     Configuration::ALL
         .iter()
-        .filter(|c| **c != Configuration::Mechanical)
+        .filter(|c| {
+            !matches!(
+                c,
+                Configuration::Mechanical | Configuration::Law2Relative | Configuration::Law2Accel
+            )
+        })
         .map(|&c| {
             let spec = SweepSpec {
                 base,
@@ -78,21 +89,17 @@ fn main() {
     full.solver.steady_state_tolerance = 0.0;
     let mut sst4 = fast;
     sst4.solver.steady_state_tolerance = 1e-4;
-    let mut tight_same = fast;
-    tight_same.solver.rtol = 1e-10;
-    tight_same.solver.atol = 1e-13;
-    let references = [
-        (
-            "the same computation at rtol 1e-10",
-            curves(&tight_same, &omegas),
-        ),
-        ("full 12 s runs at rtol 1e-10", curves(&tight, &omegas)),
-    ];
+    let mut figs = fast;
+    figs.solver.max_period_multiple = FIGURES_MAX_PERIOD_MULTIPLE;
     let only: Option<String> = std::env::args().nth(2);
+    let full_reference = curves(&tight, &omegas);
+    // "The same computation": each row's own steady-state test (the figures' looks
+    // for longer cycles) at rtol 1e-10; computed for the multiples the rows use.
+    let mut same_references: Vec<(u8, Vec<Curve>)> = Vec::new();
     for (name, base, as_figures) in [
         (
-            "figures' runs (adaptive defaults, the unique-branch curves continued)",
-            fast,
+            "figures' runs (adaptive defaults, the unique-branch curves continued, cycles of up to 12 periods)",
+            figs,
             true,
         ),
         ("adaptive defaults", fast, false),
@@ -104,7 +111,20 @@ fn main() {
             continue;
         }
         let got = curves_as(&base, &omegas, as_figures);
-        for (ref_name, reference) in &references {
+        let m = base.solver.max_period_multiple;
+        if !same_references.iter().any(|(k, _)| *k == m) {
+            let mut tight_same = fast;
+            tight_same.solver.max_period_multiple = m;
+            tight_same.solver.rtol = 1e-10;
+            tight_same.solver.atol = 1e-13;
+            same_references.push((m, curves(&tight_same, &omegas)));
+        }
+        let same = &same_references.iter().find(|(k, _)| *k == m).unwrap().1;
+        let references = [
+            ("the same computation at rtol 1e-10", same),
+            ("full 12 s runs at rtol 1e-10", &full_reference),
+        ];
+        for (ref_name, reference) in references {
             println!("{name}: T against {ref_name}, {n} points per curve");
             for (g, r) in got.iter().zip(reference) {
                 let errs: Vec<(f64, f64)> = g

@@ -1,7 +1,8 @@
 //! Where `figures --points N`'s adaptive runs spend their steps: per configuration,
 //! the runs as figures makes them (the unique-branch curves down in frequency as a
 //! continuation from the secant predictor, law 1 from rest), with steps, evaluations, simulated time and how
-//! many hit the 12 s cap; `-v` lists every run.
+//! many hit the 12 s cap; `-v` lists every run. Cycles of up to 12 driving periods
+//! are looked for, as figures does (`MAX_PERIOD_MULTIPLE=3`: the default's 3).
 //!
 //! `cargo run --release -p airspring --example figures_runs [N] [-v]`
 
@@ -24,6 +25,12 @@ fn main() {
     if let Some(rtol) = std::env::var("RTOL").ok().and_then(|v| v.parse().ok()) {
         base.solver.rtol = rtol;
     }
+    // As figures looks (its MAX_PERIOD_MULTIPLE); `MAX_PERIOD_MULTIPLE=3` for the
+    // default test.
+    base.solver.max_period_multiple = std::env::var("MAX_PERIOD_MULTIPLE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(12);
     let warm = [
         Configuration::Closed,
         Configuration::Accumulated,

@@ -414,6 +414,55 @@ fn steady_state_waits_for_a_subharmonic() {
     );
 }
 
+/// Law 1 from rest settles onto cycles of 4 and 5 driving periods near 38 and
+/// 47.6 rad/s (points of `figures`' 200-point grid). A test up to 3 periods never
+/// finds them steady and runs to the 12 s cap; looking up to 12 finds the cycle
+/// within the cap, with the cycle's T equal to the full run's over 7–12 s (a window
+/// of 46 and 57 driving periods, so whole cycles bar a part of one) within 0.1%, and
+/// its dominant frequency the cycle's exact harmonic.
+#[test]
+fn a_cycle_of_several_periods_is_found_when_looked_for() {
+    for (omega, m, ratio) in [(37.979390738124, 4, 0.25), (47.63163966293389, 5, 0.2)] {
+        let capped = run(LawKind::Position, 0.5, omega, |_| {});
+        let s = capped.steady_state.unwrap();
+        assert!(!s.converged && capped.end_time_s == 12.0, "{s:?}");
+        let looked = run(LawKind::Position, 0.5, omega, |p| {
+            p.solver.max_period_multiple = 12;
+        });
+        let s = looked.steady_state.unwrap();
+        assert!(
+            s.converged && s.subharmonic && usize::from(s.period_multiple) == m,
+            "{omega} rad/s: {s:?}"
+        );
+        assert!(looked.end_time_s < 10.0, "{}", looked.end_time_s);
+        let (a, b) = (
+            looked.measurement.unwrap_or_default().transmissibility,
+            capped.measurement.unwrap_or_default().transmissibility,
+        );
+        assert!(
+            rel(a, b) < 1e-3,
+            "{omega} rad/s: {a} on the cycle, {b} over 7–12 s"
+        );
+        let point = airspring::analysis::sweep::run_point(
+            &{
+                let mut p = Parameters::thesis();
+                p.control.law = LawKind::Position;
+                p.orifice.open_diameter_m = 0.5 * M_PER_IN;
+                p.solver.integrator = IntegratorKind::Adaptive;
+                p.solver.max_period_multiple = 12;
+                p
+            },
+            omega,
+        )
+        .unwrap();
+        let r = point.dominant_ratio.unwrap();
+        assert!(
+            (r - ratio).abs() < 1e-12,
+            "{omega} rad/s: dominant ratio {r}"
+        );
+    }
+}
+
 /// Evaluations per 12 s run: at least 10× fewer than the thesis integrator's 120 000,
 /// with no steady-state stop to help.
 #[test]

@@ -36,6 +36,9 @@ pub const FROM_RAD_S: f64 = 2.0;
 pub const TO_RAD_S: f64 = 50.0;
 /// The driving frequency of the thesis's sample case (Figs. 8–12): 1.3 Hz.
 pub const SAMPLE_HZ: f64 = 1.3;
+/// The longest cycle the figures' steady-state test looks for, in driving periods
+/// (`solver.max_period_multiple`; 3 elsewhere).
+pub const MAX_PERIOD_MULTIPLE: u8 = 12;
 
 struct Figure {
     stem: &'static str,
@@ -66,6 +69,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let mut base = Parameters::thesis();
     base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
+    // Law 1 from rest settles onto cycles of 4, 5 and 7 driving periods as well as 1–3
+    // (README "Speed of `figures`"): looked for, they end those runs at their first
+    // steady cycles instead of the 12 s cap.
+    base.solver.max_period_multiple = MAX_PERIOD_MULTIPLE;
     // The thesis's six curves; the sensing variants of law 2 (issue 11) have their
     // own figure (README, docs/sensing).
     let configurations: Vec<SweepCurve> = Configuration::ALL
@@ -700,13 +707,15 @@ fn integration_text(base: &Parameters) -> String {
     match s.integrator {
         IntegratorKind::Adaptive => format!(
             "integrated adaptively (Dormand–Prince 5(4), rtol {}, switching and dead-band edges located, \
-             sliding integrated exactly), each run stopped once periodic (tolerance {}) or at {} s; \
+             sliding integrated exactly), each run stopped once periodic (tolerance {}; cycles of up to {} driving \
+             periods looked for) or at {} s; \
              the {} curves swept down in frequency as a continuation (each frequency started at the same \
              phase of the drive from the steady states of the two above, extrapolated, and found steady \
              when its state repeats a period later: their steady responses are unique, so only the \
              transient shortens), law 1 from rest at every frequency as the thesis did",
             s.rtol,
             s.steady_state_tolerance,
+            s.max_period_multiple,
             r.duration_s,
             CONTINUED.map(|c| c.name()).join(", ")
         ),

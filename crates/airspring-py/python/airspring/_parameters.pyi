@@ -164,6 +164,8 @@ class SolverSection(Section):
     """Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."""
     steady_state_tolerance: float
     """Adaptive: stop once the max and min of both masses in each of the last driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods before to this fraction of their range; run.duration_s is then the cap. 0 runs the full duration."""
+    max_period_multiple: float
+    """Adaptive: the longest cycle the steady-state test looks for, in driving periods, 1 to 12. 3 (default): responses at the driving period, half and a third of it; a longer subharmonic (law 1 shows 4, 5 and 7) then runs to run.duration_s and is measured after run.settle_time_s."""
 
 class GasSection(Section):
     """The `[gas]` keys."""

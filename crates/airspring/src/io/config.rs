@@ -77,6 +77,7 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("solver", "rtol", "Relative tolerance of the adaptive integrator."),
     ("solver", "atol", "Absolute tolerance of the adaptive integrator (m, m/s, kg alike)."),
     ("solver", "steady_state_tolerance", "Adaptive: stop once the max and min of both masses in each of the last driving periods repeat those 1 (or 2, or 3: subharmonic responses) periods before to this fraction of their range; run.duration_s is then the cap. 0 runs the full duration."),
+    ("solver", "max_period_multiple", "Adaptive: the longest cycle the steady-state test looks for, in driving periods, 1 to 12. 3 (default): responses at the driving period, half and a third of it; a longer subharmonic (law 1 shows 4, 5 and 7) then runs to run.duration_s and is measured after run.settle_time_s."),
     ("gas", "air_viscosity_pa_s", "Dynamic viscosity of air, for the pipe's Reynolds number. 1.81e-5 Pa s (15 C)."),
     ("gas", "polytropic_exponent", "Exponent n of p = p0 (rho/rho0)^n in spring and accumulator, 1 (isothermal) ... gamma (isentropic). Unset: gamma, the thesis's gas."),
     ("gas", "gas_constant_j_kg_k", "Specific gas constant of air, p = rho R T. 287.05 J/(kg K). The air is an ideal gas: real-gas effects are out of scope."),

@@ -12,7 +12,10 @@
 //! (subharmonic) response, for `m = 3` the third-frequency one that law 1 shows
 //! near 25–30 rad/s. `m = 1` is tried first. The amplitudes are then taken over the
 //! last `m` periods, a whole cycle of the response; one period would see only part
-//! of a subharmonic cycle.
+//! of a subharmonic cycle. By default `m` goes up to 3; a detector may look further
+//! ([`CycleDetector::max_multiple`], up to [`MAX_MULTIPLE`]): law 1 from rest also
+//! settles onto cycles of 4, 5 and 7 driving periods (near 12.4–13.5, 23 and
+//! 35–50 rad/s), which a test up to 3 takes for non-periodic and runs to the cap.
 //!
 //! The transmissibility is the range ratio `(max x_s − min x_s) / (max x_t − min x_t)`
 //! over that window (the thesis's max/min ratio, on one steady cycle).
@@ -58,8 +61,8 @@ pub struct SteadyState {
     pub cycles: u64,
     /// Whether the steady response repeats only every second or third period.
     pub subharmonic: bool,
-    /// After how many driving periods the steady response repeats (1, 2 or 3; 0 if
-    /// not converged).
+    /// After how many driving periods the steady response repeats (1, 2, 3, … up to
+    /// the detector's [`CycleDetector::max_multiple`]; 0 if not converged).
     pub period_multiple: u8,
 }
 
@@ -72,6 +75,9 @@ pub struct CycleDetector {
     pub tolerance: f64,
     /// Fewest periods before convergence may be declared.
     pub min_cycles: u64,
+    /// The longest cycle looked for, in driving periods (1 ≤ m ≤ [`MAX_MULTIPLE`];
+    /// [`CycleDetector::DEFAULT_MAX_MULTIPLE`] unless set).
+    pub max_multiple: usize,
     start_s: f64,
     current: Extremes,
     /// Extremes of the last completed periods, newest first.
@@ -98,12 +104,20 @@ struct StateRepeat {
 /// spring's air (the thesis's five; an element's own fast states follow them).
 pub const STATE_TESTED: usize = 5;
 
-const HISTORY: usize = 6;
+/// The longest cycle a detector can look for, in driving periods.
+pub const MAX_MULTIPLE: usize = 12;
+
+/// Completed periods kept: a cycle of `m` periods is compared with the `m` before.
+const HISTORY: usize = 2 * MAX_MULTIPLE;
 
 impl CycleDetector {
     /// Fewest periods before convergence may be declared, from rest: the start-up's
     /// first periods can repeat by accident while the transient still grows.
     pub const DEFAULT_MIN_CYCLES: u64 = 4;
+
+    /// The longest cycle looked for unless set: the response at the driving period,
+    /// at half and at a third of it.
+    pub const DEFAULT_MAX_MULTIPLE: usize = 3;
 
     /// A detector for a drive of period `period_s` starting at `start_s`.
     pub fn new(period_s: f64, start_s: f64, tolerance: f64) -> Self {
@@ -111,6 +125,7 @@ impl CycleDetector {
             period_s,
             tolerance,
             min_cycles: Self::DEFAULT_MIN_CYCLES,
+            max_multiple: Self::DEFAULT_MAX_MULTIPLE,
             start_s,
             current: EMPTY,
             history: [EMPTY; HISTORY],
@@ -195,7 +210,7 @@ impl CycleDetector {
         self.current = EMPTY;
         self.observe(xs, xt);
         self.completed += 1;
-        for m in 1..=3usize {
+        for m in 1..=self.max_multiple.clamp(1, MAX_MULTIPLE) {
             let checks = m.max(2);
             if self.converged || self.completed < self.min_cycles.max((m + checks) as u64) {
                 continue;
@@ -395,6 +410,39 @@ mod tests {
             at_start < 1e-2 && one_before > 2.5e-3,
             "converged after {n} periods, the transient {at_start:.2e} at the last one's start"
         );
+    }
+
+    #[test]
+    fn a_cycle_of_five_periods_is_found_only_when_looked_for() {
+        // A response repeating every 5 driving periods (a fifth-frequency component,
+        // as law 1 shows near 47–50 rad/s), with a transient decaying at 1/s.
+        let w = 40.0;
+        let p = std::f64::consts::TAU / w;
+        let f = |t: f64| {
+            (
+                (0.2 * w * t + 0.3).sin() + 0.5 * (w * t).sin() + (-t).exp() * (7.0 * t).sin(),
+                (w * t).sin(),
+            )
+        };
+        let mut d = CycleDetector::new(p, 0.0, 1e-3);
+        assert_eq!(feed(&mut d, f, 100), None, "up to 3 periods: never steady");
+        let mut d = CycleDetector::new(p, 0.0, 1e-3);
+        d.max_multiple = MAX_MULTIPLE;
+        let n = feed(&mut d, f, 100).expect("a five-period cycle");
+        assert_eq!(d.result().period_multiple, 5);
+        // The ten periods compared (1.57 s) must change by less than 1e-3 of the
+        // range ~3: the transient e^{-t} below 3e-3 at their start, t_end ≥ 5.8 +
+        // 1.57 s; and they do once it is ten times smaller (t_end ≤ 8.1 + 1.57 s).
+        // Not before it is within ten times the tolerance (t_end > 3.5 + 1.57 s).
+        let t = n as f64 * p;
+        assert!(
+            (5.0..9.7).contains(&t),
+            "steady after {n} periods ({t:.2} s)"
+        );
+        let (rs, _) = d.ranges_m();
+        // The window is the whole five-period cycle: the full range of the
+        // fifth-frequency component and the drive's on it.
+        assert!(rs > 2.5, "{rs}");
     }
 
     #[test]

@@ -454,6 +454,11 @@ pub struct SolverParams {
     /// before to this fraction of their range (`analysis::steady_state`);
     /// `run.duration_s` is then the cap. 0: run the full duration.
     pub steady_state_tolerance: f64,
+    /// The longest cycle the steady-state test looks for, in driving periods (1 …
+    /// [`crate::measure::steady_state::MAX_MULTIPLE`]). 3: the thesis vehicle's
+    /// responses at the driving period, half and a third of it; `figures` looks up to
+    /// 12 for law 1's cycles of 4, 5 and 7 periods (README "Speed of `figures`").
+    pub max_period_multiple: u8,
 }
 
 impl Default for SolverParams {
@@ -465,6 +470,7 @@ impl Default for SolverParams {
             rtol: 1e-5,
             atol: 1e-8,
             steady_state_tolerance: 1e-3,
+            max_period_multiple: 3,
         }
     }
 }

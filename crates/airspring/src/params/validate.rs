@@ -227,6 +227,17 @@ impl Parameters {
                 "must be a finite number ≥ 0",
             );
         }
+        let mpm = usize::from(sv.max_period_multiple);
+        if !(1..=crate::measure::steady_state::MAX_MULTIPLE).contains(&mpm) {
+            bad(
+                "solver.max_period_multiple",
+                mpm as f64,
+                &format!(
+                    "must be a whole number of driving periods from 1 to {}",
+                    crate::measure::steady_state::MAX_MULTIPLE
+                ),
+            );
+        }
         if o.open_diameter_m.is_finite()
             && o.upstream_diameter_m.is_finite()
             && o.upstream_diameter_m > 0.0
@@ -808,6 +819,7 @@ mod tests {
         p.solver.rtol = 0.0;
         p.solver.atol = f64::NAN;
         p.solver.steady_state_tolerance = -1.0;
+        p.solver.max_period_multiple = 13;
         p.solver.pressure_lag = Some(true);
         let err = p.validate().unwrap_err();
         let keys: Vec<_> = err.problems.iter().map(|q| q.key.as_str()).collect();
@@ -815,6 +827,7 @@ mod tests {
             "solver.rtol",
             "solver.atol",
             "solver.steady_state_tolerance",
+            "solver.max_period_multiple",
             "solver.pressure_lag",
         ] {
             assert!(keys.contains(&key), "{key} not named in {err}");

@@ -58,6 +58,9 @@ pub struct AdaptiveSettings {
     /// on its cycle (a continuation's warm start), where the extremes' comparison
     /// takes three. Off by default.
     pub state_test: bool,
+    /// The longest cycle the steady-state test looks for, in driving periods
+    /// ([`CycleDetector::max_multiple`]; `solver.max_period_multiple`).
+    pub max_period_multiple: usize,
 }
 
 impl AdaptiveSettings {
@@ -74,6 +77,7 @@ impl AdaptiveSettings {
             min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
             air_check_at_rows: true,
             state_test: false,
+            max_period_multiple: usize::from(p.solver.max_period_multiple),
         }
     }
 }
@@ -170,6 +174,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                     settings.steady_state_tolerance,
                 );
                 d.min_cycles = settings.min_cycles;
+                d.max_multiple = settings.max_period_multiple;
                 if settings.state_test {
                     d = d.with_state_test(core_state(&y), w);
                 }

@@ -311,6 +311,31 @@ fn law_1_period_doubles_where_the_swept_rig_first_shows_half_the_driving_frequen
 }
 
 #[test]
+fn a_complex_pair_that_splits_past_minus_one_still_switches_to_the_doubled_branch() {
+    // On a 1 rad/s grid law 1's complex pair (|μ| 0.84 at 13 rad/s) has met on the
+    // negative axis and split by 14 rad/s into −1.53 and −0.51: the one nearest −1
+    // is the one that stayed inside. The crossing is the one past −1.
+    let omegas: Vec<f64> = (8..=16).map(f64::from).collect();
+    let d = follow_orbits(&law1(8.0), &omegas, &ShootingOptions::default(), &|_| {}).unwrap();
+    let pd = d
+        .bifurcations
+        .iter()
+        .find(|b| b.kind == BifurcationKind::PeriodDoubling)
+        .unwrap_or_else(|| panic!("no period doubling: {:?}", d.bifurcations));
+    assert!(pd.multiplier < -1.0, "reported {}", pd.multiplier);
+    let at_14 = d.branches[0]
+        .points
+        .iter()
+        .find(|o| o.omega_rad_s == 14.0)
+        .unwrap();
+    assert_eq!(at_14.multipliers[0].re, pd.multiplier);
+    assert!(d
+        .branches
+        .iter()
+        .any(|b| b.period_multiple == 2 && b.points.iter().any(|o| o.stable)));
+}
+
+#[test]
 fn closed_spring_jump_at_large_amplitude_matches_the_folds() {
     // At 3 cm of road (the body moves ±12 cm) the closed spring's resonance bends
     // over to higher frequency, as a hardening spring's does: the

@@ -398,12 +398,30 @@ pub fn settle(params: &Parameters, omega_rad_s: f64) -> Result<(State, u32), Orb
     Ok((r.period_state.unwrap_or(r.final_state), k))
 }
 
-/// The real multiplier nearest `target`, if any is real.
-fn nearest_real(o: &Orbit, target: f64) -> Option<f64> {
+/// The real multipliers of `o`.
+fn reals(o: &Orbit) -> impl Iterator<Item = f64> + '_ {
     o.multipliers
         .iter()
         .filter(|m| m.im.abs() <= 1e-9 * m.modulus.max(1e-300))
         .map(|m| m.re)
+}
+
+/// The real multiplier nearest `target`, if any is real.
+fn nearest_real(o: &Orbit, target: f64) -> Option<f64> {
+    reals(o).min_by(|a, b| (a - target).abs().total_cmp(&(b - target).abs()))
+}
+
+/// Whether a real multiplier lies past `target` (±1) outwards: below −1 or above +1.
+fn beyond(mu: f64, target: f64) -> bool {
+    (mu - target) * target.signum() > 0.0
+}
+
+/// The real multiplier past `target` outwards nearest it: the one that has crossed.
+/// (Nearest `target` alone can pick the wrong one: a complex pair that meets on the
+/// negative axis splits into two reals, one through −1 and one staying inside.)
+fn nearest_beyond(o: &Orbit, target: f64) -> Option<f64> {
+    reals(o)
+        .filter(|&m| beyond(m, target))
         .min_by(|a, b| (a - target).abs().total_cmp(&(b - target).abs()))
 }
 
@@ -572,13 +590,20 @@ fn follow_branch(
             let (a, b) = (test_function(last, target), test_function(&o, target));
             if a * b < 0.0 {
                 let s = a / (a - b);
-                let mu = nearest_real(&o, target).unwrap_or(target);
+                let count = |x: &Orbit| reals(x).filter(|&m| beyond(m, target)).count();
+                let outward = count(&o) > count(last);
+                let mu = if outward {
+                    nearest_beyond(&o, target)
+                } else {
+                    nearest_real(&o, target)
+                }
+                .unwrap_or(target);
                 bifurcations.push(Bifurcation {
                     kind,
                     omega_rad_s: last.omega_rad_s + s * (w - last.omega_rad_s),
                     multiplier: mu,
                 });
-                if kind == BifurcationKind::PeriodDoubling && mu < -1.0 {
+                if kind == BifurcationKind::PeriodDoubling && outward {
                     switches.push(Switch {
                         index: i,
                         orbit: o.clone(),
@@ -586,7 +611,7 @@ fn follow_branch(
                     });
                 } else if kind == BifurcationKind::PeriodDoubling && !points.is_empty() {
                     // Crossing back inside: the doubled branch is on the near side.
-                    if let Some(m) = nearest_real(last, target).filter(|m| *m < -1.0) {
+                    if let Some(m) = nearest_beyond(last, target) {
                         switches.push(Switch {
                             index: last_i,
                             orbit: last.clone(),

@@ -173,9 +173,13 @@ pub(crate) fn render(
     out.write_via_path(&format!("{what}, {kind}"), suffix, |tmp| {
         match format {
             Format::Png => {
-                let root = BitMapBackend::new(tmp, SIZE).into_drawing_area();
-                draw(root.clone())?;
-                root.present().map_err(err)?;
+                let mut rgb = vec![0u8; 3 * SIZE.0 as usize * SIZE.1 as usize];
+                {
+                    let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+                    draw(root.clone())?;
+                    root.present().map_err(err)?;
+                }
+                write_png(tmp, &rgb)?;
             }
             Format::Svg => {
                 let root = SVGBackend::new(tmp, SIZE).into_drawing_area();
@@ -185,6 +189,24 @@ pub(crate) fn render(
         }
         Ok(())
     })
+}
+
+/// Encodes an RGB image of [`SIZE`] as PNG into `path`: fast deflate (the encoder's
+/// default, as plotters saves) with one row filter, Paeth, instead of the default's
+/// adaptive choice, which tries all five on every row. The same pixels; on
+/// `figures`' 16 plots 105 M instructions to encode instead of 196 M (callgrind),
+/// the files 7% larger (1.09 MB for the 8 PNGs instead of 1.02; `Sub` alone: 85 M
+/// but 2.0 MB).
+fn write_png(path: &Path, rgb: &[u8]) -> anyhow::Result<()> {
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    use image::ImageEncoder;
+    use std::io::Write;
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
+    PngEncoder::new_with_quality(&mut w, CompressionType::Fast, FilterType::Paeth)
+        .write_image(rgb, SIZE.0, SIZE.1, image::ColorType::Rgb8)
+        .map_err(err)?;
+    w.flush()?;
+    Ok(())
 }
 
 /// Tick marks of a log axis: both ends of the range (labelled, so the reader sees

@@ -20,6 +20,10 @@ pub const MAX_OUTPUT_ROWS: f64 = 1e7;
 /// Points of one sweep curve or frequency grid.
 pub const MAX_GRID_POINTS: usize = 100_000;
 
+/// The longest cycle a steady-state test looks for, in driving periods
+/// (`solver.max_period_multiple`): 24 periods' extremes kept.
+pub const MAX_STEADY_PERIOD_MULTIPLE: usize = 12;
+
 /// Located events of one adaptive run.
 pub const MAX_EVENTS: u64 = 10_000_000;
 

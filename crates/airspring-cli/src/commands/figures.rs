@@ -21,8 +21,8 @@ use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    continued_with_progress, run_with_progress, summary_cells, summary_table, sweep_error,
-    transmissibility_series, with_progress, SUMMARY_HEADS,
+    continued_with_progress, run_with_progress, series_of, summary_cells, summary_table,
+    sweep_error, transmissibility_series, with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
@@ -282,19 +282,7 @@ fn draw_figure(
     )?;
     let series = match fig.quantity {
         Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
-        Quantity::DominantRatio => chosen
-            .iter()
-            .map(|c| Series {
-                label: c.description.clone(),
-                points: c
-                    .points
-                    .iter()
-                    .filter_map(|p| p.dominant_ratio.map(|r| (p.frequency_hz, r)))
-                    .collect(),
-                color: Some(super::sweep::configuration_color(c.configuration)),
-                role: super::sweep::role_of(c.configuration, fig.subject),
-            })
-            .collect(),
+        Quantity::DominantRatio => series_of(&chosen, fig.subject, |p| p.dominant_ratio),
     };
     let y_desc = match fig.quantity {
         Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",

@@ -6,7 +6,7 @@ use airspring::analysis::continuation::{
 };
 use airspring::analysis::summary::{Band, CurveSummary};
 use airspring::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
+    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint, SweepSpec,
     DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::io::sweep_csv;
@@ -293,6 +293,16 @@ pub fn role_of(c: SweepCurve, subject: Option<Configuration>) -> Role {
 /// Each curve's thesis transmissibility against frequency (Hz), `subject` drawn as
 /// the figure's subject.
 pub fn transmissibility_series(curves: &[Curve], subject: Option<Configuration>) -> Vec<Series> {
+    series_of(curves, subject, |p| Some(p.transmissibility))
+}
+
+/// Each curve's `value` of its points against frequency (Hz), the points without
+/// one left out; `subject` drawn as the figure's subject.
+pub fn series_of(
+    curves: &[Curve],
+    subject: Option<Configuration>,
+    value: impl Fn(&SweepPoint) -> Option<f64>,
+) -> Vec<Series> {
     curves
         .iter()
         .map(|c| Series {
@@ -300,7 +310,7 @@ pub fn transmissibility_series(curves: &[Curve], subject: Option<Configuration>)
             points: c
                 .points
                 .iter()
-                .map(|p| (p.frequency_hz, p.transmissibility))
+                .filter_map(|p| value(p).map(|v| (p.frequency_hz, v)))
                 .collect(),
             color: Some(configuration_color(c.configuration)),
             role: role_of(c.configuration, subject),

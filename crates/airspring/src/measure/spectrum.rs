@@ -177,18 +177,23 @@ fn scan(t: &[f64], w: &[f64], lo_hz: f64, df_hz: f64, bins: usize) -> Vec<f64> {
         }
     }
     for &(tk, wk) in groups.remainder() {
-        let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
-        let (ds, dc) = (TAU * df_hz * tk).sin_cos();
-        let (mut c, mut s) = (c0, s0);
-        for j in 0..bins {
-            re[j] += wk * c;
-            im[j] -= wk * s;
-            let c_next = c * dc - s * ds;
-            s = s * dc + c * ds;
-            c = c_next;
-        }
+        add_sample(&mut re, &mut im, tk, wk, lo_hz, df_hz);
     }
     re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()
+}
+
+/// Adds one sample's `w e^{−i 2π f t}` to the sums at every bin `lo + j·df`.
+fn add_sample(re: &mut [f64], im: &mut [f64], tk: f64, wk: f64, lo_hz: f64, df_hz: f64) {
+    let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
+    let (ds, dc) = (TAU * df_hz * tk).sin_cos();
+    let (mut c, mut s) = (c0, s0);
+    for (r, i) in re.iter_mut().zip(im.iter_mut()) {
+        *r += wk * c;
+        *i -= wk * s;
+        let c_next = c * dc - s * ds;
+        s = s * dc + c * ds;
+        c = c_next;
+    }
 }
 
 /// Samples [`scan`] advances side by side.
@@ -283,18 +288,8 @@ mod tests {
         let mut re = vec![0.0; bins];
         let mut im = vec![0.0; bins];
         for (&tk, &wk) in t.iter().zip(w) {
-            if wk == 0.0 {
-                continue;
-            }
-            let (s0, c0) = (TAU * lo_hz * tk).sin_cos();
-            let (ds, dc) = (TAU * df_hz * tk).sin_cos();
-            let (mut c, mut s) = (c0, s0);
-            for j in 0..bins {
-                re[j] += wk * c;
-                im[j] -= wk * s;
-                let c_next = c * dc - s * ds;
-                s = s * dc + c * ds;
-                c = c_next;
+            if wk != 0.0 {
+                add_sample(&mut re, &mut im, tk, wk, lo_hz, df_hz);
             }
         }
         re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()

@@ -105,7 +105,7 @@ struct StateRepeat {
 pub const STATE_TESTED: usize = 5;
 
 /// The longest cycle a detector can look for, in driving periods.
-pub const MAX_MULTIPLE: usize = 12;
+pub const MAX_MULTIPLE: usize = crate::limits::MAX_STEADY_PERIOD_MULTIPLE;
 
 /// Completed periods kept: a cycle of `m` periods is compared with the `m` before.
 const HISTORY: usize = 2 * MAX_MULTIPLE;

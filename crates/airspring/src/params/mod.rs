@@ -455,7 +455,7 @@ pub struct SolverParams {
     /// `run.duration_s` is then the cap. 0: run the full duration.
     pub steady_state_tolerance: f64,
     /// The longest cycle the steady-state test looks for, in driving periods (1 …
-    /// [`crate::measure::steady_state::MAX_MULTIPLE`]). 3: the thesis vehicle's
+    /// [`crate::limits::MAX_STEADY_PERIOD_MULTIPLE`]). 3: the thesis vehicle's
     /// responses at the driving period, half and a third of it; `figures` looks up to
     /// 12 for law 1's cycles of 4, 5 and 7 periods (README "Speed of `figures`").
     pub max_period_multiple: u8,

@@ -228,13 +228,13 @@ impl Parameters {
             );
         }
         let mpm = usize::from(sv.max_period_multiple);
-        if !(1..=crate::measure::steady_state::MAX_MULTIPLE).contains(&mpm) {
+        if !(1..=crate::limits::MAX_STEADY_PERIOD_MULTIPLE).contains(&mpm) {
             bad(
                 "solver.max_period_multiple",
                 mpm as f64,
                 &format!(
                     "must be a whole number of driving periods from 1 to {}",
-                    crate::measure::steady_state::MAX_MULTIPLE
+                    crate::limits::MAX_STEADY_PERIOD_MULTIPLE
                 ),
             );
         }

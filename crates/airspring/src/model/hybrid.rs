@@ -82,9 +82,11 @@ use crate::integrators::{OdeSystem, StepControl};
 use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
 use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
+use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
 use crate::physics::{
-    AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure, OrificeState,
-    QuarterCar, State, StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
+    AirLedger, AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure,
+    Levelling, LevellingState, OrificeState, QuarterCar, State, StateLayout, StateVector, Valve,
+    ValveState, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -95,8 +97,8 @@ pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 const MARGIN_FRACTION: f64 = 1.0;
 
 /// The most switching functions the system has at once (the law and its memory,
-/// contact, flow).
-pub const MAX_EVENTS: usize = MAX_MEMORY_FUNCTIONS + 3;
+/// contact, flow, the levelling loop).
+pub const MAX_EVENTS: usize = MAX_MEMORY_FUNCTIONS + 3 + MAX_LEVELLING_FUNCTIONS;
 
 /// The flow regime of the dead band (MODEL.md "Orifice flow"), with `u = 1 − p_s/p_a`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -161,6 +163,13 @@ pub enum DiscreteEvent {
     /// The valve's motion changed: a delayed command arrived, or a rate-limited area
     /// reached its target.
     Valve,
+    /// The levelling loop's height error left or re-entered its dead band (the delay
+    /// starts or resets).
+    LevellingBand,
+    /// The levelling valve opened or closed.
+    LevellingValve,
+    /// The load step.
+    LoadStep,
 }
 
 /// A change of a unilateral tire's contact.
@@ -242,6 +251,10 @@ pub struct HybridCar<C, T, F> {
     valve_spec: Option<Valve>,
     /// The valve, when there is one (set at [`Self::choose_initial_mode`]).
     valve: Option<ValveState>,
+    /// The levelling loop and the load step ([`Self::with_levelling`]).
+    levelling: Option<Levelling>,
+    /// Their discrete state.
+    levelling_state: LevellingState,
 }
 
 impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
@@ -256,7 +269,8 @@ impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
             DeadBand::new(params.orifice.dead_band),
         )
         .with_switching(SwitchingOptions::of(params))
-        .with_valve(Valve::of(&params.valve)))
+        .with_valve(Valve::of(&params.valve))
+        .with_levelling(params))
     }
 }
 
@@ -293,6 +307,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             sensor,
             valve_spec: None,
             valve: None,
+            levelling: None,
+            levelling_state: LevellingState::default(),
         }
     }
 
@@ -303,9 +319,37 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         self
     }
 
+    /// The system with the levelling loop and load step `params` names (neither:
+    /// the thesis's car bit for bit); the levelling slots follow the others.
+    pub fn with_levelling(mut self, params: &Parameters) -> Self {
+        self.levelling = Levelling::of(params, &mut self.layout);
+        self
+    }
+
     /// The valve, if there is one.
     pub fn valve(&self) -> Option<&ValveState> {
         self.valve.as_ref()
+    }
+
+    /// The levelling loop's discrete state.
+    pub fn levelling_state(&self) -> &LevellingState {
+        &self.levelling_state
+    }
+
+    /// The car as it is at `y`: with levelling or a load step, the body's mass and the
+    /// total air of the moment ([`Levelling::car`]); else the car itself.
+    #[inline]
+    pub fn car_at(&self, y: &State) -> QuarterCar {
+        match &self.levelling {
+            None => self.car,
+            Some(l) => l.car(&self.car, self.levelling_state.loaded, y),
+        }
+    }
+
+    /// The air added and vented and the balance at `y` (with levelling).
+    pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
+        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
+        Some(l.ledger(&self.car, &self.levelling_state, y))
     }
 
     /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.
@@ -381,19 +425,44 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// `u = 1 − p_s/p_a` of a state.
     #[inline]
     pub fn pressure_offset(&self, y: &State) -> f64 {
-        let (ps, pa, ..) = self.car.pressures(y);
+        let (ps, pa, ..) = self.car_at(y).pressures(y);
         DeadBand::offset(ps, pa)
     }
 
     /// The spring's air on the edge σ at this state's volume, and `dm/dt` there.
     #[inline]
     pub fn edge_air(&self, sigma: f64, y: &State) -> (f64, f64) {
+        let (m, mdot, _) = self.edge_rates(sigma, y);
+        (m, mdot)
+    }
+
+    /// The spring's air on the edge σ, its rate `dm/dt` and the share of it the
+    /// orifice carries (kg, kg/s, kg/s). Without levelling the two rates are one; with
+    /// it the total `M` changes at the valve's net flow `Ṁ` and, from
+    /// `m = q M V/(V_a + q V)`, the spring takes `q V/(V_a + q V) · Ṁ` of it: the
+    /// orifice carries `dm/dt − Ṁ` (MODEL.md "Levelling").
+    #[inline]
+    pub fn edge_rates(&self, sigma: f64, y: &State) -> (f64, f64, f64) {
         let q = if sigma > 0.0 {
             self.q_edge[0]
         } else {
             self.q_edge[1]
         };
-        self.car.air_at_density_ratio(q, y)
+        let car = self.car_at(y);
+        let (m, mdot) = car.air_at_density_ratio(q, y);
+        let Some(l) = self.levelling.as_ref().filter(|l| l.slots.is_some()) else {
+            return (m, mdot, mdot);
+        };
+        let v = car.spring.volume_m3(car.height_m(y));
+        let rho_s = m / v;
+        let net = {
+            let (sup, exh) =
+                l.flows_kg_s(self.levelling_state.valve, car.spring.pressure_pa(rho_s), rho_s);
+            sup - exh
+        };
+        let va = car.spring.accumulator_volume_m3;
+        let den = va + q * v;
+        (m, mdot + q * v / den * net, mdot - va / den * net)
     }
 
     /// The flow the open orifice passes at the edge σ at `t` (kg/s, signed).
@@ -401,7 +470,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let (m, _) = self.edge_air(sigma, y);
         let mut ye = *y;
         ye.set_spring_air_kg(m);
-        let (ps, pa, rho_s, rho_a, _) = self.car.pressures(&ye);
+        let (ps, pa, rho_s, rho_a, _) = self.car_at(&ye).pressures(&ye);
         self.flow
             .mass_flow_kg_s(&OrificeState {
                 spring_pressure_pa: ps,
@@ -419,20 +488,20 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let d = self.opening_m(t);
         let f = ForcePressure::Current;
         let c = self.contact();
+        let car = self.car_at(y);
         let r = match self.mode.flow {
-            FlowMode::Closed | FlowMode::Band => self
-                .car
-                .derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo),
-            FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => self
-                .car
-                .derivatives_in_contact(&self.flow, y, road, d, f, c, out, &self.memo),
+            FlowMode::Closed | FlowMode::Band => {
+                car.derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo)
+            }
+            FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => {
+                car.derivatives_in_contact(&self.flow, y, road, d, f, c, out, &self.memo)
+            }
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
-                let (m, mdot) = self.edge_air(sigma, y);
+                let (m, _, orifice) = self.edge_rates(sigma, y);
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
-                self.car
-                    .derivatives_in_contact(
+                car.derivatives_in_contact(
                         &NoFlow,
                         &ye,
                         road,
@@ -442,14 +511,27 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                         out,
                         &AccumulatorMemo::new(),
                     )
-                    .map(|mut ev| {
-                        out.set_spring_air_kg(mdot);
-                        ev.mass_flow_kg_s = mdot;
-                        ev
-                    })
+                .map(|mut ev| {
+                    out.set_spring_air_kg(orifice);
+                    ev.mass_flow_kg_s = orifice;
+                    ev
+                })
             }
         };
         let mut ev = r.map_err(|e| e.at(t))?;
+        if let Some(l) = &self.levelling {
+            // The valve's flows on top of the orifice's (on an edge, the spring's rate
+            // is then the edge's own, `dm/dt`).
+            let m = if let Some(sigma) = self.mode.flow.sigma() {
+                self.edge_rates(sigma, y).0
+            } else {
+                y.spring_air_kg()
+            };
+            let rho_s = m / car.spring.volume_m3(ev.height_m);
+            let valve = self.levelling_state.valve;
+            ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, out);
+            ev.levelling_valve = valve;
+        }
         if self.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;
         }
@@ -516,6 +598,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             side[n] = Some(false);
             n += 1;
         }
+        if let Some(l) = &self.levelling {
+            n += l.functions(&self.levelling_state, t, y, &mut g[n..], &mut side[n..]);
+        }
         let n_fixed = n;
         let mut push = |v: f64, s: bool, n: &mut usize| {
             g[*n] = v;
@@ -541,7 +626,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             ),
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
-                let (_, mdot) = self.edge_air(sigma, y);
+                let (_, _, mdot) = self.edge_rates(sigma, y);
                 let edge = self.edge_flow(sigma, t, y).map_err(|e| e.at(t))?;
                 push(sigma * mdot, true, &mut n);
                 push(edge.abs() - sigma * mdot, true, &mut n);
@@ -572,7 +657,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             control.rtol * (g[n_law].abs() + g[n_law + 1].abs())
         } else {
             let m = y.spring_air_kg();
-            let m_a = self.car.total_air_kg - m;
+            let m_a = self.car_at(y).total_air_kg - m;
             let tol_kg = control.atol + control.rtol * m;
             MARGIN_FRACTION * tol_kg * self.car.spring.exponent * (1.0 / m + 1.0 / m_a)
         }
@@ -580,7 +665,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// Whether the motion at `y` slides on the edge σ: both sides' flows point at it.
     fn slides(&self, sigma: f64, t: f64, y: &State) -> Result<bool, SimError> {
-        let (_, mdot) = self.edge_air(sigma, y);
+        let (_, _, mdot) = self.edge_rates(sigma, y);
         let edge = self.edge_flow(sigma, t, y).map_err(|e| e.at(t))?;
         Ok(sigma * mdot > 0.0 && sigma * mdot < edge.abs())
     }
@@ -604,6 +689,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// Chooses the mode at the start of a run (and starts the law's memory and the
     /// valve, at rest at the law's command).
     pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
+        if let Some(l) = &self.levelling {
+            self.levelling_state = l.start(t, y);
+        }
         self.touching = true;
         self.recheck_contact(t, y);
         let input = self.input(t, y);
@@ -636,6 +724,18 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         index: usize,
         n_law: usize,
     ) -> Result<Switched, SimError> {
+        // The levelling loop's functions close the fixed block: an event of theirs
+        // changes the loop alone; the others' indices are counted without them.
+        let n_levelling = self.levelling_function_count(t, y);
+        let first = n_law - n_levelling;
+        if (first..n_law).contains(&index) {
+            return Ok(self.levelling_event(t, index - first));
+        }
+        let (index, n_law) = if index >= n_law {
+            (index - n_levelling, first)
+        } else {
+            (index, first)
+        };
         let valve_function = self.valve_change_s().is_some();
         if valve_function && index + 1 == n_law {
             return Ok(self.valve_event(t, y));
@@ -776,6 +876,33 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         Ok(switched)
     }
 
+    /// How many switching functions the levelling loop has in its present state.
+    fn levelling_function_count(&self, t: f64, y: &State) -> usize {
+        let Some(l) = &self.levelling else {
+            return 0;
+        };
+        let mut g = [0.0; MAX_LEVELLING_FUNCTIONS];
+        let mut side = [None; MAX_LEVELLING_FUNCTIONS];
+        l.functions(&self.levelling_state, t, y, &mut g, &mut side)
+    }
+
+    /// The levelling loop's event: function `k` of its own crossed at `t`. The
+    /// orifice's mode stays (the valve's flow only adds to the spring's air).
+    fn levelling_event(&mut self, t: f64, k: usize) -> Switched {
+        let Some(l) = &self.levelling else {
+            return Switched::default();
+        };
+        let what = l.switch(&mut self.levelling_state, t, k);
+        Switched {
+            other: Some(match what {
+                LevellingEvent::Band => DiscreteEvent::LevellingBand,
+                LevellingEvent::Valve => DiscreteEvent::LevellingValve,
+                LevellingEvent::Load => DiscreteEvent::LoadStep,
+            }),
+            ..Switched::default()
+        }
+    }
+
     /// The valve's own event: its motion changed at `t` (a delayed command arrived, a
     /// rate-limited area reached its target). The flow regime follows its opening;
     /// the law's command stays.
@@ -899,7 +1026,11 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
     }
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {
-        self.car.air_mass_drift_rel(y)
+        self.car_at(y).air_mass_drift_rel(y)
+    }
+
+    fn air_ledger(&self, y: &State) -> Option<AirLedger> {
+        HybridCar::air_ledger(self, y)
     }
 
     fn set_breakpoint(&mut self, t: f64) {

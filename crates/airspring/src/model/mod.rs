@@ -104,6 +104,12 @@ pub trait HybridSystem: OdeSystem<STATE_CAPACITY> {
     /// After an accepted step (or event) ending at `(t, y)`: what a law with memory learns.
     fn accept_step(&mut self, _t: f64, _y: &State) {}
 
+    /// The air a levelling valve added and vented, and the balance, at `y` (`None`:
+    /// no levelling, the air is conserved).
+    fn air_ledger(&self, _y: &State) -> Option<crate::physics::AirLedger> {
+        None
+    }
+
     /// At a terrain breakpoint: whether a unilateral tire's contact changed there.
     fn recheck_contact(&mut self, _t: f64, _y: &State) -> Option<hybrid::ContactEvent> {
         None

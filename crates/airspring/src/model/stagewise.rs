@@ -19,6 +19,11 @@
 //! end, and every stage sees the valve's opening at its own time. A law on the
 //! accelerometer ([`AccelFilter`]) has the filter's states in the state after the
 //! core five; its rates are written from each evaluation's body acceleration.
+//!
+//! The levelling loop ([`Levelling`], MODEL.md "Levelling") is a valve sampled the
+//! same way: its position and delay timer change at accepted step ends, and every
+//! stage sees the position they hold; the load step is decided per evaluation by its
+//! time (`t ≥ t_step`), the fixed step running through it as through the law's switches.
 
 use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::{SimError, TerrainError};
@@ -27,8 +32,9 @@ use crate::integrators::OdeSystem;
 use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
-    AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, QuarterCar, State,
-    StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
+    AirLedger, AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, Levelling,
+    LevellingState, QuarterCar, State, StateLayout, StateVector, Valve, ValveState,
+    STATE_CAPACITY,
 };
 
 /// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
@@ -66,6 +72,10 @@ pub struct StagewiseCar<C, T, F> {
     valve_spec: Option<Valve>,
     /// The valve, when there is one (set at [`Self::start_law`]).
     valve: Option<ValveState>,
+    /// The levelling loop and the load step ([`Self::with_levelling`]).
+    levelling: Option<Levelling>,
+    /// Their discrete state (the load flag is decided per evaluation).
+    levelling_state: LevellingState,
 }
 
 impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
@@ -82,7 +92,8 @@ impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
             params.solver.uses_pressure_lag(),
         )
         .with_switching(SwitchingOptions::of(params))
-        .with_valve(Valve::of(&params.valve)))
+        .with_valve(Valve::of(&params.valve))
+        .with_levelling(params))
     }
 }
 
@@ -117,6 +128,36 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             sensor,
             valve_spec: None,
             valve: None,
+            levelling: None,
+            levelling_state: LevellingState::default(),
+        }
+    }
+
+    /// The system with the levelling loop and load step `params` names (neither:
+    /// the thesis's car bit for bit); the levelling slots follow the others.
+    pub fn with_levelling(mut self, params: &Parameters) -> Self {
+        self.levelling = Levelling::of(params, &mut self.layout);
+        self
+    }
+
+    /// The levelling loop's discrete state.
+    pub fn levelling_state(&self) -> &LevellingState {
+        &self.levelling_state
+    }
+
+    /// The air added and vented and the balance at `y` (with levelling).
+    pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
+        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
+        Some(l.ledger(&self.car, &self.levelling_state, y))
+    }
+
+    /// The relative change of the total air `m₀ + added − vented`, from the gas law.
+    pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        match &self.levelling {
+            None => self.car.air_mass_drift_rel(y),
+            Some(l) => l
+                .car(&self.car, self.levelling_state.loaded, y)
+                .air_mass_drift_rel(y),
         }
     }
 
@@ -156,13 +197,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         self.valve = self
             .valve_spec
             .map(|v| ValveState::start(v, t, self.command_m(t, y)));
+        if let Some(l) = &self.levelling {
+            self.levelling_state = l.start(t, y);
+        }
     }
 
     /// After an accepted step ending at `(t, y)`: the law's memory reads the state,
     /// and the valve takes the law's command there.
     #[inline(always)]
     pub fn accept_step(&mut self, t: f64, y: &State) -> Result<(), SimError> {
-        if self.memory.is_none() && self.valve.is_none() {
+        if self.memory.is_none() && self.valve.is_none() && self.levelling.is_none() {
             return Ok(());
         }
         self.accept_with_memory(t, y)
@@ -184,6 +228,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
                 v.advance(t);
                 v.command(t, d)?;
             }
+        }
+        if let Some(l) = &self.levelling {
+            l.sample(&mut self.levelling_state, t, y);
         }
         Ok(())
     }
@@ -221,6 +268,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             Some(p) => ForcePressure::Given(p),
             None => ForcePressure::Current,
         };
+        if let Some(l) = &self.levelling {
+            return self.evaluate_levelled(l, t, road, y, d, force, dydt);
+        }
         let r = self
             .car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
@@ -230,6 +280,32 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             return r;
         }
         r.map(|ev| self.with_extras(ev, y, dydt))
+    }
+
+    /// [`Self::evaluate_on`] with the levelling loop or load step: the car of the
+    /// moment (the body's mass by `t`, the total air), then the valve's flows.
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)] // those of `evaluate_on`, the opening and force
+    fn evaluate_levelled(
+        &self,
+        l: &Levelling,
+        t: f64,
+        road: RoadInput,
+        y: &State,
+        d: f64,
+        force: ForcePressure,
+        dydt: &mut State,
+    ) -> Result<Evaluation, SimError> {
+        let car = l.car(&self.car, l.loaded_at(t), y);
+        let ev = car
+            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
+            .map_err(|e| e.at(t))?;
+        let mut ev = self.with_extras(ev, y, dydt);
+        let rho_s = y.spring_air_kg() / car.spring.volume_m3(ev.height_m);
+        let valve = self.levelling_state.valve;
+        ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, dydt);
+        ev.levelling_valve = valve;
+        Ok(ev)
     }
 
     /// An evaluation with the valve's command recorded and the filter's rates written.

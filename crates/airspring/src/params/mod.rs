@@ -49,6 +49,13 @@ pub struct VehicleParams {
     /// Eq. 19); `unilateral`: the tire leaves the road when its contact force would
     /// turn negative (MODEL.md "Tire contact").
     pub tire_contact: TireContact,
+    /// A load put on (or, negative, taken off) the sprung mass at
+    /// `load_step_time_s` (MODEL.md "Levelling"): from then the body's mass is
+    /// `sprung_mass_kg + load_step_kg` (> 0). 0 (the default, the thesis's): no step.
+    pub load_step_kg: f64,
+    /// When the load step happens (s, ≥ 0). 1 s: after the start, before the
+    /// levelling valve's six-second delay would end.
+    pub load_step_time_s: f64,
 }
 
 impl Default for VehicleParams {
@@ -61,7 +68,24 @@ impl Default for VehicleParams {
             spring_damping_n_s_m: 11.0 * NS_M_PER_LBFS_FT,
             gravity_m_s2: ft_to_m(32.17),
             tire_contact: TireContact::Bilateral,
+            load_step_kg: 0.0,
+            load_step_time_s: DEFAULT_LOAD_STEP_TIME_S,
         }
+    }
+}
+
+/// When a load step happens unless set (s).
+pub const DEFAULT_LOAD_STEP_TIME_S: f64 = 1.0;
+
+impl VehicleParams {
+    /// Whether the sprung mass changes during the run.
+    pub fn has_load_step(&self) -> bool {
+        self.load_step_kg != 0.0
+    }
+
+    /// The sprung mass after the load step (kg).
+    pub fn loaded_mass_kg(&self) -> f64 {
+        self.sprung_mass_kg + self.load_step_kg
     }
 }
 
@@ -433,6 +457,54 @@ impl ValveParams {
     }
 }
 
+/// The levelling valve (MODEL.md "Levelling"): a slow outer loop that adds air
+/// from a supply or vents it to the atmosphere, through restrictions of its own, to
+/// bring the suspension back to its design height after the load changes. Off by
+/// default (the thesis's runs are at one load; its rig had such a valve).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LevellingParams {
+    /// Whether the levelling valve acts. Off: the spring's air is conserved, as in the thesis.
+    pub enabled: bool,
+    /// How long the height error must stay outside the dead band before the valve
+    /// opens (s). 6 s: the thesis rig's height-control valve "contains a six second
+    /// delay to prevent it from impacting system dynamics" (the thesis, rig
+    /// description before "COMPUTER MODEL"; seed 000_161a4d960db829a1.txt line 110).
+    pub delay_s: f64,
+    /// Half-width of the band around the design deflection inside which the valve
+    /// rests (m). 10 mm: outside the thesis cam's ride deflection at its 4 rad/s
+    /// (a few mm), inside the closed spring's sag under a 20% load (17 mm), and the
+    /// order of a commercial levelling valve's dead zone (illustrative).
+    pub dead_band_m: f64,
+    /// Absolute pressure of the supply reservoir (Pa). 10 bar absolute: a truck's or a
+    /// rig's compressed-air reservoir (illustrative); it must exceed the spring's
+    /// static pressure at the largest load.
+    pub supply_pressure_pa: f64,
+    /// Diameter of the supply restriction (m; 0: no supply). 0.3 mm (illustrative):
+    /// from the 10 bar supply it makes up a 20% load on the thesis spring in about
+    /// 2 s, slow beside the body's 0.6 s period, as a levelling valve is.
+    pub supply_diameter_m: f64,
+    /// Diameter of the exhaust restriction to the atmosphere (m; 0: no exhaust).
+    /// 0.5 mm (illustrative): it vents a 20% unloading in about as long.
+    pub exhaust_diameter_m: f64,
+}
+
+impl Default for LevellingParams {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            delay_s: THESIS_LEVELLING_DELAY_S,
+            dead_band_m: 0.01,
+            supply_pressure_pa: 1.0e6,
+            supply_diameter_m: 0.0003,
+            exhaust_diameter_m: 0.0005,
+        }
+    }
+}
+
+/// The thesis rig's height-control valve delay (s).
+pub const THESIS_LEVELLING_DELAY_S: f64 = 6.0;
+
 /// How the equations are integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -505,6 +577,8 @@ pub struct Parameters {
     pub stops: StopParams,
     /// The valve between the law's command and the orifice.
     pub valve: ValveParams,
+    /// The levelling valve (off by default).
+    pub levelling: LevellingParams,
     /// Spring characteristics V(h), A_eff(h) from data (empty: the linear volume law
     /// and the piston area). In TOML, `[spring_table] csv = "file.csv"` (relative to
     /// the config) or the three columns inline.

@@ -257,6 +257,7 @@ impl Parameters {
         }
         self.check_run_resolution(&mut bad);
         self.check_valve(&mut bad);
+        self.check_levelling(&mut bad);
         self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
         self.check_limits(&mut bad);
@@ -528,6 +529,68 @@ impl Parameters {
                 va.delay_s,
                 "the [valve] runs on the two-volume orifice model only, not on the air network (a pipe flow model, gas.heat_transfer, a [spring_table] or [stops]): leave the [valve] keys at 0 there",
             );
+        }
+    }
+
+    /// The load step and the levelling valve (MODEL.md "Levelling").
+    fn check_levelling(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
+        let (v, l) = (&self.vehicle, &self.levelling);
+        for (key, value) in [
+            ("vehicle.load_step_kg", v.load_step_kg),
+            ("vehicle.load_step_time_s", v.load_step_time_s),
+            ("levelling.delay_s", l.delay_s),
+            ("levelling.dead_band_m", l.dead_band_m),
+            ("levelling.supply_pressure_pa", l.supply_pressure_pa),
+            ("levelling.supply_diameter_m", l.supply_diameter_m),
+            ("levelling.exhaust_diameter_m", l.exhaust_diameter_m),
+        ] {
+            if !value.is_finite() {
+                bad(key, value, "must be a finite number");
+            }
+        }
+        for (key, value, what) in [
+            ("vehicle.load_step_time_s", v.load_step_time_s, "a time"),
+            ("levelling.delay_s", l.delay_s, "a delay"),
+            ("levelling.dead_band_m", l.dead_band_m, "a half-width"),
+            ("levelling.supply_diameter_m", l.supply_diameter_m, "a diameter; 0: no supply"),
+            ("levelling.exhaust_diameter_m", l.exhaust_diameter_m, "a diameter; 0: no exhaust"),
+        ] {
+            if value < 0.0 {
+                bad(key, value, &format!("must be ≥ 0 ({what})"));
+            }
+        }
+        let loaded = v.loaded_mass_kg();
+        if v.load_step_kg.is_finite() && v.sprung_mass_kg > 0.0 && loaded <= 0.0 {
+            bad(
+                "vehicle.load_step_kg",
+                v.load_step_kg,
+                &format!(
+                    "leaves a sprung mass vehicle.sprung_mass_kg + load_step_kg = {loaded} kg; it must stay > 0"
+                ),
+            );
+        }
+        let p_static = |m: f64| {
+            m * v.gravity_m_s2 / self.piston_area_m2() + self.air_spring.ambient_pressure_pa
+        };
+        let heaviest = v.sprung_mass_kg.max(loaded);
+        let needed = p_static(heaviest);
+        if l.enabled && l.supply_pressure_pa.is_finite() && l.supply_pressure_pa <= needed {
+            bad(
+                "levelling.supply_pressure_pa",
+                l.supply_pressure_pa,
+                &format!(
+                    "must exceed the spring's static pressure at the largest load ({heaviest} kg): m g / A_p + p0 = {needed:.6e} Pa absolute, or the supply cannot lift it"
+                ),
+            );
+        }
+        if self.uses_air_network() {
+            let why = "the levelling valve and the load step run on the two-volume orifice model only, not on the air network (a pipe flow model, gas.heat_transfer, a [spring_table] or [stops])";
+            if l.enabled {
+                bad("levelling.enabled", 1.0, &format!("{why}: set it false there"));
+            }
+            if v.has_load_step() {
+                bad("vehicle.load_step_kg", v.load_step_kg, &format!("{why}: leave it 0 there"));
+            }
         }
     }
 

@@ -10,6 +10,7 @@ pub mod dead_band;
 pub mod flow;
 pub mod geometry;
 pub mod heat;
+pub mod levelling;
 pub mod network;
 pub mod quarter_car;
 pub mod spring_table;
@@ -26,6 +27,7 @@ pub use flow::{
 };
 pub use geometry::{Geometry, Shape, SpringGeometry};
 pub use heat::HeatExchange;
+pub use levelling::{AirLedger, Levelling, LevellingState, ValvePosition};
 pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
 pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;

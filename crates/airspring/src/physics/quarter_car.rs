@@ -26,6 +26,7 @@ use crate::excitation::RoadInput;
 use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
+use crate::physics::levelling::ValvePosition;
 use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
@@ -91,6 +92,11 @@ pub struct Evaluation {
     /// Contact force of the road on the tire, static load included (N); negative
     /// when a bilateral tire is pulled, 0 while a unilateral one is airborne.
     pub tire_force_n: f64,
+    /// The levelling valve's net flow into the spring, supply − exhaust (kg/s; 0
+    /// without levelling).
+    pub levelling_flow_kg_s: f64,
+    /// The levelling valve's position (closed without levelling).
+    pub levelling_valve: ValvePosition,
 }
 
 /// Whether the tire touches the road in an evaluation.
@@ -152,8 +158,13 @@ impl EvalError {
 pub struct QuarterCar {
     /// Air spring and accumulator.
     pub spring: AirSpring,
-    /// Sprung mass m_s (kg).
+    /// Sprung mass m_s (kg): the body's inertia and weight in Eq. 18 (after a load
+    /// step, the loaded mass).
     pub sprung_mass_kg: f64,
+    /// The sprung mass whose weight the tire's reference carries at `x_t = z`: the
+    /// initial load (MODEL.md "Levelling"). Equal to `sprung_mass_kg` but after a
+    /// load step, whose extra weight then compresses the tire too.
+    pub static_sprung_mass_kg: f64,
     /// Tire mass m_t (kg).
     pub tire_mass_kg: f64,
     /// Spring loss c_s (N·s/m).
@@ -181,6 +192,7 @@ impl QuarterCar {
         Self {
             spring,
             sprung_mass_kg: v.sprung_mass_kg,
+            static_sprung_mass_kg: v.sprung_mass_kg,
             tire_mass_kg: v.tire_mass_kg,
             spring_damping_n_s_m: v.spring_damping_n_s_m,
             tire_frequency_rad_s: v.tire_frequency_rad_s,
@@ -198,7 +210,7 @@ impl QuarterCar {
         let r = &p.run;
         let st = self
             .spring
-            .static_state(self.sprung_mass_kg * self.gravity_m_s2);
+            .static_state(self.static_sprung_mass_kg * self.gravity_m_s2);
         State::new(
             r.initial_sprung_displacement_m,
             r.initial_sprung_velocity_m_s,
@@ -221,7 +233,7 @@ impl QuarterCar {
     /// The static load on the tire `(m_s + m_t) g` (N).
     #[inline]
     pub fn static_tire_load_n(&self) -> f64 {
-        (self.sprung_mass_kg + self.tire_mass_kg) * self.gravity_m_s2
+        (self.static_sprung_mass_kg + self.tire_mass_kg) * self.gravity_m_s2
     }
 
     /// The road's push on a tire in contact, `F_t = (m_s + m_t) g + k_t (z − x_t) +
@@ -384,8 +396,8 @@ impl QuarterCar {
             Contact::Airborne => false,
         };
         out[VT] = if touching {
-            // Eq. 19 as the thesis writes it (bit for bit).
-            (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            // Eq. 19 as the thesis writes it (bit for bit; m_s of the reference load).
+            (damper_force - spring_force + self.static_sprung_mass_kg * self.gravity_m_s2) / m_t
                 - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
                 - w_t * w_t * (y[XT] - road.z_m)
         } else {
@@ -420,6 +432,8 @@ impl QuarterCar {
             orifice_command_diameter_m: orifice_diameter_m,
             z_m: road.z_m,
             tire_force_n: if touching { contact_force } else { 0.0 },
+            levelling_flow_kg_s: 0.0,
+            levelling_valve: ValvePosition::Closed,
         })
     }
 
@@ -446,7 +460,8 @@ impl QuarterCar {
         out[XS] = y[VS];
         out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
         out[XT] = y[VT];
-        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+        out[VT] = (damper_force - spring_force + self.static_sprung_mass_kg * self.gravity_m_s2)
+            / m_t
             - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
             - w_t * w_t * (y[XT] - road.z_m);
     }

@@ -675,6 +675,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             events: Some(self.events),
             steady_state: self.steady_state(),
             period_state: self.period_state().map(|(_, y)| y),
+            air_ledger: self.system.air_ledger(&self.y),
         })
     }
 }

@@ -142,13 +142,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             if self.t >= self.next_output_s {
                 recorder.record(&self.sample()?);
                 self.next_output_s = self.t + self.output_interval_s;
-                self.air.observe(&self.system.car, &self.y);
+                self.air
+                    .observe_drift(self.system.air_mass_drift_rel(&self.y));
             }
             if outcome.is_final() {
                 break;
             }
         }
-        self.air.observe(&self.system.car, &self.y);
+        self.air
+            .observe_drift(self.system.air_mass_drift_rel(&self.y));
         let periodic = self.system.terrain.driving_frequency_rad_s().is_some();
         Ok(RunReport {
             measurement: periodic.then(|| self.measurement.result()),
@@ -161,6 +163,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             events: None,
             steady_state: None,
             period_state: None,
+            air_ledger: self.system.air_ledger(&self.y),
         })
     }
 }

@@ -108,7 +108,8 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
             let lag = params.solver.uses_pressure_lag();
             let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
                 .with_switching(SwitchingOptions::of(params))
-                .with_valve(Valve::of(&params.valve));
+                .with_valve(Valve::of(&params.valve))
+                .with_levelling(params);
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -118,7 +119,8 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
         IntegratorKind::Adaptive => {
             let system = HybridCar::new(car, law, terrain, flow, band)
                 .with_switching(SwitchingOptions::of(params))
-                .with_valve(Valve::of(&params.valve));
+                .with_valve(Valve::of(&params.valve))
+                .with_levelling(params);
             return run_adaptive(params, system, options, recorder);
         }
     };

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
 use crate::model::hybrid::{BandEvent, ContactEvent, DiscreteEvent, Switched};
-use crate::physics::{Evaluation, State};
+use crate::physics::{AirLedger, Evaluation, State};
 
 /// One recorded instant of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,6 +145,13 @@ pub struct EventCounts {
     /// area reaching its target).
     #[serde(default)]
     pub valve: u64,
+    /// Levelling events: the height error leaving or re-entering the dead band, the
+    /// levelling valve opening or closing.
+    #[serde(default)]
+    pub levelling: u64,
+    /// The load step.
+    #[serde(default)]
+    pub load_steps: u64,
 }
 
 impl EventCounts {
@@ -159,6 +166,8 @@ impl EventCounts {
             + self.liftoffs
             + self.touchdowns
             + self.valve
+            + self.levelling
+            + self.load_steps
     }
 
     /// Counts one switch.
@@ -182,6 +191,10 @@ impl EventCounts {
         }
         match s.other {
             Some(DiscreteEvent::Valve) => self.valve += 1,
+            Some(DiscreteEvent::LevellingBand | DiscreteEvent::LevellingValve) => {
+                self.levelling += 1
+            }
+            Some(DiscreteEvent::LoadStep) => self.load_steps += 1,
             None => {}
         }
     }
@@ -214,6 +227,9 @@ pub struct RunReport {
     /// the start (adaptive integrator, periodic input): a run at a neighbouring
     /// frequency can start from it ([`crate::run::simulate_from`]).
     pub period_state: Option<State>,
+    /// With levelling: the air added and vented and the balance at the end (MODEL.md
+    /// "Levelling"); `None` without it, where the air is conserved.
+    pub air_ledger: Option<AirLedger>,
 }
 
 impl RunReport {

@@ -2,7 +2,7 @@
 
 use airspring::control::AnyLaw;
 use airspring::excitation::Terrain;
-use airspring::io::{csv::CsvOutput, thesis_output::ThesisOutput, Stream};
+use airspring::io::{csv::RunCsv, thesis_output::ThesisOutput, Stream};
 use airspring::measure::Window;
 use airspring::params::IntegratorKind;
 use airspring::params::TerrainKind;
@@ -38,7 +38,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let cannot = |flag: &str, e: io::Error| anyhow::anyhow!("{flag}: cannot write it: {e}");
     let csv_stream = csv_file
         .as_mut()
-        .map(|f| Stream::new(CsvOutput, f.writer()))
+        .map(|f| Stream::new(RunCsv::of(&scenario.params), f.writer()))
         .transpose()
         .map_err(|e| cannot("--out", e))?;
     let dat_stream = dat_file
@@ -127,6 +127,10 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "law": s.params.control.law.name(),
         "integrator": s.params.solver.integrator.name(),
         "pressure_lag": s.params.solver.uses_pressure_lag(),
+        "levelling": s.params.levelling.enabled,
+        "air_added_kg": r.air_ledger.map(|l| l.air_added_kg),
+        "air_vented_kg": r.air_ledger.map(|l| l.air_vented_kg),
+        "air_balance_relative": r.air_ledger.map(|l| l.air_balance_relative),
         "parameters": s.params,
     })
 }
@@ -208,6 +212,13 @@ fn print_table(w: &mut dyn Write, s: &Scenario, r: &RunReport) -> io::Result<()>
         "  steps / rhs evaluations                     {} / {}",
         r.steps, r.rhs_evaluations
     )?;
+    if let Some(l) = &r.air_ledger {
+        writeln!(
+            w,
+            "  air added / vented (levelling)              {:.4e} / {:.4e} kg (balance {:.1e})",
+            l.air_added_kg, l.air_vented_kg, l.air_balance_relative
+        )?;
+    }
     if let Some(e) = r.events {
         writeln!(
             w,

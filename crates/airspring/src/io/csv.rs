@@ -27,6 +27,73 @@ pub const COLUMNS: [&str; 16] = [
     "transmissibility_so_far",
 ];
 
+/// The columns a run with levelling or a load step adds after [`COLUMNS`]: the
+/// levelling valve (+1 supplying, −1 exhausting, 0 closed), its net flow into the
+/// spring, and the air added and vented so far.
+pub const LEVELLING_COLUMNS: [&str; 4] = [
+    "levelling_valve_state",
+    "levelling_flow_kg_s",
+    "air_added_kg",
+    "air_vented_kg",
+];
+
+/// The run CSV of a parameter set: [`COLUMNS`], and [`LEVELLING_COLUMNS`] after
+/// them when the run levels or steps its load.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunCsv {
+    /// [`CsvOutput`].
+    Plain,
+    /// [`COLUMNS`] then [`LEVELLING_COLUMNS`].
+    Levelling,
+}
+
+impl RunCsv {
+    /// The CSV for a run of `p`.
+    pub fn of(p: &crate::Parameters) -> Self {
+        if p.levelling.enabled || p.vehicle.has_load_step() {
+            RunCsv::Levelling
+        } else {
+            RunCsv::Plain
+        }
+    }
+}
+
+impl Exporter for RunCsv {
+    fn header(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        match self {
+            RunCsv::Plain => CsvOutput.header(out),
+            RunCsv::Levelling => writeln!(
+                out,
+                "{},{}",
+                COLUMNS.join(","),
+                LEVELLING_COLUMNS.join(",")
+            ),
+        }
+    }
+
+    fn row(&self, s: &Sample, out: &mut dyn Write) -> std::io::Result<()> {
+        match self {
+            RunCsv::Plain => CsvOutput.row(s, out),
+            RunCsv::Levelling => {
+                let e = &s.evaluation;
+                let extra = [
+                    e.levelling_valve.signum(),
+                    e.levelling_flow_kg_s + 0.0,
+                    e.air_added_kg,
+                    e.air_vented_kg,
+                ];
+                for (i, v) in row_values(s).iter().chain(&extra).enumerate() {
+                    if i > 0 {
+                        out.write_all(b",")?;
+                    }
+                    write!(out, "{v}")?;
+                }
+                out.write_all(b"\n")
+            }
+        }
+    }
+}
+
 /// Writes samples as CSV. Every cell is a number (Rust's shortest round-trip
 /// form), so no cell needs quoting: the rows are written directly, a row at a
 /// time, rather than through the `csv` crate's buffered writer.

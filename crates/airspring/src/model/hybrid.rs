@@ -531,6 +531,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             let valve = self.levelling_state.valve;
             ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, out);
             ev.levelling_valve = valve;
+            (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
         }
         if self.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;

@@ -305,6 +305,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         let valve = self.levelling_state.valve;
         ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, dydt);
         ev.levelling_valve = valve;
+        (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
         Ok(ev)
     }
 

@@ -97,6 +97,10 @@ pub struct Evaluation {
     pub levelling_flow_kg_s: f64,
     /// The levelling valve's position (closed without levelling).
     pub levelling_valve: ValvePosition,
+    /// Air the levelling supply has added so far (kg; 0 without levelling).
+    pub air_added_kg: f64,
+    /// Air the levelling exhaust has vented so far (kg).
+    pub air_vented_kg: f64,
 }
 
 /// Whether the tire touches the road in an evaluation.
@@ -434,6 +438,8 @@ impl QuarterCar {
             tire_force_n: if touching { contact_force } else { 0.0 },
             levelling_flow_kg_s: 0.0,
             levelling_valve: ValvePosition::Closed,
+            air_added_kg: 0.0,
+            air_vented_kg: 0.0,
         })
     }
 

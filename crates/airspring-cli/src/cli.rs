@@ -739,6 +739,12 @@ pub struct SimulateArgs {
     /// Write the time history as the thesis program's output.dat (thesis units).
     #[arg(long, value_name = "FILE.dat")]
     pub thesis_out: Option<PathBuf>,
+    /// Plot the time history (PNG or SVG by the extension): the body, the tire, the
+    /// suspension deflection x_s - x_t (the height error) and the road; with
+    /// levelling or a load step, the dead band and, below, the levelling flow and the
+    /// air added and vented.
+    #[arg(long, value_name = "FILE.png|svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// `airspring init`.

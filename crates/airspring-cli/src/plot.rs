@@ -481,6 +481,20 @@ pub fn stacked_log_x_plot(
     )
 }
 
+/// Writes time-history plots stacked in one figure (one time axis each).
+pub fn stacked_time_plot(out: &Output, what: &str, plots: &[TimePlot<'_>]) -> anyhow::Result<()> {
+    fn draw<DB: DrawingBackend>(
+        root: DrawingArea<DB, Shift>,
+        plots: &[TimePlot<'_>],
+    ) -> anyhow::Result<()> {
+        for (area, plot) in root.split_evenly((plots.len(), 1)).into_iter().zip(plots) {
+            draw_time(area, plot)?;
+        }
+        Ok(())
+    }
+    render(out, what, |root| draw(root, plots), |root| draw(root, plots))
+}
+
 /// Writes a time-history plot.
 pub fn time_plot(out: &Output, what: &str, plot: &TimePlot<'_>) -> anyhow::Result<()> {
     render(

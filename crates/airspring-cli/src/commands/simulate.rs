@@ -7,14 +7,15 @@ use airspring::measure::Window;
 use airspring::params::IntegratorKind;
 use airspring::params::TerrainKind;
 use airspring::physics::AnyFlow;
-use airspring::run::{simulate_with, RunReport};
+use airspring::run::{simulate_with, RunReport, Sample};
 use airspring::units::M_PER_IN;
 use serde_json::json;
 use std::io::{self, Write};
 
 use crate::cli::SimulateArgs;
 use crate::input::{self, Scenario};
-use crate::output::{self, note, Files};
+use crate::output::{self, note, Files, Output};
+use crate::plot::{self, Role, Series, TimePlot};
 use crate::progress::RunProgress;
 use crate::road_args;
 
@@ -31,6 +32,10 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     road_args::register_profile(&mut files, &scenario.params)?;
     let csv = files.output_opt("--out", a.out.as_ref())?;
     let dat = files.output_opt("--thesis-out", a.thesis_out.as_ref())?;
+    if let Some(path) = &a.plot {
+        plot::format_of("--plot", path)?;
+    }
+    let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
     // The time histories stream to their files as the run goes (nothing held in
     // memory); a failed run leaves no file.
     let mut csv_file = csv.as_ref().map(|o| o.begin()).transpose()?;
@@ -46,7 +51,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         .map(|f| Stream::new(ThesisOutput, f.writer()))
         .transpose()
         .map_err(|e| cannot("--thesis-out", e))?;
-    let mut streams = (csv_stream, dat_stream);
+    // The plot needs the samples at the end: only then are they kept.
+    let kept: Option<Vec<Sample>> = plot_out.as_ref().map(|_| Vec::new());
+    let mut streams = ((csv_stream, dat_stream), kept);
     let p = &scenario.params;
     let terrain = road_args::terrain(p)?;
     let law = AnyLaw::of(p, terrain.driving_frequency_rad_s());
@@ -57,7 +64,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         AnyFlow::new(p),
         &mut RunProgress::new(&mut streams, p.run.start_time_s, p.run.duration_s),
     )?;
-    let (csv_stream, dat_stream) = streams;
+    let ((csv_stream, dat_stream), kept) = streams;
     let csv_rows = csv_stream
         .map(|s| s.finish().map(|(_, n)| n))
         .transpose()
@@ -71,6 +78,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     }
     if let (Some(f), Some(n)) = (dat_file, dat_rows) {
         f.commit(&format!("the thesis program's output.dat, {n} rows"))?;
+    }
+    if let (Some(out), Some(samples)) = (&plot_out, &kept) {
+        history_plot(out, &scenario, &samples[..])?;
     }
     if let Some(m) = &report.measurement {
         let p = &scenario.params;
@@ -97,6 +107,86 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     } else {
         output::stdout(|w| print_table(w, &scenario, &report))
     }
+}
+
+/// The time history as a person looks at it: the displacements (mm) and, with
+/// levelling or a load step, the dead band around the design deflection and a panel of
+/// the levelling flow (g/s) and the air added and vented (g).
+fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Result<()> {
+    let p = &s.params;
+    // Thousandths: m → mm, kg → g.
+    let milli = |f: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        samples.iter().map(|x| (x.t_s, 1e3 * f(x))).collect()
+    };
+    let series = |label: &str, points: Vec<(f64, f64)>, role: Role| Series {
+        label: label.into(),
+        points,
+        color: None,
+        role,
+    };
+    let mut motion = vec![
+        series(
+            "x_s - x_t, suspension deflection (height error)",
+            milli(&|x| x.state.deflection_m()),
+            Role::Subject,
+        ),
+        series("x_s, body", milli(&|x| x.state.sprung_displacement_m()), Role::Compared),
+        series("x_t, tire", milli(&|x| x.state.tire_displacement_m()), Role::Compared),
+        series("z, road", milli(&|x| x.evaluation.z_m), Role::Reference),
+    ];
+    if p.levelling.enabled {
+        let b = p.levelling.dead_band_m;
+        for (label, edge) in [("dead band +b", b), ("dead band -b", -b)] {
+            motion.push(series(label, milli(&|_| edge), Role::Reference));
+        }
+    }
+    let title = format!(
+        "{}: law {}, {}",
+        s.source,
+        p.control.law.name(),
+        road_args::describe_input(p)
+    );
+    let subtitle = p.vehicle.has_load_step().then(|| {
+        format!(
+            "load step {:+} kg at {} s{}",
+            p.vehicle.load_step_kg,
+            p.vehicle.load_step_time_s,
+            if p.levelling.enabled {
+                format!(
+                    "; levelling: delay {} s, dead band {} mm",
+                    p.levelling.delay_s,
+                    1e3 * p.levelling.dead_band_m
+                )
+            } else {
+                "; no levelling".to_string()
+            }
+        )
+    });
+    let top = TimePlot {
+        title: &title,
+        subtitle: subtitle.as_deref(),
+        y_desc: "displacement (mm)",
+        series: &motion,
+    };
+    if !p.levelling.enabled {
+        return plot::time_plot(out, "the time history", &top);
+    }
+    let air = vec![
+        series(
+            "levelling flow into the spring (g/s)",
+            milli(&|x| x.evaluation.levelling_flow_kg_s),
+            Role::Subject,
+        ),
+        series("air added (g)", milli(&|x| x.evaluation.air_added_kg), Role::Compared),
+        series("air vented (g)", milli(&|x| x.evaluation.air_vented_kg), Role::Compared),
+    ];
+    let bottom = TimePlot {
+        title: "the levelling valve",
+        subtitle: None,
+        y_desc: "flow (g/s), air (g)",
+        series: &air,
+    };
+    plot::stacked_time_plot(out, "the time history with levelling", &[top, bottom])
 }
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {

@@ -69,7 +69,14 @@ impl AdaptiveSettings {
                 atol: p.solver.atol,
                 ..StepControl::default()
             },
-            steady_state_tolerance: p.solver.steady_state_tolerance,
+            // A load step or the levelling valve changes the response after it may
+            // look periodic (the delay holds the valve for seconds): such a run goes
+            // to its full duration, measured from the settle time on.
+            steady_state_tolerance: if p.levelling.enabled || p.vehicle.has_load_step() {
+                0.0
+            } else {
+                p.solver.steady_state_tolerance
+            },
             max_steps: MAX_ADAPTIVE_STEPS,
             min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
             air_check_at_rows: true,

@@ -31,7 +31,7 @@ fn run(p: &Parameters) -> (RunReport, Vec<Sample>) {
     (r, rec)
 }
 
-/// The height error e = x_s − x_t of a sample.
+/// The deflection x_s − x_t of a sample (the height error, unfiltered).
 fn error(s: &Sample) -> f64 {
     s.state.deflection_m()
 }
@@ -46,7 +46,10 @@ fn first(rec: &[Sample], from: f64, position: ValvePosition) -> f64 {
 
 #[test]
 fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill_time() {
-    let p = load_step(0.2, 14.0);
+    // The valve on the deflection itself (no filter): the prediction below is then
+    // the whole story.
+    let mut p = load_step(0.2, 14.0);
+    p.levelling.height_filter_s = 0.0;
     let (r, rec) = run(&p);
     let l = &p.levelling;
     let b = l.dead_band_m;
@@ -285,4 +288,47 @@ fn a_car_at_rest_with_levelling_on_stays_at_rest() {
             assert_eq!((e.levelling, e.load_steps), (0, 0));
         }
     }
+}
+
+#[test]
+fn through_the_height_filter_the_fill_lasts_its_time_constant_longer() {
+    // A first-order filter follows a ramp τ_f behind: the valve sees the error reach
+    // −b τ_f after the deflection does, so the fill of the unfiltered run lasts τ_f
+    // longer (the body rises at a steady rate through the fill; the same tolerance
+    // share as there, 4%, covers the filter's own start from the sag's oscillation).
+    let mut p = load_step(0.2, 16.0);
+    p.levelling.height_filter_s = 0.0;
+    let (_, direct) = run(&p);
+    p.levelling.height_filter_s = 0.5;
+    let (r, filtered) = run(&p);
+    let fill = |rec: &[Sample]| {
+        let open = first(rec, 0.0, ValvePosition::Supply);
+        first(rec, open, ValvePosition::Closed) - open
+    };
+    let (a, b) = (fill(&direct), fill(&filtered));
+    println!("fill {a:.4} s direct, {b:.4} s through a 0.5 s filter");
+    assert!(
+        (b - a - 0.5).abs() < 0.04 * a,
+        "fill {a:.4} s direct, {b:.4} s through the filter"
+    );
+    assert!(r.air_ledger.unwrap().air_balance_relative <= 1e-9);
+}
+
+#[test]
+fn on_a_rough_road_the_filtered_error_levels_the_load() {
+    // ISO 8608 class B at 20 m/s: the deflection swings through the band many times a
+    // second, the filtered error (τ_f = 1 s, the default) holds the sag's mean, and
+    // the valve fills once. Afterwards the mean deflection lies within the band.
+    let mut p = load_step(0.2, 20.0);
+    p.terrain.kind = TerrainKind::Iso8608;
+    p.terrain.speed_m_s = 20.0;
+    p.terrain.length_m = 400.0;
+    let (r, rec) = run(&p);
+    let ledger = r.air_ledger.unwrap();
+    assert!(ledger.air_added_kg > 0.0, "{ledger:?}");
+    assert!(ledger.air_balance_relative <= 1e-9, "{ledger:?}");
+    let last: Vec<f64> = rec.iter().filter(|s| s.t_s > 17.0).map(error).collect();
+    let mean = last.iter().sum::<f64>() / last.len() as f64;
+    println!("class B: added {:.4e} kg, mean deflection after 17 s {mean:.4e} m", ledger.air_added_kg);
+    assert!(mean.abs() <= p.levelling.dead_band_m, "mean deflection {mean} m");
 }

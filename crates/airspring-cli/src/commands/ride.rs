@@ -241,6 +241,9 @@ fn to_json(r: &Ride, road: &str, distance: Option<f64>, p: &airspring::Parameter
         "rhs_evaluations": r.rhs_evaluations,
         "events": r.events,
         "event_counts": r.report.events,
+        "air_added_kg": r.report.air_ledger.map(|l| l.air_added_kg),
+        "air_vented_kg": r.report.air_ledger.map(|l| l.air_vented_kg),
+        "air_balance_relative": r.report.air_ledger.map(|l| l.air_balance_relative),
         "integrator": p.solver.integrator.name(),
     })
 }

@@ -135,6 +135,16 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
         series("z, road", milli(&|x| x.evaluation.z_m), Role::Reference),
     ];
     if p.levelling.enabled {
+        if p.levelling.height_filter_s > 0.0 {
+            motion.insert(
+                1,
+                series(
+                    "height error the valve sees (filtered)",
+                    milli(&|x| x.evaluation.levelling_error_m),
+                    Role::Compared,
+                ),
+            );
+        }
         let b = p.levelling.dead_band_m;
         for (label, edge) in [("dead band +b", b), ("dead band -b", -b)] {
             motion.push(series(label, milli(&|_| edge), Role::Reference));

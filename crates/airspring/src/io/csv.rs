@@ -28,9 +28,10 @@ pub const COLUMNS: [&str; 16] = [
 ];
 
 /// The columns a run with levelling or a load step adds after [`COLUMNS`]: the
-/// levelling valve (+1 supplying, −1 exhausting, 0 closed), its net flow into the
+/// height error the levelling valve sees (the filtered deflection), the valve (+1 supplying, −1 exhausting, 0 closed), its net flow into the
 /// spring, and the air added and vented so far.
-pub const LEVELLING_COLUMNS: [&str; 4] = [
+pub const LEVELLING_COLUMNS: [&str; 5] = [
+    "levelling_height_error_m",
     "levelling_valve_state",
     "levelling_flow_kg_s",
     "air_added_kg",
@@ -77,6 +78,7 @@ impl Exporter for RunCsv {
             RunCsv::Levelling => {
                 let e = &s.evaluation;
                 let extra = [
+                    e.levelling_error_m,
                     e.levelling_valve.signum(),
                     e.levelling_flow_kg_s + 0.0,
                     e.air_added_kg,

@@ -529,9 +529,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             };
             let rho_s = m / car.spring.volume_m3(ev.height_m);
             let valve = self.levelling_state.valve;
-            ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, out);
+            ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, y, out);
             ev.levelling_valve = valve;
             (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
+            ev.levelling_error_m = l.error_m(y);
         }
         if self.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;
@@ -976,7 +977,11 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
     }
 
     fn initial_state(&self, p: &Parameters) -> State {
-        self.car.initial_state(p)
+        let mut y = self.car.initial_state(p);
+        if let Some(l) = &self.levelling {
+            l.init_filter(&mut y);
+        }
+        y
     }
 
     fn choose_initial_mode(&mut self, t: f64, y: &State) {

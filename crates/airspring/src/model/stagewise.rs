@@ -140,6 +140,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         self
     }
 
+    /// The state a run of `p` starts from: the car's static state, the height filter
+    /// at rest on it.
+    pub fn initial_state(&self, p: &Parameters) -> State {
+        let mut y = self.car.initial_state(p);
+        if let Some(l) = &self.levelling {
+            l.init_filter(&mut y);
+        }
+        y
+    }
+
     /// The levelling loop's discrete state.
     pub fn levelling_state(&self) -> &LevellingState {
         &self.levelling_state
@@ -303,9 +313,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         let mut ev = self.with_extras(ev, y, dydt);
         let rho_s = y.spring_air_kg() / car.spring.volume_m3(ev.height_m);
         let valve = self.levelling_state.valve;
-        ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, dydt);
+        ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, y, dydt);
         ev.levelling_valve = valve;
         (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
+        ev.levelling_error_m = l.error_m(y);
         Ok(ev)
     }
 

@@ -471,6 +471,12 @@ pub struct LevellingParams {
     /// delay to prevent it from impacting system dynamics" (the thesis, rig
     /// description before "COMPUTER MODEL"; seed 000_161a4d960db829a1.txt line 110).
     pub delay_s: f64,
+    /// Time constant of the first-order low-pass through which the valve sees the
+    /// height error (s; 0: the deflection itself). 1 s: it passes the load's sag
+    /// (seconds) and holds back ride motion above the body's 1.6 Hz by a factor of
+    /// ten or more, so the error on a rough road is its mean, as a levelling valve's
+    /// damped linkage gives it (illustrative).
+    pub height_filter_s: f64,
     /// Half-width of the band around the design deflection inside which the valve
     /// rests (m). 10 mm: outside the thesis cam's ride deflection at its 4 rad/s
     /// (a few mm), inside the closed spring's sag under a 20% load (17 mm), and the
@@ -481,11 +487,11 @@ pub struct LevellingParams {
     /// static pressure at the largest load.
     pub supply_pressure_pa: f64,
     /// Diameter of the supply restriction (m; 0: no supply). 0.3 mm (illustrative):
-    /// from the 10 bar supply it makes up a 20% load on the thesis spring in about
-    /// 2 s, slow beside the body's 0.6 s period, as a levelling valve is.
+    /// from the 10 bar supply it makes up a 20% load on the thesis's closed spring in
+    /// about 1.2 s, slow beside the body's 0.6 s period, as a levelling valve is.
     pub supply_diameter_m: f64,
     /// Diameter of the exhaust restriction to the atmosphere (m; 0: no exhaust).
-    /// 0.5 mm (illustrative): it vents a 20% unloading in about as long.
+    /// 0.5 mm (illustrative): it vents a 20% unloading in about as long (1.3 s).
     pub exhaust_diameter_m: f64,
 }
 
@@ -494,6 +500,7 @@ impl Default for LevellingParams {
         Self {
             enabled: false,
             delay_s: THESIS_LEVELLING_DELAY_S,
+            height_filter_s: 1.0,
             dead_band_m: 0.01,
             supply_pressure_pa: 1.0e6,
             supply_diameter_m: 0.0003,

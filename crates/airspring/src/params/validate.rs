@@ -539,6 +539,7 @@ impl Parameters {
             ("vehicle.load_step_kg", v.load_step_kg),
             ("vehicle.load_step_time_s", v.load_step_time_s),
             ("levelling.delay_s", l.delay_s),
+            ("levelling.height_filter_s", l.height_filter_s),
             ("levelling.dead_band_m", l.dead_band_m),
             ("levelling.supply_pressure_pa", l.supply_pressure_pa),
             ("levelling.supply_diameter_m", l.supply_diameter_m),
@@ -551,6 +552,7 @@ impl Parameters {
         for (key, value, what) in [
             ("vehicle.load_step_time_s", v.load_step_time_s, "a time"),
             ("levelling.delay_s", l.delay_s, "a delay"),
+            ("levelling.height_filter_s", l.height_filter_s, "a time constant; 0: none"),
             ("levelling.dead_band_m", l.dead_band_m, "a half-width"),
             ("levelling.supply_diameter_m", l.supply_diameter_m, "a diameter; 0: no supply"),
             ("levelling.exhaust_diameter_m", l.exhaust_diameter_m, "a diameter; 0: no exhaust"),

@@ -1,12 +1,14 @@
 //! The levelling valve and the load step (issue 11; MODEL.md "Levelling";
 //! `[levelling]`, `[vehicle] load_step_kg`).
 //!
-//! A slow outer loop holds the suspension at its design deflection `e = x_s − x_t = 0`
+//! A slow outer loop holds the suspension at its design deflection `x_s − x_t = 0`
 //! (the static equilibrium at the initial load) when the load changes. It watches
-//! the height error `e` and acts only after `e` has stayed outside the dead band
-//! `|e| ≤ b` for the delay τ (so ride motion, which crosses back within a cycle, does
-//! not move it): then the supply opens (body low, `e < −b`) or the exhaust (body high,
-//! `e > b`) until `e` is back inside the band. Through them
+//! the height error `e`, the deflection through a first-order low-pass of time
+//! constant τ_f (`τ_f ė = (x_s − x_t) − e`, a state; τ_f = 0: the deflection itself),
+//! and acts only after `e` has stayed outside the dead band `|e| ≤ b` for the delay τ
+//! (so ride motion, which crosses back within a cycle, does not move it): then the
+//! supply opens (body low, `e < −b`) or the exhaust (body high, `e > b`) until `e` is
+//! back inside the band. Through them
 //!
 //! ```text
 //! ṁ_sup = max(0, ṁ(p_sup, ρ_sup → p_s; d_sup)),   ρ_sup = p_sup/(R T_wall)
@@ -33,10 +35,13 @@ use crate::physics::quarter_car::QuarterCar;
 use crate::physics::state::{State, StateLayout, CORE_DIM, STATE_CAPACITY};
 
 // The core five, the accelerometer filter's three and the two levelling slots.
-const _: () = assert!(CORE_DIM + 3 + LEVELLING_SLOTS.len() <= STATE_CAPACITY);
+const _: () = assert!(CORE_DIM + 3 + LEVELLING_SLOTS.len() + 1 <= STATE_CAPACITY);
 
 /// The names of the levelling slots.
 pub const LEVELLING_SLOTS: [&str; 2] = ["air added (kg)", "air vented (kg)"];
+
+/// The name of the height filter's slot.
+pub const FILTER_SLOT: &str = "filtered height error (m)";
 
 /// The load put on the sprung mass at a known time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,6 +57,8 @@ pub struct LoadStep {
 pub struct LevellingValve {
     /// τ (s).
     pub delay_s: f64,
+    /// τ_f (s; 0: no filter).
+    pub height_filter_s: f64,
     /// b (m).
     pub dead_band_m: f64,
     /// Supply pressure (Pa, absolute) and density (kg/m³).
@@ -76,6 +83,7 @@ impl LevellingValve {
         let l = &p.levelling;
         l.enabled.then(|| Self {
             delay_s: l.delay_s,
+            height_filter_s: l.height_filter_s,
             dead_band_m: l.dead_band_m,
             supply_pressure_pa: l.supply_pressure_pa,
             supply_density_kg_m3: l.supply_pressure_pa
@@ -173,6 +181,8 @@ pub struct Levelling {
     pub valve: Option<LevellingValve>,
     /// The first of the two slots (air added, air vented), with the valve.
     pub slots: Option<usize>,
+    /// The height filter's slot, with a filter.
+    pub filter_slot: Option<usize>,
 }
 
 impl Levelling {
@@ -189,18 +199,34 @@ impl Levelling {
         if load.is_none() && valve.is_none() {
             return None;
         }
-        let slots = valve.map(|_| {
-            layout
-                .allocate(&LEVELLING_SLOTS)
-                .expect("the two-volume model's slots fit: checked at compile time")
-        });
-        Some(Self { load, valve, slots })
+        let fits = "the two-volume model's slots fit: checked at compile time";
+        let slots = valve.map(|_| layout.allocate(&LEVELLING_SLOTS).expect(fits));
+        let filter_slot = valve
+            .filter(|v| v.height_filter_s > 0.0)
+            .map(|_| layout.allocate(&[FILTER_SLOT]).expect(fits));
+        Some(Self {
+            load,
+            valve,
+            slots,
+            filter_slot,
+        })
     }
 
-    /// The height error `e = x_s − x_t` from the design deflection (m).
+    /// The height error the valve sees (m): the filtered deflection, or with no filter
+    /// the deflection `x_s − x_t` from the design one itself.
     #[inline]
-    pub fn error_m(y: &State) -> f64 {
-        y.deflection_m()
+    pub fn error_m(&self, y: &State) -> f64 {
+        match self.filter_slot {
+            Some(i) => y.slot(i),
+            None => y.deflection_m(),
+        }
+    }
+
+    /// Puts the filter at rest on the state's deflection (a run's start).
+    pub fn init_filter(&self, y: &mut State) {
+        if let Some(i) = self.filter_slot {
+            y.set_slot(i, y.deflection_m());
+        }
     }
 
     /// `(added, vented)` of a state (kg; 0 without the valve).
@@ -234,19 +260,24 @@ impl Levelling {
         }
     }
 
-    /// Writes the valve's flows into a derivative: the spring's air gains
-    /// `supply − exhaust`, the slots their rates. Returns the net flow (kg/s).
+    /// Writes the valve's flows into the derivative at `y`: the spring's air gains
+    /// `supply − exhaust`, the slots their rates, the filter its. Returns the net flow
+    /// (kg/s).
     #[inline]
     pub fn add_flows(
         &self,
         position: ValvePosition,
         ps: f64,
         rho_s: f64,
+        y: &State,
         out: &mut State,
     ) -> f64 {
         let Some(i) = self.slots else {
             return 0.0;
         };
+        if let (Some(f), Some(v)) = (self.filter_slot, &self.valve) {
+            out.set_slot(f, (y.deflection_m() - y.slot(f)) / v.height_filter_s);
+        }
         let (sup, exh) = self.flows_kg_s(position, ps, rho_s);
         out.set_spring_air_kg(out.spring_air_kg() + (sup - exh));
         out.set_slot(i, sup);
@@ -262,7 +293,7 @@ impl Levelling {
             ..LevellingState::default()
         };
         if let Some(v) = &self.valve {
-            let e = Self::error_m(y);
+            let e = self.error_m(y);
             if e.abs() > v.dead_band_m {
                 s.outside_since = Some((t, e < 0.0));
                 if v.delay_s == 0.0 {
@@ -294,7 +325,7 @@ impl Levelling {
             n += 1;
         };
         if let Some(v) = &self.valve {
-            let (e, b) = (Self::error_m(y), v.dead_band_m);
+            let (e, b) = (self.error_m(y), v.dead_band_m);
             match (s.valve, s.outside_since) {
                 (ValvePosition::Closed, None) => {
                     push(e - b, false);
@@ -363,7 +394,7 @@ impl Levelling {
         let Some(v) = &self.valve else {
             return;
         };
-        let (e, b) = (Self::error_m(y), v.dead_band_m);
+        let (e, b) = (self.error_m(y), v.dead_band_m);
         match s.valve {
             ValvePosition::Supply if e >= -b => s.valve = ValvePosition::Closed,
             ValvePosition::Exhaust if e <= b => s.valve = ValvePosition::Closed,
@@ -457,6 +488,7 @@ mod tests {
         let mut p = Parameters::thesis();
         p.levelling.enabled = true;
         p.levelling.delay_s = 2.0;
+        p.levelling.height_filter_s = 0.0;
         let l = Levelling::of(&p, &mut StateLayout::core()).unwrap();
         let b = p.levelling.dead_band_m;
         let at = |e: f64| State::new(e, 0.0, 0.0, 0.0, 1.0);

@@ -101,6 +101,8 @@ pub struct Evaluation {
     pub air_added_kg: f64,
     /// Air the levelling exhaust has vented so far (kg).
     pub air_vented_kg: f64,
+    /// The height error the levelling valve sees (m; the filtered deflection).
+    pub levelling_error_m: f64,
 }
 
 /// Whether the tire touches the road in an evaluation.
@@ -440,6 +442,7 @@ impl QuarterCar {
             levelling_valve: ValvePosition::Closed,
             air_added_kg: 0.0,
             air_vented_kg: 0.0,
+            levelling_error_m: 0.0,
         })
     }
 

@@ -43,7 +43,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
         mut integrator: I,
     ) -> Result<Self, SimError> {
         let r = &params.run;
-        let y = system.car.initial_state(params);
+        let y = system.initial_state(params);
         system.start_law(r.start_time_s, &y);
         let mut dydt = State::default();
         integrator.start(&mut system, r.start_time_s, &y.0, &mut dydt.0)?;

@@ -492,7 +492,12 @@ pub fn stacked_time_plot(out: &Output, what: &str, plots: &[TimePlot<'_>]) -> an
         }
         Ok(())
     }
-    render(out, what, |root| draw(root, plots), |root| draw(root, plots))
+    render(
+        out,
+        what,
+        |root| draw(root, plots),
+        |root| draw(root, plots),
+    )
 }
 
 /// Writes a time-history plot.

@@ -67,7 +67,11 @@ fn simulate_json_csv_and_plot_show_the_levelling() {
         .map(|c| c.parse().unwrap())
         .collect();
     let i = header.iter().position(|c| *c == "air_added_kg").unwrap();
-    assert!((last[i] / added - 1.0).abs() < 1e-12, "{} vs {added}", last[i]);
+    assert!(
+        (last[i] / added - 1.0).abs() < 1e-12,
+        "{} vs {added}",
+        last[i]
+    );
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
 }
 
@@ -101,15 +105,25 @@ fn rejects(dir: &Path, name: &str, text: &str, needles: &[&str]) {
     for n in needles {
         assert = assert.stderr(predicate::str::contains(*n));
     }
-    assert!(!out.exists() && !plot.exists(), "{name} left an output file");
+    assert!(
+        !out.exists() && !plot.exists(),
+        "{name} left an output file"
+    );
 }
 
 #[test]
 fn bad_levelling_input_is_named_and_exits_2() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let with = |key: &str, value: &str| LEVELLED.replace(&format!("{key} = "), &format!("{key} = {value} # was "));
-    rejects(d, "delay.toml", &with("delay_s", "-1.0"), &["levelling.delay_s", "-1"]);
+    let with = |key: &str, value: &str| {
+        LEVELLED.replace(&format!("{key} = "), &format!("{key} = {value} # was "))
+    };
+    rejects(
+        d,
+        "delay.toml",
+        &with("delay_s", "-1.0"),
+        &["levelling.delay_s", "-1"],
+    );
     rejects(
         d,
         "band.toml",

@@ -58,9 +58,9 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
     // The delay runs from the error's last exit through −b before the valve opened.
     let t_out = rec
         .windows(2)
-        .filter(|w| w[1].t_s < t_open && error(&w[0]) >= -b && error(&w[1]) < -b)
+        .rev()
+        .find(|w| w[1].t_s < t_open && error(&w[0]) >= -b && error(&w[1]) < -b)
         .map(|w| w[1].t_s)
-        .last()
         .expect("the error left the band");
     // The sag swings back into the band once or twice (the closed spring is lightly
     // damped), each time restarting the delay; within a second it stays outside.
@@ -89,9 +89,8 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
     let g = v.gravity_m_s2;
     let area_p = std::f64::consts::PI * a.piston_diameter_m.powi(2) / 4.0;
     let gamma = a.heat_capacity_ratio;
-    let rho = |p_abs: f64| {
-        a.ambient_density_kg_m3 * (p_abs / a.ambient_pressure_pa).powf(1.0 / gamma)
-    };
+    let rho =
+        |p_abs: f64| a.ambient_density_kg_m3 * (p_abs / a.ambient_pressure_pa).powf(1.0 / gamma);
     let volume = |h: f64| a.volume_slope_m2 * h + a.volume_intercept_m3;
     let p0_static = a.ambient_pressure_pa + v.sprung_mass_kg * g / area_p;
     let p1 = a.ambient_pressure_pa + (v.sprung_mass_kg + v.load_step_kg) * g / area_p;
@@ -101,9 +100,7 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
     let rho_sup = l.supply_pressure_pa / (p.gas.gas_constant_j_kg_k * p.gas.wall_temperature_k);
     assert!(p1 / l.supply_pressure_pa < 0.528, "choked");
     let choke = (2.0 / (gamma + 1.0)).powf((gamma + 1.0) / (gamma - 1.0));
-    let mdot = p.orifice.discharge_coefficient
-        * std::f64::consts::PI
-        * l.supply_diameter_m.powi(2)
+    let mdot = p.orifice.discharge_coefficient * std::f64::consts::PI * l.supply_diameter_m.powi(2)
         / 4.0
         * (gamma * rho_sup * l.supply_pressure_pa * choke).sqrt();
     let t_fill = dm / mdot;
@@ -185,7 +182,9 @@ fn unloading_opens_the_exhaust_and_the_balance_closes() {
     let (r, rec) = run(&p);
     let t_open = first(&rec, 0.0, ValvePosition::Exhaust);
     assert!(t_open > p.vehicle.load_step_time_s + p.levelling.delay_s);
-    assert!(rec.iter().all(|s| s.evaluation.levelling_valve != ValvePosition::Supply));
+    assert!(rec
+        .iter()
+        .all(|s| s.evaluation.levelling_valve != ValvePosition::Supply));
     let ledger = r.air_ledger.unwrap();
     assert!(ledger.air_vented_kg > 0.0 && ledger.air_added_kg == 0.0);
     assert!(
@@ -228,7 +227,13 @@ fn the_fixed_step_drivers_level_as_the_adaptive_one_to_their_step() {
     let mut q = p;
     q.solver.integrator = IntegratorKind::Rk4;
     let (r, sampled) = run(&q);
-    let close = |rec: &[Sample]| first(rec, first(rec, 0.0, ValvePosition::Supply), ValvePosition::Closed);
+    let close = |rec: &[Sample]| {
+        first(
+            rec,
+            first(rec, 0.0, ValvePosition::Supply),
+            ValvePosition::Closed,
+        )
+    };
     let (a, b) = (close(&located), close(&sampled));
     assert!((a - b).abs() < 0.01, "adaptive {a} s, rk4 {b} s");
     let ledger = r.air_ledger.unwrap();
@@ -252,7 +257,10 @@ fn levelling_off_is_todays_model_bit_for_bit() {
         let (rb, sb) = run(&b);
         assert_eq!(sa, sb, "{integrator}: samples");
         assert_eq!(ra.measurement, rb.measurement);
-        assert_eq!((ra.steps, ra.rhs_evaluations), (rb.steps, rb.rhs_evaluations));
+        assert_eq!(
+            (ra.steps, ra.rhs_evaluations),
+            (rb.steps, rb.rhs_evaluations)
+        );
         assert!(ra.air_ledger.is_none() && rb.air_ledger.is_none());
     }
 }
@@ -329,6 +337,12 @@ fn on_a_rough_road_the_filtered_error_levels_the_load() {
     assert!(ledger.air_balance_relative <= 1e-9, "{ledger:?}");
     let last: Vec<f64> = rec.iter().filter(|s| s.t_s > 17.0).map(error).collect();
     let mean = last.iter().sum::<f64>() / last.len() as f64;
-    println!("class B: added {:.4e} kg, mean deflection after 17 s {mean:.4e} m", ledger.air_added_kg);
-    assert!(mean.abs() <= p.levelling.dead_band_m, "mean deflection {mean} m");
+    println!(
+        "class B: added {:.4e} kg, mean deflection after 17 s {mean:.4e} m",
+        ledger.air_added_kg
+    );
+    assert!(
+        mean.abs() <= p.levelling.dead_band_m,
+        "mean deflection {mean} m"
+    );
 }

@@ -130,8 +130,16 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
             milli(&|x| x.state.deflection_m()),
             Role::Subject,
         ),
-        series("x_s, body", milli(&|x| x.state.sprung_displacement_m()), Role::Compared),
-        series("x_t, tire", milli(&|x| x.state.tire_displacement_m()), Role::Compared),
+        series(
+            "x_s, body",
+            milli(&|x| x.state.sprung_displacement_m()),
+            Role::Compared,
+        ),
+        series(
+            "x_t, tire",
+            milli(&|x| x.state.tire_displacement_m()),
+            Role::Compared,
+        ),
         series("z, road", milli(&|x| x.evaluation.z_m), Role::Reference),
     ];
     if p.levelling.enabled {
@@ -187,8 +195,16 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
             milli(&|x| x.evaluation.levelling_flow_kg_s),
             Role::Subject,
         ),
-        series("air added (g)", milli(&|x| x.evaluation.air_added_kg), Role::Compared),
-        series("air vented (g)", milli(&|x| x.evaluation.air_vented_kg), Role::Compared),
+        series(
+            "air added (g)",
+            milli(&|x| x.evaluation.air_added_kg),
+            Role::Compared,
+        ),
+        series(
+            "air vented (g)",
+            milli(&|x| x.evaluation.air_vented_kg),
+            Role::Compared,
+        ),
     ];
     let bottom = TimePlot {
         title: "the levelling valve",

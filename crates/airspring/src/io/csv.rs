@@ -63,12 +63,9 @@ impl Exporter for RunCsv {
     fn header(&self, out: &mut dyn Write) -> std::io::Result<()> {
         match self {
             RunCsv::Plain => CsvOutput.header(out),
-            RunCsv::Levelling => writeln!(
-                out,
-                "{},{}",
-                COLUMNS.join(","),
-                LEVELLING_COLUMNS.join(",")
-            ),
+            RunCsv::Levelling => {
+                writeln!(out, "{},{}", COLUMNS.join(","), LEVELLING_COLUMNS.join(","))
+            }
         }
     }
 

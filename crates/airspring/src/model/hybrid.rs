@@ -81,8 +81,8 @@ use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
 use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
-use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
+use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
     AirLedger, AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure,
     Levelling, LevellingState, OrificeState, QuarterCar, State, StateLayout, StateVector, Valve,
@@ -456,8 +456,11 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let v = car.spring.volume_m3(car.height_m(y));
         let rho_s = m / v;
         let net = {
-            let (sup, exh) =
-                l.flows_kg_s(self.levelling_state.valve, car.spring.pressure_pa(rho_s), rho_s);
+            let (sup, exh) = l.flows_kg_s(
+                self.levelling_state.valve,
+                car.spring.pressure_pa(rho_s),
+                rho_s,
+            );
             sup - exh
         };
         let va = car.spring.accumulator_volume_m3;
@@ -502,15 +505,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
                 car.derivatives_in_contact(
-                        &NoFlow,
-                        &ye,
-                        road,
-                        d,
-                        f,
-                        c,
-                        out,
-                        &AccumulatorMemo::new(),
-                    )
+                    &NoFlow,
+                    &ye,
+                    road,
+                    d,
+                    f,
+                    c,
+                    out,
+                    &AccumulatorMemo::new(),
+                )
                 .map(|mut ev| {
                     out.set_spring_air_kg(orifice);
                     ev.mass_flow_kg_s = orifice;

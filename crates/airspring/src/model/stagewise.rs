@@ -33,8 +33,7 @@ use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
     AirLedger, AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, Levelling,
-    LevellingState, QuarterCar, State, StateLayout, StateVector, Valve, ValveState,
-    STATE_CAPACITY,
+    LevellingState, QuarterCar, State, StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.

@@ -552,10 +552,22 @@ impl Parameters {
         for (key, value, what) in [
             ("vehicle.load_step_time_s", v.load_step_time_s, "a time"),
             ("levelling.delay_s", l.delay_s, "a delay"),
-            ("levelling.height_filter_s", l.height_filter_s, "a time constant; 0: none"),
+            (
+                "levelling.height_filter_s",
+                l.height_filter_s,
+                "a time constant; 0: none",
+            ),
             ("levelling.dead_band_m", l.dead_band_m, "a half-width"),
-            ("levelling.supply_diameter_m", l.supply_diameter_m, "a diameter; 0: no supply"),
-            ("levelling.exhaust_diameter_m", l.exhaust_diameter_m, "a diameter; 0: no exhaust"),
+            (
+                "levelling.supply_diameter_m",
+                l.supply_diameter_m,
+                "a diameter; 0: no supply",
+            ),
+            (
+                "levelling.exhaust_diameter_m",
+                l.exhaust_diameter_m,
+                "a diameter; 0: no exhaust",
+            ),
         ] {
             if value < 0.0 {
                 bad(key, value, &format!("must be ≥ 0 ({what})"));
@@ -588,10 +600,18 @@ impl Parameters {
         if self.uses_air_network() {
             let why = "the levelling valve and the load step run on the two-volume orifice model only, not on the air network (a pipe flow model, gas.heat_transfer, a [spring_table] or [stops])";
             if l.enabled {
-                bad("levelling.enabled", 1.0, &format!("{why}: set it false there"));
+                bad(
+                    "levelling.enabled",
+                    1.0,
+                    &format!("{why}: set it false there"),
+                );
             }
             if v.has_load_step() {
-                bad("vehicle.load_step_kg", v.load_step_kg, &format!("{why}: leave it 0 there"));
+                bad(
+                    "vehicle.load_step_kg",
+                    v.load_step_kg,
+                    &format!("{why}: leave it 0 there"),
+                );
             }
         }
     }

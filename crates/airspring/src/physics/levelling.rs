@@ -34,8 +34,10 @@ use crate::physics::flow::{CompressibleFlow, FlowModel, OrificeState};
 use crate::physics::quarter_car::QuarterCar;
 use crate::physics::state::{State, StateLayout, CORE_DIM, STATE_CAPACITY};
 
-// The core five, the accelerometer filter's three and the two levelling slots.
-const _: () = assert!(CORE_DIM + 3 + LEVELLING_SLOTS.len() + 1 <= STATE_CAPACITY);
+// The core five, the accelerometer filter's three, the two levelling slots and the
+// height filter's.
+const MOST_SLOTS: usize = CORE_DIM + 3 + LEVELLING_SLOTS.len() + 1;
+const _: () = assert!(MOST_SLOTS <= STATE_CAPACITY);
 
 /// The names of the levelling slots.
 pub const LEVELLING_SLOTS: [&str; 2] = ["air added (kg)", "air vented (kg)"];
@@ -459,8 +461,7 @@ impl Levelling {
         AirLedger {
             air_added_kg: added,
             air_vented_kg: vented,
-            air_balance_relative: (car.air_mass_from_pressures(y) - m0 - added + vented).abs()
-                / m0,
+            air_balance_relative: (car.air_mass_from_pressures(y) - m0 - added + vented).abs() / m0,
         }
     }
 }

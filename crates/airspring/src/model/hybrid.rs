@@ -342,14 +342,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     pub fn car_at(&self, y: &State) -> QuarterCar {
         match &self.levelling {
             None => self.car,
-            Some(l) => l.car(&self.car, self.levelling_state.loaded, y),
+            Some(l) => self
+                .car
+                .adjusted(l.adjustments(self.levelling_state.loaded, y)),
         }
     }
 
     /// The air added and vented and the balance at `y` (with levelling).
     pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
         let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
-        Some(l.ledger(&self.car, &self.levelling_state, y))
+        Some(self.car.air_ledger(l, self.levelling_state.loaded, y))
     }
 
     /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.

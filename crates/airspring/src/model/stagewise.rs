@@ -157,15 +157,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The air added and vented and the balance at `y` (with levelling).
     pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
         let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
-        Some(l.ledger(&self.car, &self.levelling_state, y))
+        Some(self.car.air_ledger(l, self.levelling_state.loaded, y))
     }
 
     /// The relative change of the total air `m₀ + added − vented`, from the gas law.
     pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
         match &self.levelling {
             None => self.car.air_mass_drift_rel(y),
-            Some(l) => l
-                .car(&self.car, self.levelling_state.loaded, y)
+            Some(l) => self
+                .car
+                .adjusted(l.adjustments(self.levelling_state.loaded, y))
                 .air_mass_drift_rel(y),
         }
     }
@@ -305,7 +306,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         force: ForcePressure,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let car = l.car(&self.car, l.loaded_at(t), y);
+        let car = self.car.adjusted(l.adjustments(l.loaded_at(t), y));
         let ev = car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| e.at(t))?;

@@ -31,7 +31,6 @@
 
 use crate::params::Parameters;
 use crate::physics::flow::{CompressibleFlow, FlowModel, OrificeState};
-use crate::physics::quarter_car::QuarterCar;
 use crate::physics::state::{State, StateLayout, CORE_DIM, STATE_CAPACITY};
 
 // The core five, the accelerometer filter's three, the two levelling slots and the
@@ -238,17 +237,17 @@ impl Levelling {
             .map_or((0.0, 0.0), |i| (y.slot(i), y.slot(i + 1)))
     }
 
-    /// The car as it is at `y` in state `s`: the body's mass after the load step, the
-    /// total air `m₀ + added − vented`.
+    /// What the car of the moment differs by at `y`: the body's extra mass after the
+    /// load step (kg) and the air added less vented (kg), for
+    /// [`QuarterCar::adjusted`](crate::physics::QuarterCar::adjusted).
     #[inline]
-    pub fn car(&self, base: &QuarterCar, loaded: bool, y: &State) -> QuarterCar {
-        let mut car = *base;
-        if let (true, Some(l)) = (loaded, self.load) {
-            car.sprung_mass_kg += l.mass_kg;
-        }
+    pub fn adjustments(&self, loaded: bool, y: &State) -> (f64, f64) {
+        let mass = match (loaded, self.load) {
+            (true, Some(l)) => l.mass_kg,
+            _ => 0.0,
+        };
         let (added, vented) = self.ledger_kg(y);
-        car.total_air_kg += added - vented;
-        car
+        (mass, added - vented)
     }
 
     /// The valve's flows `(supply, exhaust)` (kg/s, ≥ 0) into and out of a spring at
@@ -450,20 +449,6 @@ pub struct AirLedger {
     /// `|m − m₀ − added + vented| / m₀`, with `m` the air of spring and accumulator
     /// recomputed from their pressures through the gas law.
     pub air_balance_relative: f64,
-}
-
-impl Levelling {
-    /// The ledger of a state of `base`'s car (`m₀` its initial total) in state `s`.
-    pub fn ledger(&self, base: &QuarterCar, s: &LevellingState, y: &State) -> AirLedger {
-        let (added, vented) = self.ledger_kg(y);
-        let car = self.car(base, s.loaded, y);
-        let m0 = base.total_air_kg;
-        AirLedger {
-            air_added_kg: added,
-            air_vented_kg: vented,
-            air_balance_relative: (car.air_mass_from_pressures(y) - m0 - added + vented).abs() / m0,
-        }
-    }
 }
 
 #[cfg(test)]

@@ -26,7 +26,7 @@ use crate::excitation::RoadInput;
 use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
-use crate::physics::levelling::ValvePosition;
+use crate::physics::levelling::{AirLedger, Levelling, ValvePosition};
 use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
@@ -473,6 +473,31 @@ impl QuarterCar {
             / m_t
             - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
             - w_t * w_t * (y[XT] - road.z_m);
+    }
+
+    /// This car with `extra_mass_kg` on the body (a load step: inertia and weight, not
+    /// the tire's reference) and `extra_air_kg` more air in total (levelling's added
+    /// less vented): the car of the moment (MODEL.md "Levelling").
+    #[inline]
+    pub fn adjusted(&self, (extra_mass_kg, extra_air_kg): (f64, f64)) -> QuarterCar {
+        let mut car = *self;
+        car.sprung_mass_kg += extra_mass_kg;
+        car.total_air_kg += extra_air_kg;
+        car
+    }
+
+    /// The air a levelling valve added and vented by `y` and the balance
+    /// `|m − m₀ − added + vented| / m₀`, `m` recomputed from the two pressures through
+    /// the gas law and `m₀` this car's static air (MODEL.md "Levelling").
+    pub fn air_ledger(&self, levelling: &Levelling, loaded: bool, y: &State) -> AirLedger {
+        let (added, vented) = levelling.ledger_kg(y);
+        let car = self.adjusted(levelling.adjustments(loaded, y));
+        let m0 = self.total_air_kg;
+        AirLedger {
+            air_added_kg: added,
+            air_vented_kg: vented,
+            air_balance_relative: (car.air_mass_from_pressures(y) - m0 - added + vented).abs() / m0,
+        }
     }
 
     /// The relative change of the total air, recomputed from the pressures

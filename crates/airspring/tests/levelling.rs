@@ -6,7 +6,7 @@
 
 use airspring::io::config;
 use airspring::params::{IntegratorKind, LawKind, TerrainKind};
-use airspring::physics::{LinearSpring, ValvePosition};
+use airspring::physics::{AirLedger, LinearSpring, ValvePosition};
 use airspring::run::{simulate, NoRecording, RunReport, Sample};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
@@ -42,6 +42,15 @@ fn first(rec: &[Sample], from: f64, position: ValvePosition) -> f64 {
         .find(|s| s.t_s >= from && s.evaluation.levelling_valve == position)
         .map(|s| s.t_s)
         .unwrap_or_else(|| panic!("the valve is never {position:?} after {from} s"))
+}
+
+/// The balance (1e-9 relative) and the error back inside the band at the end.
+fn balanced_and_level(p: &Parameters, r: &RunReport, rec: &[Sample]) -> AirLedger {
+    let ledger = r.air_ledger.expect("levelling reports its air");
+    assert!(ledger.air_balance_relative <= 1e-9, "{ledger:?}");
+    let e = error(rec.last().unwrap());
+    assert!(e.abs() <= p.levelling.dead_band_m, "e = {e} m at the end");
+    ledger
 }
 
 #[test]
@@ -185,15 +194,8 @@ fn unloading_opens_the_exhaust_and_the_balance_closes() {
     assert!(rec
         .iter()
         .all(|s| s.evaluation.levelling_valve != ValvePosition::Supply));
-    let ledger = r.air_ledger.unwrap();
+    let ledger = balanced_and_level(&p, &r, &rec);
     assert!(ledger.air_vented_kg > 0.0 && ledger.air_added_kg == 0.0);
-    assert!(
-        ledger.air_balance_relative <= 1e-9,
-        "{}",
-        ledger.air_balance_relative
-    );
-    let e = error(rec.last().unwrap());
-    assert!(e.abs() <= p.levelling.dead_band_m, "e = {e} m at the end");
 }
 
 #[test]
@@ -207,15 +209,7 @@ fn with_the_accumulator_open_the_balance_closes_through_sliding_on_the_dead_band
     let (r, rec) = run(&p);
     let events = r.events.unwrap();
     assert!(events.sliding_entries > 0, "{events:?}");
-    let ledger = r.air_ledger.unwrap();
-    assert!(ledger.air_added_kg > 0.0);
-    assert!(
-        ledger.air_balance_relative <= 1e-9,
-        "{}",
-        ledger.air_balance_relative
-    );
-    let e = error(rec.last().unwrap());
-    assert!(e.abs() <= p.levelling.dead_band_m, "e = {e} m at the end");
+    assert!(balanced_and_level(&p, &r, &rec).air_added_kg > 0.0);
 }
 
 #[test]

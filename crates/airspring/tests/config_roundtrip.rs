@@ -33,8 +33,8 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
 /// The parameters' numbers: every f64 field (the walk test counts them; 12 of
 /// them the road's keys, 4 the laws' weight, bands and dwell, 20 the air path's:
 /// gas 7, pipe 4, ISO 6358 3, stops 6; the accelerometer filter's corner and the
-/// valve's 4).
-const NUMBERS: usize = 77;
+/// valve's 4; the load step's 2 and the levelling valve's 6).
+const NUMBERS: usize = 85;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (

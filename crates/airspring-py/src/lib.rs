@@ -552,6 +552,15 @@ fn simulate<'py>(
     d.set_item("law", p.control.law.name())?;
     d.set_item("integrator", p.solver.integrator.name())?;
     d.set_item("pressure_lag", p.solver.uses_pressure_lag())?;
+    // The levelling valve's air (None without levelling), as `simulate --json`.
+    d.set_item("levelling", p.levelling.enabled)?;
+    let ledger = report.air_ledger;
+    d.set_item("air_added_kg", ledger.map(|l| l.air_added_kg))?;
+    d.set_item("air_vented_kg", ledger.map(|l| l.air_vented_kg))?;
+    d.set_item(
+        "air_balance_relative",
+        ledger.map(|l| l.air_balance_relative),
+    )?;
     let columns = if record {
         let c = PyDict::new(py);
         for (name, column) in run_csv::COLUMNS.iter().zip(&history.0) {

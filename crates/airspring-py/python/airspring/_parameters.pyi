@@ -30,6 +30,10 @@ class VehicleSection(Section):
     """Acceleration of gravity. Thesis g = 32.17 ft/s^2."""
     tire_contact: str
     """"bilateral" (the thesis: the tire spring and damper pull as well as push) or "unilateral" (the tire leaves the road when its contact force would turn negative)."""
+    load_step_kg: float
+    """Load put on the sprung mass at load_step_time_s (kg; negative: taken off; the sprung mass must stay > 0). 0 = no step (the thesis's)."""
+    load_step_time_s: float
+    """When the load step happens (s, >= 0). Default 1 s."""
 
 class AirSpringSection(Section):
     """The `[air_spring]` keys."""
@@ -232,6 +236,23 @@ class ValveSection(Section):
     area_rate_limit_m2_s: float
     """Largest rate of change of the orifice area (m^2/s), instead of the time constants. 0 = no limit."""
 
+class LevellingSection(Section):
+    """The `[levelling]` keys."""
+    enabled: bool
+    """Levelling valve (MODEL.md "Levelling"): after the height error x_s - x_t has stayed outside +-dead_band_m for delay_s, supply air (body low) or vent it (body high) until it is back inside. false = off (the thesis's runs; the air is conserved). Two-volume model only."""
+    delay_s: float
+    """How long (s) the error must stay outside the band before the valve opens. 6 s: the thesis rig's height-control valve."""
+    height_filter_s: float
+    """Time constant (s) of the first-order low-pass through which the valve sees the height error x_s - x_t (its mean on a rough road). 1 s; 0 = the deflection itself."""
+    dead_band_m: float
+    """Half-width (m) of the height band in which the valve rests. 0.01 m (illustrative)."""
+    supply_pressure_pa: float
+    """Absolute pressure (Pa) of the supply reservoir; above the spring's static pressure at the largest load. 1e6 Pa (10 bar)."""
+    supply_diameter_m: float
+    """Diameter (m) of the supply restriction (compressible nozzle, orifice.discharge_coefficient; no backflow). 0.0003 m (a 20% load on the closed thesis spring in 1.2 s); 0 = no supply."""
+    exhaust_diameter_m: float
+    """Diameter (m) of the exhaust restriction to the atmosphere. 0.0005 m; 0 = no exhaust."""
+
 class SpringTableSection(Section):
     """The `[spring_table]` keys."""
     height_m: Any
@@ -257,6 +278,7 @@ class Parameters:
     iso6358: Iso6358Section
     stops: StopsSection
     valve: ValveSection
+    levelling: LevellingSection
     spring_table: SpringTableSection
 
     def __init__(self) -> None: ...

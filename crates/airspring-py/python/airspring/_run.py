@@ -84,7 +84,8 @@ class SimulationResult:
     ``measurement_window``, ``air_mass_drift_rel``, ``stroke_exceeded``,
     ``stroke_exceeded_at_s``, ``steps``, ``rhs_evaluations``, ``events``,
     ``event_counts``, ``cycles``, ``steady_state``, ``subharmonic``, ``end_time_s``,
-    ``source``, ``law``, ``integrator``, ``pressure_lag``, ``parameters``), and, if
+    ``source``, ``law``, ``integrator``, ``pressure_lag``, ``levelling``,
+    ``air_added_kg``, ``air_vented_kg``, ``air_balance_relative``, ``parameters``), and, if
     recorded, the time history (on a road, which has no driving frequency, the
     transmissibility fields are ``None``): ``history`` (``{column: numpy array}``, the columns
     of ``simulate --out``, SI, pressures absolute) and ``to_pandas()``.
@@ -113,6 +114,10 @@ class SimulationResult:
     law: str
     integrator: str
     pressure_lag: bool
+    levelling: bool
+    air_added_kg: float | None
+    air_vented_kg: float | None
+    air_balance_relative: float | None
     parameters: Parameters
     history: dict[str, np.ndarray] | None
 
@@ -140,6 +145,10 @@ class SimulationResult:
         "law",
         "integrator",
         "pressure_lag",
+        "levelling",
+        "air_added_kg",
+        "air_vented_kg",
+        "air_balance_relative",
         "parameters",
     )
 

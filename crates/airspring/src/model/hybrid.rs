@@ -73,6 +73,8 @@
 //! # Ok::<(), airspring::Error>(())
 //! ```
 
+use std::borrow::Cow;
+
 use crate::control::memory::MAX_MEMORY_FUNCTIONS;
 use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::error::SimError;
@@ -337,14 +339,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     }
 
     /// The car as it is at `y`: with levelling or a load step, the body's mass and the
-    /// total air of the moment ([`Levelling::car`]); else the car itself.
+    /// total air of the moment ([`QuarterCar::adjusted`]); else the car itself,
+    /// borrowed (no copy on the thesis's path).
     #[inline]
-    pub fn car_at(&self, y: &State) -> QuarterCar {
+    pub fn car_at(&self, y: &State) -> Cow<'_, QuarterCar> {
         match &self.levelling {
-            None => self.car,
-            Some(l) => self
-                .car
-                .adjusted(l.adjustments(self.levelling_state.loaded, y)),
+            None => Cow::Borrowed(&self.car),
+            Some(l) => Cow::Owned(
+                self.car
+                    .adjusted(l.adjustments(self.levelling_state.loaded, y)),
+            ),
         }
     }
 

@@ -39,7 +39,7 @@ fn error(s: &Sample) -> f64 {
 /// The first sample time at or after `from` where the valve is in `position`.
 fn first(rec: &[Sample], from: f64, position: ValvePosition) -> f64 {
     rec.iter()
-        .find(|s| s.t_s >= from && s.evaluation.levelling_valve == position)
+        .find(|s| s.t_s >= from && s.levelling.valve == position)
         .map(|s| s.t_s)
         .unwrap_or_else(|| panic!("the valve is never {position:?} after {from} s"))
 }
@@ -193,7 +193,7 @@ fn unloading_opens_the_exhaust_and_the_balance_closes() {
     assert!(t_open > p.vehicle.load_step_time_s + p.levelling.delay_s);
     assert!(rec
         .iter()
-        .all(|s| s.evaluation.levelling_valve != ValvePosition::Supply));
+        .all(|s| s.levelling.valve != ValvePosition::Supply));
     let ledger = balanced_and_level(&p, &r, &rec);
     assert!(ledger.air_vented_kg > 0.0 && ledger.air_added_kg == 0.0);
 }

@@ -148,7 +148,7 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
                 1,
                 series(
                     "height error the valve sees (filtered)",
-                    milli(&|x| x.evaluation.levelling_error_m),
+                    milli(&|x| x.levelling.error_m),
                     Role::Compared,
                 ),
             );
@@ -192,17 +192,17 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
     let air = vec![
         series(
             "levelling flow into the spring (g/s)",
-            milli(&|x| x.evaluation.levelling_flow_kg_s),
+            milli(&|x| x.levelling.flow_kg_s),
             Role::Subject,
         ),
         series(
             "air added (g)",
-            milli(&|x| x.evaluation.air_added_kg),
+            milli(&|x| x.levelling.air_added_kg),
             Role::Compared,
         ),
         series(
             "air vented (g)",
-            milli(&|x| x.evaluation.air_vented_kg),
+            milli(&|x| x.levelling.air_vented_kg),
             Role::Compared,
         ),
     ];

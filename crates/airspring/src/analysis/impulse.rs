@@ -233,6 +233,7 @@ pub fn simulate_impulse(
         derivative,
         evaluation,
         transmissibility_so_far: 0.0,
+        levelling: Default::default(),
     });
     let run = simulate(&p, &mut samples)?;
     let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();

@@ -73,13 +73,13 @@ impl Exporter for RunCsv {
         match self {
             RunCsv::Plain => CsvOutput.row(s, out),
             RunCsv::Levelling => {
-                let e = &s.evaluation;
+                let l = &s.levelling;
                 let extra = [
-                    e.levelling_error_m,
-                    e.levelling_valve.signum(),
-                    e.levelling_flow_kg_s + 0.0,
-                    e.air_added_kg,
-                    e.air_vented_kg,
+                    l.error_m,
+                    l.valve.signum(),
+                    l.flow_kg_s + 0.0,
+                    l.air_added_kg,
+                    l.air_vented_kg,
                 ];
                 for (i, v) in row_values(s).iter().chain(&extra).enumerate() {
                     if i > 0 {

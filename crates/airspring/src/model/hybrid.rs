@@ -87,8 +87,8 @@ use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
 use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
 use crate::physics::{
     AirLedger, AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure,
-    Levelling, LevellingState, OrificeState, QuarterCar, State, StateLayout, StateVector, Valve,
-    ValveState, STATE_CAPACITY,
+    Levelling, LevellingReading, LevellingState, OrificeState, QuarterCar, State, StateLayout,
+    StateVector, Valve, ValveState, STATE_CAPACITY,
 };
 
 /// Events are located to this width in time (s).
@@ -341,7 +341,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// The car as it is at `y`: with levelling or a load step, the body's mass and the
     /// total air of the moment ([`QuarterCar::adjusted`]); else the car itself,
     /// borrowed (no copy on the thesis's path).
-    #[inline]
+    #[inline(always)]
     pub fn car_at(&self, y: &State) -> Cow<'_, QuarterCar> {
         match &self.levelling {
             None => Cow::Borrowed(&self.car),
@@ -350,6 +350,20 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                     .adjusted(l.adjustments(self.levelling_state.loaded, y)),
             ),
         }
+    }
+
+    /// The levelling valve's row at `y` (with levelling; the spring's air on an edge
+    /// is the edge's).
+    pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
+        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
+        let m = match self.mode.flow.sigma() {
+            Some(sigma) => self.edge_rates(sigma, y).0,
+            None => y.spring_air_kg(),
+        };
+        let car = self.car_at(y);
+        let rho_s = m / car.spring.volume_m3(car.height_m(y));
+        let ps = car.spring.pressure_pa(rho_s);
+        Some(l.reading(&self.levelling_state, y, ps, rho_s))
     }
 
     /// The air added and vented and the balance at `y` (with levelling).
@@ -454,11 +468,20 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         } else {
             self.q_edge[1]
         };
+        match self.levelling.as_ref().filter(|l| l.slots.is_some()) {
+            None => {
+                let (m, mdot) = self.car_at(y).air_at_density_ratio(q, y);
+                (m, mdot, mdot)
+            }
+            Some(l) => self.edge_rates_levelled(l, q, y),
+        }
+    }
+
+    /// [`Self::edge_rates`] with the levelling valve's flow (out of the thesis's path).
+    #[inline(never)]
+    fn edge_rates_levelled(&self, l: &Levelling, q: f64, y: &State) -> (f64, f64, f64) {
         let car = self.car_at(y);
         let (m, mdot) = car.air_at_density_ratio(q, y);
-        let Some(l) = self.levelling.as_ref().filter(|l| l.slots.is_some()) else {
-            return (m, mdot, mdot);
-        };
         let v = car.spring.volume_m3(car.height_m(y));
         let rho_s = m / v;
         let net = {
@@ -497,7 +520,16 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let d = self.opening_m(t);
         let f = ForcePressure::Current;
         let c = self.contact();
-        let car = self.car_at(y);
+        let adjusted;
+        let car = match &self.levelling {
+            None => &self.car,
+            Some(l) => {
+                adjusted = self
+                    .car
+                    .adjusted(l.adjustments(self.levelling_state.loaded, y));
+                &adjusted
+            }
+        };
         let r = match self.mode.flow {
             FlowMode::Closed | FlowMode::Band => {
                 car.derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo)
@@ -529,19 +561,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         };
         let mut ev = r.map_err(|e| e.at(t))?;
         if let Some(l) = &self.levelling {
-            // The valve's flows on top of the orifice's (on an edge, the spring's rate
-            // is then the edge's own, `dm/dt`).
-            let m = if let Some(sigma) = self.mode.flow.sigma() {
-                self.edge_rates(sigma, y).0
-            } else {
-                y.spring_air_kg()
-            };
-            let rho_s = m / car.spring.volume_m3(ev.height_m);
-            let valve = self.levelling_state.valve;
-            ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, y, out);
-            ev.levelling_valve = valve;
-            (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
-            ev.levelling_error_m = l.error_m(y);
+            self.add_levelling(l, car, y, &ev, out);
         }
         if self.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;
@@ -551,6 +571,32 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             s.rates(y, a, out);
         }
         Ok(ev)
+    }
+
+    /// The levelling valve's flows on top of the orifice's in an evaluation (on an
+    /// edge, the spring's rate is then the edge's own, `dm/dt`). Out of the thesis's
+    /// path.
+    #[inline(never)]
+    fn add_levelling(
+        &self,
+        l: &Levelling,
+        car: &QuarterCar,
+        y: &State,
+        ev: &Evaluation,
+        out: &mut State,
+    ) {
+        let m = match self.mode.flow.sigma() {
+            Some(sigma) => self.edge_rates(sigma, y).0,
+            None => y.spring_air_kg(),
+        };
+        let rho_s = m / car.spring.volume_m3(ev.height_m);
+        l.add_flows(
+            self.levelling_state.valve,
+            ev.spring_pressure_pa,
+            rho_s,
+            y,
+            out,
+        );
     }
 
     /// The control law's part of [`Self::switching`]: its switching functions (or,
@@ -1046,6 +1092,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
 
     fn air_ledger(&self, y: &State) -> Option<AirLedger> {
         HybridCar::air_ledger(self, y)
+    }
+
+    fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
+        HybridCar::levelling_reading(self, y)
     }
 
     fn set_breakpoint(&mut self, t: f64) {

@@ -110,6 +110,11 @@ pub trait HybridSystem: OdeSystem<STATE_CAPACITY> {
         None
     }
 
+    /// The levelling valve's row at `y`, for a recorder (`None`: no levelling).
+    fn levelling_reading(&self, _y: &State) -> Option<crate::physics::LevellingReading> {
+        None
+    }
+
     /// At a terrain breakpoint: whether a unilateral tire's contact changed there.
     fn recheck_contact(&mut self, _t: f64, _y: &State) -> Option<hybrid::ContactEvent> {
         None

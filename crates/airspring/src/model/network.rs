@@ -192,7 +192,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             orifice_command_diameter_m: self.diameter_m,
             z_m: road.z_m,
             tire_force_n: self.car.contact_force_n(y, road),
-            ..Evaluation::default()
         })
     }
 

@@ -33,7 +33,8 @@ use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
     AirLedger, AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, Levelling,
-    LevellingState, QuarterCar, State, StateLayout, StateVector, Valve, ValveState, STATE_CAPACITY,
+    LevellingReading, LevellingState, QuarterCar, State, StateLayout, StateVector, Valve,
+    ValveState, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
@@ -152,6 +153,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The levelling loop's discrete state.
     pub fn levelling_state(&self) -> &LevellingState {
         &self.levelling_state
+    }
+
+    /// The levelling valve's row at `y` (with levelling).
+    pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
+        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
+        let (ps, _, rho_s, ..) = self.car.pressures(y);
+        Some(l.reading(&self.levelling_state, y, ps, rho_s))
     }
 
     /// The air added and vented and the balance at `y` (with levelling).
@@ -310,13 +318,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         let ev = car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| e.at(t))?;
-        let mut ev = self.with_extras(ev, y, dydt);
+        let ev = self.with_extras(ev, y, dydt);
         let rho_s = y.spring_air_kg() / car.spring.volume_m3(ev.height_m);
-        let valve = self.levelling_state.valve;
-        ev.levelling_flow_kg_s = l.add_flows(valve, ev.spring_pressure_pa, rho_s, y, dydt);
-        ev.levelling_valve = valve;
-        (ev.air_added_kg, ev.air_vented_kg) = l.ledger_kg(y);
-        ev.levelling_error_m = l.error_m(y);
+        l.add_flows(
+            self.levelling_state.valve,
+            ev.spring_pressure_pa,
+            rho_s,
+            y,
+            dydt,
+        );
         Ok(ev)
     }
 

@@ -149,6 +149,21 @@ impl ValvePosition {
     }
 }
 
+/// What a recorded row shows of the levelling valve (all 0 and closed without it).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LevellingReading {
+    /// The height error the valve sees (m; the filtered deflection).
+    pub error_m: f64,
+    /// The valve's position.
+    pub valve: ValvePosition,
+    /// Its net flow into the spring, supply − exhaust (kg/s).
+    pub flow_kg_s: f64,
+    /// Air added so far (kg).
+    pub air_added_kg: f64,
+    /// Air vented so far (kg).
+    pub air_vented_kg: f64,
+}
+
 /// The levelling loop's discrete state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LevellingState {
@@ -284,6 +299,19 @@ impl Levelling {
         out.set_slot(i, sup);
         out.set_slot(i + 1, exh);
         sup - exh
+    }
+
+    /// The row a recorder shows at `y` in state `s`, the spring at `(p_s, ρ_s)`.
+    pub fn reading(&self, s: &LevellingState, y: &State, ps: f64, rho_s: f64) -> LevellingReading {
+        let (sup, exh) = self.flows_kg_s(s.valve, ps, rho_s);
+        let (air_added_kg, air_vented_kg) = self.ledger_kg(y);
+        LevellingReading {
+            error_m: self.error_m(y),
+            valve: s.valve,
+            flow_kg_s: sup - exh,
+            air_added_kg,
+            air_vented_kg,
+        }
     }
 
     /// The loop's state at the start of a run at `(t, y)`: closed, the timer running

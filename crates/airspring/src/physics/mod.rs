@@ -27,7 +27,7 @@ pub use flow::{
 };
 pub use geometry::{Geometry, Shape, SpringGeometry};
 pub use heat::HeatExchange;
-pub use levelling::{AirLedger, Levelling, LevellingState, ValvePosition};
+pub use levelling::{AirLedger, Levelling, LevellingReading, LevellingState, ValvePosition};
 pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
 pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;

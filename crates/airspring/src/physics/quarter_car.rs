@@ -26,7 +26,7 @@ use crate::excitation::RoadInput;
 use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
-use crate::physics::levelling::{AirLedger, Levelling, ValvePosition};
+use crate::physics::levelling::{AirLedger, Levelling};
 use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
@@ -92,17 +92,6 @@ pub struct Evaluation {
     /// Contact force of the road on the tire, static load included (N); negative
     /// when a bilateral tire is pulled, 0 while a unilateral one is airborne.
     pub tire_force_n: f64,
-    /// The levelling valve's net flow into the spring, supply − exhaust (kg/s; 0
-    /// without levelling).
-    pub levelling_flow_kg_s: f64,
-    /// The levelling valve's position (closed without levelling).
-    pub levelling_valve: ValvePosition,
-    /// Air the levelling supply has added so far (kg; 0 without levelling).
-    pub air_added_kg: f64,
-    /// Air the levelling exhaust has vented so far (kg).
-    pub air_vented_kg: f64,
-    /// The height error the levelling valve sees (m; the filtered deflection).
-    pub levelling_error_m: f64,
 }
 
 /// Whether the tire touches the road in an evaluation.
@@ -438,11 +427,6 @@ impl QuarterCar {
             orifice_command_diameter_m: orifice_diameter_m,
             z_m: road.z_m,
             tire_force_n: if touching { contact_force } else { 0.0 },
-            levelling_flow_kg_s: 0.0,
-            levelling_valve: ValvePosition::Closed,
-            air_added_kg: 0.0,
-            air_vented_kg: 0.0,
-            levelling_error_m: 0.0,
         })
     }
 

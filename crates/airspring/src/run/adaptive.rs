@@ -22,7 +22,7 @@ use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::slot;
 use crate::physics::time_scales::{fastest_rate, Rate};
-use crate::physics::{Evaluation, State, STATE_CAPACITY};
+use crate::physics::{Evaluation, LevellingReading, State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
@@ -557,6 +557,11 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                         self.transmissibility()
                     } else {
                         0.0
+                    },
+                    levelling: if needs == Needs::Everything {
+                        self.system.levelling_reading(&y).unwrap_or_default()
+                    } else {
+                        LevellingReading::default()
                     },
                 });
             }

@@ -131,6 +131,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             derivative,
             evaluation,
             transmissibility_so_far: self.trans_before_step,
+            levelling: self.system.levelling_reading(&self.y).unwrap_or_default(),
         })
     }
 

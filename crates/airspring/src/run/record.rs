@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::measure::{Measurement, SteadyState};
 use crate::model::hybrid::{BandEvent, ContactEvent, DiscreteEvent, Switched};
-use crate::physics::{AirLedger, Evaluation, State};
+use crate::physics::{AirLedger, Evaluation, LevellingReading, State};
 
 /// One recorded instant of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,6 +22,8 @@ pub struct Sample {
     /// The measurement's max/min transmissibility so far (before this step's update, as
     /// the listing prints it).
     pub transmissibility_so_far: f64,
+    /// The levelling valve's row (all 0 without levelling).
+    pub levelling: LevellingReading,
 }
 
 /// What a recorder reads of its samples, so that a driver computes no more.

@@ -26,6 +26,7 @@ use crate::excitation::RoadInput;
 use crate::params::{Parameters, TireContact};
 use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::{FlowError, FlowModel, OrificeState};
+use crate::physics::levelling::{AirLedger, Levelling};
 use crate::physics::state::{State, StateVector, AIR, VS, VT, XS, XT};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
@@ -152,8 +153,13 @@ impl EvalError {
 pub struct QuarterCar {
     /// Air spring and accumulator.
     pub spring: AirSpring,
-    /// Sprung mass m_s (kg).
+    /// Sprung mass m_s (kg): the body's inertia and weight in Eq. 18 (after a load
+    /// step, the loaded mass).
     pub sprung_mass_kg: f64,
+    /// The sprung mass whose weight the tire's reference carries at `x_t = z`: the
+    /// initial load (MODEL.md "Levelling"). Equal to `sprung_mass_kg` but after a
+    /// load step, whose extra weight then compresses the tire too.
+    pub static_sprung_mass_kg: f64,
     /// Tire mass m_t (kg).
     pub tire_mass_kg: f64,
     /// Spring loss c_s (N·s/m).
@@ -181,6 +187,7 @@ impl QuarterCar {
         Self {
             spring,
             sprung_mass_kg: v.sprung_mass_kg,
+            static_sprung_mass_kg: v.sprung_mass_kg,
             tire_mass_kg: v.tire_mass_kg,
             spring_damping_n_s_m: v.spring_damping_n_s_m,
             tire_frequency_rad_s: v.tire_frequency_rad_s,
@@ -198,7 +205,7 @@ impl QuarterCar {
         let r = &p.run;
         let st = self
             .spring
-            .static_state(self.sprung_mass_kg * self.gravity_m_s2);
+            .static_state(self.static_sprung_mass_kg * self.gravity_m_s2);
         State::new(
             r.initial_sprung_displacement_m,
             r.initial_sprung_velocity_m_s,
@@ -221,7 +228,7 @@ impl QuarterCar {
     /// The static load on the tire `(m_s + m_t) g` (N).
     #[inline]
     pub fn static_tire_load_n(&self) -> f64 {
-        (self.sprung_mass_kg + self.tire_mass_kg) * self.gravity_m_s2
+        (self.static_sprung_mass_kg + self.tire_mass_kg) * self.gravity_m_s2
     }
 
     /// The road's push on a tire in contact, `F_t = (m_s + m_t) g + k_t (z − x_t) +
@@ -384,8 +391,8 @@ impl QuarterCar {
             Contact::Airborne => false,
         };
         out[VT] = if touching {
-            // Eq. 19 as the thesis writes it (bit for bit).
-            (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+            // Eq. 19 as the thesis writes it (bit for bit; m_s of the reference load).
+            (damper_force - spring_force + self.static_sprung_mass_kg * self.gravity_m_s2) / m_t
                 - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
                 - w_t * w_t * (y[XT] - road.z_m)
         } else {
@@ -446,9 +453,35 @@ impl QuarterCar {
         out[XS] = y[VS];
         out[VS] = (spring_force - damper_force) / m_s - self.gravity_m_s2;
         out[XT] = y[VT];
-        out[VT] = (damper_force - spring_force + m_s * self.gravity_m_s2) / m_t
+        out[VT] = (damper_force - spring_force + self.static_sprung_mass_kg * self.gravity_m_s2)
+            / m_t
             - 2.0 * self.tire_damping_ratio * w_t * (y[VT] - road.zdot_m_s)
             - w_t * w_t * (y[XT] - road.z_m);
+    }
+
+    /// This car with `extra_mass_kg` on the body (a load step: inertia and weight, not
+    /// the tire's reference) and `extra_air_kg` more air in total (levelling's added
+    /// less vented): the car of the moment (MODEL.md "Levelling").
+    #[inline]
+    pub fn adjusted(&self, (extra_mass_kg, extra_air_kg): (f64, f64)) -> QuarterCar {
+        let mut car = *self;
+        car.sprung_mass_kg += extra_mass_kg;
+        car.total_air_kg += extra_air_kg;
+        car
+    }
+
+    /// The air a levelling valve added and vented by `y` and the balance
+    /// `|m − m₀ − added + vented| / m₀`, `m` recomputed from the two pressures through
+    /// the gas law and `m₀` this car's static air (MODEL.md "Levelling").
+    pub fn air_ledger(&self, levelling: &Levelling, loaded: bool, y: &State) -> AirLedger {
+        let (added, vented) = levelling.ledger_kg(y);
+        let car = self.adjusted(levelling.adjustments(loaded, y));
+        let m0 = self.total_air_kg;
+        AirLedger {
+            air_added_kg: added,
+            air_vented_kg: vented,
+            air_balance_relative: (car.air_mass_from_pressures(y) - m0 - added + vented).abs() / m0,
+        }
     }
 
     /// The relative change of the total air, recomputed from the pressures

@@ -43,7 +43,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
         mut integrator: I,
     ) -> Result<Self, SimError> {
         let r = &params.run;
-        let y = system.car.initial_state(params);
+        let y = system.initial_state(params);
         system.start_law(r.start_time_s, &y);
         let mut dydt = State::default();
         integrator.start(&mut system, r.start_time_s, &y.0, &mut dydt.0)?;
@@ -131,6 +131,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             derivative,
             evaluation,
             transmissibility_so_far: self.trans_before_step,
+            levelling: self.system.levelling_reading(&self.y).unwrap_or_default(),
         })
     }
 
@@ -142,13 +143,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             if self.t >= self.next_output_s {
                 recorder.record(&self.sample()?);
                 self.next_output_s = self.t + self.output_interval_s;
-                self.air.observe(&self.system.car, &self.y);
+                self.air
+                    .observe_drift(self.system.air_mass_drift_rel(&self.y));
             }
             if outcome.is_final() {
                 break;
             }
         }
-        self.air.observe(&self.system.car, &self.y);
+        self.air
+            .observe_drift(self.system.air_mass_drift_rel(&self.y));
         let periodic = self.system.terrain.driving_frequency_rad_s().is_some();
         Ok(RunReport {
             measurement: periodic.then(|| self.measurement.result()),
@@ -161,6 +164,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel, I: Integrator<STATE_CAPACITY>>
             events: None,
             steady_state: None,
             period_state: None,
+            air_ledger: self.system.air_ledger(&self.y),
         })
     }
 }

@@ -22,7 +22,7 @@ use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::slot;
 use crate::physics::time_scales::{fastest_rate, Rate};
-use crate::physics::{Evaluation, State, STATE_CAPACITY};
+use crate::physics::{Evaluation, LevellingReading, State, STATE_CAPACITY};
 
 /// Events are located to this width in time (s).
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
@@ -72,7 +72,14 @@ impl AdaptiveSettings {
                 atol: p.solver.atol,
                 ..StepControl::default()
             },
-            steady_state_tolerance: p.solver.steady_state_tolerance,
+            // A load step or the levelling valve changes the response after it may
+            // look periodic (the delay holds the valve for seconds): such a run goes
+            // to its full duration, measured from the settle time on.
+            steady_state_tolerance: if p.levelling.enabled || p.vehicle.has_load_step() {
+                0.0
+            } else {
+                p.solver.steady_state_tolerance
+            },
             max_steps: MAX_ADAPTIVE_STEPS,
             min_cycles: CycleDetector::DEFAULT_MIN_CYCLES,
             air_check_at_rows: true,
@@ -556,6 +563,11 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                     } else {
                         0.0
                     },
+                    levelling: if needs == Needs::Everything {
+                        self.system.levelling_reading(&y).unwrap_or_default()
+                    } else {
+                        LevellingReading::default()
+                    },
                 });
             }
             self.next_output += 1;
@@ -680,6 +692,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
             events: Some(self.events),
             steady_state: self.steady_state(),
             period_state: self.period_state().map(|(_, y)| y),
+            air_ledger: self.system.air_ledger(&self.y),
         })
     }
 }

@@ -231,6 +231,7 @@ impl<const N: usize> Dopri5<N> {
     /// Takes one accepted step from `(t, y)`, no longer than `h_limit`, writing the
     /// new state to `y_new`; returns the step taken. Rejected trials are retried with
     /// a smaller step. The dense output then covers `[t, t + h]`.
+    #[inline]
     pub fn step_from<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,

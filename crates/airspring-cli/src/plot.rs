@@ -276,20 +276,26 @@ where
     let style = color.stroke_width(s.role.width());
     match s.role {
         Role::Reference => {
-            chart
+            let drawn = chart
                 .draw_series(DashedLineSeries::new(points, 9, 6, style))
-                .map_err(err)?
-                .label(s.label.as_str())
-                .legend(move |(x, y)| {
-                    EmptyElement::at((x, y))
-                        + PathElement::new(vec![(0, 0), (9, 0)], style)
-                        + PathElement::new(vec![(15, 0), (24, 0)], style)
-                });
+                .map_err(err)?;
+            if s.label.is_empty() {
+                return Ok(());
+            }
+            drawn.label(s.label.as_str()).legend(move |(x, y)| {
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (9, 0)], style)
+                    + PathElement::new(vec![(15, 0), (24, 0)], style)
+            });
         }
         Role::Subject | Role::Compared => {
-            chart
+            let drawn = chart
                 .draw_series(LineSeries::new(points, style))
-                .map_err(err)?
+                .map_err(err)?;
+            if s.label.is_empty() {
+                return Ok(());
+            }
+            drawn
                 .label(s.label.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
         }
@@ -404,11 +410,21 @@ fn draw_time<DB: DrawingBackend>(
     if let Some(sub) = plot.subtitle {
         centred(sub, 48, 19)?;
     }
+    // The legend goes where it hides no line; if every corner would hide some, the
+    // range grows upwards to make room for it above the lines.
+    let (w_px, h_px) = body.dim_in_pixel();
+    let legend = legend_box(plot.series, (w_px, h_px));
+    let (bottom, mut top) = (y0 - pad, y1 + pad);
+    let (mut corner, hidden) = quiet_corner(plot.series, (x0, x1), (bottom, top), legend);
+    if hidden > 0 && legend.1 < 0.6 {
+        top = bottom + (top - bottom) / (1.0 - legend.1);
+        corner = SeriesLabelPosition::UpperRight;
+    }
     let mut chart = ChartBuilder::on(&body)
         .margin(20)
         .x_label_area_size(60)
         .y_label_area_size(80)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+        .build_cartesian_2d(x0..x1, bottom..top)
         .map_err(err)?;
     chart
         .configure_mesh()
@@ -427,13 +443,57 @@ fn draw_time<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(corner)
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .label_font((FAMILY, 17))
         .draw()
         .map_err(err)?;
     Ok(())
+}
+
+/// The legend box as fractions of the chart's (width, height), roughly as plotters
+/// draws it at font 17 (rows of ~22 px, ~9 px a character, the sample line and
+/// margins); the chart is the area less its label areas and margins.
+fn legend_box(series: &[Series], (w_px, h_px): (u32, u32)) -> (f64, f64) {
+    let labels = series.iter().filter(|s| !s.label.is_empty());
+    let rows = labels.clone().count() as f64;
+    let chars = labels.map(|s| s.label.chars().count()).max().unwrap_or(0) as f64;
+    let chart_w = (f64::from(w_px) - 120.0).max(1.0);
+    let chart_h = (f64::from(h_px) - 100.0).max(1.0);
+    (
+        ((50.0 + 9.0 * chars) / chart_w).min(1.0),
+        ((12.0 + 22.0 * rows) / chart_h).min(1.0),
+    )
+}
+
+/// The corner of a time plot whose legend box (fractions of the chart) would hide
+/// the fewest points, upper right first on a tie, and how many it hides.
+fn quiet_corner(
+    series: &[Series],
+    x: (f64, f64),
+    y: (f64, f64),
+    (fw, fh): (f64, f64),
+) -> (SeriesLabelPosition, usize) {
+    let (w, h) = (fw * (x.1 - x.0), fh * (y.1 - y.0));
+    let corners = [
+        (SeriesLabelPosition::UpperRight, x.1 - w, y.1 - h),
+        (SeriesLabelPosition::UpperLeft, x.0, y.1 - h),
+        (SeriesLabelPosition::LowerRight, x.1 - w, y.0),
+        (SeriesLabelPosition::LowerLeft, x.0, y.0),
+    ];
+    corners
+        .into_iter()
+        .map(|(corner, cx, cy)| {
+            let hidden = series
+                .iter()
+                .flat_map(|s| finite(&s.points))
+                .filter(|&(px, py)| px >= cx && px <= cx + w && py >= cy && py <= cy + h)
+                .count();
+            (corner, hidden)
+        })
+        .min_by_key(|c| c.1)
+        .unwrap_or((SeriesLabelPosition::UpperRight, 0))
 }
 
 /// Writes a plot against driving frequency (log axis).
@@ -487,8 +547,20 @@ pub fn stacked_time_plot(out: &Output, what: &str, plots: &[TimePlot<'_>]) -> an
         root: DrawingArea<DB, Shift>,
         plots: &[TimePlot<'_>],
     ) -> anyhow::Result<()> {
-        for (area, plot) in root.split_evenly((plots.len(), 1)).into_iter().zip(plots) {
+        // Heights in proportion to the legends' lengths (plus the axes'), so a
+        // long legend has room beside its lines.
+        let weight = |p: &TimePlot<'_>| p.series.len() as f64 + 4.0;
+        let total: f64 = plots.iter().map(weight).sum();
+        let height = f64::from(root.dim_in_pixel().1);
+        let mut rest = root;
+        for (i, plot) in plots.iter().enumerate() {
+            if i + 1 == plots.len() {
+                draw_time(rest, plot)?;
+                break;
+            }
+            let (area, below) = rest.split_vertically((height * weight(plot) / total) as i32);
             draw_time(area, plot)?;
+            rest = below;
         }
         Ok(())
     }

@@ -154,8 +154,11 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
             );
         }
         let b = p.levelling.dead_band_m;
-        for (label, edge) in [("dead band +b", b), ("dead band -b", -b)] {
-            motion.push(series(label, milli(&|_| edge), Role::Reference));
+        // One legend entry for both edges.
+        for (label, edge) in [("dead band ±b", b), ("", -b)] {
+            let mut s = series(label, milli(&|_| edge), Role::Reference);
+            s.color = Some(motion.len() - usize::from(label.is_empty()));
+            motion.push(s);
         }
     }
     let title = format!(

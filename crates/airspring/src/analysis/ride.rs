@@ -18,8 +18,8 @@
 //! **Suspension travel** `x_s − x_t` about its static value (0): rms, min, max,
 //! and the contacts with the volume law's stroke limits (entries beyond either end).
 //!
-//! **Road holding**: the dynamic tire force `F_t − (m_s + m_t) g`, its rms and its
-//! rms over the static load (the dynamic load coefficient, Cebon 1999, *Handbook of
+//! **Road holding**: the dynamic tire force `F_t − (m_s + m_t) g` (with a load
+//! step's mass from its time on), its rms and its rms over the (mean) static load (the dynamic load coefficient, Cebon 1999, *Handbook of
 //! Vehicle–Road Interaction*, §11.2), and the lift-off fraction: the share of the
 //! time the contact force is ≤ 0 (a unilateral tire off the road; for the thesis's
 //! bilateral tire, the share of the time the road would have to pull it down).
@@ -264,11 +264,13 @@ pub fn ride_metrics(
     let window = &samples[first..];
     let travel: Vec<f64> = window.iter().map(|s| s.travel_m).collect();
     let v = &params.vehicle;
-    let static_load = (v.sprung_mass_kg + v.tire_mass_kg) * v.gravity_m_s2;
+    // After a load step the static load is the loaded car's.
     let dynamic: Vec<f64> = window
         .iter()
-        .map(|s| s.tire_force_n - static_load)
+        .map(|s| s.tire_force_n - v.static_load_n(s.t_s))
         .collect();
+    let static_loads: Vec<f64> = window.iter().map(|s| v.static_load_n(s.t_s)).collect();
+    let static_load = static_loads.iter().sum::<f64>() / static_loads.len().max(1) as f64;
     let a_s = &params.air_spring;
     let (lo, hi) = (
         a_s.stroke_min_m - a_s.design_height_m,
@@ -301,6 +303,34 @@ pub fn ride_metrics(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_load_steps_weight_is_static_load_not_dynamic() {
+        // The tire carries exactly the static load before and after a +20% step at
+        // 2 s: no dynamic load, whichever side of the step a sample is on.
+        let mut p = Parameters::thesis();
+        p.vehicle.load_step_kg = 0.2 * p.vehicle.sprung_mass_kg;
+        p.vehicle.load_step_time_s = 2.0;
+        let samples: Vec<RideSample> = (0..4000)
+            .map(|i| {
+                let t_s = f64::from(i) * 1e-3;
+                RideSample {
+                    t_s,
+                    road_m: 0.0,
+                    body_m: 0.0,
+                    tire_m: 0.0,
+                    body_accel_m_s2: 0.0,
+                    travel_m: 0.0,
+                    tire_force_n: p.vehicle.static_load_n(t_s),
+                }
+            })
+            .collect();
+        let m = ride_metrics(&samples, &p, 1.0).unwrap();
+        assert_eq!(m.tire_force_dynamic_rms_n, 0.0);
+        // The two static loads differ by the step's weight.
+        let dw = p.vehicle.static_load_n(2.0) - p.vehicle.static_load_n(1.999);
+        assert!((dw - p.vehicle.load_step_kg * p.vehicle.gravity_m_s2).abs() < 1e-9);
+    }
 
     #[test]
     fn running_rms_and_vdv_of_a_constant() {

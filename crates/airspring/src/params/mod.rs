@@ -87,6 +87,17 @@ impl VehicleParams {
     pub fn loaded_mass_kg(&self) -> f64 {
         self.sprung_mass_kg + self.load_step_kg
     }
+
+    /// The static load on the road at time `t_s` (N): `(m_s + m_t) g`, with the load
+    /// step's mass from its time on.
+    pub fn static_load_n(&self, t_s: f64) -> f64 {
+        let body = if self.has_load_step() && t_s >= self.load_step_time_s {
+            self.loaded_mass_kg()
+        } else {
+            self.sprung_mass_kg
+        };
+        (body + self.tire_mass_kg) * self.gravity_m_s2
+    }
 }
 
 /// The air spring and its accumulator (MODEL.md "Air spring").

@@ -1,11 +1,8 @@
 //! The adaptive integrator through the real binary: the TOML default, the JSON
 //! report's event and steady-state fields, and `converge`.
 
-use assert_cmd::Command;
-
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 #[test]
 fn a_toml_config_runs_adaptive_and_reports_events_and_steady_state() {

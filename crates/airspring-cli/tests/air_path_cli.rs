@@ -6,18 +6,10 @@ use std::path::Path;
 
 use airspring::physics::AirSpring;
 use airspring::Parameters;
-use assert_cmd::Command;
 use predicates::prelude::*;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
+mod common;
+use common::{airspring, write};
 
 #[test]
 fn stiffness_csv_has_the_promised_columns_and_the_closed_spring_its_linearisation() {

@@ -3,17 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use predicates::prelude::*;
+
+mod common;
+use common::{airspring, write};
 
 const GOLDEN: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../airspring/tests/data/golden"
 );
-
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
 
 fn golden(name: &str) -> PathBuf {
     Path::new(GOLDEN).join(name)
@@ -152,12 +150,6 @@ fn rejects(args: &[&str], needles: &[&str]) {
         0,
         "{args:?} left files behind"
     );
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
 }
 
 #[test]

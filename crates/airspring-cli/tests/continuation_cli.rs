@@ -1,12 +1,10 @@
 //! `airspring sweep --continuation up|down|both` on the real binary: the curves of
 //! each direction, the hysteresis bands in the summary, bad input.
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 #[test]
 fn both_directions_name_their_curves_and_report_law_1s_hysteresis_band() {

@@ -5,18 +5,10 @@
 
 use std::path::Path;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
+mod common;
+use common::{airspring, write};
 
 /// A 20% load step (4.6 slug = 67.13 kg) on a flat road with the levelling valve on.
 const LEVELLED: &str = "[vehicle]\nload_step_kg = 13.43\nload_step_time_s = 1.0\n\

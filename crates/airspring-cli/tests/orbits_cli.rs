@@ -2,13 +2,11 @@
 //! doubling and its half-frequency branch, the plot, bad input (exit 2, the flag
 //! named, nothing written).
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 const LAW1: [&str; 9] = [
     "orbits", "--law", "position", "--from", "12", "--to", "14.4", "--points", "7",

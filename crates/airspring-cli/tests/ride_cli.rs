@@ -4,12 +4,10 @@
 
 use std::f64::consts::TAU;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 /// Runs one command line (words split on whitespace) in `dir`; it must succeed.
 fn ok_in(dir: &std::path::Path, line: &str) {

@@ -4,12 +4,10 @@
 
 use std::path::Path;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 const HEADER: &str = "configuration,omega_rad_s,frequency_hz,transmissibility,transmissibility_maxmin,sprung_response_hz,tire_response_hz,dominant_response_hz,dominant_ratio,stroke_exceeded";
 

@@ -5,14 +5,12 @@
 
 use std::fs;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;
 use tempfile::TempDir;
 
-fn airspring() -> Command {
-    Command::cargo_bin("airspring").unwrap()
-}
+mod common;
+use common::airspring;
 
 fn config(dir: &TempDir, name: &str, text: &str) -> String {
     let path = dir.path().join(name);

@@ -430,6 +430,7 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         .collect();
     d.set_item("fit_parameters", fit)?;
     d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;
+    d.set_item("levelling_columns", run_csv::LEVELLING_COLUMNS.to_vec())?;
     d.set_item("sweep_columns", sweep_csv::COLUMNS.to_vec())?;
     d.set_item("ride_columns", ride_csv::COLUMNS.to_vec())?;
     d.set_item("stiffness_columns", stiffness_csv::COLUMNS.to_vec())?;
@@ -438,18 +439,29 @@ fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 
 // ---------------------------------------------------------------- simulate
 
-/// A run's time history as it goes, a column per `simulate --out` column.
-struct Columns([Vec<f64>; run_csv::COLUMNS.len()]);
+/// A run's time history as it goes, a column per `simulate --out` column: the
+/// run columns, and the levelling ones (kept only for a run that levels or steps
+/// its load, as the CSV does).
+struct Columns(
+    [Vec<f64>; run_csv::COLUMNS.len()],
+    [Vec<f64>; run_csv::LEVELLING_COLUMNS.len()],
+);
 
 impl Default for Columns {
     fn default() -> Self {
-        Self(std::array::from_fn(|_| Vec::new()))
+        Self(
+            std::array::from_fn(|_| Vec::new()),
+            std::array::from_fn(|_| Vec::new()),
+        )
     }
 }
 
 impl Recorder for Columns {
     fn record(&mut self, sample: &Sample) {
         for (column, v) in self.0.iter_mut().zip(run_csv::row_values(sample)) {
+            column.push(v);
+        }
+        for (column, v) in self.1.iter_mut().zip(run_csv::levelling_values(sample)) {
             column.push(v);
         }
     }
@@ -565,6 +577,11 @@ fn simulate<'py>(
         let c = PyDict::new(py);
         for (name, column) in run_csv::COLUMNS.iter().zip(&history.0) {
             c.set_item(name, f64_bytes(py, column)?)?;
+        }
+        if run_csv::RunCsv::of(&p) == run_csv::RunCsv::Levelling {
+            for (name, column) in run_csv::LEVELLING_COLUMNS.iter().zip(&history.1) {
+                c.set_item(name, f64_bytes(py, column)?)?;
+            }
         }
         Some(c)
     } else {

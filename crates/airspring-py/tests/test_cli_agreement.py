@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 import airspring
-from conftest import GOLDEN, cli_json, run_cli
+from conftest import GOLDEN, ROOT, cli_json, run_cli
 
 CASES = [
     ("thesis-closed-omega4", None),
@@ -97,3 +97,16 @@ def test_a_recorded_run_equals_the_run_csv(cli, tmp_path):
     assert list(got.columns) == list(airspring.RUN_COLUMNS)
     pd.testing.assert_frame_equal(got, want, check_exact=True, check_dtype=False)
     assert np.all(np.diff(got["t_s"]) > 0)
+
+
+def test_a_levelled_run_equals_the_run_csv_with_its_levelling_columns(cli, tmp_path):
+    # The README's levelling example: a 20% load step and the valve (MODEL.md "Levelling").
+    config = ROOT / "examples" / "data" / "levelling.toml"
+    out = tmp_path / "run.csv"
+    run_cli(cli, "simulate", config, "--out", out)
+    want = pd.read_csv(out)
+    r = airspring.simulate(airspring.Parameters.from_toml(config))
+    got = r.to_pandas()
+    assert list(got.columns) == list(airspring.RUN_COLUMNS + airspring.LEVELLING_COLUMNS)
+    pd.testing.assert_frame_equal(got, want, check_exact=True, check_dtype=False)
+    assert got["air_added_kg"].iloc[-1] == r.air_added_kg

@@ -21,6 +21,9 @@ METRICS: tuple[str, ...] = tuple(n for n, _ in _NAMES["metrics"])
 OBJECTIVES: tuple[str, ...] = tuple(n for n, _ in _NAMES["objectives"])
 FIT_PARAMETERS: tuple[str, ...] = tuple(n for n, _ in _NAMES["fit_parameters"])
 RUN_COLUMNS: tuple[str, ...] = tuple(_NAMES["run_columns"])
+#: The columns a run with levelling or a load step adds after ``RUN_COLUMNS``
+#: (``simulate --out`` adds them too).
+LEVELLING_COLUMNS: tuple[str, ...] = tuple(_NAMES["levelling_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
 RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
@@ -88,7 +91,8 @@ class SimulationResult:
     ``air_added_kg``, ``air_vented_kg``, ``air_balance_relative``, ``parameters``), and, if
     recorded, the time history (on a road, which has no driving frequency, the
     transmissibility fields are ``None``): ``history`` (``{column: numpy array}``, the columns
-    of ``simulate --out``, SI, pressures absolute) and ``to_pandas()``.
+    of ``simulate --out``, SI, pressures absolute; with levelling or a load step also
+    ``LEVELLING_COLUMNS``) and ``to_pandas()``.
     """
 
     terrain: str
@@ -208,7 +212,7 @@ def simulate(
         raise ValueError(f"{p.source}: {e}") from None
     history = None
     if columns is not None:
-        history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS}
+        history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS + LEVELLING_COLUMNS if name in columns}
     return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
 
 

@@ -73,14 +73,7 @@ impl Exporter for RunCsv {
         match self {
             RunCsv::Plain => CsvOutput.row(s, out),
             RunCsv::Levelling => {
-                let l = &s.levelling;
-                let extra = [
-                    l.error_m,
-                    l.valve.signum(),
-                    l.flow_kg_s + 0.0,
-                    l.air_added_kg,
-                    l.air_vented_kg,
-                ];
+                let extra = levelling_values(s);
                 for (i, v) in row_values(s).iter().chain(&extra).enumerate() {
                     if i > 0 {
                         out.write_all(b",")?;
@@ -114,6 +107,19 @@ impl Exporter for CsvOutput {
         }
         out.write_all(b"\n")
     }
+}
+
+/// A sample's values in [`LEVELLING_COLUMNS`] order (for a front end that keeps
+/// them as numbers).
+pub fn levelling_values(s: &Sample) -> [f64; LEVELLING_COLUMNS.len()] {
+    let l = &s.levelling;
+    [
+        l.error_m,
+        l.valve.signum(),
+        l.flow_kg_s + 0.0,
+        l.air_added_kg,
+        l.air_vented_kg,
+    ]
 }
 
 /// A sample's values in [`COLUMNS`] order (for a front end that keeps them as

@@ -83,7 +83,7 @@ pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
             &[
                 FrequencyPlot {
                     title: &title("Periodic orbits"),
-                    y_desc: "transmissibility T = range x_s / range x_t",
+                    y_desc: "T = range x_s / range x_t",
                     reference_y: Some(1.0),
                     series: &t,
                     legend_lower_left: false,

@@ -9,7 +9,7 @@ use airspring::Parameters;
 use predicates::prelude::*;
 
 mod common;
-use common::{airspring, write};
+use common::{airspring, json_of, write};
 
 #[test]
 fn stiffness_csv_has_the_promised_columns_and_the_closed_spring_its_linearisation() {
@@ -59,24 +59,20 @@ fn stiffness_json_has_the_promised_arrays() {
         "pipe.toml",
         "[solver]\nflow_model = \"pipe\"\n[orifice]\ndead_band = 0.0\n[pipe]\ninner_diameter_m = 0.004\n",
     );
-    let out = airspring()
-        .args([
-            "stiffness",
-            &cfg,
-            "--amplitude",
-            "0.001",
-            "--from",
-            "0.1",
-            "--to",
-            "10",
-        ])
-        .args(["--points", "4", "--json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(
+        airspring()
+            .args([
+                "stiffness",
+                &cfg,
+                "--amplitude",
+                "0.001",
+                "--from",
+                "0.1",
+                "--to",
+                "10",
+            ])
+            .args(["--points", "4", "--json"]),
+    );
     for key in ["frequency_hz", "stiffness_n_m", "loss_angle_deg"] {
         assert_eq!(v[key].as_array().map(|a| a.len()), Some(4), "{key}: {v}");
     }
@@ -257,26 +253,22 @@ fn a_spring_table_from_csv_runs() {
         "bag.toml",
         "[orifice]\ndead_band = 0.0\n[spring_table]\ncsv = \"bag.csv\"\n",
     );
-    let out = airspring()
-        .args([
-            "stiffness",
-            &cfg,
-            "--amplitude",
-            "0.0001",
-            "--from",
-            "2",
-            "--to",
-            "2",
-            "--points",
-            "1",
-        ])
-        .args(["--orifice-in", "0", "--json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(
+        airspring()
+            .args([
+                "stiffness",
+                &cfg,
+                "--amplitude",
+                "0.0001",
+                "--from",
+                "2",
+                "--to",
+                "2",
+                "--points",
+                "1",
+            ])
+            .args(["--orifice-in", "0", "--json"]),
+    );
     let st = s.static_state(p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2);
     let k = s.linear_stiffness_n_m(st.pressure_pa, s.volume_m3(s.design_height_m));
     let got = v["stiffness_n_m"][0].as_f64().unwrap();

@@ -8,7 +8,7 @@ use std::path::Path;
 use predicates::prelude::*;
 
 mod common;
-use common::{airspring, write};
+use common::{airspring, json_of, write};
 
 /// A 20% load step (4.6 slug = 67.13 kg) on a flat road with the levelling valve on.
 const LEVELLED: &str = "[vehicle]\nload_step_kg = 13.43\nload_step_time_s = 1.0\n\
@@ -21,17 +21,13 @@ fn simulate_json_csv_and_plot_show_the_levelling() {
     let dir = tempfile::tempdir().unwrap();
     let cfg = write(dir.path(), "level.toml", LEVELLED);
     let (csv, png) = (dir.path().join("run.csv"), dir.path().join("run.png"));
-    let out = airspring()
-        .args(["simulate", &cfg, "--json", "--out"])
-        .arg(&csv)
-        .arg("--plot")
-        .arg(&png)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(
+        airspring()
+            .args(["simulate", &cfg, "--json", "--out"])
+            .arg(&csv)
+            .arg("--plot")
+            .arg(&png),
+    );
     let added = v["air_added_kg"].as_f64().expect("air_added_kg");
     assert!(added > 0.0, "{v}");
     assert_eq!(v["air_vented_kg"].as_f64(), Some(0.0));

@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 use predicates::prelude::*;
 
 mod common;
-use common::airspring;
+use common::{airspring, json_of};
 
 /// Runs one command line (words split on whitespace) in `dir`; it must succeed.
 fn ok_in(dir: &std::path::Path, line: &str) {
@@ -54,23 +54,16 @@ fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
 
 #[test]
 fn ride_json_has_the_issues_keys_and_the_table_one_row_per_configuration() {
-    let out = airspring()
-        .args([
-            "ride",
-            "--road",
-            "iso8608:C",
-            "--speed",
-            "20",
-            "--distance",
-            "400",
-            "--json",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(airspring().args([
+        "ride",
+        "--road",
+        "iso8608:C",
+        "--speed",
+        "20",
+        "--distance",
+        "400",
+        "--json",
+    ]));
     for key in [
         "body_accel_rms_m_s2",
         "body_accel_wk_rms_m_s2",
@@ -151,23 +144,15 @@ fn comfort_of_a_measured_sine_is_its_wk_weighted_rms() {
         text.push_str(&format!("{t},{},0\n", (TAU * 8.0 * t).sin()));
     }
     std::fs::write(dir.path().join("rec.csv"), text).unwrap();
-    let out = airspring()
-        .current_dir(dir.path())
-        .args([
-            "comfort",
-            "rec.csv",
-            "--column",
-            "seat_m_s2",
-            "--json",
-            "--settle",
-            "10",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(airspring().current_dir(dir.path()).args([
+        "comfort",
+        "rec.csv",
+        "--column",
+        "seat_m_s2",
+        "--json",
+        "--settle",
+        "10",
+    ]));
     let aw = v["body_accel_wk_rms_m_s2"].as_f64().unwrap();
     assert!((aw / (1.036 / 2f64.sqrt()) - 1.0).abs() < 0.01, "{aw}");
     // Two _m_s2 columns and no --column: ambiguous, named.
@@ -181,21 +166,17 @@ fn comfort_of_a_measured_sine_is_its_wk_weighted_rms() {
 
 #[test]
 fn simulate_takes_a_road_and_reports_no_transmissibility_on_it() {
-    let out = airspring()
-        .args([
-            "simulate",
-            "--road",
-            "bump:height=0.05,length=0.5",
-            "--speed",
-            "10",
-        ])
-        .args(["--distance", "20", "--integrator", "adaptive", "--json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(
+        airspring()
+            .args([
+                "simulate",
+                "--road",
+                "bump:height=0.05,length=0.5",
+                "--speed",
+                "10",
+            ])
+            .args(["--distance", "20", "--integrator", "adaptive", "--json"]),
+    );
     assert!(v["transmissibility"].is_null(), "{v}");
     assert_eq!(v["terrain"], "bump");
 }
@@ -384,15 +365,11 @@ fn a_random_road_from_a_config_lasts_its_length_over_its_speed() {
         "[terrain]\nkind = \"iso8608\"\nroad_class = \"C\"\nspeed_m_s = 20.0\nlength_m = 400.0\n",
     )
     .unwrap();
-    let out = airspring()
-        .current_dir(dir.path())
-        .args(["simulate", "road.toml", "--json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = json_of(
+        airspring()
+            .current_dir(dir.path())
+            .args(["simulate", "road.toml", "--json"]),
+    );
     assert_eq!(v["parameters"]["run"]["duration_s"].as_f64(), Some(20.0));
     assert!(
         (v["end_time_s"].as_f64().unwrap() - 20.0).abs() < 1e-9,

@@ -131,4 +131,28 @@ fn bad_input_exits_2_naming_the_flag_and_writes_nothing() {
                 .and(predicate::str::contains("periodic")),
         );
     assert!(!plot.exists());
+    // Levelling and a load step make the system non-periodic in time (the air
+    // supplied, the mass changed at one instant): no orbit to shoot.
+    for (config, named) in [
+        ("[levelling]\nenabled = true\n", "levelling.enabled = true"),
+        (
+            "[vehicle]\nload_step_kg = 10\n",
+            "vehicle.load_step_kg = 10",
+        ),
+    ] {
+        let path = dir.path().join("aperiodic.toml");
+        std::fs::write(&path, config).unwrap();
+        airspring()
+            .arg("orbits")
+            .arg(&path)
+            .args([
+                "--law", "position", "--from", "8", "--to", "9", "--points", "2",
+            ])
+            .arg("--plot")
+            .arg(&plot)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(named).and(predicate::str::contains("time-periodic")));
+        assert!(!plot.exists(), "{config} wrote a plot");
+    }
 }

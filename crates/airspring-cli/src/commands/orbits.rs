@@ -65,9 +65,10 @@ pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
     let bar = super::progress_bar(a.points as u64, "orbits");
     let diagram = follow_orbits(&p, &omegas, &ShootingOptions::default(), &|_| bar.inc(1))
         .map_err(|e| match e {
-            OrbitError::NotPeriodic { .. } | OrbitError::Order { .. } | OrbitError::AirNetwork => {
-                bad(format!("{}: {e}", scenario.source))
-            }
+            OrbitError::NotPeriodic { .. }
+            | OrbitError::Order { .. }
+            | OrbitError::AirNetwork
+            | OrbitError::NotTimePeriodic { .. } => bad(format!("{}: {e}", scenario.source)),
             e => anyhow::anyhow!("{}: {e}", scenario.source),
         })?;
     bar.finish_and_clear();

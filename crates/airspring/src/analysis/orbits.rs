@@ -142,6 +142,17 @@ pub enum OrbitError {
         "periodic orbits run the two-volume model: a pipe or heat exchange (solver.flow_model, gas.heat_transfer) is not supported"
     )]
     AirNetwork,
+    /// Levelling or a load step: the air is not conserved and the system is not
+    /// time-periodic, so no orbit repeats.
+    #[error(
+        "periodic orbits need a time-periodic system: {key} = {value} (levelling's delay and supply, or a load step, make it non-periodic); turn it off"
+    )]
+    NotTimePeriodic {
+        /// The key that makes it so.
+        key: &'static str,
+        /// Its value.
+        value: String,
+    },
     /// Invalid parameters.
     #[error(transparent)]
     Parameters(#[from] InvalidParameters),
@@ -188,6 +199,18 @@ fn at_frequency(params: &Parameters, omega_rad_s: f64) -> Result<Parameters, Orb
     p.solver.integrator = IntegratorKind::Adaptive;
     if p.uses_air_network() {
         return Err(OrbitError::AirNetwork);
+    }
+    if p.levelling.enabled {
+        return Err(OrbitError::NotTimePeriodic {
+            key: "levelling.enabled",
+            value: "true".into(),
+        });
+    }
+    if p.vehicle.has_load_step() {
+        return Err(OrbitError::NotTimePeriodic {
+            key: "vehicle.load_step_kg",
+            value: p.vehicle.load_step_kg.to_string(),
+        });
     }
     p.validate()?;
     let car = HybridCar::of(&p)?;

@@ -68,3 +68,31 @@ fn continuation_needs_the_adaptive_integrator_and_a_known_direction() {
         assert!(!csv.exists());
     }
 }
+
+#[test]
+fn continuation_refuses_levelling_and_a_load_step_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.csv");
+    for (config, named) in [
+        ("[levelling]\nenabled = true\n", "levelling.enabled = true"),
+        (
+            "[vehicle]\nload_step_kg = 10\n",
+            "vehicle.load_step_kg = 10",
+        ),
+    ] {
+        let path = dir.path().join("changing.toml");
+        std::fs::write(&path, config).unwrap();
+        airspring()
+            .arg("sweep")
+            .arg(&path)
+            .args(["--from", "4", "--to", "8", "--points", "3"])
+            .args(["--continuation", "up", "--out"])
+            .arg(&out)
+            .assert()
+            .code(2)
+            .stderr(
+                predicates::str::contains(named).and(predicates::str::contains("--continuation")),
+            );
+        assert!(!out.exists(), "{config} wrote a sweep");
+    }
+}

@@ -40,6 +40,24 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         omega: None,
         integrator: a.integrator,
     })?;
+    if let (Some(d), true) = (&a.continuation, !directions.is_empty()) {
+        // The next frequency starts from the last one's state: a state that has
+        // taken on levelling air or a load step's sag is not where a run starts.
+        let p = &scenario.params;
+        let aperiodic = if p.levelling.enabled {
+            Some("levelling.enabled = true".to_string())
+        } else if p.vehicle.has_load_step() {
+            Some(format!("vehicle.load_step_kg = {}", p.vehicle.load_step_kg))
+        } else {
+            None
+        };
+        if let Some(key) = aperiodic {
+            return Err(bad(format!(
+                "--continuation {d}: {}: {key}: a warm start carries the state from one frequency to the next, and levelling or a load step changes the car during a run; sweep without --continuation",
+                scenario.source
+            )));
+        }
+    }
     if !directions.is_empty() {
         // A warm start is adaptive (the fixed-step drivers start from rest).
         scenario.params.solver.integrator = IntegratorKind::Adaptive;

@@ -56,8 +56,9 @@ fn balanced_and_level(p: &Parameters, r: &RunReport, rec: &[Sample]) -> AirLedge
 #[test]
 fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill_time() {
     // The valve on the deflection itself (no filter): the prediction below is then
-    // the whole story.
-    let mut p = load_step(0.2, 14.0);
+    // the whole story. 20 s: the fill ends near 10.5 s, and a second opening would
+    // come a delay (6 s) after the body left the band again.
+    let mut p = load_step(0.2, 20.0);
     p.levelling.height_filter_s = 0.0;
     let (r, rec) = run(&p);
     let l = &p.levelling;
@@ -86,9 +87,9 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
 
     // The fill time, predicted from the supply's flow law. The spring's force
     // (p − p0) A_p carries the new load at any height, so quasi-statically the fill
-    // runs at the pressure p₁ = p0 + (m_s + Δm) g / A_p and ends where the error
-    // enters the band, e = −b, i.e. at the volume V(h_d − b). The spring then holds
-    // m₁ = ρ(p₁) V(h_d − b) with the gas law ρ = ρ0 (p/p0)^(1/γ) (the polytropic law
+    // runs at the pressure p₁ = p0 + (m_s + Δm) g / A_p and ends where the valve
+    // closes, at the design height (e = 0), i.e. at the volume V(h_d). The spring then
+    // holds m₁ = ρ(p₁) V(h_d) with the gas law ρ = ρ0 (p/p0)^(1/γ) (the polytropic law
     // of the model, n = γ): Δm = m₁ − m₀, m₀ its static air at the initial load. The
     // supply (p_sup = 10 bar, at the wall temperature: ρ_sup = p_sup/(R T)) into
     // p₁ ≈ 3.8 bar is choked (p₁/p_sup < 0.528), so the nozzle's flow does not
@@ -104,7 +105,7 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
     let p0_static = a.ambient_pressure_pa + v.sprung_mass_kg * g / area_p;
     let p1 = a.ambient_pressure_pa + (v.sprung_mass_kg + v.load_step_kg) * g / area_p;
     let m0 = rho(p0_static) * volume(a.design_height_m);
-    let m1 = rho(p1) * volume(a.design_height_m - b);
+    let m1 = rho(p1) * volume(a.design_height_m);
     let dm = m1 - m0;
     let rho_sup = l.supply_pressure_pa / (p.gas.gas_constant_j_kg_k * p.gas.wall_temperature_k);
     assert!(p1 / l.supply_pressure_pa < 0.528, "choked");
@@ -143,22 +144,28 @@ fn after_a_20_percent_load_step_the_height_returns_after_the_delay_plus_the_fill
         t_fill > 1.0 && tol < 0.1 * t_fill,
         "a prediction worth the name: fill {t_fill} s, tolerance {tol} s"
     );
-    // The valve closed as the error entered the band, so the body rests at the band's
-    // edge: the fill's end leaves an oscillation of at most ė/ω_n (an undamped
-    // oscillator whose ramp stops), ω_n the closed spring's under the new load
-    // (stiffness ∝ p₁, mass m_s + Δm), around a rest point just inside.
+    // The valve closed at the design height, so the body rests there: the fill's end
+    // leaves an oscillation of at most ė/ω_n (an undamped oscillator whose ramp
+    // stops), ω_n the closed spring's under the new load (stiffness ∝ p₁, mass
+    // m_s + Δm), around a rest point the body's lag ė c_s/k short of it — well inside
+    // the band, and the valve never opens again.
     let lin = LinearSpring::of(&p);
     let omega = lin.closed_natural_frequency_rad_s
         * (p1 / p0_static * v.sprung_mass_kg / (v.sprung_mass_kg + v.load_step_kg)).sqrt();
-    let swing = rise_m_s / omega;
+    let swing = rise_m_s / omega + rise_m_s * v.spring_damping_n_s_m / k;
+    assert!(
+        swing < 0.5 * b,
+        "the rest band {swing} m is inside the dead band"
+    );
     let after = rec.iter().filter(|s| s.t_s >= t_back);
     for s in after {
         let e = error(s);
         assert!(
-            e >= -b - swing && e <= b,
-            "e = {e} m at {} s: outside [-b - {swing:.2e}, b]",
+            e.abs() <= swing,
+            "e = {e} m at {} s: outside ±{swing:.2e} m of the design height",
             s.t_s
         );
+        assert_eq!(s.levelling.valve, ValvePosition::Closed, "at {} s", s.t_s);
     }
     // The air added is what the fill passed: Δm to the same share as the fill time.
     let end = rec.last().unwrap();

@@ -251,7 +251,7 @@ class LevellingSection(Section):
     supply_pressure_pa: float
     """Absolute pressure (Pa) of the supply reservoir; above the spring's static pressure at the largest load. 1e6 Pa (10 bar)."""
     supply_diameter_m: float
-    """Diameter (m) of the supply restriction (compressible nozzle, orifice.discharge_coefficient; no backflow). 0.0003 m (a 20% load on the closed thesis spring in 1.2 s); 0 = no supply."""
+    """Diameter (m) of the supply restriction (compressible nozzle, orifice.discharge_coefficient; no backflow). 0.0003 m (a 20% load on the closed thesis spring made up in 3 s); 0 = no supply."""
     exhaust_diameter_m: float
     """Diameter (m) of the exhaust restriction to the atmosphere. 0.0005 m; 0 = no exhaust."""
 

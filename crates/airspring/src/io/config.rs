@@ -111,7 +111,7 @@ pub const KEY_DOCS: &[(&str, &str, &str)] = &[
     ("levelling", "height_filter_s", "Time constant (s) of the first-order low-pass through which the valve sees the height error x_s - x_t (its mean on a rough road). 1 s; 0 = the deflection itself."),
     ("levelling", "dead_band_m", "Half-width (m) of the height band in which the valve rests. 0.01 m (illustrative)."),
     ("levelling", "supply_pressure_pa", "Absolute pressure (Pa) of the supply reservoir; above the spring's static pressure at the largest load. 1e6 Pa (10 bar)."),
-    ("levelling", "supply_diameter_m", "Diameter (m) of the supply restriction (compressible nozzle, orifice.discharge_coefficient; no backflow). 0.0003 m (a 20% load on the closed thesis spring in 1.2 s); 0 = no supply."),
+    ("levelling", "supply_diameter_m", "Diameter (m) of the supply restriction (compressible nozzle, orifice.discharge_coefficient; no backflow). 0.0003 m (a 20% load on the closed thesis spring made up in 3 s); 0 = no supply."),
     ("levelling", "exhaust_diameter_m", "Diameter (m) of the exhaust restriction to the atmosphere. 0.0005 m; 0 = no exhaust."),
     ("spring_table", "csv", "Spring characteristics from a CSV (height_m,volume_m3,effective_area_m2; path relative to this file), monotone cubic; force = gauge pressure x A_eff(h). Or the three columns inline below. Unset: the linear volume law and the piston area."),
     ("spring_table", "height_m", "Heights of the spring table (m, increasing; the table's range is the stroke)."),

@@ -24,7 +24,8 @@
 //!
 //! The valve's state (closed, supplying, exhausting) and the time the error left the
 //! band are discrete: changed at located events in the adaptive driver (the band's
-//! edges `e ∓ b`, the delay's end `t − t_out − τ`) and once per step in the fixed-step
+//! edges `e ∓ b`, the delay's end `t − t_out − τ`, the design height `e = 0` where an
+//! open valve closes) and once per step in the fixed-step
 //! drivers. The load step is a known-time event: the body's mass is
 //! `m_s + Δm` from `t_step` on; the tire's reference still carries the initial
 //! weight (`x_t = z` at the initial load), so the extra weight compresses the tire too.
@@ -338,7 +339,7 @@ impl Levelling {
     /// each is on while the state holds; returns how many (at most
     /// [`MAX_LEVELLING_FUNCTIONS`]). With the valve closed: the band's edges (inside),
     /// or the edge crossed and the delay's end `t − t_out − τ` (outside); open, the
-    /// edge it closes at; before the load step, `t − t_step`.
+    /// design height e = 0 it closes at; before the load step, `t − t_step`.
     pub fn functions(
         &self,
         s: &LevellingState,
@@ -368,8 +369,12 @@ impl Levelling {
                     }
                     push(t - (since + v.delay_s), false);
                 }
-                (ValvePosition::Supply, _) => push(e + b, false),
-                (ValvePosition::Exhaust, _) => push(e - b, true),
+                // Open, it closes at the design height (e = 0), not at the band's
+                // edge: the fill's end leaves an oscillation (≈ ė/ω_n) larger than
+                // the body's lag behind it, so a valve closed at the edge can leave
+                // the body at rest just outside and fill again a delay later.
+                (ValvePosition::Supply, _) => push(e, false),
+                (ValvePosition::Exhaust, _) => push(e, true),
             }
         }
         if let Some(l) = self.load.filter(|_| !s.loaded) {
@@ -425,8 +430,8 @@ impl Levelling {
         };
         let (e, b) = (self.error_m(y), v.dead_band_m);
         match s.valve {
-            ValvePosition::Supply if e >= -b => s.valve = ValvePosition::Closed,
-            ValvePosition::Exhaust if e <= b => s.valve = ValvePosition::Closed,
+            ValvePosition::Supply if e >= 0.0 => s.valve = ValvePosition::Closed,
+            ValvePosition::Exhaust if e <= 0.0 => s.valve = ValvePosition::Closed,
             ValvePosition::Supply | ValvePosition::Exhaust => {}
             ValvePosition::Closed => {
                 if e.abs() <= b {
@@ -514,7 +519,10 @@ mod tests {
         assert_eq!(s.valve, ValvePosition::Closed);
         l.sample(&mut s, 5.0, &at(-2.0 * b));
         assert_eq!(s.valve, ValvePosition::Supply);
+        // Back inside the band it stays open: it closes at the design height.
         l.sample(&mut s, 6.0, &at(-0.5 * b));
+        assert_eq!(s.valve, ValvePosition::Supply);
+        l.sample(&mut s, 7.0, &at(0.0));
         assert_eq!(s.valve, ValvePosition::Closed);
     }
 }

@@ -63,3 +63,20 @@ fn converge_prints_the_table_for_a_law() {
         assert!(text.contains(row), "{row} missing in\n{text}");
     }
 }
+
+#[test]
+fn converge_refuses_an_input_without_a_transmissibility() {
+    // On a flat road every run's T is 0/0: the table printed NaN.
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("flat.toml");
+    std::fs::write(&cfg, "[terrain]\nkind = \"flat\"\n").unwrap();
+    airspring()
+        .arg("converge")
+        .arg(&cfg)
+        .assert()
+        .code(2)
+        .stdout(predicates::prelude::PredicateBooleanExt::not(
+            predicates::str::contains("NaN"),
+        ))
+        .stderr(predicates::str::contains("terrain.kind = flat"));
+}

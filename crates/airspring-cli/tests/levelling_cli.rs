@@ -118,6 +118,21 @@ fn bad_levelling_input_is_named_and_exits_2() {
         &with("dead_band_m", "-0.001"),
         &["levelling.dead_band_m", "-0.001"],
     );
+    // No band: supply and exhaust would take turns for ever.
+    rejects(
+        d,
+        "noband.toml",
+        &with("dead_band_m", "0.0"),
+        &["levelling.dead_band_m", "> 0"],
+    );
+    // A filter faster than 1 ms (and the run's step) is the deflection itself and
+    // makes the run stiff (RK4 went non-finite at 1e-5 s).
+    rejects(
+        d,
+        "filter.toml",
+        &format!("{LEVELLED}height_filter_s = 1e-5\n"),
+        &["levelling.height_filter_s", "stiff"],
+    );
     // 2 bar absolute: below the loaded spring's static pressure (about 4 bar).
     rejects(
         d,
@@ -156,4 +171,32 @@ fn bad_levelling_input_is_named_and_exits_2() {
         &format!("{LEVELLED}[solver]\nflow_model = \"pipe\"\n[orifice]\ndead_band = 0.0\n"),
         &["levelling.enabled", "air network"],
     );
+}
+
+#[test]
+fn impulse_refuses_a_load_step_and_levelling() {
+    // A free decay with a load step in it gave a damping ratio of -0.011.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("decay.csv");
+    for (name, text, named) in [
+        (
+            "step.toml",
+            "[vehicle]\nload_step_kg = 10\n",
+            "vehicle.load_step_kg = 10",
+        ),
+        (
+            "level.toml",
+            "[levelling]\nenabled = true\n",
+            "levelling.enabled = true",
+        ),
+    ] {
+        let cfg = write(dir.path(), name, text);
+        airspring()
+            .args(["impulse", &cfg, "--out"])
+            .arg(&out)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(named).and(predicate::str::contains("free decay")));
+        assert!(!out.exists(), "{name} wrote a decay");
+    }
 }

@@ -9,12 +9,13 @@ use std::f64::consts::TAU;
 
 use airspring::params::IntegratorKind;
 use airspring::params::LawKind;
+use airspring::params::TerrainKind;
 use airspring::run::{simulate, NoRecording, RunReport};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use crate::cli::{ConvergeArgs, ScenarioArgs};
-use crate::input;
+use crate::input::{self, bad};
 use crate::output::Stdout;
 
 const ADAPTIVE_RTOL: [f64; 5] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
@@ -46,6 +47,15 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
         },
     )?;
     let mut base = scenario.params;
+    if base.terrain.kind != TerrainKind::Sine {
+        // Transmissibility is a steady response to a sine; any other input has none
+        // (its "relative difference" would be 0/0).
+        return Err(bad(format!(
+            "{}: terrain.kind = {}: converge compares transmissibility, which needs the sine drive",
+            scenario.source,
+            base.terrain.kind.name()
+        )));
+    }
     if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
         base.orifice.open_diameter_m = 0.5 * M_PER_IN;
     }

@@ -29,6 +29,23 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
             "--out writes the simulated response; with --recording nothing is simulated",
         ));
     }
+    if a.recording.is_none() {
+        // A free decay: a load step forces it, and the levelling valve adds air.
+        let p = &scenario.params;
+        let changing = if p.vehicle.has_load_step() {
+            Some(format!("vehicle.load_step_kg = {}", p.vehicle.load_step_kg))
+        } else {
+            p.levelling
+                .enabled
+                .then(|| "levelling.enabled = true".to_string())
+        };
+        if let Some(key) = changing {
+            return Err(bad(format!(
+                "{}: {key}: the impulse test measures a free decay, which a load step or the levelling valve would disturb; turn it off",
+                scenario.source
+            )));
+        }
+    }
     let mut files = Files::new();
     files.input_opt("PATH", a.path.as_ref())?;
     files.input_opt("--recording", a.recording.as_ref())?;

@@ -597,6 +597,28 @@ impl Parameters {
         let p_static = |m: f64| {
             m * v.gravity_m_s2 / self.piston_area_m2() + self.air_spring.ambient_pressure_pa
         };
+        if l.enabled && l.dead_band_m == 0.0 {
+            // With no band the supply and exhaust take turns for ever (each overshoots
+            // the other's threshold): an on-off limit cycle, not levelling.
+            bad(
+                "levelling.dead_band_m",
+                l.dead_band_m,
+                "must be > 0 with levelling on: with no band the supply and the exhaust take turns for ever",
+            );
+        }
+        // A filter faster than the run's own step is the deflection itself, and makes
+        // the ODE stiff: explicit fixed steps go unstable below ~step/2.8 (RK4), the
+        // adaptive one crawls and sees its noise as crossings.
+        let floor_s = self.run.step_s.max(1e-3);
+        if l.enabled && l.height_filter_s > 0.0 && l.height_filter_s < floor_s {
+            bad(
+                "levelling.height_filter_s",
+                l.height_filter_s,
+                &format!(
+                    "must be 0 (no filter) or ≥ {floor_s} s (1 ms, and at least run.step_s): a faster filter is the deflection itself and makes the run stiff"
+                ),
+            );
+        }
         let heaviest = v.sprung_mass_kg.max(loaded);
         let needed = p_static(heaviest);
         if l.enabled && l.supply_pressure_pa.is_finite() && l.supply_pressure_pa <= needed {

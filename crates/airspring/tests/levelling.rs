@@ -236,7 +236,10 @@ fn the_fixed_step_drivers_level_as_the_adaptive_one_to_their_step() {
         )
     };
     let (a, b) = (close(&located), close(&sampled));
-    assert!((a - b).abs() < 0.01, "adaptive {a} s, rk4 {b} s");
+    // To two 1 ms rows: one for the row that first shows the change, one for RK4's
+    // step-end decision (0.2 ms) and its own integration error (µm, so µs on a ramp
+    // of mm/s).
+    assert!((a - b).abs() <= 2e-3, "adaptive {a} s, rk4 {b} s");
     let ledger = r.air_ledger.unwrap();
     assert!(ledger.air_balance_relative <= 1e-9, "{ledger:?}");
 }

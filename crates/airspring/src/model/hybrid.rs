@@ -345,10 +345,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     pub fn car_at(&self, y: &State) -> Cow<'_, QuarterCar> {
         match &self.levelling {
             None => Cow::Borrowed(&self.car),
-            Some(l) => Cow::Owned(
-                self.car
-                    .adjusted(l.adjustments(self.levelling_state.loaded, y)),
-            ),
+            Some(l) => Cow::Owned(self.car.levelled(l, self.levelling_state.loaded, y)),
         }
     }
 
@@ -520,16 +517,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let d = self.opening_m(t);
         let f = ForcePressure::Current;
         let c = self.contact();
-        let adjusted;
-        let car = match &self.levelling {
-            None => &self.car,
-            Some(l) => {
-                adjusted = self
-                    .car
-                    .adjusted(l.adjustments(self.levelling_state.loaded, y));
-                &adjusted
-            }
-        };
+        let car = self.car_at(y);
+        let car = car.as_ref();
+        // The spring's air the evaluation sees: the state's, or on an edge the edge's.
+        let mut spring_air_kg = y.spring_air_kg();
         let r = match self.mode.flow {
             FlowMode::Closed | FlowMode::Band => {
                 car.derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo)
@@ -540,6 +531,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
                 let (m, _, orifice) = self.edge_rates(sigma, y);
+                spring_air_kg = m;
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
                 car.derivatives_in_contact(
@@ -561,7 +553,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         };
         let mut ev = r.map_err(|e| e.at(t))?;
         if let Some(l) = &self.levelling {
-            self.add_levelling(l, car, y, &ev, out);
+            self.add_levelling(l, car, spring_air_kg, y, &ev, out);
         }
         if self.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;
@@ -573,23 +565,20 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         Ok(ev)
     }
 
-    /// The levelling valve's flows on top of the orifice's in an evaluation (on an
-    /// edge, the spring's rate is then the edge's own, `dm/dt`). Out of the thesis's
-    /// path.
+    /// The levelling valve's flows on top of the orifice's in an evaluation of the
+    /// spring holding `spring_air_kg` (on an edge the edge's air, and the spring's
+    /// rate is then the edge's own, `dm/dt`). Out of the thesis's path.
     #[inline(never)]
     fn add_levelling(
         &self,
         l: &Levelling,
         car: &QuarterCar,
+        spring_air_kg: f64,
         y: &State,
         ev: &Evaluation,
         out: &mut State,
     ) {
-        let m = match self.mode.flow.sigma() {
-            Some(sigma) => self.edge_rates(sigma, y).0,
-            None => y.spring_air_kg(),
-        };
-        let rho_s = m / car.spring.volume_m3(ev.height_m);
+        let rho_s = spring_air_kg / car.spring.volume_m3(ev.height_m);
         l.add_flows(
             self.levelling_state.valve,
             ev.spring_pressure_pa,

@@ -174,7 +174,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             None => self.car.air_mass_drift_rel(y),
             Some(l) => self
                 .car
-                .adjusted(l.adjustments(self.levelling_state.loaded, y))
+                .levelled(l, self.levelling_state.loaded, y)
                 .air_mass_drift_rel(y),
         }
     }
@@ -314,7 +314,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         force: ForcePressure,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let car = self.car.adjusted(l.adjustments(l.loaded_at(t), y));
+        let car = self.car.levelled(l, l.loaded_at(t), y);
         let ev = car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| e.at(t))?;

@@ -459,6 +459,13 @@ impl QuarterCar {
             - w_t * w_t * (y[XT] - road.z_m);
     }
 
+    /// The car of the moment at `y` under the levelling loop `l` (its load step
+    /// `loaded` or not): [`Self::adjusted`] by the loop's mass and air.
+    #[inline]
+    pub fn levelled(&self, l: &Levelling, loaded: bool, y: &State) -> QuarterCar {
+        self.adjusted(l.adjustments(loaded, y))
+    }
+
     /// This car with `extra_mass_kg` on the body (a load step: inertia and weight, not
     /// the tire's reference) and `extra_air_kg` more air in total (levelling's added
     /// less vented): the car of the moment (MODEL.md "Levelling").
@@ -475,7 +482,7 @@ impl QuarterCar {
     /// the gas law and `m₀` this car's static air (MODEL.md "Levelling").
     pub fn air_ledger(&self, levelling: &Levelling, loaded: bool, y: &State) -> AirLedger {
         let (added, vented) = levelling.ledger_kg(y);
-        let car = self.adjusted(levelling.adjustments(loaded, y));
+        let car = self.levelled(levelling, loaded, y);
         let m0 = self.total_air_kg;
         AirLedger {
             air_added_kg: added,

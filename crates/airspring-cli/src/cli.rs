@@ -16,8 +16,9 @@ use clap::{Args, Parser, Subcommand};
 ///
 /// The embedded default is the thesis vehicle (a 4.6 slug body on an air spring
 /// with a 0.08 ft³ accumulator, the thesis input file), run in thesis mode: the
-/// thesis program's flow formula, dead band, integrator, pressure lag and
-/// measurement, reproduced exactly.
+/// flow formula, dead band, integrator, pressure lag and measurement of the
+/// thesis program as reconstructed from its OCR-damaged listing, reproduced
+/// exactly (docs/VALIDATION.md).
 ///
 /// Output files (--out, --plot, --thesis-out, init's FILE, figures' folder) are
 /// checked before anything runs: a FIFO, a device, a socket or a folder is

@@ -70,11 +70,11 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
     // Law 1 from rest settles onto cycles of 4, 5 and 7 driving periods as well as 1–3
-    // (README "Speed of `figures`"): looked for, they end those runs at their first
-    // steady cycles instead of the 12 s cap.
+    // (MODEL.md "Cycles of several driving periods"): looked for, they end those runs
+    // at their first steady cycles instead of the 12 s cap.
     base.solver.max_period_multiple = MAX_PERIOD_MULTIPLE;
     // The thesis's six curves; the sensing variants of law 2 (issue 11) have their
-    // own figure (README, docs/sensing).
+    // own figure (docs/GUIDE.md, docs/sensing).
     let configurations: Vec<SweepCurve> = Configuration::ALL
         .iter()
         .filter(|c| !matches!(c, Configuration::Law2Relative | Configuration::Law2Accel))
@@ -168,7 +168,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let outs = plan_files(&a.out, &names)?;
 
     // The runs and the files as one parallel job, so that neither core waits for the
-    // other (README "Speed of `figures`"): on one side the curves swept as a
+    // other (docs/PERFORMANCE.md, "`figures`"): on one side the curves swept as a
     // continuation (and the analytic reference), their refinement, the figures that
     // need only them and the 1.3 Hz time history; on the other the curves run from
     // rest (law 1), which take the most. Law 1's figures and its time history, at a

@@ -547,7 +547,8 @@ pub struct SolverParams {
     /// The longest cycle the steady-state test looks for, in driving periods (1 …
     /// [`crate::limits::MAX_STEADY_PERIOD_MULTIPLE`]). 3: the thesis vehicle's
     /// responses at the driving period, half and a third of it; `figures` looks up to
-    /// 12 for law 1's cycles of 4, 5 and 7 periods (README "Speed of `figures`").
+    /// 12 for law 1's cycles of 4, 5 and 7 periods (MODEL.md "Cycles of several
+    /// driving periods").
     pub max_period_multiple: u8,
 }
 

@@ -1,6 +1,8 @@
 //! The README's tour runs top to bottom as written (issue 8, item 13): every line
 //! of its command block, in order, in a fresh folder holding the repository's
-//! `examples/` (the files the tour reads), each exiting 0.
+//! `examples/` (the files the tour reads), each exiting 0 — and everything it
+//! writes lands in `tour/` (issue 19: run from the repository's root it left
+//! files beside the sources).
 
 use std::path::Path;
 
@@ -48,6 +50,12 @@ fn the_readme_tour_runs_as_written() {
         &dir.path().join("examples/data"),
     );
     for words in lines {
+        // The one line that is not airspring's: the folder the outputs land in.
+        if words[0] == "mkdir" {
+            assert_eq!(words, ["mkdir", "-p", "tour"], "the tour's one mkdir");
+            std::fs::create_dir_all(dir.path().join("tour")).unwrap();
+            continue;
+        }
         assert_eq!(
             words[0], "airspring",
             "a tour line runs airspring: {words:?}"
@@ -69,11 +77,42 @@ fn the_readme_tour_runs_as_written() {
     for made in [
         "figures/summary.md",
         "t.png",
+        "airspring.toml",
         "run.csv",
         "free.csv",
         "fitted.toml",
         "fit.png",
+        "best.toml",
+        "study",
     ] {
-        assert!(dir.path().join(made).exists(), "the tour made no {made}");
+        assert!(
+            dir.path().join("tour").join(made).exists(),
+            "the tour made no tour/{made}"
+        );
+    }
+    // Nothing beside the sources: the folder holds what it was given and tour/.
+    let mut left: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["examples", "tour"], "the tour wrote outside tour/");
+    let mut examples: Vec<String> = std::fs::read_dir(dir.path().join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    examples.sort();
+    assert_eq!(examples, ["data"], "the tour wrote into examples/");
+}
+
+/// `tour/` (and the outputs the README's other commands write: `figures/`,
+/// `.venv/`) are ignored by git, so a tour run from the root leaves no untracked
+/// files.
+#[test]
+fn the_tours_folder_is_ignored_by_git() {
+    let ignore = std::fs::read_to_string(Path::new(ROOT).join(".gitignore")).unwrap();
+    let lines: Vec<&str> = ignore.lines().map(str::trim).collect();
+    for pattern in ["/tour/", "/figures/", "/.venv/"] {
+        assert!(lines.contains(&pattern), ".gitignore lacks {pattern}");
     }
 }

@@ -1,8 +1,10 @@
 //! One benchmark case of `benches/integrators.rs`, run 20 times: for counting
 //! instructions under callgrind, which a loaded machine does not disturb as it does
-//! criterion's times (issue 10's before/after comparison):
+//! criterion's times (docs/PERFORMANCE.md). Built with symbols by the profiling
+//! profile:
 //!
-//! `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/bench_case thesis-closed`
+//! `cargo build --profile profiling -p airspring --example bench_case`
+//! `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/profiling/examples/bench_case thesis-closed`
 //!
 //! Cases: thesis-closed, thesis-law2, rk4-law2, adaptive-closed, adaptive-law2,
 //! adaptive-law1, compressible-law2.

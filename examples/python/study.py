@@ -8,6 +8,10 @@ transmissibility of each design over the frequencies is its T peak; the figure
 maps it over the two parameters and draws the curves of the best and the worst
 design beside the closed spring's.
 
+It plots with matplotlib, which the package's ``[plot]`` extra installs
+(``[plot,dask]`` for ``--scheduler threads|cluster``); from the repository's root:
+
+    pip install "./crates/airspring-py[plot]"
     python examples/python/study.py [--out study.png] [--scheduler local|threads|cluster]
 
 (``cluster`` starts ``LocalCluster(n_workers=2)``; on a real cluster pass

@@ -19,16 +19,18 @@ use clap::{Args, Parser, Subcommand};
 /// thesis program's flow formula, dead band, integrator, pressure lag and
 /// measurement, reproduced exactly.
 ///
-/// Output files (--out, --plot, --thesis-out, init's FILE, figures' folder) are
-/// checked before anything runs: a FIFO, a device, a socket or a folder is
-/// refused (exit 2; airspring writes regular files only), and so is a read-only
-/// file or folder, and an output that is the same file as an input or another
-/// output (through links and relative paths). A symbolic link is followed and its
-/// target written. Each file is written to a temporary file beside its target and
-/// renamed over it, keeping the target's permissions (new files: rw-r--r--), and
-/// reported on stderr as `wrote PATH (WHAT)`. Files are written before anything is
-/// printed to stdout; a stdout that fails is an error (exit 1), a closed pipe ends
-/// the program quietly.
+/// Output files (--out, --plot, --thesis-out, init's FILE, and every file of an
+/// output folder: --plot DIR, figures' and study's --out DIR) are checked before
+/// anything runs: a FIFO, a device, a socket or a folder is refused (exit 2;
+/// airspring writes regular files only), and so is a read-only file or folder, and
+/// an output that is the same file as an input or another output (through links
+/// and relative paths). A symbolic link is refused too: airspring neither writes
+/// through a link nor replaces it. Each file is written to a temporary file beside
+/// it and renamed over it, keeping the target's permissions (new files:
+/// rw-r--r--), and reported on stderr as `wrote PATH (WHAT)`; a run interrupted
+/// (Ctrl-C, SIGTERM, SIGHUP) removes its temporary files and exits with 130. Files
+/// are written before anything is printed to stdout; a stdout that fails is an
+/// error (exit 1), a closed pipe ends the program quietly.
 #[derive(Debug, Parser)]
 #[command(name = "airspring", version, about, long_about)]
 pub struct Cli {

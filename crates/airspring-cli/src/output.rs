@@ -1,20 +1,25 @@
 //! Where the command's results go: files, stdout and stderr.
 //!
 //! Files are planned before any run ([`Files`]): every path a command reads or
-//! writes is registered with the flag that named it, and an output is refused
-//! (bad input, exit 2, naming the flag and the path as given) when
+//! writes is registered with the flag that named it, a folder of outputs
+//! (`--plot DIR`, `figures --out DIR`) with every file the command may write in it
+//! ([`Files::folder`]), and an output is refused (bad input, exit 2, naming the
+//! flag and the path) when
 //! - it resolves to the same file as another path of the command (an input or
 //!   another output; compared by device and inode, and by the path with every
 //!   symbolic link resolved, so `a.csv`, `./a.csv` and a link to it are one file);
+//! - it is a symbolic link: airspring neither writes through a link (its target may
+//!   be anything, an input among them) nor replaces it;
 //! - it is a folder, a FIFO, a device or a socket: airspring writes regular files
 //!   only and refuses the others rather than write into them or replace them;
 //! - it is a read-only file (no write bit): airspring does not replace it;
 //! - its folder does not exist, is read-only (no write bit) or a file cannot be
 //!   created in it.
 //!
-//! A planned file is written to a temporary file beside its target and renamed
-//! over it, so an output is never left half-written. A symbolic link is followed:
-//! its final target is written (atomically, beside the target) and the link stays.
+//! A planned file is written to a temporary file beside it and renamed over it, so
+//! an output is never left half-written; a run interrupted by SIGINT, SIGTERM or
+//! SIGHUP removes its temporary files (and the folders it created, if still empty)
+//! and exits with 130 ([`remove_unfinished`], called by `main`'s signal thread).
 //! An existing target keeps its permissions (and, where the OS allows, its owner);
 //! a new file is `rw-r--r--`. Each file written is reported on stderr in one line,
 //! `wrote PATH (WHAT)`.
@@ -27,6 +32,7 @@
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
 
 use anyhow::{anyhow, Context};
 
@@ -137,9 +143,9 @@ impl Files {
     /// Plans a file the command writes: checks it can be written (see the module
     /// documentation) and that no other path of the command is the same file.
     pub fn output(&mut self, flag: &str, path: &Path) -> anyhow::Result<Output> {
-        let out = Output::plan(flag, path)?;
+        // Same-file first: a link to an input is named as the input it would overwrite.
         self.add(Entry::new(flag, path, Role::Output))?;
-        Ok(out)
+        Output::plan(flag, path)
     }
 
     /// Plans an output if it is given.
@@ -149,6 +155,35 @@ impl Files {
         path: Option<&PathBuf>,
     ) -> anyhow::Result<Option<Output>> {
         path.map(|p| self.output(flag, p)).transpose()
+    }
+
+    /// Plans a folder the command writes into (created by [`Folder::create`] if
+    /// missing) and each file it may write there, `names` (the list the writer
+    /// takes its files from, [`Folder::file`]): each is checked as [`Files::output`]
+    /// checks a file, `flag` naming it with its path in the folder.
+    pub fn folder(&mut self, flag: &str, dir: &Path, names: &[String]) -> anyhow::Result<Folder> {
+        plan_folder(flag, dir)?;
+        let exists = dir.is_dir();
+        let mut files = Vec::with_capacity(names.len());
+        for name in names {
+            let path = dir.join(name);
+            let out = if exists {
+                self.output(flag, &path)?
+            } else {
+                // A new folder holds nothing yet: only another path can be the same file.
+                self.add(Entry::new(flag, &path, Role::Output))?;
+                Output {
+                    flag: flag.to_string(),
+                    given: path,
+                }
+            };
+            files.push((name.clone(), out));
+        }
+        Ok(Folder {
+            flag: flag.to_string(),
+            dir: dir.to_path_buf(),
+            files,
+        })
     }
 
     fn add(&mut self, e: Entry) -> anyhow::Result<()> {
@@ -173,6 +208,37 @@ impl Files {
     }
 }
 
+/// A planned folder of outputs and the files planned in it (see [`Files::folder`]).
+#[derive(Debug)]
+pub struct Folder {
+    flag: String,
+    dir: PathBuf,
+    files: Vec<(String, Output)>,
+}
+
+impl Folder {
+    /// Creates the folder if missing (after the checks, when the command writes).
+    pub fn create(&self) -> anyhow::Result<()> {
+        create_folder(&self.flag, &self.dir)
+    }
+
+    /// The planned file `name`; a name that was not planned is an error of the
+    /// program (exit 1), never a file written unchecked.
+    pub fn file(&self, name: &str) -> anyhow::Result<&Output> {
+        self.files
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, o)| o)
+            .ok_or_else(|| {
+                anyhow!(
+                    "{} {}: {name} was not planned before the run (a bug in airspring)",
+                    self.flag,
+                    self.dir.display()
+                )
+            })
+    }
+}
+
 /// The folder a file path lies in (`.` for a bare name).
 fn folder_of(path: &Path) -> &Path {
     match path.parent() {
@@ -182,8 +248,8 @@ fn folder_of(path: &Path) -> &Path {
 }
 
 /// The file a path names, with every symbolic link (of the path and of its folders)
-/// resolved; for a path that does not exist yet (or a link to one), its canonical
-/// folder joined with its name.
+/// resolved; for a path that does not exist yet (or a link to one), its resolved
+/// folder (which may not exist yet either) joined with its name.
 fn resolve(path: &Path) -> io::Result<PathBuf> {
     let mut p = path.to_path_buf();
     // As the kernel does (ELOOP after 40 links).
@@ -202,7 +268,7 @@ fn resolve(path: &Path) -> io::Result<PathBuf> {
                 let name = p.file_name().ok_or_else(|| {
                     io::Error::new(io::ErrorKind::InvalidInput, "the path names no file")
                 })?;
-                return Ok(fs::canonicalize(folder_of(&p))?.join(name));
+                return Ok(resolve(folder_of(&p))?.join(name));
             }
             Err(e) => return Err(e),
         }
@@ -247,81 +313,68 @@ struct Existing {
 #[derive(Debug, Clone)]
 pub struct Output {
     flag: String,
+    /// The path as given: the file written (never a link, see [`Output::plan`]).
     given: PathBuf,
-    /// The file actually written: the path with symbolic links followed.
-    target: PathBuf,
 }
 
 impl Output {
     /// Checks that `path` can be written as the output of `flag`.
     pub fn plan(flag: &str, path: &Path) -> anyhow::Result<Self> {
         let refuse = |why: String| bad(format!("{flag} {}: {why}", path.display()));
-        if !folder_of(path).is_dir() {
+        let dir = folder_of(path);
+        if !dir.is_dir() {
             return Err(refuse(format!(
                 "the folder {} does not exist",
-                folder_of(path).display()
+                dir.display()
             )));
         }
-        let target = resolve(path).map_err(|e| refuse(format!("cannot resolve it: {e}")))?;
-        let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
-        let followed = if is_link {
-            format!(" (the link's target {})", target.display())
-        } else {
-            String::new()
-        };
-        match fs::metadata(&target) {
-            Ok(m) if m.is_dir() => {
-                return Err(refuse(format!("is a folder{followed}, not a file")))
+        match fs::symlink_metadata(path) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = fs::read_link(path)
+                    .map(|t| format!(" to {}", t.display()))
+                    .unwrap_or_default();
+                return Err(refuse(format!(
+                    "is a symbolic link{to}; airspring does not write through a link or \
+                     replace it (give the path of the file itself, or remove the link)"
+                )));
             }
+            Ok(m) if m.is_dir() => return Err(refuse("is a folder, not a file".to_string())),
             Ok(m) if !m.is_file() => {
                 return Err(refuse(format!(
-                    "is {}{followed}; airspring writes regular files only and does not write \
+                    "is {}; airspring writes regular files only and does not write \
                      into or replace others (write to a file and copy it there)",
                     special_kind(&m.file_type())
                 )))
             }
             Ok(m) if m.permissions().readonly() => {
-                return Err(refuse(format!(
-                    "is a read-only file{followed}; airspring does not replace it (make it \
+                return Err(refuse(
+                    "is a read-only file; airspring does not replace it (make it \
                      writable or choose another path)"
-                )))
+                        .to_string(),
+                ))
             }
             Ok(_) => {}
             Err(e) if e.kind() == io::ErrorKind::NotFound => {}
-            Err(e) => return Err(refuse(format!("cannot inspect it{followed}: {e}"))),
+            Err(e) => return Err(refuse(format!("cannot inspect it: {e}"))),
         }
-        let dir = folder_of(&target);
         match fs::metadata(dir) {
-            Ok(m) if m.is_dir() => {
-                if m.permissions().readonly() {
-                    return Err(refuse(format!(
-                        "the folder {} is read-only",
-                        folder_of(path).display()
-                    )));
-                }
+            Ok(m) if m.permissions().readonly() => {
+                return Err(refuse(format!("the folder {} is read-only", dir.display())));
             }
-            _ => {
-                return Err(refuse(format!(
-                    "the folder {} does not exist",
-                    folder_of(path).display()
-                )))
-            }
+            Ok(_) => {}
+            Err(e) => return Err(refuse(format!("cannot inspect its folder: {e}"))),
         }
         // The only sure test of a folder's writability (a read-only file system, ACLs).
-        tempfile::Builder::new()
-            .prefix(".airspring-probe")
-            .tempfile_in(dir)
-            .map_err(|e| {
-                refuse(format!(
-                    "cannot create a file in the folder {}: {}",
-                    folder_of(path).display(),
-                    io_reason(&e)
-                ))
-            })?;
+        Temp::new(dir, ".airspring-probe", "").map_err(|e| {
+            refuse(format!(
+                "cannot create a file in the folder {}: {}",
+                dir.display(),
+                io_reason(&e)
+            ))
+        })?;
         Ok(Self {
             flag: flag.to_string(),
             given: path.to_path_buf(),
-            target,
         })
     }
 
@@ -367,7 +420,7 @@ impl Output {
         let tmp = self.temporary("")?;
         let file = tmp
             .as_file()
-            .try_clone()
+            .and_then(fs::File::try_clone)
             .map_err(|e| self.fail(&io_reason(&e)))?;
         Ok(Pending {
             output: self,
@@ -384,26 +437,27 @@ impl Output {
         )
     }
 
-    fn temporary(&self, suffix: &str) -> anyhow::Result<tempfile::NamedTempFile> {
-        tempfile::Builder::new()
-            .prefix(".airspring-")
-            .suffix(suffix)
-            .tempfile_in(folder_of(&self.target))
+    fn temporary(&self, suffix: &str) -> anyhow::Result<Temp> {
+        Temp::new(folder_of(&self.given), ".airspring-", suffix)
             .map_err(|e| self.fail(&io_reason(&e)))
     }
 
     /// Puts a filled temporary file in place of the target (keeping an existing
     /// target's permissions) and reports `wrote PATH (WHAT)`.
-    fn commit(&self, tmp: tempfile::NamedTempFile, what: &str) -> anyhow::Result<()> {
+    fn commit(&self, tmp: Temp, what: &str) -> anyhow::Result<()> {
         // The target may have changed since it was planned.
-        let existing = match fs::metadata(&self.target) {
+        let existing = match fs::symlink_metadata(&self.given) {
             Ok(m) if !m.is_file() => {
+                let kind = if m.file_type().is_symlink() {
+                    "a symbolic link"
+                } else {
+                    special_kind(&m.file_type())
+                };
                 return Err(bad(format!(
-                    "{} {}: became {} while airspring ran; not replaced",
+                    "{} {}: became {kind} while airspring ran; not replaced",
                     self.flag,
                     self.given.display(),
-                    special_kind(&m.file_type())
-                )))
+                )));
             }
             Ok(m) => Some(Existing {
                 permissions: m.permissions(),
@@ -416,8 +470,8 @@ impl Output {
             Err(_) => None,
         };
         keep_permissions(tmp.path(), existing.as_ref()).map_err(|e| self.fail(&e))?;
-        tmp.persist(&self.target)
-            .map_err(|e| self.fail(&io_reason(&e.error)))?;
+        tmp.persist(&self.given)
+            .map_err(|e| self.fail(&io_reason(&e)))?;
         note!("wrote {} ({what})", self.given.display());
         Ok(())
     }
@@ -426,7 +480,7 @@ impl Output {
 /// A file being written as a stream (see [`Output::begin`]).
 pub struct Pending<'a> {
     output: &'a Output,
-    tmp: tempfile::NamedTempFile,
+    tmp: Temp,
     writer: io::BufWriter<fs::File>,
 }
 
@@ -445,6 +499,98 @@ impl Pending<'_> {
             .map_err(|e| o.fail(&io_reason(e.error())))?;
         file.sync_all().map_err(|e| o.fail(&io_reason(&e)))?;
         o.commit(self.tmp, what)
+    }
+}
+
+/// The temporary files being written and the folders the run created, so that an
+/// interrupted run can remove them ([`remove_unfinished`]). A temporary file is
+/// created, renamed into place and removed while this is held, so the list and the
+/// folder never disagree.
+static UNFINISHED: Mutex<Unfinished> = Mutex::new(Unfinished {
+    temporaries: Vec::new(),
+    folders: Vec::new(),
+});
+
+pub struct Unfinished {
+    temporaries: Vec<PathBuf>,
+    folders: Vec<PathBuf>,
+}
+
+fn unfinished() -> MutexGuard<'static, Unfinished> {
+    // A panic elsewhere leaves the lists usable.
+    UNFINISHED.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Removes every temporary file of an output not yet in place, then every folder
+/// the run created that is still empty. The lock is returned held, so that nothing
+/// starts another temporary file before the process exits (interruption only).
+pub fn remove_unfinished() -> MutexGuard<'static, Unfinished> {
+    let mut u = unfinished();
+    for p in u.temporaries.drain(..) {
+        let _ = fs::remove_file(p);
+    }
+    for d in u.folders.drain(..).rev() {
+        // Fails, as it should, on a folder that holds a finished file.
+        let _ = fs::remove_dir(d);
+    }
+    u
+}
+
+/// A temporary file beside an output, registered in [`UNFINISHED`] until it is put
+/// in place or removed (on drop).
+struct Temp {
+    file: Option<tempfile::NamedTempFile>,
+}
+
+impl Temp {
+    fn new(dir: &Path, prefix: &str, suffix: &str) -> io::Result<Self> {
+        let mut u = unfinished();
+        let file = tempfile::Builder::new()
+            .prefix(prefix)
+            .suffix(suffix)
+            .tempfile_in(dir)?;
+        u.temporaries.push(file.path().to_path_buf());
+        Ok(Self { file: Some(file) })
+    }
+
+    fn inner(&self) -> io::Result<&tempfile::NamedTempFile> {
+        self.file
+            .as_ref()
+            .ok_or_else(|| io::Error::other("the temporary file is gone"))
+    }
+
+    fn path(&self) -> &Path {
+        self.file
+            .as_ref()
+            .map_or(Path::new(""), tempfile::NamedTempFile::path)
+    }
+
+    fn as_file(&self) -> io::Result<&fs::File> {
+        self.inner().map(tempfile::NamedTempFile::as_file)
+    }
+
+    /// Renames it over `target` (removed if that fails).
+    fn persist(mut self, target: &Path) -> io::Result<()> {
+        let mut u = unfinished();
+        let file = self
+            .file
+            .take()
+            .ok_or_else(|| io::Error::other("the temporary file is gone"))?;
+        let path = file.path().to_path_buf();
+        u.temporaries.retain(|p| *p != path);
+        // On failure the returned file is dropped here, which removes it.
+        file.persist(target).map(|_| ()).map_err(|e| e.error)
+    }
+}
+
+impl Drop for Temp {
+    fn drop(&mut self) {
+        if let Some(file) = self.file.take() {
+            let mut u = unfinished();
+            let path = file.path().to_path_buf();
+            drop(file);
+            u.temporaries.retain(|p| *p != path);
+        }
     }
 }
 
@@ -483,7 +629,7 @@ fn io_reason(e: &io::Error) -> String {
 
 /// Plans a folder the command writes into (created if missing): it must be a
 /// folder, or not exist in a writable folder.
-pub fn plan_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
+fn plan_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
     match fs::metadata(dir) {
         Ok(m) if m.is_dir() => Ok(()),
         Ok(_) => Err(bad(format!(
@@ -494,10 +640,17 @@ pub fn plan_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
     }
 }
 
-/// Creates a planned folder.
-pub fn create_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
+/// Creates a planned folder (registered, so that an interrupted run removes it if
+/// it is still empty).
+fn create_folder(flag: &str, dir: &Path) -> anyhow::Result<()> {
+    let mut u = unfinished();
+    if dir.is_dir() {
+        return Ok(());
+    }
     fs::create_dir_all(dir)
-        .with_context(|| format!("{flag} {}: cannot create the folder", dir.display()))
+        .with_context(|| format!("{flag} {}: cannot create the folder", dir.display()))?;
+    u.folders.push(dir.to_path_buf());
+    Ok(())
 }
 
 /// Stdout for a command that prints as it goes: `writeln!(w, …)?` gives an error

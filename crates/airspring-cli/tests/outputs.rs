@@ -114,44 +114,49 @@ fn a_character_device_is_refused_and_left_a_device() {
     assert!(t.is_char_device(), "the device was replaced");
 }
 
+/// A symbolic link at an output path is refused (issue 18, item 4): its target may
+/// be anything, an input among them, and replacing the link would lose it.
 #[test]
-fn a_symbolic_link_is_followed_and_kept() {
+fn a_symbolic_link_is_refused_and_kept() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     fs::create_dir(d.join("real")).unwrap();
     fs::write(d.join("real/run.csv"), "old\n").unwrap();
     std::os::unix::fs::symlink("real/run.csv", d.join("link.csv")).unwrap();
-    // A dangling link: its target is created.
+    // A dangling link: its target is not created either.
     std::os::unix::fs::symlink("real/new.dat", d.join("dangling.dat")).unwrap();
-    airspring(d)
-        .args([
+    refused(
+        d,
+        &["simulate", "--out", "link.csv"],
+        &["--out link.csv", "is a symbolic link to real/run.csv"],
+    );
+    refused(
+        d,
+        &[
             "simulate",
             "--out",
-            "link.csv",
+            "run.csv",
             "--thesis-out",
             "dangling.dat",
-        ])
-        .assert()
-        .success();
-    for (link, target) in [
-        ("link.csv", "real/run.csv"),
-        ("dangling.dat", "real/new.dat"),
-    ] {
+        ],
+        &[
+            "--thesis-out dangling.dat",
+            "is a symbolic link to real/new.dat",
+        ],
+    );
+    refused(
+        d,
+        &["init", "--force", "link.csv"],
+        &["FILE link.csv", "symbolic link"],
+    );
+    for link in ["link.csv", "dangling.dat"] {
         let m = fs::symlink_metadata(d.join(link)).unwrap();
         assert!(m.file_type().is_symlink(), "{link} is no longer a link");
-        let text = fs::read_to_string(d.join(target)).unwrap();
-        assert!(text.len() > 1000, "{target} was not written");
     }
-    assert!(fs::read_to_string(d.join("real/run.csv"))
-        .unwrap()
-        .starts_with("t_s,"));
-    // Nothing was left beside the target.
-    let mut names: Vec<String> = fs::read_dir(d.join("real"))
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
-        .collect();
-    names.sort();
-    assert_eq!(names, ["new.dat", "run.csv"]);
+    assert_eq!(fs::read_to_string(d.join("real/run.csv")).unwrap(), "old\n");
+    assert!(!d.join("run.csv").exists());
+    let names: Vec<_> = fs::read_dir(d.join("real")).unwrap().collect();
+    assert_eq!(names.len(), 1, "{names:?}");
 }
 
 #[test]
@@ -187,12 +192,26 @@ fn a_missing_folder_is_named() {
         &["simulate", "--out", "nope/run.csv"],
         &["--out nope/run.csv: the folder nope does not exist"],
     );
-    // A dangling link into a missing folder: the link's folder exists, its target's not.
+    // A dangling link into a missing folder is a link, refused as every link is.
     std::os::unix::fs::symlink("nope/run.csv", dir.path().join("link.csv")).unwrap();
     refused(
         dir.path(),
         &["simulate", "--out", "link.csv"],
-        &["--out link.csv", "No such file or directory"],
+        &["--out link.csv", "symbolic link"],
+    );
+    // A plot folder inside a missing folder.
+    refused(
+        dir.path(),
+        &[
+            "ride",
+            "--road",
+            "bump:height=0.05,length=0.5",
+            "--distance",
+            "20",
+            "--plot",
+            "nope/plots",
+        ],
+        &["--plot nope/plots: the folder nope does not exist"],
     );
 }
 
@@ -539,16 +558,299 @@ fn every_file_written_is_reported_once_with_its_rows() {
 fn help_documents_the_refusals() {
     let dir = tempfile::tempdir().unwrap();
     let out = airspring(dir.path()).arg("--help").output().unwrap();
-    let help = String::from_utf8_lossy(&out.stdout);
+    // As one line: clap wraps the text at the terminal's width.
+    let help = String::from_utf8_lossy(&out.stdout)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     for needle in [
         "a FIFO, a device",
         "read-only",
         "same file as an input",
-        "symbolic link is followed",
+        "symbolic link is refused",
+        "every file of an output folder",
+        "exits with 130",
     ] {
         assert!(
             help.contains(needle),
             "`{needle}` missing in --help: {help}"
         );
     }
+}
+
+/// A short bump ride (the thesis vehicle, 20 m at 10 m/s).
+const RIDE: [&str; 7] = [
+    "ride",
+    "--road",
+    "bump:height=0.05,length=0.5",
+    "--speed",
+    "10",
+    "--distance",
+    "20",
+];
+
+/// A short optimisation of the cut-off (two frequencies, three samples).
+const OPTIMIZE: [&str; 11] = [
+    "optimize",
+    "--law",
+    "approach-cutoff",
+    "--vary",
+    "cutoff_rad_s=2:50",
+    "--objective",
+    "mean-transmissibility",
+    "--points",
+    "2",
+    "--samples",
+    "3",
+];
+
+/// The names in a folder, sorted.
+fn names_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    names
+}
+
+/// Issue 18, item 4: a file inside a `--plot` (or `study --out`) folder is planned
+/// with the command's inputs, so a link there to the config or to a `profile:` CSV
+/// is refused (exit 2, naming both) instead of overwriting the input.
+#[test]
+fn a_link_in_an_output_folder_to_an_input_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let config = airspring(d).arg("init").output().unwrap().stdout;
+    fs::write(d.join("cfg.toml"), &config).unwrap();
+    let profile = "distance_m,height_m\n0,0\n10,0.01\n20,0\n30,0.02\n40,0\n";
+    fs::write(d.join("p.csv"), profile).unwrap();
+    fs::create_dir(d.join("d")).unwrap();
+    let on_profile = |args: &[&'static str]| {
+        let mut v = args.to_vec();
+        v.extend(["--road", "profile:p.csv", "--distance", "30"]);
+        v
+    };
+    let ride_profile = on_profile(&["ride", "--speed", "10"]);
+    let optimize_profile = on_profile(&[&OPTIMIZE[..6], &["wk-rms"]].concat());
+    let cases: Vec<(Vec<&str>, &str, &str, &str)> = vec![
+        (
+            [
+                &RIDE[..1],
+                &["cfg.toml"],
+                &RIDE[1..],
+                &["--plot", "d", "--out", "x.csv"],
+            ]
+            .concat(),
+            "time_history.png",
+            "../cfg.toml",
+            "PATH cfg.toml",
+        ),
+        (
+            [&ride_profile[..], &["--plot", "d", "--out", "x.csv"]].concat(),
+            "accel_psd.png",
+            "../p.csv",
+            "terrain.profile_file p.csv",
+        ),
+        (
+            [
+                &OPTIMIZE[..1],
+                &["cfg.toml"],
+                &OPTIMIZE[1..],
+                &["--plot", "d", "--out", "x.toml"],
+            ]
+            .concat(),
+            "evaluations.csv",
+            "../cfg.toml",
+            "PATH cfg.toml",
+        ),
+        (
+            [&OPTIMIZE[..], &["--plot", "d"]].concat(),
+            "objective_vs_cutoff_rad_s.png",
+            "../cfg.toml",
+            // Not an input of this run: refused as a link.
+            "symbolic link to ../cfg.toml",
+        ),
+        (
+            [&optimize_profile[..], &["--plot", "d", "--out", "x.toml"]].concat(),
+            "evaluations.csv",
+            "../p.csv",
+            "terrain.profile_file p.csv",
+        ),
+        (
+            vec![
+                "study",
+                "accumulator",
+                "cfg.toml",
+                "--volumes",
+                "2",
+                "--points",
+                "8",
+                "--out",
+                "d",
+            ],
+            "accumulator.svg",
+            "../cfg.toml",
+            "PATH cfg.toml",
+        ),
+    ];
+    for (args, name, target, names_input) in &cases {
+        let link = d.join("d").join(name);
+        std::os::unix::fs::symlink(target, &link).unwrap();
+        let flag = if args[0] == "study" {
+            "--out"
+        } else {
+            "--plot"
+        };
+        refused(d, args, &[&format!("{flag} d/{name}"), names_input]);
+        assert_eq!(names_in(&d.join("d")), [name.to_string()], "{args:?}");
+        assert!(fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        fs::remove_file(&link).unwrap();
+    }
+    assert_eq!(fs::read(d.join("cfg.toml")).unwrap(), config);
+    assert_eq!(fs::read_to_string(d.join("p.csv")).unwrap(), profile);
+    assert!(!d.join("x.csv").exists() && !d.join("x.toml").exists());
+}
+
+/// Issue 18, item 5: every file of a plot folder is checked before the run, so a
+/// FIFO there, or a read-only folder, stops the command before it writes anything
+/// (its `--out` and `--samples` included).
+#[test]
+fn a_bad_file_in_a_plot_folder_stops_the_command_before_it_writes() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    fs::create_dir(d.join("d")).unwrap();
+    let outs = ["--out", "x.csv", "--samples", "s.csv", "--plot", "d"];
+    let ride = [&RIDE[..], &outs].concat();
+    // The last plot the ride draws, and one it draws only with --response.
+    for (name, extra) in [
+        ("time_history.png", &[][..]),
+        ("response.png", &["--response", "r.csv"][..]),
+    ] {
+        mkfifo(&d.join("d").join(name));
+        let args = [&ride[..], extra].concat();
+        refused(d, &args, &[&format!("--plot d/{name}"), "FIFO"]);
+        assert_eq!(names_in(d), ["d"], "{args:?}");
+        assert_eq!(names_in(&d.join("d")), [name], "{args:?}");
+        fs::remove_file(d.join("d").join(name)).unwrap();
+    }
+    // optimize: the plot of its objective, written last.
+    mkfifo(&d.join("d/objective_vs_cutoff_rad_s.png"));
+    refused(
+        d,
+        &[&OPTIMIZE[..], &["--out", "best.toml", "--plot", "d"]].concat(),
+        &["--plot d/objective_vs_cutoff_rad_s.png", "FIFO"],
+    );
+    assert_eq!(names_in(d), ["d"]);
+    fs::remove_file(d.join("d/objective_vs_cutoff_rad_s.png")).unwrap();
+
+    // A read-only plot folder (the mode is checked, so this holds for root too).
+    fs::set_permissions(d.join("d"), fs::Permissions::from_mode(0o555)).unwrap();
+    refused(d, &ride, &["--plot d/", "the folder d is read-only"]);
+    refused(
+        d,
+        &[&OPTIMIZE[..], &["--out", "best.toml", "--plot", "d"]].concat(),
+        &["--plot d/", "the folder d is read-only"],
+    );
+    fs::set_permissions(d.join("d"), fs::Permissions::from_mode(0o755)).unwrap();
+    assert_eq!(names_in(d), ["d"]);
+    assert!(names_in(&d.join("d")).is_empty());
+
+    // Another output of the command at a plot's path.
+    refused(
+        d,
+        &[
+            &RIDE[..],
+            &["--samples", "d/time_history.png", "--plot", "d"],
+        ]
+        .concat(),
+        &["--samples d/time_history.png and --plot d/time_history.png are the same file"],
+    );
+    assert!(names_in(&d.join("d")).is_empty());
+}
+
+/// Starts `args`, waits until its hidden temporary file holds data (it is writing),
+/// sends `signal` and returns the exit code; the folder must then hold only `keep`.
+fn interrupt(signal: i32, args: &[&str], keep: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for k in keep {
+        fs::write(d.join(k), "input\n").unwrap();
+    }
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("airspring"))
+        .current_dir(d)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let writing = |d: &Path| {
+        fs::read_dir(d).unwrap().any(|e| {
+            let e = e.unwrap();
+            let name = e.file_name().to_string_lossy().to_string();
+            name.starts_with(".airspring-")
+                && !name.starts_with(".airspring-probe")
+                && e.metadata().is_ok_and(|m| m.len() > 0)
+        })
+    };
+    while !writing(d) {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "{args:?} ended before it was interrupted"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    // SAFETY: a signal to the child this test started and has not reaped.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{args:?}: {stderr}");
+    assert!(!stderr.contains("wrote"), "{stderr}");
+    let mut keep: Vec<String> = keep.iter().map(|k| k.to_string()).collect();
+    keep.sort();
+    assert_eq!(names_in(d), keep, "{args:?} left a file");
+    for k in &keep {
+        assert_eq!(fs::read_to_string(d.join(k)).unwrap(), "input\n", "{k}");
+    }
+}
+
+/// Issue 18, item 6: SIGINT or SIGTERM while a large file is written removes its
+/// temporary file (nothing half-written is left) and exits with 130.
+#[test]
+fn an_interrupted_write_leaves_nothing_and_exits_130() {
+    // 10⁷ rows (635 MB) written in one go.
+    let road = [
+        "road",
+        "iso8608:C",
+        "--speed",
+        "20",
+        "--distance",
+        "100000",
+        "--out",
+        "big.csv",
+    ];
+    interrupt(libc::SIGINT, &road, &[]);
+    interrupt(libc::SIGTERM, &road, &[]);
+    // A time history streamed to its file as the run goes (10⁶ rows), beside an
+    // existing output that must stay as it was.
+    let simulate = [
+        "simulate",
+        "--road",
+        "iso8608:C",
+        "--speed",
+        "20",
+        "--distance",
+        "20000",
+        "--out",
+        "run.csv",
+    ];
+    interrupt(libc::SIGTERM, &simulate, &[]);
+    interrupt(
+        libc::SIGINT,
+        &[&simulate[..], &["--thesis-out", "old.dat"]].concat(),
+        &["old.dat"],
+    );
 }

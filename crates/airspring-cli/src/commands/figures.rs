@@ -2,12 +2,9 @@
 //! transmissibility curves (Figs. 13/16, 18, 22, the cut-off proposal, 23), time
 //! histories (Figs. 11/12 and 19/20), the CSV behind each plot, and summary.md.
 
-use std::collections::HashMap;
-
 use rayon::prelude::*;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
-use std::path::Path;
 
 use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
@@ -26,7 +23,7 @@ use super::sweep::{
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
-use crate::output::{self, Files, Output};
+use crate::output::{self, Files, Folder};
 use crate::plot::{self, FrequencyPlot, Role, Series, TimePlot};
 
 /// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
@@ -65,7 +62,6 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     }
     let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log)
         .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
-    output::plan_folder("--out", &a.out)?;
     let mut base = Parameters::thesis();
     base.solver.integrator = a.integrator;
     base.solver.pressure_lag = None;
@@ -156,16 +152,13 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             about: "the closed air spring against the linear reference (Fig. 23)",
         },
     ];
-    let names = file_names(&figures);
-    if a.out.is_dir() {
-        // Bad input (a FIFO, a read-only file, two names for one file) before the sweep.
-        plan_files(&a.out, &names)?;
-    }
+    // Bad input (a FIFO, a link, a read-only file, two names for one file) before
+    // the sweep.
+    let outs = Files::new().folder("--out", &a.out, &file_names(&figures))?;
     // Every configuration checked before anything runs or is written: the files of
     // one side are written while the other side still runs.
     SweepPlan::new(&spec).map_err(|e| sweep_error(e, SOURCE, &[]))?;
-    output::create_folder("--out", &a.out)?;
-    let outs = plan_files(&a.out, &names)?;
+    outs.create()?;
 
     // The runs and the files as one parallel job, so that neither core waits for the
     // other (README "Speed of `figures`"): on one side the curves swept as a
@@ -222,10 +215,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
             law1_omega / TAU
         ),
     };
-    let file = |name: &str| &outs[name];
+    let file = |name: &str| outs.file(name);
     let (rest, law1_line) = rayon::join(
         || -> anyhow::Result<()> {
-            file("transmissibility.csv").write(
+            file("transmissibility.csv")?.write(
                 &format!("every curve's points, CSV, {} rows", rows(&curves)),
                 |w| sweep_csv::write(&curves, w),
             )?;
@@ -241,7 +234,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let history_lines = [closed_line, law1_line?];
 
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
-    file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
+    file("summary.md")?.write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
     let table = summary_table(&curves);
     output::stdout(|w| w.write_all(table.as_bytes()))
@@ -260,12 +253,8 @@ fn covered(fig: &Figure, curves: &[Curve]) -> bool {
 }
 
 /// A figure's CSV, PNG and SVG from the curves.
-fn draw_figure(
-    fig: &Figure,
-    curves: &[Curve],
-    outs: &HashMap<String, Output>,
-) -> anyhow::Result<()> {
-    let file = |name: &str| &outs[name];
+fn draw_figure(fig: &Figure, curves: &[Curve], outs: &Folder) -> anyhow::Result<()> {
+    let file = |name: &str| outs.file(name);
     let chosen: Vec<Curve> = fig
         .configurations
         .iter()
@@ -276,7 +265,7 @@ fn draw_figure(
                 .cloned()
         })
         .collect();
-    file(&format!("{}.csv", fig.stem)).write(
+    file(&format!("{}.csv", fig.stem))?.write(
         &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
         |w| sweep_csv::write(&chosen, w),
     )?;
@@ -290,7 +279,7 @@ fn draw_figure(
     };
     ["png", "svg"].par_iter().try_for_each(|ext| {
         plot::frequency_plot(
-            file(&format!("{}.{ext}", fig.stem)),
+            file(&format!("{}.{ext}", fig.stem))?,
             fig.about,
             &FrequencyPlot {
                 title: &fig.title,
@@ -313,12 +302,8 @@ struct History {
 }
 
 /// Runs a time history and writes its CSV, PNG and SVG; its line for the summary.
-fn run_history(
-    base: &Parameters,
-    h: &History,
-    outs: &HashMap<String, Output>,
-) -> anyhow::Result<String> {
-    let file = |name: &str| &outs[name];
+fn run_history(base: &Parameters, h: &History, outs: &Folder) -> anyhow::Result<String> {
+    let file = |name: &str| outs.file(name);
     let (stem, about, omega) = (h.stem, &h.about, h.omega_rad_s);
     let mut p = SweepCurve::from(h.configuration)
         .parameters(base, DEFAULT_OPEN_DIAMETER_M)
@@ -328,7 +313,7 @@ fn run_history(
     p.solver.steady_state_tolerance = 0.0;
     let mut samples: Vec<Sample> = Vec::new();
     let report = simulate(&p, &mut samples)?;
-    file(&format!("{stem}.csv")).write(
+    file(&format!("{stem}.csv"))?.write(
         &format!("{about}: the whole run, CSV, {} rows", samples.len()),
         |w| CsvOutput.write(&samples, w),
     )?;
@@ -378,7 +363,7 @@ fn run_history(
     let subtitle = format!("body (x_s): {}", body.describe(2));
     ["png", "svg"].par_iter().try_for_each(|ext| {
         plot::time_plot(
-            file(&format!("{stem}.{ext}")),
+            file(&format!("{stem}.{ext}"))?,
             about,
             &TimePlot {
                 title: &title,
@@ -410,15 +395,6 @@ fn file_names(figures: &[Figure]) -> Vec<String> {
     }
     names.push("summary.md".to_string());
     names
-}
-
-/// Plans the files in the folder (see [`crate::output`]), by name.
-fn plan_files(dir: &Path, names: &[String]) -> anyhow::Result<HashMap<String, Output>> {
-    let mut files = Files::new();
-    names
-        .iter()
-        .map(|n| Ok((n.clone(), files.output("--out", &dir.join(n))?)))
-        .collect()
 }
 
 /// The rows of the curves' CSV.

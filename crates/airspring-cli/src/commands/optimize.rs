@@ -4,7 +4,6 @@
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
-use std::path::Path;
 
 use airspring::analysis::optimize::{
     optimize, pareto, parse_metric, Constraint, Evaluated, Goal, OptimizeOptions, OptimizeProblem,
@@ -51,9 +50,6 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     let mut files = Files::new();
     files.input_opt("PATH", a.scenario.path.as_ref())?;
     let config_out = files.output_opt("--out", a.out.as_ref())?;
-    if let Some(dir) = &a.plot {
-        output::plan_folder("--plot", dir)?;
-    }
     let omegas = match a.scenario.omega {
         Some(w) => vec![w],
         None => FrequencyGrid::new(a.from, a.to, a.points, Spacing::Log)
@@ -70,6 +66,11 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     road_args::set_duration(&mut scenario.params, a.road.settings.distance);
     road_args::validate(&scenario.params, &scenario.source.to_string(), &changes)?;
     road_args::register_profile(&mut files, &scenario.params)?;
+    let plots = a
+        .plot
+        .as_ref()
+        .map(|dir| files.folder("--plot", dir, &plot_names(&goal, &variables)))
+        .transpose()?;
     let profile = road_args::profile(&scenario.params)?;
     if a.scenario.integrator.is_none()
         && matches!(scenario.source, Source::Embedded | Source::ThesisInput(_))
@@ -125,10 +126,10 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         let r = pareto(&problem, &on_progress);
         bar.finish_and_clear();
         let r = r.map_err(|e| run_error(&scenario, e))?;
-        if let Some(dir) = &a.plot {
-            let outs = plan_plots(dir, &["evaluations.csv", "pareto.png"])?;
-            write_csv(&outs[0], &problem, &r.samples, Some(&r.front))?;
-            super::optimize_plot::front(&outs[1], &problem, &r)?;
+        if let Some(dir) = &plots {
+            dir.create()?;
+            write_csv(dir.file(EVALUATIONS)?, &problem, &r.samples, Some(&r.front))?;
+            super::optimize_plot::front(dir.file(PARETO)?, &problem, &r)?;
         }
         let text = if a.json {
             serde_json::to_string_pretty(&pareto_json(&r))? + "\n"
@@ -153,18 +154,11 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
             w.write_all(text.as_bytes())
         })?;
     }
-    if let Some(dir) = &a.plot {
-        let mut names = vec!["evaluations.csv".to_string()];
-        names.extend(
-            r.variables
-                .iter()
-                .map(|v| format!("objective_vs_{}.png", v.name)),
-        );
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        let outs = plan_plots(dir, &names)?;
-        write_csv(&outs[0], &problem, &r.samples, None)?;
-        for (i, out) in outs[1..].iter().enumerate() {
-            super::optimize_plot::objective(out, &problem, &r, i)?;
+    if let Some(dir) = &plots {
+        dir.create()?;
+        write_csv(dir.file(EVALUATIONS)?, &problem, &r.samples, None)?;
+        for (i, v) in r.variables.iter().enumerate() {
+            super::optimize_plot::objective(dir.file(&objective_plot(v))?, &problem, &r, i)?;
         }
     }
     let text = if a.json {
@@ -175,14 +169,22 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     output::stdout(|w| w.write_all(text.as_bytes()))
 }
 
-/// Creates the planned plot folder and plans its files, by name.
-fn plan_plots(dir: &Path, names: &[&str]) -> anyhow::Result<Vec<Output>> {
-    output::create_folder("--plot", dir)?;
-    let mut files = Files::new();
+const EVALUATIONS: &str = "evaluations.csv";
+const PARETO: &str = "pareto.png";
+
+/// The plot of the objective against one variable.
+fn objective_plot(v: &Variable) -> String {
+    format!("objective_vs_{}.png", v.name)
+}
+
+/// Every file the study writes into the `--plot` folder, planned before the run.
+fn plot_names(goal: &Goal, variables: &[Variable]) -> Vec<String> {
+    let mut names = vec![EVALUATIONS.to_string()];
+    match goal {
+        Goal::Pareto(..) => names.push(PARETO.to_string()),
+        _ => names.extend(variables.iter().map(objective_plot)),
+    }
     names
-        .iter()
-        .map(|n| files.output("--plot", &dir.join(n)))
-        .collect()
 }
 
 /// Warns of a varied law parameter the chosen law does not read (its objective is flat).

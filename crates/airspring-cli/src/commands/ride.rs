@@ -119,9 +119,17 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     let out = files.output_opt("--out", a.out.as_ref())?;
     let samples_out = files.output_opt("--samples", a.samples.as_ref())?;
     let response_out = files.output_opt("--response", a.response.as_ref())?;
-    if let Some(dir) = &a.plot {
-        output::plan_folder("--plot", dir)?;
-    }
+    let plots = a
+        .plot
+        .as_ref()
+        .map(|dir| {
+            let names = super::ride_plot::file_names(
+                speeds.as_ref().is_some_and(|v| v.len() > 1),
+                a.response.is_some(),
+            );
+            files.folder("--plot", dir, &names)
+        })
+        .transpose()?;
     let profile = road_args::profile(&p)?;
     let spec = RideSpec {
         base: &p,
@@ -174,8 +182,8 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
             write_responses(&responses, w)
         })?;
     }
-    if let Some(dir) = &a.plot {
-        output::create_folder("--plot", dir)?;
+    if let Some(dir) = &plots {
+        dir.create()?;
         super::ride_plot::plots(dir, &p, &rides)?;
         super::ride_plot::responses(dir, &responses)?;
     }

@@ -2,8 +2,6 @@
 //! beside the Wk weighting, histograms of travel and tire load, time histories
 //! (over the bump, for a bump or step), and comfort against speed for a sweep.
 
-use std::path::Path;
-
 use airspring::analysis::ride::wk_gain;
 use airspring::analysis::road_ride::{Ride, RideResponse, RESPONSE_MAX_FREQUENCY_HZ};
 use airspring::measure::welch;
@@ -14,7 +12,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::sweep::configuration_color;
-use crate::output::Output;
+use crate::output::Folder;
 use crate::plot::{fonts, COLORS};
 
 const FAMILY: &str = "sans-serif";
@@ -23,16 +21,35 @@ fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e}")
 }
 
-/// Draws into `dir/name` (PNG), planned and written as every output is
-/// ([`crate::output::Output`]: a temporary file beside it, renamed when done).
+const PSD: &str = "accel_psd.png";
+const TRAVEL_HISTOGRAM: &str = "travel_histogram.png";
+const TIRE_LOAD_HISTOGRAM: &str = "tire_load_histogram.png";
+const TIME_HISTORY: &str = "time_history.png";
+const COMFORT_VS_SPEED: &str = "comfort_vs_speed.png";
+const RESPONSE: &str = "response.png";
+
+/// Every file the plots may write into the `--plot` folder, planned before the run
+/// ([`crate::output::Files::folder`]); `png` writes only these.
+pub fn file_names(several_speeds: bool, response: bool) -> Vec<String> {
+    let mut names = vec![PSD, TRAVEL_HISTOGRAM, TIRE_LOAD_HISTOGRAM, TIME_HISTORY];
+    if several_speeds {
+        names.push(COMFORT_VS_SPEED);
+    }
+    if response {
+        names.push(RESPONSE);
+    }
+    names.into_iter().map(String::from).collect()
+}
+
+/// Draws into the planned file `name` of the folder (PNG), written as every output
+/// is ([`crate::output::Output`]: a temporary file beside it, renamed when done).
 fn png(
-    dir: &Path,
+    dir: &Folder,
     name: &str,
     size: (u32, u32),
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, Shift>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    let path = dir.join(name);
-    Output::plan("--plot", &path)?.write_via_path("plot", ".png", |tmp| {
+    dir.file(name)?.write_via_path("plot", ".png", |tmp| {
         let root = BitMapBackend::new(tmp, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         draw(root.clone())?;
@@ -94,7 +111,7 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// All of a ride's plots.
-pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
+pub fn plots(dir: &Folder, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
     fonts()?;
     let Some(first) = rides.first() else {
         return Ok(());
@@ -103,7 +120,7 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
     histogram(
         dir,
         first,
-        "travel_histogram.png",
+        TRAVEL_HISTOGRAM,
         "suspension travel x_s − x_t (mm)",
         |s| s.travel_m * 1e3,
     )?;
@@ -112,7 +129,7 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
     histogram(
         dir,
         first,
-        "tire_load_histogram.png",
+        TIRE_LOAD_HISTOGRAM,
         "tire contact force / static load (–)",
         move |s| s.tire_force_n / load,
     )?;
@@ -123,7 +140,7 @@ pub fn plots(dir: &Path, p: &Parameters, rides: &[Vec<Ride>]) -> anyhow::Result<
     Ok(())
 }
 
-fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
+fn psd(dir: &Folder, rides: &[Ride]) -> anyhow::Result<()> {
     let fs = 1.0 / airspring::analysis::road_ride::RIDE_OUTPUT_INTERVAL_S;
     let curves: Vec<Line> = rides
         .iter()
@@ -145,7 +162,7 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
             ))
         })
         .collect();
-    png(dir, "accel_psd.png", (1100, 900), |root| {
+    png(dir, PSD, (1100, 900), |root| {
         let (top, bottom) = root.split_vertically(600);
         let (g_lo, g_hi) = bounds(curves.iter().flat_map(|c| c.2.iter().map(|p| p.1)));
         let mut chart = ChartBuilder::on(&top)
@@ -198,7 +215,7 @@ fn psd(dir: &Path, rides: &[Ride]) -> anyhow::Result<()> {
 }
 
 fn histogram(
-    dir: &Path,
+    dir: &Folder,
     rides: &[Ride],
     name: &str,
     x_desc: &str,
@@ -259,7 +276,7 @@ fn histogram(
     })
 }
 
-fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyhow::Result<()> {
+fn time_histories(dir: &Folder, p: &Parameters, rides: &[Ride], load: f64) -> anyhow::Result<()> {
     let t = &p.terrain;
     let (t0, t1, what) = match t.kind {
         TerrainKind::Bump | TerrainKind::Step => {
@@ -292,7 +309,7 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
         ("travel x_s − x_t (mm)", |s, _| s.travel_m * 1e3),
         ("tire force / static load (–)", |s, l| s.tire_force_n / l),
     ];
-    png(dir, "time_history.png", (1100, 1200), |root| {
+    png(dir, TIME_HISTORY, (1100, 1200), |root| {
         let areas = root.split_evenly((4, 1));
         for (k, (area, (desc, pick))) in areas.iter().zip(panels).enumerate() {
             let window = |r: &Ride| -> Vec<(f64, f64)> {
@@ -343,7 +360,7 @@ fn time_histories(dir: &Path, p: &Parameters, rides: &[Ride], load: f64) -> anyh
     })
 }
 
-fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
+fn comfort_vs_speed(dir: &Folder, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
     let n_conf = rides[0].len();
     let series: Vec<Line> = (0..n_conf)
         .map(|c| {
@@ -364,7 +381,7 @@ fn comfort_vs_speed(dir: &Path, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
         .collect();
     let (x0, x1) = bounds(series.iter().flat_map(|s| s.2.iter().map(|p| p.0)));
     let (_, y1) = bounds(series.iter().flat_map(|s| s.2.iter().map(|p| p.1)));
-    png(dir, "comfort_vs_speed.png", (1100, 700), |root| {
+    png(dir, COMFORT_VS_SPEED, (1100, 700), |root| {
         let mut chart = ChartBuilder::on(&root)
             .caption("Ride comfort against speed", (FAMILY, 26))
             .margin(15)
@@ -397,7 +414,7 @@ const MIN_PLOTTED_COHERENCE: f64 = 0.5;
 
 /// The frequency responses estimated from the rides (`--response`): |x_s/z| and
 /// |x_s/x_t| on log axes above, their coherence below (`response.png`).
-pub fn responses(dir: &Path, responses: &[(&Ride, RideResponse)]) -> anyhow::Result<()> {
+pub fn responses(dir: &Folder, responses: &[(&Ride, RideResponse)]) -> anyhow::Result<()> {
     if responses.is_empty() {
         return Ok(());
     }
@@ -440,7 +457,7 @@ pub fn responses(dir: &Path, responses: &[(&Ride, RideResponse)]) -> anyhow::Res
             )
         })
         .collect();
-    png(dir, "response.png", (1100, 900), |root| {
+    png(dir, RESPONSE, (1100, 900), |root| {
         let (top, bottom) = root.split_vertically(600);
         let (g_lo, g_hi) = bounds(road.iter().flat_map(|c| c.2.iter().map(|p| p.1)));
         let mut chart = ChartBuilder::on(&top)

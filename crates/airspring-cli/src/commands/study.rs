@@ -34,23 +34,11 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
     if !(8..=2000).contains(&a.points) {
         return Err(bad(format!("--points {}: must lie in 8 … 2000", a.points)));
     }
-    if a.out.exists() && !a.out.is_dir() {
-        return Err(bad(format!(
-            "--out {}: is a file, not a folder",
-            a.out.display()
-        )));
-    }
-    std::fs::create_dir_all(&a.out).map_err(|e| {
-        bad(format!(
-            "--out {}: cannot create the folder: {e}",
-            a.out.display()
-        ))
-    })?;
     let mut files = Files::new();
     files.input_opt("PATH", a.path.as_ref())?;
-    let csv_out = files.output("--out", &a.out.join("accumulator.csv"))?;
-    let png_out = files.output("--out", &a.out.join("accumulator.png"))?;
-    let svg_out = files.output("--out", &a.out.join("accumulator.svg"))?;
+    let names = [CSV, PNG, SVG].map(String::from);
+    let folder = files.folder("--out", &a.out, &names)?;
+    let (csv_out, png_out, svg_out) = (folder.file(CSV)?, folder.file(PNG)?, folder.file(SVG)?);
     let ratios = log_frequencies(RATIO_RANGE.0, RATIO_RANGE.1, a.volumes);
     let omegas = log_frequencies(OMEGA_RANGE.0, OMEGA_RANGE.1, a.points);
     let total = (ratios.len() * PATHS.len() * omegas.len()) as u64;
@@ -60,6 +48,7 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
         other => anyhow::anyhow!("{}: {other}", scenario.source),
     })?;
     bar.finish_and_clear();
+    folder.create()?;
     csv_out.write(
         &format!("CSV, {} rows", rows.len() * (PATHS.len() + 3)),
         |w| accumulator_csv::write(&rows, w),
@@ -110,7 +99,7 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
         legend_lower_left: true,
     };
     let x_desc = "accumulator volume / spring volume V_a/V_s, log scale";
-    for out in [&png_out, &svg_out] {
+    for out in [png_out, svg_out] {
         plot::log_x_plot(
             out,
             "plot of resonance against accumulator volume",
@@ -121,6 +110,11 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
     let text = table(&rows);
     output::stdout(|w| w.write_all(text.as_bytes()))
 }
+
+/// The files the study writes into its folder.
+const CSV: &str = "accumulator.csv";
+const PNG: &str = "accumulator.png";
+const SVG: &str = "accumulator.svg";
 
 fn table(rows: &[StudyRow]) -> String {
     let mut s = format!("{:>8} {:>10}", "V_a/V_s", "linear Hz");

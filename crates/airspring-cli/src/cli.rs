@@ -45,6 +45,10 @@ pub enum Command {
     /// PATH is a TOML config (see `airspring init`) or a thesis input file
     /// (input.dat: one value a line, thesis units), told apart by content.
     /// Without PATH the embedded thesis vehicle runs.
+    ///
+    /// `transmissibility` is the thesis's: body over *tire mass* amplitude,
+    /// x_s/x_t (what its figures plot); `transmissibility_body_road` is body over
+    /// road amplitude, x_s/z, beside it.
     #[command(after_long_help = "Examples:\n  \
         airspring simulate                                    # thesis vehicle, closed, 4 rad/s\n  \
         airspring simulate --law approach --orifice-in 0.5 --omega 6\n  \
@@ -63,6 +67,13 @@ pub enum Command {
     /// 0.5 in (the law-2 golden run's diameter). A thesis input file sweeps with
     /// the thesis integrator and measurement. Runs in parallel; the numbers are
     /// the same for any number of threads (RAYON_NUM_THREADS).
+    ///
+    /// T is the thesis's body over tire-mass amplitude (its figures' T); the CSV's
+    /// `transmissibility_body_road` is body over road. The summary's resonance
+    /// and peak are the driving-frequency response's; points where the body
+    /// responds below the driving frequency (a 1/2 or 1/3 subharmonic) are listed
+    /// apart, and stderr names every point that left the spring's stroke or did
+    /// not become periodic.
     Sweep(SweepArgs),
     /// Reproduce the thesis's figures on the embedded thesis vehicle: PNG and SVG
     /// plots, the CSV behind each, and summary.md.

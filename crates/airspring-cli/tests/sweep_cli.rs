@@ -7,9 +7,9 @@ use std::path::Path;
 use predicates::prelude::*;
 
 mod common;
-use common::airspring;
+use common::{airspring, write};
 
-const HEADER: &str = "configuration,omega_rad_s,frequency_hz,transmissibility,transmissibility_maxmin,sprung_response_hz,tire_response_hz,dominant_response_hz,dominant_ratio,stroke_exceeded";
+const HEADER: &str = "configuration,omega_rad_s,frequency_hz,transmissibility,transmissibility_maxmin,transmissibility_body_road,sprung_response_hz,tire_response_hz,dominant_response_hz,dominant_ratio,stroke_exceeded";
 
 #[test]
 fn sweep_csv_has_units_in_its_header_and_a_configuration_column() {
@@ -216,7 +216,7 @@ fn figures_writes_plots_csv_and_summary_and_reports_each_file() {
     // 4 grid points and 12 more around each curve's peak, for 6 curves.
     assert_eq!(csv.lines().count(), 1 + 6 * (4 + 12));
     let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
-    assert!(md.contains("| configuration | resonance (Hz) | peak T | T at 1 Hz | T at 2 Hz | T at 4 Hz | T < 1 (Hz) |"), "{md}");
+    assert!(md.contains("| configuration | resonance (Hz) | peak T | T at 1 Hz | T at 2 Hz | T at 4 Hz | T < 1 (Hz) | subharmonic (Hz) |"), "{md}");
     for name in [
         "closed",
         "accumulated",
@@ -321,4 +321,122 @@ fn figures_rejects_too_few_points_and_creates_nothing() {
         .code(2)
         .stderr(predicate::str::contains("--points 1"));
     assert!(!out.exists());
+}
+
+/// The heavy car of issue 19 (350 kg on the thesis spring): law 2 has a 1/3
+/// subharmonic near 2.3 Hz whose T (about 2.0) is larger than the driven
+/// response's peak; the summary names the resonance of the driven response and
+/// lists the subharmonic apart, and stderr names every point that did not become
+/// periodic.
+#[test]
+fn a_subharmonic_point_is_not_called_the_resonance_and_unsteady_points_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = write(
+        dir.path(),
+        "heavy.toml",
+        "[vehicle]\nsprung_mass_kg = 350\n",
+    );
+    let out = dir.path().join("t.csv");
+    let o = airspring()
+        .args([
+            "sweep", &cfg, "--from", "2", "--to", "50", "--points", "40", "--log",
+        ])
+        .args(["--config", "law2", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    let o = o.get_output();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let col = |name: &str| HEADER.split(',').position(|c| c == name).unwrap();
+    let (t, ratio, f) = (
+        col("transmissibility"),
+        col("dominant_ratio"),
+        col("frequency_hz"),
+    );
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let num = |r: &Vec<&str>, i: usize| r[i].parse::<f64>().unwrap_or(f64::NAN);
+    // The largest T of the whole curve is at a subharmonic point ...
+    let top = rows
+        .iter()
+        .max_by(|a, b| num(a, t).total_cmp(&num(b, t)))
+        .unwrap();
+    assert!(num(top, ratio) < 0.5, "{top:?}");
+    // ... and the driven response's peak, which the summary reports, is lower.
+    let driven_peak = rows
+        .iter()
+        .filter(|r| num(r, ratio).is_nan() || num(r, ratio) >= 0.9)
+        .map(|r| num(r, t))
+        .fold(f64::MIN, f64::max);
+    let line = stdout.lines().find(|l| l.starts_with("law2")).unwrap();
+    let cells: Vec<&str> = line.split_whitespace().collect();
+    let peak: f64 = cells[2].parse().unwrap();
+    assert!(peak < num(top, t), "{line}");
+    assert!(
+        peak >= driven_peak - 1e-3,
+        "{line}: driven points' largest T {driven_peak}"
+    );
+    assert!(line.contains("1/3"), "{line}");
+    assert!(line.contains(&format!("{:.2}", num(top, f))), "{line}");
+    // Every unsteady point is named on stderr, by its frequency.
+    let warned = stderr
+        .lines()
+        .find(|l| l.contains("did not become periodic"))
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(
+        warned.contains("law2") && warned.contains("2.0000"),
+        "{warned}"
+    );
+}
+
+/// Points that throw the body past its stroke (3 in of terrain around the
+/// closed spring's resonance) are warned about, each by its frequency.
+#[test]
+fn points_that_leave_the_stroke_are_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = write(dir.path(), "big.toml", "[terrain]\namplitude_m = 0.0762\n");
+    let o = airspring()
+        .args([
+            "sweep", &cfg, "--from", "9", "--to", "11", "--points", "3", "--config", "closed",
+        ])
+        .assert()
+        .success();
+    let o = o.get_output();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let flagged = stdout.lines().filter(|l| l.ends_with(",true")).count();
+    assert!(flagged > 0, "{stdout}");
+    let warned = stderr
+        .lines()
+        .find(|l| l.contains("left the spring's stroke"))
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(warned.contains(&format!("{flagged} point(s)")), "{warned}");
+}
+
+/// `simulate --json` gives the body over the road beside the thesis's body over
+/// the tire mass: the sprung amplitude over the road's, exactly.
+#[test]
+fn simulate_reports_body_over_road_beside_body_over_tire() {
+    let v = common::json_of(airspring().args(["simulate", "--json", "--omega", "6"]));
+    let ratio = v["transmissibility_body_road"].as_f64().unwrap();
+    let a = v["parameters"]["terrain"]["amplitude_m"].as_f64().unwrap();
+    let xs = v["sprung_amplitude_m"].as_f64().unwrap();
+    assert!((ratio - xs / a).abs() <= 1e-12 * ratio, "{v}");
+    // On a road there is no driving frequency: no ratio.
+    let v = common::json_of(airspring().args([
+        "simulate",
+        "--road",
+        "step:height=0.02",
+        "--speed",
+        "10",
+        "--distance",
+        "20",
+        "--json",
+    ]));
+    assert!(v["transmissibility_body_road"].is_null(), "{v}");
 }

@@ -144,6 +144,49 @@ fn small_amplitude_closed_spring_matches_linear_transmissibility() {
     }
 }
 
+/// Small road amplitude, closed spring: the body over the *road*
+/// (`transmissibility_body_road`, beside the thesis's body over tire mass) is the
+/// two-mass car's `|X_s/Z|`, written out here from Eqs. 18-19 linearised:
+/// `X_s/Z = C·T / (A·B − C²)` (A, B the body's and wheel's dynamic stiffnesses, C
+/// the spring's, T the tire's), within 1% from
+/// 1 to 30 rad/s, in thesis mode and with RK4.
+#[test]
+fn small_amplitude_closed_spring_body_over_road_matches_the_two_mass_theory() {
+    use num_complex::Complex64;
+    for integrator in [IntegratorKind::Thesis, IntegratorKind::Rk4] {
+        for omega in [1.0, 4.0, 7.0, 9.0, 10.0, 13.0, 20.0, 30.0] {
+            let mut p = with_integrator(&thesis_with(LawKind::Passive, 0.0, omega), integrator);
+            p.terrain.amplitude_m = 1e-4;
+            p.run.duration_s = p.run.settle_time_s + (3.0 * std::f64::consts::TAU / omega).max(5.0);
+            let m = run(&p).measurement.unwrap_or_default();
+            let got = m.body_over_road(p.terrain.amplitude_m).unwrap();
+            let v = &p.vehicle;
+            let (ms, mt) = (v.sprung_mass_kg, v.tire_mass_kg);
+            let (k, c) = (
+                LinearSpring::of(&p).closed_stiffness_n_m,
+                v.spring_damping_n_s_m,
+            );
+            let kt = mt * v.tire_frequency_rad_s.powi(2);
+            let ct = 2.0 * v.tire_damping_ratio * v.tire_frequency_rad_s * mt;
+            let s = Complex64::new(0.0, omega);
+            // Body: ms s² Xs = -(c s + k)(Xs - Xt); wheel: mt s² Xt = (c s + k)(Xs - Xt) - (ct s + kt)(Xt - Z).
+            let a = ms * s * s + c * s + k;
+            let b = mt * s * s + (c + ct) * s + k + kt;
+            let coupling = c * s + k;
+            let tire = ct * s + kt;
+            let expected = (coupling * tire / (a * b - coupling * coupling)).norm();
+            let err = rel(got, expected);
+            assert!(
+                err.abs() < 0.01,
+                "{integrator:?} ω = {omega}: x_s/z = {got}, two-mass theory {expected} ({err:+.2e})"
+            );
+            // Body over road is the thesis's T times the tire mass's motion over the road.
+            let tire_over_road = m.tire_amplitude_m / p.terrain.amplitude_m;
+            assert!(rel(got, m.transmissibility_maxmin * tire_over_road).abs() < 1e-12);
+        }
+    }
+}
+
 fn peak_rad_s(orifice_in: f64) -> f64 {
     let grid: Vec<f64> = (0..=32).map(|i| 3.0 + 0.375 * i as f64).collect();
     let t: Vec<f64> = grid

@@ -21,8 +21,8 @@ use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    continued_with_progress, run_with_progress, series_of, summary_cells, summary_table,
-    sweep_error, transmissibility_series, with_progress, SUMMARY_HEADS,
+    continued_with_progress, point_warnings, run_with_progress, series_of, summary_cells,
+    summary_table, sweep_error, transmissibility_series, with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
@@ -243,6 +243,9 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
     file("summary.md").write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
+    for w in point_warnings(&curves) {
+        eprintln!("warning: {SOURCE}: {w}");
+    }
     let table = summary_table(&curves);
     output::stdout(|w| w.write_all(table.as_bytes()))
 }
@@ -734,7 +737,9 @@ fn summary_markdown(
          neighbours of its largest T, so the peak is drawn and located smoothly (the CSVs hold them \
          too, sorted by frequency). \
          The orifice-opening configurations open to {} in. \
-         T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude.\n",
+         T is the thesis's reported transmissibility, (tran1 + tran2)/2, of sprung-mass over tire-mass amplitude \
+         (the thesis's definition, which its figures plot); the CSVs also give `transmissibility_body_road`, \
+         sprung-mass over road amplitude.\n",
         integration_text(base),
         grid.points,
         grid.from_rad_s,
@@ -770,7 +775,10 @@ fn summary_markdown(
         "\nResonance: the largest T on the (refined) grid, refined by a parabola through it and its neighbours in ln f. \
          T at 1, 2, 4 Hz: linear interpolation between grid points. \
          T < 1: the bands where the curve is below 1, ends where the straight line between grid points crosses 1; \
-         `+` marks a band that reaches the sweep's upper end.\n"
+         `+` marks a band that reaches the sweep's upper end. \
+         Resonance and peak T are the driving-frequency response's: points whose body responds below the \
+         driving frequency (a dominant ratio under 0.9: a 1/2 or 1/3 subharmonic, or a slow drift) are \
+         listed apart under \"subharmonic\", with their ratio and largest T.\n"
     );
     let _ = writeln!(s, "Time histories:\n");
     for h in histories {

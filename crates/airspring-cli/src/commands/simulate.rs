@@ -226,6 +226,9 @@ fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
         "terrain": s.params.terrain.kind.name(),
         "transmissibility": measured.then_some(m.transmissibility),
         "transmissibility_maxmin": m.transmissibility_maxmin,
+        "transmissibility_body_road": measured
+            .then(|| m.body_over_road(s.params.terrain.amplitude_m))
+            .flatten(),
         "sprung_response_hz": m.sprung_response_hz,
         "tire_response_hz": m.tire_response_hz,
         "sprung_amplitude_m": m.sprung_amplitude_m,

@@ -4,7 +4,7 @@
 use airspring::analysis::continuation::{
     hysteresis_bands, sweep_continued, sweep_directions, Direction, HysteresisBand,
 };
-use airspring::analysis::summary::{Band, CurveSummary};
+use airspring::analysis::summary::{Band, CurveSummary, SubharmonicBand};
 use airspring::analysis::sweep::{
     sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint, SweepSpec,
     DEFAULT_OPEN_DIAMETER_M,
@@ -185,6 +185,9 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
                 legend_lower_left: false,
             },
         )?;
+    }
+    for w in point_warnings(&curves) {
+        eprintln!("warning: {}: {w}", scenario.source);
     }
     // The summary goes where it does not mix with the CSV.
     let mut table = summary_table(&curves);
@@ -373,8 +376,36 @@ pub fn bands(b: &[Band]) -> String {
         .join(", ")
 }
 
+/// A dominant ratio as a person reads it: `1/3` when it is one within 2%.
+fn ratio_text(r: f64) -> String {
+    let n = (1.0 / r).round();
+    if n >= 2.0 && (r * n - 1.0).abs() < 0.02 {
+        format!("1/{n}")
+    } else {
+        format!("{r:.3}")
+    }
+}
+
+/// The subharmonic bands as text (`—` when none).
+fn subharmonic_bands(b: &[SubharmonicBand]) -> String {
+    if b.is_empty() {
+        return "—".to_string();
+    }
+    b.iter()
+        .map(|b| {
+            let (lo, hi) = (ratio_text(b.ratio_min), ratio_text(b.ratio_max));
+            let ratio = if lo == hi { lo } else { format!("{lo}…{hi}") };
+            format!(
+                "{:.2}–{:.2} ({ratio}, T ≤ {:.3})",
+                b.from_hz, b.to_hz, b.peak_transmissibility
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The summary row cells of a curve.
-pub fn summary_cells(label: &str, s: &CurveSummary) -> [String; 7] {
+pub fn summary_cells(label: &str, s: &CurveSummary) -> [String; 8] {
     [
         label.to_string(),
         num(s.resonance_hz, 3),
@@ -383,11 +414,14 @@ pub fn summary_cells(label: &str, s: &CurveSummary) -> [String; 7] {
         num(s.transmissibility_at_2hz, 3),
         num(s.transmissibility_at_4hz, 3),
         bands(&s.below_one),
+        subharmonic_bands(&s.subharmonic),
     ]
 }
 
-/// The column heads of the summary.
-pub const SUMMARY_HEADS: [&str; 7] = [
+/// The column heads of the summary: the resonance and peak are the
+/// driving-frequency response's; the subharmonic bands (response below the drive,
+/// with its ratio and largest T) are apart.
+pub const SUMMARY_HEADS: [&str; 8] = [
     "configuration",
     "resonance (Hz)",
     "peak T",
@@ -395,7 +429,41 @@ pub const SUMMARY_HEADS: [&str; 7] = [
     "T at 2 Hz",
     "T at 4 Hz",
     "T < 1 (Hz)",
+    "subharmonic (Hz)",
 ];
+
+/// One warning line per curve that has points that left the spring's stroke or
+/// did not become periodic, naming every such point's frequency.
+pub fn point_warnings(curves: &[Curve]) -> Vec<String> {
+    let list = |pts: Vec<&SweepPoint>| {
+        pts.iter()
+            .map(|p| format!("{:.4}", p.omega_rad_s))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut out = Vec::new();
+    for c in curves {
+        let stroke: Vec<&SweepPoint> = c.points.iter().filter(|p| p.stroke_exceeded).collect();
+        if !stroke.is_empty() {
+            out.push(format!(
+                "{}: {} point(s) left the spring's stroke (the volume law is clamped there, so T is not the spring's): {} rad/s",
+                c.label,
+                stroke.len(),
+                list(stroke)
+            ));
+        }
+        let unsteady: Vec<&SweepPoint> = c.points.iter().filter(|p| p.is_unsteady()).collect();
+        if !unsteady.is_empty() {
+            out.push(format!(
+                "{}: {} point(s) did not become periodic within the run (T is measured over the window and depends on it): {} rad/s",
+                c.label,
+                unsteady.len(),
+                list(unsteady)
+            ));
+        }
+    }
+    out
+}
 
 /// A plain-text table of the curves' summaries.
 pub fn summary_table(curves: &[Curve]) -> String {

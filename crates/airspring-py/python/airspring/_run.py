@@ -82,7 +82,8 @@ def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) 
 
 class SimulationResult:
     """One run's report, with the fields ``airspring simulate --json`` names
-    (``terrain``, ``transmissibility``, ``transmissibility_maxmin``, ``sprung_response_hz``,
+    (``terrain``, ``transmissibility``, ``transmissibility_maxmin``,
+    ``transmissibility_body_road``, ``sprung_response_hz``,
     ``tire_response_hz``, ``sprung_amplitude_m``, ``tire_amplitude_m``,
     ``measurement_window``, ``air_mass_drift_rel``, ``stroke_exceeded``,
     ``stroke_exceeded_at_s``, ``steps``, ``rhs_evaluations``, ``events``,
@@ -98,6 +99,7 @@ class SimulationResult:
     terrain: str
     transmissibility: float | None
     transmissibility_maxmin: float | None
+    transmissibility_body_road: float | None
     sprung_response_hz: float | None
     tire_response_hz: float | None
     sprung_amplitude_m: float | None
@@ -129,6 +131,7 @@ class SimulationResult:
         "terrain",
         "transmissibility",
         "transmissibility_maxmin",
+        "transmissibility_body_road",
         "sprung_response_hz",
         "tire_response_hz",
         "sprung_amplitude_m",

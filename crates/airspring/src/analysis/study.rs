@@ -64,6 +64,8 @@ metrics! {
     Transmissibility = "transmissibility", Real;
     /// The max/min amplitude ratio after the settle time.
     TransmissibilityMaxmin = "transmissibility_maxmin", Real;
+    /// Body over road: half the sprung mass's range over the sine road's amplitude (the thesis's T is body over tire mass).
+    TransmissibilityBodyRoad = "transmissibility_body_road", Real;
     /// Sprung-mass response frequency from its last upward zero crossings (Hz).
     SprungResponseHz = "sprung_response_hz", Real;
     /// Tire-mass response frequency from its zero crossings (Hz).
@@ -103,6 +105,9 @@ impl RunMetric {
         match self {
             RunMetric::Transmissibility => m.map(|m| m.transmissibility),
             RunMetric::TransmissibilityMaxmin => m.map(|m| m.transmissibility_maxmin),
+            RunMetric::TransmissibilityBodyRoad => {
+                m.and_then(|m| m.body_over_road(params.terrain.amplitude_m))
+            }
             RunMetric::SprungResponseHz => m.and_then(|m| m.sprung_response_hz),
             RunMetric::TireResponseHz => m.and_then(|m| m.tire_response_hz),
             RunMetric::SprungAmplitudeM => m.map(|m| m.sprung_amplitude_m),
@@ -128,6 +133,7 @@ impl RunMetric {
             self,
             RunMetric::Transmissibility
                 | RunMetric::TransmissibilityMaxmin
+                | RunMetric::TransmissibilityBodyRoad
                 | RunMetric::SprungResponseHz
                 | RunMetric::TireResponseHz
                 | RunMetric::SprungAmplitudeM

@@ -12,6 +12,12 @@
 //!   where the straight line between the grid points on either side crosses
 //!   `T = 1`, or at the grid's end (flagged, since the band may go on).
 //!
+//! - **Driving-frequency response and subharmonic bands**: the resonance is looked
+//!   for only among points whose response is at the driving frequency (dominant
+//!   ratio ≥ [`SUBHARMONIC_RATIO_BELOW`], or unknown). Runs of points with a lower
+//!   ratio (a 1/2 or 1/3 subharmonic, or a body drifting slowly) are reported apart
+//!   as [`SubharmonicBand`]s: their T is not a resonance of the driven response.
+//!
 //! Points with a non-finite frequency or transmissibility are skipped.
 
 use serde::Serialize;
@@ -29,6 +35,28 @@ pub struct Band {
     pub to_is_grid_end: bool,
 }
 
+/// Dominant-frequency ratios below this mark a response that is not at the
+/// driving frequency (1/2 and 1/3 subharmonics are 0.5 and 0.333; a ratio between
+/// 0.9 and 1 is the driving frequency read off a finite window's spectrum).
+pub const SUBHARMONIC_RATIO_BELOW: f64 = 0.9;
+
+/// A run of neighbouring points whose response is below the driving frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SubharmonicBand {
+    /// Lowest driving frequency of the run (Hz).
+    pub from_hz: f64,
+    /// Highest driving frequency of the run (Hz).
+    pub to_hz: f64,
+    /// Points in the run.
+    pub points: usize,
+    /// Smallest and largest dominant ratio in the run.
+    pub ratio_min: f64,
+    /// See `ratio_min`.
+    pub ratio_max: f64,
+    /// The largest T in the run.
+    pub peak_transmissibility: f64,
+}
+
 /// The summary of one curve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CurveSummary {
@@ -44,17 +72,68 @@ pub struct CurveSummary {
     pub transmissibility_at_4hz: Option<f64>,
     /// Where T < 1, lowest first.
     pub below_one: Vec<Band>,
+    /// Where the response is below the driving frequency, lowest first (not part
+    /// of the resonance).
+    pub subharmonic: Vec<SubharmonicBand>,
 }
 
-/// Summarises a curve given as frequencies (Hz, increasing) and transmissibilities.
+/// Summarises a curve given as frequencies (Hz, increasing) and transmissibilities,
+/// every point a response at the driving frequency.
 pub fn summarize(frequency_hz: &[f64], transmissibility: &[f64]) -> CurveSummary {
-    let pts: Vec<(f64, f64)> = frequency_hz
+    summarize_response(frequency_hz, transmissibility, &[])
+}
+
+/// [`summarize`], with each point's dominant-frequency ratio (`None`, or a
+/// missing entry: unknown, taken as the driving frequency's response).
+pub fn summarize_response(
+    frequency_hz: &[f64],
+    transmissibility: &[f64],
+    dominant_ratio: &[Option<f64>],
+) -> CurveSummary {
+    let mut pts: Vec<(f64, f64)> = Vec::with_capacity(frequency_hz.len());
+    let mut ratios: Vec<Option<f64>> = Vec::with_capacity(frequency_hz.len());
+    for (i, (&f, &t)) in frequency_hz.iter().zip(transmissibility).enumerate() {
+        if f.is_finite() && f > 0.0 && t.is_finite() {
+            pts.push((f, t));
+            ratios.push(dominant_ratio.get(i).copied().flatten());
+        }
+    }
+    let is_sub = |r: &Option<f64>| r.is_some_and(|r| r < SUBHARMONIC_RATIO_BELOW);
+    let driven: Vec<(f64, f64)> = pts
         .iter()
-        .zip(transmissibility)
-        .filter(|(f, t)| f.is_finite() && **f > 0.0 && t.is_finite())
-        .map(|(&f, &t)| (f, t))
+        .zip(&ratios)
+        .filter(|(_, r)| !is_sub(r))
+        .map(|(p, _)| *p)
         .collect();
-    let (resonance_hz, peak_transmissibility) = match resonance(&pts) {
+    let mut subharmonic: Vec<SubharmonicBand> = Vec::new();
+    let mut open = false;
+    for (&(f, t), r) in pts.iter().zip(&ratios) {
+        match (
+            r.filter(|r| *r < SUBHARMONIC_RATIO_BELOW),
+            subharmonic.last_mut(),
+        ) {
+            (Some(r), Some(b)) if open => {
+                b.to_hz = f;
+                b.points += 1;
+                b.ratio_min = b.ratio_min.min(r);
+                b.ratio_max = b.ratio_max.max(r);
+                b.peak_transmissibility = b.peak_transmissibility.max(t);
+            }
+            (Some(r), _) => {
+                subharmonic.push(SubharmonicBand {
+                    from_hz: f,
+                    to_hz: f,
+                    points: 1,
+                    ratio_min: r,
+                    ratio_max: r,
+                    peak_transmissibility: t,
+                });
+                open = true;
+            }
+            (None, _) => open = false,
+        }
+    }
+    let (resonance_hz, peak_transmissibility) = match resonance(&driven) {
         Some((f, t)) => (Some(f), Some(t)),
         None => (None, None),
     };
@@ -65,6 +144,7 @@ pub fn summarize(frequency_hz: &[f64], transmissibility: &[f64]) -> CurveSummary
         transmissibility_at_2hz: interpolate(&pts, 2.0),
         transmissibility_at_4hz: interpolate(&pts, 4.0),
         below_one: bands_below_one(&pts),
+        subharmonic,
     }
 }
 
@@ -181,5 +261,36 @@ mod tests {
         assert!(s.below_one[1].to_is_grid_end);
         assert_eq!(s.below_one[1].to_hz, 4.0);
         assert_eq!(interpolate(&[(1.0, 2.0), (2.0, 3.0)], 5.0), None);
+    }
+
+    #[test]
+    fn a_subharmonic_peak_is_not_the_resonance() {
+        // A driven peak of 3.0 at 1.5 Hz, and a higher T (4.0) at 3 Hz where the
+        // response is a 1/3 subharmonic (as the heavy car's law-2 sweep found).
+        let f = [0.5, 1.0, 1.5, 2.0, 3.0, 3.5, 4.0];
+        let t = [1.1, 1.5, 3.0, 0.9, 4.0, 3.5, 0.5];
+        let r = [
+            Some(1.0),
+            Some(1.0),
+            Some(1.0),
+            Some(1.0),
+            Some(0.333),
+            Some(0.5),
+            None,
+        ];
+        let s = summarize_response(&f, &t, &r);
+        let all = summarize(&f, &t);
+        // Without the ratios, the subharmonic point (refined by its neighbours) is the peak.
+        assert!(all.peak_transmissibility.unwrap() >= 4.0);
+        // The driven curve's interior maximum at 1.5 Hz, refined by its neighbours.
+        assert!(s.peak_transmissibility.unwrap() >= 3.0);
+        assert!(s.peak_transmissibility.unwrap() < 4.0);
+        assert!((1.0..2.0).contains(&s.resonance_hz.unwrap()));
+        assert_eq!(s.subharmonic.len(), 1);
+        let b = s.subharmonic[0];
+        assert_eq!((b.from_hz, b.to_hz, b.points), (3.0, 3.5, 2));
+        assert_eq!((b.ratio_min, b.ratio_max), (0.333, 0.5));
+        assert_eq!(b.peak_transmissibility, 4.0);
+        assert!(all.subharmonic.is_empty());
     }
 }

@@ -20,12 +20,13 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::analysis::reference::MechanicalReference;
-use crate::analysis::summary::{summarize, CurveSummary};
+use crate::analysis::summary::{summarize_response, CurveSummary};
 use crate::error::InvalidParameters;
 use crate::limits::MAX_GRID_POINTS;
 use crate::measure::spectrum::{
     dominant_frequency_in_band_hz, dominant_harmonic_hz, dominant_ratio,
 };
+use crate::measure::transmissibility::Window;
 use crate::measure::SteadyState;
 use crate::params::{Configuration, Parameters};
 use crate::physics::State;
@@ -254,6 +255,8 @@ pub struct SweepPoint {
     pub transmissibility: f64,
     /// The max/min amplitude ratio after the settle time.
     pub transmissibility_maxmin: f64,
+    /// Body over road ([`crate::measure::transmissibility::Measurement::body_over_road`]).
+    pub transmissibility_body_road: Option<f64>,
     /// Sprung-mass response frequency from its last two upward zero crossings (Hz).
     pub sprung_response_hz: Option<f64>,
     /// Tire-mass response frequency from its zero crossings (Hz).
@@ -264,6 +267,17 @@ pub struct SweepPoint {
     pub dominant_ratio: Option<f64>,
     /// Whether the spring left the volume law's stroke (where the thesis clamps it).
     pub stroke_exceeded: bool,
+    /// Over which part of the run the amplitudes were taken (`settle-to-end` or
+    /// `last-periods`: the response did not become periodic).
+    pub window: Window,
+}
+
+impl SweepPoint {
+    /// Whether the run ended without a periodic response, so that its T depends on
+    /// the window it was measured over.
+    pub fn is_unsteady(&self) -> bool {
+        matches!(self.window, Window::SettleToEnd | Window::LastPeriods)
+    }
 }
 
 /// One configuration's points, in grid order.
@@ -280,11 +294,13 @@ pub struct Curve {
 }
 
 impl Curve {
-    /// The curve's summary on the thesis's reported transmissibility.
+    /// The curve's summary on the thesis's reported transmissibility: the
+    /// resonance of the driving-frequency response, the subharmonic bands apart.
     pub fn summary(&self) -> CurveSummary {
         let f: Vec<f64> = self.points.iter().map(|p| p.frequency_hz).collect();
         let t: Vec<f64> = self.points.iter().map(|p| p.transmissibility).collect();
-        summarize(&f, &t)
+        let r: Vec<Option<f64>> = self.points.iter().map(|p| p.dominant_ratio).collect();
+        summarize_response(&f, &t, &r)
     }
 }
 
@@ -507,11 +523,13 @@ pub fn run_point_warm(
         frequency_hz: omega_rad_s / TAU,
         transmissibility: m.transmissibility,
         transmissibility_maxmin: m.transmissibility_maxmin,
+        transmissibility_body_road: m.body_over_road(p.terrain.amplitude_m),
         sprung_response_hz: m.sprung_response_hz,
         tire_response_hz: m.tire_response_hz,
         dominant_hz,
         dominant_ratio: dominant_hz.and_then(|f| dominant_ratio(f, omega_rad_s)),
         stroke_exceeded: report.stroke_exceeded_at_s.is_some(),
+        window: m.window,
     };
     Ok(PointRun {
         point,
@@ -529,11 +547,14 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
         frequency_hz: f,
         transmissibility: t,
         transmissibility_maxmin: t,
+        // One degree of freedom on the tire mass's motion: there is no road under it.
+        transmissibility_body_road: None,
         sprung_response_hz: Some(f),
         tire_response_hz: Some(f),
         dominant_hz: Some(f),
         dominant_ratio: Some(1.0),
         stroke_exceeded: false,
+        window: Window::SteadyCycle,
     }
 }
 

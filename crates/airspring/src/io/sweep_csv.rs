@@ -8,12 +8,13 @@ use std::io::Write;
 use crate::analysis::sweep::{Curve, SweepPoint};
 
 /// The columns, in order.
-pub const COLUMNS: [&str; 10] = [
+pub const COLUMNS: [&str; 11] = [
     "configuration",
     "omega_rad_s",
     "frequency_hz",
     "transmissibility",
     "transmissibility_maxmin",
+    "transmissibility_body_road",
     "sprung_response_hz",
     "tire_response_hz",
     "dominant_response_hz",
@@ -36,6 +37,7 @@ pub fn numbers(p: &SweepPoint) -> [Option<f64>; COLUMNS.len() - 2] {
         Some(p.frequency_hz),
         Some(p.transmissibility),
         Some(p.transmissibility_maxmin),
+        p.transmissibility_body_road,
         p.sprung_response_hz,
         p.tire_response_hz,
         p.dominant_hz,

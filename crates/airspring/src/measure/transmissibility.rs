@@ -54,6 +54,18 @@ pub struct Measurement {
     pub window: Window,
 }
 
+impl Measurement {
+    /// Body over road, `x̂_s / a`: half the sprung mass's range over the sine road's
+    /// amplitude `a`. The thesis's T is body over *tire mass* (seed, "the ratio of
+    /// suspended mass amplitude to tire mass amplitude"; MODEL.md "Measurement"); a
+    /// designer comparing with a road input wants this one beside it. `None` when
+    /// the road does not move (`a ≤ 0`) or the ratio is not finite.
+    pub fn body_over_road(&self, road_amplitude_m: f64) -> Option<f64> {
+        let r = self.sprung_amplitude_m / road_amplitude_m;
+        (road_amplitude_m > 0.0 && r.is_finite()).then_some(r)
+    }
+}
+
 /// The running state of the thesis measurement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThesisMeasurement {

@@ -1,6 +1,7 @@
 //! The road flags (`--road SPEC --speed --distance --seed --band --tire-contact`)
 //! applied to a scenario's parameters, each bad value named with its flag (exit 2).
 
+use airspring::error::{InvalidParameters, Shown};
 use airspring::excitation::{AnyTerrain, Profile};
 use airspring::io::{road, road_spec};
 use airspring::params::{IntegratorKind, TerrainKind};
@@ -43,12 +44,12 @@ pub fn apply_settings(p: &mut Parameters, s: &RoadSettings) -> anyhow::Result<Ve
     let mut changes = Vec::new();
     if let Some(v) = s.speed {
         p.terrain.speed_m_s = positive("--speed", v, "m/s")?;
-        changes.push(format!("--speed {v}"));
+        changes.push(format!("--speed {}", Shown(v)));
     }
     if let Some(d) = s.distance {
         let d = positive("--distance", d, "m")?;
         p.terrain.length_m = d;
-        changes.push(format!("--distance {d}"));
+        changes.push(format!("--distance {}", Shown(d)));
     }
     if let Some(seed) = s.seed {
         if seed > i64::MAX as u64 {
@@ -93,8 +94,39 @@ pub fn validate(p: &Parameters, source: &str, changes: &[String]) -> anyhow::Res
         } else {
             format!(" with {}", changes.join(" "))
         };
-        bad(format!("{source}{with}: {e}"))
+        bad(format!("{source}{with}: {}", named_as_typed(&e, changes)))
     })
+}
+
+/// The problems of `e`, each road key that a SPEC setting or a road flag set named
+/// as it was typed (`f2=1e308 of --road`), with its key.
+fn named_as_typed(e: &InvalidParameters, changes: &[String]) -> String {
+    let spec = changes.iter().find_map(|c| {
+        c.strip_prefix("--road ")
+            .map(|s| ("--road", s))
+            .or_else(|| c.strip_prefix("SPEC ").map(|s| ("the SPEC", s)))
+    });
+    let flag = |key: &str| -> Option<&String> {
+        let f = match key {
+            "terrain.speed_m_s" => "--speed",
+            "terrain.length_m" => "--distance ",
+            "terrain.min_frequency_cycles_m" | "terrain.max_frequency_cycles_m" => "--band ",
+            _ => return None,
+        };
+        changes.iter().find(|c| c.starts_with(f))
+    };
+    let mut text = String::from("invalid parameters:");
+    for pr in &e.problems {
+        let typed = spec
+            .and_then(|(name, s)| road_spec::item_of(s, &pr.key).map(|i| format!("{i} of {name}")))
+            .or_else(|| flag(&pr.key).cloned());
+        let (key, value) = (&pr.key, Shown(pr.value));
+        match typed {
+            Some(t) => text += &format!("\n  {t} ({key} = {value}): {}", pr.requirement),
+            None => text += &format!("\n  {key} = {value}: {}", pr.requirement),
+        }
+    }
+    text
 }
 
 /// The run length of a road (MODEL.md "Road inputs": a road run lasts distance /

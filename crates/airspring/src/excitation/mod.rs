@@ -11,6 +11,7 @@
 //! [`AnyTerrain`] is the registry: the input a parameter set names
 //! ([`crate::params::TerrainKind`]).
 
+pub mod bounds;
 pub mod bump;
 pub mod chirp;
 mod flat;

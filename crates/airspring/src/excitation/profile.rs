@@ -15,6 +15,7 @@
 
 use std::sync::Arc;
 
+use super::bounds::{MAX_ROAD_HEIGHT_M, MAX_ROAD_SLOPE};
 use super::{hermite, RoadInput, Terrain};
 use crate::error::TerrainError;
 use crate::params::Interpolation;
@@ -49,6 +50,21 @@ impl Profile {
                     index: i + 1,
                     distance_m: distance_m[i],
                     previous_m: distance_m[i - 1],
+                });
+            }
+            let slope = if i > 0 {
+                (height_m[i] - height_m[i - 1]) / (distance_m[i] - distance_m[i - 1])
+            } else {
+                0.0
+            };
+            if height_m[i].abs() > MAX_ROAD_HEIGHT_M
+                || slope.is_nan()
+                || slope.abs() > MAX_ROAD_SLOPE
+            {
+                return Err(TerrainError::OutOfRange {
+                    index: i + 1,
+                    height_m: height_m[i],
+                    slope,
                 });
             }
         }
@@ -252,6 +268,14 @@ mod tests {
         assert!(matches!(
             Profile::new(vec![0.0, f64::NAN], vec![0.0; 2]),
             Err(TerrainError::NonFinite { index: 2, .. })
+        ));
+        assert!(matches!(
+            Profile::new(vec![0.0, 1.0], vec![0.0, -1e308]),
+            Err(TerrainError::OutOfRange { index: 2, .. })
+        ));
+        assert!(matches!(
+            Profile::new(vec![0.0, 1e-300], vec![0.0, 1.0]),
+            Err(TerrainError::OutOfRange { index: 2, .. })
         ));
         assert!(matches!(
             Profile::new(vec![0.0], vec![0.0]),

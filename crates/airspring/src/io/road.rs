@@ -17,6 +17,7 @@
 use std::path::Path;
 
 use crate::error::{DataError, Error};
+use crate::excitation::bounds::{MAX_ROAD_HEIGHT_M, MAX_ROAD_SLOPE};
 use crate::excitation::{AnyTerrain, Profile, Terrain};
 use crate::io::table::{bad_cell, number, ColumnSpec, Table};
 use crate::params::{Parameters, TerrainKind};
@@ -56,8 +57,30 @@ pub fn parse_profile(text: &str) -> Result<Profile, DataError> {
                 ));
             }
         }
+        let h = number(row, *line, cells, &z_col)?;
+        if h.abs() > MAX_ROAD_HEIGHT_M {
+            return Err(bad_cell(
+                row,
+                *line,
+                &z_col,
+                cells[z_col.index].as_str(),
+                &format!("a road height must lie within ±{MAX_ROAD_HEIGHT_M} m (a road higher than a few metres is no road a suspension rides)"),
+            ));
+        }
+        if let (Some(&x0), Some(&z0)) = (x.last(), z.last()) {
+            let slope: f64 = (h - z0) / (d - x0);
+            if slope.is_nan() || slope.abs() > MAX_ROAD_SLOPE {
+                return Err(bad_cell(
+                    row,
+                    *line,
+                    &z_col,
+                    cells[z_col.index].as_str(),
+                    &format!("rises {slope:.3e} m per m from the row before ({z0} m at {x0} m); at most {MAX_ROAD_SLOPE:e} (1 m over 1 mm; steeper is a step: use the step road)"),
+                ));
+            }
+        }
         x.push(d);
-        z.push(number(row, *line, cells, &z_col)?);
+        z.push(h);
     }
     Profile::new(x, z).map_err(|e| DataError::Malformed {
         line: 0,
@@ -127,6 +150,15 @@ mod tests {
         );
         let e = parse_profile("distance_m,height_m\n0,0\n1,nan\n").unwrap_err();
         assert!(e.to_string().contains("not a finite number"), "{e}");
+        let e = parse_profile("distance_m,height_m\n0,0\n1,1e308\n").unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("height_m") && text.contains("±10 m"),
+            "{text}"
+        );
+        let e = parse_profile("distance_m,height_mm\n0,0\n1e-6,5\n").unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("row 2") && text.contains("5.000e3"), "{text}");
         let e = parse_profile("distance_m,z\n0,0\n").unwrap_err();
         assert!(e.to_string().contains("height_m|height_mm"), "{e}");
     }

@@ -40,6 +40,36 @@ fn keys_of(kind: TerrainKind) -> &'static str {
     }
 }
 
+/// The SPEC setting of a `[terrain]` key (`terrain.end_frequency_hz` → `f2`), for
+/// naming a bad value by what was typed.
+pub fn field_of(key: &str) -> Option<&'static str> {
+    Some(match key {
+        "terrain.amplitude_m" => "amplitude",
+        "terrain.omega_rad_s" => "omega",
+        "terrain.gd_n0_m3" => "gd",
+        "terrain.waviness" => "w",
+        "terrain.min_frequency_cycles_m" | "terrain.max_frequency_cycles_m" => "band",
+        "terrain.height_m" => "height",
+        "terrain.bump_length_m" => "length",
+        "terrain.start_distance_m" => "at",
+        "terrain.start_frequency_hz" => "f1",
+        "terrain.end_frequency_hz" => "f2",
+        "terrain.sweep_duration_s" => "duration",
+        _ => return None,
+    })
+}
+
+/// The setting of `spec` that sets `key`, as typed (`f2=1e308`), if it names one.
+pub fn item_of(spec: &str, key: &str) -> Option<String> {
+    let field = field_of(key)?;
+    let (_, rest) = spec.split_once(':')?;
+    rest.split(',')
+        .map(str::trim)
+        .filter(|item| item.split_once('=').is_some_and(|(k, _)| k.trim() == field))
+        .last()
+        .map(str::to_string)
+}
+
 /// Applies a SPEC to `terrain` (its kind and the settings the SPEC names; the
 /// others keep their values).
 pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecError> {
@@ -186,6 +216,17 @@ mod tests {
             ),
             (0.5, 20.0, 60.0, SweepKind::Log)
         );
+    }
+
+    #[test]
+    fn a_key_is_found_as_typed_in_its_spec() {
+        let spec = "chirp:amplitude=1, f2 =1e308,duration=10";
+        assert_eq!(
+            item_of(spec, "terrain.end_frequency_hz").as_deref(),
+            Some("f2 =1e308")
+        );
+        assert_eq!(item_of(spec, "terrain.start_frequency_hz"), None);
+        assert_eq!(item_of(spec, "terrain.speed_m_s"), None);
     }
 
     #[test]

@@ -224,6 +224,7 @@ impl TerrainParams {
                 &format!("must be above terrain.start_frequency_hz = {f1} Hz (a chirp sweeps up from f1 to f2)"),
             );
         }
+        crate::excitation::bounds::check(self, bad);
         if self.kind == TerrainKind::Iso8608 {
             // The shortest wavelength must be resolved along the generated road.
             let cells = self.length_m * self.max_frequency_cycles_m;

@@ -3,6 +3,7 @@
 mod bad_input;
 mod cli;
 mod commands;
+mod finite;
 mod input;
 mod output;
 mod plot;

@@ -116,6 +116,7 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
             "measured": response,
             "prediction": prediction,
         });
+        crate::finite::json(&v, &[])?;
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))
     } else {

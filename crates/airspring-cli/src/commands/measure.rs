@@ -86,6 +86,7 @@ pub fn run(a: &MeasureArgs) -> anyhow::Result<()> {
             "sprung_response_hz": m.sprung_response_hz,
             "tire_response_hz": m.tire_response_hz,
         });
+        crate::finite::json(&v, &["sprung_response_hz", "tire_response_hz"])?;
         let text = serde_json::to_string_pretty(&v)?;
         return output::stdout(|w| writeln!(w, "{text}"));
     }

@@ -12,6 +12,7 @@ use serde_json::{json, Value};
 use std::io::{self, Write};
 
 use crate::cli::{RideArgs, ScenarioArgs};
+use crate::finite;
 use crate::input::{self, bad};
 use crate::output::{self, note, Files};
 use crate::road_args;
@@ -157,6 +158,35 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     } else {
         Vec::new()
     };
+    // Every number of the reports finite before any of them is written.
+    for r in &all {
+        finite::all(
+            &format!("{} at {} m/s", r.label, r.speed_m_s),
+            report_numbers(r, &p),
+        )?;
+    }
+    if samples_out.is_some() {
+        if let Some(r) = all.first() {
+            for s in &r.samples {
+                finite::all(&format!("--samples at t = {} s", s.t_s), sample_numbers(s))?;
+            }
+        }
+    }
+    for (r, h) in &responses {
+        for (road, tire) in h.body_road.iter().zip(&h.body_tire) {
+            let at = format!("--response of {} at {} Hz", r.label, road.frequency_hz);
+            finite::all(
+                &at,
+                [
+                    ("frequency_hz", road.frequency_hz),
+                    ("body_road gain", road.h1.norm()),
+                    ("body_road coherence", road.coherence),
+                    ("body_tire gain", tire.h1.norm()),
+                    ("body_tire coherence", tire.coherence),
+                ],
+            )?;
+        }
+    }
     if let Some(o) = &out {
         o.write(&format!("CSV, {} rows", all.len()), |w| {
             write_csv(&all, &p, w)
@@ -194,6 +224,15 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         } else {
             Value::Array(objects)
         };
+        finite::json(
+            &v,
+            &[
+                "distance_m",
+                "air_added_kg",
+                "air_vented_kg",
+                "air_balance_relative",
+            ],
+        )?;
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))?;
     } else {
@@ -206,6 +245,51 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The numbers of a ride's reports (JSON, CSV, table), by their JSON names.
+fn report_numbers(r: &Ride, p: &airspring::Parameters) -> Vec<(&'static str, f64)> {
+    let m = &r.metrics;
+    let c = &m.comfort;
+    let mut v = vec![
+        ("speed_m_s", r.speed_m_s),
+        ("body_accel_rms_m_s2", c.body_accel_rms_m_s2),
+        ("body_accel_wk_rms_m_s2", c.body_accel_wk_rms_m_s2),
+        ("vdv_wk_m_s1_75", c.vdv_wk_m_s1_75),
+        ("crest_factor", c.crest_factor),
+        ("mtvv_wk_m_s2", c.mtvv_wk_m_s2),
+        ("travel_rms_m", m.travel_rms_m),
+        ("travel_min_m", m.travel_min_m),
+        ("travel_max_m", m.travel_max_m),
+        ("tire_force_dynamic_rms_n", m.tire_force_dynamic_rms_n),
+        ("tire_load_ratio_rms", m.tire_load_ratio_rms),
+        ("liftoff_fraction", m.liftoff_fraction),
+        ("duration_s", duration_s(r, p)),
+        ("settle_time_s", m.settle_time_s),
+        ("metrics_window_s", c.duration_s),
+        ("sample_rate_hz", c.sample_rate_hz),
+    ];
+    if let Some(l) = r.report.air_ledger {
+        v.extend([
+            ("air_added_kg", l.air_added_kg),
+            ("air_vented_kg", l.air_vented_kg),
+            ("air_balance_relative", l.air_balance_relative),
+        ]);
+    }
+    v
+}
+
+/// The numbers of one row of `--samples`.
+fn sample_numbers(s: &airspring::analysis::ride::RideSample) -> [(&'static str, f64); 7] {
+    [
+        ("time_s", s.t_s),
+        ("road_m", s.road_m),
+        ("body_m", s.body_m),
+        ("tire_m", s.tire_m),
+        ("body_accel_m_s2", s.body_accel_m_s2),
+        ("travel_m", s.travel_m),
+        ("tire_force_n", s.tire_force_n),
+    ]
 }
 
 fn duration_s(r: &Ride, p: &airspring::Parameters) -> f64 {

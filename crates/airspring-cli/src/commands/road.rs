@@ -1,13 +1,20 @@
 //! `airspring road`: a road written as the tire sees it.
 
+use airspring::error::Shown;
+use airspring::excitation::Terrain;
 use airspring::io::road::write_road;
+use airspring::limits::MAX_TIME_S;
 use airspring::params::TerrainKind;
 use airspring::Parameters;
 
 use crate::cli::RoadCommandArgs;
+use crate::finite;
 use crate::input::bad;
 use crate::output::{self, Files};
 use crate::road_args;
+
+/// Rows of a written road: a CSV of some 1 GB.
+const MAX_ROAD_ROWS: f64 = 2e7;
 
 pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
     let mut p = Parameters::thesis();
@@ -17,12 +24,38 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
     changes.extend(road_args::apply_settings(&mut p, &a.settings)?);
     road_args::validate(&p, "road", &changes)?;
     let t = &p.terrain;
-    let duration = match (t.kind, a.settings.distance) {
-        (TerrainKind::Chirp, _) => t.sweep_duration_s,
-        (_, Some(d)) => d / t.speed_m_s,
-        (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
-        (TerrainKind::Bump, None) => (t.start_distance_m + t.bump_length_m) * 2.0 / t.speed_m_s,
-        (TerrainKind::Step, None) => t.start_distance_m * 2.0 / t.speed_m_s,
+    // What sets the road's length, as typed (or the default it kept), for messages.
+    let typed = |key: &str, value: f64, unit: &str| {
+        airspring::io::road_spec::item_of(&a.spec, key)
+            .map(|i| format!("{i} of the SPEC"))
+            .unwrap_or_else(|| format!("{key} = {value} {unit} (the default)"))
+    };
+    let v = t.speed_m_s;
+    let (duration, by) = match (t.kind, a.settings.distance) {
+        (TerrainKind::Chirp, _) => (
+            t.sweep_duration_s,
+            typed("terrain.sweep_duration_s", t.sweep_duration_s, "s"),
+        ),
+        (_, Some(d)) => (d / v, format!("--distance {} at {v} m/s", Shown(d))),
+        (TerrainKind::Iso8608, None) => (
+            t.length_m / v,
+            format!("terrain.length_m = {} m at {v} m/s", t.length_m),
+        ),
+        (TerrainKind::Bump, None) => (
+            (t.start_distance_m + t.bump_length_m) * 2.0 / v,
+            format!(
+                "twice the bump's end, {} and {}, at {v} m/s",
+                typed("terrain.start_distance_m", t.start_distance_m, "m"),
+                typed("terrain.bump_length_m", t.bump_length_m, "m")
+            ),
+        ),
+        (TerrainKind::Step, None) => (
+            t.start_distance_m * 2.0 / v,
+            format!(
+                "twice the step's distance, {}, at {v} m/s",
+                typed("terrain.start_distance_m", t.start_distance_m, "m")
+            ),
+        ),
         (TerrainKind::Profile | TerrainKind::Sine | TerrainKind::Flat, None) => {
             return Err(bad(format!(
                 "SPEC {}: give --distance (m) to say how much of the road to write",
@@ -30,6 +63,11 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
             )))
         }
     };
+    if duration.is_nan() || duration > MAX_TIME_S {
+        return Err(bad(format!(
+            "{by}: makes a road of {duration:.3e} s; at most {MAX_TIME_S:e} s, the latest time a run may reach"
+        )));
+    }
     let interval = match a.interval {
         Some(i) if i.is_finite() && i > 0.0 && i < duration => i,
         Some(i) => {
@@ -40,16 +78,39 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
         None if p.terrain.is_road() => 0.01 / p.terrain.speed_m_s,
         None => 1e-3,
     };
+    let given = |what: &str| match a.interval {
+        Some(i) => format!("--interval {}", Shown(i)),
+        None => format!("{what} at the default interval of {interval} s"),
+    };
     let rows = duration / interval;
-    if rows > 2e7 {
+    if rows > MAX_ROAD_ROWS {
         return Err(bad(format!(
-            "--interval {interval}: makes {rows:.1e} rows; at most 2e7"
+            "{}: makes {rows:.1e} rows; at most {MAX_ROAD_ROWS:e} (give a coarser --interval or a shorter road)",
+            given(&by)
+        )));
+    }
+    let nyquist_hz = 0.5 / interval;
+    if t.kind == TerrainKind::Chirp && t.end_frequency_hz > nyquist_hz {
+        let f2 = typed("terrain.end_frequency_hz", t.end_frequency_hz, "Hz");
+        let at = match a.interval {
+            Some(i) => format!("--interval {} with {f2}", Shown(i)),
+            None => format!("{f2} at the default interval of {interval} s"),
+        };
+        return Err(bad(format!(
+            "{at}: the chirp's end frequency is above the interval's Nyquist frequency {nyquist_hz} Hz, so the written road would alias (give a finer --interval)"
         )));
     }
     let mut files = Files::new();
     road_args::register_profile(&mut files, &p)?;
     let out = files.output_opt("--out", a.out.as_ref())?;
     let terrain = road_args::terrain(&p)?;
+    // Every number of the road finite before any of it is written (write_road's rows).
+    for k in 0..=(duration / interval).round() as u64 {
+        let t = k as f64 * interval;
+        let r = terrain.road(t);
+        finite::check(format_args!("height_m at t = {t} s"), r.z_m)?;
+        finite::check(format_args!("velocity_m_s at t = {t} s"), r.zdot_m_s)?;
+    }
     match &out {
         Some(o) => o.write(
             &format!(

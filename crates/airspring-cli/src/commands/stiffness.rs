@@ -131,6 +131,7 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             "open_diameter_m": p.orifice.open_diameter_m,
             "viscous_damping": "excluded: the car's c_s acts on the masses, not in the rig's force",
         });
+        crate::finite::json(&v, &[])?;
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))
     } else if csv_out.is_none() {

@@ -2,9 +2,11 @@
 
 use airspring::analysis::ride::comfort;
 use airspring::io::acceleration;
+use airspring::measure::iso2631::table_departure;
 use serde_json::json;
 
 use crate::cli::ComfortArgs;
+use crate::finite;
 use crate::input::bad;
 use crate::output::{self, note, Files};
 
@@ -23,11 +25,24 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
     }
     let c = comfort(&rec.time_s, &rec.accel_m_s2, a.settle)
         .map_err(|e| bad(format!("{}: column {}: {e}", path.display(), rec.column)))?;
+    finite::all(
+        &format!("{}: column {}", path.display(), rec.column),
+        [
+            ("body_accel_rms_m_s2", c.body_accel_rms_m_s2),
+            ("body_accel_wk_rms_m_s2", c.body_accel_wk_rms_m_s2),
+            ("vdv_wk_m_s1_75", c.vdv_wk_m_s1_75),
+            ("crest_factor", c.crest_factor),
+            ("mtvv_wk_m_s2", c.mtvv_wk_m_s2),
+            ("duration_s", c.duration_s),
+            ("sample_rate_hz", c.sample_rate_hz),
+        ],
+    )?;
     if c.sample_rate_hz < 2000.0 {
         note!(
-            "note: at {:.0} Hz the digital Wk is within {} of the standard up to 80 Hz (0.35% at 2 kHz)",
+            "note: at {:.0} Hz the digital Wk departs from the standard's table by up to {:.2}% from 0.5 to 80 Hz ({:.2}% at 2 kHz)",
             c.sample_rate_hz,
-            if c.sample_rate_hz >= 1000.0 { "1.4%" } else { "6%" }
+            100.0 * table_departure(c.sample_rate_hz),
+            100.0 * table_departure(2000.0)
         );
     }
     if a.json {
@@ -42,6 +57,7 @@ pub fn run(a: &ComfortArgs) -> anyhow::Result<()> {
             "sample_rate_hz": c.sample_rate_hz,
             "settle_time_s": a.settle,
         });
+        finite::json(&v, &[])?;
         let text = serde_json::to_string_pretty(&v)?;
         return output::stdout(|w| writeln!(w, "{text}"));
     }

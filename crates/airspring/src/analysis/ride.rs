@@ -38,34 +38,83 @@ use crate::Parameters;
 
 pub use crate::measure::iso2631::{wk_gain, WkFilter, WK_TABLE};
 
-/// Root mean square (0 for no samples).
+/// The largest |x| (0 for no samples).
+fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// Whether a sum of powers can be used as it is: finite, and neither lost to
+/// underflow nor subnormal. Otherwise the sum is taken again on the samples
+/// scaled by their peak (so the plain sum, where it holds, stays bit for bit).
+fn plain_sum_holds(sum: f64) -> bool {
+    sum.is_finite() && (sum >= f64::MIN_POSITIVE || sum == 0.0)
+}
+
+/// Root mean square (0 for no samples); overflow-safe: samples whose squares
+/// overflow (beyond 1e154) or underflow are summed scaled by their peak.
 pub fn rms(x: &[f64]) -> f64 {
     if x.is_empty() {
         return 0.0;
     }
-    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+    let sum = x.iter().map(|v| v * v).sum::<f64>();
+    if plain_sum_holds(sum) && sum > 0.0 {
+        return (sum / x.len() as f64).sqrt();
+    }
+    let m = peak(x);
+    if m == 0.0 || !m.is_finite() {
+        return (sum / x.len() as f64).sqrt();
+    }
+    m * (x.iter().map(|v| (v / m) * (v / m)).sum::<f64>() / x.len() as f64).sqrt()
 }
 
-/// `VDV = (∫ a⁴ dt)^(1/4)` by the rectangle rule at step `dt_s`.
+/// `VDV = (∫ a⁴ dt)^(1/4)` by the rectangle rule at step `dt_s`; overflow-safe
+/// like [`rms`] (a⁴ overflows beyond 1e77).
 pub fn vdv(x: &[f64], dt_s: f64) -> f64 {
-    (x.iter().map(|v| v.powi(4)).sum::<f64>() * dt_s).powf(0.25)
+    let sum = x.iter().map(|v| v.powi(4)).sum::<f64>();
+    let plain = (sum * dt_s).powf(0.25);
+    if plain_sum_holds(sum) && sum > 0.0 && plain_sum_holds(sum * dt_s) {
+        return plain;
+    }
+    let m = peak(x);
+    if m == 0.0 || !m.is_finite() {
+        return plain;
+    }
+    m * x.iter().map(|v| (v / m).powi(4)).sum::<f64>().powf(0.25) * dt_s.powf(0.25)
 }
 
 /// The maximum of the running rms over windows of `window_s` (the MTVV with τ = 1 s):
 /// `sqrt((1/τ) ∫_{t−τ}^{t} a² dt)` for every t a whole window into the record (the
-/// rms of the whole record if it is shorter than one window).
+/// rms of the whole record if it is shorter than one window); overflow-safe like
+/// [`rms`].
 pub fn max_running_rms(x: &[f64], dt_s: f64, window_s: f64) -> f64 {
     let w = ((window_s / dt_s).round() as usize).max(1);
     if x.len() <= w {
         return rms(x);
     }
-    let mut sum: f64 = x[..w].iter().map(|v| v * v).sum();
+    let best = largest_window_sum(x, w, 1.0);
+    if plain_sum_holds(best) && best > 0.0 {
+        return (best.max(0.0) / w as f64).sqrt();
+    }
+    let m = peak(x);
+    if m == 0.0 || !m.is_finite() {
+        return (best.max(0.0) / w as f64).sqrt();
+    }
+    m * (largest_window_sum(x, w, m).max(0.0) / w as f64).sqrt()
+}
+
+/// The largest sum of `(x/scale)²` over `w` consecutive samples, by a running sum.
+fn largest_window_sum(x: &[f64], w: usize, scale: f64) -> f64 {
+    let sq = |v: f64| {
+        let u = v / scale;
+        u * u
+    };
+    let mut sum: f64 = x[..w].iter().map(|&v| sq(v)).sum();
     let mut best = sum;
     for i in w..x.len() {
-        sum += x[i] * x[i] - x[i - w] * x[i - w];
+        sum += sq(x[i]) - sq(x[i - w]);
         best = best.max(sum);
     }
-    (best.max(0.0) / w as f64).sqrt()
+    best
 }
 
 /// The comfort metrics of an acceleration signal (ISO 2631-1).
@@ -164,12 +213,12 @@ pub fn comfort(time_s: &[f64], accel_m_s2: &[f64], settle_s: f64) -> Result<Comf
     }
     let dt = 1.0 / fs;
     let aw_rms = rms(aw);
-    let peak = aw.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let aw_peak = peak(aw);
     Ok(Comfort {
         body_accel_rms_m_s2: rms(a),
         body_accel_wk_rms_m_s2: aw_rms,
         vdv_wk_m_s1_75: vdv(aw, dt),
-        crest_factor: if aw_rms > 0.0 { peak / aw_rms } else { 0.0 },
+        crest_factor: if aw_rms > 0.0 { aw_peak / aw_rms } else { 0.0 },
         mtvv_wk_m_s2: max_running_rms(aw, dt, 1.0),
         duration_s: a.len() as f64 * dt,
         sample_rate_hz: fs,
@@ -330,6 +379,22 @@ mod tests {
         // The two static loads differ by the step's weight.
         let dw = p.vehicle.static_load_n(2.0) - p.vehicle.static_load_n(1.999);
         assert!((dw - p.vehicle.load_step_kg * p.vehicle.gravity_m_s2).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_sums_hold_for_huge_and_tiny_samples() {
+        // The squares of 1e160 overflow and those of 1e-170 underflow; the scaled
+        // sums give the constant back to rounding.
+        for c in [1e160, -1e160, 1e-170, 1e300] {
+            let x = vec![c; 3000];
+            let close = |v: f64, to: f64| ((v - to) / to).abs() < 1e-12;
+            assert!(close(rms(&x), c.abs()), "rms {c}: {}", rms(&x));
+            assert!(close(max_running_rms(&x, 1e-3, 1.0), c.abs()), "mtvv {c}");
+            // ∫ c⁴ dt over 3 s.
+            assert!(close(vdv(&x, 1e-3), c.abs() * 3f64.powf(0.25)), "vdv {c}");
+        }
+        assert_eq!(rms(&[0.0; 4]), 0.0);
+        assert_eq!(vdv(&[0.0; 4], 1e-3), 0.0);
     }
 
     #[test]

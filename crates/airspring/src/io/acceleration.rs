@@ -11,6 +11,16 @@
 
 use crate::error::DataError;
 use crate::io::table::{bad_cell, number, Column, ColumnSpec, Table};
+use crate::limits::MAX_OUTPUT_ROWS;
+
+/// The largest recorded acceleration (m/s²): about 1000 g. A car's body sees a
+/// few m/s², a wheel's hub some 100 m/s² and a crash pulse about 100 g; beyond
+/// 1000 g a signal is no vibration a person rides (ISO 2631-1 stops at a few
+/// m/s²) but a sensor's overload or a unit slip.
+pub const MAX_RECORDED_ACCEL_M_S2: f64 = 1e4;
+
+/// The shortest sample interval (s): 10 MHz, above any accelerometer's rate.
+pub const MIN_SAMPLE_INTERVAL_S: f64 = 1e-7;
 
 const TIME: ColumnSpec = ColumnSpec {
     quantity: "time",
@@ -78,6 +88,15 @@ pub fn parse(text: &str, column: Option<&str>) -> Result<AccelerationRecording, 
             }
         }
     };
+    if table.rows.len() as f64 > MAX_OUTPUT_ROWS {
+        return Err(DataError::Malformed {
+            line: table.rows.last().map_or(0, |(line, _)| *line),
+            message: format!(
+                "{} samples; at most {MAX_OUTPUT_ROWS:e} (the most rows a run writes)",
+                table.rows.len()
+            ),
+        });
+    }
     let mut rec = AccelerationRecording {
         column: a_col.name.clone(),
         ..Default::default()
@@ -96,8 +115,32 @@ pub fn parse(text: &str, column: Option<&str>) -> Result<AccelerationRecording, 
                 ));
             }
         }
+        if let Some(&prev) = rec.time_s.last() {
+            if t - prev < MIN_SAMPLE_INTERVAL_S {
+                return Err(bad_cell(
+                    row,
+                    *line,
+                    &t_col,
+                    cells[t_col.index].as_str(),
+                    &format!(
+                        "{:e} s after the row before; samples at least {MIN_SAMPLE_INTERVAL_S:e} s apart (10 MHz, above any accelerometer's rate)",
+                        t - prev
+                    ),
+                ));
+            }
+        }
+        let a = number(row, *line, cells, &a_col)?;
+        if a.abs() > MAX_RECORDED_ACCEL_M_S2 {
+            return Err(bad_cell(
+                row,
+                *line,
+                &a_col,
+                cells[a_col.index].as_str(),
+                &format!("a recorded acceleration must lie within ±{MAX_RECORDED_ACCEL_M_S2:e} m/s² (about 1000 g: beyond it, a sensor's overload or a unit slip)"),
+            ));
+        }
         rec.time_s.push(t);
-        rec.accel_m_s2.push(number(row, *line, cells, &a_col)?);
+        rec.accel_m_s2.push(a);
     }
     Ok(rec)
 }
@@ -112,6 +155,16 @@ mod tests {
         assert_eq!((r.column.as_str(), r.accel_m_s2.len()), ("a_m_s2", 2));
         let e = parse("time_s,a_m_s2\n0,1\n", Some("seat_m_s2")).unwrap_err();
         assert!(e.to_string().contains("seat_m_s2"), "{e}");
+        let e = parse("time_s,a_m_s2\n0,1\n0.1,1e160\n", None).unwrap_err();
+        assert!(
+            e.to_string().contains("a_m_s2") && e.to_string().contains("1e4"),
+            "{e}"
+        );
+        let e = parse("time_s,a_m_s2\n0,1\n1e-300,1\n", None).unwrap_err();
+        assert!(
+            e.to_string().contains("time_s") && e.to_string().contains("1e-7"),
+            "{e}"
+        );
         let e = parse("time_s,a_m_s2,b_m_s2\n0,1,2\n", None).unwrap_err();
         assert!(e.to_string().contains("--column"), "{e}");
     }

@@ -18,6 +18,8 @@
 
 use std::f64::consts::{PI, SQRT_2, TAU};
 
+use rustfft::num_complex::Complex64;
+
 /// The ISO 2631-1 Wk constants (Annex A; docs/STANDARDS.md): f1 … f6 (Hz), Q4 … Q6.
 pub mod wk {
     /// High-pass corner of the band limiting (Hz).
@@ -55,7 +57,7 @@ struct AnalogSection {
 /// rides use) this keeps the digital Wk within 0.65% of the standard's table from
 /// 0.5 to 80 Hz (1.1% at 80 Hz when prewarped at 12.5 Hz); the corner itself moves
 /// by < 0.1%. Chosen by scanning 12.5–80 Hz for the least worst-case error over the
-/// table at 1 kHz; 2 kHz gives 0.25%.
+/// table at 1 kHz; 2 kHz gives 0.24% ([`table_departure`]).
 const TRANSITION_PREWARP_HZ: f64 = 50.0;
 
 /// The four factors of Wk (docs/STANDARDS.md), in s.
@@ -169,6 +171,14 @@ impl Biquad {
         }
     }
 
+    /// The complex gain at `frequency_hz` for the sample rate it was made for.
+    fn response(&self, frequency_hz: f64, sample_rate_hz: f64) -> Complex64 {
+        let z1 = Complex64::from_polar(1.0, -TAU * frequency_hz / sample_rate_hz);
+        let num = self.b[0] + z1 * (self.b[1] + z1 * self.b[2]);
+        let den = 1.0 + z1 * (self.a[0] + z1 * self.a[1]);
+        num / den
+    }
+
     #[inline]
     fn step(&mut self, x: f64) -> f64 {
         let y = self.b[0] * x + self.s[0];
@@ -180,9 +190,9 @@ impl Biquad {
 
 /// The Wk weighting as a causal digital filter at one sample rate.
 ///
-/// Accuracy against the analog Wk (from the bilinear transform's frequency
-/// warping, `tan(π f/f_s)` against `π f/f_s`), from 0.5 to 80 Hz: within 0.2% at
-/// `f_s` = 2 kHz, 0.65% at 1 kHz, 2.6% at 500 Hz.
+/// Accuracy (from the bilinear transform's frequency warping, `tan(π f/f_s)`
+/// against `π f/f_s`): [`table_departure`] from the standard's table, 0.5 to
+/// 80 Hz: 0.24% at `f_s` = 2 kHz, 0.65% at 1 kHz, 2.6% at 500 Hz.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WkFilter {
     sections: [Biquad; 4],
@@ -195,6 +205,17 @@ impl WkFilter {
         Self {
             sections: s.map(|sec| Biquad::bilinear(&sec, sample_rate_hz)),
         }
+    }
+
+    /// |Wk| of the digital filter at `frequency_hz`, for the `sample_rate_hz` it
+    /// was made at.
+    pub fn gain(&self, frequency_hz: f64, sample_rate_hz: f64) -> f64 {
+        self.sections
+            .iter()
+            .fold(Complex64::new(1.0, 0.0), |h, b| {
+                h * b.response(frequency_hz, sample_rate_hz)
+            })
+            .norm()
     }
 
     /// Filters one sample.
@@ -210,9 +231,35 @@ impl WkFilter {
     }
 }
 
+/// The largest relative departure of the digital Wk at `sample_rate_hz` from the
+/// standard's table ([`WK_TABLE`], 0.5 to 80 Hz): what a comfort figure measured
+/// at that rate can be off by, from the weighting alone.
+pub fn table_departure(sample_rate_hz: f64) -> f64 {
+    let f = WkFilter::new(sample_rate_hz);
+    WK_TABLE
+        .iter()
+        .map(|&(hz, w)| (f.gain(hz, sample_rate_hz) / w - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_digital_filters_departure_is_what_the_readme_says() {
+        // README.md and MODEL.md: 0.65% at 1 kHz (the rate rides sample at) and
+        // 2.6% at 500 Hz; at 2 kHz 0.237% (they round it to 0.25%).
+        for (rate_hz, percent) in [(1000.0, "0.65"), (2000.0, "0.24"), (500.0, "2.6")] {
+            let d = 100.0 * table_departure(rate_hz);
+            let shown = if d < 1.0 {
+                format!("{d:.2}")
+            } else {
+                format!("{d:.1}")
+            };
+            assert_eq!(shown, percent, "{rate_hz} Hz: {d}%");
+        }
+    }
 
     #[test]
     fn the_transfer_functions_give_the_standards_table() {

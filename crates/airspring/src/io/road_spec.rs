@@ -65,8 +65,7 @@ pub fn item_of(spec: &str, key: &str) -> Option<String> {
     let (_, rest) = spec.split_once(':')?;
     rest.split(',')
         .map(str::trim)
-        .filter(|item| item.split_once('=').is_some_and(|(k, _)| k.trim() == field))
-        .last()
+        .rfind(|item| item.split_once('=').is_some_and(|(k, _)| k.trim() == field))
         .map(str::to_string)
 }
 

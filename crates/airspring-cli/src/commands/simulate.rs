@@ -101,8 +101,16 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             "warning: the spring left the volume law's stroke at t = {t:.4} s; the thesis clamps the volume there, so the results past it are the clamped model's"
         );
     }
+    let json = to_json(&scenario, &report);
+    // The report's numbers (the parameters were validated) are finite or absent on
+    // purpose, whichever way it is printed.
+    let mut numbers = json.clone();
+    if let Some(o) = numbers.as_object_mut() {
+        o.remove("parameters");
+    }
+    crate::finite::json(&numbers, OPTIONAL_FIELDS)?;
     if a.json {
-        let text = serde_json::to_string_pretty(&to_json(&scenario, &report))?;
+        let text = serde_json::to_string_pretty(&json)?;
         output::stdout(|w| writeln!(w, "{text}"))
     } else {
         output::stdout(|w| print_table(w, &scenario, &report))
@@ -217,6 +225,24 @@ fn history_plot(out: &Output, s: &Scenario, samples: &[Sample]) -> anyhow::Resul
     };
     plot::stacked_time_plot(out, "the time history with levelling", &[top, bottom])
 }
+
+/// The fields of `simulate --json` that are `null` on purpose: no driving frequency
+/// (a road), no qualifying crossing, no event count (fixed step), no steady-state
+/// test, never out of the stroke, no levelling.
+const OPTIONAL_FIELDS: &[&str] = &[
+    "transmissibility",
+    "transmissibility_body_road",
+    "sprung_response_hz",
+    "tire_response_hz",
+    "stroke_exceeded_at_s",
+    "events",
+    "event_counts",
+    "steady_state",
+    "subharmonic",
+    "air_added_kg",
+    "air_vented_kg",
+    "air_balance_relative",
+];
 
 fn to_json(s: &Scenario, r: &RunReport) -> serde_json::Value {
     // A sine is always measured; a road has no driving frequency (null).

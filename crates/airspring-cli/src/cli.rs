@@ -291,7 +291,9 @@ pub struct AccumulatorArgs {
 pub struct StiffnessArgs {
     /// A TOML config or a thesis input file; the embedded thesis vehicle if absent.
     pub path: Option<PathBuf>,
-    /// Compression amplitude X (m).
+    /// Compression amplitude X (m): at least 1e-6 of the static height, below which
+    /// the first harmonic is not resolved against the integration's tolerance and
+    /// rounding.
     #[arg(long, value_name = "X_M", allow_negative_numbers = true)]
     pub amplitude: f64,
     /// Lowest frequency (Hz).

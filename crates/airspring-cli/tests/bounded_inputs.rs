@@ -281,3 +281,242 @@ fn a_recording_with_an_impossible_sample_is_refused_naming_it() {
         .stderr(predicate::str::contains("row 2 (line 3)"))
         .stderr(predicate::str::contains("sprung_abs_m"));
 }
+
+// Issue 18, "counts and runs are bounded".
+
+/// `airspring ARGS` in a fresh folder: refused with exit 2, the stderr naming every
+/// `needle`, and nothing written there.
+fn refused_args(args: &[&str], needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = airspring()
+        .current_dir(dir.path())
+        .args(args)
+        .assert()
+        .code(2);
+    for n in needles {
+        a = a.stderr(predicate::str::contains(*n));
+    }
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert!(left.is_empty(), "{args:?} wrote {left:?}");
+}
+
+#[test]
+fn ride_speeds_and_optimize_samples_meet_the_library_limits_before_allocating() {
+    // Were a capacity-overflow panic (exit 101), an 8 GB abort (134), 3 GB and growing.
+    for n in ["18446744073709551615", "1000000000"] {
+        refused_args(
+            &[
+                "ride",
+                "--road",
+                "iso8608:C",
+                "--speeds",
+                &format!("5:30:{n}"),
+                "--distance",
+                "200",
+                "--out",
+                "r.csv",
+            ],
+            &[&format!("--speeds 5:30:{n}"), "at most 100000"],
+        );
+    }
+    // Within the count, but all the rides' samples together past one run's limit.
+    refused_args(
+        &[
+            "ride",
+            "--road",
+            "iso8608:C",
+            "--speeds",
+            "5:30:100000",
+            "--distance",
+            "200",
+            "--out",
+            "r.csv",
+        ],
+        &[
+            "--speeds 5:30:100000 --distance 200",
+            "samples",
+            "at most 1e7",
+        ],
+    );
+    for n in ["18446744073709551615", "1000001", "0", "1"] {
+        refused_args(
+            &[
+                "optimize",
+                "--law",
+                "approach-cutoff",
+                "--vary",
+                "cutoff_rad_s=2:50",
+                "--objective",
+                "mean-transmissibility",
+                "--points",
+                "2",
+                "--samples",
+                n,
+                "--out",
+                "best.toml",
+            ],
+            &["--samples", &format!("{n} points"), "2 … 1000000"],
+        );
+    }
+}
+
+#[test]
+fn stiffness_refuses_a_frequency_whose_cycles_pass_the_time_or_step_cap() {
+    // 1e-9 Hz: a period of 1e9 s, past the 1e6 s every run ends by (was minutes at
+    // 100% CPU).
+    refused_args(
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.005",
+            "--from",
+            "1e-9",
+            "--to",
+            "1e-8",
+            "--points",
+            "2",
+            "--out",
+            "k.csv",
+        ],
+        &["--from", "1e-9 Hz", "1e6 s", "3.000e-6 Hz"],
+    );
+    // With the thesis's dead band the rig steps at ≤ 0.2 ms: 1e-5 Hz would take 1.2e10.
+    refused_args(
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.005",
+            "--from",
+            "1e-5",
+            "--to",
+            "1",
+            "--points",
+            "2",
+        ],
+        &["--from", "orifice.dead_band", "cap of 1e8", "1.200e-3 Hz"],
+    );
+    refused_args(
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.005",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "10001",
+        ],
+        &["--points 10001", "1 … 10000"],
+    );
+}
+
+#[test]
+fn a_stiff_rig_stops_at_the_step_cap_naming_the_fastest_rate() {
+    // A 1 nm pipe, or a heat time constant of 1 ns: `simulate` stops at its step cap
+    // at once, and so does the rig now (it ran for minutes).
+    for text in [
+        "[orifice]\ndead_band = 0\n[solver]\nflow_model = \"pipe\"\n[pipe]\nlength_m = 1e-9\n",
+        "[orifice]\ndead_band = 0\n[gas]\nheat_transfer = \"time-constant\"\nheat_time_constant_s = 1e-9\n",
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let c = config(dir.path(), text);
+        let out = dir.path().join("k.csv");
+        airspring()
+            .args(["stiffness", &c, "--amplitude", "0.005", "--from", "1", "--to", "1"])
+            .args(["--points", "1", "--out", out.to_str().unwrap()])
+            .assert()
+            .code(1)
+            .stderr(predicate::str::contains("more than the cap of 10000000"))
+            .stderr(predicate::str::contains("the model's fastest motion has the rate"));
+        assert!(!out.exists(), "{text}: a CSV was written");
+    }
+}
+
+#[test]
+fn stiffness_refuses_an_amplitude_its_harmonic_cannot_resolve() {
+    // 1e-200 m reported |K| = 1.4e187 N/m and a loss angle of −122°.
+    for x in ["1e-200", "1e-9", "2.6e-7"] {
+        refused_args(
+            &[
+                "stiffness",
+                "--amplitude",
+                x,
+                "--from",
+                "1",
+                "--to",
+                "1",
+                "--points",
+                "1",
+                "--out",
+                "k.csv",
+            ],
+            &[
+                "--amplitude",
+                "2.667e-7 m",
+                "1.0e-6 of the static height 0.2667 m",
+            ],
+        );
+    }
+    // Just above the bound: measured, and the closed spring's stiffness (inside the
+    // thesis's dead band the path stays shut) with no loss to speak of.
+    let out = airspring()
+        .args([
+            "stiffness",
+            "--amplitude",
+            "3e-7",
+            "--from",
+            "1",
+            "--to",
+            "1",
+            "--points",
+            "1",
+            "--json",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let k = v["stiffness_n_m"][0].as_f64().unwrap();
+    let phi = v["loss_angle_deg"][0].as_f64().unwrap();
+    assert!(k.is_finite() && (1e3..1e5).contains(&k), "|K| = {k}");
+    assert!(phi.abs() < 1e-3, "loss angle {phi}°");
+    airspring()
+        .args(["stiffness", "--help"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "at least 1e-6 of the static height",
+        ));
+}
+
+#[test]
+fn a_response_of_a_road_without_height_is_refused_before_the_run() {
+    // Hung drawing response.png from an empty response (and left a 0-byte temp file).
+    for (road, needle) in [
+        ("flat", "a flat road has no height"),
+        ("sine:amplitude=0", "terrain.amplitude_m = 0"),
+        ("bump:height=0,length=0.5", "terrain.height_m = 0"),
+    ] {
+        refused_args(
+            &[
+                "ride",
+                "--road",
+                road,
+                "--distance",
+                "400",
+                "--response",
+                "r.csv",
+                "--plot",
+                "d",
+            ],
+            &[
+                &format!("--response with --road {road}"),
+                needle,
+                "no frequency response",
+            ],
+        );
+    }
+}

@@ -20,7 +20,7 @@ use airspring::analysis::optimize::{
 };
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::stiffness::{
-    check_setup, stiffness_at, StiffnessPoint, StiffnessSettings,
+    check_frequencies, check_setup, stiffness_at_until, StiffnessPoint, StiffnessSettings,
 };
 use airspring::analysis::study::{MetricKind, RunMetric, Study};
 use airspring::analysis::sweep::{
@@ -790,6 +790,19 @@ fn ride<'py>(
     }
     let open = open_diameter(&p, open_diameter_m)?;
     let profile = profile_of(&p)?;
+    // All speeds' samples together within the library's limit, before any ride.
+    road_ride::check_study(
+        &RideSpec {
+            base: &p,
+            profile: profile.as_ref(),
+            distance_m,
+            open_diameter_m: open,
+            settle_s,
+        },
+        &configurations,
+        &speeds,
+    )
+    .map_err(|e| PyValueError::new_err(format!("speeds_m_s: {e}")))?;
     let rides = interruptible(py, None, progress.as_ref(), |c| {
         let mut out = Vec::new();
         for &v in &speeds {
@@ -907,23 +920,12 @@ fn stiffness<'py>(
         None => {}
     }
     p.validate().map_err(value_error)?;
-    if frequencies_hz.is_empty() || frequencies_hz.len() > 10_000 {
-        return Err(PyValueError::new_err(format!(
-            "frequencies_hz: {} frequencies; give 1 … 10000",
-            frequencies_hz.len()
-        )));
-    }
-    if let Some(f) = frequencies_hz
-        .iter()
-        .find(|f| !(f.is_finite() && **f > 0.0))
-    {
-        return Err(PyValueError::new_err(format!(
-            "frequencies_hz: {f}: every frequency must be a number > 0 (Hz)"
-        )));
-    }
     let mut settings = StiffnessSettings::new(amplitude_m);
     settings.static_height_m = static_height_m;
     check_setup(&p, &settings).map_err(value_error)?;
+    // The count and every frequency against the rig's caps, before any runs.
+    check_frequencies(&p, &settings, &frequencies_hz)
+        .map_err(|e| PyValueError::new_err(format!("frequencies_hz: {e}")))?;
     let points = interruptible(py, None, progress.as_ref(), |c| {
         frequencies_hz
             .par_iter()
@@ -931,9 +933,10 @@ fn stiffness<'py>(
                 if c.stopped() {
                     return None;
                 }
-                let r = stiffness_at(&p, &settings, f);
+                // The rig polls the stop inside a long point, too.
+                let r = stiffness_at_until(&p, &settings, f, &|| c.stopped()).transpose();
                 c.tick();
-                Some(r)
+                r
             })
             .collect::<Vec<_>>()
     })?
@@ -1101,17 +1104,9 @@ fn optimize<'py>(
     base.solver.pressure_lag = None;
     let pareto_study = matches!(goal, Goal::Pareto(..));
     let dims = vars.len();
-    // `optimize --samples`'s defaults.
-    let samples = samples.unwrap_or(match (pareto_study, dims) {
-        (true, 1) => 41,
-        (true, d) => 30 * d,
-        (false, d) => SearchOptions::default_samples(d),
-    });
-    if !(2..=1_000_000).contains(&samples) {
-        return Err(PyValueError::new_err(format!(
-            "samples = {samples}: the global stage needs 2 … 1000000 points"
-        )));
-    }
+    // `optimize --samples`'s defaults and limits, from the library.
+    let samples = analysis_optimize::global_samples(samples, pareto_study, dims)
+        .map_err(|e| PyValueError::new_err(format!("samples = {e}")))?;
     let options = OptimizeOptions {
         search: SearchOptions {
             samples,

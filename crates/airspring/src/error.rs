@@ -443,6 +443,16 @@ pub enum OptimizeError {
     /// No frequency to run.
     #[error("the frequency band is empty or not all > 0 rad/s")]
     BadBand,
+    /// A global stage of too few or too many points.
+    #[error("{samples} points: the global stage needs {min} … {max}")]
+    Samples {
+        /// The points asked for.
+        samples: usize,
+        /// [`crate::limits::MIN_SEARCH_SAMPLES`].
+        min: usize,
+        /// [`crate::limits::MAX_SEARCH_SAMPLES`].
+        max: usize,
+    },
     /// Every evaluated design failed to run.
     #[error("every evaluated design failed to run; the first: {message}")]
     AllFailed {
@@ -480,6 +490,36 @@ pub enum StiffnessError {
     /// A frequency is not a finite number > 0.
     #[error("frequency {0} Hz: must be a finite number > 0")]
     BadFrequency(f64),
+    /// An amplitude too small for its first harmonic to be resolved.
+    #[error("--amplitude {amplitude_m:e} m: below {min_m:.3e} m, {relative:.1e} of the static height {height_m} m, the stroke's first harmonic is not resolved against the integration's tolerance and the rounding of the spring's height")]
+    AmplitudeTooSmall {
+        /// X.
+        amplitude_m: f64,
+        /// The smallest amplitude resolved.
+        min_m: f64,
+        /// It over H.
+        relative: f64,
+        /// H.
+        height_m: f64,
+    },
+    /// A frequency below what the rig can run within its caps.
+    #[error("frequency {frequency_hz:e} Hz: {reason}; the lowest the rig runs is {min_hz:.3e} Hz")]
+    FrequencyTooLow {
+        /// f.
+        frequency_hz: f64,
+        /// The lowest frequency accepted.
+        min_hz: f64,
+        /// Which cap it meets.
+        reason: String,
+    },
+    /// More frequencies than [`crate::limits::MAX_STIFFNESS_POINTS`], or none.
+    #[error("{points} frequencies: give 1 … {max}")]
+    Points {
+        /// Frequencies given.
+        points: usize,
+        /// [`crate::limits::MAX_STIFFNESS_POINTS`].
+        max: usize,
+    },
     /// The static height lies outside the stroke.
     #[error("--static-height {height_m} m: must lie within the stroke [{min_m}, {max_m}] m")]
     StaticHeightOutsideStroke {

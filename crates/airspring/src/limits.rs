@@ -50,3 +50,29 @@ pub const ADAPTIVE_STABILITY: f64 = 3.3;
 /// real-axis limit is 2.79; the thesis's predictor–corrector's is smaller, and 0.5
 /// keeps both accurate as well as stable).
 pub const FIXED_STEP_STABILITY: f64 = 0.5;
+
+/// Fewest points of an optimisation's global stage (`optimize --samples`,
+/// Python's `samples`): a grid needs both ends.
+pub const MIN_SEARCH_SAMPLES: usize = 2;
+
+/// Most points of an optimisation's global stage: each a run per band frequency,
+/// so far beyond any useful study already.
+pub const MAX_SEARCH_SAMPLES: usize = 1_000_000;
+
+/// Frequencies of one dynamic-stiffness curve (`stiffness --points`, Python's
+/// `frequencies_hz`): each takes up to thousands of cycles.
+pub const MAX_STIFFNESS_POINTS: usize = 10_000;
+
+/// Speeds of one ride sweep (`ride --speeds FROM:TO:N`, Python's `speeds_m_s`).
+pub const MAX_RIDE_SPEEDS: usize = MAX_GRID_POINTS;
+
+/// The 1 kHz samples all rides of one ride study keep together (speeds ×
+/// configurations × the rows of each): one run's limit, some 560 MB of samples.
+pub const MAX_RIDE_STUDY_ROWS: f64 = MAX_OUTPUT_ROWS;
+
+/// Cycles the dynamic-stiffness rig runs at most at one frequency.
+pub const MAX_RIG_CYCLES: u32 = 20_000;
+
+/// Fewest cycles the rig's steady test needs (three cycles' harmonics compared):
+/// with [`MAX_TIME_S`], the lowest frequency it can measure.
+pub const MIN_RIG_CYCLES: u32 = 3;

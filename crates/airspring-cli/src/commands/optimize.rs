@@ -7,8 +7,8 @@ use std::io::IsTerminal;
 use std::path::Path;
 
 use airspring::analysis::optimize::{
-    optimize, pareto, parse_metric, Constraint, Evaluated, Goal, OptimizeOptions, OptimizeProblem,
-    OptimizeResult, ParetoResult, SearchOptions, SearchProgress, Stage, Variable,
+    global_samples, optimize, pareto, parse_metric, Constraint, Evaluated, Goal, OptimizeOptions,
+    OptimizeProblem, OptimizeResult, ParetoResult, SearchOptions, SearchProgress, Stage, Variable,
 };
 use airspring::analysis::sweep::{FrequencyGrid, Spacing};
 use airspring::error::OptimizeError;
@@ -81,16 +81,8 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     warn_unread(&variables, scenario.params.control.law);
     let pareto_study = matches!(goal, Goal::Pareto(..));
     let dims = variables.len();
-    let samples = a.samples.unwrap_or(match (pareto_study, dims) {
-        (true, 1) => 41,
-        (true, d) => 30 * d,
-        (false, d) => SearchOptions::default_samples(d),
-    });
-    if samples < 2 {
-        return Err(bad(format!(
-            "--samples {samples}: the global stage needs at least 2 points"
-        )));
-    }
+    let samples = global_samples(a.samples, pareto_study, dims)
+        .map_err(|e| bad(format!("--samples: {e}")))?;
     let options = OptimizeOptions {
         search: SearchOptions {
             samples,
@@ -235,6 +227,7 @@ fn problem_error(a: &OptimizeArgs, s: &Scenario, e: Error) -> anyhow::Error {
             format!("--pareto {}", a.pareto.as_deref().unwrap_or(""))
         }
         Error::Optimize(OptimizeError::BadBand) => "the frequency band".to_string(),
+        Error::Optimize(OptimizeError::Samples { .. }) => "--samples".to_string(),
         _ => s.source.to_string(),
     };
     bad(format!("{flag}: {e}"))

@@ -2,8 +2,8 @@
 //! tire load, as a table, JSON, CSV and plots; `--speeds` sweeps the speed.
 
 use airspring::analysis::road_ride::{
-    ride, ride_response, ride_speeds, Ride, RideError, RideResponse, RideSpec,
-    RIDE_OUTPUT_INTERVAL_S,
+    response_undefined, ride, ride_response, ride_speeds, speed_grid, Ride, RideError,
+    RideResponse, RideSpec, RIDE_OUTPUT_INTERVAL_S,
 };
 use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::Configuration;
@@ -36,21 +36,8 @@ fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
     let Ok(n) = n.trim().parse::<usize>() else {
         return Err(err("N must be a whole number"));
     };
-    if a <= 0.0 {
-        return Err(err("the lowest speed must be > 0"));
-    }
-    if b < a || n == 0 || (n == 1 && b != a) || (n > 1 && b == a) {
-        return Err(err("need FROM ≤ TO, N ≥ 1 (N = 1 only with FROM = TO)"));
-    }
-    Ok((0..n)
-        .map(|i| {
-            if n == 1 {
-                a
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            }
-        })
-        .collect())
+    // The library checks N against its limit before it allocates the grid.
+    speed_grid(a, b, n).map_err(|e| err(&e.to_string()))
 }
 
 pub fn run(a: &RideArgs) -> anyhow::Result<()> {
@@ -123,6 +110,18 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         output::plan_folder("--plot", dir)?;
     }
     let profile = road_args::profile(&p)?;
+    if a.response.is_some() {
+        if let Some(why) = response_undefined(&p, profile.as_ref()) {
+            let road = a
+                .road
+                .road
+                .as_ref()
+                .map_or(source.clone(), |r| format!("--road {r}"));
+            return Err(bad(format!(
+                "--response with {road}: {why}, so there is no frequency response to estimate (H1 = body/road needs a road with height content)"
+            )));
+        }
+    }
     let spec = RideSpec {
         base: &p,
         profile: profile.as_ref(),
@@ -132,6 +131,15 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     };
     let to_err = |e: RideError| match e {
         RideError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
+        RideError::TooLarge { .. } | RideError::Speeds(_) => {
+            let flags = match (&a.speeds, distance) {
+                (Some(s), Some(d)) => format!("--speeds {s} --distance {d}"),
+                (Some(s), None) => format!("--speeds {s}"),
+                (None, Some(d)) => format!("--distance {d}"),
+                (None, None) => source.clone(),
+            };
+            bad(format!("{flags}: {e}"))
+        }
         _ => bad(format!("{source}: {e}")),
     };
     let rides: Vec<Vec<Ride>> = match &speeds {
@@ -167,6 +175,13 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
             &format!("time histories at 1 kHz, {} rows", r.samples.len()),
             |w| write_samples(r, w),
         )?;
+    }
+    for (r, _) in responses.iter().filter(|(_, h)| h.body_road.is_empty()) {
+        note!(
+            "warning: --response: {} at {} m/s has no frequency where the road and the tire both have power: its table is empty and it is not plotted",
+            r.label,
+            r.speed_m_s
+        );
     }
     if let Some(o) = &response_out {
         let rows: usize = responses.iter().map(|(_, h)| h.body_road.len()).sum();

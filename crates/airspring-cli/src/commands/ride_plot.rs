@@ -398,6 +398,11 @@ const MIN_PLOTTED_COHERENCE: f64 = 0.5;
 /// The frequency responses estimated from the rides (`--response`): |x_s/z| and
 /// |x_s/x_t| on log axes above, their coherence below (`response.png`).
 pub fn responses(dir: &Path, responses: &[(&Ride, RideResponse)]) -> anyhow::Result<()> {
+    // A response without rows has no axis to draw (an empty log range never ends).
+    let responses: Vec<&(&Ride, RideResponse)> = responses
+        .iter()
+        .filter(|(_, h)| !h.body_road.is_empty())
+        .collect();
     if responses.is_empty() {
         return Ok(());
     }

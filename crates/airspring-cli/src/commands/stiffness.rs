@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use airspring::analysis::stiffness::{
-    check_setup, log_frequencies, stiffness_curve_with, StiffnessPoint, StiffnessSettings,
+    check_frequency, check_setup, stiffness_curve_with, stiffness_frequencies, StiffnessPoint,
+    StiffnessSettings,
 };
 use airspring::io::stiffness_csv;
 use airspring::units::M_PER_IN;
@@ -36,13 +37,17 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             a.to, a.from
         )));
     }
-    if a.points == 0 || a.points > 10_000 {
-        return Err(bad(format!("--points {}: must lie in 1 … 10000", a.points)));
-    }
     let mut settings = StiffnessSettings::new(a.amplitude);
     settings.static_height_m = a.static_height;
     let height =
         check_setup(&p, &settings).map_err(|e| bad(format!("{}: {e}", scenario.source)))?;
+    // The lowest frequency is the slowest; the highest is checked too (it may be
+    // the only one).
+    for (flag, v) in [("--from", a.from), ("--to", a.to)] {
+        check_frequency(&p, &settings, v).map_err(|e| bad(format!("{flag} {v}: {e}")))?;
+    }
+    let freqs = stiffness_frequencies(a.from, a.to, a.points)
+        .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
     let mut files = Files::new();
     files.input_opt("PATH", a.path.as_ref())?;
     let csv_out = files.output_opt("--out", a.out.as_ref())?;
@@ -54,7 +59,6 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
         Some(pl) => Some(files.output("--plot", &sibling(pl, "-loss-angle"))?),
         None => None,
     };
-    let freqs = log_frequencies(a.from, a.to, a.points);
     let bar = super::progress_bar(freqs.len() as u64, "dynamic stiffness");
     let points = stiffness_curve_with(&p, &settings, &freqs, &|| bar.inc(1));
     bar.finish_and_clear();

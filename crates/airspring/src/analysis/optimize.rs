@@ -376,6 +376,31 @@ impl Default for OptimizeOptions {
     }
 }
 
+/// The global stage's size: `given`, else the default (41 points for a Pareto
+/// study of one parameter, 30 a parameter for more, else
+/// [`SearchOptions::default_samples`]); checked against
+/// [`crate::limits::MIN_SEARCH_SAMPLES`] … [`crate::limits::MAX_SEARCH_SAMPLES`]
+/// before anything is allocated.
+pub fn global_samples(
+    given: Option<usize>,
+    pareto: bool,
+    dims: usize,
+) -> Result<usize, OptimizeError> {
+    let samples = given.unwrap_or(match (pareto, dims) {
+        (true, 1) => 41,
+        (true, d) => 30 * d,
+        (false, d) => SearchOptions::default_samples(d),
+    });
+    let (min, max) = (
+        crate::limits::MIN_SEARCH_SAMPLES,
+        crate::limits::MAX_SEARCH_SAMPLES,
+    );
+    if !(min..=max).contains(&samples) {
+        return Err(OptimizeError::Samples { samples, min, max });
+    }
+    Ok(samples)
+}
+
 /// A checked study.
 #[derive(Debug, Clone)]
 pub struct OptimizeProblem {
@@ -420,6 +445,15 @@ impl OptimizeProblem {
     ) -> crate::Result<Self> {
         if variables.is_empty() {
             return Err(OptimizeError::NoParameters.into());
+        }
+        // 0 takes the default size; any other count meets the limits up front.
+        let samples = options.search.samples;
+        let (min, max) = (
+            crate::limits::MIN_SEARCH_SAMPLES,
+            crate::limits::MAX_SEARCH_SAMPLES,
+        );
+        if samples != 0 && !(min..=max).contains(&samples) {
+            return Err(OptimizeError::Samples { samples, min, max }.into());
         }
         base.validate()?;
         for (i, v) in variables.iter().enumerate() {

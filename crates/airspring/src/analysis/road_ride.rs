@@ -15,6 +15,7 @@ use crate::analysis::sweep::SweepCurve;
 use crate::control::AnyLaw;
 use crate::error::{Error, TerrainError};
 use crate::excitation::{AnyTerrain, Profile, Terrain};
+use crate::limits::{MAX_RIDE_SPEEDS, MAX_RIDE_STUDY_ROWS};
 use crate::measure::welch::{self, ResponsePoint};
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
@@ -97,6 +98,25 @@ pub enum RideError {
     /// A configuration that is no simulation (the analytic mechanical reference).
     #[error("{0} is an analytic frequency-response reference, not a vehicle to ride")]
     NotSimulated(String),
+    /// A list of speeds that cannot be ridden.
+    #[error("{0}")]
+    Speeds(String),
+    /// A study that would keep more samples than [`MAX_RIDE_STUDY_ROWS`].
+    #[error("{rides} ride(s) ({speeds} speed(s) × {configurations} configuration(s)) last {seconds:.4e} s together: {rows:.3e} samples at 1 kHz, and a ride study keeps at most {limit:e} (fewer speeds or configurations, or a shorter distance)")]
+    TooLarge {
+        /// Speeds.
+        speeds: usize,
+        /// Configurations.
+        configurations: usize,
+        /// Speeds × configurations.
+        rides: usize,
+        /// Simulated time of all rides together (s).
+        seconds: f64,
+        /// Samples of all rides together.
+        rows: f64,
+        /// [`MAX_RIDE_STUDY_ROWS`].
+        limit: f64,
+    },
 }
 
 impl Ride {
@@ -120,14 +140,7 @@ pub fn ride_parameters(
     let mut p = configuration
         .parameters(spec.base, spec.open_diameter_m)
         .ok_or_else(|| RideError::NotSimulated(label.clone()))?;
-    let t = &p.terrain;
-    let duration = match (t.kind, spec.distance_m) {
-        (TerrainKind::Chirp, _) => t.sweep_duration_s,
-        (_, Some(d)) => d / t.speed_m_s,
-        (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
-        (_, None) => p.run.duration_s,
-    };
-    p.run.duration_s = duration;
+    p.run.duration_s = ride_duration_s(&p, spec.distance_m);
     // A ride lasts its distance: no stop at a steady state (which only a sine has).
     p.solver.steady_state_tolerance = 0.0;
     if p.solver.integrator == IntegratorKind::Adaptive {
@@ -149,9 +162,97 @@ pub fn ride_parameters(
     Ok(p)
 }
 
+/// How long a ride of `p` lasts (s): a chirp its sweep, else the distance at the
+/// speed (an iso8608 road its length), else the run's duration.
+pub fn ride_duration_s(p: &Parameters, distance_m: Option<f64>) -> f64 {
+    let t = &p.terrain;
+    match (t.kind, distance_m) {
+        (TerrainKind::Chirp, _) => t.sweep_duration_s,
+        (_, Some(d)) => d / t.speed_m_s,
+        (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
+        (_, None) => p.run.duration_s,
+    }
+}
+
+/// `n` speeds evenly spaced from `from` to `to` (m/s), both ends included: the
+/// grid of `ride --speeds FROM:TO:N`. `n` is checked against [`MAX_RIDE_SPEEDS`]
+/// before anything is allocated.
+pub fn speed_grid(from_m_s: f64, to_m_s: f64, n: usize) -> Result<Vec<f64>, RideError> {
+    let err = |why: String| Err(RideError::Speeds(why));
+    if !(from_m_s.is_finite() && to_m_s.is_finite()) {
+        return err("FROM and TO must be numbers".into());
+    }
+    if from_m_s <= 0.0 {
+        return err("the lowest speed must be > 0".into());
+    }
+    if to_m_s < from_m_s
+        || n == 0
+        || (n == 1 && to_m_s != from_m_s)
+        || (n > 1 && to_m_s == from_m_s)
+    {
+        return err("need FROM ≤ TO, N ≥ 1 (N = 1 only with FROM = TO)".into());
+    }
+    if n > MAX_RIDE_SPEEDS {
+        return err(format!("{n} speeds; at most {MAX_RIDE_SPEEDS}"));
+    }
+    Ok((0..n)
+        .map(|i| {
+            if n == 1 {
+                from_m_s
+            } else {
+                from_m_s + (to_m_s - from_m_s) * i as f64 / (n - 1) as f64
+            }
+        })
+        .collect())
+}
+
+/// Checks a ride study before anything runs: at most [`MAX_RIDE_SPEEDS`] speeds,
+/// each a number > 0, and all rides' samples together (which the study keeps for
+/// its metrics, responses and plots) at most [`MAX_RIDE_STUDY_ROWS`].
+pub fn check_study(
+    spec: &RideSpec<'_>,
+    configurations: &[SweepCurve],
+    speeds_m_s: &[f64],
+) -> Result<(), RideError> {
+    if speeds_m_s.len() > MAX_RIDE_SPEEDS {
+        return Err(RideError::Speeds(format!(
+            "{} speeds; at most {MAX_RIDE_SPEEDS}",
+            speeds_m_s.len()
+        )));
+    }
+    if let Some(v) = speeds_m_s.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        return Err(RideError::Speeds(format!(
+            "{v}: every speed must be a number > 0 (m/s)"
+        )));
+    }
+    let seconds: f64 = speeds_m_s
+        .iter()
+        .map(|&v| {
+            let mut p = *spec.base;
+            p.terrain.speed_m_s = v;
+            ride_duration_s(&p, spec.distance_m)
+        })
+        .sum::<f64>()
+        * configurations.len() as f64;
+    let rows = seconds / RIDE_OUTPUT_INTERVAL_S;
+    // `!(≤)`: a NaN duration is refused too.
+    if !(rows <= MAX_RIDE_STUDY_ROWS) {
+        return Err(RideError::TooLarge {
+            speeds: speeds_m_s.len(),
+            configurations: configurations.len(),
+            rides: speeds_m_s.len() * configurations.len(),
+            seconds,
+            rows,
+            limit: MAX_RIDE_STUDY_ROWS,
+        });
+    }
+    Ok(())
+}
+
 /// Rides every configuration over the road of `spec.base` (one synthesis, shared),
 /// in parallel; results in the order given.
 pub fn ride(spec: &RideSpec<'_>, configurations: &[SweepCurve]) -> Result<Vec<Ride>, RideError> {
+    check_study(spec, configurations, &[spec.base.terrain.speed_m_s])?;
     let terrain = AnyTerrain::with_profile(spec.base, spec.profile)?;
     let params: Vec<Parameters> = configurations
         .iter()
@@ -171,6 +272,7 @@ pub fn ride_speeds(
     configurations: &[SweepCurve],
     speeds_m_s: &[f64],
 ) -> Result<Vec<Vec<Ride>>, RideError> {
+    check_study(spec, configurations, speeds_m_s)?;
     speeds_m_s
         .iter()
         .map(|&v| {
@@ -246,6 +348,32 @@ pub struct RideResponse {
     pub body_tire: Vec<ResponsePoint>,
     /// Samples a segment.
     pub segment_len: usize,
+}
+
+/// Why the road of `p` (with its measured `profile`, for a profile road) has no
+/// frequency response to estimate, if it has none: a road without height content
+/// (flat, a sine, chirp, bump or step of height 0, a profile of one height) leaves
+/// G_xx = 0 at every frequency, so H1 = G_xy/G_xx is undefined everywhere.
+pub fn response_undefined(p: &Parameters, profile: Option<&Profile>) -> Option<String> {
+    let t = &p.terrain;
+    let zero = |key: &str, v: f64| {
+        (v == 0.0).then(|| format!("{key} = 0: the road has no height to respond to"))
+    };
+    match t.kind {
+        TerrainKind::Flat => Some("a flat road has no height to respond to".to_string()),
+        TerrainKind::Sine | TerrainKind::Chirp => zero("terrain.amplitude_m", t.amplitude_m),
+        TerrainKind::Bump | TerrainKind::Step => zero("terrain.height_m", t.height_m),
+        TerrainKind::Iso8608 => zero("terrain.gd_n0_m3", t.gd_n0_used_m3()),
+        TerrainKind::Profile => profile.and_then(|pr| {
+            let h = pr.height_m();
+            h.iter().all(|z| *z == h[0]).then(|| {
+                format!(
+                    "every height of the profile is {} m: the road has no height to respond to",
+                    h[0]
+                )
+            })
+        }),
+    }
 }
 
 /// [`RideResponse`] of `r`'s samples after its settle time, from the first

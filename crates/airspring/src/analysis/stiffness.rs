@@ -23,9 +23,22 @@ use rayon::prelude::*;
 use crate::control::{AnyLaw, ControlInput, ControlLaw};
 use crate::error::{Error, StiffnessError};
 use crate::integrators::{Dopri5, Integrator, Rk4, StepControl};
+use crate::limits::{
+    MAX_ADAPTIVE_STEPS, MAX_FIXED_STEPS, MAX_RIG_CYCLES, MAX_STIFFNESS_POINTS, MAX_TIME_S,
+    MIN_RIG_CYCLES,
+};
 use crate::model::rig::SpringRig;
 use crate::params::Parameters;
+use crate::physics::time_scales::fastest_rate;
 use crate::physics::{AnyFlow, Banded, DeadBand, SpringGeometry, State, STATE_CAPACITY};
+use crate::run::adaptive::{check_step_budget, name_the_cause};
+
+/// The dead band's fixed-step rig runs this many cycles: it averages cycles 9–24.
+const BANDED_WARMUP: u32 = 8;
+const BANDED_AVERAGED: u32 = 16;
+
+/// The rig's harmonic is resolved to 1/RESOLUTION (0.1%) of itself.
+const RESOLUTION: f64 = 1e3;
 
 /// How a stiffness test runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,7 +66,7 @@ impl StiffnessSettings {
             amplitude_m,
             static_height_m: None,
             steady_tolerance: 1e-6,
-            max_cycles: 20_000,
+            max_cycles: MAX_RIG_CYCLES,
             samples_per_cycle: 128,
             rtol: 1e-9,
         }
@@ -85,6 +98,17 @@ pub struct StiffnessPoint {
     pub steady: bool,
 }
 
+/// The smallest amplitude whose first harmonic the rig resolves at the static
+/// height H (m): `1e3 · rtol · H`, 1e-6 H at the default rtol of 1e-9. The rig
+/// integrates the air to `rtol` of its static state, and a stroke X moves that
+/// state by about X/H of it, so a harmonic resolved to 0.1% needs X/H ≥ 1e3 rtol.
+/// The rounding of `h = H − x` and of the force about its mean F̄ is ε ≈ 2.2e-16
+/// of the static values, 1e7 times below that (and at X ≤ ε H, `h` does not move
+/// at all: |K| and the loss angle would be rounding noise).
+pub fn min_amplitude_m(static_height_m: f64, s: &StiffnessSettings) -> f64 {
+    static_height_m * RESOLUTION * s.rtol.max(f64::EPSILON)
+}
+
 /// Checks a test's amplitude and static height against the stroke of `p`.
 pub fn check_setup(p: &Parameters, s: &StiffnessSettings) -> Result<f64, StiffnessError> {
     let a = &p.air_spring;
@@ -101,6 +125,15 @@ pub fn check_setup(p: &Parameters, s: &StiffnessSettings) -> Result<f64, Stiffne
             max_m,
         });
     }
+    let min_x = min_amplitude_m(h, s);
+    if x < min_x {
+        return Err(StiffnessError::AmplitudeTooSmall {
+            amplitude_m: x,
+            min_m: min_x,
+            relative: min_x / h,
+            height_m: h,
+        });
+    }
     if h - x < min_m || h + x > max_m {
         return Err(StiffnessError::AmplitudeBeyondStroke {
             amplitude_m: x,
@@ -114,6 +147,99 @@ pub fn check_setup(p: &Parameters, s: &StiffnessSettings) -> Result<f64, Stiffne
     Ok(h)
 }
 
+/// Whether the rig steps through the thesis's dead band at a fixed step (see
+/// [`stiffness_at`]).
+fn banded(p: &Parameters) -> bool {
+    p.orifice.dead_band > 0.0 && !p.uses_air_network()
+}
+
+/// Samples a cycle for the harmonic (a multiple of 4: the law decides per quarter).
+fn samples_a_cycle(s: &StiffnessSettings) -> usize {
+    4 * (s.samples_per_cycle.max(8) / 4)
+}
+
+/// RK4 steps per harmonic sample of the dead band's fixed-step rig: ≥ 2048 steps a
+/// cycle, each ≤ 0.2 ms.
+fn banded_steps_per_sample(period_s: f64, m: usize) -> f64 {
+    (period_s / 2e-4 / m as f64).ceil().max((2048 / m) as f64)
+}
+
+/// Checks one frequency against the rig's caps before it runs: a finite number > 0
+/// whose [`MIN_RIG_CYCLES`] cycles end by [`MAX_TIME_S`], and, with the thesis's
+/// dead band, whose fixed-step cycles take at most [`MAX_FIXED_STEPS`] steps.
+pub fn check_frequency(
+    p: &Parameters,
+    s: &StiffnessSettings,
+    frequency_hz: f64,
+) -> Result<(), StiffnessError> {
+    if !(frequency_hz.is_finite() && frequency_hz > 0.0) {
+        return Err(StiffnessError::BadFrequency(frequency_hz));
+    }
+    let period = 1.0 / frequency_hz;
+    let min_cycles = f64::from(MIN_RIG_CYCLES);
+    if min_cycles * period > MAX_TIME_S {
+        return Err(StiffnessError::FrequencyTooLow {
+            frequency_hz,
+            min_hz: min_cycles / MAX_TIME_S,
+            reason: format!(
+                "a period of {period:.3e} s, and the steady test's {MIN_RIG_CYCLES} cycles must end by t = {MAX_TIME_S:e} s"
+            ),
+        });
+    }
+    if banded(p) {
+        let m = samples_a_cycle(s);
+        let cycles = f64::from(BANDED_WARMUP + BANDED_AVERAGED);
+        let steps = cycles * m as f64 * banded_steps_per_sample(period, m);
+        if steps > MAX_FIXED_STEPS {
+            return Err(StiffnessError::FrequencyTooLow {
+                frequency_hz,
+                // 0.2 ms steps over the cycles within the cap.
+                min_hz: cycles / (MAX_FIXED_STEPS * 2e-4),
+                reason: format!(
+                    "with the dead band (orifice.dead_band = {}) the rig steps through {cycles} cycles at a fixed step of at most 0.2 ms, {steps:.3e} steps, more than the cap of {MAX_FIXED_STEPS:e}",
+                    p.orifice.dead_band
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Checks a test's frequencies before any runs: 1 … [`MAX_STIFFNESS_POINTS`] of
+/// them, each by [`check_frequency`].
+pub fn check_frequencies(
+    p: &Parameters,
+    s: &StiffnessSettings,
+    frequencies_hz: &[f64],
+) -> Result<(), StiffnessError> {
+    let n = frequencies_hz.len();
+    if n == 0 || n > MAX_STIFFNESS_POINTS {
+        return Err(StiffnessError::Points {
+            points: n,
+            max: MAX_STIFFNESS_POINTS,
+        });
+    }
+    frequencies_hz
+        .iter()
+        .try_for_each(|&f| check_frequency(p, s, f))
+}
+
+/// `n` frequencies from `from` to `to`, log-spaced, `n` checked against
+/// [`MAX_STIFFNESS_POINTS`] before the grid is allocated.
+pub fn stiffness_frequencies(
+    from_hz: f64,
+    to_hz: f64,
+    n: usize,
+) -> Result<Vec<f64>, StiffnessError> {
+    if n == 0 || n > MAX_STIFFNESS_POINTS {
+        return Err(StiffnessError::Points {
+            points: n,
+            max: MAX_STIFFNESS_POINTS,
+        });
+    }
+    Ok(log_frequencies(from_hz, to_hz, n))
+}
+
 /// The restriction a rig runs: the parameter set's flow law behind its dead band.
 pub fn rig_flow(p: &Parameters) -> Banded<AnyFlow> {
     DeadBand::new(p.orifice.dead_band).in_front_of(AnyFlow::new(p))
@@ -125,10 +251,23 @@ pub fn stiffness_at(
     s: &StiffnessSettings,
     frequency_hz: f64,
 ) -> Result<StiffnessPoint, Error> {
-    if !(frequency_hz.is_finite() && frequency_hz > 0.0) {
-        return Err(StiffnessError::BadFrequency(frequency_hz).into());
-    }
+    Ok(stiffness_at_until(p, s, frequency_hz, &|| false)?
+        .expect("a run that is never stopped ends with its point"))
+}
+
+/// [`stiffness_at`], polling `stop` every quarter cycle and every 1024 steps:
+/// `Ok(None)` once it says to stop (a caller's Ctrl-C). The run meets the caps of
+/// every adaptive run ([`MAX_ADAPTIVE_STEPS`], projected; a collapsed step named
+/// by the model's fastest rate) and ends its cycles by [`MAX_TIME_S`].
+pub fn stiffness_at_until(
+    p: &Parameters,
+    s: &StiffnessSettings,
+    frequency_hz: f64,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<Option<StiffnessPoint>, Error> {
+    check_frequency(p, s, frequency_hz)?;
     let h0 = check_setup(p, s)?;
+    let fastest = fastest_rate(p);
     let omega = TAU * frequency_hz;
     let law = AnyLaw::of(p, Some(omega));
     let mut rig =
@@ -148,23 +287,26 @@ pub fn stiffness_at(
     });
     let mut y = rig.initial_state();
     let mut t = 0.0;
-    let m = 4 * (s.samples_per_cycle.max(8) / 4);
+    let m = samples_a_cycle(s);
+    // The cycles end by MAX_TIME_S (check_frequency leaves room for MIN_RIG_CYCLES).
+    let max_cycles = s
+        .max_cycles
+        .clamp(MIN_RIG_CYCLES, MAX_RIG_CYCLES)
+        .min((MAX_TIME_S / period).floor().min(f64::from(MAX_RIG_CYCLES)) as u32);
     // The thesis's dead band switches the flow on and off at its edges, where the
     // motion slides: a discontinuous right-hand side that error control can only
     // chase with ever smaller steps. There the rig steps through the switches at a
     // fixed step, as the thesis program does (RK4, ≥ 2048 steps a cycle, ≤ 0.2 ms);
     // the switching at step ends scatters each cycle's harmonic by a few 0.1%, so it
     // averages cycles 9–24 (the sliding response settles within a few cycles).
-    let banded = p.orifice.dead_band > 0.0 && !p.uses_air_network();
+    let banded = banded(p);
     let per_sample = if banded {
-        ((period / 2e-4 / m as f64).ceil() as usize).max(2048 / m)
+        banded_steps_per_sample(period, m) as usize
     } else {
         1
     };
     let mut rk4 = Rk4::new(period / (m * per_sample) as f64);
     let mut dydt = State::default();
-    const BANDED_WARMUP: u32 = 8;
-    const BANDED_AVERAGED: u32 = 16;
     let mut banded_sum = [0.0; 5];
     let (mut prev, mut prev_delta): (Option<(f64, f64)>, f64) = (None, f64::INFINITY);
     let mut scratch = State::default();
@@ -187,6 +329,9 @@ pub fn stiffness_at(
         };
         let mut j = 1;
         for quarter in 0..4 {
+            if stop() {
+                return Ok(None);
+            }
             // The law for this quarter, from its middle.
             let (x, _, rate) = rig.motion(t_start + (quarter as f64 + 0.5) * period / 4.0);
             // No body to accelerate on the rig: a law on the accelerometer's
@@ -225,8 +370,26 @@ pub fn stiffness_at(
                 continue;
             }
             while t < q_end {
+                let steps = dopri.stats.accepted_steps;
+                if steps % 256 == 0 && steps > 0 {
+                    if steps % 1024 == 0 && stop() {
+                        return Ok(None);
+                    }
+                    // Projected over the cycles the steady test needs at least.
+                    let end_s = f64::from(cycles.max(MIN_RIG_CYCLES)) * period;
+                    check_step_budget(
+                        steps,
+                        t,
+                        end_s,
+                        dopri.proposed_step_s(),
+                        MAX_ADAPTIVE_STEPS,
+                        &fastest,
+                    )?;
+                }
                 let mut y1 = State::default();
-                let h = dopri.step_from(&mut rig, t, &y.0, q_end - t, &mut y1.0)?;
+                let h = dopri
+                    .step_from(&mut rig, t, &y.0, q_end - t, &mut y1.0)
+                    .map_err(|e| name_the_cause(e, &fastest))?;
                 let t1 = if q_end - (t + h) < 1e-12 * period {
                     q_end
                 } else {
@@ -286,7 +449,7 @@ pub fn stiffness_at(
                 pt.gas_work_per_cycle_j = w * period / n;
                 pt.mean_force_n = f / n;
                 pt.stored_energy_change_j = e;
-                return Ok(pt);
+                return Ok(Some(pt));
             }
             continue;
         }
@@ -301,12 +464,12 @@ pub fn stiffness_at(
                 delta
             };
             if cycles >= 3 && delta < s.steady_tolerance && tail < s.steady_tolerance {
-                return Ok(point(true));
+                return Ok(Some(point(true)));
             }
             prev_delta = delta;
         }
-        if cycles >= s.max_cycles {
-            return Ok(point(false));
+        if cycles >= max_cycles {
+            return Ok(Some(point(false)));
         }
         prev = Some((a, b));
     }
@@ -331,6 +494,7 @@ pub fn stiffness_curve_with(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<StiffnessPoint>, Error> {
     check_setup(p, s)?;
+    check_frequencies(p, s, frequencies_hz)?;
     frequencies_hz
         .par_iter()
         .map(|&f| {

@@ -89,6 +89,47 @@ impl AdaptiveSettings {
     }
 }
 
+/// A collapsed step ([`SimError::StepSizeTooSmall`]) said with the model's fastest
+/// motion and its parameter; any other error as it is. Every adaptive run (the
+/// car's, the rig's) names the cause this way.
+pub(crate) fn name_the_cause(e: SimError, fastest: &Rate) -> SimError {
+    match e {
+        SimError::StepSizeTooSmall { time_s, step_s } => SimError::StepCollapsed {
+            time_s,
+            step_s,
+            rate_per_s: fastest.per_s,
+            cause_key: fastest.key,
+        },
+        e => e,
+    }
+}
+
+/// Stops a run at `t_s` after `steps` accepted steps that has reached its cap
+/// `limit`, or that would need more than twice it (projected from its present step
+/// `step_s` to `end_s`, once it has taken a thousand).
+pub(crate) fn check_step_budget(
+    steps: u64,
+    t_s: f64,
+    end_s: f64,
+    step_s: f64,
+    limit: u64,
+    fastest: &Rate,
+) -> Result<(), SimError> {
+    let projected = steps as f64 + (end_s - t_s) / step_s.max(f64::MIN_POSITIVE);
+    if steps >= limit || (steps >= 1024 && projected > 2.0 * limit as f64) {
+        return Err(SimError::TooManySteps {
+            time_s: t_s,
+            steps,
+            step_s,
+            projected,
+            limit,
+            rate_per_s: fastest.per_s,
+            cause_key: fastest.key,
+        });
+    }
+    Ok(())
+}
+
 /// The slots the steady state's state test compares ([`STATE_TESTED`]).
 fn core_state(y: &State) -> [f64; STATE_TESTED] {
     let mut c = [0.0; STATE_TESTED];
@@ -435,15 +476,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
 
     /// A collapsed step said with the model's fastest motion and its parameter.
     fn name_the_cause(&self, e: SimError) -> SimError {
-        match e {
-            SimError::StepSizeTooSmall { time_s, step_s } => SimError::StepCollapsed {
-                time_s,
-                step_s,
-                rate_per_s: self.fastest.per_s,
-                cause_key: self.fastest.key,
-            },
-            e => e,
-        }
+        name_the_cause(e, &self.fastest)
     }
 
     /// Stops a run that would take more steps than its cap (projected from its
@@ -462,21 +495,14 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                 limit: MAX_EVENT_COUNT,
             });
         }
-        let h = self.integrator.proposed_step_s();
-        let projected = steps as f64 + (self.end_s - self.t) / h.max(f64::MIN_POSITIVE);
-        let limit = self.max_steps;
-        if steps >= limit || (steps >= 1024 && projected > 2.0 * limit as f64) {
-            return Err(SimError::TooManySteps {
-                time_s: self.t,
-                steps,
-                step_s: h,
-                projected,
-                limit,
-                rate_per_s: self.fastest.per_s,
-                cause_key: self.fastest.key,
-            });
-        }
-        Ok(())
+        check_step_budget(
+            steps,
+            self.t,
+            self.end_s,
+            self.integrator.proposed_step_s(),
+            self.max_steps,
+            &self.fastest,
+        )
     }
 
     /// Feeds `[t0, t1]` of the last step's dense output to the measurement and the

@@ -193,6 +193,9 @@ pub enum SearchError {
     /// The global stage needs points.
     #[error("a search needs at least 2 global points, got {0}")]
     TooFewSamples(usize),
+    /// A global stage past [`crate::limits::MAX_SEARCH_SAMPLES`].
+    #[error("a search takes at most {max} global points, got {0}", max = crate::limits::MAX_SEARCH_SAMPLES)]
+    TooManySamples(usize),
     /// argmin refused.
     #[error("the local optimiser failed: {0}")]
     Optimiser(String),
@@ -253,8 +256,12 @@ impl<'a, P: Send + Clone> Evaluator<'a, P> {
     ) -> Result<Self, SearchError> {
         check_bounds(bounds)?;
         let n = options.samples_for(bounds.len());
-        if n < 2 {
+        if n < crate::limits::MIN_SEARCH_SAMPLES {
             return Err(SearchError::TooFewSamples(n));
+        }
+        // Before the points are allocated.
+        if n > crate::limits::MAX_SEARCH_SAMPLES {
+            return Err(SearchError::TooManySamples(n));
         }
         let ev = Self::new(f, n, progress);
         ev.eval_many(&global_points(bounds, n, options.seed), Stage::Global);

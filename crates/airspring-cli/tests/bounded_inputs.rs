@@ -520,3 +520,44 @@ fn a_response_of_a_road_without_height_is_refused_before_the_run() {
         );
     }
 }
+
+#[test]
+fn impulse_takes_any_count_of_cycles_as_at_most_what_the_response_has() {
+    // --cycles 2^63 wrapped to 0 half cycles and panicked (exit 101).
+    for n in ["9223372036854775808", "18446744073709551615"] {
+        let out = airspring()
+            .args(["impulse", "--cycles", n, "--json"])
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let zeta = v["measured"]["damping_ratio"].as_f64();
+        assert!(zeta.is_some_and(|z| z.is_finite() && z > 0.0), "{n}: {v}");
+    }
+}
+
+#[test]
+fn fit_iterations_meet_the_library_limit() {
+    // --max-iterations had no upper bound on the command line (Python's had).
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("points.csv");
+    std::fs::write(
+        &data,
+        "law,orifice_in,omega_rad_s,transmissibility\npassive,0,4,1.5\npassive,0,8,1.2\n",
+    )
+    .unwrap();
+    let out = dir.path().join("fitted.toml");
+    for n in ["0", "1000001", "18446744073709551615"] {
+        airspring()
+            .args(["fit", data.to_str().unwrap(), "--params", "cs"])
+            .args(["--max-iterations", n, "--out", out.to_str().unwrap()])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(format!(
+                "--max-iterations {n}: must lie in 1 … 1000000"
+            )));
+    }
+    assert!(!out.exists());
+}

@@ -1293,9 +1293,10 @@ fn fit_data<'py>(
         options.max_iterations = m;
     }
     if let Some(r) = restarts {
-        if r > 100 {
+        if r > airspring::limits::MAX_FIT_RESTARTS {
             return Err(PyValueError::new_err(format!(
-                "restarts = {r}: at most 100"
+                "restarts = {r}: at most {}",
+                airspring::limits::MAX_FIT_RESTARTS
             )));
         }
         options.restarts = r;

@@ -358,6 +358,18 @@ pub enum FitError {
     /// The optimiser itself failed.
     #[error("the optimiser failed: {0}")]
     Optimiser(String),
+    /// An iteration or restart count outside its limits.
+    #[error("{what} {value}: must lie in {min} … {max}")]
+    Count {
+        /// `--max-iterations` or `restarts`.
+        what: &'static str,
+        /// The count given.
+        value: u64,
+        /// Fewest.
+        min: u64,
+        /// Most ([`crate::limits::MAX_ITERATIONS`], [`crate::limits::MAX_FIT_RESTARTS`]).
+        max: u64,
+    },
 }
 
 /// A design study (`analysis::optimize`) that cannot be set up or run.

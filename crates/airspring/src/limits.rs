@@ -76,3 +76,6 @@ pub const MAX_RIG_CYCLES: u32 = 20_000;
 /// Fewest cycles the rig's steady test needs (three cycles' harmonics compared):
 /// with [`MAX_TIME_S`], the lowest frequency it can measure.
 pub const MIN_RIG_CYCLES: u32 = 3;
+
+/// Restarts of a fit's Nelder–Mead after its first run (Python's `restarts`).
+pub const MAX_FIT_RESTARTS: u32 = 100;

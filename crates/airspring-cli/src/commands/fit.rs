@@ -25,9 +25,6 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
         .iter()
         .map(|b| parse_bounds(b).map_err(|e| bad(format!("--bounds {b}: {e}"))))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    if a.max_iterations == 0 {
-        return Err(bad("--max-iterations 0: at least one iteration is needed"));
-    }
     let mut files = Files::new();
     files.input("DATA", &a.data)?;
     files.input_opt("PATH", a.path.as_ref())?;

@@ -360,6 +360,27 @@ impl FitProblem {
         if parameters.is_empty() {
             return Err(FitError::NoParameters.into());
         }
+        // The counts before anything runs (their product sizes the progress report).
+        let max_it = crate::limits::MAX_ITERATIONS;
+        if !(1..=max_it).contains(&options.max_iterations) {
+            return Err(FitError::Count {
+                what: "--max-iterations",
+                value: options.max_iterations,
+                min: 1,
+                max: max_it,
+            }
+            .into());
+        }
+        let max_restarts = crate::limits::MAX_FIT_RESTARTS;
+        if options.restarts > max_restarts {
+            return Err(FitError::Count {
+                what: "restarts",
+                value: u64::from(options.restarts),
+                min: 0,
+                max: u64::from(max_restarts),
+            }
+            .into());
+        }
         base.validate()?;
         let fitted = || {
             parameters

@@ -290,7 +290,8 @@ pub fn analyse_free_response(
     }
     let cycles = cycles.max(1);
     // Half cycles used: ranges r_0 … r_{n−1} need n + 1 extrema.
-    let half = (2 * cycles).min(extrema.len() - 1);
+    // Saturating: `--cycles` of 2⁶³ wrapped to 0 half cycles and panicked.
+    let half = cycles.saturating_mul(2).min(extrema.len() - 1);
     let used = &extrema[..=half];
     // Damped period from the extremum times: t_k = t_0 + k T_d/2.
     let ks: Vec<f64> = (0..used.len()).map(|k| k as f64).collect();

@@ -33,7 +33,7 @@ def test_a_stiffness_dataframe_equals_the_stiffness_csv(cli, tmp_path):
         (dict(amplitude_m=-0.01), ValueError, "-0.01"),
         (dict(amplitude_m=0.5), ValueError, "stroke"),
         (dict(amplitude_m="big"), TypeError, "amplitude_m"),
-        (dict(frequencies_hz=[1.0, 0.0]), ValueError, "frequencies_hz: 0"),
+        (dict(frequencies_hz=[1.0, 0.0]), ValueError, "frequencies_hz: frequency 0 Hz"),
         (dict(frequencies_hz=[]), ValueError, "frequencies_hz"),
         (dict(static_height_m=5.0), ValueError, "5"),
         (dict(law="law9"), ValueError, "law9"),

@@ -235,8 +235,8 @@ pub fn check_study(
         .sum::<f64>()
         * configurations.len() as f64;
     let rows = seconds / RIDE_OUTPUT_INTERVAL_S;
-    // `!(≤)`: a NaN duration is refused too.
-    if !(rows <= MAX_RIDE_STUDY_ROWS) {
+    // A NaN duration is refused too.
+    if rows.is_nan() || rows > MAX_RIDE_STUDY_ROWS {
         return Err(RideError::TooLarge {
             speeds: speeds_m_s.len(),
             configurations: configurations.len(),

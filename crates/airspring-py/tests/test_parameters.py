@@ -7,11 +7,14 @@ from __future__ import annotations
 import copy
 import math
 import pickle
+from fractions import Fraction
 
+import numpy as np
+import pandas as pd
 import pytest
 
 import airspring
-from airspring import Parameters
+from airspring import Parameters, study
 from conftest import GOLDEN, ROOT
 
 THESIS_INPUT = ROOT / "examples" / "data" / "input.dat"
@@ -163,3 +166,157 @@ def test_bad_files_and_texts_name_the_file_and_the_problem(tmp_path):
     with pytest.raises(ValueError) as e:
         Parameters.from_thesis_input(bad)
     assert "terrain.amplitude_m" in str(e.value) and "`ta`" in str(e.value) and f"line {ta + 1}" in str(e.value)
+
+
+# ---------------------------------------------------------------- numpy values
+
+
+NUMPY_SETS = [
+    # (key, numpy value, what the key then holds)
+    ("orifice.open_diameter_m", np.float32(0.01), float(np.float32(0.01))),
+    ("orifice.open_diameter_m", np.float64(0.01), 0.01),
+    ("orifice.open_diameter_m", np.array(0.0127), 0.0127),
+    ("orifice.open_diameter_m", np.array(0.01, dtype=np.float32), float(np.float32(0.01))),
+    ("orifice.open_diameter_m", np.float16(0.01), float(np.float16(0.01))),
+    ("orifice.open_diameter_m", np.longdouble(0.01), 0.01),
+    ("terrain.omega_rad_s", np.int32(6), 6.0),
+    ("terrain.omega_rad_s", np.int64(6), 6.0),
+    ("terrain.omega_rad_s", np.uint8(6), 6.0),
+    ("terrain.omega_rad_s", np.array(6), 6.0),
+    ("terrain.omega_rad_s", Fraction(13, 2), 6.5),
+    ("terrain.seed", np.int64(5), 5),
+    ("terrain.seed", np.int32(5), 5),
+    ("terrain.seed", np.uint64(7), 7),
+    ("terrain.seed", np.array(9, dtype=np.int16), 9),
+    ("terrain.seed", np.float64(3.0), 3),
+    ("solver.pressure_lag", np.bool_(False), False),
+    ("solver.pressure_lag", np.array(True), True),
+    ("levelling.enabled", np.bool_(False), False),
+    ("control.law", np.str_("approach"), "approach"),
+    ("control.law", np.array("position"), "position"),
+]
+
+
+@pytest.mark.parametrize("key,value,held", NUMPY_SETS, ids=[f"{k}={v!r}" for k, v, _ in NUMPY_SETS])
+def test_numpy_scalars_and_0d_arrays_are_the_values_they_hold(key, value, held):
+    p = Parameters.thesis()
+    section, field = key.split(".")
+    setattr(getattr(p, section), field, value)
+    # What the key holds is a plain Python value (a seed reads back as a float, as every number).
+    assert p[key] == held and type(p[key]) in (float, bool, str) and not isinstance(p[key], np.generic)
+    # The same through every way of setting a key, and the same as the Python value.
+    q, r = p.copy(), p.copy()
+    q[key] = value
+    assert q == p == p.replace(**{key: value}) == r.replace(**{key: held})
+
+
+NUMPY_BAD_SETS = [
+    # (key, value, exception, texts the message must hold)
+    ("orifice.open_diameter_m", np.float32("nan"), ValueError, ["orifice.open_diameter_m = NaN"]),
+    ("orifice.open_diameter_m", np.array(np.nan), ValueError, ["orifice.open_diameter_m = NaN"]),
+    ("vehicle.sprung_mass_kg", np.float64("inf"), ValueError, ["vehicle.sprung_mass_kg = inf"]),
+    ("vehicle.sprung_mass_kg", np.float32("-inf"), ValueError, ["vehicle.sprung_mass_kg = -inf"]),
+    ("terrain.seed", np.float64(5.5), TypeError, ["terrain.seed = 5.5", "whole number"]),
+    ("terrain.seed", np.float32(2.5), TypeError, ["terrain.seed = 2.5", "whole number"]),
+    ("terrain.seed", np.int64(-1), ValueError, ["terrain.seed"]),
+    ("orifice.open_diameter_m", np.bool_(True), TypeError, ["orifice.open_diameter_m", "expected a number"]),
+    ("solver.pressure_lag", np.float64(1.0), TypeError, ["solver.pressure_lag", "expected a boolean"]),
+    ("control.law", np.int64(2), TypeError, ["control.law", "expected a name"]),
+    ("orifice.open_diameter_m", np.complex128(0.01), TypeError, ["orifice.open_diameter_m", "complex"]),
+    ("orifice.open_diameter_m", np.datetime64("2026-01-01"), TypeError, ["orifice.open_diameter_m", "datetime64"]),
+    # An array is several values even with one element: refused, not unwrapped.
+    ("orifice.open_diameter_m", np.array([0.01]), TypeError, ["orifice.open_diameter_m", "shape (1,)"]),
+    ("terrain.seed", np.array([[5]]), TypeError, ["terrain.seed", "shape (1, 1)"]),
+    ("solver.pressure_lag", np.array([True]), TypeError, ["solver.pressure_lag", "shape (1,)"]),
+]
+
+
+@pytest.mark.parametrize("key,value,exc,texts", NUMPY_BAD_SETS, ids=[f"{k}={v!r}" for k, v, _, _ in NUMPY_BAD_SETS])
+def test_a_bad_numpy_value_is_refused_naming_the_key_and_nothing_changes(key, value, exc, texts):
+    p = Parameters.thesis()
+    before = p.copy()
+    section, field = key.split(".")
+    for set_it in (
+        lambda: p.__setitem__(key, value),
+        lambda: setattr(getattr(p, section), field, value),
+        lambda: p.replace(**{key: value}),
+    ):
+        with pytest.raises(exc) as e:
+            set_it()
+        for text in texts:
+            assert text in str(e.value)
+        assert p == before
+
+
+def test_numpy_numbers_work_as_function_arguments():
+    grid = airspring.frequency_grid(np.float64(2), np.float32(10), np.int64(5), log=np.bool_(True))
+    assert grid.tolist() == airspring.frequency_grid(2.0, 10.0, 5, log=True).tolist()
+    assert airspring.frequency_grid(np.array(2), np.array(10.0), np.array(3)).tolist() == [2.0, 6.0, 10.0]
+    p = Parameters.from_toml("[orifice]\nopen_diameter_m = 0.0127\n")
+    for omegas, d in [
+        (np.array([4.0, 6.0]), np.float32(0.01)),  # its float32 value, not 0.01
+        (np.array([4, 6], dtype=np.int32), np.array(0.01)),
+        ([np.float32(4), np.int64(6)], np.float64(0.01)),
+    ]:
+        got = airspring.sweep(p, omegas, ["closed", "law2"], open_diameter_m=d)
+        want = airspring.sweep(p, [4.0, 6.0], ["closed", "law2"], open_diameter_m=float(d))
+        pd.testing.assert_frame_equal(got, want, check_exact=True)
+    r = airspring.simulate(p, record=np.bool_(False))
+    assert r.history is None and r.transmissibility == airspring.simulate(p, record=False).transmissibility
+    # Counts, seeds and bounds of the studies.
+    box = {"orifice.open_diameter_m": (np.float32(0.004), np.array(0.02))}
+    a = study.latin_hypercube(box, np.int64(4), seed=np.int32(3))
+    b = study.latin_hypercube({"orifice.open_diameter_m": (float(np.float32(0.004)), 0.02)}, 4, seed=3)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+
+
+def test_a_case_table_of_numpy_values_runs_as_the_python_values():
+    cases = pd.DataFrame(
+        {
+            "orifice.open_diameter_m": pd.Series([np.float32(0.01), np.array(0.0127)], dtype=object),
+            "terrain.seed": pd.Series([np.int64(1), np.int32(2)], dtype=object),
+            "solver.pressure_lag": pd.Series([np.bool_(False), np.array(True)], dtype=object),
+        }
+    )
+    plain = pd.DataFrame(
+        {
+            "orifice.open_diameter_m": [float(np.float32(0.01)), 0.0127],
+            "terrain.seed": [1.0, 2.0],
+            "solver.pressure_lag": [False, True],
+        }
+    )
+    # The thesis integrator: the one a pressure lag belongs to.
+    base = Parameters.thesis()
+    got = study.run(cases, ["transmissibility", "steps"], base=base, progress=False)
+    want = study.run(plain, ["transmissibility", "steps"], base=base, progress=False)
+    assert got["error"].isna().all(), got["error"].tolist()
+    for m in ["transmissibility", "steps"]:
+        assert got[m].tolist() == want[m].tolist()
+    bad = pd.DataFrame({"orifice.open_diameter_m": pd.Series([np.float32(0.01), np.array([0.01])], dtype=object)})
+    with pytest.raises(TypeError, match=r"column 'orifice.open_diameter_m', row 1.*shape \(1,\)"):
+        study.run(bad, progress=False)
+
+
+@pytest.mark.parametrize(
+    "call,text",
+    [
+        (lambda: airspring.frequency_grid(2, 10, np.array([5])), r"points: expected a single value.*shape \(1,\)"),
+        (lambda: airspring.frequency_grid(np.array([2.0]), 10, 5), r"from_rad_s: expected a single value"),
+        (lambda: airspring.frequency_grid(2, 10, np.float64(5.0)), r"points: expected a whole number"),
+        (lambda: airspring.frequency_grid(2, 10, np.bool_(True)), r"points: expected a whole number"),
+        (lambda: airspring.sweep(None, [4.0], open_diameter_m=np.array([0.01])), r"open_diameter_m: expected a single value"),
+        (lambda: airspring.sweep(None, np.array(4.0)), r"omegas_rad_s: expected a sequence"),
+        (lambda: airspring.sweep(None, [np.array([4.0])]), r"omegas_rad_s\[0\]: expected a single value"),
+        (lambda: airspring.sweep(None, [np.bool_(True)]), r"omegas_rad_s\[0\]"),
+        (lambda: airspring.simulate(None, record=np.array([True])), r"record: expected a single value"),
+        (lambda: airspring.stiffness(None, [1.0], np.array([0.005])), r"amplitude_m: expected a single value"),
+        (lambda: study.latin_hypercube(BOX_NP, np.array([4])), r"n: expected a single value"),
+        (lambda: study.grid({"terrain.seed": np.array(5)}), r"expected a sequence"),
+    ],
+)
+def test_a_numpy_array_where_one_number_goes_is_refused_naming_the_argument(call, text):
+    with pytest.raises(TypeError, match=text):
+        call()
+
+
+BOX_NP = {"orifice.open_diameter_m": (0.004, 0.02)}

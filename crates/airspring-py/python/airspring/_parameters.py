@@ -9,8 +9,11 @@ value out of range) raises with the library's message and leaves it as it was.
 
 from __future__ import annotations
 
+import numbers
 import os
 from typing import Any, Callable, Iterator, Mapping
+
+import numpy as np
 
 from . import _native
 
@@ -46,6 +49,77 @@ def _check_key(key: Any) -> str:
     except ValueError as e:
         raise UnknownParameterError(str(e)) from None
     return key
+
+
+# ------------------------------------------------------------ numbers
+#
+# One conversion for every value the package takes (a key's value, a function's
+# argument, a study's column): numpy's scalars and 0-d arrays are the Python
+# values they hold, so `np.float32(0.01)` and `np.int64(5)` work wherever 0.01
+# and 5 do.
+
+
+def _scalar(value: Any, what: str) -> Any:
+    """A numpy scalar or 0-d array as the Python value it holds (``np.int64(5)`` → 5,
+    ``np.float32(0.01)`` → its exact value as a float, ``np.bool_`` → bool);
+    anything else as it is. An array of one or more dimensions is refused: even
+    with one element it is a list of values, not a value."""
+    if isinstance(value, np.ndarray):
+        if value.ndim != 0:
+            raise TypeError(
+                f"{what}: expected a single value, not a numpy array of shape {value.shape} (take one element: a[0])"
+            )
+        value = value[()]
+    if isinstance(value, (np.number, np.bool_)):
+        item = value.item()
+        # np.longdouble's item() is itself: a float keeps what a float can.
+        return float(item) if isinstance(item, np.floating) else item
+    return value
+
+
+def _key_value(key: str, value: Any) -> Any:
+    """A value for a key as the library takes it: a bool, an int, a float, a str or
+    None. Other real numbers (numpy's, ``fractions.Fraction``) become a float, other
+    integers an int; what is none of these goes on for the library to name."""
+    v = _scalar(value, key)
+    if isinstance(v, (bool, int, float, str)) or v is None:
+        return v
+    if isinstance(v, numbers.Integral):
+        return int(v)
+    if isinstance(v, numbers.Real):
+        return float(v)
+    return v
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool)
+
+
+def _number(value: Any, what: str, unit: str | None = None) -> float:
+    """A real number argument (a Python or numpy number, a 0-d array; not a bool)
+    as a float; the library checks its range."""
+    v = _scalar(value, what)
+    if not _is_number(v):
+        u = f" ({unit})" if unit else ""
+        raise TypeError(f"{what}: expected a number{u}, not {type(value).__name__} ({value!r:.80})")
+    return float(v)
+
+
+def _whole(value: Any, what: str) -> int:
+    """A whole-number argument (a Python or numpy integer, a 0-d integer array; not a
+    bool, not a float even if integral: a count is given as a count)."""
+    v = _scalar(value, what)
+    if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+        raise TypeError(f"{what}: expected a whole number, not {type(value).__name__} ({value!r:.80})")
+    return int(v)
+
+
+def _flag(value: Any, what: str) -> bool:
+    """True or False (Python's, numpy's, a 0-d bool array)."""
+    v = _scalar(value, what)
+    if not isinstance(v, bool):
+        raise TypeError(f"{what}: expected True or False, not {type(value).__name__} ({value!r:.80})")
+    return v
 
 
 def _read_text(path: str | os.PathLike[str], what: str) -> str:
@@ -235,8 +309,9 @@ class Parameters:
     def _set(self, changes: Mapping[str, Value]) -> None:
         for k in changes:
             _check_key(k)
+        items = [(k, _key_value(k, v)) for k, v in changes.items()]
         try:
-            self._native.set(list(changes.items()))
+            self._native.set(items)
         except ValueError as e:
             raise ValueError(f"{self.source}: {e}") from None
 

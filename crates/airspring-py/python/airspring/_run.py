@@ -3,7 +3,6 @@ results as numpy arrays and pandas DataFrames."""
 
 from __future__ import annotations
 
-import numbers
 import os
 from typing import Any, Callable, Sequence
 
@@ -11,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native
-from ._parameters import Parameters, _read_text
+from ._parameters import Parameters, _flag, _is_number, _number, _read_text, _scalar, _whole
 
 _NAMES = _native.names()
 LAWS: tuple[str, ...] = tuple(n for n, _ in _NAMES["laws"])
@@ -57,12 +56,6 @@ def _name(value: Any, what: str, known: Sequence[str]) -> str | None:
     if value not in known:
         raise ValueError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
     return value
-
-
-def _flag(value: Any, what: str) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{what}: expected True or False, not {type(value).__name__} ({value!r})")
-    return bool(value)
 
 
 def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) -> tuple[Callable[[int], None] | None, Any]:
@@ -219,24 +212,22 @@ def simulate(
 def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool = False) -> np.ndarray:
     """The driving frequencies (rad/s) of ``airspring sweep --from --to --points
     [--log]``: both ends exact, evenly spaced in ω or in ln ω."""
-    for what, v in (("from_rad_s", from_rad_s), ("to_rad_s", to_rad_s)):
-        if isinstance(v, bool) or not isinstance(v, numbers.Real):
-            raise TypeError(f"{what}: expected a number (rad/s), not {v!r}")
-    if isinstance(points, bool) or not isinstance(points, numbers.Integral):
-        raise TypeError(f"points: expected a whole number, not {points!r}")
+    lo, hi = _number(from_rad_s, "from_rad_s", "rad/s"), _number(to_rad_s, "to_rad_s", "rad/s")
+    points = _whole(points, "points")
     if points < 0:
         raise ValueError(f"points = {points}: must be at least 1")
-    return np.array(_native.frequency_grid(float(from_rad_s), float(to_rad_s), int(points), _flag(log, "log")))
+    return np.array(_native.frequency_grid(lo, hi, points, _flag(log, "log")))
 
 
 def _omegas(omegas: Any, what: str = "omegas_rad_s", unit: str = "rad/s") -> list[float]:
-    if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__"):
+    if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__") or (isinstance(omegas, np.ndarray) and omegas.ndim == 0):
         raise TypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
     out = []
     for i, w in enumerate(omegas):
-        if isinstance(w, (bool, np.bool_)) or not isinstance(w, numbers.Real):
+        x = _scalar(w, f"{what}[{i}]")
+        if not _is_number(x):
             raise TypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
-        out.append(float(w))
+        out.append(float(x))
     return out
 
 
@@ -264,9 +255,7 @@ def sweep(
     omegas = _omegas(omegas_rad_s)
     configurations = _configurations(configurations)
     if open_diameter_m is not None:
-        if isinstance(open_diameter_m, bool) or not isinstance(open_diameter_m, numbers.Real):
-            raise TypeError(f"open_diameter_m: expected a number (m), not {type(open_diameter_m).__name__}")
-        open_diameter_m = float(open_diameter_m)
+        open_diameter_m = _number(open_diameter_m, "open_diameter_m", "m")
     total = len(omegas) * (1 if configurations is None else len(configurations))
     bar = (_flag(progress, "progress"), total, "run", "sweep")
     columns = _call(p, bar, _native.sweep, omegas, configurations, open_diameter_m)
@@ -302,11 +291,7 @@ def _frame(columns: dict[str, Any], names: Sequence[str]) -> pd.DataFrame:
 
 
 def _real(v: Any, what: str) -> float | None:
-    if v is None:
-        return None
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-        raise TypeError(f"{what}: expected a number, not {type(v).__name__} ({v!r})")
-    return float(v)
+    return None if v is None else _number(v, what)
 
 
 def ride(
@@ -465,14 +450,11 @@ def fit(
         _name(name, "bounds", FIT_PARAMETERS)
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
             raise TypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
-        lo, hi = pair
-        for v in (lo, hi):
-            if isinstance(v, bool) or not isinstance(v, numbers.Real):
-                raise TypeError(f"bounds[{name!r}]: expected numbers, not {v!r}")
-        b.append((name, float(lo), float(hi)))
+        lo, hi = (_number(v, f"bounds[{name!r}]") for v in pair)
+        b.append((name, lo, hi))
+    max_iterations = None if max_iterations is None else _whole(max_iterations, "max_iterations")
+    restarts = None if restarts is None else _whole(restarts, "restarts")
     for what, v in (("max_iterations", max_iterations), ("restarts", restarts)):
-        if v is not None and (isinstance(v, bool) or not isinstance(v, numbers.Integral)):
-            raise TypeError(f"{what}: expected a whole number, not {v!r}")
         if v is not None and v < 0:
             raise ValueError(f"{what} = {v}: must be ≥ 0")
     bar = (_flag(progress, "progress"), None, "evaluation", "fit")
@@ -593,8 +575,7 @@ def optimize(
         if not isinstance(c, str):
             raise TypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
     omegas = None if omegas_rad_s is None else _omegas(omegas_rad_s)
-    if samples is not None and (isinstance(samples, bool) or not isinstance(samples, numbers.Integral)):
-        raise TypeError(f"samples: expected a whole number, not {samples!r}")
+    samples = None if samples is None else _whole(samples, "samples")
     if samples is not None and samples < 2:
         raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
     integrator = _name(integrator, "integrator", INTEGRATORS)

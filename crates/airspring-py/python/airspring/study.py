@@ -40,7 +40,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native
-from ._parameters import Parameters, UnknownParameterError, _check_key
+from ._parameters import Parameters, UnknownParameterError, _check_key, _is_number, _key_value, _scalar, _whole
 from ._run import _NAMES, METRICS, _flag, _params
 
 __all__ = ["grid", "latin_hypercube", "monte_carlo", "run", "METRICS"]
@@ -62,25 +62,26 @@ def _key(name: Any) -> str:
 
 
 def _count(n: Any, what: str) -> int:
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral):
-        raise TypeError(f"{what}: expected a whole number, not {type(n).__name__} ({n!r})")
+    n = _whole(n, what)
     if n < 1:
         raise ValueError(f"{what} = {n}: must be at least 1")
     if n > 100_000_000:
         raise ValueError(f"{what} = {n}: at most 100 000 000 cases")
-    return int(n)
+    return n
 
 
 def _seed(seed: Any) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+    s = _scalar(seed, "seed")
+    if isinstance(s, bool) or not isinstance(s, numbers.Integral) or s < 0:
         raise TypeError(f"seed: expected a whole number ≥ 0, not {seed!r}")
-    return int(seed)
+    return int(s)
 
 
 def _number(v: Any, what: str) -> float:
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+    x = _scalar(v, what)
+    if not _is_number(x):
         raise TypeError(f"{what}: expected a number, not {type(v).__name__} ({v!r})")
-    x = float(v)
+    x = float(x)
     if not math.isfinite(x):
         raise ValueError(f"{what} = {x}: must be a finite number")
     return x
@@ -101,7 +102,7 @@ def grid(axes: Mapping[str, Sequence[Any]]) -> pd.DataFrame:
     total = 1
     for k, v in axes.items():
         names.append(_key(k))
-        if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__"):
+        if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__") or (isinstance(v, np.ndarray) and v.ndim == 0):
             raise TypeError(f"grid[{k!r}]: expected a sequence of values, not {type(v).__name__} ({v!r:.80})")
         v = list(v.tolist() if isinstance(v, np.ndarray) else v)
         if not v:
@@ -215,13 +216,17 @@ def _columns(cases: pd.DataFrame, base: Parameters) -> tuple[list[str], list[lis
         if key in keys:
             raise ValueError(f"case table: column {key!r} is given twice")
         values = cases[col].tolist()
+        for i, v in enumerate(values):
+            # numpy values in an object column: as the Python values they hold.
+            if not (isinstance(v, (bool, int, float, str)) or v is None):
+                values[i] = _key_value(f"case table: column {key!r}, row {cases.index[i]!r}", v)
         current = base[key]
         for i, v in enumerate(values):
             if isinstance(current, bool) or current is None:
                 ok = v is None or isinstance(v, bool)
                 expected = "True or False"
             elif isinstance(current, float):
-                ok = isinstance(v, numbers.Real) and not isinstance(v, bool)
+                ok = _is_number(v)
                 expected = "a number"
             else:
                 ok = isinstance(v, str)
@@ -230,7 +235,7 @@ def _columns(cases: pd.DataFrame, base: Parameters) -> tuple[list[str], list[lis
                 raise TypeError(
                     f"case table: column {key!r}, row {cases.index[i]!r}: {v!r} is not {expected} (the key takes {expected})"
                 )
-        values = [float(v) if isinstance(v, numbers.Real) and not isinstance(v, bool) else v for v in values]
+        values = [float(v) if _is_number(v) else v for v in values]
         keys.append(key)
         columns.append(values)
     return keys, columns

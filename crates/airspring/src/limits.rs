@@ -20,6 +20,11 @@ pub const MAX_OUTPUT_ROWS: f64 = 1e7;
 /// Points of one sweep curve or frequency grid.
 pub const MAX_GRID_POINTS: usize = 100_000;
 
+/// Nodes of an ISO 8608 road's synthesis grid (16 a wavelength of the band's top,
+/// rounded up to a power of two): about 400 MB and 3 s to synthesise, a 185 km
+/// road in the standard band (0.011–2.83 cycles/m).
+pub const MAX_ROAD_GRID_NODES: f64 = 8_388_608.0;
+
 /// The longest cycle a steady-state test looks for, in driving periods
 /// (`solver.max_period_multiple`): 24 periods' extremes kept.
 pub const MAX_STEADY_PERIOD_MULTIPLE: usize = 12;

@@ -136,12 +136,19 @@ fn inverse_fft(m: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
         .plan_fft_inverse(m)
 }
 
+/// The grid nodes a road of `length_m` with the band's top at `n2_cycles_m` needs
+/// before rounding up to a power of two (what [`crate::limits::MAX_ROAD_GRID_NODES`]
+/// bounds).
+pub fn grid_nodes(length_m: f64, n2_cycles_m: f64) -> f64 {
+    NODES_PER_WAVELENGTH * n2_cycles_m * length_m
+}
+
 /// The grid of a road: heights and slopes at `M` nodes over one length, by one
 /// inverse FFT of the harmonics (see the module documentation).
 pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
     let l = spec.length_m;
     let n2 = spec.band_cycles_m.1;
-    let m = ((NODES_PER_WAVELENGTH * n2 * l).ceil() as usize)
+    let m = (grid_nodes(l, n2).ceil() as usize)
         .max(64)
         .next_power_of_two();
     // z_j = Σ A sin(2π k j/M + φ) is real, with spectrum Z[k] = A e^{iφ}/(2i) and

@@ -12,6 +12,12 @@ use airspring::params::{
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
+/// The driving-frequency band `sweep` and `optimize` default to (rad/s): the
+/// range of the thesis's figures.
+pub const BAND_FROM_RAD_S: f64 = 2.0;
+/// See [`BAND_FROM_RAD_S`].
+pub const BAND_TO_RAD_S: f64 = 50.0;
+
 /// Quarter-vehicle active air-spring suspension simulator.
 ///
 /// The embedded default is the thesis vehicle (a 4.6 slug body on an air spring
@@ -234,6 +240,14 @@ pub struct OrbitsArgs {
     /// Open orifice diameter in inches (default: the scenario's if > 0, else 0.5).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Lowest driving frequency (rad/s).
     #[arg(long, value_name = "W1", allow_negative_numbers = true)]
     pub from: f64,
@@ -286,6 +300,14 @@ pub struct AccumulatorArgs {
     /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
 }
 
 /// `airspring stiffness`.
@@ -314,6 +336,14 @@ pub struct StiffnessArgs {
     /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Print one JSON object to stdout instead of the CSV.
     #[arg(long)]
     pub json: bool,
@@ -346,8 +376,9 @@ pub struct RoadSettings {
 /// The road of a scenario (`simulate`, `ride`).
 #[derive(Debug, Clone, Args)]
 pub struct RoadArgs {
-    /// The road input (see `airspring ride --help`); default the scenario's own
-    /// (the thesis's sine).
+    /// The road input: iso8608:C, profile:road.csv, bump:height=0.05,length=0.5,
+    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60 or sine (every option:
+    /// `airspring road --help`); default the scenario's own (the thesis's sine).
     #[arg(long, value_name = "SPEC")]
     pub road: Option<String>,
     #[command(flatten)]
@@ -393,6 +424,14 @@ pub struct RideArgs {
     /// Open orifice diameter in inches (with --config: default the scenario's if > 0, else 0.5 in).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Integrator (default: adaptive).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
@@ -450,6 +489,14 @@ pub struct ComfortArgs {
 pub struct OptimizeArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// The road of the road objectives (wk-rms, vdv) and constraints (travel_rms_m,
     /// travel_max_m, tire_load_ratio_rms): --road SPEC as for `ride`, or the config's
     /// [terrain]. One ride per design; the band metrics still run the sine.
@@ -474,7 +521,7 @@ pub struct OptimizeArgs {
     #[arg(
         long,
         value_name = "W",
-        default_value_t = 2.0,
+        default_value_t = BAND_FROM_RAD_S,
         allow_negative_numbers = true,
         conflicts_with = "omega"
     )]
@@ -483,7 +530,7 @@ pub struct OptimizeArgs {
     #[arg(
         long,
         value_name = "W",
-        default_value_t = 50.0,
+        default_value_t = BAND_TO_RAD_S,
         allow_negative_numbers = true,
         conflicts_with = "omega"
     )]
@@ -531,14 +578,22 @@ pub struct SweepArgs {
     /// the scenario's open diameter if > 0, else 0.5 in.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Integrator (default: the config's; thesis input files use the thesis integrator).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
     /// Lowest driving frequency (rad/s).
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", default_value_t = BAND_FROM_RAD_S, allow_negative_numbers = true)]
     pub from: f64,
     /// Highest driving frequency (rad/s).
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", default_value_t = BAND_TO_RAD_S, allow_negative_numbers = true)]
     pub to: f64,
     /// Number of driving frequencies, both ends included.
     #[arg(long, value_name = "N")]
@@ -626,6 +681,14 @@ pub struct ImpulseArgs {
     /// Big-orifice (open) diameter in inches (0 = closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Integrator (default: the config's).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
@@ -695,6 +758,14 @@ pub struct ConvergeArgs {
     /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     /// Driving frequency of the sine terrain (rad/s).
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
@@ -730,6 +801,14 @@ pub struct ScenarioArgs {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
     #[command(flatten)]
     pub road: RoadArgs,
     /// Print one JSON object to stdout instead of the table.
@@ -791,5 +870,41 @@ impl<T: Named + Send + Sync> TypedValueParser for NamedParser<T> {
 
     fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
         Some(Box::new(possible::<T>()))
+    }
+}
+
+/// Millimetres per inch, exact by definition.
+const MM_PER_IN: f64 = 25.4;
+
+impl Command {
+    /// Checks --orifice-mm and hands it on as the inches of --orifice-in, which every
+    /// command reads: one conversion at the edge (12.7 mm is 0.5 in to the bit).
+    pub fn resolve_orifice_mm(&mut self) -> anyhow::Result<()> {
+        let (inches, mm) = match self {
+            Command::Simulate(a) => (&mut a.scenario.orifice_in, a.orifice_mm),
+            Command::Optimize(a) => (&mut a.scenario.orifice_in, a.orifice_mm),
+            Command::Sweep(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Impulse(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Converge(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Stiffness(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Ride(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Orbits(a) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Study(StudyCommand::Accumulator(a)) => (&mut a.orifice_in, a.orifice_mm),
+            Command::Init(_)
+            | Command::Figures(_)
+            | Command::Measure(_)
+            | Command::Fit(_)
+            | Command::Road(_)
+            | Command::Comfort(_) => return Ok(()),
+        };
+        if let Some(d) = mm {
+            if !d.is_finite() || d < 0.0 {
+                return Err(crate::bad_input::bad(format!(
+                    "--orifice-mm {d}: the orifice diameter must be a number ≥ 0 (mm)"
+                )));
+            }
+            *inches = Some(d / MM_PER_IN);
+        }
+        Ok(())
     }
 }

@@ -24,7 +24,8 @@ mod optimize_plot;
 use crate::cli::{Cli, Command};
 
 /// Runs the parsed command.
-pub fn run(cli: Cli) -> anyhow::Result<()> {
+pub fn run(mut cli: Cli) -> anyhow::Result<()> {
+    cli.command.resolve_orifice_mm()?;
     match cli.command {
         Command::Simulate(a) => simulate::run(&a),
         Command::Init(a) => init::run(&a),

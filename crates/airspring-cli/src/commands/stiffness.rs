@@ -133,11 +133,85 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
         });
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))
-    } else if csv_out.is_none() {
-        output::stdout(|w| stiffness_csv::write(&points, w))
     } else {
-        Ok(())
+        // A person reads this; the CSV (full precision) goes to --out.
+        let text = table(&points, &p, a.amplitude, height, &scenario.source);
+        output::stdout(|w| write!(w, "{text}"))
     }
+}
+
+/// The points as an aligned table with units in the heads, as `ride` prints; a
+/// loss angle above 90° is starred and explained below.
+fn table(
+    points: &[StiffnessPoint],
+    p: &airspring::Parameters,
+    amplitude_m: f64,
+    height_m: f64,
+    source: &input::Source,
+) -> String {
+    let heads = [
+        "frequency (Hz)",
+        "|K| (N/m)",
+        "loss angle (deg)",
+        "energy per cycle (J)",
+    ]
+    .map(String::from);
+    let mut past_resonance = false;
+    let rows: Vec<Vec<String>> = points
+        .iter()
+        .map(|pt| {
+            let star = if pt.loss_angle_deg > 90.0 {
+                past_resonance = true;
+                "*"
+            } else {
+                " "
+            };
+            // Rounding noise of a lossless spring reads as 0, not -0.00 or -4.7e-16.
+            let scale_j = std::f64::consts::PI * amplitude_m * amplitude_m * pt.stiffness_n_m;
+            let energy_j = if pt.energy_per_cycle_j.abs() < 1e-9 * scale_j.abs() {
+                0.0
+            } else {
+                pt.energy_per_cycle_j
+            };
+            let loss_deg = if pt.loss_angle_deg.abs() < 0.005 {
+                0.0
+            } else {
+                pt.loss_angle_deg
+            };
+            vec![
+                significant(pt.frequency_hz, 4),
+                format!("{:.0}", pt.stiffness_n_m),
+                format!("{loss_deg:.2}{star}"),
+                significant(energy_j, 4),
+            ]
+        })
+        .collect();
+    let mut out = format!(
+        "dynamic stiffness: {source}; {} ({}), orifice {:.3} in, X = {amplitude_m} m at H = {height_m:.4} m\n",
+        p.solver.flow_model.name(),
+        p.control.law.name(),
+        p.orifice.open_diameter_m / M_PER_IN,
+    );
+    out.push_str(&super::text_table(&heads, &rows));
+    if past_resonance {
+        out.push_str(
+            "* loss angle above 90°: past the resonance of the air column in the path (its \
+             mass on the two volumes' air), the in-phase stiffness |K| cos(loss angle) is negative\n",
+        );
+    }
+    out
+}
+
+/// `v` with `digits` significant digits (0.01234, 12.34, 1234; 1.234e-5 below 0.001).
+fn significant(v: f64, digits: i32) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    if v.abs() < 1e-3 {
+        return format!("{v:.*e}", (digits - 1) as usize);
+    }
+    let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.decimals$}")
 }
 
 /// `k.png` → `k-loss-angle.png`.

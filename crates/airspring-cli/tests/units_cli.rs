@@ -1,0 +1,180 @@
+//! Units and consistency through the real binary (issue 19): the SI twin of
+//! --orifice-in, one default frequency band, help that points somewhere else, and
+//! the tables a person reads (stiffness).
+
+use predicates::prelude::*;
+
+mod common;
+use common::airspring;
+
+#[test]
+fn orifice_mm_is_orifice_in_in_si_to_the_bit() {
+    let run = |flag: &str, value: &str| {
+        airspring()
+            .args(["simulate", "--law", "approach", "--omega", "6", "--json"])
+            .args([flag, value])
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone()
+    };
+    assert_eq!(run("--orifice-mm", "12.7"), run("--orifice-in", "0.5"));
+}
+
+#[test]
+fn orifice_mm_is_accepted_wherever_orifice_in_is() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a.csv");
+    let b = dir.path().join("b.csv");
+    for (flag, value, out) in [("--orifice-mm", "12.7", &a), ("--orifice-in", "0.5", &b)] {
+        airspring()
+            .args(["sweep", "--law", "approach", "--from", "4", "--to", "8"])
+            .args(["--points", "2", flag, value, "--out"])
+            .arg(out)
+            .assert()
+            .success();
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    for cmd in [
+        &[
+            "stiffness",
+            "--amplitude",
+            "0.001",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "1",
+        ][..],
+        &["orbits", "--from", "4", "--to", "5", "--points", "2"],
+        &["converge"],
+        &["impulse"],
+        &[
+            "optimize",
+            "--vary",
+            "cutoff_rad_s=2:50",
+            "--objective",
+            "max-transmissibility",
+        ],
+        &["study", "accumulator"],
+        &["ride", "--road", "sine"],
+    ] {
+        airspring()
+            .args(cmd)
+            .args(["--orifice-mm", "-1"])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(
+                "--orifice-mm -1: the orifice diameter must be a number ≥ 0 (mm)",
+            ));
+    }
+}
+
+#[test]
+fn orifice_mm_and_orifice_in_together_are_refused() {
+    airspring()
+        .args(["simulate", "--orifice-mm", "12.7", "--orifice-in", "0.5"])
+        .assert()
+        .code(2)
+        .stderr(
+            predicate::str::contains("--orifice-mm").and(predicate::str::contains("--orifice-in")),
+        );
+    airspring()
+        .args([
+            "sweep",
+            "--points",
+            "2",
+            "--orifice-mm",
+            "12.7",
+            "--orifice-in",
+            "0.5",
+        ])
+        .assert()
+        .code(2);
+}
+
+#[test]
+fn sweep_without_from_to_runs_the_band_optimize_defaults_to() {
+    let out = airspring()
+        .args(["sweep", "--points", "2"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    let omegas: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .filter_map(|l| l.split(',').nth(1)?.parse().ok())
+        .collect();
+    assert_eq!(omegas, [2.0, 50.0], "{text}");
+    for cmd in ["sweep", "optimize"] {
+        airspring().args([cmd, "--help"]).assert().success().stdout(
+            predicate::str::contains("[default: 2]").and(predicate::str::contains("[default: 50]")),
+        );
+    }
+}
+
+#[test]
+fn ride_short_help_does_not_send_the_reader_to_itself() {
+    airspring()
+        .args(["ride", "-h"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("ride --help").not())
+        .stdout(predicate::str::contains("iso8608:C"));
+}
+
+#[test]
+fn stiffness_prints_a_table_with_units_also_with_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("k.csv");
+    let args = [
+        "stiffness",
+        "--amplitude",
+        "0.001",
+        "--from",
+        "1",
+        "--to",
+        "4",
+        "--points",
+        "3",
+    ];
+    for with_out in [false, true] {
+        let mut cmd = airspring();
+        cmd.args(args);
+        if with_out {
+            cmd.arg("--out").arg(&csv);
+        }
+        let out = cmd.assert().success().get_output().stdout.clone();
+        let text = String::from_utf8(out).unwrap();
+        let mut lines = text.lines();
+        assert!(
+            lines.next().unwrap().starts_with("dynamic stiffness: "),
+            "{text}"
+        );
+        let head = lines.next().unwrap();
+        for h in [
+            "frequency (Hz)",
+            "|K| (N/m)",
+            "loss angle (deg)",
+            "energy per cycle (J)",
+        ] {
+            assert!(head.contains(h), "{head}");
+        }
+        let rows: Vec<&str> = lines.collect();
+        assert_eq!(rows.len(), 3, "{text}");
+        // Aligned: every row ends where the head does; no 16-digit numbers.
+        for r in &rows {
+            assert_eq!(r.trim_end().chars().count(), head.chars().count(), "{text}");
+            assert!(r.split_whitespace().all(|c| c.len() < 12), "{r}");
+            assert!(!r.contains(',') && !r.contains("-0.00"), "{r}");
+        }
+    }
+    let csv_text = std::fs::read_to_string(&csv).unwrap();
+    assert!(csv_text.starts_with("frequency_hz,amplitude_m,stiffness_n_m"));
+}

@@ -178,3 +178,72 @@ fn stiffness_prints_a_table_with_units_also_with_out() {
     let csv_text = std::fs::read_to_string(&csv).unwrap();
     assert!(csv_text.starts_with("frequency_hz,amplitude_m,stiffness_n_m"));
 }
+
+#[test]
+fn fit_correlation_heads_carry_the_whole_parameter_names() {
+    let dir = tempfile::tempdir().unwrap();
+    // The embedded vehicle's own passive curve with the 0.5 in orifice.
+    let data = common::write(
+        dir.path(),
+        "data.csv",
+        "law,orifice_in,omega_rad_s,transmissibility\n\
+         passive,0.5,6,1.9419140217234707\n\
+         passive,0.5,9,0.8850581608730632\n\
+         passive,0.5,11,0.5741844476517176\n\
+         passive,0.5,14,0.3564210439042536\n",
+    );
+    let out = airspring()
+        .args(["fit", &data, "--params", "cs,accumulator_volume"])
+        .args(["--max-iterations", "2"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    let head = text
+        .lines()
+        .skip_while(|l| !l.contains("correlation"))
+        .nth(1)
+        .unwrap_or_else(|| panic!("{text}"));
+    let names: Vec<&str> = head.split_whitespace().collect();
+    assert_eq!(names, ["cs", "accumulator_volume"], "{text}");
+}
+
+#[test]
+fn study_table_is_aligned_and_explains_only_a_printed_star() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = airspring()
+        .args([
+            "study",
+            "accumulator",
+            "--volumes",
+            "2",
+            "--points",
+            "8",
+            "--out",
+        ])
+        .arg(dir.path().join("study"))
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        lines[0].starts_with("V_a/V_s") && lines[0].contains("linear (Hz)"),
+        "{text}"
+    );
+    let rows: Vec<&&str> = lines[1..].iter().filter(|l| !l.starts_with('*')).collect();
+    assert_eq!(rows.len(), 2, "{text}");
+    for r in &rows {
+        // Each number ends under its head's end (a star or a space after it).
+        assert!(
+            r.trim_end().chars().count() <= lines[0].chars().count() + 1,
+            "{text}"
+        );
+    }
+    let starred = rows.iter().any(|r| r.contains('*'));
+    assert_eq!(text.contains("left the stroke"), starred, "{text}");
+}

@@ -288,15 +288,23 @@ fn print_report(
         Some(c) if r.parameters.len() > 1 => {
             writeln!(w)?;
             writeln!(w, "  correlation (approximate, from the Jacobian at the optimum):")?;
-            write!(w, "  {:<22}", "")?;
-            for p in &r.parameters {
-                write!(w, " {:>10.10}", p.name())?;
+            // Widths from the longest name: a head is never cut ("accumulato").
+            let rows_w = r.parameters.iter().map(|p| p.name().chars().count()).max();
+            let rows_w = rows_w.unwrap_or(0).max(22);
+            write!(w, "  {:<rows_w$}", "")?;
+            let widths: Vec<usize> = r
+                .parameters
+                .iter()
+                .map(|p| p.name().chars().count().max(6))
+                .collect();
+            for (p, cw) in r.parameters.iter().zip(&widths) {
+                write!(w, "  {:>cw$}", p.name())?;
             }
             writeln!(w)?;
             for (i, p) in r.parameters.iter().enumerate() {
-                write!(w, "  {:<22}", p.name())?;
-                for v in &c[i] {
-                    write!(w, " {v:>10.3}")?;
+                write!(w, "  {:<rows_w$}", p.name())?;
+                for (v, cw) in c[i].iter().zip(&widths) {
+                    write!(w, "  {v:>cw$.3}")?;
                 }
                 writeln!(w)?;
             }

@@ -117,25 +117,35 @@ const PNG: &str = "accumulator.png";
 const SVG: &str = "accumulator.svg";
 
 fn table(rows: &[StudyRow]) -> String {
-    let mut s = format!("{:>8} {:>10}", "V_a/V_s", "linear Hz");
-    for p in PATHS {
-        s.push_str(&format!(" {:>28}", p.label));
+    let mut heads = vec!["V_a/V_s".to_string(), "linear (Hz)".to_string()];
+    heads.extend(PATHS.iter().map(|p| format!("{} (Hz)", p.label)));
+    let mut starred = false;
+    let body: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            let mut cells = vec![
+                format!("{:.3}", r.volume_ratio),
+                format!("{:.3}", r.linear_full_volume_hz),
+            ];
+            for (k, (f, _)) in r.resonance.iter().enumerate() {
+                // The mark column is kept for every cell, so the numbers align.
+                let mark = if r.stroke_exceeded[k] {
+                    starred = true;
+                    "*"
+                } else {
+                    " "
+                };
+                cells.push(format!(
+                    "{}{mark}",
+                    f.map_or("—".to_string(), |f| format!("{f:.3}"))
+                ));
+            }
+            cells
+        })
+        .collect();
+    let mut s = super::text_table(&heads, &body);
+    if starred {
+        s.push_str("* a run of that curve left the stroke\n");
     }
-    s.push('\n');
-    for r in rows {
-        s.push_str(&format!(
-            "{:>8.3} {:>10.3}",
-            r.volume_ratio, r.linear_full_volume_hz
-        ));
-        for (k, (f, _)) in r.resonance.iter().enumerate() {
-            let mark = if r.stroke_exceeded[k] { "*" } else { " " };
-            s.push_str(&format!(
-                " {:>27}{mark}",
-                f.map_or("—".to_string(), |f| format!("{f:.3}"))
-            ));
-        }
-        s.push('\n');
-    }
-    s.push_str("(* a run of that curve left the stroke)\n");
     s
 }

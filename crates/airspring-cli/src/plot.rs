@@ -21,6 +21,25 @@ use crate::output::Output;
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
 const SIZE: (u32, u32) = (1100, 700);
+/// Room right of the chart for half of the last tick label ("100.0" at 16 px).
+pub(crate) const RIGHT_MARGIN_PX: u32 = 45;
+
+/// `title` shortened to what fits `width_px` at `font_px`: a long path loses its
+/// middle ("config /home/…/runs/heavy.toml"), never its ends.
+pub(crate) fn fit_title(title: &str, font_px: u32, width_px: u32) -> String {
+    // An average glyph of the sans face is about 0.55 em wide.
+    let max_chars = ((width_px as f64 - 40.0) / (0.55 * font_px as f64)).max(10.0) as usize;
+    let chars: Vec<char> = title.chars().collect();
+    if chars.len() <= max_chars {
+        return title.to_string();
+    }
+    let keep = max_chars - 1;
+    let (head, tail) = (keep / 2, keep - keep / 2);
+    let mut out: String = chars[..head].iter().collect();
+    out.push('…');
+    out.extend(&chars[chars.len() - tail..]);
+    out
+}
 
 /// Registers the embedded font once; fails only if the embedded file were not a font.
 pub(crate) fn fonts() -> anyhow::Result<()> {
@@ -84,6 +103,8 @@ pub enum Role {
     Compared,
     /// An analytic reference or the road input: dashed.
     Reference,
+    /// The computed points of a line drawn from them: circles, no line.
+    Points,
 }
 
 impl Role {
@@ -91,7 +112,7 @@ impl Role {
     fn width(self) -> u32 {
         match self {
             Role::Subject => 5,
-            Role::Compared | Role::Reference => 2,
+            Role::Compared | Role::Reference | Role::Points => 2,
         }
     }
 }
@@ -310,6 +331,20 @@ where
                     + PathElement::new(vec![(15, 0), (24, 0)], style)
             });
         }
+        Role::Points => {
+            let drawn = chart
+                .draw_series(
+                    points
+                        .into_iter()
+                        .map(|p| Circle::new(p, 6, color.filled())),
+                )
+                .map_err(err)?;
+            if !s.label.is_empty() {
+                drawn
+                    .label(s.label.as_str())
+                    .legend(move |(x, y)| Circle::new((x + 12, y), 5, color.filled()));
+            }
+        }
         Role::Subject | Role::Compared => {
             let drawn = chart
                 .draw_series(LineSeries::new(points, style))
@@ -348,8 +383,9 @@ fn draw_frequency<DB: DrawingBackend>(
     let ticks = log_ticks(x0, x1);
     let labels = tick_labels(&ticks);
     let mut chart = ChartBuilder::on(&root)
-        .caption(plot.title, (FAMILY, 28))
+        .caption(fit_title(plot.title, 28, SIZE.0), (FAMILY, 28))
         .margin(20)
+        .margin_right(RIGHT_MARGIN_PX)
         .x_label_area_size(60)
         .y_label_area_size(80)
         .build_cartesian_2d(
@@ -428,9 +464,9 @@ fn draw_time<DB: DrawingBackend>(
         head.draw(&Text::new(text.to_string(), (SIZE.0 as i32 / 2, y), style))
             .map_err(err)
     };
-    centred(plot.title, 14, 26)?;
+    centred(&fit_title(plot.title, 26, SIZE.0), 14, 26)?;
     if let Some(sub) = plot.subtitle {
-        centred(sub, 48, 19)?;
+        centred(&fit_title(sub, 19, SIZE.0), 48, 19)?;
     }
     // The legend goes where it hides no line; if every corner would hide some, the
     // range grows upwards to make room for it above the lines.
@@ -444,6 +480,7 @@ fn draw_time<DB: DrawingBackend>(
     }
     let mut chart = ChartBuilder::on(&body)
         .margin(20)
+        .margin_right(RIGHT_MARGIN_PX)
         .x_label_area_size(60)
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, bottom..top)
@@ -607,6 +644,19 @@ pub fn time_plot(out: &Output, what: &str, plot: &TimePlot<'_>) -> anyhow::Resul
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn long_titles_lose_their_middle_not_their_ends() {
+        let long = format!(
+            "Dynamic stiffness, config /{}/heavy.toml",
+            "deep/".repeat(40)
+        );
+        let t = fit_title(&long, 28, SIZE.0);
+        assert!(t.starts_with("Dynamic stiffness, config /"), "{t}");
+        assert!(t.ends_with("/heavy.toml") && t.contains('…'), "{t}");
+        assert!(t.chars().count() < long.chars().count());
+        assert_eq!(fit_title("Loss angle", 28, SIZE.0), "Loss angle");
+    }
 
     #[test]
     fn log_axes_label_their_ends_and_no_tick_crowds_them() {

@@ -136,6 +136,7 @@ where
             ("sans-serif", 22),
         )
         .margin(15)
+        .margin_right(crate::plot::RIGHT_MARGIN_PX)
         .x_label_area_size(45)
         .y_label_area_size(60)
         .build_cartesian_2d((x0 - pad)..(x1 + pad), 0.0..(1.08 * y1.max(1e-9)))

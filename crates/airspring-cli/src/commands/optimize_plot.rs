@@ -105,6 +105,7 @@ fn draw_objective<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(&root)
         .caption(title, (FAMILY, 26))
         .margin(20)
+        .margin_right(crate::plot::RIGHT_MARGIN_PX)
         .x_label_area_size(60)
         .y_label_area_size(90)
         .build_cartesian_2d(x0..x1, y0..y1)
@@ -232,6 +233,7 @@ fn draw_front<DB: DrawingBackend>(
             (FAMILY, 26),
         )
         .margin(20)
+        .margin_right(crate::plot::RIGHT_MARGIN_PX)
         .x_label_area_size(60)
         .y_label_area_size(90)
         .build_cartesian_2d(x0..x1, y0..y1)

@@ -171,6 +171,7 @@ fn psd(dir: &Folder, rides: &[Ride]) -> anyhow::Result<()> {
                 (FAMILY, 26),
             )
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(45)
             .y_label_area_size(90)
             .build_cartesian_2d(
@@ -191,6 +192,7 @@ fn psd(dir: &Folder, rides: &[Ride]) -> anyhow::Result<()> {
         let mut wk = ChartBuilder::on(&bottom)
             .caption("ISO 2631-1 weighting Wk (vertical)", (FAMILY, 22))
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(45)
             .y_label_area_size(90)
             .build_cartesian_2d((0.2f64..100.0).log_scale(), 0.0..1.15)
@@ -259,6 +261,7 @@ fn histogram(
         let mut chart = ChartBuilder::on(&root)
             .caption(format!("Distribution of {x_desc}"), (FAMILY, 24))
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(50)
             .y_label_area_size(90)
             .build_cartesian_2d(lo..hi, 0.0..top.max(1e-12))
@@ -341,6 +344,7 @@ fn time_histories(dir: &Folder, p: &Parameters, rides: &[Ride], load: f64) -> an
                     (FAMILY, 22),
                 )
                 .margin(10)
+                .margin_right(crate::plot::RIGHT_MARGIN_PX)
                 .x_label_area_size(35)
                 .y_label_area_size(90)
                 .build_cartesian_2d(t0..t1, (lo - pad)..(hi + pad))
@@ -385,6 +389,7 @@ fn comfort_vs_speed(dir: &Folder, rides: &[Vec<Ride>]) -> anyhow::Result<()> {
         let mut chart = ChartBuilder::on(&root)
             .caption("Ride comfort against speed", (FAMILY, 26))
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(50)
             .y_label_area_size(90)
             .build_cartesian_2d(x0..x1, 0.0..(y1 * 1.2))
@@ -466,6 +471,7 @@ pub fn responses(dir: &Folder, responses: &[(&Ride, RideResponse)]) -> anyhow::R
                 (FAMILY, 26),
             )
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(45)
             .y_label_area_size(90)
             .build_cartesian_2d(
@@ -489,6 +495,7 @@ pub fn responses(dir: &Folder, responses: &[(&Ride, RideResponse)]) -> anyhow::R
                 (FAMILY, 22),
             )
             .margin(15)
+            .margin_right(crate::plot::RIGHT_MARGIN_PX)
             .x_label_area_size(45)
             .y_label_area_size(90)
             .build_cartesian_2d((f_lo..f_hi).log_scale(), 0.0..1.05)

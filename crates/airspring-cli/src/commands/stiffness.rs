@@ -82,13 +82,24 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             p.control.law.name(),
             a.amplitude
         );
+        // The line through the computed points, and the points themselves: a log grid
+        // of few points draws straight segments across a resonance.
         let series = |f: fn(&StiffnessPoint) -> f64| {
-            [Series {
-                label: label.clone(),
-                points: points.iter().map(|p| (p.frequency_hz, f(p))).collect(),
-                color: None,
-                role: Role::Subject,
-            }]
+            let xy: Vec<(f64, f64)> = points.iter().map(|p| (p.frequency_hz, f(p))).collect();
+            vec![
+                Series {
+                    label: label.clone(),
+                    points: xy.clone(),
+                    color: Some(0),
+                    role: Role::Subject,
+                },
+                Series {
+                    label: String::new(),
+                    points: xy,
+                    color: Some(0),
+                    role: Role::Points,
+                },
+            ]
         };
         let k = series(|p| p.stiffness_n_m);
         plot::log_x_plot(
@@ -103,7 +114,16 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             },
             "frequency f (Hz), log scale",
         )?;
-        let phi = series(|p| p.loss_angle_deg);
+        let mut phi = series(|p| p.loss_angle_deg);
+        if points.iter().any(|p| p.loss_angle_deg > 90.0) {
+            phi.push(Series {
+                label: "90°: above, the path's air column is past its resonance (|K| cos φ < 0)"
+                    .to_string(),
+                points: vec![(a.from, 90.0), (a.to, 90.0)],
+                color: Some(3),
+                role: Role::Reference,
+            });
+        }
         plot::log_x_plot(
             phi_out,
             "plot of loss angle against frequency",

@@ -247,3 +247,35 @@ fn study_table_is_aligned_and_explains_only_a_printed_star() {
     let starred = rows.iter().any(|r| r.contains('*'));
     assert_eq!(text.contains("left the stroke"), starred, "{text}");
 }
+
+#[test]
+fn fit_plot_is_in_si_and_hz() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = common::write(
+        dir.path(),
+        "data.csv",
+        "law,orifice_in,omega_rad_s,transmissibility\n\
+         passive,0.5,6,1.9419140217234707\n\
+         passive,0.5,9,0.8850581608730632\n",
+    );
+    let svg = dir.path().join("fit.svg");
+    airspring()
+        .args([
+            "fit",
+            &data,
+            "--params",
+            "cs",
+            "--max-iterations",
+            "2",
+            "--plot",
+        ])
+        .arg(&svg)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("driving frequency f (Hz)"), "axis not in Hz");
+    assert!(
+        text.contains("N·s/m") && !text.contains("lbf"),
+        "footnote not in SI"
+    );
+}

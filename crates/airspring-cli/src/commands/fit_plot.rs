@@ -106,11 +106,20 @@ where
     root.fill(&WHITE).map_err(err)?;
     let height = root.dim_in_pixel().1;
     let (upper, footer) = root.split_vertically(height.saturating_sub(32));
-    let all = series
-        .iter()
-        .flat_map(|s| s.points.iter().chain(&s.initial).chain(&s.fitted));
+    // Drawn in Hz, as every other plot; the data and the model are in rad/s.
+    let hz = |pts: &[(f64, f64)]| -> Vec<(f64, f64)> {
+        pts.iter()
+            .map(|&(w, t)| (w / std::f64::consts::TAU, t))
+            .collect()
+    };
+    let all = series.iter().flat_map(|s| {
+        hz(&s.points)
+            .into_iter()
+            .chain(hz(&s.initial))
+            .chain(hz(&s.fitted))
+    });
     let (mut x0, mut x1, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
-    for &(x, y) in all {
+    for (x, y) in all {
         x0 = x0.min(x);
         x1 = x1.max(x);
         y1 = y1.max(y);
@@ -119,14 +128,14 @@ where
         x0 = 0.0;
         x1 = 1.0;
     }
-    let pad = 0.03 * (x1 - x0).max(1.0);
+    let pad = 0.03 * (x1 - x0).max(0.2);
     let fitted_text = result
         .parameters
         .iter()
         .zip(&result.fitted)
-        .map(|(p, v)| match p.thesis_unit() {
-            "1" => format!("{} = {:.4}", p.name(), v),
-            unit => format!("{} = {:.4} {unit}", p.name(), p.to_thesis(*v)),
+        .map(|(p, v)| match p.si_unit() {
+            "1" => format!("{} = {v:.4}", p.name()),
+            unit => format!("{} = {v:.4e} {unit}", p.name()),
         })
         .collect::<Vec<_>>()
         .join(", ");
@@ -143,7 +152,7 @@ where
         .map_err(err)?;
     chart
         .configure_mesh()
-        .x_desc("driving frequency ω (rad/s)")
+        .x_desc("driving frequency f (Hz)")
         .y_desc("transmissibility (sprung / tire amplitude)")
         .label_style(("sans-serif", 15))
         .x_label_formatter(&|v| plain(*v))
@@ -154,7 +163,7 @@ where
         let color = Palette99::pick(i).to_rgba();
         chart
             .draw_series(DashedLineSeries::new(
-                s.initial.iter().copied(),
+                hz(&s.initial),
                 8,
                 6,
                 color.stroke_width(1),
@@ -168,10 +177,7 @@ where
                 )
             });
         chart
-            .draw_series(LineSeries::new(
-                s.fitted.iter().copied(),
-                color.stroke_width(2),
-            ))
+            .draw_series(LineSeries::new(hz(&s.fitted), color.stroke_width(2)))
             .map_err(err)?
             .label(format!("{}: fitted", s.label))
             .legend(move |(x, y)| {
@@ -179,9 +185,9 @@ where
             });
         chart
             .draw_series(
-                s.points
-                    .iter()
-                    .map(|&(x, y)| Circle::new((x, y), 4, color.filled())),
+                hz(&s.points)
+                    .into_iter()
+                    .map(|(x, y)| Circle::new((x, y), 4, color.filled())),
             )
             .map_err(err)?
             .label(format!("{}: measured", s.label))

@@ -3,6 +3,7 @@
 //! Pareto study. PNG or SVG by extension, text in the embedded font of [`crate::plot`].
 
 use airspring::analysis::optimize::{OptimizeProblem, OptimizeResult, ParetoResult};
+use airspring::params::Metric;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -49,6 +50,19 @@ fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> anyhow::Res
         .label_font((FAMILY, 17))
         .draw()
         .map_err(err)
+}
+
+/// A metric's axis title with its unit.
+fn metric_axis(m: Metric) -> String {
+    let unit = match m {
+        Metric::MeanTransmissibility | Metric::MaxTransmissibility => "x_s/x_t, 1",
+        Metric::WkTransmissibility => "Wk-weighted x_s/x_t, 1",
+        Metric::WkRms => "m/s²",
+        Metric::Vdv => "m/s^1.75",
+        Metric::TravelRms | Metric::TravelMax => "m",
+        Metric::TireLoadRatioRms => "dynamic over static load, 1",
+    };
+    format!("{} ({unit})", m.name())
 }
 
 /// `[lo, hi]` widened by 5% (or by 1 if it is a point).
@@ -113,7 +127,7 @@ fn draw_objective<DB: DrawingBackend>(
     mesh(
         &mut chart,
         &format!("{} ({})", v.name, v.unit),
-        r.metric.name(),
+        &metric_axis(r.metric),
     )?;
     let (flo, fhi) = r.flat_range[i];
     chart
@@ -217,6 +231,8 @@ fn draw_front<DB: DrawingBackend>(
     let (x0, x1) = ext(|p| p.0);
     let (y0, y1) = ext(|p| p.1);
     let ((x0, x1), (y0, y1)) = (padded(x0, x1), padded(y0, y1));
+    // The top fifth is left empty for the legend (upper right), so it covers no point.
+    let y1 = y0 + (y1 - y0) / 0.8;
     root.fill(&WHITE).map_err(err)?;
     let varied = r
         .variables
@@ -238,7 +254,7 @@ fn draw_front<DB: DrawingBackend>(
         .y_label_area_size(90)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
-    mesh(&mut chart, a.name(), b.name())?;
+    mesh(&mut chart, &metric_axis(a), &metric_axis(b))?;
     chart
         .draw_series(all.iter().map(|&p| Circle::new(p, 3, INFEASIBLE.filled())))
         .map_err(err)?

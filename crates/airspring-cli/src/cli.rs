@@ -175,8 +175,12 @@ pub enum Command {
         --objective wk-transmissibility --constraint max-transmissibility<=1.5 --out best.toml\n  \
         airspring optimize --law approach --vary orifice_in=0.1:0.9 \\\n      \
         --pareto mean-transmissibility,max-transmissibility --plot front/\n\n\
-        Road metrics (wk-rms, vdv, travel_rms_m, travel_max_m, tire_load_ratio_rms) need a road \
-        input, which this build does not have yet: they are refused."
+        Road metrics (wk-rms, vdv, travel_rms_m, travel_max_m, tire_load_ratio_rms) are measured \
+        over a road, one ride per design (as `ride` runs it): give --road SPEC (e.g. --road \
+        iso8608:C --speed 20) or a config whose [terrain] kind is not \"sine\". On the sine \
+        terrain they are refused.\n  \
+        airspring optimize --law skyhook --vary orifice_in=0.1:0.9 --road iso8608:C --speed 20 \\\n      \
+        --objective wk-rms --constraint travel_max_m<=0.05"
     )]
     Optimize(OptimizeArgs),
     /// Dynamic stiffness of the spring with its accumulator and air path, as a

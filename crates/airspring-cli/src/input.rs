@@ -5,7 +5,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use airspring::error::{InvalidParameters, Shown};
+use airspring::error::InvalidParameters;
 use airspring::io::{config, thesis_input};
 use airspring::params::{IntegratorKind, LawKind};
 use airspring::units::M_PER_IN;
@@ -204,7 +204,7 @@ impl Scenario {
             out.push_str(&format!(
                 "\n  {} = {}{origin}: {}",
                 p.key,
-                Shown(p.value),
+                p.shown_value(),
                 p.requirement
             ));
         }

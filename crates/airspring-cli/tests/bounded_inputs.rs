@@ -120,7 +120,7 @@ fn causes_are_named_instead_of_a_collapsed_step() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("--velocity 1000000000"))
-        .stderr(predicate::str::contains("stroke"));
+        .stderr(predicate::str::contains("must lie in [-100, 100] m/s"));
     airspring()
         .args(["impulse", "--duration", "1e-9"])
         .assert()

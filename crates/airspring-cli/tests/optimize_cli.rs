@@ -37,7 +37,11 @@ fn the_json_is_the_issues_object_and_the_best_lies_in_its_flat_range() {
     let out = airspring().args(CUTOFF).assert().success();
     let v = json_of(&out.get_output().stdout);
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-    assert_eq!(keys, ["best", "objective", "evaluations", "flat_range"]);
+    assert_eq!(
+        keys,
+        ["best", "objective", "feasible", "evaluations", "flat_range"]
+    );
+    assert_eq!(v["feasible"], true, "{v}");
     let best = v["best"]["cutoff_rad_s"].as_f64().unwrap();
     let range = v["flat_range"]["cutoff_rad_s"].as_array().unwrap();
     let (lo, hi) = (range[0].as_f64().unwrap(), range[1].as_f64().unwrap());
@@ -308,4 +312,117 @@ fn road_objectives_are_the_rides_metrics() {
         assert!(a >= last.0 && b <= last.1, "{p}");
         last = (a, b);
     }
+}
+
+/// Issue 18 items 9 and 12: a band the optimiser cannot measure over, and a road too
+/// short for the ride's metrics, are refused before any run (exit 2, the flag and the
+/// value named), as `sweep` and `ride` refuse them; nothing is written.
+#[test]
+fn an_unmeasurable_band_or_a_too_short_road_is_refused_up_front() {
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--omega", "0.001"],
+            &[
+                "--omega 0.001",
+                "terrain.omega_rad_s = 0.001",
+                "at least one period",
+            ],
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--from", "1e-9"],
+            &[
+                "--from ",
+                "terrain.omega_rad_s = 1e-9",
+                "at least one period",
+            ],
+        ),
+        (
+            &["--vary", "orifice_in=0.1:0.9", "--to", "2000"],
+            &[
+                "--to 2000",
+                "terrain.omega_rad_s = 2000",
+                "20 steps a period",
+            ],
+        ),
+        (
+            &[
+                "--vary",
+                "orifice_in=0.1:0.9",
+                "--road",
+                "iso8608:C",
+                "--distance",
+                "1",
+                "--objective",
+                "wk-rms",
+            ],
+            &[
+                "--road iso8608:C --distance 1",
+                "0 sample(s) after the settle time",
+            ],
+        ),
+    ];
+    for (args, want) in cases {
+        let dir = TempDir::new().unwrap();
+        let best = dir.path().join("best.toml");
+        let plots = dir.path().join("plots");
+        let mut cmd = airspring();
+        cmd.args(["optimize", "--law", "approach-cutoff", "--samples", "2"]);
+        cmd.args(*args);
+        if !args.contains(&"--objective") {
+            cmd.args(["--objective", "mean-transmissibility"]);
+        }
+        cmd.arg("--out").arg(&best).arg("--plot").arg(&plots);
+        let out = cmd.assert().code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        for w in *want {
+            assert!(err.contains(w), "{args:?}: `{w}` not in {err}");
+        }
+        assert!(!best.exists() && !plots.exists(), "{args:?} wrote a file");
+    }
+    // The same frequency, refused by `sweep` with the same rule.
+    airspring()
+        .args(["sweep", "--from", "0.001", "--to", "0.002", "--points", "2"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("at least one period"));
+}
+
+/// Issue 18 item 14: with constraints no design meets, the JSON says the best is not
+/// feasible (the text says it violates them least).
+#[test]
+fn an_infeasible_best_is_flagged_in_the_json() {
+    let args = [
+        "optimize",
+        "--law",
+        "approach",
+        "--vary",
+        "orifice_in=0.1:0.9",
+        "--objective",
+        "mean-transmissibility",
+        "--constraint",
+        "max-transmissibility<=0.01",
+        "--points",
+        "3",
+        "--samples",
+        "3",
+    ];
+    let out = airspring().args(args).arg("--json").assert().success();
+    let v = json_of(&out.get_output().stdout);
+    assert_eq!(v["feasible"], false, "{v}");
+    airspring()
+        .args(args)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("no design met the constraints"));
+}
+
+/// Issue 18 item 14: the help says how road metrics run, not that they do not exist.
+#[test]
+fn the_help_says_road_metrics_take_a_road() {
+    airspring()
+        .args(["optimize", "--help"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("does not have yet").not())
+        .stdout(predicate::str::contains("--road SPEC"));
 }

@@ -156,3 +156,32 @@ fn bad_input_exits_2_naming_the_flag_and_writes_nothing() {
         assert!(!plot.exists(), "{config} wrote a plot");
     }
 }
+
+/// Issue 18 item 12: a still sine has no orbit to measure: refused before any run as
+/// `simulate` refuses it (exit 2, the key named), not a Newton that fails.
+#[test]
+fn a_still_sine_is_refused_as_sweep_refuses_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("p.png");
+    airspring()
+        .args([
+            "orbits",
+            "--road",
+            "sine:amplitude=0",
+            "--from",
+            "5",
+            "--to",
+            "10",
+        ])
+        .args(["--points", "3", "--plot"])
+        .arg(&plot)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("terrain.amplitude_m = 0"));
+    assert!(!plot.exists());
+    airspring()
+        .args(["simulate", "--road", "sine:amplitude=0"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("terrain.amplitude_m = 0"));
+}

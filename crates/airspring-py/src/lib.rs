@@ -308,7 +308,7 @@ impl NativeParameters {
                 msg.push_str(&format!(
                     "\n  {} = {}{origin}: {}",
                     q.key,
-                    airspring::error::Shown(q.value),
+                    q.shown_value(),
                     q.requirement
                 ));
             }

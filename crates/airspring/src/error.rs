@@ -13,6 +13,55 @@ pub struct Problem {
     pub value: f64,
     /// What the value must satisfy.
     pub requirement: String,
+    /// The value as the config writes it, for a key that is not a number (a name
+    /// `"approach-accel"`, a flag `true`); `None` shows `value`.
+    pub shown: Option<String>,
+}
+
+impl Problem {
+    /// A bad number.
+    pub fn number(key: impl Into<String>, value: f64, requirement: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            value,
+            requirement: requirement.into(),
+            shown: None,
+        }
+    }
+
+    /// A bad name or flag, shown as the config writes it (`"rk4"`, `true`).
+    pub fn text(
+        key: impl Into<String>,
+        shown: impl Into<String>,
+        requirement: impl Into<String>,
+    ) -> Self {
+        Self {
+            key: key.into(),
+            value: f64::NAN,
+            requirement: requirement.into(),
+            shown: Some(shown.into()),
+        }
+    }
+
+    /// The value as a person reads it: the config's text, or the number.
+    pub fn shown_value(&self) -> String {
+        match &self.shown {
+            Some(s) => s.clone(),
+            None => Shown(self.value).to_string(),
+        }
+    }
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} = {}: {}",
+            self.key,
+            self.shown_value(),
+            self.requirement
+        )
+    }
 }
 
 /// A parameter set that failed validation; lists every problem found.
@@ -26,7 +75,7 @@ impl fmt::Display for InvalidParameters {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "invalid parameters:")?;
         for p in &self.problems {
-            write!(f, "\n  {} = {}: {}", p.key, Shown(p.value), p.requirement)?;
+            write!(f, "\n  {p}")?;
         }
         Ok(())
     }
@@ -443,6 +492,18 @@ pub enum OptimizeError {
     /// No frequency to run.
     #[error("the frequency band is empty or not all > 0 rad/s")]
     BadBand,
+    /// A driving frequency of the band at which a design cannot be run or its
+    /// transmissibility measured (as `sweep` refuses it).
+    #[error("at ω = {omega_rad_s} rad/s: {reason}")]
+    BandPoint {
+        /// The driving frequency (rad/s).
+        omega_rad_s: f64,
+        /// Why (what validation said).
+        reason: String,
+    },
+    /// The road ride of a design cannot be run or measured (as `ride` refuses it).
+    #[error("the road ride: {0}")]
+    Road(String),
     /// Every evaluated design failed to run.
     #[error("every evaluated design failed to run; the first: {message}")]
     AllFailed {
@@ -589,6 +650,30 @@ pub enum Error {
         /// What the OS said.
         source: std::io::Error,
     },
+}
+
+impl Error {
+    /// Whether the error is the input's (a value, a file, a setting the user can
+    /// fix), not the run's: one classification for every front end (the CLI's exit
+    /// code 2, against 1 for a run that failed on its own).
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            Error::InvalidParameters(_)
+            | Error::ThesisInput(_)
+            | Error::Config(_)
+            | Error::Terrain(_)
+            | Error::Data(_)
+            | Error::Stiffness(_)
+            | Error::DataFile(_) => true,
+            Error::Fit(e) => !matches!(e, FitError::StartFailed { .. } | FitError::Optimiser(_)),
+            Error::Optimize(e) => !matches!(
+                e,
+                OptimizeError::AllFailed { .. } | OptimizeError::Search(_)
+            ),
+            Error::Impulse(e) => !matches!(e, ImpulseError::TooFewExtrema { .. }),
+            Error::Simulation(_) | Error::Io { .. } => false,
+        }
+    }
 }
 
 /// The library's result type.

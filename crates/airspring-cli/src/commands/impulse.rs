@@ -141,7 +141,7 @@ fn impulse_error(e: Error, source: &crate::input::Source, a: &ImpulseArgs) -> an
                 .iter()
                 .map(|q| match flag(&q.key) {
                     Some(f) => format!("{f}: {}", q.requirement),
-                    None => format!("{source}: {} = {}: {}", q.key, q.value, q.requirement),
+                    None => format!("{source}: {q}"),
                 })
                 .collect();
             bad(named.join("\n"))

@@ -235,14 +235,33 @@ fn problem_error(a: &OptimizeArgs, s: &Scenario, e: Error) -> anyhow::Error {
             format!("--pareto {}", a.pareto.as_deref().unwrap_or(""))
         }
         Error::Optimize(OptimizeError::BadBand) => "the frequency band".to_string(),
+        Error::Optimize(OptimizeError::BandPoint { omega_rad_s, .. }) => match a.scenario.omega {
+            Some(w) => format!("--omega {w}"),
+            None if *omega_rad_s <= a.from => format!("--from {}", a.from),
+            None => format!("--to {}", a.to),
+        },
+        Error::Optimize(OptimizeError::Road(_)) => {
+            let road = a.road.road.as_ref().map(|r| format!(" --road {r}"));
+            let distance = a.road.settings.distance.map(|d| format!(" --distance {d}"));
+            format!(
+                "{}{}{}",
+                s.source,
+                road.unwrap_or_default(),
+                distance.unwrap_or_default()
+            )
+        }
         _ => s.source.to_string(),
     };
     bad(format!("{flag}: {e}"))
 }
 
-/// A study that failed while running (exit 1).
+/// A study that failed while running (exit 1, unless the library says it is the input's).
 fn run_error(s: &Scenario, e: Error) -> anyhow::Error {
-    anyhow::anyhow!("{}: {e}", s.source)
+    if e.is_bad_input() {
+        bad(format!("{}: {e}", s.source))
+    } else {
+        anyhow::anyhow!("{}: {e}", s.source)
+    }
 }
 
 fn progress_bar(samples: usize) -> ProgressBar {
@@ -404,6 +423,8 @@ fn result_json(r: &OptimizeResult) -> Value {
     json!({
         "best": best,
         "objective": r.objective,
+        // With constraints the best may be only the least violating design.
+        "feasible": r.feasible,
         "evaluations": r.evaluations,
         "flat_range": flat,
     })

@@ -64,12 +64,12 @@ pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
         .collect();
     let bar = super::progress_bar(a.points as u64, "orbits");
     let diagram = follow_orbits(&p, &omegas, &ShootingOptions::default(), &|_| bar.inc(1))
-        .map_err(|e| match e {
-            OrbitError::NotPeriodic { .. }
-            | OrbitError::Order { .. }
-            | OrbitError::AirNetwork
-            | OrbitError::NotTimePeriodic { .. } => bad(format!("{}: {e}", scenario.source)),
-            e => anyhow::anyhow!("{}: {e}", scenario.source),
+        .map_err(|e: OrbitError| {
+            if e.is_bad_input() {
+                bad(format!("{}: {e}", scenario.source))
+            } else {
+                anyhow::anyhow!("{}: {e}", scenario.source)
+            }
         })?;
     bar.finish_and_clear();
     if let Some(out) = &plot_out {

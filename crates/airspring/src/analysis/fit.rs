@@ -406,7 +406,7 @@ impl FitProblem {
                     reason: e
                         .problems
                         .iter()
-                        .map(|q| format!("{} = {}: {}", q.key, q.value, q.requirement))
+                        .map(|q| q.to_string())
                         .collect::<Vec<_>>()
                         .join("; "),
                 }

@@ -64,8 +64,8 @@ use serde::Serialize;
 
 pub use search::{Score, SearchOptions, SearchProgress, Stage};
 
-use crate::analysis::road_ride::{ride, RideSpec};
-use crate::analysis::sweep::SweepCurve;
+use crate::analysis::road_ride::{check_ride, ride, RideSpec};
+use crate::analysis::sweep::{check_band, SweepCurve};
 use crate::control::resolve_cutoff;
 use crate::error::OptimizeError;
 use crate::excitation::Profile;
@@ -398,11 +398,7 @@ pub struct OptimizeProblem {
 fn problems_of(p: &Parameters) -> Vec<String> {
     match p.validate() {
         Ok(()) => Vec::new(),
-        Err(e) => e
-            .problems
-            .iter()
-            .map(|q| format!("{} = {}: {}", q.key, q.value, q.requirement))
-            .collect(),
+        Err(e) => e.problems.iter().map(|q| q.to_string()).collect(),
     }
 }
 
@@ -485,6 +481,69 @@ impl OptimizeProblem {
         }
         if omegas_rad_s.is_empty() || omegas_rad_s.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
             return Err(OptimizeError::BadBand.into());
+        }
+        // What every design runs, checked before any runs, as `sweep` and `ride` check
+        // it: a band it can be measured over, a road long enough for the metrics. The
+        // base, and each variable at its bounds and middle.
+        let goal_metrics = match goal {
+            Goal::Minimize(a) => vec![a],
+            Goal::Pareto(a, b) => vec![a, b],
+        };
+        let wanted: Vec<Metric> = goal_metrics
+            .into_iter()
+            .chain(constraints.iter().map(|c| c.metric))
+            .collect();
+        let band = wanted.iter().any(|m| !m.needs_road());
+        let road = wanted.iter().any(|m| m.needs_road());
+        let mut designs = vec![(None, base)];
+        for v in &variables {
+            for (which, value) in [
+                ("lower", v.lo),
+                ("upper", v.hi),
+                ("middle", 0.5 * (v.lo + v.hi)),
+            ] {
+                let mut p = base;
+                v.set(&mut p, value);
+                designs.push((Some((v, which, value)), p));
+            }
+        }
+        for (varied, p) in &designs {
+            let why = if band {
+                check_band(&run_parameters(p, omegas_rad_s[0]), &omegas_rad_s)
+                    .err()
+                    .map(|(w, error)| (Some(w), error.to_string()))
+            } else {
+                None
+            };
+            let why = why.or_else(|| {
+                if !road {
+                    return None;
+                }
+                check_ride(&ride_spec(p, None), &[SweepCurve::Scenario])
+                    .err()
+                    .map(|e| (None, e.to_string()))
+            });
+            let Some((omega, reason)) = why else {
+                continue;
+            };
+            return Err(match (varied, omega) {
+                (None, Some(omega_rad_s)) => OptimizeError::BandPoint {
+                    omega_rad_s,
+                    reason,
+                },
+                (None, None) => OptimizeError::Road(reason),
+                (Some((v, which, value)), omega) => OptimizeError::OutOfRange {
+                    name: v.name.clone(),
+                    which,
+                    value: *value,
+                    unit: v.unit,
+                    reason: match omega {
+                        Some(w) => format!("at ω = {w} rad/s: {reason}"),
+                        None => format!("the road ride: {reason}"),
+                    },
+                },
+            }
+            .into());
         }
         Ok(Self {
             base,
@@ -586,8 +645,12 @@ impl RunCache {
     fn run(&self, q: &Parameters) -> Result<f64, String> {
         self.runs.fetch_add(1, Ordering::Relaxed);
         simulate(q, &mut NoRecording)
-            .map(|r| r.transmissibility().unwrap_or(0.0))
             .map_err(|e| e.to_string())
+            .and_then(|r| {
+                // `new` refused a band without a measurable period; never a 0.
+                r.transmissibility()
+                    .ok_or_else(|| "the run measured no transmissibility".to_string())
+            })
     }
 
     fn transmissibility(&self, q: &Parameters) -> Result<f64, String> {
@@ -646,6 +709,17 @@ fn design_metrics(
     Ok(m)
 }
 
+/// The ride of the design `p` over its road, as `airspring ride` runs it.
+fn ride_spec<'a>(p: &'a Parameters, profile: Option<&'a Profile>) -> RideSpec<'a> {
+    RideSpec {
+        base: p,
+        profile,
+        distance_m: None,
+        open_diameter_m: p.orifice.open_diameter_m,
+        settle_s: None,
+    }
+}
+
 /// The ride of the design `p` over its road, as `airspring ride` runs it (the
 /// road's distance, samples at 1 kHz, the default settle time).
 fn road_metrics(
@@ -655,14 +729,7 @@ fn road_metrics(
 ) -> Result<RoadMetrics, String> {
     p.validate().map_err(|e| e.to_string())?;
     cache.runs.fetch_add(1, Ordering::Relaxed);
-    let spec = RideSpec {
-        base: p,
-        profile,
-        distance_m: None,
-        open_diameter_m: p.orifice.open_diameter_m,
-        settle_s: None,
-    };
-    let r = ride(&spec, &[SweepCurve::Scenario]).map_err(|e| e.to_string())?;
+    let r = ride(&ride_spec(p, profile), &[SweepCurve::Scenario]).map_err(|e| e.to_string())?;
     let m = &r[0].metrics;
     Ok(RoadMetrics {
         wk_rms_m_s2: m.comfort.body_accel_wk_rms_m_s2,

@@ -192,6 +192,22 @@ pub enum OrbitError {
     },
 }
 
+impl OrbitError {
+    /// Whether the error is the input's (a value the user can fix), not the run's.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            OrbitError::NotPeriodic { .. }
+            | OrbitError::Order { .. }
+            | OrbitError::AirNetwork
+            | OrbitError::NotTimePeriodic { .. }
+            | OrbitError::Parameters(_)
+            | OrbitError::Terrain(_) => true,
+            OrbitError::Settle { error, .. } => error.is_bad_input(),
+            OrbitError::NotConverged { .. } | OrbitError::FlowMap { .. } => false,
+        }
+    }
+}
+
 /// The parameters at `omega_rad_s`, adaptive, checked for a periodic two-volume model.
 fn at_frequency(params: &Parameters, omega_rad_s: f64) -> Result<Parameters, OrbitError> {
     let mut p = *params;
@@ -728,6 +744,10 @@ pub fn follow_orbits(
     let Some(&w0) = omegas_rad_s.first() else {
         return Ok(diagram);
     };
+    // An orbit's transmissibility is measured as a sweep's: a moving terrain, a
+    // whole period in the settling run.
+    let at_w0 = at_frequency(params, w0)?;
+    crate::analysis::sweep::check_band(&at_w0, omegas_rad_s).map_err(|(_, e)| e)?;
     let (x0, _) = settle(params, w0)?;
     let mut start = 0;
     let mut first = shoot(params, w0, 1, &x0, options)?;

@@ -149,6 +149,41 @@ pub fn ride_parameters(
     Ok(p)
 }
 
+/// What a ride of `spec` needs before it runs, checked without running: each
+/// configuration's parameters valid ([`ride_parameters`]) and enough samples after
+/// the settle time for the metrics (counted as the run records them, every output
+/// interval from the start). What `optimize` refuses of a road study up front.
+pub fn check_ride(spec: &RideSpec<'_>, configurations: &[SweepCurve]) -> Result<(), RideError> {
+    for &c in configurations {
+        let p = ride_parameters(spec, c)?;
+        let settle_s = spec
+            .settle_s
+            .unwrap_or_else(|| crate::analysis::ride::default_settle_time_s(&p));
+        let r = &p.run;
+        let after_s = r.start_time_s + r.duration_s - settle_s.max(r.start_time_s);
+        let found = if after_s >= 0.0 {
+            (after_s / r.output_interval_s).floor() as usize + 1
+        } else {
+            0
+        };
+        // One sample of slack: the run's own rows decide at the edge.
+        if found + 1 < MIN_METRIC_SAMPLES {
+            return Err(RideError::Metrics {
+                label: c.label(spec.base),
+                source: ComfortError::TooFewSamples {
+                    found,
+                    needed: MIN_METRIC_SAMPLES,
+                    settle_s,
+                },
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The fewest samples the comfort metrics take ([`crate::analysis::ride::comfort`]).
+const MIN_METRIC_SAMPLES: usize = 16;
+
 /// Rides every configuration over the road of `spec.base` (one synthesis, shared),
 /// in parallel; results in the order given.
 pub fn ride(spec: &RideSpec<'_>, configurations: &[SweepCurve]) -> Result<Vec<Ride>, RideError> {

@@ -561,6 +561,26 @@ pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<C
     plan.assemble(results)
 }
 
+/// Whether a transmissibility can be measured from `p` at every driving frequency
+/// of a band: the set valid there ([`Parameters::validate`]) and measurable
+/// ([`Parameters::check_measurable`]: a moving terrain, one whole period in the run).
+/// The limits on ω (steps per period, one period in the run) are monotone in ω, so
+/// the band's ends decide for every point; the failing end and why. What `sweep`
+/// and `optimize` refuse before they run.
+pub fn check_band(p: &Parameters, omegas_rad_s: &[f64]) -> Result<(), (f64, InvalidParameters)> {
+    let (lo, hi) = omegas_rad_s
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &w| (a.min(w), b.max(w)));
+    for w in [lo, hi].into_iter().filter(|w| w.is_finite()) {
+        let mut q = *p;
+        q.terrain.omega_rad_s = w;
+        q.validate()
+            .and_then(|_| q.check_measurable())
+            .map_err(|error| (w, error))?;
+    }
+    Ok(())
+}
+
 /// A validated sweep, cut into its independent runs (a configuration at a driving
 /// frequency each): for a caller that schedules the runs itself (in chunks that it
 /// can interrupt, or elsewhere) and gathers them with [`SweepPlan::assemble`].
@@ -600,23 +620,11 @@ impl<'a> SweepPlan<'a> {
                         configuration: label.clone(),
                         error,
                     })?;
-                    // The limits on ω (steps per period, one period in the run) are
-                    // monotone in ω: the grid's ends decide for every point.
-                    let (lo, hi) = spec
-                        .omegas_rad_s
-                        .iter()
-                        .fold((f64::INFINITY, 0.0f64), |(a, b), &w| (a.min(w), b.max(w)));
-                    for w in [lo, hi].into_iter().filter(|w| w.is_finite()) {
-                        let mut q = p;
-                        q.terrain.omega_rad_s = w;
-                        q.validate()
-                            .and_then(|_| q.check_measurable())
-                            .map_err(|error| SweepError::Point {
-                                configuration: label.clone(),
-                                omega_rad_s: w,
-                                error,
-                            })?;
-                    }
+                    check_band(&p, spec.omegas_rad_s).map_err(|(w, error)| SweepError::Point {
+                        configuration: label.clone(),
+                        omega_rad_s: w,
+                        error,
+                    })?;
                     Plan::Run(Box::new(p))
                 }
                 None => {

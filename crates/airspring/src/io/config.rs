@@ -9,6 +9,7 @@ use crate::io::spring_table;
 use crate::params::spring_table::SpringTableRows;
 use crate::params::IntegratorKind;
 use crate::params::Parameters;
+use crate::params::{KeyError, KeyValue};
 
 /// Every key with the one-line documentation that `airspring init` writes above it.
 pub const KEY_DOCS: &[(&str, &str, &str)] = &[
@@ -140,15 +141,47 @@ pub fn parse_at(text: &str, base: Option<&Path>) -> Result<Parameters, ConfigErr
         .and_then(|s| s.as_table())
         .is_some_and(|s| s.contains_key("integrator"));
     // From the text (its errors name the line), unless a spring table's CSV was read in.
+    let raw = table.clone();
+    let typed = |e: toml::de::Error| wrong_type(text, &raw, &e).unwrap_or_else(|| err(e));
     let mut p: Parameters = if inline_spring_table(&mut table, base)? {
-        table.try_into().map_err(err)?
+        table.try_into().map_err(typed)?
     } else {
-        toml::from_str(text).map_err(err)?
+        toml::from_str(text).map_err(typed)?
     };
     if !names_integrator {
         p.solver.integrator = IntegratorKind::Adaptive;
     }
     Ok(p)
+}
+
+/// A value of the wrong kind (`enabled = 1` for a flag), named by its dotted key
+/// with the value as written and the kind the key takes (serde's own message names
+/// neither the section nor a person's word for the type), at the parser's line.
+fn wrong_type(text: &str, table: &toml::Table, e: &toml::de::Error) -> Option<ConfigError> {
+    if !e.message().starts_with("invalid type:") {
+        return None;
+    }
+    let line = e
+        .span()
+        .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+    for (section, fields) in table {
+        let Some(fields) = fields.as_table() else {
+            continue;
+        };
+        for (field, value) in fields {
+            let Some(v) = KeyValue::from_toml(value) else {
+                continue;
+            };
+            let key = format!("{section}.{field}");
+            if let Err(k @ KeyError::WrongType { .. }) = Parameters::default().set_key(&key, v) {
+                let at = line.map_or(String::new(), |l| format!("line {l}: "));
+                return Some(ConfigError {
+                    message: format!("{at}{k}"),
+                });
+            }
+        }
+    }
+    None
 }
 
 /// Replaces `[spring_table] csv = "file"` by the file's three columns; says
@@ -289,6 +322,21 @@ mod tests {
     fn a_byte_order_mark_is_skipped() {
         let p = parse("\u{feff}[terrain]\nomega_rad_s = 6.0\n").unwrap();
         assert_eq!(p.terrain.omega_rad_s, 6.0);
+    }
+
+    #[test]
+    fn a_value_of_the_wrong_kind_is_named_by_its_key_and_shown_as_written() {
+        let e = parse("[levelling]\nenabled = 1\n").unwrap_err();
+        assert_eq!(
+            e.message,
+            "line 2: levelling.enabled = 1: expected true or false, not a number"
+        );
+        let e = parse("# a car\n[vehicle]\nsprung_mass_kg = \"heavy\"\n").unwrap_err();
+        assert!(
+            e.message
+                .starts_with("line 3: vehicle.sprung_mass_kg = \"heavy\": expected a number"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -54,7 +54,7 @@ impl KeyValue {
         }
     }
 
-    fn from_toml(v: &toml::Value) -> Option<Self> {
+    pub(crate) fn from_toml(v: &toml::Value) -> Option<Self> {
         Some(match v {
             toml::Value::Float(x) => KeyValue::Number(*x),
             toml::Value::Integer(i) => KeyValue::Number(*i as f64),

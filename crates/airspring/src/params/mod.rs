@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 pub mod dotted;
 pub mod keys;
 pub mod names;
+pub mod ranges;
 pub mod spring_table;
 pub mod terrain;
 mod validate;

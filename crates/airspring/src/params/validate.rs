@@ -4,6 +4,7 @@
 use std::f64::consts::TAU;
 
 use super::names::{HeatTransferKind, IntegratorKind};
+use super::ranges::RANGES;
 use super::Parameters;
 use crate::error::{InvalidParameters, Problem};
 use crate::limits::{
@@ -105,10 +106,16 @@ impl Parameters {
     pub fn validate(&self) -> Result<(), InvalidParameters> {
         let mut problems = Vec::new();
         let mut bad = |key: &'static str, value: f64, requirement: &str| {
+            // A name or a flag is shown as the config writes it, not as a number.
+            let shown = match self.get_key(key) {
+                Ok(v @ (super::KeyValue::Text(_) | super::KeyValue::Bool(_))) => {
+                    Some(v.to_string())
+                }
+                _ => None,
+            };
             problems.push(Problem {
-                key: key.to_string(),
-                value,
-                requirement: requirement.to_string(),
+                shown,
+                ..Problem::number(key, value, requirement)
             });
         };
         for (key, value) in self.named_values() {
@@ -317,6 +324,13 @@ impl Parameters {
                 ),
             );
         }
+        // The physical ranges, for the keys no check above has named.
+        for r in RANGES {
+            let value = r.value(self);
+            if value.is_finite() && !r.admits(value) && !problems.iter().any(|q| q.key == r.key) {
+                problems.push(Problem::number(r.key, value, r.requirement()));
+            }
+        }
         if problems.is_empty() {
             Ok(())
         } else {
@@ -399,13 +413,27 @@ impl Parameters {
                 ),
             );
         }
-        let gauge = self.vehicle.sprung_mass_kg * self.vehicle.gravity_m_s2 / self.piston_area_m2();
+        let v = &self.vehicle;
+        let gauge = v.sprung_mass_kg * v.gravity_m_s2 / self.piston_area_m2();
         if gauge > MAX_STATIC_GAUGE_PRESSURE_PA {
             bad(
                 "vehicle.sprung_mass_kg",
-                self.vehicle.sprung_mass_kg,
+                v.sprung_mass_kg,
                 &format!(
                     "needs a static gauge pressure m_s g / A_p = {gauge:.3e} Pa; at most {MAX_STATIC_GAUGE_PRESSURE_PA:e} Pa for an air spring"
+                ),
+            );
+            return;
+        }
+        // The loaded car meets the same limit: its spring carries the load after the step.
+        let loaded = v.loaded_mass_kg();
+        let loaded_gauge = loaded * v.gravity_m_s2 / self.piston_area_m2();
+        if v.load_step_kg.is_finite() && loaded_gauge > MAX_STATIC_GAUGE_PRESSURE_PA {
+            bad(
+                "vehicle.load_step_kg",
+                v.load_step_kg,
+                &format!(
+                    "makes the loaded car (vehicle.sprung_mass_kg + load_step_kg = {loaded:.6e} kg) need a static gauge pressure (m_s + load) g / A_p = {loaded_gauge:.3e} Pa; at most {MAX_STATIC_GAUGE_PRESSURE_PA:e} Pa for an air spring"
                 ),
             );
             return;
@@ -426,11 +454,9 @@ impl Parameters {
             );
         }
         let rate = fastest_rate(self);
-        let value_of = |key: &str| {
-            self.named_values()
-                .iter()
-                .find(|(k, _)| *k == key)
-                .map_or(f64::NAN, |(_, v)| *v)
+        let value_of = |key: &str| match self.get_key(key) {
+            Ok(super::KeyValue::Number(v)) => v,
+            _ => f64::NAN,
         };
         let stiff = rate.per_s > STIFF_RATE_PER_S;
         let about = format!(
@@ -682,6 +708,23 @@ impl Parameters {
                 bad(key, value, "must be a finite number ≥ 0");
             }
         }
+        // Roughness is the height of the wall's bumps: at half the bore they meet in
+        // the middle and there is no pipe left (the friction law's ε/d means nothing).
+        if pipe.roughness_m.is_finite()
+            && pipe.inner_diameter_m.is_finite()
+            && pipe.inner_diameter_m > 0.0
+            && pipe.roughness_m >= 0.5 * pipe.inner_diameter_m
+        {
+            bad(
+                "pipe.roughness_m",
+                pipe.roughness_m,
+                &format!(
+                    "must be below half the bore, pipe.inner_diameter_m / 2 = {} m (relative roughness ε/d = {:.3}; drawn tubing is 1.5e-6 m)",
+                    0.5 * pipe.inner_diameter_m,
+                    pipe.roughness_m / pipe.inner_diameter_m
+                ),
+            );
+        }
         let b = iso.critical_pressure_ratio;
         if !(b > 0.0 && b < 1.0) {
             bad(
@@ -790,8 +833,7 @@ impl Parameters {
                     "solver.integrator",
                     f64::NAN,
                     &format!(
-                        "\"{}\" cannot run {why}: its element states need the adaptive integrator (solver.integrator = \"adaptive\")",
-                        self.solver.integrator.name()
+                        "cannot run {why}: its element states need the adaptive integrator (solver.integrator = \"adaptive\")"
                     ),
                 );
             }
@@ -815,7 +857,7 @@ impl Parameters {
                 bad(
                     "control.law",
                     f64::NAN,
-                    &format!("\"approach-accel\" cannot run {why}: its accelerometer filter runs on the two-volume orifice model only (choose another law, or leave the air network)"),
+                    &format!("cannot run {why}: its accelerometer filter runs on the two-volume orifice model only (choose another law, or leave the air network)"),
                 );
             }
         }
@@ -835,23 +877,23 @@ impl Parameters {
         let mut problems = Vec::new();
         let t = &self.terrain;
         if t.amplitude_m == 0.0 {
-            problems.push(Problem {
-                key: "terrain.amplitude_m".into(),
-                value: t.amplitude_m,
-                requirement: "must be > 0 to measure a transmissibility: a still terrain moves nothing (the ratio would be of round-off)".into(),
-            });
+            problems.push(Problem::number(
+                "terrain.amplitude_m",
+                t.amplitude_m,
+                "must be > 0 to measure a transmissibility: a still terrain moves nothing (the ratio would be of round-off)",
+            ));
         }
         let periods = self.run.duration_s * t.omega_rad_s / TAU;
         if t.omega_rad_s > 0.0 && periods < 1.0 {
-            problems.push(Problem {
-                key: "terrain.omega_rad_s".into(),
-                value: t.omega_rad_s,
-                requirement: format!(
+            problems.push(Problem::number(
+                "terrain.omega_rad_s",
+                t.omega_rad_s,
+                format!(
                     "gives a driving period 2π/ω = {:.4e} s longer than the run (run.duration_s = {} s): at least one period is needed to measure a transmissibility",
                     TAU / t.omega_rad_s,
                     self.run.duration_s
                 ),
-            });
+            ));
         }
         if problems.is_empty() {
             Ok(())

@@ -94,14 +94,14 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
         IntegratorKind::Thesis | IntegratorKind::Rk4 => {
             if start.is_some() {
                 return Err(crate::error::InvalidParameters {
-                    problems: vec![crate::error::Problem {
-                        key: "solver.integrator".to_string(),
-                        value: f64::NAN,
-                        requirement: format!(
+                    problems: vec![crate::error::Problem::text(
+                        "solver.integrator",
+                        format!("\"{}\"", params.solver.integrator.name()),
+                        format!(
                             "a warm start needs the adaptive integrator (the {} integrator starts from rest, as the thesis program does)",
                             params.solver.integrator.name()
                         ),
-                    }],
+                    )],
                 }
                 .into());
             }
@@ -188,15 +188,15 @@ pub fn network_system<C: ControlLaw, T: Terrain, F: FlowModel>(
 ) -> crate::Result<NetworkCar<C, T, F>> {
     NetworkCar::new(params, law, terrain, flow).map_err(|full| {
         crate::error::InvalidParameters {
-            problems: vec![crate::error::Problem {
-                key: "solver.flow_model".to_string(),
-                value: f64::NAN,
-                requirement: format!(
+            problems: vec![crate::error::Problem::text(
+                "solver.flow_model",
+                format!("\"{}\"", params.solver.flow_model.name()),
+                format!(
                     "the elements' states do not fit the state's {} slots ({} did not)",
                     crate::physics::STATE_CAPACITY,
                     full.element
                 ),
-            }],
+            )],
         }
         .into()
     })

@@ -11,7 +11,7 @@ use crate::limits::{
     ADAPTIVE_STABILITY, ADAPTIVE_STEPS_PER_PERIOD, FIXED_STEP_STABILITY, MAX_ADAPTIVE_STEPS,
     MAX_FIXED_STEPS, MAX_OUTPUT_ROWS, MAX_TIME_S,
 };
-use crate::physics::time_scales::fastest_rate;
+use crate::physics::time_scales::{fastest_rate, fastest_state_rate};
 
 /// A rate above this (1/s, 1.6 kHz) is no motion of a quarter car but a parameter
 /// set that makes the equations stiff: validation then names that parameter rather
@@ -453,7 +453,11 @@ impl Parameters {
                 ),
             );
         }
-        let rate = fastest_rate(self);
+        let rate = if self.solver.integrator == IntegratorKind::Adaptive {
+            fastest_rate(self)
+        } else {
+            fastest_state_rate(self)
+        };
         let value_of = |key: &str| match self.get_key(key) {
             Ok(super::KeyValue::Number(v)) => v,
             _ => f64::NAN,

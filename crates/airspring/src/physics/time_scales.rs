@@ -46,8 +46,20 @@ pub struct Rate {
     pub what: &'static str,
 }
 
-/// The largest of the model's rates (see the module documentation).
+/// The largest of the model's rates (see the module documentation): what the
+/// adaptive step must resolve.
 pub fn fastest_rate(p: &Parameters) -> Rate {
+    fastest(p, true)
+}
+
+/// The largest rate of the integrated states: [`fastest_rate`] without the valve's
+/// area lags, which the valve solves exactly (MODEL.md "The valve") and a fixed
+/// step samples once per step, so they set no stability limit of the step.
+pub fn fastest_state_rate(p: &Parameters) -> Rate {
+    fastest(p, false)
+}
+
+fn fastest(p: &Parameters, with_valve_lags: bool) -> Rate {
     let v = &p.vehicle;
     let k = LinearSpring::of(p).closed_stiffness_n_m;
     let inv_mass = 1.0 / v.sprung_mass_kg + 1.0 / v.tire_mass_kg;
@@ -79,7 +91,7 @@ pub fn fastest_rate(p: &Parameters) -> Rate {
         },
     ]
     .into_iter()
-    .chain(air_path_and_controller_rates(p))
+    .chain(air_path_and_controller_rates(p, with_valve_lags))
     .filter(|r| r.per_s.is_finite())
     .fold(
         Rate {
@@ -92,7 +104,7 @@ pub fn fastest_rate(p: &Parameters) -> Rate {
 }
 
 /// The rates of the states beyond the two masses that this parameter set has.
-fn air_path_and_controller_rates(p: &Parameters) -> Vec<Rate> {
+fn air_path_and_controller_rates(p: &Parameters, with_valve_lags: bool) -> Vec<Rate> {
     let mut out = Vec::new();
     let mut rate =
         |per_s: f64, key: &'static str, what: &'static str| out.push(Rate { per_s, key, what });
@@ -154,7 +166,7 @@ fn air_path_and_controller_rates(p: &Parameters) -> Vec<Rate> {
         (va.opening_time_constant_s, "valve.opening_time_constant_s"),
         (va.closing_time_constant_s, "valve.closing_time_constant_s"),
     ] {
-        if tau > 0.0 {
+        if with_valve_lags && tau > 0.0 {
             rate(1.0 / tau, key, "the orifice area following its command");
         }
     }
@@ -279,6 +291,9 @@ mod tests {
             let r = fastest_rate(&p);
             assert_eq!(r.key, key, "{r:?}");
             assert!(r.per_s > 1e4, "{r:?}");
+            // The valve's lags are solved exactly: no limit of a fixed step.
+            let states = fastest_state_rate(&p);
+            assert_eq!(states.key == key, !key.starts_with("valve."), "{states:?}");
         }
         // The default film and levelling valve are slower than the thesis's tire; the
         // default 1 m pipe's column rings at about 170 rad/s (27 Hz) between the

@@ -74,7 +74,7 @@ const ON: bool = false;
 /// Every bounded key (config order).
 pub const RANGES: &[Range] = ranges! {
     vehicle.sprung_mass_kg: 0.1, 1e5, ON, "kg", "a bench fixture to a heavy truck's corner";
-    vehicle.tire_mass_kg: 0.1, 1e4, ON, "kg", "a bench fixture to a heavy truck's axle end";
+    vehicle.tire_mass_kg: 0.1, 1e6, ON, "kg", "a bench fixture to a rigid base (10⁴ times a truck's axle end, the spring alone on a base that does not move)";
     vehicle.tire_frequency_rad_s: 0.1, 1e4, ON, "rad/s", "a tire's wheel-hop mode lies near 30–150 rad/s; above 1e4 rad/s it is a rigid link that only makes the run stiff";
     vehicle.tire_damping_ratio: 0.0, 10.0, ON, "1", "a tire is lightly damped (about 0.05–0.3); beyond 10 it is a dashpot";
     vehicle.spring_damping_n_s_m: 0.0, 1e6, ON, "N·s/m", "the bag's friction is some 100 N·s/m; 1e6 locks the body to the tire";

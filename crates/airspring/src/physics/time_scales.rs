@@ -225,7 +225,8 @@ mod tests {
     fn every_fast_state_of_the_air_path_and_controller_is_named() {
         use crate::params::{FlowModelKind, HeatTransferKind, LawKind};
         let base = Parameters::thesis();
-        let cases: [(fn(&mut Parameters), &str); 9] = [
+        type Case = (fn(&mut Parameters), &'static str);
+        let cases: [Case; 9] = [
             (
                 |p| {
                     p.gas.heat_transfer = HeatTransferKind::TimeConstant;

@@ -155,6 +155,11 @@ pub enum Command {
     /// integrator unless --integrator says otherwise. Metrics are taken after
     /// --settle (default: three periods of the body on its closed spring, 1.9 s on
     /// the thesis vehicle; 0 for bump and step, which start at rest on level road).
+    ///
+    /// The tire is the thesis's bilateral one unless --tire-contact unilateral:
+    /// it pulls on the road as well as pushes, so its "lift-off" (liftoff_fraction)
+    /// is the share of the time it pulls, where a real tire would leave the road;
+    /// with --tire-contact unilateral the tire lifts and lands, located as events.
     #[command(after_long_help = "Examples:\n  \
         airspring ride --road iso8608:C --speed 20 --distance 2000 --config closed --config law2\n  \
         airspring ride --road iso8608:C --speed 20 --distance 2000 --json\n  \

@@ -384,3 +384,48 @@ fn a_random_road_from_a_config_lasts_its_length_over_its_speed() {
             "iso8608 road at 20 m/s for 20 s (400 m)",
         ));
 }
+
+/// On a rough road the thesis's bilateral tire pulls on the road part of the time
+/// (a real tire would lift off): the table names it "tire pulls", stderr says
+/// what it is and points to the unilateral tire; with that tire the column is the
+/// lift-off, and no such warning is given.
+#[test]
+fn a_bilateral_tire_pulls_where_a_unilateral_one_lifts_and_the_output_says_so() {
+    let line = "ride --road iso8608:D --speed 25 --distance 300 --seed 1";
+    let o = airspring().args(line.split_whitespace()).assert().success();
+    let o = o.get_output();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stdout.contains("tire pulls"), "{stdout}");
+    assert!(!stdout.contains("lift-off "), "{stdout}");
+    assert!(
+        stderr.contains("the bilateral tire pulls on the road")
+            && stderr.contains("--tire-contact unilateral"),
+        "{stderr}"
+    );
+    let v = json_of(airspring().args(line.split_whitespace()).arg("--json"));
+    assert!(v["liftoff_fraction"].as_f64().unwrap() > 0.0, "{v}");
+    let o = airspring()
+        .args(line.split_whitespace())
+        .args(["--tire-contact", "unilateral"])
+        .assert()
+        .success();
+    let o = o.get_output();
+    assert!(String::from_utf8_lossy(&o.stdout).contains("lift-off"));
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("pulls on the road"));
+}
+
+/// `ride --json` without `--distance` gives the distance it rode (the iso8608
+/// road's length at its speed), not null; a chirp, an input in time, has none.
+#[test]
+fn ride_json_gives_the_distance_ridden_when_none_was_given() {
+    let v = json_of(airspring().args(["ride", "--road", "iso8608:C", "--speed", "20", "--json"]));
+    let d = v["distance_m"].as_f64().unwrap_or_else(|| panic!("{v}"));
+    let t = v["duration_s"].as_f64().unwrap();
+    assert!((d - 20.0 * t).abs() < 1e-9 * d, "{v}");
+    // The default iso8608 road is 2 km long.
+    assert!((d - 2000.0).abs() < 1.0, "{v}");
+    let v =
+        json_of(airspring().args(["ride", "--road", "chirp:f1=0.5,f2=5,duration=20", "--json"]));
+    assert!(v["distance_m"].is_null(), "{v}");
+}

@@ -6,7 +6,7 @@ use airspring::analysis::road_ride::{
     RideResponse, RideSpec, RIDE_OUTPUT_INTERVAL_S,
 };
 use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
-use airspring::params::Configuration;
+use airspring::params::{Configuration, TerrainKind, TireContact};
 use airspring::units::M_PER_IN;
 use serde_json::{json, Value};
 use std::io::{self, Write};
@@ -259,7 +259,16 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))?;
     } else {
-        output::stdout(|w| print_table(w, &source, &road, &all))?;
+        output::stdout(|w| print_table(w, &source, &road, &all, bilateral(&p)))?;
+    }
+    if bilateral(&p) {
+        for r in all.iter().filter(|r| r.metrics.liftoff_fraction > 0.0) {
+            note!(
+                "warning: {}: the bilateral tire pulls on the road {:.1}% of the time (liftoff_fraction: where a real tire would leave the road, this one holds the wheel down); --tire-contact unilateral lets it lift",
+                r.label,
+                100.0 * r.metrics.liftoff_fraction
+            );
+        }
     }
     let hits: u64 = all.iter().map(|r| r.metrics.stroke_limit_contacts).sum();
     if hits > 0 {
@@ -326,7 +335,11 @@ fn to_json(r: &Ride, road: &str, distance: Option<f64>, p: &airspring::Parameter
         "configuration": r.label,
         "road": road,
         "speed_m_s": r.speed_m_s,
-        "distance_m": distance,
+        // The distance ridden (a chirp and a sine are inputs in time: none).
+        "distance_m": distance.or_else(|| {
+            (!matches!(p.terrain.kind, TerrainKind::Chirp | TerrainKind::Sine))
+                .then(|| r.speed_m_s * duration_s(r, p))
+        }),
         "seed": p.terrain.seed,
         "tire_contact": p.vehicle.tire_contact.name(),
         "body_accel_rms_m_s2": c.body_accel_rms_m_s2,
@@ -388,7 +401,19 @@ fn write_csv(
     out.flush()
 }
 
-fn print_table(w: &mut dyn Write, source: &str, road: &str, rides: &[&Ride]) -> io::Result<()> {
+/// Whether the tire pulls as well as pushes (Eq. 19 as the thesis has it): its
+/// "lift-off" is then the time it pulls on the road, not a lift.
+fn bilateral(p: &airspring::Parameters) -> bool {
+    p.vehicle.tire_contact == TireContact::Bilateral
+}
+
+fn print_table(
+    w: &mut dyn Write,
+    source: &str,
+    road: &str,
+    rides: &[&Ride],
+    bilateral: bool,
+) -> io::Result<()> {
     writeln!(w, "{source} on {road}:")?;
     let heads = [
         "configuration",
@@ -398,7 +423,7 @@ fn print_table(w: &mut dyn Write, source: &str, road: &str, rides: &[&Ride]) -> 
         "travel rms (mm)",
         "travel max (mm)",
         "tire load rms/static",
-        "lift-off",
+        if bilateral { "tire pulls" } else { "lift-off" },
     ];
     let rows: Vec<[String; 8]> = rides
         .iter()
@@ -420,8 +445,13 @@ fn print_table(w: &mut dyn Write, source: &str, road: &str, rides: &[&Ride]) -> 
     write!(w, "{}", super::text_table(&heads.map(String::from), &rows))?;
     writeln!(
         w,
-        "(travel max: the larger of the extension and the compression; metrics after {:.2} s)",
-        rides.first().map_or(0.0, |r| r.metrics.settle_time_s)
+        "(travel max: the larger of the extension and the compression; metrics after {:.2} s{})",
+        rides.first().map_or(0.0, |r| r.metrics.settle_time_s),
+        if bilateral {
+            "; tire pulls: the share of the time the bilateral tire pulls on the road, where a real tire would lift off"
+        } else {
+            "; lift-off: the share of the time the tire is off the road"
+        }
     )
 }
 

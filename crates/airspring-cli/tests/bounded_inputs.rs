@@ -561,3 +561,29 @@ fn fit_iterations_meet_the_library_limit() {
     }
     assert!(!out.exists());
 }
+
+/// A speed sweep whose later speed is beyond the road's bound is refused before the
+/// first ride (exit 2, the flag and the speed named, nothing written): the check
+/// covers every speed, not only the one the parameters carry.
+#[test]
+fn every_speed_of_a_sweep_is_checked_before_the_first_ride() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.csv");
+    airspring()
+        .args([
+            "ride",
+            "--road",
+            "iso8608:C",
+            "--speeds",
+            "100:200:3",
+            "--distance",
+            "200",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("--speeds 100:200:3"))
+        .stderr(predicates::str::contains("150 m/s"));
+    assert!(!out.exists());
+}

@@ -225,6 +225,17 @@ pub fn check_study(
             "{v}: every speed must be a number > 0 (m/s)"
         )));
     }
+    // Every speed within the road's physical bound before the first ride, not only
+    // the first one the parameters carry.
+    if let Some(v) = speeds_m_s
+        .iter()
+        .find(|v| **v > crate::excitation::bounds::MAX_SPEED_M_S)
+    {
+        return Err(RideError::Speeds(format!(
+            "{v} m/s: every speed must be ≤ {} m/s (540 km/h, above any road vehicle's top speed)",
+            crate::excitation::bounds::MAX_SPEED_M_S
+        )));
+    }
     let seconds: f64 = speeds_m_s
         .iter()
         .map(|&v| {

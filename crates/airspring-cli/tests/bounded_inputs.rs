@@ -412,12 +412,21 @@ fn stiffness_refuses_a_frequency_whose_cycles_pass_the_time_or_step_cap() {
 }
 
 #[test]
-fn a_stiff_rig_stops_at_the_step_cap_naming_the_fastest_rate() {
-    // A 1 nm pipe, or a heat time constant of 1 ns: `simulate` stops at its step cap
-    // at once, and so does the rig now (it ran for minutes).
-    for text in [
-        "[orifice]\ndead_band = 0\n[solver]\nflow_model = \"pipe\"\n[pipe]\nlength_m = 1e-9\n",
-        "[orifice]\ndead_band = 0\n[gas]\nheat_transfer = \"time-constant\"\nheat_time_constant_s = 1e-9\n",
+fn a_stiff_rig_is_refused_naming_the_fastest_rate() {
+    // A 1 nm pipe, or a heat time constant of 1 ns: the rig ran for minutes. The
+    // rig's parameters meet the same check as every run's: the time scales of the
+    // whole model ranked (params::time_scales), the key behind the fastest named,
+    // before anything runs (exit 2); a run that still collapses stops at the shared
+    // step cap with the same diagnosis (run::adaptive).
+    for (text, key) in [
+        (
+            "[orifice]\ndead_band = 0\n[solver]\nflow_model = \"pipe\"\n[pipe]\nlength_m = 1e-9\n",
+            "pipe.length_m = 1e-9",
+        ),
+        (
+            "[orifice]\ndead_band = 0\n[gas]\nheat_transfer = \"time-constant\"\nheat_time_constant_s = 1e-9\n",
+            "gas.heat_time_constant_s = 1e-9",
+        ),
     ] {
         let dir = tempfile::tempdir().unwrap();
         let c = config(dir.path(), text);
@@ -426,9 +435,10 @@ fn a_stiff_rig_stops_at_the_step_cap_naming_the_fastest_rate() {
             .args(["stiffness", &c, "--amplitude", "0.005", "--from", "1", "--to", "1"])
             .args(["--points", "1", "--out", out.to_str().unwrap()])
             .assert()
-            .code(1)
-            .stderr(predicate::str::contains("more than the cap of 10000000"))
-            .stderr(predicate::str::contains("the model's fastest motion has the rate"));
+            .code(2)
+            .stderr(predicate::str::contains(key))
+            .stderr(predicate::str::contains("the fastest motion of the model"))
+            .stderr(predicate::str::contains("stiff"));
         assert!(!out.exists(), "{text}: a CSV was written");
     }
 }

@@ -24,21 +24,39 @@ const SIZE: (u32, u32) = (1100, 700);
 /// Room right of the chart for half of the last tick label ("100.0" at 16 px).
 pub(crate) const RIGHT_MARGIN_PX: u32 = 45;
 
-/// `title` shortened to what fits `width_px` at `font_px`: a long path loses its
-/// middle ("config /home/…/runs/heavy.toml"), never its ends.
+/// `title` shortened to what fits `width_px` at `font_px`, measured with the
+/// embedded font: a long path loses its middle ("config /home/…/runs/heavy.toml"),
+/// never its ends.
 pub(crate) fn fit_title(title: &str, font_px: u32, width_px: u32) -> String {
-    // An average glyph of the sans face is about 0.55 em wide.
-    let max_chars = ((width_px as f64 - 40.0) / (0.55 * font_px as f64)).max(10.0) as usize;
-    let chars: Vec<char> = title.chars().collect();
-    if chars.len() <= max_chars {
+    let room = width_px.saturating_sub(40);
+    let font = (FAMILY, font_px).into_font();
+    // Without the font (it is embedded, so never), an average glyph of 0.55 em.
+    let width = |t: &str| match (fonts(), font.box_size(t)) {
+        (Ok(()), Ok((w, _))) => w,
+        _ => (t.chars().count() as f64 * 0.55 * font_px as f64) as u32,
+    };
+    if width(title) <= room {
         return title.to_string();
     }
-    let keep = max_chars - 1;
-    let (head, tail) = (keep / 2, keep - keep / 2);
-    let mut out: String = chars[..head].iter().collect();
-    out.push('…');
-    out.extend(&chars[chars.len() - tail..]);
-    out
+    let chars: Vec<char> = title.chars().collect();
+    let shortened = |keep: usize| {
+        let (head, tail) = (keep / 2, keep - keep / 2);
+        let mut out: String = chars[..head].iter().collect();
+        out.push('…');
+        out.extend(&chars[chars.len() - tail..]);
+        out
+    };
+    // The most characters that fit (the width grows with them): bisection.
+    let (mut lo, mut hi) = (0, chars.len() - 1);
+    while lo < hi {
+        let mid = (lo + hi + 1) / 2;
+        if width(&shortened(mid)) <= room {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    shortened(lo.max(10.min(chars.len() - 1)))
 }
 
 /// Registers the embedded font once; fails only if the embedded file were not a font.

@@ -160,6 +160,30 @@ pub(crate) fn check(t: &TerrainParams, bad: &mut impl FnMut(&'static str, f64, &
             &format!("must be ≤ {MAX_TIME_S:e} s, the latest time a run may reach"),
         );
     }
+    grid_check(t, bad);
+}
+
+/// The shortest wavelength is resolved along the whole road, on one grid allocated
+/// at once: bounded before it is (a band to 1183 cycles/m on 2 km took 3 GB and
+/// 27 s), with the node count the synthesis uses ([`super::iso8608::grid_nodes`]).
+fn grid_check(t: &TerrainParams, bad: &mut impl FnMut(&'static str, f64, &str)) {
+    if t.kind != crate::params::TerrainKind::Iso8608 {
+        return;
+    }
+    let (l, n2) = (t.length_m, t.max_frequency_cycles_m);
+    let nodes = super::iso8608::grid_nodes(l, n2);
+    let max = crate::limits::MAX_ROAD_GRID_NODES;
+    // Finite values whose product overflows to inf are too many as well.
+    if l.is_finite() && n2.is_finite() && nodes > max {
+        bad(
+            "terrain.length_m",
+            l,
+            &format!(
+                "with terrain.max_frequency_cycles_m = {} cycles/m the road's grid needs {nodes:.2e} nodes (16 a wavelength of the band's top); at most {max} (shorten the road or lower the band's top)",
+                crate::error::Shown(n2)
+            ),
+        );
+    }
 }
 
 #[cfg(test)]

@@ -225,24 +225,5 @@ impl TerrainParams {
             );
         }
         crate::excitation::bounds::check(self, bad);
-        if self.kind == TerrainKind::Iso8608 {
-            // The shortest wavelength is resolved along the whole road, on one grid
-            // allocated at once: bounded before it is (a band to 1183 cycles/m on
-            // 2 km took 3 GB and 27 s).
-            let (l, n2) = (self.length_m, self.max_frequency_cycles_m);
-            let nodes = crate::excitation::iso8608::grid_nodes(l, n2);
-            let max = crate::limits::MAX_ROAD_GRID_NODES;
-            // Finite values whose product overflows to inf are too many as well.
-            if l.is_finite() && n2.is_finite() && nodes > max {
-                bad(
-                    "terrain.length_m",
-                    l,
-                    &format!(
-                        "with terrain.max_frequency_cycles_m = {} cycles/m the road's grid needs {nodes:.2e} nodes (16 a wavelength of the band's top); at most {max} (shorten the road or lower the band's top)",
-                        crate::error::Shown(n2)
-                    ),
-                );
-            }
-        }
     }
 }

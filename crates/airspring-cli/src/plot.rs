@@ -49,7 +49,7 @@ pub(crate) fn fit_title(title: &str, font_px: u32, width_px: u32) -> String {
     // The most characters that fit (the width grows with them): bisection.
     let (mut lo, mut hi) = (0, chars.len() - 1);
     while lo < hi {
-        let mid = (lo + hi + 1) / 2;
+        let mid = (lo + hi).div_ceil(2);
         if width(&shortened(mid)) <= room {
             lo = mid;
         } else {

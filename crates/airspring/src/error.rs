@@ -648,7 +648,7 @@ pub enum TerrainError {
     },
     /// A height or a slope beyond a road's physical range
     /// ([`crate::excitation::bounds`]).
-    #[error("profile point {index}: height {height_m} m with slope {slope:.3e} from the point before: a road height must lie within ±{max_height} m and its slope within ±{max_slope:e}", max_height = crate::excitation::bounds::MAX_ROAD_HEIGHT_M, max_slope = crate::excitation::bounds::MAX_ROAD_SLOPE)]
+    #[error("profile point {index}: height {height_m} m with slope {slope:.3e} from the point before: a road height must lie within ±{max_height_m} m and its slope within ±{max_slope:e}")]
     OutOfRange {
         /// 1-based point.
         index: usize,
@@ -656,6 +656,10 @@ pub enum TerrainError {
         height_m: f64,
         /// The slope dz/dx from the point before (0 at the first).
         slope: f64,
+        /// The bound on a height (m).
+        max_height_m: f64,
+        /// The bound on a slope.
+        max_slope: f64,
     },
     /// A value that is not a finite number.
     #[error("profile point {index}: {quantity} = {value} is not a finite number")]

@@ -65,6 +65,8 @@ impl Profile {
                     index: i + 1,
                     height_m: height_m[i],
                     slope,
+                    max_height_m: MAX_ROAD_HEIGHT_M,
+                    max_slope: MAX_ROAD_SLOPE,
                 });
             }
         }

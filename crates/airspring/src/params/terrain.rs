@@ -224,6 +224,5 @@ impl TerrainParams {
                 &format!("must be above terrain.start_frequency_hz = {f1} Hz (a chirp sweeps up from f1 to f2)"),
             );
         }
-        crate::excitation::bounds::check(self, bad);
     }
 }

@@ -278,6 +278,8 @@ impl Parameters {
         self.check_levelling(&mut bad);
         self.check_air_path(&mut bad);
         self.terrain.check(&mut bad);
+        // The physical range of each road kind lives beside the roads.
+        crate::excitation::bounds::check(&self.terrain, &mut bad);
         self.check_limits(&mut bad);
         if a.heat_capacity_ratio.is_finite() && a.heat_capacity_ratio <= 1.0 {
             bad(

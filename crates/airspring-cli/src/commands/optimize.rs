@@ -118,6 +118,8 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         let r = pareto(&problem, &on_progress);
         bar.finish_and_clear();
         let r = r.map_err(|e| run_error(&scenario, e))?;
+        // No non-finite number in the report (exit 1, named), before any file.
+        crate::finite::json(&pareto_json(&r), &[])?;
         if let Some(dir) = &plots {
             dir.create()?;
             write_csv(dir.file(EVALUATIONS)?, &problem, &r.samples, Some(&r.front))?;
@@ -133,6 +135,7 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     let r = optimize(&problem, &on_progress);
     bar.finish_and_clear();
     let r = r.map_err(|e| run_error(&scenario, e))?;
+    crate::finite::json(&result_json(&r), &[])?;
     if let Some(out) = &config_out {
         let text = format!(
             "# Written by `airspring optimize` ({} law): {} minimised over {}, at {}.\n{}",

@@ -72,6 +72,8 @@ pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
             }
         })?;
     bar.finish_and_clear();
+    // No non-finite number in the report (exit 1, named), before any file.
+    crate::finite::json(&serde_json::to_value(&diagram)?, &[])?;
     if let Some(out) = &plot_out {
         let law = p.control.law.name();
         let d_in = p.orifice.open_diameter_m / M_PER_IN;

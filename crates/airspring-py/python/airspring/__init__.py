@@ -2,8 +2,10 @@
 
 The Rust library ``airspring`` (a sprung mass on an air spring switched onto an
 accumulator through a controlled orifice, a tire mass on a tire spring and
-damper, a sine terrain, control laws; the thesis model reproduced exactly, with
-better numerics as options) for notebooks: SI throughout, the unit in every name.
+damper, driven by a road (the thesis's sine, a chirp, a bump or step, an ISO 8608
+random road or a measured profile), control laws; the thesis model reproduced
+exactly, with better numerics as options) for notebooks: SI throughout, the unit
+in every name.
 
 >>> import airspring
 >>> p = airspring.Parameters.thesis()

@@ -2,10 +2,11 @@
 //! Python objects, f64 columns as bytes numpy reads without a copy, names.
 
 use airspring::params::{KeyValue, Named};
-use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyByteArray, PyDict, PyFloat, PyInt, PyList, PyString};
 use pyo3::IntoPyObjectExt;
+
+use crate::errors::{ArgumentTypeError, InputError};
 
 /// A Python value as a key's value: `bool`, a number, `str`, or `None` (unset).
 pub(crate) fn key_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<KeyValue> {
@@ -17,12 +18,12 @@ pub(crate) fn key_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<KeyValue> {
         Ok(KeyValue::Text(v.extract()?))
     } else if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
         // An int too large for a float is refused here, not rounded.
-        v.extract::<f64>().map(KeyValue::Number).map_err(|_| {
-            PyValueError::new_err(format!("{key} = {v}: not representable as a number"))
-        })
+        v.extract::<f64>()
+            .map(KeyValue::Number)
+            .map_err(|_| InputError::new_err(format!("{key} = {v}: not representable as a number")))
     } else {
         let kind = v.get_type().name()?;
-        Err(PyTypeError::new_err(format!(
+        Err(ArgumentTypeError::new_err(format!(
             "{key}: a value must be a number, True/False, a name (str) or None, not {kind} ({})",
             v.repr()?
         )))
@@ -82,7 +83,7 @@ pub(crate) fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> PyResult<Bound<
 
 pub(crate) fn named<T: Named>(name: &str, what: &str) -> PyResult<T> {
     T::from_name(name).ok_or_else(|| {
-        PyValueError::new_err(format!(
+        InputError::new_err(format!(
             "{what} = {name:?}: unknown {} (known: {})",
             T::WHAT,
             T::names()

@@ -4,11 +4,10 @@ use std::sync::atomic::Ordering;
 
 use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
 use airspring::io::fit_data::FitData;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::errors::{library_error, value_error};
+use crate::errors::{library_error, value_error, InputError, InternalError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 
@@ -38,7 +37,7 @@ pub(crate) fn fit_data<'py>(
     let mut options = FitOptions::default();
     if let Some(m) = max_iterations {
         if m == 0 || m > airspring::limits::MAX_ITERATIONS {
-            return Err(PyValueError::new_err(format!(
+            return Err(InputError::new_err(format!(
                 "max_iterations = {m}: must lie in 1 … {}",
                 airspring::limits::MAX_ITERATIONS
             )));
@@ -47,7 +46,7 @@ pub(crate) fn fit_data<'py>(
     }
     if let Some(r) = restarts {
         if r > airspring::limits::MAX_FIT_RESTARTS {
-            return Err(PyValueError::new_err(format!(
+            return Err(InputError::new_err(format!(
                 "restarts = {r}: at most {}",
                 airspring::limits::MAX_FIT_RESTARTS
             )));
@@ -63,7 +62,7 @@ pub(crate) fn fit_data<'py>(
         )
     })?
     .map_err(library_error)?
-    .ok_or_else(|| PyRuntimeError::new_err("the fit was stopped"))?;
+    .ok_or_else(|| InternalError::new_err("the fit was stopped"))?;
     let d = PyDict::new(py);
     let names: Vec<&str> = result.parameters.iter().map(|p| p.name()).collect();
     let keys: Vec<&str> = result.parameters.iter().map(|p| p.key()).collect();

@@ -5,8 +5,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex};
 use std::time::Duration;
 
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+
+use crate::errors::{InputError, InternalError};
 
 /// What a long call's worker shares with the thread that waits for it.
 #[derive(Default)]
@@ -39,7 +40,7 @@ pub(crate) fn interruptible<T: Send>(
 ) -> PyResult<T> {
     let pool = match threads {
         Some(0) => {
-            return Err(PyValueError::new_err(
+            return Err(InputError::new_err(
                 "threads = 0: give at least 1 (or None for every core)",
             ))
         }
@@ -47,7 +48,7 @@ pub(crate) fn interruptible<T: Send>(
             rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
-                .map_err(|e| PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?,
+                .map_err(|e| InternalError::new_err(format!("cannot start {n} threads: {e}")))?,
         ),
         None => None,
     };
@@ -93,7 +94,7 @@ pub(crate) fn interruptible<T: Send>(
         let joined = py.detach(|| worker.join());
         outcome?;
         joined.map_err(|_| {
-            PyRuntimeError::new_err(
+            InternalError::new_err(
                 "airspring: the computation panicked (a bug: please report it with its parameters)",
             )
         })?;
@@ -101,12 +102,12 @@ pub(crate) fn interruptible<T: Send>(
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .take()
-            .ok_or_else(|| PyRuntimeError::new_err("airspring: the computation returned nothing"))
+            .ok_or_else(|| InternalError::new_err("airspring: the computation returned nothing"))
     })
 }
 
 /// A study stopped without the interrupt being raised (cannot happen: the stop is
 /// only ever asked for by Ctrl-C, which raises).
 pub(crate) fn stopped() -> PyErr {
-    PyRuntimeError::new_err("airspring: the study was stopped")
+    InternalError::new_err("airspring: the study was stopped")
 }

@@ -8,12 +8,11 @@ use airspring::analysis::optimize::{
 };
 use airspring::analysis::sweep::{FrequencyGrid, Spacing};
 use airspring::params::{IntegratorKind, Metric};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::convert::{f64_bytes, named};
-use crate::errors::{library_error, value_error};
+use crate::errors::{library_error, value_error, InputError};
 use crate::interrupt::{interruptible, stopped};
 use crate::parameters::NativeParameters;
 
@@ -104,10 +103,10 @@ pub(crate) fn optimize<'py>(
         (Some((a, b)), None) => Goal::Pareto(metric(a, "pareto")?, metric(b, "pareto")?),
         (None, Some(m)) => Goal::Minimize(metric(m, "objective")?),
         (Some(_), Some(_)) => {
-            return Err(PyValueError::new_err("give objective or pareto, not both"))
+            return Err(InputError::new_err("give objective or pareto, not both"))
         }
         (None, None) => {
-            return Err(PyValueError::new_err(
+            return Err(InputError::new_err(
                 "give objective=METRIC or pareto=(METRIC, METRIC)",
             ))
         }
@@ -125,7 +124,7 @@ pub(crate) fn optimize<'py>(
             .omegas_rad_s(),
     };
     if omegas.len() > airspring::limits::MAX_GRID_POINTS {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "omegas_rad_s: {} frequencies; at most {}",
             omegas.len(),
             airspring::limits::MAX_GRID_POINTS
@@ -141,7 +140,7 @@ pub(crate) fn optimize<'py>(
     let dims = vars.len();
     // `optimize --samples`'s defaults and limits, from the library.
     let samples = analysis_optimize::global_samples(samples, pareto_study, dims)
-        .map_err(|e| PyValueError::new_err(format!("samples = {e}")))?;
+        .map_err(|e| InputError::new_err(format!("samples = {e}")))?;
     let options = OptimizeOptions {
         search: SearchOptions {
             samples,

@@ -2,11 +2,10 @@
 
 use airspring::io::{config, thesis_input};
 use airspring::params::{dotted, Parameters};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::convert::{key_value, to_python};
-use crate::errors::{key_error, value_error};
+use crate::errors::{invalid_parameters, invalid_parameters_with, key_error, value_error};
 
 /// A parameter set (SI), always valid: the Python `airspring.Parameters` wraps it.
 #[pyclass(
@@ -20,7 +19,7 @@ pub(crate) struct NativeParameters {
 }
 
 fn validated(p: Parameters) -> PyResult<NativeParameters> {
-    p.validate().map_err(value_error)?;
+    p.validate().map_err(invalid_parameters)?;
     Ok(NativeParameters { p })
 }
 
@@ -61,7 +60,7 @@ impl NativeParameters {
                     q.requirement
                 ));
             }
-            PyValueError::new_err(msg)
+            invalid_parameters_with(msg, &e)
         })?;
         Ok(Self { p })
     }

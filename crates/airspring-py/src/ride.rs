@@ -4,12 +4,11 @@ use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
 use airspring::io::ride_csv;
 use airspring::params::{Configuration, IntegratorKind, TerrainKind};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::convert::{f64_bytes, named};
-use crate::errors::{value_error, SimulationError};
+use crate::errors::{invalid_parameters, invalid_parameters_with, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 use crate::run::profile_of;
@@ -47,7 +46,7 @@ pub(crate) fn ride<'py>(
                     x >= 0.0
                 };
             if !ok {
-                return Err(PyValueError::new_err(format!(
+                return Err(InputError::new_err(format!(
                     "{what} = {x}: must be a number {} ({})",
                     if what == "distance_m" { "> 0" } else { "≥ 0" },
                     if what == "distance_m" { "m" } else { "s" }
@@ -61,10 +60,10 @@ pub(crate) fn ride<'py>(
     let speeds = match speeds_m_s {
         Some(v) => {
             if v.is_empty() {
-                return Err(PyValueError::new_err("speeds_m_s is empty"));
+                return Err(InputError::new_err("speeds_m_s is empty"));
             }
             if let Some(s) = v.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
-                return Err(PyValueError::new_err(format!(
+                return Err(InputError::new_err(format!(
                     "speeds_m_s: {s}: every speed must be a number > 0 (m/s)"
                 )));
             }
@@ -79,15 +78,15 @@ pub(crate) fn ride<'py>(
             TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
         )
     {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "terrain.kind = {:?}: give distance_m (m): how far to drive",
             p.terrain.kind.name()
         )));
     }
-    p.validate().map_err(value_error)?;
+    p.validate().map_err(invalid_parameters)?;
     let configurations = curves(configurations)?;
     if configurations.contains(&SweepCurve::Named(Configuration::Mechanical)) {
-        return Err(PyValueError::new_err(
+        return Err(InputError::new_err(
             "configurations: \"mechanical\" is an analytic frequency response, not a vehicle to ride",
         ));
     }
@@ -105,7 +104,7 @@ pub(crate) fn ride<'py>(
         &configurations,
         &speeds,
     )
-    .map_err(|e| PyValueError::new_err(format!("speeds_m_s: {e}")))?;
+    .map_err(|e| InputError::new_err(format!("speeds_m_s: {e}")))?;
     let rides = interruptible(py, None, progress.as_ref(), |c| {
         let mut out = Vec::new();
         for &v in &speeds {
@@ -135,7 +134,13 @@ pub(crate) fn ride<'py>(
     for r in rides {
         rows.extend(r.map_err(|e| match e {
             RideError::Run { .. } => SimulationError::new_err(e.to_string()),
-            e => PyValueError::new_err(e.to_string()),
+            RideError::Parameters { ref source, .. } => match source.as_ref() {
+                airspring::Error::InvalidParameters(invalid) => {
+                    invalid_parameters_with(e.to_string(), invalid)
+                }
+                _ => InputError::new_err(e.to_string()),
+            },
+            e => InputError::new_err(e.to_string()),
         })?);
     }
     let d = PyDict::new(py);

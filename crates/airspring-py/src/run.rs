@@ -8,13 +8,12 @@ use airspring::io::road;
 use airspring::params::{IntegratorKind, LawKind, Named, Parameters, TerrainKind};
 use airspring::physics::AnyFlow;
 use airspring::run::{simulate as run_simulate, simulate_with, Recorder, Sample};
-use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use pyo3::IntoPyObjectExt;
 
 use crate::convert::{f64_bytes, json_to_python, named};
-use crate::errors::{library_error, value_error};
+use crate::errors::{invalid_parameters, library_error, value_error, InputError, MissingFileError};
 use crate::parameters::NativeParameters;
 
 /// A run's time history as it goes, a column per `simulate --out` column: the
@@ -61,9 +60,9 @@ fn with_choices(
         // Choosing an integrator chooses its pressure lag (the CLI's rule).
         p.solver.pressure_lag = None;
     }
-    p.validate().map_err(value_error)?;
+    p.validate().map_err(invalid_parameters)?;
     if p.terrain.kind == TerrainKind::Sine {
-        p.check_measurable().map_err(value_error)?;
+        p.check_measurable().map_err(invalid_parameters)?;
     }
     Ok(p)
 }
@@ -80,9 +79,9 @@ pub(crate) fn profile_of(p: &Parameters) -> PyResult<Option<Profile>> {
             airspring::Error::Io { source, .. }
                 if source.kind() == std::io::ErrorKind::NotFound =>
             {
-                PyFileNotFoundError::new_err(format!("terrain.profile_file: no such file: {path}"))
+                MissingFileError::new_err(format!("terrain.profile_file: no such file: {path}"))
             }
-            e => PyValueError::new_err(format!("terrain.profile_file {path}: {e}")),
+            e => InputError::new_err(format!("terrain.profile_file {path}: {e}")),
         })
 }
 
@@ -180,7 +179,7 @@ pub(crate) fn bench_simulate(
     record: bool,
 ) -> PyResult<f64> {
     if n == 0 || n > 1_000_000 {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "n = {n}: must lie in 1 … 1000000"
         )));
     }
@@ -200,7 +199,7 @@ pub(crate) fn bench_simulate(
             .collect::<Vec<_>>()
     });
     if times.iter().any(|(_, ok)| !ok) {
-        return Err(PyValueError::new_err("the run fails: nothing to time"));
+        return Err(InputError::new_err("the run fails: nothing to time"));
     }
     let mut t: Vec<f64> = times.into_iter().map(|(t, _)| t).collect();
     t.sort_by(f64::total_cmp);

@@ -5,13 +5,12 @@ use airspring::analysis::stiffness::{
 };
 use airspring::analysis::sweep::DEFAULT_OPEN_DIAMETER_M;
 use airspring::params::{IntegratorKind, LawKind};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use crate::convert::{f64_bytes, named};
-use crate::errors::{value_error, SimulationError};
+use crate::errors::{invalid_parameters, value_error, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 use crate::sweep::open_diameter;
@@ -47,13 +46,13 @@ pub(crate) fn stiffness<'py>(
         }
         None => {}
     }
-    p.validate().map_err(value_error)?;
+    p.validate().map_err(invalid_parameters)?;
     let mut settings = StiffnessSettings::new(amplitude_m);
     settings.static_height_m = static_height_m;
     check_setup(&p, &settings).map_err(value_error)?;
     // The count and every frequency against the rig's caps, before any runs.
     check_frequencies(&p, &settings, &frequencies_hz)
-        .map_err(|e| PyValueError::new_err(format!("frequencies_hz: {e}")))?;
+        .map_err(|e| InputError::new_err(format!("frequencies_hz: {e}")))?;
     let points = interruptible(py, None, progress.as_ref(), |c| {
         frequencies_hz
             .par_iter()

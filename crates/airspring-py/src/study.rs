@@ -2,12 +2,11 @@
 
 use airspring::analysis::study::{RunMetric, Study};
 use airspring::params::{dotted, KeyValue, Parameters};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyList};
 
 use crate::convert::{f64_bytes, key_value, named};
-use crate::errors::key_error;
+use crate::errors::{key_error, InputError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 
@@ -28,7 +27,7 @@ pub(crate) fn evaluate_cases<'py>(
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<(Bound<'py, PyByteArray>, Vec<Option<String>>)> {
     if keys.len() != columns.len() {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "{} keys but {} columns",
             keys.len(),
             columns.len()
@@ -49,7 +48,7 @@ pub(crate) fn evaluate_cases<'py>(
         .collect::<PyResult<_>>()?;
     let n = columns.first().map_or(0, |c| c.len());
     if let Some((k, c)) = keys.iter().zip(&columns).find(|(_, c)| c.len() != n) {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "column {k} has {} values, the first {n}",
             c.len()
         )));

@@ -5,13 +5,12 @@ use airspring::analysis::sweep::{
 };
 use airspring::io::sweep_csv;
 use airspring::params::{Configuration, Parameters};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use crate::convert::{f64_bytes, named};
-use crate::errors::{value_error, SimulationError};
+use crate::errors::{invalid_parameters_with, value_error, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 
@@ -30,14 +29,14 @@ pub(crate) fn sweep<'py>(
     let curves = curves(configurations)?;
     let open = open_diameter(&params.p, open_diameter_m)?;
     if omegas_rad_s.len() > airspring::limits::MAX_GRID_POINTS {
-        return Err(PyValueError::new_err(format!(
+        return Err(InputError::new_err(format!(
             "omegas_rad_s: {} driving frequencies; at most {} a curve",
             omegas_rad_s.len(),
             airspring::limits::MAX_GRID_POINTS
         )));
     }
     if omegas_rad_s.is_empty() {
-        return Err(PyValueError::new_err(
+        return Err(InputError::new_err(
             "omegas_rad_s is empty: a sweep needs at least one driving frequency",
         ));
     }
@@ -50,7 +49,10 @@ pub(crate) fn sweep<'py>(
     let plan = SweepPlan::new(&spec).map_err(|e| match e {
         SweepError::Grid {
             value, requirement, ..
-        } => PyValueError::new_err(format!("omegas_rad_s: {value}: {requirement}")),
+        } => InputError::new_err(format!("omegas_rad_s: {value}: {requirement}")),
+        SweepError::Parameters { ref error, .. } | SweepError::Point { ref error, .. } => {
+            invalid_parameters_with(e.to_string(), error)
+        }
         e => value_error(e),
     })?;
     let results = interruptible(py, None, progress.as_ref(), |c| {
@@ -109,7 +111,7 @@ pub(crate) fn curves(configurations: Option<Vec<String>>) -> PyResult<Vec<SweepC
             for n in &names {
                 let c: SweepCurve = named::<Configuration>(n, "configurations")?.into();
                 if out.contains(&c) {
-                    return Err(PyValueError::new_err(format!(
+                    return Err(InputError::new_err(format!(
                         "configurations: {n:?} is given twice: each configuration is one curve"
                     )));
                 }
@@ -124,7 +126,7 @@ pub(crate) fn curves(configurations: Option<Vec<String>>) -> PyResult<Vec<SweepC
 /// the parameters' if open, else 0.5 in (as `sweep`/`ride --orifice-in` choose).
 pub(crate) fn open_diameter(p: &Parameters, given: Option<f64>) -> PyResult<f64> {
     match given {
-        Some(d) if !(d.is_finite() && d >= 0.0) => Err(PyValueError::new_err(format!(
+        Some(d) if !(d.is_finite() && d >= 0.0) => Err(InputError::new_err(format!(
             "open_diameter_m = {d}: the orifice diameter must be a number ≥ 0 (m)"
         ))),
         Some(d) => Ok(d),

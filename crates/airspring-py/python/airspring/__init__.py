@@ -18,8 +18,21 @@ Parameter studies, here or on a Dask cluster: :mod:`airspring.study`.
 """
 
 from . import study
+from ._errors import (
+    AirspringError,
+    ArgumentTypeError,
+    InputError,
+    InternalError,
+    InvalidParametersError,
+    MissingFileError,
+    NotAFileError,
+    ParameterProblem,
+    ReadOnlyAttributeError,
+    SimulationError,
+    UnknownParameterError,
+)
 from ._native import NativeParameters as _NativeParameters  # noqa: F401
-from ._parameters import Parameters, Section, UnknownParameterError, key_doc, keys
+from ._parameters import Parameters, Section, key_doc, keys
 from ._run import (
     CONFIGURATIONS,
     FIT_PARAMETERS,
@@ -35,7 +48,6 @@ from ._run import (
     FitResult,
     OptimizeResult,
     ParetoResult,
-    SimulationError,
     SimulationResult,
     describe,
     fit,
@@ -50,6 +62,15 @@ from ._run import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "AirspringError",
+    "ArgumentTypeError",
+    "InputError",
+    "InternalError",
+    "InvalidParametersError",
+    "MissingFileError",
+    "NotAFileError",
+    "ParameterProblem",
+    "ReadOnlyAttributeError",
     "CONFIGURATIONS",
     "FIT_PARAMETERS",
     "INTEGRATORS",

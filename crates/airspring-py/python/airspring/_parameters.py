@@ -16,6 +16,15 @@ from typing import Any, Callable, Iterator, Mapping
 import numpy as np
 
 from . import _native
+from ._errors import (
+    ArgumentTypeError,
+    InputError,
+    MissingFileError,
+    NotAFileError,
+    ReadOnlyAttributeError,
+    UnknownParameterError,
+    with_source,
+)
 
 Value = float | bool | str | None
 
@@ -23,11 +32,6 @@ _SECTIONS: dict[str, tuple[str, ...]] = {
     section: tuple(fields) for section, fields in _native.NativeParameters.sections()
 }
 _DOCS: dict[str, str] = dict(_native.NativeParameters.key_docs())
-
-
-class UnknownParameterError(ValueError, AttributeError):
-    """A parameter name that is no key of the parameter set (a ``ValueError``, and an
-    ``AttributeError`` so that ``hasattr`` and ``getattr(..., default)`` work)."""
 
 
 def keys() -> list[str]:
@@ -43,10 +47,10 @@ def key_doc(key: str) -> str:
 
 def _check_key(key: Any) -> str:
     if not isinstance(key, str):
-        raise TypeError(f"a parameter key is a str such as 'orifice.open_diameter_m', not {type(key).__name__} ({key!r})")
+        raise ArgumentTypeError(f"a parameter key is a str such as 'orifice.open_diameter_m', not {type(key).__name__} ({key!r})")
     try:
         _native.NativeParameters.thesis().get(key)
-    except ValueError as e:
+    except UnknownParameterError as e:
         raise UnknownParameterError(str(e)) from None
     return key
 
@@ -66,7 +70,7 @@ def _scalar(value: Any, what: str) -> Any:
     with one element it is a list of values, not a value."""
     if isinstance(value, np.ndarray):
         if value.ndim != 0:
-            raise TypeError(
+            raise ArgumentTypeError(
                 f"{what}: expected a single value, not a numpy array of shape {value.shape} (take one element: a[0])"
             )
         value = value[()]
@@ -101,7 +105,7 @@ def _number(value: Any, what: str, unit: str | None = None) -> float:
     v = _scalar(value, what)
     if not _is_number(v):
         u = f" ({unit})" if unit else ""
-        raise TypeError(f"{what}: expected a number{u}, not {type(value).__name__} ({value!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected a number{u}, not {type(value).__name__} ({value!r:.80})")
     return float(v)
 
 
@@ -110,7 +114,7 @@ def _whole(value: Any, what: str) -> int:
     bool, not a float even if integral: a count is given as a count)."""
     v = _scalar(value, what)
     if isinstance(v, bool) or not isinstance(v, numbers.Integral):
-        raise TypeError(f"{what}: expected a whole number, not {type(value).__name__} ({value!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected a whole number, not {type(value).__name__} ({value!r:.80})")
     return int(v)
 
 
@@ -118,22 +122,22 @@ def _flag(value: Any, what: str) -> bool:
     """True or False (Python's, numpy's, a 0-d bool array)."""
     v = _scalar(value, what)
     if not isinstance(v, bool):
-        raise TypeError(f"{what}: expected True or False, not {type(value).__name__} ({value!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected True or False, not {type(value).__name__} ({value!r:.80})")
     return v
 
 
 def _read_text(path: str | os.PathLike[str], what: str) -> str:
     if not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"{what}: expected a path (str or os.PathLike), not {type(path).__name__} ({path!r})")
+        raise ArgumentTypeError(f"{what}: expected a path (str or os.PathLike), not {type(path).__name__} ({path!r})")
     try:
         with open(path, encoding="utf-8") as f:
             return f.read()
     except FileNotFoundError:
-        raise FileNotFoundError(f"{what}: no such file: {os.fspath(path)}") from None
+        raise MissingFileError(f"{what}: no such file: {os.fspath(path)}") from None
     except IsADirectoryError:
-        raise IsADirectoryError(f"{what}: {os.fspath(path)} is a folder, not a file") from None
+        raise NotAFileError(f"{what}: {os.fspath(path)} is a folder, not a file") from None
     except UnicodeDecodeError as e:
-        raise ValueError(f"{what}: {os.fspath(path)} is not UTF-8 text ({e})") from None
+        raise InputError(f"{what}: {os.fspath(path)} is not UTF-8 text ({e})") from None
 
 
 class Section:
@@ -218,8 +222,8 @@ class Parameters:
         """The library's reading of a text; its error prefixed with where the text came from."""
         try:
             return cls._wrap(read(text), source)
-        except ValueError as e:
-            raise ValueError(f"{source}: {e}") from None
+        except InputError as e:
+            raise with_source(e, source) from None
 
     @classmethod
     def thesis(cls) -> Parameters:
@@ -243,7 +247,7 @@ class Parameters:
         elif isinstance(path_or_text, str):
             text, source = path_or_text, "TOML text"
         else:
-            raise TypeError(
+            raise ArgumentTypeError(
                 f"from_toml: expected a path or TOML text, not {type(path_or_text).__name__} ({path_or_text!r})"
             )
         return cls._parse(_native.NativeParameters.from_toml, text, source)
@@ -283,12 +287,12 @@ class Parameters:
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name in _SECTIONS:
-            raise AttributeError(
+            raise ReadOnlyAttributeError(
                 f"set a key of the section, such as `p.{name}.{_SECTIONS[name][0]} = …`, not the section `{name}`"
             )
         if name == "source":
             if not isinstance(value, str):
-                raise TypeError(f"source: expected a str, not {type(value).__name__}")
+                raise ArgumentTypeError(f"source: expected a str, not {type(value).__name__}")
             object.__setattr__(self, name, value)
             return
         raise UnknownParameterError(
@@ -312,8 +316,8 @@ class Parameters:
         items = [(k, _key_value(k, v)) for k, v in changes.items()]
         try:
             self._native.set(items)
-        except ValueError as e:
-            raise ValueError(f"{self.source}: {e}") from None
+        except InputError as e:
+            raise with_source(e, self.source) from None
 
     def replace(self, **changes: Value) -> Parameters:
         """A copy with dotted keys changed, validated together:
@@ -379,7 +383,7 @@ def _restore(state: str, source: str) -> Parameters:
 def _resolve(name: str) -> str:
     """A dotted key, or a field name unique across the sections, as its dotted key."""
     if not isinstance(name, str):
-        raise TypeError(f"a parameter key is a str, not {type(name).__name__}")
+        raise ArgumentTypeError(f"a parameter key is a str, not {type(name).__name__}")
     if "." in name:
         return _check_key(name)
     matches = [f"{s}.{name}" for s, fields in _SECTIONS.items() if name in fields]

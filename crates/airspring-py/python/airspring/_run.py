@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native
+from ._errors import ArgumentTypeError, InputError, SimulationError, with_source
 from ._parameters import Parameters, _flag, _is_number, _number, _read_text, _scalar, _whole
 
 _NAMES = _native.names()
@@ -28,7 +29,6 @@ RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
 _STIFFNESS_EXTRA = ("gas_work_per_cycle_j", "stored_energy_change_j", "mean_force_n", "cycles", "steady")
 
-SimulationError = _native.SimulationError
 
 
 def describe(what: str) -> dict[str, str]:
@@ -36,7 +36,7 @@ def describe(what: str) -> dict[str, str]:
     ``"metrics"`` (a study's run metrics) or ``"objectives"`` (a design study's)
     (the library's lists of names)."""
     if what not in ("laws", "integrators", "configurations", "metrics", "objectives"):
-        raise ValueError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
+        raise InputError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
     return dict(_NAMES[what])
 
 
@@ -44,7 +44,7 @@ def _params(params: Any, what: str = "params") -> Parameters:
     if params is None:
         return Parameters.thesis()
     if not isinstance(params, Parameters):
-        raise TypeError(f"{what}: expected airspring.Parameters, not {type(params).__name__} ({params!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected airspring.Parameters, not {type(params).__name__} ({params!r:.80})")
     return params
 
 
@@ -52,9 +52,9 @@ def _name(value: Any, what: str, known: Sequence[str]) -> str | None:
     if value is None:
         return None
     if not isinstance(value, str):
-        raise TypeError(f"{what}: expected a name (one of {', '.join(known)}), not {type(value).__name__} ({value!r})")
+        raise ArgumentTypeError(f"{what}: expected a name (one of {', '.join(known)}), not {type(value).__name__} ({value!r})")
     if value not in known:
-        raise ValueError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
+        raise InputError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
     return value
 
 
@@ -170,7 +170,7 @@ class SimulationResult:
     def to_pandas(self) -> pd.DataFrame:
         """The time history, a row per output time (``simulate(..., record=True)``)."""
         if self.history is None:
-            raise ValueError("this run was not recorded: simulate(..., record=True) keeps its time history")
+            raise InputError("this run was not recorded: simulate(..., record=True) keeps its time history")
         return pd.DataFrame(self.history)
 
     def __repr__(self) -> str:
@@ -204,8 +204,8 @@ def simulate(
     record = _flag(record, "record")
     try:
         fields, columns, ran = _native.simulate(p._native, law, integrator, record)
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
+    except InputError as e:
+        raise with_source(e, p.source) from None
     history = None
     if columns is not None:
         history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS + LEVELLING_COLUMNS if name in columns}
@@ -218,18 +218,18 @@ def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool
     lo, hi = _number(from_rad_s, "from_rad_s", "rad/s"), _number(to_rad_s, "to_rad_s", "rad/s")
     points = _whole(points, "points")
     if points < 0:
-        raise ValueError(f"points = {points}: must be at least 1")
+        raise InputError(f"points = {points}: must be at least 1")
     return np.array(_native.frequency_grid(lo, hi, points, _flag(log, "log")))
 
 
 def _omegas(omegas: Any, what: str = "omegas_rad_s", unit: str = "rad/s") -> list[float]:
     if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__") or (isinstance(omegas, np.ndarray) and omegas.ndim == 0):
-        raise TypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
     out = []
     for i, w in enumerate(omegas):
         x = _scalar(w, f"{what}[{i}]")
         if not _is_number(x):
-            raise TypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
+            raise ArgumentTypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
         out.append(float(x))
     return out
 
@@ -279,8 +279,8 @@ def _call(p: Parameters, bar: tuple[bool, int | None, str, str], f: Callable[...
     callback, b = _progress_callback(*bar)
     try:
         return f(p._native, *args, callback)
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
+    except InputError as e:
+        raise with_source(e, p.source) from None
     finally:
         if b is not None:
             b.close()
@@ -452,14 +452,14 @@ def fit(
     for name, pair in (bounds or {}).items():
         _name(name, "bounds", FIT_PARAMETERS)
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            raise TypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
+            raise ArgumentTypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
         lo, hi = (_number(v, f"bounds[{name!r}]") for v in pair)
         b.append((name, lo, hi))
     max_iterations = None if max_iterations is None else _whole(max_iterations, "max_iterations")
     restarts = None if restarts is None else _whole(restarts, "restarts")
     for what, v in (("max_iterations", max_iterations), ("restarts", restarts)):
         if v is not None and v < 0:
-            raise ValueError(f"{what} = {v}: must be ≥ 0")
+            raise InputError(f"{what} = {v}: must be ≥ 0")
     bar = (_flag(progress, "progress"), None, "evaluation", "fit")
     return FitResult(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
 
@@ -555,32 +555,32 @@ def optimize(
     """
     p = _params(params)
     if not isinstance(vary, dict) or not vary:
-        raise TypeError(f"vary: expected a non-empty dict {{name: (lo, hi)}}, not {vary!r:.80}")
+        raise ArgumentTypeError(f"vary: expected a non-empty dict {{name: (lo, hi)}}, not {vary!r:.80}")
     variables = []
     for name, pair in vary.items():
         if not isinstance(name, str):
-            raise TypeError(f"vary: {name!r} is not a parameter name")
+            raise ArgumentTypeError(f"vary: {name!r} is not a parameter name")
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            raise TypeError(f"vary[{name!r}]: expected (lo, hi), not {pair!r}")
+            raise ArgumentTypeError(f"vary[{name!r}]: expected (lo, hi), not {pair!r}")
         lo, hi = (_real(v, f"vary[{name!r}]") for v in pair)
         variables.append((name, lo, hi))
     if pareto is not None:
         if not (isinstance(pareto, (tuple, list)) and len(pareto) == 2 and all(isinstance(m, str) for m in pareto)):
-            raise TypeError(f"pareto: expected two metric names, not {pareto!r}")
+            raise ArgumentTypeError(f"pareto: expected two metric names, not {pareto!r}")
         objective = None
         pareto = (pareto[0], pareto[1])
     elif objective is not None and not isinstance(objective, str):
-        raise TypeError(f"objective: expected a metric name ({', '.join(OBJECTIVES)}), not {objective!r}")
+        raise ArgumentTypeError(f"objective: expected a metric name ({', '.join(OBJECTIVES)}), not {objective!r}")
     if isinstance(constraints, str):
         constraints = [constraints]
     constraints = list(constraints)
     for c in constraints:
         if not isinstance(c, str):
-            raise TypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
+            raise ArgumentTypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
     omegas = None if omegas_rad_s is None else _omegas(omegas_rad_s)
     samples = None if samples is None else _whole(samples, "samples")
     if samples is not None and samples < 2:
-        raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
+        raise InputError(f"samples = {samples}: the global stage needs at least 2 points")
     integrator = _name(integrator, "integrator", INTEGRATORS)
     bar = (_flag(progress, "progress"), None, "design", "optimize")
     fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator)

@@ -40,6 +40,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native
+from ._errors import ArgumentTypeError, InputError
 from ._parameters import Parameters, UnknownParameterError, _check_key, _is_number, _key_value, _scalar, _whole
 from ._run import _NAMES, METRICS, _flag, _params
 
@@ -64,32 +65,32 @@ def _key(name: Any) -> str:
 def _count(n: Any, what: str) -> int:
     n = _whole(n, what)
     if n < 1:
-        raise ValueError(f"{what} = {n}: must be at least 1")
+        raise InputError(f"{what} = {n}: must be at least 1")
     if n > 100_000_000:
-        raise ValueError(f"{what} = {n}: at most 100 000 000 cases")
+        raise InputError(f"{what} = {n}: at most 100 000 000 cases")
     return n
 
 
 def _seed(seed: Any) -> int:
     s = _scalar(seed, "seed")
     if isinstance(s, bool) or not isinstance(s, numbers.Integral) or s < 0:
-        raise TypeError(f"seed: expected a whole number ≥ 0, not {seed!r}")
+        raise ArgumentTypeError(f"seed: expected a whole number ≥ 0, not {seed!r}")
     return int(s)
 
 
 def _number(v: Any, what: str) -> float:
     x = _scalar(v, what)
     if not _is_number(x):
-        raise TypeError(f"{what}: expected a number, not {type(v).__name__} ({v!r})")
+        raise ArgumentTypeError(f"{what}: expected a number, not {type(v).__name__} ({v!r})")
     x = float(x)
     if not math.isfinite(x):
-        raise ValueError(f"{what} = {x}: must be a finite number")
+        raise InputError(f"{what} = {x}: must be a finite number")
     return x
 
 
 def _mapping(spec: Any, what: str) -> Mapping[str, Any]:
     if not isinstance(spec, Mapping) or not spec:
-        raise TypeError(f"{what}: expected a non-empty dict {{'section.key': …}}, not {spec!r:.80}")
+        raise ArgumentTypeError(f"{what}: expected a non-empty dict {{'section.key': …}}, not {spec!r:.80}")
     return spec
 
 
@@ -103,10 +104,10 @@ def grid(axes: Mapping[str, Sequence[Any]]) -> pd.DataFrame:
     for k, v in axes.items():
         names.append(_key(k))
         if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__") or (isinstance(v, np.ndarray) and v.ndim == 0):
-            raise TypeError(f"grid[{k!r}]: expected a sequence of values, not {type(v).__name__} ({v!r:.80})")
+            raise ArgumentTypeError(f"grid[{k!r}]: expected a sequence of values, not {type(v).__name__} ({v!r:.80})")
         v = list(v.tolist() if isinstance(v, np.ndarray) else v)
         if not v:
-            raise ValueError(f"grid[{k!r}]: no values")
+            raise InputError(f"grid[{k!r}]: no values")
         values.append(v)
         total *= len(v)
     _count(total, "grid size")
@@ -124,10 +125,10 @@ def latin_hypercube(bounds: Mapping[str, tuple[float, float]], n: int, seed: int
     for k, pair in bounds.items():
         key = _key(k)
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            raise TypeError(f"latin_hypercube[{k!r}]: expected (lo, hi), not {pair!r}")
+            raise ArgumentTypeError(f"latin_hypercube[{k!r}]: expected (lo, hi), not {pair!r}")
         lo, hi = _number(pair[0], f"latin_hypercube[{k!r}] lo"), _number(pair[1], f"latin_hypercube[{k!r}] hi")
         if not lo < hi:
-            raise ValueError(f"latin_hypercube[{k!r}] = ({lo}, {hi}): lo must be below hi")
+            raise InputError(f"latin_hypercube[{k!r}] = ({lo}, {hi}): lo must be below hi")
         u = (rng.permutation(n) + rng.random(n)) / n
         cols[key] = lo + (hi - lo) * u
     return pd.DataFrame(cols)
@@ -153,32 +154,32 @@ def monte_carlo(distributions: Mapping[str, Any], n: int, seed: int = 0) -> pd.D
             cols[key] = np.asarray(spec.rvs(size=n, random_state=rng), dtype=float)
         elif isinstance(spec, list):
             if not spec:
-                raise ValueError(f"{what}: no values to choose from")
+                raise InputError(f"{what}: no values to choose from")
             idx = rng.integers(0, len(spec), size=n)
             cols[key] = [spec[i] for i in idx]
         elif isinstance(spec, tuple) and len(spec) == 2:
             lo, hi = _number(spec[0], f"{what} lo"), _number(spec[1], f"{what} hi")
             if not lo < hi:
-                raise ValueError(f"{what} = ({lo}, {hi}): lo must be below hi")
+                raise InputError(f"{what} = ({lo}, {hi}): lo must be below hi")
             cols[key] = rng.uniform(lo, hi, size=n)
         elif isinstance(spec, tuple) and len(spec) == 3 and isinstance(spec[0], str):
             kind, a, b = spec[0], _number(spec[1], f"{what}[1]"), _number(spec[2], f"{what}[2]")
             if kind == "uniform":
                 if not a < b:
-                    raise ValueError(f"{what} = {spec}: lo must be below hi")
+                    raise InputError(f"{what} = {spec}: lo must be below hi")
                 cols[key] = rng.uniform(a, b, size=n)
             elif kind == "normal":
                 if b < 0:
-                    raise ValueError(f"{what} = {spec}: the standard deviation must be ≥ 0")
+                    raise InputError(f"{what} = {spec}: the standard deviation must be ≥ 0")
                 cols[key] = rng.normal(a, b, size=n)
             elif kind == "lognormal":
                 if a <= 0 or b < 0:
-                    raise ValueError(f"{what} = {spec}: the median must be > 0 and sigma ≥ 0")
+                    raise InputError(f"{what} = {spec}: the median must be > 0 and sigma ≥ 0")
                 cols[key] = a * np.exp(rng.normal(0.0, b, size=n))
             else:
-                raise ValueError(f"{what}: unknown distribution {kind!r} (uniform, normal, lognormal)")
+                raise InputError(f"{what}: unknown distribution {kind!r} (uniform, normal, lognormal)")
         else:
-            raise TypeError(
+            raise ArgumentTypeError(
                 f"{what}: expected (lo, hi), ('uniform'|'normal'|'lognormal', a, b), a list of values or a distribution with .rvs, not {spec!r:.80}"
             )
     return pd.DataFrame(cols)
@@ -191,15 +192,15 @@ def _metrics(metrics: Any) -> list[str]:
     if isinstance(metrics, str):
         metrics = [metrics]
     if not isinstance(metrics, (list, tuple)) or not metrics:
-        raise TypeError(f"metrics: expected a list of metric names ({', '.join(METRICS)}), not {metrics!r:.80}")
+        raise ArgumentTypeError(f"metrics: expected a list of metric names ({', '.join(METRICS)}), not {metrics!r:.80}")
     out = []
     for m in metrics:
         if not isinstance(m, str):
-            raise TypeError(f"metrics: {m!r} is not a name (known: {', '.join(METRICS)})")
+            raise ArgumentTypeError(f"metrics: {m!r} is not a name (known: {', '.join(METRICS)})")
         if m not in METRICS:
-            raise ValueError(f"metrics: unknown metric {m!r} (known: {', '.join(METRICS)})")
+            raise InputError(f"metrics: unknown metric {m!r} (known: {', '.join(METRICS)})")
         if m in out:
-            raise ValueError(f"metrics: {m!r} is given twice")
+            raise InputError(f"metrics: {m!r} is given twice")
         out.append(m)
     return out
 
@@ -211,10 +212,10 @@ def _columns(cases: pd.DataFrame, base: Parameters) -> tuple[list[str], list[lis
     reserved = set(METRICS) | {"error"}
     for col in cases.columns:
         if col in reserved:
-            raise ValueError(f"case table: column {col!r} is a result column (drop the results before running again)")
+            raise InputError(f"case table: column {col!r} is a result column (drop the results before running again)")
         key = _key(col)
         if key in keys:
-            raise ValueError(f"case table: column {key!r} is given twice")
+            raise InputError(f"case table: column {key!r} is given twice")
         values = cases[col].tolist()
         for i, v in enumerate(values):
             # numpy values in an object column: as the Python values they hold.
@@ -232,7 +233,7 @@ def _columns(cases: pd.DataFrame, base: Parameters) -> tuple[list[str], list[lis
                 ok = isinstance(v, str)
                 expected = "a name"
             if not ok:
-                raise TypeError(
+                raise ArgumentTypeError(
                     f"case table: column {key!r}, row {cases.index[i]!r}: {v!r} is not {expected} (the key takes {expected})"
                 )
         values = [float(v) if _is_number(v) else v for v in values]
@@ -289,16 +290,16 @@ def run(
     if isinstance(cases, Mapping) and not isinstance(cases, pd.DataFrame):
         cases = pd.DataFrame(dict(cases))
     if not isinstance(cases, pd.DataFrame):
-        raise TypeError(f"cases: expected a DataFrame of cases (columns: dotted keys), not {type(cases).__name__}")
+        raise ArgumentTypeError(f"cases: expected a DataFrame of cases (columns: dotted keys), not {type(cases).__name__}")
     if len(cases.columns) == 0:
-        raise ValueError("cases: the table has no columns (each column is a parameter key)")
+        raise InputError("cases: the table has no columns (each column is a parameter key)")
     metric_names = _metrics(metrics)
     base_p = Parameters.from_toml("") if base is None else _params(base, "base")
     progress = _flag(progress, "progress")
     if scheduler is not None and not (scheduler == "threads" if isinstance(scheduler, str) else _is_client(scheduler)):
         if isinstance(scheduler, str):
-            raise ValueError(f"scheduler = {scheduler!r}: expected None, 'threads' or a dask.distributed.Client")
-        raise TypeError(
+            raise InputError(f"scheduler = {scheduler!r}: expected None, 'threads' or a dask.distributed.Client")
+        raise ArgumentTypeError(
             f"scheduler = {scheduler!r:.80} ({type(scheduler).__name__}): expected None, 'threads' or a dask.distributed.Client"
         )
     if chunk_size is not None:

@@ -1,7 +1,5 @@
 //! Fits to measured points (`airspring fit`).
 
-use std::sync::atomic::Ordering;
-
 use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
 use airspring::io::fit_data::FitData;
 use pyo3::prelude::*;
@@ -57,7 +55,7 @@ pub(crate) fn fit_data<'py>(
     let result = interruptible(py, None, progress.as_ref(), |c| {
         fit::fit_until(
             &problem,
-            &mut |p| c.done.store(p.evaluations as usize, Ordering::Relaxed),
+            &mut |p| c.evaluations(p.evaluations as usize),
             &|| c.stopped(),
         )
     })?

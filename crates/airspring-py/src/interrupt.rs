@@ -16,6 +16,9 @@ pub(crate) struct Control {
     pub(crate) stop: AtomicBool,
     /// Units of work done (runs, cases, evaluations), for progress.
     pub(crate) done: AtomicUsize,
+    /// Evaluations a search began ([`Control::stop_next`]): after a stop, what ran
+    /// in all (a search counts the designs it then skips as evaluations).
+    begun: AtomicUsize,
 }
 
 impl Control {
@@ -26,12 +29,30 @@ impl Control {
     pub(crate) fn tick(&self) {
         self.done.fetch_add(1, Ordering::Relaxed);
     }
+
+    /// A search's count of evaluations, kept until it is stopped (after that it
+    /// counts the evaluations it skips).
+    pub(crate) fn evaluations(&self, n: usize) {
+        if !self.stopped() {
+            self.done.store(n, Ordering::Relaxed);
+        }
+    }
+
+    /// Whether a search stops before its next evaluation; counts those begun.
+    pub(crate) fn stop_next(&self) -> bool {
+        let stop = self.stopped();
+        if !stop {
+            self.begun.fetch_add(1, Ordering::Relaxed);
+        }
+        stop
+    }
 }
 
 /// Runs `work` on a worker thread with the GIL released (in a rayon pool of
 /// `threads`, or the global one), checking for signals every 100 ms and calling
 /// `progress(done)` as it goes. On Ctrl-C the work is told to stop, waited for (it
-/// stops at its next run), and the `KeyboardInterrupt` raised.
+/// stops at its next run), `progress` given the final count, and the
+/// `KeyboardInterrupt` raised.
 pub(crate) fn interruptible<T: Send>(
     py: Python<'_>,
     threads: Option<usize>,
@@ -92,6 +113,19 @@ pub(crate) fn interruptible<T: Send>(
             control.stop.store(true, Ordering::Relaxed);
         }
         let joined = py.detach(|| worker.join());
+        // After a stop, what ran in all (the runs in flight finished): the bar's
+        // last count, and what a test counts instead of timing the stop. The
+        // stop's error (Ctrl-C, raised here or inside the callback) is raised
+        // whatever the callback does now.
+        if let (true, Some(cb)) = (outcome.is_err(), progress) {
+            let done = control
+                .done
+                .load(Ordering::Relaxed)
+                .max(control.begun.load(Ordering::Relaxed));
+            if done != reported {
+                let _ = cb.call1((done,));
+            }
+        }
         outcome?;
         joined.map_err(|_| {
             InternalError::new_err(

@@ -1,7 +1,5 @@
 //! Design studies (`airspring optimize`): one objective or a Pareto pair.
 
-use std::sync::atomic::Ordering;
-
 use airspring::analysis::optimize::{
     self as analysis_optimize, parse_metric, BandMetrics, Constraint, Evaluated, Goal,
     OptimizeOptions, OptimizeProblem, SearchOptions, SearchProgress, Stage, Variable,
@@ -155,8 +153,8 @@ pub(crate) fn optimize<'py>(
         let r = interruptible(py, None, progress.as_ref(), |c| {
             analysis_optimize::pareto_until(
                 &problem,
-                &|p: &SearchProgress| c.done.store(p.evaluations, Ordering::Relaxed),
-                &|| c.stopped(),
+                &|p: &SearchProgress| c.evaluations(p.evaluations),
+                &|| c.stop_next(),
             )
         })?
         .map_err(library_error)?
@@ -168,8 +166,8 @@ pub(crate) fn optimize<'py>(
         let r = interruptible(py, None, progress.as_ref(), |c| {
             analysis_optimize::optimize_until(
                 &problem,
-                &|p: &SearchProgress| c.done.store(p.evaluations, Ordering::Relaxed),
-                &|| c.stopped(),
+                &|p: &SearchProgress| c.evaluations(p.evaluations),
+                &|| c.stop_next(),
             )
         })?
         .map_err(library_error)?

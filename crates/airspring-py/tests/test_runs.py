@@ -4,9 +4,9 @@ refused with the value named (never an interpreter crash)."""
 from __future__ import annotations
 
 import math
+import os
 import pickle
 import threading
-import time
 import _thread
 
 import numpy as np
@@ -124,46 +124,81 @@ def test_long_calls_release_the_gil():
     assert spins > 10_000, f"the main thread ran only {spins} loops while the sweep ran"
 
 
-def test_ctrl_c_interrupts_a_long_sweep_and_the_interpreter_goes_on():
-    p = Parameters.thesis()  # 2000 thesis-mode runs: several seconds
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    start = time.monotonic()
-    timer.start()
+class InterruptingBar:
+    """A stand-in for tqdm's bar that presses Ctrl-C once the work has made
+    progress, and keeps the counts it was given: the count when it pressed, and the
+    last one (after the stop: what ran in all). Counters, not seconds."""
+
+    def __init__(self, total=None, **_):
+        self.total, self.n, self.at_interrupt, self.reports = total, 0, None, 0
+
+    def update(self, k):
+        self.n += k
+        self.reports += 1
+        if self.at_interrupt is None and self.n > 0:
+            self.at_interrupt = self.n
+            _thread.interrupt_main()
+
+    def close(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *_):
+        return False
+
+
+@pytest.fixture
+def bar(monkeypatch):
+    bars = []
+
+    def make(*args, **kwargs):
+        bars.append(InterruptingBar(*args, **kwargs))
+        return bars[-1]
+
+    monkeypatch.setattr("tqdm.auto.tqdm", make)
+    return bars
+
+
+# After Ctrl-C each worker finishes the run (or design) it is in, and no other
+# starts: a few more than the cores, never the rest of the work.
+SLACK = 4 * (os.cpu_count() or 1) + 8
+
+
+def test_ctrl_c_interrupts_a_long_sweep_and_the_interpreter_goes_on(bar):
+    p = Parameters.thesis()  # 2000 thesis-mode runs
     with pytest.raises(KeyboardInterrupt):
-        airspring.sweep(p, np.linspace(2, 40, 1000), configurations=["closed", "law2"])
-    elapsed = time.monotonic() - start
-    timer.cancel()
-    # Stopped at the next run, not at the end of 2000 runs (≈ 7 s on 2 cores).
-    assert elapsed < 2.0, elapsed
+        airspring.sweep(p, np.linspace(2, 40, 1000), configurations=["closed", "law2"], progress=True)
+    (b,) = bar
+    assert b.total == 2000 and b.at_interrupt is not None
+    # Stopped at the next run, not at the end of 2000 runs.
+    assert b.n <= b.at_interrupt + SLACK < 2000, (b.at_interrupt, b.n)
     assert airspring.simulate(None, record=False).transmissibility > 1.0
 
 
-def test_ctrl_c_interrupts_a_study():
+def test_ctrl_c_interrupts_a_study(bar):
     cases = airspring.study.grid({"terrain.omega_rad_s": list(np.linspace(2, 40, 3000))})
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        airspring.study.run(cases, base=Parameters.thesis(), progress=False)
-    timer.cancel()
-    assert time.monotonic() - start < 2.0
+        airspring.study.run(cases, base=Parameters.thesis(), progress=True)
+    (b,) = bar
+    assert b.total == 3000 and b.at_interrupt is not None
+    assert b.n <= b.at_interrupt + SLACK < 3000, (b.at_interrupt, b.n)
 
 
-def test_ctrl_c_stops_an_optimize_search_at_its_next_design():
-    # 400 designs × 100 frequencies: tens of seconds; stopped at the next design, so
-    # the interpreter is back (and no search goes on behind it) within a second or so.
+def test_ctrl_c_stops_an_optimize_search_at_its_next_design(bar):
+    # 400 designs × 100 frequencies; stopped at the next design.
     p = Parameters.thesis().replace(**{"control.law": "approach-cutoff", "orifice.open_diameter_m": 0.0127})
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        airspring.optimize(p, {"cutoff_rad_s": (2.0, 50.0)}, objective="mean-transmissibility", samples=400)
-    timer.cancel()
-    assert time.monotonic() - start < 2.0
-    # The cores are free again: a run right after takes its usual milliseconds.
-    t0 = time.monotonic()
+        airspring.optimize(p, {"cutoff_rad_s": (2.0, 50.0)}, objective="mean-transmissibility", samples=400, progress=True)
+    (b,) = bar
+    assert b.at_interrupt is not None
+    assert b.n <= b.at_interrupt + SLACK < 400, (b.at_interrupt, b.n)
+    # The last count came after the search stopped: nothing runs behind the
+    # interpreter, so a run right after reports nothing more to the bar.
+    reports, n = b.reports, b.n
     airspring.simulate(None, record=False)
-    assert time.monotonic() - t0 < 0.5
+    assert (b.reports, b.n) == (reports, n)
 
 
 def test_fit_recovers_the_damping_its_data_were_made_with_as_the_cli_does(cli, tmp_path):

@@ -67,8 +67,9 @@ def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) 
     state = {"n": 0}
 
     def update(done: int) -> None:
-        bar.update(done - state["n"])
-        state["n"] = done
+        # The count first: a Ctrl-C raised inside the bar leaves it right.
+        step, state["n"] = done - state["n"], done
+        bar.update(step)
 
     return update, bar
 

@@ -328,8 +328,9 @@ def _run_here(
             state = {"n": 0}
 
             def update(done: int, state: dict[str, int] = state) -> None:
-                bar.update(done - state["n"])
-                state["n"] = done
+                # The count first: a Ctrl-C raised inside the bar leaves it right.
+                step, state["n"] = done - state["n"], done
+                bar.update(step)
 
             values, errs = _native.evaluate_cases(base._native, keys, [c[a:b] for c in columns], metrics, None, update)
             update(b - a)

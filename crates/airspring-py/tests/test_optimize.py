@@ -3,6 +3,7 @@ are refused naming the value."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import pickle
 
@@ -31,12 +32,18 @@ def test_the_cutoff_study_equals_the_cli(cli):
     assert len(r.samples) == r.evaluations and r.samples["mean-transmissibility"].min() == r.objective
     assert r.best_parameters.control.cutoff_rad_s == r.best["cutoff_rad_s"]
     assert pickle.loads(pickle.dumps(r)).best == r.best
+    assert dataclasses.is_dataclass(r) and "samples" in {f.name for f in dataclasses.fields(r)}
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.objective = 0.0  # type: ignore[misc]
 
 
 def test_a_pareto_front_is_non_dominated():
     r = airspring.optimize(cutoff_base(), {"cutoff_rad_s": (2, 50)}, pareto=("mean-transmissibility", "max-transmissibility"),
                            omegas_rad_s=airspring.frequency_grid(2, 50, 12, log=True), samples=9)
     f = r.front_frame()
+    assert dataclasses.is_dataclass(r) and isinstance(r, airspring.ParetoResult)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.front = []  # type: ignore[misc]
     assert len(f) >= 1 and f["feasible"].all()
     a, b = f["mean-transmissibility"].to_numpy(), f["max-transmissibility"].to_numpy()
     for i in range(len(f)):

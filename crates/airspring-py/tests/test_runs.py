@@ -3,6 +3,7 @@ refused with the value named (never an interpreter crash)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import pickle
@@ -50,6 +51,16 @@ def test_results_pickle_with_their_parameters_and_history():
     with pytest.raises(ValueError, match="record=True"):
         u.to_pandas()
     assert pickle.loads(pickle.dumps(u)).transmissibility == u.transmissibility
+
+
+def test_results_are_frozen_dataclasses_of_the_report_fields():
+    r = airspring.simulate(law2(), record=False)
+    assert dataclasses.is_dataclass(r)
+    assert {f.name for f in dataclasses.fields(r)} == {*r.FIELDS, "history"} and "transmissibility" in r.FIELDS
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.transmissibility = 0.0  # type: ignore[misc]
+    # One run is one report: results compare by identity, not by their arrays.
+    assert r == r and r != airspring.simulate(law2(), record=False)
 
 
 def test_the_law_and_integrator_override_the_parameters():
@@ -224,6 +235,9 @@ def test_fit_recovers_the_damping_its_data_were_made_with_as_the_cli_does(cli, t
     assert r.fitted_parameters.vehicle.spring_damping_n_s_m == r.fitted[0]
     assert list(r.residuals.columns) == ["row", "quantity", "measured", "simulated", "relative"]
     assert pickle.loads(pickle.dumps(r)).values() == r.values()
+    assert dataclasses.is_dataclass(r)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.fitted = []  # type: ignore[misc]
     # A fit-data file reads as the DataFrame does.
     assert airspring.fit(None, FIT_POINTS, ["cs"], max_iterations=5, restarts=0).evaluations > 0
 

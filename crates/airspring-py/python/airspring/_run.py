@@ -3,8 +3,9 @@ results as numpy arrays and pandas DataFrames."""
 
 from __future__ import annotations
 
+import dataclasses
 import os
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, ClassVar, Sequence
 
 import numpy as np
 import pandas as pd
@@ -74,8 +75,9 @@ def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) 
     return update, bar
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class SimulationResult:
-    """One run's report, with the fields ``airspring simulate --json`` names
+    """One run's report (a frozen dataclass), with the fields ``airspring simulate --json`` names
     (``terrain``, ``transmissibility``, ``transmissibility_maxmin``,
     ``transmissibility_body_road``, ``sprung_response_hz``,
     ``tire_response_hz``, ``sprung_amplitude_m``, ``tire_amplitude_m``,
@@ -121,43 +123,12 @@ class SimulationResult:
     parameters: Parameters
     history: dict[str, np.ndarray] | None
 
-    FIELDS: tuple[str, ...] = (
-        "terrain",
-        "transmissibility",
-        "transmissibility_maxmin",
-        "transmissibility_body_road",
-        "sprung_response_hz",
-        "tire_response_hz",
-        "sprung_amplitude_m",
-        "tire_amplitude_m",
-        "measurement_window",
-        "air_mass_drift_rel",
-        "stroke_exceeded",
-        "stroke_exceeded_at_s",
-        "steps",
-        "rhs_evaluations",
-        "events",
-        "event_counts",
-        "cycles",
-        "steady_state",
-        "subharmonic",
-        "end_time_s",
-        "source",
-        "law",
-        "integrator",
-        "pressure_lag",
-        "levelling",
-        "air_added_kg",
-        "air_vented_kg",
-        "air_balance_relative",
-        "parameters",
-    )
+    #: The report's fields, in ``simulate --json``'s order (all but ``history``).
+    FIELDS: ClassVar[tuple[str, ...]]
 
-    def __init__(self, fields: dict[str, Any], history: dict[str, np.ndarray] | None, parameters: Parameters) -> None:
-        self.__dict__.update(fields)
-        self.source = parameters.source
-        self.parameters = parameters
-        self.history = history
+    @classmethod
+    def _of(cls, fields: dict[str, Any], history: dict[str, np.ndarray] | None, parameters: Parameters) -> SimulationResult:
+        return cls(**fields, source=parameters.source, parameters=parameters, history=history)
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as ``simulate --json`` prints them (``parameters`` as
@@ -179,6 +150,9 @@ class SimulationResult:
         head = f"T = {t:.6g}" if t is not None else f"{self.terrain} road"
         rows = "" if self.history is None else f", {len(self.history['t_s'])} samples"
         return f"<airspring.SimulationResult: {head}, law {self.law}, {self.integrator} integrator, {self.steps} steps{rows}>"
+
+
+SimulationResult.FIELDS = tuple(f.name for f in dataclasses.fields(SimulationResult) if f.name != "history")
 
 
 def simulate(
@@ -210,7 +184,7 @@ def simulate(
     history = None
     if columns is not None:
         history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS + LEVELLING_COLUMNS if name in columns}
-    return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
+    return SimulationResult._of(fields, history, Parameters._wrap(ran, p.source))
 
 
 def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool = False) -> np.ndarray:
@@ -379,8 +353,9 @@ def stiffness(
     return _frame(columns, STIFFNESS_COLUMNS + _STIFFNESS_EXTRA)
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class FitResult:
-    """A finished fit: ``parameters`` (fit names) with their config ``keys`` and SI
+    """A finished fit (a frozen dataclass): ``parameters`` (fit names) with their config ``keys`` and SI
     ``units``; ``fitted``, ``start``, ``std_error`` (None where the data do not
     determine it), ``bounds`` (SI), ``correlation`` (matrix or None),
     ``start_residual_rms`` and ``residual_rms`` (RMS of the relative residuals),
@@ -406,11 +381,12 @@ class FitResult:
     fitted_parameters: Parameters
     residuals: pd.DataFrame
 
-    def __init__(self, fields: dict[str, Any], source: str) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any], source: str) -> FitResult:
         fields = dict(fields)
         fields["fitted_parameters"] = Parameters._wrap(fields["fitted_parameters"], f"fit of {source}")
         fields["residuals"] = pd.DataFrame(fields["residuals"], columns=["row", "quantity", "measured", "simulated", "relative"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def values(self) -> dict[str, float]:
         """``{fit name: fitted value (SI)}``."""
@@ -462,7 +438,7 @@ def fit(
         if v is not None and v < 0:
             raise InputError(f"{what} = {v}: must be ≥ 0")
     bar = (_flag(progress, "progress"), None, "evaluation", "fit")
-    return FitResult(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
+    return FitResult._of(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
 
 
 
@@ -470,8 +446,9 @@ def _samples_frame(d: dict[str, Any]) -> pd.DataFrame:
     return _frame(d, list(d))
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class OptimizeResult:
-    """A finished design study (``airspring optimize --json``'s fields): ``best``
+    """A finished design study (a frozen dataclass; ``airspring optimize --json``'s fields): ``best``
     (``{variable: value}`` in the variable's unit), ``objective`` (its value there),
     ``metric``, ``metrics`` (mean, max and Wk-weighted transmissibility there),
     ``feasible``, ``flat_range`` (``{variable: (lo, hi)}`` within 0.1 % of the best),
@@ -492,19 +469,21 @@ class OptimizeResult:
     best_parameters: Parameters
     samples: pd.DataFrame
 
-    def __init__(self, fields: dict[str, Any], source: str) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any], source: str) -> OptimizeResult:
         fields = dict(fields)
         fields["best_parameters"] = Parameters._wrap(fields["best_parameters"], f"optimum of {source}")
         fields["samples"] = _samples_frame(fields["samples"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def __repr__(self) -> str:
         best = ", ".join(f"{k} = {v:.6g} {u}" for (k, v), u in zip(self.best.items(), self.units))
         return f"<airspring.OptimizeResult: {best}; {self.metric} {self.objective:.6g} ({self.evaluations} designs)>"
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class ParetoResult:
-    """A finished two-metric study: ``metrics`` (the pair, both minimised),
+    """A finished two-metric study (a frozen dataclass): ``metrics`` (the pair, both minimised),
     ``front`` (the non-dominated feasible designs, rows of ``samples``, by the first
     metric), ``samples``, ``evaluations``, ``runs``, ``variables``, ``units``."""
 
@@ -516,10 +495,11 @@ class ParetoResult:
     variables: list[str]
     units: list[str]
 
-    def __init__(self, fields: dict[str, Any]) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any]) -> ParetoResult:
         fields = dict(fields)
         fields["samples"] = _samples_frame(fields["samples"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def front_frame(self) -> pd.DataFrame:
         """The front's designs, in its order."""
@@ -586,5 +566,5 @@ def optimize(
     bar = (_flag(progress, "progress"), None, "design", "optimize")
     fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator)
     if pareto is not None:
-        return ParetoResult(fields)
-    return OptimizeResult(fields, p.source)
+        return ParetoResult._of(fields)
+    return OptimizeResult._of(fields, p.source)

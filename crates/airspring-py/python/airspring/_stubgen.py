@@ -1,14 +1,21 @@
-"""Writes ``_parameters.pyi``, the type stub that lets an editor complete
-``p.orifice.open_diameter_m``: one class per section, each key typed and
-documented from the library (``io::config::KEY_DOCS``).
+"""Writes the type stubs: ``_parameters.pyi``, that lets an editor complete
+``p.orifice.open_diameter_m`` (one class per section, each key typed and
+documented from the library, ``io::config::KEY_DOCS``), and ``_native.pyi``, the
+extension's functions and methods with the names and defaults the built module
+declares (``__text_signature__``) and the types of :data:`NATIVE_TYPES`:
 
     python -m airspring._stubgen > crates/airspring-py/python/airspring/_parameters.pyi
+    python -m airspring._stubgen native > crates/airspring-py/python/airspring/_native.pyi
 
-A test (``tests/test_stubs.py``) fails when the committed stub no longer matches
-the library's keys.
+A test (``tests/test_stubs.py``) fails when a committed stub no longer matches the
+library's keys or the module's functions; :func:`native` refuses a parameter or a
+function it has no type for, so a new one cannot go into the stub untyped.
 """
 
 from __future__ import annotations
+
+import inspect
+import sys
 
 from . import _native
 
@@ -102,5 +109,155 @@ def generate() -> str:
     return "".join(out)
 
 
+# ------------------------------------------------------------------ _native.pyi
+
+#: The type of each native parameter, by its name (one meaning a name across the
+#: module); ``"function.parameter"`` where a function's differs. A parameter that
+#: defaults to ``None`` is also ``| None``.
+NATIVE_TYPES: dict[str, str] = {
+    "params": "NativeParameters",
+    "law": "str",
+    "integrator": "str",
+    "record": "bool",
+    "omegas_rad_s": "list[float]",
+    "configurations": "list[str]",
+    "open_diameter_m": "float",
+    "progress": "Callable[[int], None]",
+    "keys": "list[str]",
+    "columns": "list[list[Any]]",
+    "metrics": "list[str]",
+    "threads": "int",
+    "data": "str",
+    "parameters": "list[str]",
+    "bounds": "list[tuple[str, float, float]]",
+    "max_iterations": "int",
+    "restarts": "int",
+    "n": "int",
+    "speeds_m_s": "list[float]",
+    "distance_m": "float",
+    "settle_s": "float",
+    "variables": "list[tuple[str, float, float]]",
+    "objective": "str",
+    "pareto": "tuple[str, str]",
+    "constraints": "list[str]",
+    "samples": "int",
+    "from_rad_s": "float",
+    "to_rad_s": "float",
+    "points": "int",
+    "log": "bool",
+    "frequencies_hz": "list[float]",
+    "amplitude_m": "float",
+    "static_height_m": "float",
+    "text": "str",
+    "key": "str",
+    "items": "list[tuple[str, float | bool | str | None]]",
+    "state": "str",
+}
+
+#: What each native function and method returns.
+NATIVE_RETURNS: dict[str, str] = {
+    "names": "dict[str, Any]",
+    "simulate": "tuple[dict[str, Any], dict[str, bytearray] | None, NativeParameters]",
+    "sweep": "dict[str, Any]",
+    "evaluate_cases": "tuple[bytearray, list[str | None]]",
+    "fit_data": "dict[str, Any]",
+    "bench_simulate": "float",
+    "ride": "dict[str, Any]",
+    "optimize": "dict[str, Any]",
+    "frequency_grid": "list[float]",
+    "stiffness": "dict[str, Any]",
+    "NativeParameters.thesis": "NativeParameters",
+    "NativeParameters.from_toml": "NativeParameters",
+    "NativeParameters.from_thesis_input": "NativeParameters",
+    "NativeParameters.looks_like_thesis_input": "bool",
+    "NativeParameters.keys": "list[str]",
+    "NativeParameters.sections": "list[tuple[str, list[str]]]",
+    "NativeParameters.key_docs": "list[tuple[str, str]]",
+    "NativeParameters.from_state": "NativeParameters",
+    "NativeParameters.get": "float | bool | str | None",
+    "NativeParameters.set": "None",
+    "NativeParameters.to_toml": "str",
+    "NativeParameters.state": "str",
+    "NativeParameters.copy": "NativeParameters",
+    "NativeParameters.measurement_warnings": "list[str]",
+}
+
+
+def _doc(obj: object, indent: str) -> str:
+    """The object's docstring as a stub writes it (``""`` if none)."""
+    doc = inspect.getdoc(obj)
+    if not doc:
+        return ""
+    doc = doc.replace("\\", "\\\\").replace('"""', "'''")
+    if "\n" not in doc:
+        return f'{indent}"""{doc}"""\n'
+    lines = doc.splitlines()
+    rest = "".join(f"{indent}{line}\n" if line else "\n" for line in lines[1:])
+    return f'{indent}"""{lines[0]}\n{rest}{indent}"""\n'
+
+
+def _signature(qualname: str, f: object, used: set[str], method: bool) -> str:
+    """``(name: type = default, …) -> type:`` of a native function or method."""
+    if getattr(f, "__text_signature__", None) is None:
+        raise TypeError(f"_native.{qualname} declares no signature (#[pyo3(signature = …)])")
+    params = list(inspect.signature(f).parameters.values())  # type: ignore[arg-type]
+    out = ["self"] if method else []
+    for p in params[1:] if method else params:
+        key = f"{qualname}.{p.name}" if f"{qualname}.{p.name}" in NATIVE_TYPES else p.name
+        if key not in NATIVE_TYPES:
+            raise KeyError(f"_native.{qualname}({p.name}): no type for it: add it to _stubgen.NATIVE_TYPES")
+        used.add(key)
+        t = NATIVE_TYPES[key]
+        if p.default is inspect.Parameter.empty:
+            out.append(f"{p.name}: {t}")
+        else:
+            if p.default is None and "None" not in t.split(" | "):
+                t += " | None"
+            out.append(f"{p.name}: {t} = {p.default!r}")
+    if qualname not in NATIVE_RETURNS:
+        raise KeyError(f"_native.{qualname}: no return type: add it to _stubgen.NATIVE_RETURNS")
+    used.add(qualname)
+    return f"({', '.join(out)}) -> {NATIVE_RETURNS[qualname]}:"
+
+
+def _def(name: str, sig: str, doc: str, indent: str) -> str:
+    return f"{indent}def {name}{sig}\n{doc}" if doc else f"{indent}def {name}{sig} ...\n"
+
+
+def native() -> str:
+    """The text of ``_native.pyi``, from the built module."""
+    used: set[str] = set()
+    imports, blocks = [], []
+    for name, obj in vars(_native).items():
+        if name.startswith("_"):
+            continue
+        if isinstance(obj, type) and obj.__module__ != _native.__name__:
+            # A class of the Python layer the module re-exports (an exception).
+            imports.append(f"from .{obj.__module__.rsplit('.', 1)[1]} import {name} as {name}\n")
+        elif isinstance(obj, type):
+            lines = [f"class {name}:\n", _doc(obj, "    ")]
+            for attr, member in vars(obj).items():
+                if attr.startswith("_"):
+                    continue
+                static = isinstance(member, staticmethod)
+                f = member.__func__ if static else member
+                if static:
+                    lines.append("    @staticmethod\n")
+                sig = _signature(f"{name}.{attr}", f, used, method=not static)
+                lines.append(_def(attr, sig, _doc(f, "        "), "    "))
+            blocks.append("".join(lines))
+        elif callable(obj):
+            blocks.append(_def(name, _signature(name, obj, used, method=False), _doc(obj, "    "), ""))
+    stale = (set(NATIVE_TYPES) | set(NATIVE_RETURNS)) - used
+    if stale:
+        raise KeyError(f"_stubgen: types of parameters or functions the module no longer has: {sorted(stale)}")
+    head = (
+        '"""Type stub of airspring._native, the Rust extension (crates/airspring-py/src;\n'
+        'generated by `python -m airspring._stubgen native`; do not edit)."""\n\n'
+        "from typing import Any, Callable\n\n"
+    )
+    return head + "".join(imports) + "\n" + "\n".join(blocks)
+
+
 if __name__ == "__main__":
-    print(generate(), end="")
+    print(native() if sys.argv[1:] == ["native"] else generate(), end="")

@@ -9,9 +9,9 @@
 //! Ctrl-C ([`Python::check_signals`]) ten times a second and stops the work at the
 //! next run.
 //!
-//! One module per function group, as polars-python is laid out: [`errors`] (how
-//! library errors become Python exceptions), [`convert`] (values across the
-//! boundary), [`interrupt`] (long calls off the GIL, Ctrl-C), then the functions.
+//! One module per function group, as polars-python is laid out: `errors` (how
+//! library errors become Python exceptions), `convert` (values across the
+//! boundary), `interrupt` (long calls off the GIL, Ctrl-C), then the functions.
 
 mod convert;
 mod errors;

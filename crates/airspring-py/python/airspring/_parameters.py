@@ -236,7 +236,8 @@ class Parameters:
         or ``[`` in it, or the empty string, is text; any other ``str`` a path).
         Missing keys take the thesis's values; a config that names no integrator
         runs ``adaptive``. Raises ``ValueError`` for an unknown key or a bad value
-        (with the library's message) and ``FileNotFoundError`` for a missing file."""
+        (with the library's message; bad values an ``InvalidParametersError`` with
+        each in ``.problems``) and ``FileNotFoundError`` for a missing file."""
         if isinstance(path_or_text, os.PathLike) or (
             isinstance(path_or_text, str)
             and path_or_text != ""

@@ -170,7 +170,8 @@ def simulate(
     chooses its pressure lag). ``record=True`` keeps the time history at the
     output times (``run.output_interval_s``). The run releases the GIL.
 
-    Raises ``ValueError`` for parameters that cannot run or be measured,
+    Raises ``airspring.InvalidParametersError`` (a ``ValueError``; ``.problems``
+    names each key) for parameters that cannot run or be measured,
     ``airspring.SimulationError`` for a run that fails (non-finite, step collapse).
     """
     p = _params(params)

@@ -113,3 +113,19 @@ def test_no_exception_is_raised_but_the_packages():
         text = f.read_text()
         assert not re.search(r"Py(ValueError|TypeError|RuntimeError|FileNotFoundError|Exception)::new_err", text), f.name
         assert "create_exception!" not in text, f.name
+
+
+def test_a_thesis_input_with_a_bad_value_gives_its_problem_as_data(tmp_path):
+    from conftest import GOLDEN
+
+    lines = (GOLDEN / "thesis-closed-omega4.input.dat").read_text().splitlines()
+    ta = next(i for i, l in enumerate(lines) if " ta " in f" {l} " or "ta -" in l)
+    lines[ta] = "-1.0      ta - terrain amplitude"
+    bad = tmp_path / "bad.dat"
+    bad.write_text("\n".join(lines) + "\n")
+    with pytest.raises(InvalidParametersError) as info:
+        Parameters.from_thesis_input(bad)
+    (q,) = info.value.problems
+    assert q.key == "terrain.amplitude_m" and q.value < 0 and q.message
+    # The message still names the thesis field and its line.
+    assert "`ta`" in str(info.value) and f"line {ta + 1}" in str(info.value)

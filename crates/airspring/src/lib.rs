@@ -2,8 +2,9 @@
 //!
 //! A quarter-vehicle active air-spring suspension: a sprung mass on an air
 //! spring whose volume can be switched onto an accumulator through a controlled
-//! orifice, a tire mass on a tire spring and damper, a sine terrain, and control
-//! laws that open and close the orifice. The default is the thesis vehicle,
+//! orifice, a tire mass on a tire spring and damper, a road input (the thesis
+//! bench's sine cam, ISO 8608 random roads, measured profiles, bumps, steps,
+//! chirps), and control laws that open and close the orifice. The default is the thesis vehicle,
 //! reproduced exactly ("thesis mode": its flow formula, dead band, integrator,
 //! pressure lag and measurement); better physics and numerics are named options.
 //!

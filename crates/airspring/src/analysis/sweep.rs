@@ -1,12 +1,12 @@
 //! Transmissibility sweeps: many runs of one vehicle over a grid of driving
 //! frequencies, for several configurations side by side, in parallel.
 //!
-//! Each point is an independent run ([`simulate`]) of the base parameters with
+//! Each point is an independent run ([`crate::run::simulate_from`]) of the base parameters with
 //! the configuration's law and orifice and the point's driving frequency; its
 //! transmissibility and response frequencies are the thesis measurement's
-//! ([`crate::analysis::measurement`]), and its dominant response frequency is the
+//! ([`crate::measure::transmissibility`]), and its dominant response frequency is the
 //! peak of the sprung mass's spectrum after the settle time
-//! ([`crate::analysis::spectrum`]). The mechanical reference is the analytic
+//! ([`crate::measure::spectrum`]). The mechanical reference is the analytic
 //! curve of [`MechanicalReference`].
 //!
 //! Points are computed with rayon and collected in input order. No point depends

@@ -1,15 +1,15 @@
 //! Orifice control laws, behind the [`ControlLaw`] trait (MODEL.md "Terrain and control"),
 //! one file per law:
 //!
-//! - [`passive`]: the orifice fixed at one diameter;
-//! - [`position`]: law 1, closed above equilibrium;
-//! - [`approach`]: law 2, closed moving away from equilibrium;
+//! - [`Passive`]: the orifice fixed at one diameter;
+//! - [`Position`]: law 1, closed above equilibrium;
+//! - [`Approach`]: law 2, closed moving away from equilibrium;
 //! - [`cutoff`]: law 2 with its cut-off on an input without a driving frequency,
 //!   on the body frequency [`frequency_estimate`] follows online.
-//! - [`approach_relative`]: law 2 on the height sensor (x_s − x_t and its rate);
-//! - [`skyhook`], [`groundhook`], [`hybrid_hook`]: Karnopp's on–off laws and
+//! - [`ApproachRelative`]: law 2 on the height sensor (x_s − x_t and its rate);
+//! - [`Skyhook`], [`Groundhook`], [`HybridHook`]: Karnopp's on–off laws and
 //!   their weighted blend (MODEL.md "Skyhook, groundhook and their hybrid");
-//! - [`approach_accel`]: law 2 on the body acceleration, integrated through a
+//! - [`ApproachAccel`]: law 2 on the body acceleration, integrated through a
 //!   band-pass filter whose states are the model's ([`accel_filter`]).
 //!
 //! A law sets the orifice diameter from the state *at every evaluation of the

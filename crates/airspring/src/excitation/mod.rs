@@ -1,12 +1,12 @@
 //! Road inputs to the tire, behind the [`Terrain`] trait; one file per input
 //! (MODEL.md "Road inputs"):
 //!
-//! - [`sine`]: the bench's offset cam (the thesis's only input);
+//! - [`SineTerrain`]: the bench's offset cam (the thesis's only input);
 //! - [`iso8608`]: a random road of an ISO 8608 class, by harmonic superposition;
 //! - [`profile`]: a measured longitudinal profile;
 //! - [`bump`]: an isolated half-cosine bump or pothole, and a step;
 //! - [`chirp`]: a linear or logarithmic swept sine;
-//! - [`flat`]: level ground.
+//! - [`FlatTerrain`]: level ground.
 //!
 //! [`AnyTerrain`] is the registry: the input a parameter set names
 //! ([`crate::params::TerrainKind`]).

@@ -5,7 +5,7 @@
 //!
 //! The keys are not listed by hand: they are the sections and fields the
 //! [`Parameters`] serde derive declares (read off its `deserialize_struct`
-//! calls by [`FieldProbe`]), so a section or field added to the parameter set
+//! calls by a field probe), so a section or field added to the parameter set
 //! is a key at once. Setting goes through serde as a config file does (the
 //! value is put into the parameter set's TOML table, which is read back), so a
 //! name is checked against the one list of names (`LawKind`, …) and a type

@@ -2,7 +2,7 @@
 //! configurations, road inputs and their options, tire contact, and study
 //! metrics, as TOML configs and the command line spell them.
 //!
-//! Each list is an enum declared once through [`named!`], which gives it its
+//! Each list is an enum declared once through `named!`, which gives it its
 //! config spelling (serde), its command-line name, a one-line description and
 //! the list of all variants ([`Named::ALL`]). The CLI builds its parsers and its
 //! `--help` from these lists, so a variant added here is on the command line at
@@ -142,7 +142,7 @@ named! {
         Compressible = "compressible",
         /// ISO 6358-3:2014 flow: sonic conductance C, critical pressure ratio b, subsonic index m, temperature-corrected.
         Iso6358 = "iso6358",
-        /// A pipe ([pipe] length, bore, roughness): Reynolds-number friction, minor losses, the air column's inertance as a state.
+        /// A pipe (`[pipe]` length, bore, roughness): Reynolds-number friction, minor losses, the air column's inertance as a state.
         Pipe = "pipe",
         /// The orifice (orifice.open_diameter_m, discharge coefficient) in series with the pipe, both in the column's momentum balance.
         OrificePipe = "orifice+pipe",

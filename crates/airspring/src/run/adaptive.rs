@@ -662,7 +662,7 @@ impl<S: HybridSystem> AdaptiveRun<S> {
     }
 
     /// The measurement so far: the range ratio `(max x_s − min x_s)/(max x_t − min x_t)`
-    /// over the window of [`Self::ranges`], from extremes located on the dense output
+    /// over the window of its ranges, from extremes located on the dense output
     /// (not the thesis's step-sampled max/min and its zero-crossing snapshots;
     /// `tran1`, `tran2` and the max/min ratio all equal it). Response frequencies come
     /// from located upward zero crossings. `None` for a non-periodic input.

@@ -1,8 +1,8 @@
 //! Flow between spring and accumulator (MODEL.md "Orifice flow", thesis
 //! Eqs. 20–25), behind the [`FlowModel`] trait: one file per law.
 //!
-//! - [`thesis`]: the thesis program's formula, with all its choices;
-//! - [`compressible`]: the isentropic nozzle on absolute pressures, choked;
+//! - [`ThesisFlow`]: the thesis program's formula, with all its choices;
+//! - [`CompressibleFlow`]: the isentropic nozzle on absolute pressures, choked;
 //! - [`iso6358`]: ISO 6358-3's sonic conductance, critical ratio and subsonic index.
 //!
 //! The `pipe` and `orifice+pipe` elements carry the air column's momentum as a

@@ -1,17 +1,19 @@
 //! Issue 8, "every input is bounded" and "every number is honest": each reproducer
 //! of the issue through the real binary. Bad input is refused up front (exit 2,
-//! the value named, nothing written) — quickly, not after minutes of running —
-//! and what is reported says which window it was measured over.
+//! the value named, nothing written) — by the parameter check, before a run
+//! exists, not after minutes of running — and what is reported says which window
+//! it was measured over.
 
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use assert_cmd::Command;
 use predicates::prelude::*;
 
 fn airspring() -> Command {
     let mut c = Command::cargo_bin("airspring").unwrap();
-    // A refused input must be refused at once; a hang fails the test.
+    // A watchdog, not a measurement: a refusal that regressed into a long run fails
+    // the test instead of holding CI.
     c.timeout(Duration::from_secs(60));
     c
 }
@@ -23,25 +25,23 @@ fn config(dir: &Path, text: &str) -> String {
 }
 
 /// `simulate CONFIG --out run.csv` is refused with exit 2, naming every `needle`,
-/// and writes no file.
+/// and writes no file. The work done before the refusal is counted, not timed: the
+/// refusal is the parameter check's ("invalid parameters", made before a run is
+/// built) and no row reached stdout or the file, so no step was taken.
 fn refused(text: &str, needles: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let c = config(dir.path(), text);
     let out = dir.path().join("run.csv");
-    let start = Instant::now();
     let mut a = airspring()
         .args(["simulate", &c, "--out", out.to_str().unwrap()])
         .assert()
-        .code(2);
+        .code(2)
+        .stdout(predicate::str::is_empty())
+        .stderr(predicate::str::contains("invalid parameters:"));
     for n in needles {
         a = a.stderr(predicate::str::contains(*n));
     }
     assert!(!out.exists(), "{text}: an output was written");
-    assert!(
-        start.elapsed() < Duration::from_secs(10),
-        "{text}: refused only after {:?}",
-        start.elapsed()
-    );
 }
 
 #[test]

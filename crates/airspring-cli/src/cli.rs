@@ -9,6 +9,7 @@ use airspring::params::{
     Configuration, FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Metric, Named,
     TireContact,
 };
+use airspring::units::M_PER_IN;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
 
@@ -258,17 +259,8 @@ pub struct OrbitsArgs {
     /// Orifice control law (default: the scenario's).
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Option<LawKind>,
-    /// Open orifice diameter in inches (default: the scenario's if > 0, else 0.5).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Lowest driving frequency (rad/s).
     #[arg(long, value_name = "W1", allow_negative_numbers = true)]
     pub from: f64,
@@ -318,17 +310,8 @@ pub struct AccumulatorArgs {
     /// Driving frequencies per resonance search, log-spaced over 1–16 rad/s.
     #[arg(long, value_name = "N", default_value_t = 60)]
     pub points: usize,
-    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
 }
 
 /// `airspring stiffness`.
@@ -356,17 +339,8 @@ pub struct StiffnessArgs {
     /// Control law opening and closing the path (default: passive, open).
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Option<LawKind>,
-    /// Open orifice diameter in inches (default: the scenario's, or 0.5 if it is closed).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Print one JSON object to stdout instead of the CSV.
     #[arg(long)]
     pub json: bool,
@@ -444,17 +418,8 @@ pub struct RideArgs {
     /// A configuration to ride; repeat to compare several on the same road.
     #[arg(long = "config", value_name = "NAME", value_parser = named::<Configuration>())]
     pub configs: Vec<Configuration>,
-    /// Open orifice diameter in inches (with --config: default the scenario's if > 0, else 0.5 in).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Integrator (default: adaptive).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
@@ -512,14 +477,6 @@ pub struct ComfortArgs {
 pub struct OptimizeArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
     /// The road of the road objectives (wk-rms, vdv) and constraints (travel_rms_m,
     /// travel_max_m, tire_load_ratio_rms): --road SPEC as for `ride`, or the config's
     /// [terrain]. One ride per design; the band metrics still run the sine.
@@ -597,18 +554,8 @@ pub struct SweepArgs {
     /// Orifice control law of the single curve (not with --config).
     #[arg(long, value_parser = named::<LawKind>(), conflicts_with = "configs")]
     pub law: Option<LawKind>,
-    /// Open orifice diameter in inches (0 = closed); with --config the default is
-    /// the scenario's open diameter if > 0, else 0.5 in.
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Integrator (default: the config's; thesis input files use the thesis integrator).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
@@ -701,17 +648,8 @@ pub struct ImpulseArgs {
     /// Orifice control law.
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Option<LawKind>,
-    /// Big-orifice (open) diameter in inches (0 = closed).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Integrator (default: the config's).
     #[arg(long, value_parser = named::<IntegratorKind>())]
     pub integrator: Option<IntegratorKind>,
@@ -778,17 +716,8 @@ pub struct ConvergeArgs {
     /// Laws to study (repeatable); every law if absent.
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Vec<LawKind>,
-    /// Big-orifice (open) diameter in inches (default: the scenario's, or 0.5 if it is closed).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Driving frequency of the sine terrain (rad/s).
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
@@ -808,9 +737,8 @@ pub struct ScenarioArgs {
     /// Orifice control law.
     #[arg(long, value_parser = named::<LawKind>())]
     pub law: Option<LawKind>,
-    /// Big-orifice (open) diameter in inches, as the thesis gives it (0 = closed).
-    #[arg(long, value_name = "D", allow_negative_numbers = true)]
-    pub orifice_in: Option<f64>,
+    #[command(flatten)]
+    pub orifice: OrificeArgs,
     /// Driving frequency of the sine terrain (rad/s).
     #[arg(long, value_name = "RAD_S", allow_negative_numbers = true)]
     pub omega: Option<f64>,
@@ -824,14 +752,6 @@ pub struct ScenarioArgs {
 pub struct SimulateArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
-    #[arg(
-        long,
-        value_name = "MM",
-        allow_negative_numbers = true,
-        conflicts_with = "orifice_in"
-    )]
-    pub orifice_mm: Option<f64>,
     #[command(flatten)]
     pub road: RoadArgs,
     /// Print one JSON object to stdout instead of the table.
@@ -896,38 +816,57 @@ impl<T: Named + Send + Sync> TypedValueParser for NamedParser<T> {
     }
 }
 
-/// Millimetres per inch, exact by definition.
-const MM_PER_IN: f64 = 25.4;
+/// The open orifice diameter, in the thesis's inches or in millimetres (one of
+/// the two); every command that sets the orifice flattens this.
+#[derive(Debug, Clone, Copy, Default, Args)]
+pub struct OrificeArgs {
+    /// Open orifice diameter in inches, as the thesis gives it (0 = closed;
+    /// default: the scenario's, and where a command needs an open orifice and the
+    /// scenario's is closed, 0.5 in).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub orifice_in: Option<f64>,
+    /// Open orifice diameter in millimetres: --orifice-in in SI (not with it).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        conflicts_with = "orifice_in"
+    )]
+    pub orifice_mm: Option<f64>,
+}
 
-impl Command {
-    /// Checks --orifice-mm and hands it on as the inches of --orifice-in, which every
-    /// command reads: one conversion at the edge (12.7 mm is 0.5 in to the bit).
-    pub fn resolve_orifice_mm(&mut self) -> anyhow::Result<()> {
-        let (inches, mm) = match self {
-            Command::Simulate(a) => (&mut a.scenario.orifice_in, a.orifice_mm),
-            Command::Optimize(a) => (&mut a.scenario.orifice_in, a.orifice_mm),
-            Command::Sweep(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Impulse(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Converge(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Stiffness(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Ride(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Orbits(a) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Study(StudyCommand::Accumulator(a)) => (&mut a.orifice_in, a.orifice_mm),
-            Command::Init(_)
-            | Command::Figures(_)
-            | Command::Measure(_)
-            | Command::Fit(_)
-            | Command::Road(_)
-            | Command::Comfort(_) => return Ok(()),
-        };
-        if let Some(d) = mm {
-            if !d.is_finite() || d < 0.0 {
-                return Err(crate::bad_input::bad(format!(
-                    "--orifice-mm {d}: the orifice diameter must be a number ≥ 0 (mm)"
-                )));
-            }
-            *inches = Some(d / MM_PER_IN);
+/// Millimetres per metre.
+const MM_PER_M: f64 = 1000.0;
+
+impl OrificeArgs {
+    /// Whether either flag was given.
+    pub fn given(&self) -> bool {
+        self.orifice_in.is_some() || self.orifice_mm.is_some()
+    }
+
+    /// The flag as the user gave it (`--orifice-mm 12.7`), for a refusal to name.
+    pub fn flag(&self) -> Option<String> {
+        match (self.orifice_in, self.orifice_mm) {
+            (Some(d), _) => Some(format!("--orifice-in {d}")),
+            (None, Some(d)) => Some(format!("--orifice-mm {d}")),
+            (None, None) => None,
         }
-        Ok(())
+    }
+
+    /// The open diameter given (m), converted once here; `None` without either flag.
+    /// A negative or non-finite value is refused naming the flag it came in.
+    pub fn open_diameter_m(&self) -> anyhow::Result<Option<f64>> {
+        let (d, unit, diameter_m) = match (self.orifice_in, self.orifice_mm) {
+            (Some(d), _) => (d, "inches", d * M_PER_IN),
+            (None, Some(d)) => (d, "mm", d / MM_PER_M),
+            (None, None) => return Ok(None),
+        };
+        if !d.is_finite() || d < 0.0 {
+            return Err(crate::bad_input::bad(format!(
+                "{}: the orifice diameter must be a number ≥ 0 ({unit})",
+                self.flag().unwrap_or_default()
+            )));
+        }
+        Ok(Some(diameter_m))
     }
 }

@@ -8,10 +8,9 @@ use std::path::{Path, PathBuf};
 use airspring::error::InvalidParameters;
 use airspring::io::{config, thesis_input};
 use airspring::params::{IntegratorKind, LawKind};
-use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
-use crate::cli::ScenarioArgs;
+use crate::cli::{OrificeArgs, ScenarioArgs};
 
 pub use crate::bad_input::{bad, BadInput};
 
@@ -83,17 +82,17 @@ pub fn load(args: &ScenarioArgs) -> anyhow::Result<Scenario> {
 }
 
 /// [`load_with`] for a command that integrates adaptively whatever the scenario's
-/// integrator (the stiffness rig, periodic orbits): PATH, --law and --orifice-in.
+/// integrator (the stiffness rig, periodic orbits): PATH, --law and the orifice.
 pub fn load_adaptive(
     path: Option<&PathBuf>,
     law: Option<LawKind>,
-    orifice_in: Option<f64>,
+    orifice: OrificeArgs,
 ) -> anyhow::Result<Scenario> {
     load_with(
         &ScenarioArgs {
             path: path.cloned(),
             law,
-            orifice_in,
+            orifice,
             omega: None,
             integrator: None,
         },
@@ -121,14 +120,9 @@ pub fn load_with(
         changes.push(format!("--law {}", params.control.law.name()));
         flagged.push("control.law");
     }
-    if let Some(d) = args.orifice_in {
-        if !d.is_finite() || d < 0.0 {
-            return Err(bad(format!(
-                "--orifice-in {d}: the orifice diameter must be a number ≥ 0 (inches)"
-            )));
-        }
-        params.orifice.open_diameter_m = d * M_PER_IN;
-        changes.push(format!("--orifice-in {d}"));
+    if let Some(d_m) = args.orifice.open_diameter_m()? {
+        params.orifice.open_diameter_m = d_m;
+        changes.extend(args.orifice.flag());
         flagged.push("orifice.open_diameter_m");
     }
     if let Some(w) = args.omega {

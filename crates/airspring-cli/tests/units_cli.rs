@@ -22,6 +22,36 @@ fn orifice_mm_is_orifice_in_in_si_to_the_bit() {
     assert_eq!(run("--orifice-mm", "12.7"), run("--orifice-in", "0.5"));
 }
 
+/// Every command that takes --orifice-in and --orifice-mm, with the arguments it
+/// needs to run briefly.
+const ORIFICE_COMMANDS: &[&[&str]] = &[
+    &["simulate"],
+    &["sweep", "--points", "2"],
+    &[
+        "stiffness",
+        "--amplitude",
+        "0.001",
+        "--from",
+        "1",
+        "--to",
+        "2",
+        "--points",
+        "1",
+    ],
+    &["orbits", "--from", "4", "--to", "5", "--points", "2"],
+    &["converge"],
+    &["impulse"],
+    &[
+        "optimize",
+        "--vary",
+        "cutoff_rad_s=2:50",
+        "--objective",
+        "max-transmissibility",
+    ],
+    &["study", "accumulator"],
+    &["ride", "--road", "sine"],
+];
+
 #[test]
 fn orifice_mm_is_accepted_wherever_orifice_in_is() {
     let dir = tempfile::tempdir().unwrap();
@@ -36,33 +66,9 @@ fn orifice_mm_is_accepted_wherever_orifice_in_is() {
             .success();
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
-    for cmd in [
-        &[
-            "stiffness",
-            "--amplitude",
-            "0.001",
-            "--from",
-            "1",
-            "--to",
-            "2",
-            "--points",
-            "1",
-        ][..],
-        &["orbits", "--from", "4", "--to", "5", "--points", "2"],
-        &["converge"],
-        &["impulse"],
-        &[
-            "optimize",
-            "--vary",
-            "cutoff_rad_s=2:50",
-            "--objective",
-            "max-transmissibility",
-        ],
-        &["study", "accumulator"],
-        &["ride", "--road", "sine"],
-    ] {
+    for cmd in ORIFICE_COMMANDS {
         airspring()
-            .args(cmd)
+            .args(*cmd)
             .args(["--orifice-mm", "-1"])
             .assert()
             .code(2)
@@ -70,6 +76,58 @@ fn orifice_mm_is_accepted_wherever_orifice_in_is() {
                 "--orifice-mm -1: the orifice diameter must be a number ≥ 0 (mm)",
             ));
     }
+}
+
+/// A refusal names the flag the user gave and its value as given, not the inches
+/// it converts to: the parameter check's (the diameter against the upstream bore)
+/// in every command, and one whose key is not the orifice at all (the dead band of
+/// the orifice+pipe element, listed after the flags the scenario was changed with).
+#[test]
+fn orifice_refusals_name_the_flag_given() {
+    let dir = tempfile::tempdir().unwrap();
+    for cmd in ORIFICE_COMMANDS {
+        for (flag, value) in [("--orifice-mm", "1000"), ("--orifice-in", "40")] {
+            let out = airspring()
+                .current_dir(dir.path())
+                .args(*cmd)
+                .args([flag, value])
+                .assert()
+                .code(2)
+                .get_output()
+                .stderr
+                .clone();
+            let err = String::from_utf8(out).unwrap();
+            let other = if flag == "--orifice-mm" {
+                "--orifice-in"
+            } else {
+                "--orifice-mm"
+            };
+            assert!(
+                err.contains(&format!("{flag} {value}"))
+                    && err.contains("orifice.upstream_diameter_m")
+                    && !err.contains(other),
+                "{cmd:?} {flag} {value}: {err}"
+            );
+        }
+    }
+    assert!(
+        std::fs::read_dir(dir.path()).unwrap().next().is_none(),
+        "a refused command wrote into its folder"
+    );
+    let config = common::write(
+        dir.path(),
+        "pipe.toml",
+        "[solver]\nflow_model = \"orifice+pipe\"\nintegrator = \"adaptive\"\n",
+    );
+    airspring()
+        .args(["simulate", &config, "--orifice-mm", "0"])
+        .assert()
+        .code(2)
+        .stderr(
+            predicate::str::contains("with --orifice-mm 0: invalid parameters")
+                .and(predicate::str::contains("orifice.dead_band"))
+                .and(predicate::str::contains("--orifice-in").not()),
+        );
 }
 
 #[test]

@@ -27,7 +27,7 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
         &ScenarioArgs {
             path: a.path.clone(),
             law: None,
-            orifice_in: a.orifice_in,
+            orifice: a.orifice,
             omega: a.omega,
             integrator: None,
         },
@@ -56,7 +56,7 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
             base.terrain.kind.name()
         )));
     }
-    if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
+    if !a.orifice.given() && base.orifice.open_diameter_m == 0.0 {
         base.orifice.open_diameter_m = 0.5 * M_PER_IN;
     }
     let laws: Vec<LawKind> = if a.law.is_empty() {

@@ -39,7 +39,7 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: None,
-        orifice_in: None,
+        orifice: Default::default(),
         omega: None,
         integrator: None,
     })?;

@@ -17,7 +17,7 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: a.law,
-        orifice_in: a.orifice_in,
+        orifice: a.orifice,
         omega: None,
         integrator: a.integrator,
     })?;

@@ -24,8 +24,7 @@ mod optimize_plot;
 use crate::cli::{Cli, Command};
 
 /// Runs the parsed command.
-pub fn run(mut cli: Cli) -> anyhow::Result<()> {
-    cli.command.resolve_orifice_mm()?;
+pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate::run(&a),
         Command::Init(a) => init::run(&a),

@@ -14,10 +14,10 @@ use crate::road_args;
 
 pub fn run(a: &OrbitsArgs) -> anyhow::Result<()> {
     // Orbits are of the adaptive hybrid model, whatever the scenario integrates with.
-    let mut scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice_in)?;
+    let mut scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice)?;
     let changes = road_args::apply(&mut scenario.params, &a.road)?;
     let mut p = scenario.params;
-    if a.orifice_in.is_none() && p.orifice.open_diameter_m == 0.0 {
+    if !a.orifice.given() && p.orifice.open_diameter_m == 0.0 {
         p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     }
     if p.terrain.kind != TerrainKind::Sine {

@@ -7,7 +7,6 @@ use airspring::analysis::road_ride::{
 };
 use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::{Configuration, TerrainKind, TireContact};
-use airspring::units::M_PER_IN;
 use serde_json::{json, Value};
 use std::io::{self, Write};
 
@@ -45,7 +44,7 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: a.law,
-        orifice_in: a.orifice_in,
+        orifice: a.orifice,
         omega: None,
         integrator: a.integrator,
     })?;
@@ -91,8 +90,8 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         }
         a.configs.iter().map(|&c| c.into()).collect()
     };
-    let open_diameter_m = match a.orifice_in {
-        Some(d) => d * M_PER_IN,
+    let open_diameter_m = match a.orifice.open_diameter_m()? {
+        Some(d_m) => d_m,
         None if p.orifice.open_diameter_m > 0.0 => p.orifice.open_diameter_m,
         None => DEFAULT_OPEN_DIAMETER_M,
     };

@@ -19,9 +19,9 @@ use crate::plot::{self, FrequencyPlot, Role, Series};
 
 pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
     // The rig integrates adaptively whatever the scenario's integrator.
-    let scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice_in)?;
+    let scenario = input::load_adaptive(a.path.as_ref(), a.law, a.orifice)?;
     let mut p = scenario.params;
-    if a.orifice_in.is_none() && p.orifice.open_diameter_m == 0.0 {
+    if !a.orifice.given() && p.orifice.open_diameter_m == 0.0 {
         p.orifice.open_diameter_m = 0.5 * M_PER_IN;
     }
     for (flag, v) in [("--from", a.from), ("--to", a.to)] {

@@ -20,12 +20,12 @@ pub fn accumulator(a: &AccumulatorArgs) -> anyhow::Result<()> {
     let scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: None,
-        orifice_in: a.orifice_in,
+        orifice: a.orifice,
         omega: None,
         integrator: None,
     })?;
     let mut base = scenario.params;
-    if a.orifice_in.is_none() && base.orifice.open_diameter_m == 0.0 {
+    if !a.orifice.given() && base.orifice.open_diameter_m == 0.0 {
         base.orifice.open_diameter_m = 0.5 * M_PER_IN;
     }
     if !(2..=200).contains(&a.volumes) {

@@ -11,7 +11,6 @@ use airspring::analysis::sweep::{
 };
 use airspring::io::sweep_csv;
 use airspring::params::{Configuration, IntegratorKind};
-use airspring::units::M_PER_IN;
 
 use crate::cli::{ScenarioArgs, SweepArgs};
 use crate::input::{self, bad};
@@ -36,7 +35,7 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     let mut scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
         law: a.law,
-        orifice_in: a.orifice_in,
+        orifice: a.orifice,
         omega: None,
         integrator: a.integrator,
     })?;
@@ -95,8 +94,8 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
     } else {
         a.configs.iter().map(|&c| c.into()).collect()
     };
-    let open_diameter_m = match a.orifice_in {
-        Some(d) => d * M_PER_IN,
+    let open_diameter_m = match a.orifice.open_diameter_m()? {
+        Some(d_m) => d_m,
         None if scenario.params.orifice.open_diameter_m > 0.0 => {
             scenario.params.orifice.open_diameter_m
         }

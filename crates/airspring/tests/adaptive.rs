@@ -5,6 +5,8 @@
 
 use airspring::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use airspring::excitation::SineTerrain;
+mod common;
+
 use airspring::integrators::events::locate_sign_change;
 use airspring::integrators::{Dopri5, OdeSystem, StepControl};
 use airspring::model::HybridCar;
@@ -15,6 +17,7 @@ use airspring::run::{
 };
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
+use common::rel;
 
 fn run(law: LawKind, orifice_in: f64, omega: f64, f: impl FnOnce(&mut Parameters)) -> RunReport {
     let mut p = Parameters::thesis();
@@ -24,10 +27,6 @@ fn run(law: LawKind, orifice_in: f64, omega: f64, f: impl FnOnce(&mut Parameters
     p.solver.integrator = IntegratorKind::Adaptive;
     f(&mut p);
     simulate(&p, &mut NoRecording).unwrap()
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a / b - 1.0).abs()
 }
 
 /// Closed spring, passive: no switching, the right-hand side is smooth. The thesis
@@ -44,10 +43,7 @@ fn adaptive_and_thesis_agree_on_smooth_passive_cases() {
             a.measurement.unwrap_or_default().transmissibility,
             t.measurement.unwrap_or_default().transmissibility,
         );
-        assert!(
-            rel(ta, tt) < 5e-3,
-            "ω = {omega}: adaptive {ta}, thesis {tt}"
-        );
+        assert!(rel(ta, tt, 5e-3), "ω = {omega}: adaptive {ta}, thesis {tt}");
         assert_eq!(a.events.unwrap().total(), 0, "nothing switches");
     }
 }
@@ -72,7 +68,7 @@ fn small_amplitude_closed_spring_is_the_linear_oscillator() {
         let den = ((k - m * omega * omega).powi(2) + (omega * c).powi(2)).sqrt();
         let t = r.measurement.unwrap_or_default().transmissibility;
         assert!(
-            rel(t, num / den) < 1e-2,
+            rel(t, num / den, 1e-2),
             "ω = {omega}: {t} vs linear {}",
             num / den
         );
@@ -109,15 +105,15 @@ fn switching_laws_are_step_independent() {
             eprintln!(
                 "{} ω = {omega}: adaptive rtol 1e-5 {t5:.6}, 1e-6 {t6:.6} (change {:.1e}); thesis h 0.0002 {h1:.6}, 0.0001 {h2:.6} (change {:.1e})",
                 law.name(),
-                rel(t5, t6),
-                rel(h1, h2)
+                (t5 / t6 - 1.0).abs(),
+                (h1 / h2 - 1.0).abs()
             );
             assert!(
-                rel(t5, t6) < 2e-3,
+                rel(t5, t6, 2e-3),
                 "{} ω = {omega}: {t5} vs {t6}",
                 law.name()
             );
-            assert!(rel(t5, t6) < 1e-4, "far better than required: {t5} vs {t6}");
+            assert!(rel(t5, t6, 1e-4), "far better than required: {t5} vs {t6}");
         }
     }
 }
@@ -364,7 +360,7 @@ fn steady_state_stops_early_on_a_damped_case() {
         r.measurement.unwrap_or_default().transmissibility,
         full.measurement.unwrap_or_default().transmissibility,
     );
-    assert!(rel(a, b) < 1e-3, "{a} vs {b}");
+    assert!(rel(a, b, 1e-3), "{a} vs {b}");
     assert!(3 * r.rhs_evaluations < 2 * full.rhs_evaluations);
 }
 
@@ -393,7 +389,7 @@ fn steady_state_waits_for_a_subharmonic() {
         .unwrap();
     let half = omega / 2.0 / std::f64::consts::TAU;
     assert!(
-        rel(hz, half) < 0.01,
+        rel(hz, half, 0.01),
         "sprung response {hz} Hz, half the drive {half} Hz"
     );
     // The full 30 s run, not stopped, measured over 20–30 s (its settle window),
@@ -408,7 +404,7 @@ fn steady_state_waits_for_a_subharmonic() {
         full.measurement.unwrap_or_default().transmissibility,
     );
     assert!(
-        rel(a, b) < 5e-3,
+        rel(a, b, 5e-3),
         "{a} at {} s vs {b} at 30 s",
         capped.end_time_s
     );
@@ -440,7 +436,7 @@ fn a_cycle_of_several_periods_is_found_when_looked_for() {
             capped.measurement.unwrap_or_default().transmissibility,
         );
         assert!(
-            rel(a, b) < 1e-3,
+            rel(a, b, 1e-3),
             "{omega} rad/s: {a} on the cycle, {b} over 7–12 s"
         );
         let point = airspring::analysis::sweep::run_point(
@@ -523,7 +519,7 @@ fn an_unsteady_run_is_measured_over_its_settle_window() {
         });
         let reference = fine.measurement.unwrap().transmissibility_maxmin;
         assert!(
-            rel(m.transmissibility, reference) < 2e-3,
+            rel(m.transmissibility, reference, 2e-3),
             "ω {omega}: adaptive {} vs RK4 h = 2e-5 s {reference} over 7–12 s",
             m.transmissibility
         );

@@ -6,10 +6,13 @@
 //! differently-ordered sums), and the printed transmissibilities and response
 //! frequencies to 1e-9 relative.
 
+mod common;
+
 use airspring::io::thesis_input;
 use airspring::io::thesis_output::{parse_row, ThesisOutput};
 use airspring::params::LawKind;
 use airspring::run::{simulate, Sample};
+use common::rel;
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/golden");
 
@@ -69,23 +72,22 @@ fn check(name: &str, law: LawKind) {
         }
     }
     let m = r.measurement.expect("a sine input is measured");
-    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
     assert!(
-        rel(m.transmissibility, gold.trans_final) < 1e-9,
+        rel(m.transmissibility, gold.trans_final, 1e-9),
         "{name}: T {} vs {}",
         m.transmissibility,
         gold.trans_final
     );
     assert!(
-        rel(m.transmissibility_maxmin, gold.trans_maxmin) < 1e-9,
+        rel(m.transmissibility_maxmin, gold.trans_maxmin, 1e-9),
         "{name}: maxmin"
     );
     assert!(
-        rel(m.sprung_response_hz.unwrap(), gold.last_mass_freq_hz) < 1e-9,
+        rel(m.sprung_response_hz.unwrap(), gold.last_mass_freq_hz, 1e-9),
         "{name}: mass freq"
     );
     assert!(
-        rel(m.tire_response_hz.unwrap(), gold.last_tire_freq_hz) < 1e-9,
+        rel(m.tire_response_hz.unwrap(), gold.last_tire_freq_hz, 1e-9),
         "{name}: tire freq"
     );
 }

@@ -5,6 +5,8 @@
 //! tolerance: no numerical chatter), the dwell held, and the fixed-step drivers'
 //! per-step memory converging to the located one.
 
+mod common;
+
 use airspring::control::{
     AnyLaw, ControlInput, ControlLaw, SwitchingOptions, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
 };
@@ -17,6 +19,7 @@ use airspring::run::{
 };
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
+use common::rel;
 use proptest::prelude::*;
 
 const NEW_LAWS: [LawKind; 4] = [
@@ -280,20 +283,20 @@ fn the_fixed_step_memory_converges_to_the_located_one() {
         let located = t(IntegratorKind::Adaptive, 2e-4);
         let (coarse, fine) = (t(IntegratorKind::Rk4, 2e-4), t(IntegratorKind::Rk4, 1e-4));
         let thesis = t(IntegratorKind::Thesis, 2e-4);
-        let rel = |a: f64| (a / located - 1.0).abs();
+        let deviation = |a: f64| (a / located - 1.0).abs();
         eprintln!(
             "{}: adaptive {located:.5}; RK4 h 2e-4 {coarse:.5} ({:.1e}), 1e-4 {fine:.5} ({:.1e}); thesis {thesis:.5} ({:.1e})",
             law.name(),
-            rel(coarse),
-            rel(fine),
-            rel(thesis)
+            deviation(coarse),
+            deviation(fine),
+            deviation(thesis)
         );
         assert!(
-            rel(fine) < rel(coarse) && rel(fine) < 5e-3,
+            deviation(fine) < deviation(coarse) && rel(fine, located, 5e-3),
             "{}",
             law.name()
         );
-        assert!(rel(thesis) < 1e-2, "{}", law.name());
+        assert!(rel(thesis, located, 1e-2), "{}", law.name());
     }
 }
 

@@ -96,14 +96,11 @@ fn free_oscillation_has_the_linearised_natural_frequency() {
         .unwrap()
         * std::f64::consts::TAU;
     let predicted = LinearSpring::of(&p).closed_natural_frequency_rad_s;
-    let err = rel(measured_rad_s, predicted);
-    eprintln!(
-        "free oscillation: {measured_rad_s:.5} rad/s, linearised {predicted:.5} rad/s ({err:+.2e})"
-    );
+    eprintln!("free oscillation: {measured_rad_s:.5} rad/s, linearised {predicted:.5} rad/s");
     // The issue asks for 1%; the 1 mm oscillation is linear to 1e-6, so hold it to 0.1%.
     assert!(
-        err.abs() < 1e-3,
-        "measured {measured_rad_s} rad/s, linearised {predicted} rad/s ({err:+.2e})"
+        rel(measured_rad_s, predicted, 1e-3),
+        "measured {measured_rad_s} rad/s, linearised {predicted} rad/s"
     );
 }
 
@@ -126,13 +123,14 @@ fn small_amplitude_closed_spring_matches_linear_transmissibility() {
                 .unwrap_or_default()
                 .transmissibility_maxmin;
             let expected = closed_linear_transmissibility(&p, omega);
-            let err = rel(t, expected);
             // The issue asks for 2%; the lag and the thesis measurement's sampling leave
             // 0.3% at resonance, so hold it to 1%.
             assert!(
-                err.abs() < 0.01,
-                "{integrator:?} ω = {omega}: T = {t}, linear {expected} ({err:+.2e})"
+                rel(t, expected, 0.01),
+                "{integrator:?} ω = {omega}: T = {t}, linear {expected}"
             );
+            // The deviation, for the report of the worst one.
+            let err = t / expected - 1.0;
             if err.abs() > worst.1.abs() {
                 worst = (omega, err);
             }
@@ -175,14 +173,13 @@ fn small_amplitude_closed_spring_body_over_road_matches_the_two_mass_theory() {
             let coupling = c * s + k;
             let tire = ct * s + kt;
             let expected = (coupling * tire / (a * b - coupling * coupling)).norm();
-            let err = rel(got, expected);
             assert!(
-                err.abs() < 0.01,
-                "{integrator:?} ω = {omega}: x_s/z = {got}, two-mass theory {expected} ({err:+.2e})"
+                rel(got, expected, 0.01),
+                "{integrator:?} ω = {omega}: x_s/z = {got}, two-mass theory {expected}"
             );
             // Body over road is the thesis's T times the tire mass's motion over the road.
             let tire_over_road = m.tire_amplitude_m / p.terrain.amplitude_m;
-            assert!(rel(got, m.transmissibility_maxmin * tire_over_road).abs() < 1e-12);
+            assert!(rel(got, m.transmissibility_maxmin * tire_over_road, 1e-12));
         }
     }
 }
@@ -228,7 +225,7 @@ fn closed_spring_converges_in_the_step_and_across_integrators() {
         half.run.step_s /= 2.0;
         let halved = run(&half).measurement.unwrap_or_default().transmissibility;
         assert!(
-            rel(halved, base).abs() < 0.005,
+            rel(halved, base, 0.005),
             "ω = {omega}: {base} vs {halved} at h/2"
         );
         let rk4 = run(&with_integrator(&p, IntegratorKind::Rk4))
@@ -236,7 +233,7 @@ fn closed_spring_converges_in_the_step_and_across_integrators() {
             .unwrap_or_default()
             .transmissibility;
         assert!(
-            rel(rk4, base).abs() < 0.005,
+            rel(rk4, base, 0.005),
             "ω = {omega}: thesis {base} vs rk4 {rk4}"
         );
     }

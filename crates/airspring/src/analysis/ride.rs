@@ -387,7 +387,8 @@ mod tests {
         // sums give the constant back to rounding.
         for c in [1e160, -1e160, 1e-170, 1e300] {
             let x = vec![c; 3000];
-            let close = |v: f64, to: f64| ((v - to) / to).abs() < 1e-12;
+            let close =
+                |v: f64, to: f64| approx::relative_eq!(v, to, epsilon = 0.0, max_relative = 1e-12);
             assert!(close(rms(&x), c.abs()), "rms {c}: {}", rms(&x));
             assert!(close(max_running_rms(&x, 1e-3, 1.0), c.abs()), "mtvv {c}");
             // ∫ c⁴ dt over 3 s.

@@ -52,7 +52,9 @@ pub fn closed_linear_transmissibility(p: &Parameters, omega_rad_s: f64) -> f64 {
     )
 }
 
-/// Relative difference `a/b − 1`.
-pub fn rel(a: f64, b: f64) -> f64 {
-    a / b - 1.0
+/// Whether `a` and `b` agree to the relative tolerance `tol`: approx's
+/// `relative_eq` with no absolute floor, `|a − b| ≤ tol · max(|a|, |b|)` (NaN agrees
+/// with nothing; the tests' one tolerance helper).
+pub fn rel(a: f64, b: f64, tol: f64) -> bool {
+    approx::relative_eq!(a, b, epsilon = 0.0, max_relative = tol)
 }

@@ -374,7 +374,8 @@ enum Model {
 
 /// The thesis vehicle on its closed spring, released 1 mm above equilibrium with
 /// the road still, an undamped spring and a stiff tire: a free oscillation at
-/// MODEL.md's `ω_n = sqrt(k/m_s)` (linear to 1e-6 at 1 mm). Network: the same car
+/// MODEL.md's `ω_n = sqrt(k/m_s)` (linear to 1e-6 at 1 mm). Each integrator as the
+/// library runs it (thesis mode with its pressure lag). Network: the same car
 /// assembled on the air network.
 fn free_oscillation(method: Method, model: Model) -> Parameters {
     let mut p = Parameters::thesis();

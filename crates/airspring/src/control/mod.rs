@@ -391,11 +391,11 @@ impl ControlLaw for AnyLaw {
         each_law!(self, l => l.orifice_diameter_on_sides_m(positive))
     }
 
+    /// Every law's own (most keep no memory): a new variant must be added to
+    /// `each_law!`, so a learning law cannot silently observe nothing.
     #[inline]
     fn observe(&mut self, s: &ControlInput) {
-        if let AnyLaw::ApproachCutoff(l) = self {
-            l.observe(s);
-        }
+        each_law!(self, l => l.observe(s))
     }
 }
 
@@ -433,5 +433,29 @@ mod tests {
         assert_eq!(above.orifice_diameter_m(&at(0.01, 0.1)), d);
         let below = AnyLaw::new(LawKind::ApproachCutoff, d, 9.5, Some(6.0));
         assert_eq!(below.orifice_diameter_m(&at(0.01, 0.1)), 0.0);
+    }
+
+    #[test]
+    fn every_law_observes_through_any_law() {
+        // The learning law learns through the registry; the memoryless ones stay as built.
+        let s = |t: f64| ControlInput {
+            t_s: t,
+            sprung_displacement_m: (4.0 * t).sin(),
+            ..ControlInput::default()
+        };
+        for &kind in LawKind::ALL {
+            let mut law = AnyLaw::new(kind, 0.0127, 9.5, None);
+            let built = law;
+            for i in 0..2000 {
+                law.observe(&s(i as f64 * 1e-2));
+            }
+            match law {
+                AnyLaw::ApproachCutoff(l) => {
+                    let w = l.estimator.estimate_rad_s().expect("an estimate");
+                    assert!((w - 4.0).abs() < 0.1, "{w}");
+                }
+                other => assert_eq!(other, built, "{kind:?}"),
+            }
+        }
     }
 }

@@ -315,7 +315,7 @@ pub fn stiffness_at_until(
         cycles += 1;
         let t_start = t;
         let t_end = cycles as f64 * period;
-        let e_start = rig.air.stored_energy_j(&y, rig.motion(t).1);
+        let e_start = rig.corner.air.stored_energy_j(&y, rig.motion(t).1);
         let (mut a, mut b, mut mean, mut work) = (0.0, 0.0, 0.0, 0.0);
         let mut take = |rig: &SpringRig<_>, tj: f64, yj: &State| -> Result<(), Error> {
             let (r, force) = rig.evaluate(tj, yj, &mut scratch)?;
@@ -324,7 +324,7 @@ pub fn stiffness_at_until(
             b += force * cs;
             mean += force;
             let (_, hj, rate) = rig.motion(tj);
-            work -= r.spring_pressure_pa * rig.air.geometry.shape(hj).volume_slope_m2 * rate;
+            work -= r.spring_pressure_pa * rig.corner.air.geometry.shape(hj).volume_slope_m2 * rate;
             Ok(())
         };
         let mut j = 1;
@@ -346,7 +346,7 @@ pub fn stiffness_at_until(
             });
             if d != rig.diameter_m || (cycles == 1 && quarter == 0) {
                 if d == 0.0 {
-                    rig.air.close(&mut y);
+                    rig.corner.air.close(&mut y);
                 }
                 rig.diameter_m = d;
                 dopri.restart();
@@ -411,7 +411,7 @@ pub fn stiffness_at_until(
         }
         let n = m as f64;
         let (a, b) = (2.0 * a / n, 2.0 * b / n);
-        let e_end = rig.air.stored_energy_j(&y, rig.motion(t).1);
+        let e_end = rig.corner.air.stored_energy_j(&y, rig.motion(t).1);
         let point = |steady| {
             let k = (a * a + b * b).sqrt() / s.amplitude_m;
             StiffnessPoint {

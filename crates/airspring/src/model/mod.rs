@@ -6,10 +6,13 @@
 //!   and the sliding motion on the dead band (what the adaptive driver runs);
 //! - [`network`]: the car on the air network (pipe, gas temperatures), a switched
 //!   system of the law's modes, for the adaptive driver;
-//! - [`rig`]: the spring alone, driven in displacement on a test rig.
+//! - [`rig`]: the spring alone, driven in displacement on a test rig;
+//! - [`corner`]: the air-spring corner the network car and the rig are built from,
+//!   and the discrete elements (memory, valve, levelling) of the two-volume cars.
 //!
 //! [`HybridSystem`] is what the adaptive driver needs of a switched system.
 
+pub mod corner;
 pub mod hybrid;
 pub mod network;
 pub mod rig;

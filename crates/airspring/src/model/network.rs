@@ -8,18 +8,21 @@
 //! closed valve holds the air still); opening starts it from rest. The thesis's
 //! dead band belongs to its two-volume orifice model and is not part of the
 //! network (validation asks for `orifice.dead_band = 0`).
+//!
+//! The car is one [`Corner`] with the body and the wheel: the corner takes the
+//! spring's height and rate and gives the force; the masses move under it.
 
 use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::{OdeSystem, StepControl};
+use crate::model::corner::{Corner, CornerInput};
 use crate::model::hybrid::{Switched, MAX_EVENTS};
 use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    AirNetwork, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, StopContact,
-    Stops, STATE_CAPACITY,
+    Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, StopContact, STATE_CAPACITY,
 };
 
 /// Model + control law + terrain on the air network.
@@ -27,14 +30,12 @@ use crate::physics::{
 pub struct NetworkCar<C, T, F> {
     /// The masses' constants (its two-volume air is not used).
     pub car: QuarterCar,
-    /// Spring, accumulator and the path between them.
-    pub air: AirNetwork<F>,
+    /// Spring, accumulator, the path between them, and the stops.
+    pub corner: Corner<F>,
     /// The control law.
     pub control: C,
     /// The road.
     pub terrain: T,
-    /// Bump and rebound stops.
-    pub stops: Stops,
     /// The law's diameter in the current mode (0 = closed).
     pub diameter_m: f64,
     /// Which stops touch in the current mode.
@@ -47,13 +48,12 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> NetworkCar<C, T, F> {
     /// The car of `p` with this law, road and restriction (used if the path is algebraic).
     pub fn new(p: &Parameters, control: C, terrain: T, flow: F) -> Result<Self, LayoutFull> {
         let car = QuarterCar::new(p);
-        let air = AirNetwork::new(p, flow, car.sprung_mass_kg * car.gravity_m_s2)?;
+        let corner = Corner::new(p, flow, car.sprung_mass_kg * car.gravity_m_s2)?;
         Ok(Self {
             car,
-            air,
+            corner,
             control,
             terrain,
-            stops: Stops::of(p),
             diameter_m: 0.0,
             contact: StopContact::default(),
             evaluations: 0,
@@ -75,7 +75,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> OdeSystem<STATE_CAPACITY> for Netw
 
     #[inline]
     fn dimension(&self) -> usize {
-        self.air.layout.dimension()
+        self.corner.air.layout.dimension()
     }
 }
 
@@ -87,7 +87,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
     }
 
     fn layout(&self) -> &StateLayout {
-        &self.air.layout
+        &self.corner.air.layout
     }
 
     fn evaluations(&self) -> u64 {
@@ -96,13 +96,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
 
     fn initial_state(&self, p: &Parameters) -> State {
         let mut y = self.car.initial_state(p);
-        self.air.set_static_air(&mut y);
+        self.corner.air.set_static_air(&mut y);
         y
     }
 
     fn choose_initial_mode(&mut self, t: f64, y: &State) {
         self.diameter_m = self.law_diameter(t, y).max(0.0);
-        self.contact = self.stops.contact_at(self.car.height_m(y));
+        self.contact = self.corner.stops_at(self.car.height_m(y));
     }
 
     fn switching(
@@ -117,7 +117,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             .control
             .switching_functions(&ControlInput::of_state(t, y), &mut gl);
         g[..n].copy_from_slice(&gl[..n]);
-        let m = n + self.stops.switching(self.car.height_m(y), &mut g[n..]);
+        let m = n + self.corner.switching(self.car.height_m(y), &mut g[n..]);
         side[..m].fill(None);
         Ok((n, m))
     }
@@ -134,13 +134,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         n_law: usize,
     ) -> Result<Switched, SimError> {
         if index >= n_law {
-            // The function that crossed toggles its stop (the located point may lie a
-            // rounding error short of the root, so its sign does not decide).
-            if index == n_law && self.stops.bump.is_some() {
-                self.contact.bump = !self.contact.bump;
-            } else {
-                self.contact.rebound = !self.contact.rebound;
-            }
+            // The corner's own event: the function that crossed toggles its stop.
+            let event = self.corner.event(index - n_law);
+            self.corner.switch(&mut self.contact, event);
             return Ok(Switched {
                 stop: true,
                 ..Switched::default()
@@ -148,7 +144,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
         }
         let d = self.law_diameter(t, y).max(0.0);
         if d == 0.0 {
-            self.air.close(y);
+            self.corner.close(y);
         }
         self.diameter_m = d;
         Ok(Switched {
@@ -162,15 +158,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
     fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
         let road = self.terrain.road(t);
         let h = self.car.height_m(y);
-        let rate = y.sprung_velocity_m_s() - y.tire_velocity_m_s();
-        let air = self
-            .air
-            .rates(y, h, rate, self.diameter_m, out)
-            .map_err(|e| e.at(t))?;
-        let p0 = self.air.spring.ambient_pressure_pa;
-        let force =
-            (air.spring_pressure_pa - p0) * air.area_m2 + self.stops.force_n(h, self.contact);
-        self.car.mechanics(&y.0, road, force, &mut out.0);
+        let input = CornerInput {
+            height_m: h,
+            height_rate_m_s: y.sprung_velocity_m_s() - y.tire_velocity_m_s(),
+            diameter_m: self.diameter_m,
+            stops: self.contact,
+        };
+        let corner = self.corner.evaluate(y, &input, out).map_err(|e| e.at(t))?;
+        let air = corner.air;
+        self.car.mechanics(&y.0, road, corner.force_n, &mut out.0);
         for (quantity, value) in [
             ("sprung-mass acceleration (m/s²)", out.sprung_velocity_m_s()),
             ("tire-mass acceleration (m/s²)", out.tire_velocity_m_s()),
@@ -196,7 +192,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
     }
 
     fn outside_stroke(&self, y: &State) -> bool {
-        self.air.geometry.outside_stroke(self.car.height_m(y))
+        self.corner.outside_stroke(self.car.height_m(y))
     }
 
     fn accept_step(&mut self, t: f64, y: &State) {
@@ -204,7 +200,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
     }
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {
-        let total = self.air.total_air_kg;
-        (self.air.air_mass_from_pressures(y, self.car.height_m(y)) - total) / total
+        self.corner.air_mass_drift_rel(y, self.car.height_m(y))
     }
 }

@@ -3,21 +3,21 @@
 //! from its static height H, `h(t) = H − x(t)`, and the air network responds.
 //! The force on the rig is the air's, gauge pressure × effective area, plus the
 //! stops' where they touch; the viscous c_s of the car is not part of it (it
-//! belongs to the masses' equations).
+//! belongs to the masses' equations). The rig is one [`Corner`] driven in
+//! displacement.
 
 use crate::error::SimError;
 use crate::integrators::OdeSystem;
+use crate::model::corner::{Corner, CornerInput};
 use crate::params::Parameters;
 use crate::physics::state::{LayoutFull, AIR};
-use crate::physics::{AirNetwork, AirRates, FlowModel, State, StateVector, Stops, STATE_CAPACITY};
+use crate::physics::{AirRates, FlowModel, State, StateVector, STATE_CAPACITY};
 
-/// The rig: the air network, the motion it imposes and the path's opening.
+/// The rig: the corner, the motion it imposes and the path's opening.
 #[derive(Debug, Clone)]
 pub struct SpringRig<F> {
-    /// Spring, accumulator and path, charged at the static height.
-    pub air: AirNetwork<F>,
-    /// Bump and rebound stops (their force adds to the air's).
-    pub stops: Stops,
+    /// Spring, accumulator, path and stops, charged at the static height.
+    pub corner: Corner<F>,
     /// Static height H (m).
     pub static_height_m: f64,
     /// Amplitude X of the compression (m).
@@ -45,8 +45,7 @@ impl<F: FlowModel> SpringRig<F> {
         q.air_spring.design_height_m = static_height_m;
         let weight = p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2;
         Ok(Self {
-            air: AirNetwork::new(&q, flow, weight)?,
-            stops: Stops::of(p),
+            corner: Corner::new(&q, flow, weight)?,
             static_height_m,
             amplitude_m,
             omega_rad_s,
@@ -58,7 +57,7 @@ impl<F: FlowModel> SpringRig<F> {
     /// The static air state.
     pub fn initial_state(&self) -> State {
         let mut y = State::default();
-        self.air.set_static_air(&mut y);
+        self.corner.air.set_static_air(&mut y);
         y
     }
 
@@ -84,13 +83,14 @@ impl<F: FlowModel> SpringRig<F> {
     ) -> Result<(AirRates, f64), SimError> {
         let (_, h, rate) = self.motion(t);
         out.0[..AIR].fill(0.0);
-        let r = self
-            .air
-            .rates(y, h, rate, self.diameter_m, out)
-            .map_err(|e| e.at(t))?;
-        let p0 = self.air.spring.ambient_pressure_pa;
-        let stops = self.stops.force_n(h, self.stops.contact_at(h));
-        Ok((r, (r.spring_pressure_pa - p0) * r.area_m2 + stops))
+        let input = CornerInput {
+            height_m: h,
+            height_rate_m_s: rate,
+            diameter_m: self.diameter_m,
+            stops: self.corner.stops_at(h),
+        };
+        let c = self.corner.evaluate(y, &input, out).map_err(|e| e.at(t))?;
+        Ok((c.air, c.force_n))
     }
 }
 
@@ -104,6 +104,6 @@ impl<F: FlowModel> OdeSystem<STATE_CAPACITY> for SpringRig<F> {
 
     #[inline]
     fn dimension(&self) -> usize {
-        self.air.layout.dimension()
+        self.corner.air.layout.dimension()
     }
 }

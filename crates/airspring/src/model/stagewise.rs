@@ -29,6 +29,7 @@ use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, S
 use crate::error::{SimError, TerrainError};
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
+use crate::model::corner::CornerElements;
 use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
@@ -62,20 +63,11 @@ pub struct StagewiseCar<C, T, F> {
     road_cache: (f64, RoadInput),
     /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
     accumulator: AccumulatorMemo,
-    /// Hysteresis and dwell of the law ([`Self::with_switching`]).
-    switching_options: SwitchingOptions,
-    /// The law's memory, when it runs with one (set at [`Self::start_law`]).
-    memory: Option<LawMemory>,
     /// The accelerometer's filter, for a law on its estimates.
     pub sensor: Option<AccelFilter>,
-    /// The valve's constants ([`Self::with_valve`]).
-    valve_spec: Option<Valve>,
-    /// The valve, when there is one (set at [`Self::start_law`]).
-    valve: Option<ValveState>,
-    /// The levelling loop and the load step ([`Self::with_levelling`]).
-    levelling: Option<Levelling>,
-    /// Their discrete state (the load flag is decided per evaluation).
-    levelling_state: LevellingState,
+    /// The law's memory, the valve, the levelling loop (the load flag is decided
+    /// per evaluation here); started at [`Self::start_law`].
+    elements: CornerElements,
 }
 
 impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
@@ -91,9 +83,7 @@ impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
             DeadBand::new(params.orifice.dead_band),
             params.solver.uses_pressure_lag(),
         )
-        .with_switching(SwitchingOptions::of(params))
-        .with_valve(Valve::of(&params.valve))
-        .with_levelling(params))
+        .with_elements(params))
     }
 }
 
@@ -123,20 +113,22 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             evaluations: 0,
             road_cache: (f64::NAN, RoadInput::default()),
             accumulator: AccumulatorMemo::new(),
-            switching_options: SwitchingOptions::default(),
-            memory: None,
             sensor,
-            valve_spec: None,
-            valve: None,
-            levelling: None,
-            levelling_state: LevellingState::default(),
+            elements: CornerElements::default(),
         }
+    }
+
+    /// The system with the law's switching, the valve and the levelling loop
+    /// `params` names ([`CornerElements::of`]; none: the thesis's car bit for bit).
+    pub fn with_elements(mut self, params: &Parameters) -> Self {
+        self.elements = CornerElements::of(params, &mut self.layout);
+        self
     }
 
     /// The system with the levelling loop and load step `params` names (neither:
     /// the thesis's car bit for bit); the levelling slots follow the others.
     pub fn with_levelling(mut self, params: &Parameters) -> Self {
-        self.levelling = Levelling::of(params, &mut self.layout);
+        self.elements.set_levelling(params, &mut self.layout);
         self
     }
 
@@ -144,37 +136,37 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// at rest on it.
     pub fn initial_state(&self, p: &Parameters) -> State {
         let mut y = self.car.initial_state(p);
-        if let Some(l) = &self.levelling {
-            l.init_filter(&mut y);
-        }
+        self.elements.init_filter(&mut y);
         y
     }
 
     /// The levelling loop's discrete state.
     pub fn levelling_state(&self) -> &LevellingState {
-        &self.levelling_state
+        self.elements.levelling_state()
     }
 
     /// The levelling valve's row at `y` (with levelling).
     pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
-        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
-        let (ps, _, rho_s, ..) = self.car.pressures(y);
-        Some(l.reading(&self.levelling_state, y, ps, rho_s))
+        self.elements.levelling_reading(
+            &self.car.spring,
+            self.car.height_m(y),
+            y.spring_air_kg(),
+            y,
+        )
     }
 
     /// The air added and vented and the balance at `y` (with levelling).
     pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
-        let l = self.levelling.as_ref().filter(|l| l.slots.is_some())?;
-        Some(self.car.air_ledger(l, self.levelling_state.loaded, y))
+        self.elements.air_ledger(&self.car, y)
     }
 
     /// The relative change of the total air `m₀ + added − vented`, from the gas law.
     pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
-        match &self.levelling {
+        match &self.elements.levelling {
             None => self.car.air_mass_drift_rel(y),
             Some(l) => self
                 .car
-                .levelled(l, self.levelling_state.loaded, y)
+                .levelled(l, self.elements.levelling_state.loaded, y)
                 .air_mass_drift_rel(y),
         }
     }
@@ -182,7 +174,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The system with a valve between the law and the orifice (`None`: the orifice
     /// follows the law, as in the thesis).
     pub fn with_valve(mut self, valve: Option<Valve>) -> Self {
-        self.valve_spec = valve;
+        self.elements.valve_spec = valve;
         self
     }
 
@@ -195,7 +187,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The diameter the law (or its memory) commands at `(t, y)`.
     #[inline]
     fn command_m(&self, t: f64, y: &State) -> f64 {
-        match &self.memory {
+        match &self.elements.memory {
             Some(m) => m.diameter_m(),
             None => self.control.orifice_diameter_m(&self.input(t, y)),
         }
@@ -204,27 +196,23 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The system with the law run under hysteresis bands and a dwell time (none:
     /// the law as it is, decided at every evaluation).
     pub fn with_switching(mut self, options: SwitchingOptions) -> Self {
-        self.switching_options = options;
+        self.elements.switching_options = options;
         self
     }
 
     /// Starts the law's memory (no memory is needed without hysteresis or dwell) and
     /// the valve, at rest at the law's command, at the run's initial state.
     pub fn start_law(&mut self, t: f64, y: &State) {
-        self.memory = LawMemory::start(&self.control, self.switching_options, &self.input(t, y));
-        self.valve = self
-            .valve_spec
-            .map(|v| ValveState::start(v, t, self.command_m(t, y)));
-        if let Some(l) = &self.levelling {
-            self.levelling_state = l.start(t, y);
-        }
+        let input = self.input(t, y);
+        self.elements.start(&self.control, &input, t, y);
     }
 
     /// After an accepted step ending at `(t, y)`: the law's memory reads the state,
     /// and the valve takes the law's command there.
     #[inline(always)]
     pub fn accept_step(&mut self, t: f64, y: &State) -> Result<(), SimError> {
-        if self.memory.is_none() && self.valve.is_none() && self.levelling.is_none() {
+        let e = &self.elements;
+        if e.memory.is_none() && e.valve.is_none() && e.levelling.is_none() {
             return Ok(());
         }
         self.accept_with_memory(t, y)
@@ -234,33 +222,34 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// inner loop).
     #[inline(never)]
     fn accept_with_memory(&mut self, t: f64, y: &State) -> Result<(), SimError> {
-        if let Some(m) = &mut self.memory {
+        if let Some(m) = &mut self.elements.memory {
             m.observe(
                 &self.control,
                 &ControlInput::sensed(t, y, self.sensor.as_ref()),
             );
         }
-        if self.valve.is_some() {
+        if self.elements.valve.is_some() {
             let d = self.command_m(t, y);
-            if let Some(v) = &mut self.valve {
+            if let Some(v) = &mut self.elements.valve {
                 v.advance(t);
                 v.command(t, d)?;
             }
         }
-        if let Some(l) = &self.levelling {
-            l.sample(&mut self.levelling_state, t, y);
+        let e = &mut self.elements;
+        if let Some(l) = &e.levelling {
+            l.sample(&mut e.levelling_state, t, y);
         }
         Ok(())
     }
 
     /// The valve, if there is one.
     pub fn valve(&self) -> Option<&ValveState> {
-        self.valve.as_ref()
+        self.elements.valve()
     }
 
     /// The law's memory, if it runs with one.
     pub fn law_memory(&self) -> Option<&LawMemory> {
-        self.memory.as_ref()
+        self.elements.law_memory()
     }
 
     /// One evaluation that changes nothing (not the lag, not the counters): for
@@ -277,7 +266,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         y: &State,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let d = match (&self.valve, &self.memory) {
+        let d = match (&self.elements.valve, &self.elements.memory) {
             (Some(v), _) => v.diameter_m(t),
             (None, Some(m)) => m.diameter_m(),
             (None, None) => self.control.orifice_diameter_m(&self.input(t, y)),
@@ -286,14 +275,14 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             Some(p) => ForcePressure::Given(p),
             None => ForcePressure::Current,
         };
-        if let Some(l) = &self.levelling {
+        if let Some(l) = &self.elements.levelling {
             return self.evaluate_levelled(l, t, road, y, d, force, dydt);
         }
         let r = self
             .car
             .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
             .map_err(|e| e.at(t));
-        if self.valve.is_none() && self.sensor.is_none() {
+        if self.elements.valve.is_none() && self.sensor.is_none() {
             // The thesis's path: the evaluation as the two volumes give it.
             return r;
         }
@@ -321,7 +310,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         let ev = self.with_extras(ev, y, dydt);
         let rho_s = y.spring_air_kg() / car.spring.volume_m3(ev.height_m);
         l.add_flows(
-            self.levelling_state.valve,
+            self.elements.levelling_state.valve,
             ev.spring_pressure_pa,
             rho_s,
             y,
@@ -333,7 +322,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// An evaluation with the valve's command recorded and the filter's rates written.
     #[inline(never)]
     fn with_extras(&self, mut ev: Evaluation, y: &State, dydt: &mut State) -> Evaluation {
-        if let Some(v) = &self.valve {
+        if let Some(v) = &self.elements.valve {
             ev.orifice_command_diameter_m = v.command_diameter_m();
         }
         if let Some(f) = &self.sensor {

@@ -94,6 +94,9 @@ pub struct AirNetwork<F> {
     pub layout: StateLayout,
     temperature_slot: Option<usize>,
     column_slot: Option<usize>,
+    /// The slot of the spring's air: the core's, or one allocated for a corner of
+    /// several ([`Self::allocate`]).
+    air_slot: usize,
     /// Air in spring and accumulator together (kg).
     pub total_air_kg: f64,
     /// Static absolute pressure (Pa).
@@ -105,9 +108,32 @@ impl<F: FlowModel> AirNetwork<F> {
     /// The network a parameter set names, charged to carry `sprung_weight_n` at the
     /// design height; `flow` is its restriction if the path is algebraic.
     pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
+        Self::build(p, flow, sprung_weight_n, StateLayout::core(), AIR)
+    }
+
+    /// [`Self::new`] with its slots (the spring's air first) allocated from `layout`,
+    /// for one corner of several; the network's layout is then `layout` after them.
+    pub fn allocate(
+        p: &Parameters,
+        flow: F,
+        sprung_weight_n: f64,
+        layout: &mut StateLayout,
+    ) -> Result<Self, LayoutFull> {
+        let air_slot = layout.allocate(&["spring air mass (kg)"])?;
+        let network = Self::build(p, flow, sprung_weight_n, *layout, air_slot)?;
+        *layout = network.layout;
+        Ok(network)
+    }
+
+    fn build(
+        p: &Parameters,
+        flow: F,
+        sprung_weight_n: f64,
+        mut layout: StateLayout,
+        air_slot: usize,
+    ) -> Result<Self, LayoutFull> {
         let spring = AirSpring::new(p);
         let geometry = Geometry::of(p);
-        let mut layout = StateLayout::core();
         let gas = match HeatExchange::of(p) {
             None => NetworkGas::Polytropic,
             Some(heat) => {
@@ -152,6 +178,7 @@ impl<F: FlowModel> AirNetwork<F> {
             layout,
             temperature_slot,
             column_slot,
+            air_slot,
             total_air_kg: static_spring_air_kg + density * spring.accumulator_volume_m3,
             static_pressure_pa: pressure,
             static_spring_air_kg,
@@ -161,7 +188,7 @@ impl<F: FlowModel> AirNetwork<F> {
     /// Puts the static air state in `y`'s air slots: the spring's air, the wall's
     /// temperature, a column at rest.
     pub fn set_static_air(&self, y: &mut State) {
-        y.set_spring_air_kg(self.static_spring_air_kg);
+        y.set_slot(self.air_slot, self.static_spring_air_kg);
         if let (Some(i), NetworkGas::Thermal(t)) = (self.temperature_slot, self.gas) {
             y.set_slot(i, t.wall_k);
             y.set_slot(i + 1, t.wall_k);
@@ -169,6 +196,16 @@ impl<F: FlowModel> AirNetwork<F> {
         if let Some(i) = self.column_slot {
             y.set_slot(i, 0.0);
         }
+    }
+
+    /// The slot of the spring's air.
+    pub fn air_slot(&self) -> usize {
+        self.air_slot
+    }
+
+    /// The spring's static air (kg).
+    pub fn static_spring_air_kg(&self) -> f64 {
+        self.static_spring_air_kg
     }
 
     /// The slot of the column's flow, if the path has one.
@@ -203,8 +240,8 @@ impl<F: FlowModel> AirNetwork<F> {
     #[inline]
     pub fn pressures(&self, y: &State, height_m: f64) -> (f64, f64, f64, f64) {
         let s = &self.spring;
-        let rho_s = y.0[AIR] / self.geometry.shape(height_m).volume_m3;
-        let rho_a = (self.total_air_kg - y.0[AIR]) / s.accumulator_volume_m3;
+        let rho_s = y.0[self.air_slot] / self.geometry.shape(height_m).volume_m3;
+        let rho_a = (self.total_air_kg - y.0[self.air_slot]) / s.accumulator_volume_m3;
         match (self.gas, self.temperature_slot) {
             (NetworkGas::Thermal(t), Some(i)) => {
                 (rho_s * t.r * y.0[i], rho_a * t.r * y.0[i + 1], rho_s, rho_a)
@@ -225,20 +262,68 @@ impl<F: FlowModel> AirNetwork<F> {
         diameter_m: f64,
         out: &mut State,
     ) -> Result<AirRates, EvalError> {
-        let m_s = y.0[AIR];
+        let m_s = y.0[self.air_slot];
         let m_a = self.total_air_kg - m_s;
-        for (quantity, value) in [
-            ("spring air mass (kg)", m_s),
-            ("accumulator air mass (kg)", m_a),
-        ] {
-            if value.is_nan() {
-                return Err(EvalError::NonFinite { quantity, value });
-            }
-            if value <= 0.0 {
-                return Err(EvalError::NonPositiveAir { quantity, value });
-            }
-        }
+        check_air(m_s, m_a)?;
         let (ps, pa, rho_s, rho_a) = self.pressures(y, height_m);
+        let sides = Sides {
+            m_s,
+            m_a,
+            ps,
+            pa,
+            rho_s,
+            rho_a,
+        };
+        self.rates_between(y, height_m, height_rate_m_s, diameter_m, sides, out)
+    }
+
+    /// [`Self::rates`] of a spring on an accumulator that is not its own (a corner of
+    /// several on one accumulator): its air `accumulator_air_kg` at `(p_a, ρ_a)` comes
+    /// from the assembly. Polytropic gas only (a thermal network's accumulator
+    /// temperature is the network's own state).
+    #[inline]
+    #[allow(clippy::too_many_arguments)] // those of `rates` and the accumulator's three
+    pub fn rates_on_accumulator(
+        &self,
+        y: &State,
+        height_m: f64,
+        height_rate_m_s: f64,
+        diameter_m: f64,
+        (accumulator_air_kg, pa, rho_a): (f64, f64, f64),
+        out: &mut State,
+    ) -> Result<AirRates, EvalError> {
+        let m_s = y.0[self.air_slot];
+        check_air(m_s, accumulator_air_kg)?;
+        let rho_s = m_s / self.geometry.shape(height_m).volume_m3;
+        let sides = Sides {
+            m_s,
+            m_a: accumulator_air_kg,
+            ps: self.spring.pressure_pa(rho_s),
+            pa,
+            rho_s,
+            rho_a,
+        };
+        self.rates_between(y, height_m, height_rate_m_s, diameter_m, sides, out)
+    }
+
+    /// The path's flow, the temperatures' rates and the checks, given both sides.
+    #[inline(always)]
+    fn rates_between(
+        &self,
+        y: &State,
+        height_m: f64,
+        height_rate_m_s: f64,
+        diameter_m: f64,
+        Sides {
+            m_s,
+            m_a,
+            ps,
+            pa,
+            rho_s,
+            rho_a,
+        }: Sides,
+        out: &mut State,
+    ) -> Result<AirRates, EvalError> {
         let q = match self.path {
             NetworkPath::Restriction(ref f) => f
                 .mass_flow_kg_s(&OrificeState {
@@ -250,7 +335,7 @@ impl<F: FlowModel> AirNetwork<F> {
                 })
                 .map_err(EvalError::Flow)?,
             NetworkPath::Column(ref c) => {
-                let i = self.column_slot.unwrap_or(AIR);
+                let i = self.column_slot.unwrap_or(self.air_slot);
                 if diameter_m > 0.0 {
                     let q = y.0[i];
                     out.0[i] = c.flow_rate_kg_s2(pa - ps, q, 0.5 * (rho_s + rho_a), diameter_m);
@@ -261,7 +346,7 @@ impl<F: FlowModel> AirNetwork<F> {
                 }
             }
         };
-        out.0[AIR] = q;
+        out.0[self.air_slot] = q;
         let mut rates = AirRates {
             spring_pressure_pa: ps,
             accumulator_pressure_pa: pa,
@@ -326,4 +411,32 @@ impl<F: FlowModel> AirNetwork<F> {
             NetworkGas::Polytropic => None,
         }
     }
+}
+
+/// Both volumes' air, pressures and densities in one evaluation.
+#[derive(Clone, Copy)]
+struct Sides {
+    m_s: f64,
+    m_a: f64,
+    ps: f64,
+    pa: f64,
+    rho_s: f64,
+    rho_a: f64,
+}
+
+/// Both air masses positive and not NaN.
+#[inline(always)]
+fn check_air(m_s: f64, m_a: f64) -> Result<(), EvalError> {
+    for (quantity, value) in [
+        ("spring air mass (kg)", m_s),
+        ("accumulator air mass (kg)", m_a),
+    ] {
+        if value.is_nan() {
+            return Err(EvalError::NonFinite { quantity, value });
+        }
+        if value <= 0.0 {
+            return Err(EvalError::NonPositiveAir { quantity, value });
+        }
+    }
+    Ok(())
 }

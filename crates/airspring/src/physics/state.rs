@@ -204,6 +204,14 @@ impl StateLayout {
         }
     }
 
+    /// No slot in use: for an assembly with no masses (a rig of several corners).
+    pub fn empty() -> Self {
+        Self {
+            dimension: 0,
+            names: [""; STATE_CAPACITY],
+        }
+    }
+
     /// Slots in use.
     #[inline]
     pub fn dimension(&self) -> usize {

@@ -20,14 +20,14 @@ pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;
 pub use record::{EventCounts, Needs, NoRecording, Recorder, RunReport, Sample, StepOutcome};
 
-use crate::control::{AnyLaw, ControlLaw, SwitchingOptions};
+use crate::control::{AnyLaw, ControlLaw};
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, Terrain};
 use crate::integrators::{Rk4, ThesisIntegrator};
 use crate::model::HybridSystem;
 use crate::model::{HybridCar, NetworkCar, StagewiseCar};
 use crate::params::{IntegratorKind, Parameters};
-use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, State, Valve};
+use crate::physics::{AnyFlow, DeadBand, FlowModel, QuarterCar, State};
 
 /// Runs the vehicle of `params` with the given control law, terrain and flow law,
 /// under the integrator `params` names; `recorder` gets the output rows. Checks
@@ -106,10 +106,8 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
                 .into());
             }
             let lag = params.solver.uses_pressure_lag();
-            let system = StagewiseCar::new(car, law, terrain, flow, band, lag)
-                .with_switching(SwitchingOptions::of(params))
-                .with_valve(Valve::of(&params.valve))
-                .with_levelling(params);
+            let system =
+                StagewiseCar::new(car, law, terrain, flow, band, lag).with_elements(params);
             if params.solver.integrator == IntegratorKind::Thesis {
                 FixedStepRun::start(params, system, ThesisIntegrator::new(h))?.run(recorder)?
             } else {
@@ -117,10 +115,7 @@ pub fn simulate_with_start<C: ControlLaw, T: Terrain, F: FlowModel>(
             }
         }
         IntegratorKind::Adaptive => {
-            let system = HybridCar::new(car, law, terrain, flow, band)
-                .with_switching(SwitchingOptions::of(params))
-                .with_valve(Valve::of(&params.valve))
-                .with_levelling(params);
+            let system = HybridCar::new(car, law, terrain, flow, band).with_elements(params);
             return run_adaptive(params, system, options, recorder);
         }
     };

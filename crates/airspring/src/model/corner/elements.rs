@@ -1,0 +1,116 @@
+//! The corner's discrete elements beside its law, assembled once for every car
+//! model: the law's memory (hysteresis, dwell), the valve between the law and the
+//! orifice, and the levelling loop with the load step. The stage-by-stage car and
+//! the switched car drive them differently (sampled at step ends, or switched at
+//! located events); what they are, how they start and what they report is here.
+
+use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
+use crate::params::Parameters;
+use crate::physics::{
+    AirLedger, AirSpring, Levelling, LevellingReading, LevellingState, QuarterCar, State,
+    StateLayout, Valve, ValveState,
+};
+
+/// Memory, valve and levelling of one corner, with their discrete states.
+#[derive(Debug, Clone, Default)]
+pub struct CornerElements {
+    /// Hysteresis and dwell of the law.
+    pub(crate) switching_options: SwitchingOptions,
+    /// The law's memory, when it runs with one (set at [`Self::start`]).
+    pub(crate) memory: Option<LawMemory>,
+    /// The valve's constants.
+    pub(crate) valve_spec: Option<Valve>,
+    /// The valve, when there is one (set at [`Self::start`]).
+    pub(crate) valve: Option<ValveState>,
+    /// The levelling loop and the load step.
+    pub(crate) levelling: Option<Levelling>,
+    /// Their discrete state.
+    pub(crate) levelling_state: LevellingState,
+}
+
+impl CornerElements {
+    /// The elements `params` names (none: the thesis's corner); the levelling slots
+    /// are allocated from `layout`.
+    pub fn of(params: &Parameters, layout: &mut StateLayout) -> Self {
+        let mut e = Self::default();
+        e.switching_options = SwitchingOptions::of(params);
+        e.valve_spec = Valve::of(&params.valve);
+        e.set_levelling(params, layout);
+        e
+    }
+
+    /// The levelling loop and load step `params` names, its slots from `layout`.
+    pub fn set_levelling(&mut self, params: &Parameters, layout: &mut StateLayout) {
+        self.levelling = Levelling::of(params, layout);
+    }
+
+    /// Starts the law's memory, the valve (at rest at the law's command) and the
+    /// levelling loop at `(t, y)`; returns the law's command (m).
+    pub fn start<C: ControlLaw>(
+        &mut self,
+        control: &C,
+        input: &ControlInput,
+        t: f64,
+        y: &State,
+    ) -> f64 {
+        if let Some(l) = &self.levelling {
+            self.levelling_state = l.start(t, y);
+        }
+        self.memory = LawMemory::start(control, self.switching_options, input);
+        let d = match &self.memory {
+            Some(m) => m.diameter_m(),
+            None => control.orifice_diameter_m(input),
+        };
+        self.valve = self.valve_spec.map(|v| ValveState::start(v, t, d));
+        d
+    }
+
+    /// The valve, if there is one.
+    pub fn valve(&self) -> Option<&ValveState> {
+        self.valve.as_ref()
+    }
+
+    /// The law's memory, if it runs with one.
+    pub fn law_memory(&self) -> Option<&LawMemory> {
+        self.memory.as_ref()
+    }
+
+    /// The levelling loop's discrete state.
+    pub fn levelling_state(&self) -> &LevellingState {
+        &self.levelling_state
+    }
+
+    /// The levelling loop, when it has a valve with slots (a load step alone has none).
+    #[inline]
+    fn levelling_valve(&self) -> Option<&Levelling> {
+        self.levelling.as_ref().filter(|l| l.slots.is_some())
+    }
+
+    /// Puts the height filter at rest on `y`.
+    pub fn init_filter(&self, y: &mut State) {
+        if let Some(l) = &self.levelling {
+            l.init_filter(y);
+        }
+    }
+
+    /// The levelling valve's row at `y`, the spring at height `height_m` holding
+    /// `spring_air_kg` (with levelling).
+    pub fn levelling_reading(
+        &self,
+        spring: &AirSpring,
+        height_m: f64,
+        spring_air_kg: f64,
+        y: &State,
+    ) -> Option<LevellingReading> {
+        let l = self.levelling_valve()?;
+        let rho_s = spring_air_kg / spring.volume_m3(height_m);
+        let ps = spring.pressure_pa(rho_s);
+        Some(l.reading(&self.levelling_state, y, ps, rho_s))
+    }
+
+    /// The air added and vented and the balance at `y` of `car` (with levelling).
+    pub fn air_ledger(&self, car: &QuarterCar, y: &State) -> Option<AirLedger> {
+        let l = self.levelling_valve()?;
+        Some(car.air_ledger(l, self.levelling_state.loaded, y))
+    }
+}

@@ -1,0 +1,214 @@
+//! The air-spring corner as a component (issue 20): the spring with its air path
+//! and accumulator (a restriction or a pipe's column, gas temperatures, the
+//! spring's table) and its bump and rebound stops, with its own state slice, its
+//! own switching functions and typed events, and ports. It knows nothing of masses
+//! or roads: an assembly drives it.
+//!
+//! - **In:** the spring's height `h` (m) and its rate `dh/dt` (m/s), the opening
+//!   the law (or valve) gives the path (m; 0 closed), and which stops touch in the
+//!   current mode. Its state slice: the spring's air, then its column's flow and
+//!   gas temperatures ([`AirNetwork::allocate`]), at any offset of a [`StateLayout`].
+//! - **Out:** the force it puts on the body (up, N; the wheel gets the opposite),
+//!   its pressures, flow, heat and area ([`AirRates`]); the rates of its slots.
+//!
+//! Built from it: the quarter car on the air network ([`crate::model::NetworkCar`]
+//! = corner + body + wheel), the stiffness rig ([`crate::model::rig::SpringRig`] =
+//! corner driven in displacement), and corners sharing one accumulator
+//! ([`Corner::on_shared_accumulator`], [`Corner::evaluate_on_accumulator`]). The
+//! law's memory, the valve and the levelling loop that the two-volume cars carry
+//! are the corner's [`CornerElements`], assembled once for both of them.
+
+mod elements;
+
+pub use elements::CornerElements;
+
+use crate::params::Parameters;
+use crate::physics::quarter_car::EvalError;
+use crate::physics::state::LayoutFull;
+use crate::physics::{
+    AirNetwork, AirRates, FlowModel, NetworkGas, State, StateLayout, StopContact, Stops,
+};
+
+/// What an assembly gives the corner at one evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CornerInput {
+    /// Spring height h (m).
+    pub height_m: f64,
+    /// dh/dt (m/s).
+    pub height_rate_m_s: f64,
+    /// The path's opening (m; 0 = closed).
+    pub diameter_m: f64,
+    /// Which stops touch.
+    pub stops: StopContact,
+}
+
+/// What the corner gives back.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CornerOutput {
+    /// The force on the body, up (N): gauge pressure × area, plus the stops'.
+    pub force_n: f64,
+    /// Pressures, flow, heat, area.
+    pub air: AirRates,
+}
+
+/// The corner's events: which of its switching functions changed sign.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CornerEvent {
+    /// `h − h_bump`: the bump stop touched or let go.
+    BumpStop,
+    /// `h_rebound − h`: the rebound stop touched or let go.
+    ReboundStop,
+}
+
+/// A corner that cannot share an accumulator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SharedAccumulatorError {
+    /// Its state did not fit.
+    Layout(LayoutFull),
+    /// A thermal gas: the accumulator's temperature would be each corner's own state.
+    Thermal,
+}
+
+/// The air-spring corner: the air network and the stops.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Corner<F> {
+    /// Spring, path and accumulator (or the path to a shared one).
+    pub air: AirNetwork<F>,
+    /// Bump and rebound stops.
+    pub stops: Stops,
+}
+
+impl<F: FlowModel> Corner<F> {
+    /// The corner of `p` on its own accumulator, charged to carry `sprung_weight_n` at
+    /// the design height; its slots after the core five.
+    pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
+        Ok(Self {
+            air: AirNetwork::new(p, flow, sprung_weight_n)?,
+            stops: Stops::of(p),
+        })
+    }
+
+    /// A corner of several on one accumulator: its slots (the spring's air first)
+    /// allocated from `layout`, charged to carry `sprung_weight_n` at the design
+    /// height. Its own accumulator's constants are unused; the assembly holds the
+    /// shared one. Polytropic gas only.
+    pub fn on_shared_accumulator(
+        p: &Parameters,
+        flow: F,
+        sprung_weight_n: f64,
+        layout: &mut StateLayout,
+    ) -> Result<Self, SharedAccumulatorError> {
+        let air = AirNetwork::allocate(p, flow, sprung_weight_n, layout)
+            .map_err(SharedAccumulatorError::Layout)?;
+        if matches!(air.gas, NetworkGas::Thermal(_)) {
+            return Err(SharedAccumulatorError::Thermal);
+        }
+        Ok(Self {
+            air,
+            stops: Stops::of(p),
+        })
+    }
+
+    /// The force of the air at `rates` and of the stops at `input` (N, up on the body).
+    #[inline(always)]
+    fn force_n(&self, input: &CornerInput, rates: &AirRates) -> f64 {
+        let p0 = self.air.spring.ambient_pressure_pa;
+        (rates.spring_pressure_pa - p0) * rates.area_m2
+            + self.stops.force_n(input.height_m, input.stops)
+    }
+
+    /// The rates of its slots at `y` (into `out`) and what it gives the assembly.
+    #[inline]
+    pub fn evaluate(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.air.rates(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            out,
+        )?;
+        Ok(CornerOutput {
+            force_n: self.force_n(input, &air),
+            air,
+        })
+    }
+
+    /// [`Self::evaluate`] on a shared accumulator holding `air_kg` at `pressure_pa`
+    /// and `density_kg_m3` (the assembly's state).
+    #[inline]
+    pub fn evaluate_on_accumulator(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        (air_kg, pressure_pa, density_kg_m3): (f64, f64, f64),
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.air.rates_on_accumulator(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            (air_kg, pressure_pa, density_kg_m3),
+            out,
+        )?;
+        Ok(CornerOutput {
+            force_n: self.force_n(input, &air),
+            air,
+        })
+    }
+
+    /// Which stops touch at height `h` (m).
+    #[inline]
+    pub fn stops_at(&self, height_m: f64) -> StopContact {
+        self.stops.contact_at(height_m)
+    }
+
+    /// Its switching functions at height `h` into `g`; returns how many.
+    #[inline]
+    pub fn switching(&self, height_m: f64, g: &mut [f64]) -> usize {
+        self.stops.switching(height_m, g)
+    }
+
+    /// Which event function `k` of [`Self::switching`] is.
+    #[inline]
+    pub fn event(&self, k: usize) -> CornerEvent {
+        if k == 0 && self.stops.bump.is_some() {
+            CornerEvent::BumpStop
+        } else {
+            CornerEvent::ReboundStop
+        }
+    }
+
+    /// Switches the stops' contact at its event (the located point may lie a rounding
+    /// error short of the root, so the function's sign does not decide).
+    #[inline]
+    pub fn switch(&self, contact: &mut StopContact, event: CornerEvent) {
+        match event {
+            CornerEvent::BumpStop => contact.bump = !contact.bump,
+            CornerEvent::ReboundStop => contact.rebound = !contact.rebound,
+        }
+    }
+
+    /// A closed path holds no moving column (at the closing event).
+    #[inline]
+    pub fn close(&self, y: &mut State) {
+        self.air.close(y);
+    }
+
+    /// Whether height `h` lies outside the stroke.
+    #[inline]
+    pub fn outside_stroke(&self, height_m: f64) -> bool {
+        self.air.geometry.outside_stroke(height_m)
+    }
+
+    /// The relative change of its air from the gas law (on its own accumulator).
+    pub fn air_mass_drift_rel(&self, y: &State, height_m: f64) -> f64 {
+        let total = self.air.total_air_kg;
+        (self.air.air_mass_from_pressures(y, height_m) - total) / total
+    }
+}

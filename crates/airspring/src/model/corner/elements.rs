@@ -32,11 +32,12 @@ impl CornerElements {
     /// The elements `params` names (none: the thesis's corner); the levelling slots
     /// are allocated from `layout`.
     pub fn of(params: &Parameters, layout: &mut StateLayout) -> Self {
-        let mut e = Self::default();
-        e.switching_options = SwitchingOptions::of(params);
-        e.valve_spec = Valve::of(&params.valve);
-        e.set_levelling(params, layout);
-        e
+        Self {
+            switching_options: SwitchingOptions::of(params),
+            valve_spec: Valve::of(&params.valve),
+            levelling: Levelling::of(params, layout),
+            ..Self::default()
+        }
     }
 
     /// The levelling loop and load step `params` names, its slots from `layout`.

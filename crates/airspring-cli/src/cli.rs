@@ -577,6 +577,10 @@ pub struct OptimizeArgs {
     /// above; 41 and 30 per parameter with --pareto).
     #[arg(long, value_name = "N")]
     pub samples: Option<usize>,
+    /// The neighbourhood the robust best is judged over: ± this fraction of each
+    /// varied parameter's range (default 0.02).
+    #[arg(long, value_name = "FRACTION", conflicts_with = "pareto")]
+    pub robust_radius: Option<f64>,
     /// Print one JSON object to stdout instead of the report.
     #[arg(long)]
     pub json: bool,

@@ -39,7 +39,21 @@ fn the_json_is_the_issues_object_and_the_best_lies_in_its_flat_range() {
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     assert_eq!(
         keys,
-        ["best", "objective", "feasible", "evaluations", "flat_range"]
+        [
+            "best",
+            "objective",
+            "feasible",
+            "evaluations",
+            "flat_range",
+            "flat_range_resolved",
+            "ambiguous_frequencies",
+            "ambiguous_omegas_rad_s",
+            "ambiguous_near_best",
+            "worst_objective",
+            "robust_radius",
+            "robust_best",
+            "discontinuities"
+        ]
     );
     assert_eq!(v["feasible"], true, "{v}");
     let best = v["best"]["cutoff_rad_s"].as_f64().unwrap();
@@ -91,7 +105,7 @@ fn the_best_design_is_a_config_that_simulate_and_sweep_take() {
     );
     let csv = fs::read_to_string(plots.join("evaluations.csv")).unwrap();
     assert!(csv.starts_with(
-        "cutoff_rad_s,mean_transmissibility,max_transmissibility,wk_transmissibility,feasible,stage,error\n"
+        "cutoff_rad_s,mean_transmissibility,max_transmissibility,wk_transmissibility,ambiguous_frequencies,feasible,stage,error\n"
     ));
     assert!(csv.lines().count() > 22, "{csv}");
 }
@@ -184,6 +198,18 @@ fn bad_input_exits_2_names_the_value_and_writes_nothing() {
         (
             &["--vary", "cutoff_rad_s=2:50", "--from", "0"],
             "the lowest driving frequency must be a number > 0",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--robust-radius", "0"],
+            "--robust-radius 0: 0: the robust radius is a fraction",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--robust-radius", "0.7"],
+            "--robust-radius 0.7: 0.7: the robust radius is a fraction",
+        ),
+        (
+            &["--vary", "cutoff_rad_s=2:50", "--robust-radius", "NaN"],
+            "--robust-radius NaN",
         ),
     ];
     for (args, want) in cases {

@@ -1004,11 +1004,7 @@ fn samples_dict<'py>(
     }
     let stages: Vec<&str> = samples
         .iter()
-        .map(|s| match s.stage {
-            Stage::Global => "global",
-            Stage::Local => "local",
-            Stage::Flatness => "flatness",
-        })
+        .map(|s| s.stage.name())
         .collect();
     d.set_item("stage", stages)?;
     d.set_item(
@@ -1032,9 +1028,9 @@ fn samples_dict<'py>(
             .collect();
         d.set_item(m.name(), f64_bytes(py, &v)?)?;
     }
-    let errors: Vec<Option<&str>> = samples
+    let errors: Vec<Option<String>> = samples
         .iter()
-        .map(|s| s.outcome.as_ref().err().map(String::as_str))
+        .map(|s| s.outcome.as_ref().err().map(|e| e.to_string()))
         .collect();
     d.set_item("error", errors)?;
     Ok(d)

@@ -535,6 +535,14 @@ pub enum OptimizeError {
     /// The search itself failed.
     #[error("the search failed: {0}")]
     Search(String),
+    /// A robust neighbourhood that is not a fraction of the range.
+    #[error("{radius}: the robust radius is a fraction of each variable's range, > 0 and ≤ {max}")]
+    RobustRadius {
+        /// The fraction given.
+        radius: f64,
+        /// The largest allowed.
+        max: f64,
+    },
 }
 
 /// An impulse (free) response that cannot be analysed.

@@ -8,6 +8,7 @@ use std::io::IsTerminal;
 use airspring::analysis::optimize::{
     global_samples, optimize, pareto, parse_metric, Constraint, Evaluated, Goal, OptimizeOptions,
     OptimizeProblem, OptimizeResult, ParetoResult, SearchOptions, SearchProgress, Stage, Variable,
+    DEFAULT_ROBUST_RADIUS,
 };
 use airspring::analysis::sweep::{FrequencyGrid, Spacing};
 use airspring::error::OptimizeError;
@@ -100,7 +101,14 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
         options,
     )
     .map_err(|e| problem_error(a, &scenario, e))?
-    .with_profile(profile);
+    .with_profile(profile)
+    .with_robust_radius(a.robust_radius.unwrap_or(DEFAULT_ROBUST_RADIUS))
+    .map_err(|e| {
+        bad(format!(
+            "--robust-radius {}: {e}",
+            a.robust_radius.unwrap_or(DEFAULT_ROBUST_RADIUS)
+        ))
+    })?;
 
     let bar = progress_bar(samples);
     let on_progress = |p: &SearchProgress| {
@@ -109,6 +117,8 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
             Stage::Global => "global stage",
             Stage::Local => "refining",
             Stage::Flatness => "flat range",
+            Stage::Robust => "neighbourhoods",
+            Stage::Jumps => "locating jumps",
         });
         if p.evaluations as u64 > bar.length().unwrap_or(0) {
             bar.set_length(p.evaluations as u64);
@@ -136,6 +146,7 @@ pub fn run(a: &OptimizeArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let r = r.map_err(|e| run_error(&scenario, e))?;
     crate::finite::json(&result_json(&r), &[])?;
+    warn_untrusted(&problem, &r);
     if let Some(out) = &config_out {
         let text = format!(
             "# Written by `airspring optimize` ({} law): {} minimised over {}, at {}.\n{}",
@@ -347,6 +358,20 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
     );
     for (i, v) in r.variables.iter().enumerate() {
         let (lo, hi) = r.flat_range[i];
+        // An end within a jump's width of a jump is the edge of a response, not flatness.
+        let width = 1e-3 * (v.hi - v.lo);
+        let edged =
+            r.robust.discontinuities.iter().any(|d| {
+                d.variable == i && ((d.at - lo).abs() <= width || (d.at - hi).abs() <= width)
+            });
+        let flat = if r.flat_resolved[i] && edged {
+            format!("{lo:.6} – {hi:.6}, at a jump")
+        } else if r.flat_resolved[i] {
+            format!("{lo:.6} – {hi:.6} {}", v.unit)
+        } else {
+            // Narrower than the designs around it: only bracketed.
+            format!("not resolved, in {lo:.6} – {hi:.6}")
+        };
         let _ = writeln!(
             out,
             "  {:<24} {:>16.6} {:<8} {:>28} {:>32}",
@@ -354,7 +379,7 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
             r.best[i],
             v.unit,
             thesis_text(v, r.best[i]),
-            format!("{lo:.6} – {hi:.6} {}", v.unit),
+            flat,
         );
         if v.unit != v.key().si_unit {
             let _ = writeln!(
@@ -393,12 +418,55 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
         },
         also.join("; ")
     );
+    let _ = writeln!(
+        out,
+        "  robust best (least worst case within ±{}% of each range): {}; the best's worst case there {:.6}",
+        r.robust_radius * 100.0,
+        robust_text(r),
+        r.robust.best.worst.objective
+    );
+    let _ = writeln!(
+        out,
+        "  ambiguous frequencies (two responses, or none steady): {} of {} at the best, {} within ±{}% of it{}",
+        r.metrics.ambiguous_frequencies(),
+        problem.omegas_rad_s.len(),
+        r.ambiguous_near_best.len(),
+        r.robust_radius * 100.0,
+        if r.ambiguous_near_best.is_empty() {
+            String::new()
+        } else {
+            format!(" (ω = {} rad/s)", omega_list(&r.ambiguous_near_best))
+        }
+    );
+    let jumps = &r.robust.discontinuities;
+    if jumps.is_empty() {
+        let _ = writeln!(out, "  no jump of the objective found near the best");
+    } else {
+        let _ = writeln!(
+            out,
+            "  {} jumps of the objective (over 1% within 1e-3 of the range):",
+            jumps.len()
+        );
+        const SHOWN: usize = 8;
+        for d in jumps.iter().take(SHOWN) {
+            let v = &r.variables[d.variable];
+            let _ = writeln!(
+                out,
+                "    {} = {:.6} {}: {:+.6}",
+                v.name, d.at, v.unit, d.jump
+            );
+        }
+        if jumps.len() > SHOWN {
+            let _ = writeln!(out, "    … and {} more (--json)", jumps.len() - SHOWN);
+        }
+    }
     let failed = r.samples.iter().filter(|s| s.outcome.is_err()).count();
     let _ = writeln!(
         out,
-        "  {} designs evaluated ({} runs simulated{})",
+        "  {} designs evaluated ({} runs simulated, {} warm-started to check uniqueness{})",
         r.evaluations,
         r.runs,
+        r.check_runs,
         if failed > 0 {
             format!("; {failed} designs failed to run and were ranked last")
         } else {
@@ -406,6 +474,32 @@ fn report(problem: &OptimizeProblem, s: &Scenario, r: &OptimizeResult) -> String
         }
     );
     out
+}
+
+/// The robust best's values and objectives, for a line of text.
+fn robust_text(r: &OptimizeResult) -> String {
+    let rb = &r.robust.robust_best;
+    let at = r
+        .variables
+        .iter()
+        .zip(&rb.x)
+        .map(|(v, x)| format!("{} = {x:.6} {}", v.name, v.unit))
+        .collect::<Vec<_>>()
+        .join(", ");
+    format!(
+        "{at}, {} {:.6}, worst case {:.6}",
+        r.metric.name(),
+        rb.score.objective,
+        rb.worst.objective
+    )
+}
+
+fn omega_list(omegas: &[f64]) -> String {
+    omegas
+        .iter()
+        .map(|w| format!("{w:.4}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn result_json(r: &OptimizeResult) -> Value {
@@ -418,6 +512,23 @@ fn result_json(r: &OptimizeResult) -> Value {
             json!([r.flat_range[i].0, r.flat_range[i].1]),
         );
     }
+    let rb = &r.robust.robust_best;
+    let mut at = Map::new();
+    for (v, x) in r.variables.iter().zip(&rb.x) {
+        at.insert(v.name.clone(), json!(x));
+    }
+    let jumps: Vec<Value> = r
+        .robust
+        .discontinuities
+        .iter()
+        .map(|d| json!({"variable": r.variables[d.variable].name, "at": d.at, "jump": d.jump}))
+        .collect();
+    let resolved: Map<String, Value> = r
+        .variables
+        .iter()
+        .zip(&r.flat_resolved)
+        .map(|(v, ok)| (v.name.clone(), json!(ok)))
+        .collect();
     json!({
         "best": best,
         "objective": r.objective,
@@ -425,7 +536,62 @@ fn result_json(r: &OptimizeResult) -> Value {
         "feasible": r.feasible,
         "evaluations": r.evaluations,
         "flat_range": flat,
+        // false: the flat set is narrower than the designs around it, and
+        // flat_range is only the nearest designs outside it.
+        "flat_range_resolved": resolved,
+        // The best's band frequencies with two responses (or none steady), and
+        // those of any design within the robust radius of it.
+        "ambiguous_frequencies": r.metrics.ambiguous_frequencies(),
+        "ambiguous_omegas_rad_s": r.metrics.ambiguous_omegas_rad_s,
+        "ambiguous_near_best": {
+            "frequencies": r.ambiguous_near_best.len(),
+            "omegas_rad_s": r.ambiguous_near_best,
+        },
+        // The worst objective within ± robust_radius of each range around the best.
+        "worst_objective": r.robust.best.worst.objective,
+        "robust_radius": r.robust_radius,
+        "robust_best": {
+            "at": at,
+            "objective": rb.score.objective,
+            "worst_objective": rb.worst.objective,
+        },
+        "discontinuities": jumps,
     })
+}
+
+/// Warns on stderr when the best sits next to a jump of the objective or its
+/// responses are not unique at some frequency of the band near it.
+fn warn_untrusted(problem: &OptimizeProblem, r: &OptimizeResult) {
+    let near = r.jumps_near_best();
+    if let Some(d) = near.iter().min_by(|a, b| {
+        let gap =
+            |d: &&&airspring::analysis::optimize::Discontinuity| (d.at - r.best[d.variable]).abs();
+        gap(a).total_cmp(&gap(b))
+    }) {
+        let v = &r.variables[d.variable];
+        note!(
+            "warning: the best design sits next to {} jump(s) of the objective within ±{}% of the range (the nearest: {:+.4} at {} = {:.6} {}, {:.2e} {} from the best): built a little off, it lands on the other side. The robust best, {}, has the least worst case there",
+            near.len(),
+            r.robust_radius * 100.0,
+            d.jump,
+            v.name,
+            d.at,
+            v.unit,
+            (d.at - r.best[d.variable]).abs(),
+            v.unit,
+            robust_text(r),
+        );
+    }
+    if !r.ambiguous_near_best.is_empty() {
+        note!(
+            "warning: near the best design (within ±{}% of the range) {} of the band's {} frequencies have more than one response (runs from rest and warm-started from the lower frequency differ by over 1%, or do not settle): ω = {} rad/s; at the best itself {}",
+            r.robust_radius * 100.0,
+            r.ambiguous_near_best.len(),
+            problem.omegas_rad_s.len(),
+            omega_list(&r.ambiguous_near_best),
+            r.metrics.ambiguous_frequencies()
+        );
+    }
 }
 
 fn metric_of(e: &Evaluated, m: Metric) -> Option<f64> {
@@ -508,7 +674,9 @@ fn write_csv(
     for v in &problem.variables {
         let _ = write!(text, "{},", v.name);
     }
-    text.push_str("mean_transmissibility,max_transmissibility,wk_transmissibility,");
+    text.push_str(
+        "mean_transmissibility,max_transmissibility,wk_transmissibility,ambiguous_frequencies,",
+    );
     let road = samples
         .iter()
         .any(|s| s.outcome.as_ref().is_ok_and(|m| m.road.is_some()));
@@ -537,6 +705,10 @@ fn write_csv(
                     }
                     text.push(',');
                 }
+                if m.has_band() {
+                    let _ = write!(text, "{}", m.ambiguous_frequencies());
+                }
+                text.push(',');
                 if let Some(q) = m.road {
                     let _ = write!(
                         text,
@@ -551,23 +723,16 @@ fn write_csv(
                     text.push_str(",,,,,");
                 }
             }
-            Err(_) => text.push_str(if road { ",,,,,,,," } else { ",,," }),
+            Err(_) => text.push_str(if road { ",,,,,,,,," } else { ",,,," }),
         }
         let _ = write!(text, "{},", s.feasible);
         if let Some(f) = front {
             let _ = write!(text, "{},", f.contains(&i));
         }
-        let stage = match s.stage {
-            Stage::Global => "global",
-            Stage::Local => "local",
-            Stage::Flatness => "flatness",
-        };
-        let error = s
-            .outcome
-            .as_ref()
-            .err()
-            .map_or(String::new(), |e| format!("\"{}\"", e.replace('"', "'")));
-        let _ = writeln!(text, "{stage},{error}");
+        let error = s.outcome.as_ref().err().map_or(String::new(), |e| {
+            format!("\"{}\"", e.to_string().replace('"', "'"))
+        });
+        let _ = writeln!(text, "{},{error}", s.stage.name());
     }
     out.write("every evaluated design, CSV", |w| {
         w.write_all(text.as_bytes())

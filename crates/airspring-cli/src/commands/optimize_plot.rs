@@ -1,5 +1,6 @@
 //! The plots of `airspring optimize`: the objective against each varied parameter
-//! (every evaluated design; the best and the flat range marked), and the front of a
+//! (every evaluated design; the best, the flat range, the robust best and the
+//! jumps of the objective marked), and the front of a
 //! Pareto study. PNG or SVG by extension, text in the embedded font of [`crate::plot`].
 
 use airspring::analysis::optimize::{OptimizeProblem, OptimizeResult, ParetoResult};
@@ -16,6 +17,8 @@ const FEASIBLE: RGBColor = RGBColor(31, 119, 180);
 const INFEASIBLE: RGBColor = RGBColor(170, 170, 170);
 const BEST: RGBColor = RGBColor(214, 39, 40);
 const FLAT: RGBColor = RGBColor(255, 221, 170);
+const ROBUST: RGBColor = RGBColor(44, 160, 44);
+const JUMP: RGBColor = RGBColor(148, 103, 189);
 
 fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow::anyhow!("plotting: {e}")
@@ -193,6 +196,43 @@ fn draw_objective<DB: DrawingBackend>(
         .map_err(err)?
         .label(format!("best: {} = {:.4} {}", v.name, r.best[i], v.unit))
         .legend(|(x, y)| Circle::new((x + 10, y), 6, BEST.stroke_width(3)));
+    let rb = &r.robust.robust_best;
+    chart
+        .draw_series(std::iter::once(TriangleMarker::new(
+            (rb.x[i], rb.score.objective),
+            9,
+            ROBUST.filled(),
+        )))
+        .map_err(err)?
+        .label(format!(
+            "robust best: {} = {:.4} {} (worst within ±{}%: {:.4})",
+            v.name,
+            rb.x[i],
+            v.unit,
+            r.robust_radius * 100.0,
+            rb.worst.objective
+        ))
+        .legend(|(x, y)| TriangleMarker::new((x + 10, y), 7, ROBUST.filled()));
+    let jumps: Vec<f64> = r
+        .robust
+        .discontinuities
+        .iter()
+        .filter(|d| d.variable == i)
+        .map(|d| d.at)
+        .collect();
+    if !jumps.is_empty() {
+        chart
+            .draw_series(
+                jumps.iter().map(|&x| {
+                    PathElement::new(vec![(x, y0), (x, y1)], JUMP.mix(0.7).stroke_width(1))
+                }),
+            )
+            .map_err(err)?
+            .label(format!("jumps of the objective ({})", jumps.len()))
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x + 10, y - 6), (x + 10, y + 6)], JUMP.stroke_width(2))
+            });
+    }
     legend(&mut chart)
 }
 

@@ -276,8 +276,14 @@ impl SweepPoint {
     /// Whether the run ended without a periodic response, so that its T depends on
     /// the window it was measured over.
     pub fn is_unsteady(&self) -> bool {
-        matches!(self.window, Window::SettleToEnd | Window::LastPeriods)
+        is_unsteady_window(self.window)
     }
+}
+
+/// Whether a measurement over this window comes from a run that did not become
+/// periodic ([`SweepPoint::is_unsteady`]).
+pub fn is_unsteady_window(window: Window) -> bool {
+    matches!(window, Window::SettleToEnd | Window::LastPeriods)
 }
 
 /// One configuration's points, in grid order.

@@ -91,6 +91,23 @@ pub enum Stage {
     Local,
     /// The flatness probes.
     Flatness,
+    /// The neighbourhoods of the robust best's candidates (after the search).
+    Robust,
+    /// The bisections that localise jumps of the objective (after the search).
+    Jumps,
+}
+
+impl Stage {
+    /// Its name in reports: `global`, `local`, `flatness`, `robust`, `jumps`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Global => "global",
+            Stage::Local => "local",
+            Stage::Flatness => "flatness",
+            Stage::Robust => "robust",
+            Stage::Jumps => "jumps",
+        }
+    }
 }
 
 /// One evaluated point.

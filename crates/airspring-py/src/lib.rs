@@ -16,7 +16,7 @@ use std::time::Duration;
 use airspring::analysis::fit::{self, FitOptions, FitParameter, FitProblem};
 use airspring::analysis::optimize::{
     self as analysis_optimize, parse_metric, BandMetrics, Constraint, Evaluated, Goal,
-    OptimizeOptions, OptimizeProblem, SearchOptions, SearchProgress, Stage, Variable,
+    OptimizeOptions, OptimizeProblem, SearchOptions, SearchProgress, Variable,
 };
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::stiffness::{
@@ -1002,10 +1002,7 @@ fn samples_dict<'py>(
         let x: Vec<f64> = samples.iter().map(|s| s.x[i]).collect();
         d.set_item(v.name.as_str(), f64_bytes(py, &x)?)?;
     }
-    let stages: Vec<&str> = samples
-        .iter()
-        .map(|s| s.stage.name())
-        .collect();
+    let stages: Vec<&str> = samples.iter().map(|s| s.stage.name()).collect();
     d.set_item("stage", stages)?;
     d.set_item(
         "feasible",
@@ -1039,7 +1036,7 @@ fn samples_dict<'py>(
 /// A design study (`airspring optimize`): the variables `[(name, lo, hi)]` (each in
 /// its name's unit), one objective or a Pareto pair, over the band `omegas_rad_s`.
 #[pyfunction]
-#[pyo3(signature = (params, variables, objective=None, pareto=None, omegas_rad_s=None, constraints=None, samples=None, integrator=None, progress=None))]
+#[pyo3(signature = (params, variables, objective=None, pareto=None, omegas_rad_s=None, constraints=None, samples=None, integrator=None, robust_radius=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn optimize<'py>(
     py: Python<'py>,
@@ -1051,6 +1048,7 @@ fn optimize<'py>(
     constraints: Option<Vec<String>>,
     samples: Option<usize>,
     integrator: Option<&str>,
+    robust_radius: Option<f64>,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let vars = variables
@@ -1110,8 +1108,11 @@ fn optimize<'py>(
         },
         ..OptimizeOptions::default()
     };
+    let radius = robust_radius.unwrap_or(analysis_optimize::DEFAULT_ROBUST_RADIUS);
     let problem = OptimizeProblem::new(base, vars, goal, omegas, constraints, options)
-        .map_err(library_error)?;
+        .map_err(library_error)?
+        .with_robust_radius(radius)
+        .map_err(|e| value_error(format!("robust_radius = {radius}: {e}")))?;
     let d = PyDict::new(py);
     if pareto_study {
         let r = interruptible(py, None, progress.as_ref(), |c| {
@@ -1148,6 +1149,7 @@ fn optimize<'py>(
         d.set_item("metrics", band_dict(py, &r.metrics)?)?;
         d.set_item("feasible", r.feasible)?;
         d.set_item("flat_range", flat)?;
+        robust_items(py, &d, &r)?;
         study_items(&d, &r.variables, &r.samples, r.evaluations, r.runs)?;
         d.set_item(
             "best_parameters",
@@ -1157,6 +1159,52 @@ fn optimize<'py>(
         )?;
     }
     Ok(d)
+}
+
+/// What `optimize --json` says of the best's trust: the robust best, the jumps,
+/// the ambiguous frequencies, whether the flat ranges are resolved.
+fn robust_items<'py>(
+    py: Python<'py>,
+    d: &Bound<'py, PyDict>,
+    r: &analysis_optimize::OptimizeResult,
+) -> PyResult<()> {
+    let rb = &r.robust.robust_best;
+    let at = PyDict::new(py);
+    let resolved = PyDict::new(py);
+    for (i, v) in r.variables.iter().enumerate() {
+        at.set_item(v.name.as_str(), rb.x[i])?;
+        resolved.set_item(v.name.as_str(), r.flat_resolved[i])?;
+    }
+    let robust = PyDict::new(py);
+    robust.set_item("at", at)?;
+    robust.set_item("objective", rb.score.objective)?;
+    robust.set_item("worst_objective", rb.worst.objective)?;
+    d.set_item("robust_best", robust)?;
+    d.set_item("worst_objective", r.robust.best.worst.objective)?;
+    d.set_item("robust_radius", r.robust_radius)?;
+    let jumps = r
+        .robust
+        .discontinuities
+        .iter()
+        .map(|j| {
+            let e = PyDict::new(py);
+            e.set_item("variable", r.variables[j.variable].name.as_str())?;
+            e.set_item("at", j.at)?;
+            e.set_item("jump", j.jump)?;
+            Ok(e)
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    d.set_item("discontinuities", jumps)?;
+    d.set_item("flat_range_resolved", resolved)?;
+    d.set_item("ambiguous_frequencies", r.metrics.ambiguous_frequencies())?;
+    d.set_item(
+        "ambiguous_omegas_rad_s",
+        r.metrics.ambiguous_omegas_rad_s.clone(),
+    )?;
+    let near = PyDict::new(py);
+    near.set_item("frequencies", r.ambiguous_near_best.len())?;
+    near.set_item("omegas_rad_s", r.ambiguous_near_best.clone())?;
+    d.set_item("ambiguous_near_best", near)
 }
 
 /// What both kinds of design study report: the variables and their units, every

@@ -28,6 +28,10 @@ def test_the_cutoff_study_equals_the_cli(cli):
     r = airspring.optimize(cutoff_base(), {"cutoff_rad_s": (2, 50)}, "mean-transmissibility", omegas_rad_s=omegas)
     assert r.best == j["best"] and r.objective == j["objective"] and r.evaluations == j["evaluations"]
     assert {k: list(v) for k, v in r.flat_range.items()} == j["flat_range"]
+    # Whether the best can be built, as the CLI says it.
+    for key in ("robust_best", "worst_objective", "robust_radius", "discontinuities", "flat_range_resolved",
+                "ambiguous_frequencies", "ambiguous_omegas_rad_s", "ambiguous_near_best"):
+        assert getattr(r, key) == j[key], key
     assert len(r.samples) == r.evaluations and r.samples["mean-transmissibility"].min() == r.objective
     assert r.best_parameters.control.cutoff_rad_s == r.best["cutoff_rad_s"]
     assert pickle.loads(pickle.dumps(r)).best == r.best
@@ -58,6 +62,8 @@ def test_a_pareto_front_is_non_dominated():
         (dict(omegas_rad_s=[2.0, -1.0]), ValueError, "frequency band"),
         (dict(samples=1), ValueError, "samples = 1"),
         (dict(integrator="euler"), ValueError, "euler"),
+        (dict(robust_radius=0.0), ValueError, "robust_radius = 0"),
+        (dict(robust_radius=0.7), ValueError, "robust radius is a fraction"),
     ],
 )
 def test_bad_studies_are_refused(kwargs, exc, text):

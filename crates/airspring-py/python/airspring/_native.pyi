@@ -77,6 +77,7 @@ def optimize(
     constraints: list[str] | None = None,
     samples: int | None = None,
     integrator: str | None = None,
+    robust_radius: float | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, Any]: ...
 def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, log: bool = False) -> list[float]: ...

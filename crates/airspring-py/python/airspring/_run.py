@@ -476,7 +476,12 @@ class OptimizeResult:
     ``feasible``, ``flat_range`` (``{variable: (lo, hi)}`` within 0.1 % of the best),
     ``evaluations`` (designs), ``runs`` (simulations), ``variables``, ``units``,
     ``best_parameters`` (a ``Parameters``) and ``samples`` (every design evaluated, a
-    DataFrame)."""
+    DataFrame); and whether the best can be built: ``robust_best`` (``{"at",
+    "objective", "worst_objective"}``), ``worst_objective`` (the best's worst case
+    within ``robust_radius``), ``discontinuities`` (``[{"variable", "at", "jump"}]``),
+    ``flat_range_resolved``, ``ambiguous_frequencies`` and ``ambiguous_omegas_rad_s``
+    (at the best) and ``ambiguous_near_best`` (``{"frequencies", "omegas_rad_s"}``
+    within the radius)."""
 
     best: dict[str, float]
     objective: float
@@ -538,6 +543,7 @@ def optimize(
     constraints: Sequence[str] = (),
     samples: int | None = None,
     integrator: str | None = None,
+    robust_radius: float | None = None,
     progress: bool = False,
 ) -> OptimizeResult | ParetoResult:
     """A design study, as ``airspring optimize`` runs it: the parameters in ``vary``
@@ -551,7 +557,8 @@ def optimize(
     non-dominated designs instead. A global stage (grid or Latin hypercube of
     ``samples`` points) in parallel, then golden section or Nelder–Mead. Adaptive
     integrator unless ``integrator`` says otherwise. Ctrl-C stops the search at
-    its next design.
+    its next design. ``robust_radius`` (default 0.02): the neighbourhood, a fraction
+    of each range, that ``robust_best`` is judged over.
     """
     p = _params(params)
     if not isinstance(vary, dict) or not vary:
@@ -583,7 +590,8 @@ def optimize(
         raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
     integrator = _name(integrator, "integrator", INTEGRATORS)
     bar = (_flag(progress, "progress"), None, "design", "optimize")
-    fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator)
+    robust_radius = _real(robust_radius, "robust_radius")
+    fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator, robust_radius)
     if pareto is not None:
         return ParetoResult(fields)
     return OptimizeResult(fields, p.source)

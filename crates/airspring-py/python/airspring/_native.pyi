@@ -86,7 +86,7 @@ def ride(params: NativeParameters, configurations: list[str] | None = None, spee
     speed and configuration, `{column: values}` in the columns of `ride --out`.
     """
 
-def optimize(params: NativeParameters, variables: list[tuple[str, float, float]], objective: str | None = None, pareto: tuple[str, str] | None = None, omegas_rad_s: list[float] | None = None, constraints: list[str] | None = None, samples: int | None = None, integrator: str | None = None, progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+def optimize(params: NativeParameters, variables: list[tuple[str, float, float]], objective: str | None = None, pareto: tuple[str, str] | None = None, omegas_rad_s: list[float] | None = None, constraints: list[str] | None = None, samples: int | None = None, integrator: str | None = None, robust_radius: float | None = None, progress: Callable[[int], None] | None = None) -> dict[str, Any]:
     """A design study (`airspring optimize`): the variables `[(name, lo, hi)]` (each in
     its name's unit), one objective or a Pareto pair, over the band `omegas_rad_s`.
     """

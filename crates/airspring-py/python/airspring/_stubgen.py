@@ -141,6 +141,7 @@ NATIVE_TYPES: dict[str, str] = {
     "pareto": "tuple[str, str]",
     "constraints": "list[str]",
     "samples": "int",
+    "robust_radius": "float",
     "from_rad_s": "float",
     "to_rad_s": "float",
     "points": "int",

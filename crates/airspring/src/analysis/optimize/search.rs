@@ -199,6 +199,14 @@ pub enum SearchError {
     /// argmin refused.
     #[error("the local optimiser failed: {0}")]
     Optimiser(String),
+    /// A start point of [`minimize_from`] with another dimension than the box.
+    #[error("a start point of {got} values for {expected} parameters")]
+    StartDimension {
+        /// The box's dimension.
+        expected: usize,
+        /// The start's.
+        got: usize,
+    },
 }
 
 /// The result of a search.
@@ -419,6 +427,58 @@ pub fn minimize<P: Send + Clone>(
     })
 }
 
+/// What the Nelder–Mead runs of a local stage did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LocalRuns {
+    /// Runs (each start and each restart).
+    pub runs: u32,
+    /// Iterations over all runs.
+    pub iterations: u64,
+    /// Runs that ended at [`SearchOptions::local_iterations`] rather than by
+    /// their tolerance.
+    pub at_iteration_limit: u32,
+}
+
+impl LocalRuns {
+    fn count(&mut self, iterations: u64, limit: u64) {
+        self.runs += 1;
+        self.iterations += iterations;
+        self.at_iteration_limit += u32::from(iterations >= limit);
+    }
+}
+
+/// The local stage from given points (a fit's starting values, which a global
+/// stage would ignore, perhaps with [`global_points`] beside them): the points
+/// are evaluated, then Nelder–Mead runs from the best [`SearchOptions::starts`]
+/// of them with its restarts as in [`minimize`], in 1-D too. No flatness stage:
+/// `flat_range` is empty.
+pub fn minimize_from<P: Send + Clone>(
+    f: &Objective<'_, P>,
+    bounds: &[(f64, f64)],
+    starts: &[Vec<f64>],
+    options: &SearchOptions,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+) -> Result<(SearchOutcome<P>, LocalRuns), SearchError> {
+    check_bounds(bounds)?;
+    if let Some(s) = starts.iter().find(|s| s.len() != bounds.len()) {
+        return Err(SearchError::StartDimension {
+            expected: bounds.len(),
+            got: s.len(),
+        });
+    }
+    let ev = Evaluator::new(f, starts.len(), progress);
+    // The given points stand for the global stage.
+    ev.eval_many(starts, Stage::Global);
+    let runs = nelder_mead(&ev, bounds, options)?;
+    let best = ev.best_index();
+    let outcome = SearchOutcome {
+        best,
+        samples: ev.into_samples(),
+        flat_range: Vec::new(),
+    };
+    Ok((outcome, runs))
+}
+
 /// A 1-D cost for argmin, on `t ∈ [1, 2]` mapped onto the bracket `[a, b]` (so that
 /// the golden section's tolerance, relative to `|t|`, is one on the bracket).
 struct Golden<'e, 'a, P> {
@@ -533,7 +593,7 @@ fn nelder_mead<P: Send + Clone>(
     ev: &Evaluator<'_, P>,
     bounds: &[(f64, f64)],
     options: &SearchOptions,
-) -> Result<(), SearchError> {
+) -> Result<LocalRuns, SearchError> {
     let global = ev.snapshot();
     let mut order: Vec<usize> = (0..global.len()).collect();
     order.sort_by(|&i, &j| {
@@ -556,7 +616,8 @@ fn nelder_mead<P: Send + Clone>(
             starts.push(u);
         }
     }
-    let run = |u0: &[f64], step: f64| -> Result<(Vec<f64>, f64), SearchError> {
+    let mut runs = LocalRuns::default();
+    let mut run = |u0: &[f64], step: f64| -> Result<(Vec<f64>, f64), SearchError> {
         let problem = Simplex { ev, bounds };
         let scale = ev.snapshot()[ev.best_index()].1.cost().abs().max(1e-12);
         let solver = NelderMead::new(simplex_around(u0, step))
@@ -567,6 +628,7 @@ fn nelder_mead<P: Send + Clone>(
             .run()
             .map_err(|e| SearchError::Optimiser(e.to_string()))?;
         let state = result.state();
+        runs.count(state.get_iter(), options.local_iterations);
         let u = state
             .get_best_param()
             .cloned()
@@ -591,7 +653,7 @@ fn nelder_mead<P: Send + Clone>(
             step *= 0.5;
         }
     }
-    Ok(())
+    Ok(runs)
 }
 
 fn flatness<P: Send + Clone>(

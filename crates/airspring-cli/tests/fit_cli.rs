@@ -192,10 +192,19 @@ fn fit_recovers_the_damping_writes_a_config_and_plots() {
         assert_eq!(stderr.lines().filter(|l| *l == line).count(), 1, "{stderr}");
     }
     let v = json_of(&out.get_output().stdout);
-    let cs = v["fitted"]["cs"].as_f64().unwrap() * 0.3048 / 4.4482216152605;
+    // Reported by the key optimise uses, the alias beside it.
+    let cs = v["fitted"]["spring_damping_n_s_m"].as_f64().unwrap() * 0.3048 / 4.4482216152605;
+    assert_eq!(v["alias"]["spring_damping_n_s_m"], "cs", "{v}");
+    assert_eq!(
+        v["config_key"]["spring_damping_n_s_m"],
+        "vehicle.spring_damping_n_s_m"
+    );
+    // Exact data: the error is the optimiser's tolerance on a flat misfit, not
+    // noise a standard error could measure; a fixed 1%.
     assert!((cs - 14.0).abs() < 0.01 * 14.0, "{v}");
     assert!(v["residual_rms"].as_f64().unwrap() < 1e-3, "{v}");
-    assert!(v["std_error"]["cs"].is_number(), "{v}");
+    assert!(v["std_error"]["spring_damping_n_s_m"].is_number(), "{v}");
+    assert!(v["std_error_unavailable"].is_null(), "{v}");
     assert!(fs::metadata(&png).unwrap().len() > 1000);
     // The fitted config runs.
     airspring().arg("simulate").arg(&fitted).assert().success();
@@ -214,29 +223,88 @@ fn fit_recovers_the_damping_writes_a_config_and_plots() {
         .stdout(predicate::str::contains("lbf·s/ft"));
     assert!(fs::read_to_string(&svg).unwrap().contains("<svg"));
     let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
-    // `fit: iteration I (at most M), E evaluations, best residual RMS R, T s`
+    // `fit: evaluation E (at most M), best residual RMS R, T s`
     let progress: Vec<(u64, u64, f64)> = stderr
         .lines()
-        .filter_map(|l| l.strip_prefix("fit: iteration "))
+        .filter_map(|l| l.strip_prefix("fit: evaluation "))
         .map(|l| {
-            let words: Vec<&str> = l.split([' ', ',']).filter(|w| !w.is_empty()).collect();
+            let words: Vec<&str> = l
+                .split([' ', ',', '(', ')'])
+                .filter(|w| !w.is_empty())
+                .collect();
             (
                 words[0].parse().unwrap(),
-                words[4].parse().unwrap(),
-                words[9].parse().unwrap(),
+                words[3].parse().unwrap(),
+                words[7].parse().unwrap(),
             )
         })
         .collect();
     assert!(progress.len() >= 10, "{stderr}");
     for w in progress.windows(2) {
-        let ((i0, e0, r0), (i1, e1, r1)) = (w[0], w[1]);
-        assert!(i1 >= i0 && e1 == e0 + 1 && r1 <= r0, "{w:?}");
+        let ((e0, m0, r0), (e1, m1, r1)) = (w[0], w[1]);
+        assert!(e1 == e0 + 1 && e1 <= m1 && m1 == m0 && r1 <= r0, "{w:?}");
     }
     let best = progress.last().unwrap().2;
     assert!(
         best < 1e-3,
         "the best misfit reported, {best}, is the fit's"
     );
+}
+
+/// The names optimise uses (the key without or with its section) and the short
+/// aliases give the same fit, reported by the key; a parameter named twice under
+/// two names is refused; a parameter the data do not determine is named instead
+/// of a standard error.
+#[test]
+fn fit_takes_the_keys_optimise_uses_and_the_short_aliases() {
+    let dir = TempDir::new().unwrap();
+    let data_path = dir.path().join("data.csv");
+    fs::write(
+        &data_path,
+        format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\npassive,0,8,2.0\n"),
+    )
+    .unwrap();
+    let start = config(dir.path(), "start.toml", 11.0);
+    let fitted = |params: &str| {
+        let out = airspring()
+            .arg("fit")
+            .arg(&data_path)
+            .arg(&start)
+            .args(["--params", params, "--max-iterations", "3", "--json"])
+            .assert()
+            .success();
+        json_of(&out.get_output().stdout)
+    };
+    let by_key = fitted("spring_damping_n_s_m,accumulator_volume_m3");
+    for names in [
+        "cs,accumulator_volume",
+        "vehicle.spring_damping_n_s_m,air_spring.accumulator_volume_m3",
+    ] {
+        assert_eq!(fitted(names)["fitted"], by_key["fitted"], "{names}");
+    }
+    let keys: Vec<&String> = by_key["fitted"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["spring_damping_n_s_m", "accumulator_volume_m3"]);
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
+        &["--params", "cs,spring_damping_n_s_m"],
+        "fit parameter `spring_damping_n_s_m` is given twice",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
+        &["--params", "cs,damping"],
+        "known: spring_damping_n_s_m (cs), accumulator_volume_m3 (accumulator_volume), dead_band,",
+    );
+    // The default flow model has no pipe: its diameter moves no residual.
+    airspring()
+        .arg("fit")
+        .arg(&data_path)
+        .arg(&start)
+        .args(["--params", "cs,inner_diameter_m", "--max-iterations", "3"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "(no standard errors: the data do not determine inner_diameter_m (",
+        ));
 }
 
 /// Runs `fit` on `data` with extra arguments; it must fail with exit code 2, say

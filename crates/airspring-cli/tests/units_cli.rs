@@ -207,7 +207,11 @@ fn fit_correlation_heads_carry_the_whole_parameter_names() {
         .nth(1)
         .unwrap_or_else(|| panic!("{text}"));
     let names: Vec<&str> = head.split_whitespace().collect();
-    assert_eq!(names, ["cs", "accumulator_volume"], "{text}");
+    assert_eq!(
+        names,
+        ["spring_damping_n_s_m", "accumulator_volume_m3"],
+        "{text}"
+    );
 }
 
 #[test]

@@ -348,7 +348,7 @@ pub enum FitError {
         known: String,
     },
     /// A parameter named twice.
-    #[error("fit parameter `{name}` is given twice")]
+    #[error("fit parameter `{name}` is given twice (perhaps as its key and its alias)")]
     DuplicateParameter {
         /// The name.
         name: String,

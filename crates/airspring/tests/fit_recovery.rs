@@ -2,7 +2,7 @@
 //! (c_s = 14 lbf·s/ft, accumulator 0.05 ft³, dead band 0.02), closed and open
 //! configurations, 15 driving frequencies each, 1% multiplicative noise from a
 //! fixed seed; starting from the thesis defaults, the fit recovers each
-//! parameter within 5%.
+//! parameter within its own standard error ([`assert_recovered`]).
 //!
 //! The data-generating and the fitting model are the same (thesis mode, thesis
 //! step); the runs are shortened to 7 s with the amplitudes measured after 4 s
@@ -10,7 +10,9 @@
 
 use std::time::Instant;
 
-use airspring::analysis::fit::{fit, transmissibility_curve, FitOptions, FitParameter, FitProblem};
+use airspring::analysis::fit::{
+    fit, transmissibility_curve, FitOptions, FitParameter, FitProblem, FitResult,
+};
 use airspring::io::fit_data::{Configuration, DataPoint, FitData, Observation};
 use airspring::params::LawKind;
 use airspring::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
@@ -25,6 +27,41 @@ fn noise(seed: u64) -> impl FnMut() -> f64 {
     move || rand_distr::StandardNormal.sample(&mut rng)
 }
 
+/// How many standard errors a recovered value may lie from the truth: the
+/// linearised estimate is normal with the standard error as its deviation, so
+/// 3 covers 99.7% of noise draws; a fixed seed makes the draw the same each run,
+/// and 3 rather than 2 leaves room for the linearisation and the optimiser's
+/// tolerance without letting a real bias through.
+const K_STD_ERRORS: f64 = 3.0;
+
+/// The recovered values lie within [`K_STD_ERRORS`] standard errors of the truth,
+/// and each standard error means something: below `max_rel` of its value (a
+/// multiple of the noise level, which sets the standard errors' scale).
+fn assert_recovered(result: &FitResult, truth: &[(FitParameter, f64)], max_rel: f64) {
+    for (i, (p, v)) in truth.iter().enumerate() {
+        let got = result.fitted[i];
+        let se = result.std_error[i].unwrap_or_else(|| {
+            panic!(
+                "{}: no standard error: {:?}",
+                p.name(),
+                result.std_error_unavailable
+            )
+        });
+        assert!(
+            se > 0.0 && se < max_rel * v,
+            "{}: standard error {se:e} against a bound of {:e}",
+            p.name(),
+            max_rel * v
+        );
+        assert!(
+            (got - v).abs() <= K_STD_ERRORS * se,
+            "{}: fitted {got:e}, true {v:e}: {:.2} standard errors off",
+            p.name(),
+            (got - v).abs() / se
+        );
+    }
+}
+
 fn base() -> Parameters {
     let mut p = Parameters::thesis();
     p.run.duration_s = 7.0;
@@ -37,7 +74,7 @@ fn base() -> Parameters {
     debug_assertions,
     ignore = "hundreds of simulations: run with --release"
 )]
-fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
+fn recovers_damping_accumulator_and_dead_band_within_their_standard_errors() {
     let truth = [
         (FitParameter::Cs, 14.0 * NS_M_PER_LBFS_FT),
         (FitParameter::AccumulatorVolume, 0.05 * M3_PER_FT3),
@@ -58,6 +95,7 @@ fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
         },
     ];
     let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64 * 1.0).collect();
+    const NOISE_REL: f64 = 0.01;
     let mut normal = noise(0x5EED_0004);
     let mut points = Vec::new();
     for config in &configs {
@@ -65,7 +103,7 @@ fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
             .iter()
             .zip(transmissibility_curve(&true_params, config, &omegas))
         {
-            let t = t.unwrap() * (1.0 + 0.01 * normal());
+            let t = t.unwrap() * (1.0 + NOISE_REL * normal());
             points.push(DataPoint {
                 row: points.len() + 1,
                 line: points.len() + 2,
@@ -112,17 +150,25 @@ fn recovers_damping_accumulator_and_dead_band_within_5_percent() {
         );
     }
     eprintln!("correlation {:?}", result.correlation);
-    for (i, (p, v)) in truth.iter().enumerate() {
-        let err = (result.fitted[i] - v) / v;
-        assert!(err.abs() < 0.05, "{}: {:+.2}% off", p.name(), 100.0 * err);
-    }
+    // The residuals are the noise: their RMS near its 1%, so the standard errors
+    // (scaled by it) are the noise's.
+    assert!(
+        (0.5 * NOISE_REL..1.5 * NOISE_REL).contains(&result.residual_rms),
+        "residual RMS {}",
+        result.residual_rms
+    );
+    // 1% noise on 30 points: a parameter the curves determine is known to a few
+    // percent at most; 10 × the noise level is the bound.
+    assert_recovered(&result, &truth, 10.0 * NOISE_REL);
 }
 
 #[test]
 fn impulse_results_alone_determine_the_damping() {
     // An impulse row (damped frequency and damping ratio of the closed spring's
     // free response) simulated at c_s = 14 lbf·s/ft; the fit from the thesis's
-    // 11 lbf·s/ft finds it again.
+    // 11 lbf·s/ft finds it again. The data are exact and leave one degree of
+    // freedom, so there is no noise to set a standard error by: the tolerance is
+    // the optimiser's, a fixed 1%.
     use airspring::analysis::impulse::{simulate_impulse, ImpulseOptions};
     let cs = 14.0 * NS_M_PER_LBFS_FT;
     let mut truth = Parameters::thesis();
@@ -164,7 +210,7 @@ fn impulse_results_alone_determine_the_damping() {
 fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
     // Synthetic rig data from the pipe model at d = 4 mm, n = 1.2 (|K| and loss angle at
     // 8 frequencies, 0.5% noise on |K|, 0.1° on the angle); from the defaults
-    // (12.7 mm, γ) the fit recovers both within 3%.
+    // (12.7 mm, γ) the fit recovers both within their standard errors.
     use airspring::analysis::stiffness::{stiffness_at, StiffnessSettings};
     use airspring::params::{FlowModelKind, IntegratorKind};
     let mut base = Parameters::thesis();
@@ -203,7 +249,12 @@ fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
         FitData { points },
         vec![FitParameter::PipeDiameter, FitParameter::PolytropicExponent],
         &[],
-        FitOptions::default(),
+        // From the defaults alone Nelder–Mead settles in a second basin (d ≈ 22 mm,
+        // n ≈ 1.29, residual RMS 0.68): the bore's misfit has two over 1–50 mm.
+        FitOptions {
+            global_samples: 30,
+            ..FitOptions::default()
+        },
     )
     .unwrap();
     let t0 = Instant::now();
@@ -215,6 +266,15 @@ fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
         r.start_residual_rms,
         r.residual_rms
     );
-    assert!((r.fitted[0] / 0.004 - 1.0).abs() < 0.03, "{:?}", r.fitted);
-    assert!((r.fitted[1] / 1.2 - 1.0).abs() < 0.03, "{:?}", r.fitted);
+    eprintln!("standard errors {:?}", r.std_error);
+    // The relative residuals are of order 0.5% (|K|) and 0.1°/max(|φ|, 1°): a
+    // standard error below 10 × 0.5% of the value means the rig determines both.
+    assert_recovered(
+        &r,
+        &[
+            (FitParameter::PipeDiameter, 0.004),
+            (FitParameter::PolytropicExponent, 1.2),
+        ],
+        10.0 * 0.005,
+    );
 }

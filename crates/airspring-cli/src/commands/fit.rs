@@ -74,7 +74,7 @@ pub fn run(a: &FitArgs) -> anyhow::Result<()> {
             );
         }
     }
-    let mut progress = Progress::new(a.max_iterations);
+    let mut progress = Progress::new();
     let result = fit(&problem, &mut |p: &FitProgress| progress.update(p));
     progress.finish();
     let result = result?;
@@ -124,12 +124,12 @@ enum Progress {
 }
 
 impl Progress {
-    fn new(len: u64) -> Self {
+    fn new() -> Self {
         if std::io::stderr().is_terminal() {
-            let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+            let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
             bar.set_style(
                 ProgressStyle::with_template(
-                    "fitting [{bar:30}] iteration {pos} (at most {len}), {msg} ({elapsed})",
+                    "fitting [{bar:30}] evaluation {pos} (at most {len}), {msg} ({elapsed})",
                 )
                 .expect("a valid template")
                 .progress_chars("=> "),
@@ -152,12 +152,9 @@ impl Progress {
     fn update(&mut self, p: &FitProgress) {
         match self {
             Progress::Bar(bar) => {
-                bar.set_length(p.max_iterations);
-                bar.set_position(p.iteration.min(p.max_iterations));
-                bar.set_message(format!(
-                    "{} evaluations, best residual RMS {:.4}",
-                    p.evaluations, p.best_residual_rms
-                ));
+                bar.set_length(p.max_evaluations);
+                bar.set_position(p.evaluations.min(p.max_evaluations));
+                bar.set_message(format!("best residual RMS {:.4}", p.best_residual_rms));
             }
             Progress::Lines {
                 started,
@@ -168,10 +165,9 @@ impl Progress {
                 if now.duration_since(*last) >= *interval {
                     *last = now;
                     note!(
-                        "fit: iteration {} (at most {}), {} evaluations, best residual RMS {:.4e}, {:.1} s",
-                        p.iteration,
-                        p.max_iterations,
+                        "fit: evaluation {} (at most {}), best residual RMS {:.4e}, {:.1} s",
                         p.evaluations,
+                        p.max_evaluations,
                         p.best_residual_rms,
                         now.duration_since(*started).as_secs_f64()
                     );
@@ -204,8 +200,10 @@ fn to_json(a: &FitArgs, s: &Scenario, problem: &FitProblem, r: &FitResult) -> Va
         "start_residual_rms": r.start_residual_rms,
         "bounds": by_name(r, |i| json!([r.bounds[i].0, r.bounds[i].1])),
         "at_bound": by_name(r, |i| json!(r.at_bound[i])),
+        "std_error_unavailable": r.std_error_unavailable.as_ref().map(|e| e.to_string()),
         "si_unit": by_name(r, |i| json!(r.parameters[i].si_unit())),
         "config_key": by_name(r, |i| json!(r.parameters[i].key())),
+        "alias": by_name(r, |i| json!(r.parameters[i].alias())),
         "fitted_thesis_units": by_name(r, |i| json!(r.parameters[i].to_thesis(r.fitted[i]))),
         "std_error_thesis_units": by_name(r, |i| json!(r.std_error[i].map(|e| r.parameters[i].to_thesis(e)))),
         "thesis_unit": by_name(r, |i| json!(r.parameters[i].thesis_unit())),
@@ -284,7 +282,10 @@ fn print_report(
     match &r.correlation {
         Some(c) if r.parameters.len() > 1 => {
             writeln!(w)?;
-            writeln!(w, "  correlation (approximate, from the Jacobian at the optimum):")?;
+            writeln!(
+                w,
+                "  correlation (approximate, from the Jacobian at the optimum):"
+            )?;
             // Widths from the longest name: a head is never cut ("accumulato").
             let rows_w = r.parameters.iter().map(|p| p.name().chars().count()).max();
             let rows_w = rows_w.unwrap_or(0).max(22);
@@ -307,10 +308,10 @@ fn print_report(
             }
         }
         Some(_) => {}
-        None => writeln!(
-            w,
-            "  (no standard errors: the data do not determine every parameter, or no degrees of freedom are left)"
-        )?,
+        None => match &r.std_error_unavailable {
+            Some(why) => writeln!(w, "  (no standard errors: {why})")?,
+            None => writeln!(w, "  (no standard errors)")?,
+        },
     }
     Ok(())
 }

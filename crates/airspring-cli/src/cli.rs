@@ -690,12 +690,15 @@ pub struct FitArgs {
     /// A TOML config or thesis input file with everything not fitted; the embedded
     /// thesis vehicle if absent. Its values are the starting point.
     pub path: Option<PathBuf>,
-    /// Parameters to fit, comma-separated: cs, accumulator_volume, dead_band,
-    /// discharge_coefficient, tire_frequency, tire_damping_ratio, pipe_diameter,
-    /// heat_time_constant, polytropic_exponent.
+    /// Parameters to fit, comma-separated, by their config key as `optimize --vary`
+    /// names them (with or without the section), or by the short alias in brackets:
+    /// spring_damping_n_s_m (cs), accumulator_volume_m3 (accumulator_volume),
+    /// dead_band, discharge_coefficient, tire_frequency_rad_s (tire_frequency),
+    /// tire_damping_ratio, inner_diameter_m (pipe_diameter), heat_time_constant_s
+    /// (heat_time_constant), polytropic_exponent. Reports use the key.
     #[arg(long, value_name = "NAMES", required = true)]
     pub params: String,
-    /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable).
+    /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable; NAME as in --params).
     #[arg(long, value_name = "NAME=LO:HI", allow_hyphen_values = true)]
     pub bounds: Vec<String>,
     /// Print one JSON object to stdout instead of the table.
@@ -710,6 +713,12 @@ pub struct FitArgs {
     /// Nelder–Mead iterations at most (per restart).
     #[arg(long, value_name = "N", default_value_t = 300)]
     pub max_iterations: u64,
+    /// Latin-hypercube points in the bounds tried beside the config's values
+    /// before the local search (0: start from the config only). Raise it (e.g. 30)
+    /// when a fit ends on a poor local minimum, a residual RMS well above the
+    /// data's noise: a pipe diameter fitted from dynamic stiffness needs it.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub global_samples: usize,
 }
 
 /// `airspring converge`.

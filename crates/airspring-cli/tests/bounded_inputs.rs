@@ -570,6 +570,21 @@ fn fit_iterations_meet_the_library_limit() {
             )));
     }
     assert!(!out.exists());
+    // The fit's global stage meets the search's limit, as optimize --samples does.
+    airspring()
+        .args(["fit", data.to_str().unwrap(), "--params", "cs"])
+        .args([
+            "--global-samples",
+            "1000001",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "--global-samples 1000001: must lie in 0 … 1000000",
+        ));
+    assert!(!out.exists());
 }
 
 /// A speed sweep whose later speed is beyond the road's bound is refused before the

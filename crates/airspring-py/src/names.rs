@@ -34,9 +34,16 @@ pub(crate) fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         })
         .collect();
     d.set_item("metric_kinds", kinds)?;
+    // The names fit reports, then the short aliases it also takes.
     let fit: Vec<(&str, &str)> = FitParameter::ALL
         .iter()
         .map(|p| (p.name(), p.key()))
+        .chain(
+            FitParameter::ALL
+                .iter()
+                .filter(|p| p.alias() != p.name())
+                .map(|p| (p.alias(), p.key())),
+        )
         .collect();
     d.set_item("fit_parameters", fit)?;
     d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;

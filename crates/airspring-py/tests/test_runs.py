@@ -224,13 +224,13 @@ def test_fit_recovers_the_damping_its_data_were_made_with_as_the_cli_does(cli, t
     # The optimiser stops when the misfit's spread over its simplex is below 1e-5 of
     # the start's (FitOptions); on this flat misfit that leaves a few tenths of a
     # percent, against the 21 % the start is off.
-    assert r.values()["cs"] / lbf_s_ft == pytest.approx(14.0, rel=5e-3)
+    assert r.values()["spring_damping_n_s_m"] / lbf_s_ft == pytest.approx(14.0, rel=5e-3)
     assert r.residual_rms < 1e-3 < r.start_residual_rms
     # The command line's fit of the same data and config: the same value, bit for bit.
     data.to_csv(tmp_path / "points.csv", index=False)
     (tmp_path / "base.toml").write_text("[solver]\nintegrator = \"adaptive\"\n")
     run_cli(cli, "fit", tmp_path / "points.csv", tmp_path / "base.toml", "--params", "cs", "--out", tmp_path / "fitted.toml")
-    assert Parameters.from_toml(tmp_path / "fitted.toml").vehicle.spring_damping_n_s_m == r.values()["cs"]
+    assert Parameters.from_toml(tmp_path / "fitted.toml").vehicle.spring_damping_n_s_m == r.values()["spring_damping_n_s_m"]
     assert isinstance(r.fitted_parameters, Parameters)
     assert r.fitted_parameters.vehicle.spring_damping_n_s_m == r.fitted[0]
     assert list(r.residuals.columns) == ["row", "quantity", "measured", "simulated", "relative"]

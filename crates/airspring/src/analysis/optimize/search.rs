@@ -219,6 +219,14 @@ pub enum SearchError {
     /// argmin refused.
     #[error("the local optimiser failed: {0}")]
     Optimiser(String),
+    /// A start point of [`minimize_from`] with another dimension than the box.
+    #[error("a start point of {got} values for {expected} parameters")]
+    StartDimension {
+        /// The box's dimension.
+        expected: usize,
+        /// The start's.
+        got: usize,
+    },
 }
 
 /// The result of a search.
@@ -437,6 +445,58 @@ pub fn minimize<P: Send + Clone>(
         samples: ev.into_samples(),
         flat_range,
     })
+}
+
+/// What the Nelder–Mead runs of a local stage did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LocalRuns {
+    /// Runs (each start and each restart).
+    pub runs: u32,
+    /// Iterations over all runs.
+    pub iterations: u64,
+    /// Runs that ended at [`SearchOptions::local_iterations`] rather than by
+    /// their tolerance.
+    pub at_iteration_limit: u32,
+}
+
+impl LocalRuns {
+    fn count(&mut self, iterations: u64, limit: u64) {
+        self.runs += 1;
+        self.iterations += iterations;
+        self.at_iteration_limit += u32::from(iterations >= limit);
+    }
+}
+
+/// The local stage from given points (a fit's starting values, which a global
+/// stage would ignore, perhaps with [`global_points`] beside them): the points
+/// are evaluated, then Nelder–Mead runs from the best [`SearchOptions::starts`]
+/// of them with its restarts as in [`minimize`], in 1-D too. No flatness stage:
+/// `flat_range` is empty.
+pub fn minimize_from<P: Send + Clone>(
+    f: &Objective<'_, P>,
+    bounds: &[(f64, f64)],
+    starts: &[Vec<f64>],
+    options: &SearchOptions,
+    progress: &(dyn Fn(&SearchProgress) + Sync),
+) -> Result<(SearchOutcome<P>, LocalRuns), SearchError> {
+    check_bounds(bounds)?;
+    if let Some(s) = starts.iter().find(|s| s.len() != bounds.len()) {
+        return Err(SearchError::StartDimension {
+            expected: bounds.len(),
+            got: s.len(),
+        });
+    }
+    let ev = Evaluator::new(f, starts.len(), progress);
+    // The given points stand for the global stage.
+    ev.eval_many(starts, Stage::Global);
+    let runs = nelder_mead(&ev, bounds, options)?;
+    let best = ev.best_index();
+    let outcome = SearchOutcome {
+        best,
+        samples: ev.into_samples(),
+        flat_range: Vec::new(),
+    };
+    Ok((outcome, runs))
 }
 
 /// The indices of the non-dominated points among `points` (both coordinates

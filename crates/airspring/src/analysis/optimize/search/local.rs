@@ -5,7 +5,7 @@ use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::goldensectionsearch::GoldenSectionSearch;
 use argmin::solver::neldermead::NelderMead;
 
-use super::{best_of, Evaluator, SearchError, SearchOptions, Stage, INFEASIBLE_COST};
+use super::{best_of, Evaluator, LocalRuns, SearchError, SearchOptions, Stage, INFEASIBLE_COST};
 
 /// A 1-D cost for argmin, on `t ∈ [1, 2]` mapped onto the bracket `[a, b]` (so that
 /// the golden section's tolerance, relative to `|t|`, is one on the bracket).
@@ -121,7 +121,7 @@ pub(super) fn nelder_mead<P: Send + Clone>(
     ev: &Evaluator<'_, P>,
     bounds: &[(f64, f64)],
     options: &SearchOptions,
-) -> Result<(), SearchError> {
+) -> Result<LocalRuns, SearchError> {
     let global = ev.snapshot();
     let mut order: Vec<usize> = (0..global.len()).collect();
     order.sort_by(|&i, &j| {
@@ -144,7 +144,8 @@ pub(super) fn nelder_mead<P: Send + Clone>(
             starts.push(u);
         }
     }
-    let run = |u0: &[f64], step: f64| -> Result<(Vec<f64>, f64), SearchError> {
+    let mut runs = LocalRuns::default();
+    let mut run = |u0: &[f64], step: f64| -> Result<(Vec<f64>, f64), SearchError> {
         let problem = Simplex { ev, bounds };
         let scale = ev.snapshot()[ev.best_index()].1.cost().abs().max(1e-12);
         let solver = NelderMead::new(simplex_around(u0, step))
@@ -155,6 +156,7 @@ pub(super) fn nelder_mead<P: Send + Clone>(
             .run()
             .map_err(|e| SearchError::Optimiser(e.to_string()))?;
         let state = result.state();
+        runs.count(state.get_iter(), options.local_iterations);
         let u = state
             .get_best_param()
             .cloned()
@@ -179,5 +181,5 @@ pub(super) fn nelder_mead<P: Send + Clone>(
             step *= 0.5;
         }
     }
-    Ok(())
+    Ok(runs)
 }

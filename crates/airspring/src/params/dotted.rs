@@ -3,18 +3,15 @@
 //! checked, for front ends that name parameters as the TOML config does (the
 //! Python package, studies over case tables, a command line's `--set`).
 //!
-//! The keys are not listed by hand: they are the sections and fields the
-//! [`Parameters`] serde derive declares (read off its `deserialize_struct`
-//! calls by [`FieldProbe`]), so a section or field added to the parameter set
-//! is a key at once. Setting goes through serde as a config file does (the
+//! The keys are the key registry's ([`super::registry::KEYS`]), which a test
+//! checks against the fields the [`Parameters`] serde derive declares. Setting
+//! goes through serde as a config file does (the
 //! value is put into the parameter set's TOML table, which is read back), so a
 //! name is checked against the one list of names (`LawKind`, …) and a type
 //! against the field's. Setting does not validate the set
 //! ([`Parameters::validate`] checks the whole set, once every key is set).
 
 use std::fmt;
-
-use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, Visitor};
 
 use super::Parameters;
 
@@ -108,25 +105,22 @@ pub enum KeyError {
     },
 }
 
-/// The sections and their fields, as the serde derive of [`Parameters`] declares them.
+/// The sections and their fields, in config order ([`super::registry::KEYS`]).
 pub fn sections() -> &'static [(&'static str, Vec<&'static str>)] {
     use std::sync::OnceLock;
     static SECTIONS: OnceLock<Vec<(&'static str, Vec<&'static str>)>> = OnceLock::new();
     SECTIONS.get_or_init(|| {
-        let mut probe = FieldProbe::default();
-        // The probe visits every section with an empty table; the parameters it
-        // builds are the defaults, and only the field lists are kept. A section
-        // that an empty table does not make (one without defaults) stops a pass
-        // after its fields are read; the next pass leaves it out (the parameter
-        // set's own default fills it) and goes on with the others.
-        loop {
-            let failed = probe.failed.len();
-            let done = <Parameters as serde::Deserialize>::deserialize(&mut probe).is_ok();
-            if done || probe.failed.len() == failed {
-                break;
+        let mut out: Vec<(&'static str, Vec<&'static str>)> = Vec::new();
+        let fields = super::registry::KEYS
+            .iter()
+            .filter(|k| !matches!(k.access(), super::registry::Access::ConfigOnly));
+        for k in fields {
+            match out.last_mut() {
+                Some((s, f)) if *s == k.section => f.push(k.key),
+                _ => out.push((k.section, vec![k.key])),
             }
         }
-        probe.sections
+        out
     })
 }
 
@@ -331,138 +325,6 @@ fn is_optional(section: &str, field: &str) -> bool {
     Parameters::from_table(table)
         .map(|p| p.table().get(section).and_then(|t| t.get(field)).is_none())
         .unwrap_or(false)
-}
-
-/// A deserializer that records the field lists the serde derive passes to
-/// `deserialize_struct`: the top level's are the sections, each section's its
-/// keys. Every section is visited with an empty table, so it takes its defaults.
-#[derive(Default)]
-struct FieldProbe {
-    sections: Vec<(&'static str, Vec<&'static str>)>,
-    /// The section being visited.
-    current: Option<&'static str>,
-    /// Sections read whose empty table made no value: left out of later passes.
-    failed: Vec<&'static str>,
-}
-
-#[derive(Debug)]
-struct ProbeError(String);
-
-impl fmt::Display for ProbeError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for ProbeError {}
-
-impl de::Error for ProbeError {
-    fn custom<T: fmt::Display>(msg: T) -> Self {
-        ProbeError(msg.to_string())
-    }
-}
-
-impl<'de> Deserializer<'de> for &mut FieldProbe {
-    type Error = ProbeError;
-
-    fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, ProbeError> {
-        Err(de::Error::custom("the parameter set is a table of tables"))
-    }
-
-    fn deserialize_struct<V: Visitor<'de>>(
-        self,
-        _name: &'static str,
-        fields: &'static [&'static str],
-        visitor: V,
-    ) -> Result<V::Value, ProbeError> {
-        match self.current {
-            None => {
-                if self.sections.is_empty() {
-                    self.sections = fields.iter().map(|f| (*f, Vec::new())).collect();
-                }
-                visitor.visit_map(Sections {
-                    probe: self,
-                    fields,
-                    next: 0,
-                })
-            }
-            Some(section) => {
-                if let Some((_, f)) = self.sections.iter_mut().find(|(s, _)| *s == section) {
-                    *f = fields.to_vec();
-                }
-                visitor.visit_map(Empty)
-            }
-        }
-    }
-
-    serde::forward_to_deserialize_any! {
-        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
-        bytes byte_buf option unit unit_struct newtype_struct seq tuple
-        tuple_struct map enum identifier ignored_any
-    }
-}
-
-/// The top level as a map of every section to an empty table.
-struct Sections<'a> {
-    probe: &'a mut FieldProbe,
-    fields: &'static [&'static str],
-    next: usize,
-}
-
-impl<'de> MapAccess<'de> for Sections<'_> {
-    type Error = ProbeError;
-
-    fn next_key_seed<K: DeserializeSeed<'de>>(
-        &mut self,
-        seed: K,
-    ) -> Result<Option<K::Value>, ProbeError> {
-        while self
-            .fields
-            .get(self.next)
-            .is_some_and(|f| self.probe.failed.contains(f))
-        {
-            self.next += 1;
-        }
-        match self.fields.get(self.next) {
-            Some(f) => seed
-                .deserialize(de::value::BorrowedStrDeserializer::new(f))
-                .map(Some),
-            None => Ok(None),
-        }
-    }
-
-    fn next_value_seed<V: DeserializeSeed<'de>>(
-        &mut self,
-        seed: V,
-    ) -> Result<V::Value, ProbeError> {
-        let section = self.fields[self.next];
-        self.next += 1;
-        self.probe.current = Some(section);
-        let v = seed.deserialize(&mut *self.probe);
-        self.probe.current = None;
-        if v.is_err() {
-            self.probe.failed.push(section);
-        }
-        v
-    }
-}
-
-/// An empty table: a section with every field at its default.
-struct Empty;
-
-impl<'de> MapAccess<'de> for Empty {
-    type Error = ProbeError;
-
-    fn next_key_seed<K: DeserializeSeed<'de>>(
-        &mut self,
-        _: K,
-    ) -> Result<Option<K::Value>, ProbeError> {
-        Ok(None)
-    }
-
-    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, _: V) -> Result<V::Value, ProbeError> {
-        Err(de::Error::custom("an empty table has no values"))
-    }
 }
 
 #[cfg(test)]

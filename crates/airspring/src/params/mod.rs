@@ -9,9 +9,10 @@
 use serde::{Deserialize, Serialize};
 
 pub mod dotted;
-pub mod keys;
 pub mod names;
-pub mod ranges;
+#[cfg(test)]
+mod probe;
+pub mod registry;
 pub mod spring_table;
 pub mod terrain;
 mod validate;
@@ -21,11 +22,11 @@ use crate::units::{
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
 pub use dotted::{KeyError, KeyValue};
-pub use keys::{numeric_key, NumericKey, NUMERIC_KEYS};
 pub use names::{
     Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
     LawKind, Metric, Named, RoadClass, SweepKind, TerrainKind, TireContact,
 };
+pub use registry::{numeric_key, KeySpec, NumericKey, NUMERIC_KEYS};
 pub use spring_table::SpringTable;
 pub use terrain::{FilePath, TerrainParams};
 

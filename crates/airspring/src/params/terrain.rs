@@ -156,56 +156,9 @@ impl TerrainParams {
         )
     }
 
-    /// Names every bad value of the road keys through `bad(key, value, requirement)`.
+    /// Names every bad relation between the road keys through `bad(key, value,
+    /// requirement)` (each key's own sign is on the registry).
     pub(super) fn check(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
-        for (key, value) in [
-            ("terrain.speed_m_s", self.speed_m_s),
-            ("terrain.length_m", self.length_m),
-            ("terrain.gd_n0_m3", self.gd_n0_m3),
-            ("terrain.waviness", self.waviness),
-            (
-                "terrain.min_frequency_cycles_m",
-                self.min_frequency_cycles_m,
-            ),
-            (
-                "terrain.max_frequency_cycles_m",
-                self.max_frequency_cycles_m,
-            ),
-            ("terrain.height_m", self.height_m),
-            ("terrain.bump_length_m", self.bump_length_m),
-            ("terrain.start_distance_m", self.start_distance_m),
-            ("terrain.start_frequency_hz", self.start_frequency_hz),
-            ("terrain.end_frequency_hz", self.end_frequency_hz),
-            ("terrain.sweep_duration_s", self.sweep_duration_s),
-        ] {
-            if !value.is_finite() {
-                bad(key, value, "must be a finite number");
-            }
-        }
-        let positive = [
-            ("terrain.speed_m_s", self.speed_m_s),
-            ("terrain.length_m", self.length_m),
-            ("terrain.bump_length_m", self.bump_length_m),
-            (
-                "terrain.min_frequency_cycles_m",
-                self.min_frequency_cycles_m,
-            ),
-            ("terrain.start_frequency_hz", self.start_frequency_hz),
-            ("terrain.sweep_duration_s", self.sweep_duration_s),
-        ];
-        for (key, value) in positive {
-            if value.is_finite() && value <= 0.0 {
-                bad(key, value, "must be > 0");
-            }
-        }
-        for (key, value) in [
-            ("terrain.gd_n0_m3", self.gd_n0_m3),
-            ("terrain.start_distance_m", self.start_distance_m),
-        ] {
-            if value.is_finite() && value < 0.0 {
-                bad(key, value, "must be ≥ 0");
-            }
-        }
         let (n1, n2) = (self.min_frequency_cycles_m, self.max_frequency_cycles_m);
         if n1.is_finite() && n2.is_finite() && n1 > 0.0 && n2 <= n1 {
             bad(

@@ -36,3 +36,14 @@ impl ProductLaw for ApproachAccel {
 }
 
 product_law!(ApproachAccel);
+
+impl ApproachAccel {
+    /// The keys the law reads: the open diameter, the accelerometer filter's corner and its comparators' memory.
+    pub const KEYS_READ: &'static [&'static str] = &[
+        "orifice.open_diameter_m",
+        "control.accel_filter_rad_s",
+        "control.hysteresis_m",
+        "control.hysteresis_m_s",
+        "control.min_dwell_s",
+    ];
+}

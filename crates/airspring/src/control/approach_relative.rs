@@ -34,3 +34,13 @@ impl ProductLaw for ApproachRelative {
 }
 
 product_law!(ApproachRelative);
+
+impl ApproachRelative {
+    /// The keys the law reads: the open diameter and its comparators' memory.
+    pub const KEYS_READ: &'static [&'static str] = &[
+        "orifice.open_diameter_m",
+        "control.hysteresis_m",
+        "control.hysteresis_m_s",
+        "control.min_dwell_s",
+    ];
+}

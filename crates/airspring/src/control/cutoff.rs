@@ -63,3 +63,15 @@ impl ControlLaw for ApproachCutoff {
         self.estimator.observe(s.t_s, s.sprung_displacement_m);
     }
 }
+
+impl ApproachCutoff {
+    /// The keys the law reads: the open diameter, the cut-off and what decides it, and (as law 2 on a periodic input) its comparators' memory.
+    pub const KEYS_READ: &'static [&'static str] = &[
+        "orifice.open_diameter_m",
+        "control.cutoff_rad_s",
+        "control.cutoff_source",
+        "control.hysteresis_m",
+        "control.hysteresis_m_s",
+        "control.min_dwell_s",
+    ];
+}

@@ -33,3 +33,13 @@ impl ProductLaw for Groundhook {
 }
 
 product_law!(Groundhook);
+
+impl Groundhook {
+    /// The keys the law reads: the open diameter and its comparators' memory.
+    pub const KEYS_READ: &'static [&'static str] = &[
+        "orifice.open_diameter_m",
+        "control.hysteresis_m",
+        "control.hysteresis_m_s",
+        "control.min_dwell_s",
+    ];
+}

@@ -46,3 +46,14 @@ impl ProductLaw for HybridHook {
 }
 
 product_law!(HybridHook);
+
+impl HybridHook {
+    /// The keys the law reads: the open diameter, the skyhook's weight and its comparators' memory.
+    pub const KEYS_READ: &'static [&'static str] = &[
+        "orifice.open_diameter_m",
+        "control.hybrid_weight",
+        "control.hysteresis_m",
+        "control.hysteresis_m_s",
+        "control.min_dwell_s",
+    ];
+}

@@ -108,6 +108,9 @@ pub use passive::Passive;
 pub use position::Position;
 pub use skyhook::Skyhook;
 
+#[cfg(test)]
+mod keys_read_tests;
+
 use crate::params::{CutoffSource, LawKind, Parameters};
 use crate::physics::State;
 
@@ -278,6 +281,22 @@ pub fn resolve_cutoff(kind: LawKind, cutoff_rad_s: f64, driving_rad_s: Option<f6
         (LawKind::ApproachCutoff, Some(_)) => LawKind::Approach,
         // Without a driving frequency: law 2 with the cut-off on an online estimate.
         (k, _) => k,
+    }
+}
+
+/// The parameter keys a law of this kind reads (each law's `KEYS_READ`): a study
+/// that varies another `[control]` key under it changes nothing.
+pub fn keys_read(kind: LawKind) -> &'static [&'static str] {
+    match kind {
+        LawKind::Passive => Passive::KEYS_READ,
+        LawKind::Position => Position::KEYS_READ,
+        LawKind::Approach => Approach::KEYS_READ,
+        LawKind::ApproachCutoff => ApproachCutoff::KEYS_READ,
+        LawKind::ApproachRelative => ApproachRelative::KEYS_READ,
+        LawKind::Skyhook => Skyhook::KEYS_READ,
+        LawKind::Groundhook => Groundhook::KEYS_READ,
+        LawKind::HybridHook => HybridHook::KEYS_READ,
+        LawKind::ApproachAccel => ApproachAccel::KEYS_READ,
     }
 }
 

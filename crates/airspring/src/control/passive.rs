@@ -16,3 +16,8 @@ impl ControlLaw for Passive {
         self.diameter_m
     }
 }
+
+impl Passive {
+    /// The keys the law reads: the open diameter only: no switching function, so no comparator memory.
+    pub const KEYS_READ: &'static [&'static str] = &["orifice.open_diameter_m"];
+}

@@ -71,7 +71,7 @@ pub enum Command {
     ///
     /// Without --config, one curve: the scenario as given (PATH, --law,
     /// --orifice-in). With --config, one curve per configuration, side by side;
-    /// the orifice-opening ones (accumulated, law1, law2, law2-cutoff) open to
+    /// the orifice-opening ones (all but closed and mechanical) open to
     /// --orifice-in, else to the scenario's open diameter if it is > 0, else to
     /// 0.5 in (the law-2 golden run's diameter). A thesis input file sweeps with
     /// the thesis integrator and measurement. Runs in parallel; the numbers are
@@ -150,8 +150,8 @@ pub enum Command {
     /// bump:height=0.05,length=0.5 (half-cosine; negative height: pothole; at=M),
     /// step:height=0.02 (at=M), chirp:f1=0.5,f2=20,duration=60,log (amplitude=M),
     /// sine. Without --config the scenario runs as given (PATH, --law); each
-    /// --config adds one configuration (closed, accumulated, law1, law2,
-    /// law2-cutoff), all on the same road, in parallel. Rides run the adaptive
+    /// --config adds one configuration (its names: see --config), all on the same
+    /// road, in parallel. Rides run the adaptive
     /// integrator unless --integrator says otherwise. Metrics are taken after
     /// --settle (default: three periods of the body on its closed spring, 1.9 s on
     /// the thesis vehicle; 0 for bump and step, which start at rest on level road).

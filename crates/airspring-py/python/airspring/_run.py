@@ -249,7 +249,8 @@ def sweep(
     ``dominant_ratio``, ``stroke_exceeded``; NaN where the CSV has an empty cell).
 
     ``configurations`` (``"closed"``, ``"accumulated"``, ``"law1"``, ``"law2"``,
-    ``"law2-cutoff"``, ``"mechanical"``; ``airspring.CONFIGURATIONS``) are the curves
+    ``"law2-cutoff"``, ``"mechanical"``, ``"law2-relative"``, ``"law2-accel"``;
+    ``airspring.CONFIGURATIONS``) are the curves
     side by side; ``None`` sweeps the parameters as given. ``open_diameter_m`` is the
     orifice of the opening configurations (default: the parameters' if open, else
     0.5 in). Runs in parallel with the GIL released; Ctrl-C interrupts it.

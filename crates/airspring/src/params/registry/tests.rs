@@ -231,3 +231,30 @@ fn a_value_beyond_its_range_is_refused_naming_the_key_and_the_range() {
     assert!(e.contains("must lie in (0, 1]"), "{e}");
     assert!(e.contains("must lie in (0, 1): ISO 6358-3"), "{e}");
 }
+
+#[test]
+fn the_docs_of_named_keys_list_every_name_of_their_list() {
+    use crate::params::names::{
+        CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind,
+        Named, SweepKind, TerrainKind, TireContact,
+    };
+    fn all<T: Named>(key: &str) {
+        let doc = spec(key).unwrap().doc;
+        for v in T::ALL {
+            let quoted = format!("\"{}\"", v.name());
+            assert!(
+                doc.contains(&quoted),
+                "{key}'s doc does not name {quoted}: {doc}"
+            );
+        }
+    }
+    all::<LawKind>("control.law");
+    all::<CutoffSource>("control.cutoff_source");
+    all::<TerrainKind>("terrain.kind");
+    all::<Interpolation>("terrain.interpolation");
+    all::<SweepKind>("terrain.sweep");
+    all::<IntegratorKind>("solver.integrator");
+    all::<FlowModelKind>("solver.flow_model");
+    all::<HeatTransferKind>("gas.heat_transfer");
+    all::<TireContact>("vehicle.tire_contact");
+}

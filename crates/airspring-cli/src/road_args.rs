@@ -133,39 +133,18 @@ fn named_as_typed(e: &InvalidParameters, changes: &[String]) -> String {
 /// speed), as `ride` takes it: `--distance` if given, else a random road's own
 /// `length_m`; a chirp lasts its sweep; otherwise `run.duration_s` stays.
 pub fn set_duration(p: &mut Parameters, distance_m: Option<f64>) {
-    match (p.terrain.kind, distance_m) {
-        (TerrainKind::Chirp, _) => p.run.duration_s = p.terrain.sweep_duration_s,
-        (TerrainKind::Sine, _) => {}
-        (_, Some(d)) => p.run.duration_s = d / p.terrain.speed_m_s,
-        (TerrainKind::Iso8608, None) => p.run.duration_s = p.terrain.length_m / p.terrain.speed_m_s,
-        _ => {}
+    // The sine keeps its run's duration: a distance means nothing to the bench's cam.
+    if p.terrain.kind == TerrainKind::Sine {
+        return;
+    }
+    if let Some(d) = p.terrain.ride_duration_s(distance_m) {
+        p.run.duration_s = d;
     }
 }
 
 /// What drives the car, for a summary line: the sine's frequency, or the road.
 pub fn describe_input(p: &Parameters) -> String {
-    let t = &p.terrain;
-    match t.kind {
-        TerrainKind::Sine => format!(
-            "driving {:.3} rad/s ({:.3} Hz)",
-            t.omega_rad_s,
-            t.omega_rad_s / std::f64::consts::TAU
-        ),
-        TerrainKind::Chirp => format!(
-            "chirp {} → {} Hz ({}) over {} s",
-            t.start_frequency_hz,
-            t.end_frequency_hz,
-            t.sweep.name(),
-            t.sweep_duration_s
-        ),
-        kind => format!(
-            "{} road at {} m/s for {} s ({} m)",
-            kind.name(),
-            t.speed_m_s,
-            p.run.duration_s,
-            t.speed_m_s * p.run.duration_s
-        ),
-    }
+    p.terrain.describe(p.run.duration_s)
 }
 
 /// The road's profile, read if the parameters name one (a bad file is bad input).

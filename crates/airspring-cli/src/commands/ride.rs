@@ -67,13 +67,7 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         }
     }
     let distance = a.road.settings.distance;
-    use airspring::params::TerrainKind;
-    if distance.is_none()
-        && matches!(
-            p.terrain.kind,
-            TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
-        )
-    {
+    if distance.is_none() && p.terrain.kind.needs_distance() {
         return Err(bad(format!(
             "--road {}: give --distance (m): how far to drive",
             p.terrain.kind

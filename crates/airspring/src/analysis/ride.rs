@@ -293,10 +293,10 @@ pub struct RideMetrics {
 /// 1.9 s on the thesis vehicle. Transient inputs (bump, step) start from the
 /// static state on level road and need none.
 pub fn default_settle_time_s(params: &Parameters) -> f64 {
-    use crate::params::TerrainKind;
-    match params.terrain.kind {
-        TerrainKind::Bump | TerrainKind::Step => 0.0,
-        _ => 3.0 * TAU / LinearSpring::of(params).closed_natural_frequency_rad_s,
+    if params.terrain.kind.is_transient() {
+        0.0
+    } else {
+        3.0 * TAU / LinearSpring::of(params).closed_natural_frequency_rad_s
     }
 }
 

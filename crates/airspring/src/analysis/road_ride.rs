@@ -165,13 +165,9 @@ pub fn ride_parameters(
 /// How long a ride of `p` lasts (s): a chirp its sweep, else the distance at the
 /// speed (an iso8608 road its length), else the run's duration.
 pub fn ride_duration_s(p: &Parameters, distance_m: Option<f64>) -> f64 {
-    let t = &p.terrain;
-    match (t.kind, distance_m) {
-        (TerrainKind::Chirp, _) => t.sweep_duration_s,
-        (_, Some(d)) => d / t.speed_m_s,
-        (TerrainKind::Iso8608, None) => t.length_m / t.speed_m_s,
-        (_, None) => p.run.duration_s,
-    }
+    p.terrain
+        .ride_duration_s(distance_m)
+        .unwrap_or(p.run.duration_s)
 }
 
 /// `n` speeds evenly spaced from `from` to `to` (m/s), both ends included: the

@@ -328,6 +328,32 @@ default_variant! {
     CutoffSource => Fixed,
 }
 
+impl TerrainKind {
+    /// Whether the input is driven along a road at `terrain.speed_m_s` (not the
+    /// sine, the chirp or level ground, which are inputs in time).
+    pub fn is_road(self) -> bool {
+        matches!(
+            self,
+            TerrainKind::Iso8608 | TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
+        )
+    }
+
+    /// Whether a ride over it needs to be told how far to drive: a profile, a bump
+    /// and a step have no length of their own (a random road has its `length_m`).
+    pub fn needs_distance(self) -> bool {
+        matches!(
+            self,
+            TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
+        )
+    }
+
+    /// Whether it is a transient: it starts from the static state on level road, so
+    /// a ride over it needs no settle time (a bump, a step).
+    pub fn is_transient(self) -> bool {
+        matches!(self, TerrainKind::Bump | TerrainKind::Step)
+    }
+}
+
 impl RoadClass {
     /// The class's centre Gd(n0) (m³), the geometric mean of its limits (ISO 8608:2016
     /// Table; docs/STANDARDS.md): 16e-6 m³ for A, ×4 each class up.
@@ -399,6 +425,25 @@ mod tests {
         check::<TireContact>();
         check::<Metric>();
         check::<CutoffSource>();
+    }
+
+    #[test]
+    fn a_road_kind_knows_its_distance_and_settling() {
+        for &k in TerrainKind::ALL {
+            // A kind without a length of its own is driven along a road; a transient too.
+            assert!(!k.needs_distance() || k.is_road(), "{k}");
+            assert!(!k.is_transient() || k.needs_distance(), "{k}");
+        }
+        let mut t = crate::params::TerrainParams::default();
+        assert_eq!(t.ride_duration_s(Some(100.0)), Some(100.0 / t.speed_m_s));
+        assert_eq!(t.ride_duration_s(None), None);
+        t.kind = TerrainKind::Chirp;
+        assert_eq!(t.ride_duration_s(Some(100.0)), Some(t.sweep_duration_s));
+        t.kind = TerrainKind::Iso8608;
+        assert_eq!(t.ride_duration_s(None), Some(t.length_m / t.speed_m_s));
+        assert!(t
+            .describe(100.0)
+            .starts_with("iso8608 road at 20 m/s for 100 s"));
     }
 
     #[test]

@@ -150,10 +150,45 @@ impl TerrainParams {
 
     /// Whether the input moves along a road at `speed_m_s` (not the sine or chirp in time).
     pub fn is_road(&self) -> bool {
-        matches!(
-            self.kind,
-            TerrainKind::Iso8608 | TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
-        )
+        self.kind.is_road()
+    }
+
+    /// How long a ride over this input lasts by itself (s): a chirp its sweep; else
+    /// `distance / speed` when a distance is given; else a random road its own
+    /// length at the speed. `None`: the run's own duration (`run.duration_s`).
+    pub fn ride_duration_s(&self, distance_m: Option<f64>) -> Option<f64> {
+        match (self.kind, distance_m) {
+            (TerrainKind::Chirp, _) => Some(self.sweep_duration_s),
+            (_, Some(d)) => Some(d / self.speed_m_s),
+            (TerrainKind::Iso8608, None) => Some(self.length_m / self.speed_m_s),
+            (_, None) => None,
+        }
+    }
+
+    /// What drives the car over `duration_s`, for a summary line: the sine's
+    /// frequency, the chirp's sweep, or the road at its speed.
+    pub fn describe(&self, duration_s: f64) -> String {
+        match self.kind {
+            TerrainKind::Sine => format!(
+                "driving {:.3} rad/s ({:.3} Hz)",
+                self.omega_rad_s,
+                self.omega_rad_s / std::f64::consts::TAU
+            ),
+            TerrainKind::Chirp => format!(
+                "chirp {} → {} Hz ({}) over {} s",
+                self.start_frequency_hz,
+                self.end_frequency_hz,
+                self.sweep.name(),
+                self.sweep_duration_s
+            ),
+            kind => format!(
+                "{} road at {} m/s for {} s ({} m)",
+                kind.name(),
+                self.speed_m_s,
+                duration_s,
+                self.speed_m_s * duration_s
+            ),
+        }
     }
 
     /// Names every bad relation between the road keys through `bad(key, value,

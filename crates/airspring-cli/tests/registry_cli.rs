@@ -108,7 +108,7 @@ fn help(command: &str) -> String {
 
 #[test]
 fn help_texts_list_every_name_from_the_one_list() {
-    use airspring::params::{Configuration, LawKind, Named, TerrainKind};
+    use airspring::params::{Configuration, LawKind, TerrainKind};
     // The configurations (law2-relative and law2-accel were missing from the prose).
     for command in ["sweep", "ride"] {
         let text = help(command);

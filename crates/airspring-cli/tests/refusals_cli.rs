@@ -159,3 +159,60 @@ fn refused_names_and_flags_are_shown_as_the_config_writes_them() {
         &["line 2: levelling.enabled = 1: expected true or false"],
     );
 }
+
+/// Issue 20: each key's own rules (finite, sign, range with open or closed bounds)
+/// come from the one key registry.
+#[test]
+fn a_key_is_refused_by_its_registry_rules_with_the_bound_shown_open_or_closed() {
+    let dir = TempDir::new().unwrap();
+    let cases: &[(&str, &str, &[&str])] = &[
+        // Open bounds: the ratio's ends are refused themselves.
+        (
+            "critical",
+            "[iso6358]\ncritical_pressure_ratio = 1.0\n",
+            &["iso6358.critical_pressure_ratio = 1", "must lie in (0, 1)"],
+        ),
+        (
+            "gamma",
+            "[air_spring]\nheat_capacity_ratio = 1.0\n",
+            &["air_spring.heat_capacity_ratio = 1", "must lie in (1, "],
+        ),
+        (
+            "dead-band",
+            "[orifice]\ndead_band = 1.0\n",
+            &["orifice.dead_band = 1", "must lie in [0, 1)"],
+        ),
+        // Closed bounds: the ends are accepted, beyond is refused.
+        (
+            "hybrid",
+            "[control]\nhybrid_weight = 1.5\n",
+            &["control.hybrid_weight = 1.5", "must lie in [0, 1]"],
+        ),
+        // The sign before the range, with the key's note.
+        (
+            "delay",
+            "[valve]\ndelay_s = -1.0\n",
+            &["valve.delay_s = -1", "must be ≥ 0 (a delay)"],
+        ),
+        (
+            "viscosity",
+            "[gas]\nair_viscosity_pa_s = inf\n",
+            &["gas.air_viscosity_pa_s = inf", "must be a finite number"],
+        ),
+        (
+            "road-speed",
+            "[terrain]\nspeed_m_s = 0.0\n",
+            &["terrain.speed_m_s = 0", "must be > 0"],
+        ),
+    ];
+    for (name, config, needles) in cases {
+        refuses(&dir, name, config, needles);
+    }
+    // A closed bound's end runs.
+    let ok = write(
+        dir.path(),
+        "ends",
+        "[control]\nhybrid_weight = 1.0\n[run]\nduration_s = 2.0\n",
+    );
+    airspring().args(["simulate", &ok]).assert().success();
+}

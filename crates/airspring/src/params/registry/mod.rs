@@ -12,7 +12,6 @@
 //! Rules between keys (ratios, time scales, the air network's needs) stay as code
 //! in `validate/`.
 
-use super::dotted::KeyError;
 use super::Parameters;
 
 /// How a key's value is held in a parameter set.
@@ -345,19 +344,31 @@ impl KeySpec {
     }
 }
 
-/// A key that holds a number.
-macro_rules! number {
-    ($sec:ident . $field:ident, $unit:literal, $doc:literal) => {
+/// One entry: its section, field, dotted key, unit, doc and access.
+macro_rules! entry {
+    ($sec:ident . $field:ident, $unit:expr, $doc:literal, $access:expr) => {
         KeySpec::new(
             stringify!($sec),
             stringify!($field),
             concat!(stringify!($sec), ".", stringify!($field)),
             $unit,
             $doc,
+            $access,
+        )
+    };
+}
+
+/// A key that holds a number.
+macro_rules! number {
+    ($sec:ident . $field:ident, $unit:literal, $doc:literal) => {
+        entry!(
+            $sec.$field,
+            $unit,
+            $doc,
             Access::Number {
                 get: |p| p.$sec.$field,
                 set: |p, v| p.$sec.$field = v,
-            },
+            }
         )
     };
 }
@@ -365,16 +376,14 @@ macro_rules! number {
 /// A number that may be left unset.
 macro_rules! optional {
     ($sec:ident . $field:ident, $unit:literal, $doc:literal) => {
-        KeySpec::new(
-            stringify!($sec),
-            stringify!($field),
-            concat!(stringify!($sec), ".", stringify!($field)),
+        entry!(
+            $sec.$field,
             $unit,
             $doc,
             Access::Optional {
                 get: |p| p.$sec.$field,
                 set: |p, v| p.$sec.$field = v,
-            },
+            }
         )
     };
 }
@@ -382,15 +391,13 @@ macro_rules! optional {
 /// A name, flag, whole number or list.
 macro_rules! other {
     ($sec:ident . $field:ident, $doc:literal) => {
-        KeySpec::new(
-            stringify!($sec),
-            stringify!($field),
-            concat!(stringify!($sec), ".", stringify!($field)),
+        entry!(
+            $sec.$field,
             "",
             $doc,
             Access::Other(|p| {
                 let _ = &p.$sec.$field;
-            }),
+            })
         )
     };
 }
@@ -399,28 +406,14 @@ macro_rules! other {
 /// test checks it against serde instead of the compiler.
 macro_rules! column {
     ($sec:ident . $field:ident, $doc:literal) => {
-        KeySpec::new(
-            stringify!($sec),
-            stringify!($field),
-            concat!(stringify!($sec), ".", stringify!($field)),
-            "",
-            $doc,
-            Access::Other(|_| {}),
-        )
+        entry!($sec.$field, "", $doc, Access::Other(|_| {}))
     };
 }
 
 /// A key of the file that is no field.
 macro_rules! config_only {
     ($sec:ident . $field:ident, $doc:literal) => {
-        KeySpec::new(
-            stringify!($sec),
-            stringify!($field),
-            concat!(stringify!($sec), ".", stringify!($field)),
-            "",
-            $doc,
-            Access::ConfigOnly,
-        )
+        entry!($sec.$field, "", $doc, Access::ConfigOnly)
     };
 }
 
@@ -474,10 +467,20 @@ impl Resolved {
     }
 }
 
+/// A name that gives no key.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("unknown parameter `{name}`{hint}")]
+pub struct UnknownName {
+    /// The name as given.
+    pub name: String,
+    /// ` (… is in several sections: …)`, or "".
+    pub hint: String,
+}
+
 /// The key a name gives: its dotted key (`vehicle.spring_damping_n_s_m`), its
 /// field alone when no other section has a field of that name
 /// (`spring_damping_n_s_m`), or an alias (`cs`, `orifice_in`).
-pub fn resolve(name: &str) -> Result<Resolved, KeyError> {
+pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
     let plain = |spec: &'static KeySpec| Resolved {
         spec,
         unit: spec.si_unit,
@@ -499,12 +502,12 @@ pub fn resolve(name: &str) -> Result<Resolved, KeyError> {
     let same: Vec<&'static KeySpec> = KEYS.iter().filter(|k| k.key == name).collect();
     match same.as_slice() {
         [k] => Ok(plain(k)),
-        [] => Err(KeyError::Unknown {
-            key: name.to_string(),
+        [] => Err(UnknownName {
+            name: name.to_string(),
             hint: String::new(),
         }),
-        many => Err(KeyError::Unknown {
-            key: name.to_string(),
+        many => Err(UnknownName {
+            name: name.to_string(),
             hint: format!(
                 " (`{name}` is in several sections: name one, `{}`)",
                 many.iter()

@@ -3,7 +3,7 @@
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
 use airspring::io::ride_csv;
-use airspring::params::{Configuration, IntegratorKind, TerrainKind};
+use airspring::params::{Configuration, IntegratorKind};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -72,12 +72,7 @@ pub(crate) fn ride<'py>(
         }
         None => vec![p.terrain.speed_m_s],
     };
-    if distance_m.is_none()
-        && matches!(
-            p.terrain.kind,
-            TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
-        )
-    {
+    if distance_m.is_none() && p.terrain.kind.needs_distance() {
         return Err(InputError::new_err(format!(
             "terrain.kind = {:?}: give distance_m (m): how far to drive",
             p.terrain.kind.name()

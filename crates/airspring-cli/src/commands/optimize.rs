@@ -196,12 +196,10 @@ fn plot_names(goal: &Goal, variables: &[Variable]) -> Vec<String> {
 /// Warns of a varied law parameter the chosen law does not read (its objective is flat).
 fn warn_unread(variables: &[Variable], law: LawKind) {
     for v in variables {
-        let reads = match v.key().key {
-            "cutoff_rad_s" => law == LawKind::ApproachCutoff,
-            "hybrid_weight" => law == LawKind::HybridHook,
-            "hysteresis_m" | "hysteresis_m_s" | "min_dwell_s" => law != LawKind::Passive,
-            _ => true,
-        };
+        // A `[control]` key is read only by the laws that name it (their KEYS_READ).
+        let key = v.key();
+        let reads = key.section != "control"
+            || airspring::control::keys_read(law).contains(&key.dotted_key);
         if !reads {
             note!(
                 "warning: --vary {}: the {} law does not read {}; the objective will not change with it",

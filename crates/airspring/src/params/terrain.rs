@@ -150,62 +150,50 @@ impl TerrainParams {
 
     /// Whether the input moves along a road at `speed_m_s` (not the sine or chirp in time).
     pub fn is_road(&self) -> bool {
-        matches!(
-            self.kind,
-            TerrainKind::Iso8608 | TerrainKind::Profile | TerrainKind::Bump | TerrainKind::Step
-        )
+        self.kind.is_road()
     }
 
-    /// Names every bad value of the road keys through `bad(key, value, requirement)`.
+    /// How long a ride over this input lasts by itself (s): a chirp its sweep; else
+    /// `distance / speed` when a distance is given; else a random road its own
+    /// length at the speed. `None`: the run's own duration (`run.duration_s`).
+    pub fn ride_duration_s(&self, distance_m: Option<f64>) -> Option<f64> {
+        match (self.kind, distance_m) {
+            (TerrainKind::Chirp, _) => Some(self.sweep_duration_s),
+            (_, Some(d)) => Some(d / self.speed_m_s),
+            (TerrainKind::Iso8608, None) => Some(self.length_m / self.speed_m_s),
+            (_, None) => None,
+        }
+    }
+
+    /// What drives the car over `duration_s`, for a summary line: the sine's
+    /// frequency, the chirp's sweep, or the road at its speed.
+    pub fn describe(&self, duration_s: f64) -> String {
+        match self.kind {
+            TerrainKind::Sine => format!(
+                "driving {:.3} rad/s ({:.3} Hz)",
+                self.omega_rad_s,
+                self.omega_rad_s / std::f64::consts::TAU
+            ),
+            TerrainKind::Chirp => format!(
+                "chirp {} → {} Hz ({}) over {} s",
+                self.start_frequency_hz,
+                self.end_frequency_hz,
+                self.sweep.name(),
+                self.sweep_duration_s
+            ),
+            kind => format!(
+                "{} road at {} m/s for {} s ({} m)",
+                kind.name(),
+                self.speed_m_s,
+                duration_s,
+                self.speed_m_s * duration_s
+            ),
+        }
+    }
+
+    /// Names every bad relation between the road keys through `bad(key, value,
+    /// requirement)` (each key's own sign is on the registry).
     pub(super) fn check(&self, bad: &mut impl FnMut(&'static str, f64, &str)) {
-        for (key, value) in [
-            ("terrain.speed_m_s", self.speed_m_s),
-            ("terrain.length_m", self.length_m),
-            ("terrain.gd_n0_m3", self.gd_n0_m3),
-            ("terrain.waviness", self.waviness),
-            (
-                "terrain.min_frequency_cycles_m",
-                self.min_frequency_cycles_m,
-            ),
-            (
-                "terrain.max_frequency_cycles_m",
-                self.max_frequency_cycles_m,
-            ),
-            ("terrain.height_m", self.height_m),
-            ("terrain.bump_length_m", self.bump_length_m),
-            ("terrain.start_distance_m", self.start_distance_m),
-            ("terrain.start_frequency_hz", self.start_frequency_hz),
-            ("terrain.end_frequency_hz", self.end_frequency_hz),
-            ("terrain.sweep_duration_s", self.sweep_duration_s),
-        ] {
-            if !value.is_finite() {
-                bad(key, value, "must be a finite number");
-            }
-        }
-        let positive = [
-            ("terrain.speed_m_s", self.speed_m_s),
-            ("terrain.length_m", self.length_m),
-            ("terrain.bump_length_m", self.bump_length_m),
-            (
-                "terrain.min_frequency_cycles_m",
-                self.min_frequency_cycles_m,
-            ),
-            ("terrain.start_frequency_hz", self.start_frequency_hz),
-            ("terrain.sweep_duration_s", self.sweep_duration_s),
-        ];
-        for (key, value) in positive {
-            if value.is_finite() && value <= 0.0 {
-                bad(key, value, "must be > 0");
-            }
-        }
-        for (key, value) in [
-            ("terrain.gd_n0_m3", self.gd_n0_m3),
-            ("terrain.start_distance_m", self.start_distance_m),
-        ] {
-            if value.is_finite() && value < 0.0 {
-                bad(key, value, "must be ≥ 0");
-            }
-        }
         let (n1, n2) = (self.min_frequency_cycles_m, self.max_frequency_cycles_m);
         if n1.is_finite() && n2.is_finite() && n1 > 0.0 && n2 <= n1 {
             bad(

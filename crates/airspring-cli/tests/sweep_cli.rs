@@ -440,3 +440,31 @@ fn simulate_reports_body_over_road_beside_body_over_tire() {
     ]));
     assert!(v["transmissibility_body_road"].is_null(), "{v}");
 }
+
+/// A sweep of a road (a bump, a chirp) gave T = 0 at every point and exit 0: a
+/// transmissibility is the steady response to the sine, refused by the library's
+/// sweep as `converge` refuses it.
+#[test]
+fn a_sweep_of_a_road_is_refused_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.csv");
+    for kind in ["bump", "chirp"] {
+        let cfg = write(
+            dir.path(),
+            "road.toml",
+            &format!("[terrain]\nkind = \"{kind}\"\n"),
+        );
+        airspring()
+            .args([
+                "sweep", &cfg, "--from", "4", "--to", "8", "--points", "2", "--out",
+            ])
+            .arg(&out)
+            .assert()
+            .code(2)
+            .stderr(
+                predicate::str::contains(format!("terrain.kind = {kind}"))
+                    .and(predicate::str::contains("sine")),
+            );
+        assert!(!out.exists(), "{kind} wrote a sweep");
+    }
+}

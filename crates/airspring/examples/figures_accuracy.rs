@@ -15,21 +15,11 @@ use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
     sweep, Curve, FrequencyGrid, Spacing, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
+use airspring::analysis::thesis_figures::{
+    CONTINUED, MAX_PERIOD_MULTIPLE as FIGURES_MAX_PERIOD_MULTIPLE,
+};
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::Parameters;
-
-/// The longest cycle `figures` looks for (its `MAX_PERIOD_MULTIPLE`, in driving
-/// periods; the default is 3).
-const FIGURES_MAX_PERIOD_MULTIPLE: u8 = 12;
-
-/// The curves `figures` sweeps down in frequency as a continuation (its `CONTINUED`);
-/// law 1 runs from rest there.
-const CONTINUED: [Configuration; 4] = [
-    Configuration::Closed,
-    Configuration::Accumulated,
-    Configuration::Law2,
-    Configuration::Law2Cutoff,
-];
 
 fn curves(base: &Parameters, omegas: &[f64]) -> Vec<Curve> {
     curves_as(base, omegas, false)

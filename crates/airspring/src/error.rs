@@ -537,6 +537,15 @@ pub enum OptimizeError {
     Search(String),
 }
 
+/// What an impulse test's initial velocity must be.
+pub const VELOCITY_REQUIREMENT: &str = "the initial velocity must be a non-zero number (m/s)";
+/// What an impulse test's initial displacement must be.
+pub const DISPLACEMENT_REQUIREMENT: &str = "the initial displacement must be a non-zero number (m)";
+/// What an impulse test's duration must be.
+pub const DURATION_REQUIREMENT: &str = "the duration must be a number > 0 (s)";
+/// Why an impulse test refuses a changing car.
+pub const NOT_FREE_REQUIREMENT: &str = "the impulse test measures a free decay, which a load step or the levelling valve would disturb; turn it off";
+
 /// An impulse (free) response that cannot be analysed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ImpulseError {
@@ -549,9 +558,55 @@ pub enum ImpulseError {
     /// Both or neither of the initial conditions.
     #[error("{0}")]
     BadExcitation(String),
+    /// No cycle to analyse.
+    #[error("cycles = 0: at least one cycle is needed")]
+    NoCycles,
+    /// The initial velocity is zero or not a number.
+    #[error("initial velocity {0} m/s: {VELOCITY_REQUIREMENT}")]
+    Velocity(f64),
+    /// The initial displacement is zero or not a number.
+    #[error("initial displacement {0} m: {DISPLACEMENT_REQUIREMENT}")]
+    Displacement(f64),
+    /// The duration is not a number > 0.
+    #[error("duration {0} s: {DURATION_REQUIREMENT}")]
+    Duration(f64),
+    /// The car changes during the run, which a free decay cannot have.
+    #[error("{0}: {NOT_FREE_REQUIREMENT}")]
+    NotFree(ChangingSetting),
     /// Fewer than three samples, or times not increasing.
     #[error("{0}")]
     BadSamples(String),
+}
+
+/// A setting that changes the car during a run (a load step, the levelling valve),
+/// named as the config writes it: what a free decay and a warm start cannot have.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ChangingSetting {
+    /// Dotted key (`vehicle.load_step_kg`).
+    pub key: &'static str,
+    /// Its value as the config writes it.
+    pub shown: String,
+}
+
+impl fmt::Display for ChangingSetting {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}", self.key, self.shown)
+    }
+}
+
+/// A sweep as a continuation (each frequency warm-started from the last one's
+/// state) that cannot be.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum WarmStartError {
+    /// The fixed-step integrators start from rest.
+    #[error("a warm start needs the adaptive integrator, not {integrator}")]
+    NotAdaptive {
+        /// The integrator's name.
+        integrator: &'static str,
+    },
+    /// The car changes during a run, so a run's end is not where the next starts.
+    #[error("{0}: a warm start carries the state from one frequency to the next, and levelling or a load step changes the car during a run")]
+    Changing(ChangingSetting),
 }
 
 /// A dynamic-stiffness test that cannot be set up (MODEL.md "Dynamic stiffness").

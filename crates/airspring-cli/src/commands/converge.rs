@@ -7,9 +7,9 @@
 
 use std::f64::consts::TAU;
 
+use airspring::analysis::sweep::check_sine_drive;
 use airspring::params::IntegratorKind;
 use airspring::params::LawKind;
-use airspring::params::TerrainKind;
 use airspring::run::{simulate, NoRecording, RunReport};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
@@ -47,9 +47,9 @@ pub fn run(a: &ConvergeArgs) -> anyhow::Result<()> {
         },
     )?;
     let mut base = scenario.params;
-    if base.terrain.kind != TerrainKind::Sine {
-        // Transmissibility is a steady response to a sine; any other input has none
-        // (its "relative difference" would be 0/0).
+    // Transmissibility is a steady response to a sine; any other input has none
+    // (its "relative difference" would be 0/0).
+    if check_sine_drive(&base).is_err() {
         return Err(bad(format!(
             "{}: terrain.kind = {}: converge compares transmissibility, which needs the sine drive",
             scenario.source,

@@ -6,36 +6,27 @@ use rayon::prelude::*;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 
-use airspring::analysis::continuation::{sweep_continued, Direction};
 use airspring::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, Spacing, SweepCurve, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+    Curve, FrequencyGrid, SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
+};
+use airspring::analysis::thesis_figures::{
+    self, findings, history_parameters, law1_second_peak, BodyFrequency, CONTINUED,
+    PEAK_REFINEMENT_POINTS, SAMPLE_HZ,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
-use airspring::measure::spectrum::dominant_frequency_hz;
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::run::{simulate, Sample};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    continued_with_progress, point_warnings, run_with_progress, series_of, summary_cells,
-    summary_table, sweep_error, transmissibility_series, with_progress, SUMMARY_HEADS,
+    point_warnings, series_of, summary_cells, summary_table, sweep_error, transmissibility_series,
+    with_progress, SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
 use crate::output::{self, Files, Folder};
 use crate::plot::{self, FrequencyPlot, Role, Series, TimePlot};
-
-/// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
-/// above the closed one (~10 rad/s) and law 1's subharmonic branches.
-pub const FROM_RAD_S: f64 = 2.0;
-/// See [`FROM_RAD_S`].
-pub const TO_RAD_S: f64 = 50.0;
-/// The driving frequency of the thesis's sample case (Figs. 8–12): 1.3 Hz.
-pub const SAMPLE_HZ: f64 = 1.3;
-/// The longest cycle the figures' steady-state test looks for, in driving periods
-/// (`solver.max_period_multiple`; 3 elsewhere).
-pub const MAX_PERIOD_MULTIPLE: u8 = 12;
 
 struct Figure {
     stem: &'static str,
@@ -54,28 +45,14 @@ enum Quantity {
 }
 
 pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
-    if a.points < 2 {
-        return Err(bad(format!(
-            "--points {}: a curve needs at least 2 points",
-            a.points
-        )));
-    }
-    let grid = FrequencyGrid::new(FROM_RAD_S, TO_RAD_S, a.points, Spacing::Log)
-        .map_err(|e| bad(format!("--points {}: {e}", a.points)))?;
-    let mut base = Parameters::thesis();
-    base.solver.integrator = a.integrator;
-    base.solver.pressure_lag = None;
-    // Law 1 from rest settles onto cycles of 4, 5 and 7 driving periods as well as 1–3
-    // (MODEL.md "Cycles of several driving periods"): looked for, they end those runs
-    // at their first steady cycles instead of the 12 s cap.
-    base.solver.max_period_multiple = MAX_PERIOD_MULTIPLE;
-    // The thesis's six curves; the sensing variants of law 2 (issue 11) have their
-    // own figure (docs/GUIDE.md, docs/sensing).
-    let configurations: Vec<SweepCurve> = Configuration::ALL
-        .iter()
-        .filter(|c| !matches!(c, Configuration::Law2Relative | Configuration::Law2Accel))
-        .map(|&c| c.into())
-        .collect();
+    let grid = thesis_figures::grid(a.points).map_err(|e| match e {
+        SweepError::Grid { requirement, .. } => {
+            bad(format!("--points {}: {requirement}", a.points))
+        }
+        e => bad(format!("--points {}: {e}", a.points)),
+    })?;
+    let base = thesis_figures::base_parameters(a.integrator);
+    let configurations = thesis_figures::configurations();
     let omegas = grid.omegas_rad_s();
     let spec = SweepSpec {
         base: &base,
@@ -166,9 +143,7 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     // need only them and the 1.3 Hz time history; on the other the curves run from
     // rest (law 1), which take the most. Law 1's figures and its time history, at a
     // frequency its curve picks, follow once both are done.
-    let (near, from_rest): (Vec<SweepCurve>, Vec<SweepCurve>) = configurations
-        .iter()
-        .partition(|c| !runs_from_rest(&spec, **c));
+    let (near, from_rest) = thesis_figures::partition(&spec);
     let sample_omega = TAU * SAMPLE_HZ;
     let closed_history = History {
         stem: HISTORY_STEMS[0],
@@ -196,13 +171,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let from_rest_curves = rest_side?;
     let drawn_before: Vec<bool> = figures.iter().map(|f| covered(f, &near_curves)).collect();
     // The curves in the configurations' order.
-    let mut all: Vec<Curve> = near_curves.into_iter().chain(from_rest_curves).collect();
-    let mut curves = Vec::with_capacity(all.len());
-    for c in &configurations {
-        if let Some(i) = all.iter().position(|k| k.configuration == *c) {
-            curves.push(all.swap_remove(i));
-        }
-    }
+    let curves = thesis_figures::in_order(
+        near_curves.into_iter().chain(from_rest_curves).collect(),
+        &configurations,
+    );
 
     let (law1_omega, _) = law1_second_peak(&curves);
     let law1_history = History {
@@ -308,12 +280,8 @@ struct History {
 fn run_history(base: &Parameters, h: &History, outs: &Folder) -> anyhow::Result<String> {
     let file = |name: &str| outs.file(name);
     let (stem, about, omega) = (h.stem, &h.about, h.omega_rad_s);
-    let mut p = SweepCurve::from(h.configuration)
-        .parameters(base, DEFAULT_OPEN_DIAMETER_M)
+    let p = history_parameters(base, h.configuration, DEFAULT_OPEN_DIAMETER_M, omega)
         .expect("a simulated configuration");
-    p.terrain.omega_rad_s = omega;
-    // A time history runs its whole length, steady or not.
-    p.solver.steady_state_tolerance = 0.0;
     let mut samples: Vec<Sample> = Vec::new();
     let report = simulate(&p, &mut samples)?;
     file(&format!("{stem}.csv"))?.write(
@@ -348,15 +316,12 @@ fn run_history(base: &Parameters, h: &History, outs: &Folder) -> anyhow::Result<
         },
     ];
     let t = report.measurement.unwrap_or_default().transmissibility;
-    // The body's frequency measured two ways, each named: the peak of its spectrum
-    // over the settled part (what dominates the motion) and the thesis
-    // measurement's last two upward zero crossings (which a subharmonic's extra
-    // crossings shorten).
-    let body = BodyFrequency {
-        driving_hz: omega / TAU,
-        spectrum_hz: spectrum_hz(&settled),
-        zero_crossings_hz: report.measurement.unwrap_or_default().sprung_response_hz,
-    };
+    let body = BodyFrequency::of(
+        &samples,
+        p.run.settle_time_s,
+        omega,
+        report.measurement.unwrap_or_default().sprung_response_hz,
+    );
     let title = format!(
         "{} at {:.3} Hz ({:.2} rad/s), T = {t:.3}",
         h.heading,
@@ -405,121 +370,9 @@ fn rows(curves: &[Curve]) -> usize {
     curves.iter().map(|c| c.points.len()).sum()
 }
 
-/// The thesis's findings, checked on these curves.
-fn findings(curves: &[Curve]) -> Vec<String> {
-    let get = |c: Configuration| {
-        curves
-            .iter()
-            .find(|k| k.configuration == SweepCurve::from(c))
-    };
-    let peak = |c: &Curve| c.summary().peak_transmissibility;
-    let mut out = Vec::new();
-    if let (Some(l2), Some(cl), Some(ac)) = (
-        get(Configuration::Law2),
-        get(Configuration::Closed),
-        get(Configuration::Accumulated),
-    ) {
-        if let (Some(p2), Some(pc), Some(pa)) = (peak(l2), peak(cl), peak(ac)) {
-            out.push(format!(
-                "Law 2's peak T = {p2:.3} against {pc:.3} non-accumulated and {pa:.3} accumulated ({:.0}% of the lower passive peak).",
-                100.0 * p2 / pc.min(pa)
-            ));
-        }
-    }
-    if let (Some(l2), Some(cut)) = (get(Configuration::Law2), get(Configuration::Law2Cutoff)) {
-        // At the frequencies both curves have (the grid; each curve's refinement
-        // around its own peak is its own).
-        let above: Vec<(f64, f64)> = l2
-            .points
-            .iter()
-            .filter(|p| p.frequency_hz > 1.5)
-            .filter_map(|p| {
-                cut.points
-                    .iter()
-                    .find(|q| q.omega_rad_s == p.omega_rad_s)
-                    .map(|q| (p.transmissibility, q.transmissibility))
-            })
-            .collect();
-        let at_or_below = above.iter().filter(|(l, c)| c <= l).count();
-        out.push(format!(
-            "Law 2 with the cut-off is at or below law 2 at {at_or_below} of the {} grid points above 1.5 Hz.",
-            above.len()
-        ));
-    }
-    if let Some(l1) = get(Configuration::Law1) {
-        let (w, r) = law1_second_peak(curves);
-        if let (Some(r), Some(p)) = (r, l1.points.iter().find(|p| p.omega_rad_s == w)) {
-            out.push(format!(
-                "Law 1's second peak: T = {:.3} at {:.3} Hz, where the body's dominant frequency is {r:.3}× the driving frequency.",
-                p.transmissibility, p.frequency_hz
-            ));
-        } else {
-            out.push("Law 1 shows no point where the body moves at about half the driving frequency on this grid.".to_string());
-        }
-    }
-    out
-}
-
-/// The peak of the sprung mass's spectrum over the settled samples (Hz).
-fn spectrum_hz(settled: &[&Sample]) -> Option<f64> {
-    let t: Vec<f64> = settled.iter().map(|s| s.t_s).collect();
-    let x: Vec<f64> = settled
-        .iter()
-        .map(|s| s.state.sprung_displacement_m())
-        .collect();
-    dominant_frequency_hz(&t, &x)
-}
-
-/// The body's response frequency of a time history, measured two ways.
-struct BodyFrequency {
-    driving_hz: f64,
-    spectrum_hz: Option<f64>,
-    zero_crossings_hz: Option<f64>,
-}
-
-impl BodyFrequency {
-    /// `1.0346 Hz = 0.50× driving by its spectrum's peak, 1.2868 Hz = 0.61× by its
-    /// zero crossings (the thesis measurement)`, with `digits` decimals of Hz.
-    fn describe(&self, digits: usize) -> String {
-        let one = |f: Option<f64>, how: &str| match f {
-            Some(f) => format!(
-                "{f:.digits$} Hz = {:.2}× driving by {how}",
-                f / self.driving_hz
-            ),
-            None => format!("none found by {how}"),
-        };
-        format!(
-            "{}, {}",
-            one(self.spectrum_hz, "its spectrum's peak"),
-            one(
-                self.zero_crossings_hz,
-                "its zero crossings (the thesis measurement)"
-            )
-        )
-    }
-}
-
-/// The curves `figures` sweeps as a continuation (each frequency from the one
-/// above's steady state, [`airspring::analysis::continuation`]): those whose steady
-/// response is unique at every frequency, so that the warm start changes no value
-/// (within the steady-state tolerance; `tests/continuation.rs`), only the transient
-/// it takes to reach it. Law 1, whose responses coexist (its half-frequency
-/// branch), runs from rest as the thesis did, and so does the default `sweep`.
-pub const CONTINUED: [Configuration; 4] = [
-    Configuration::Closed,
-    Configuration::Accumulated,
-    Configuration::Law2,
-    Configuration::Law2Cutoff,
-];
-
-/// Whether a curve of `figures` is simulated from rest at every frequency (not
-/// continued, not the analytic reference).
-fn runs_from_rest(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
-    !continued(spec, c) && c.parameters(spec.base, spec.open_diameter_m).is_some()
-}
-
-/// The curves of `configurations` ([`sweep_figures`]), each refined around its peak
-/// ([`refine_peaks`]); none for none.
+/// The curves of `configurations` swept ([`thesis_figures::sweep_figures`]), each
+/// refined around its peak ([`thesis_figures::refine_peaks`]), each step under its
+/// progress bar; none for none.
 fn swept_and_refined(
     spec: &SweepSpec<'_>,
     configurations: &[SweepCurve],
@@ -527,144 +380,19 @@ fn swept_and_refined(
     if configurations.is_empty() {
         return Ok(Vec::new());
     }
-    let curves = sweep_figures(&SweepSpec {
+    let spec = SweepSpec {
         configurations,
         ..*spec
-    })?;
-    refine_peaks(spec.base, curves)
-}
-
-/// Whether `figures` sweeps a curve as a continuation (adaptive runs only).
-fn continued(spec: &SweepSpec<'_>, c: SweepCurve) -> bool {
-    spec.base.solver.integrator == IntegratorKind::Adaptive
-        && CONTINUED.iter().any(|k| SweepCurve::from(*k) == c)
-}
-
-/// The figures' sweeps: the [`CONTINUED`] curves down in frequency as a
-/// continuation, the others from rest, both at once; the curves in the spec's order.
-fn sweep_figures(spec: &SweepSpec<'_>) -> anyhow::Result<Vec<Curve>> {
-    let (warm, cold): (Vec<SweepCurve>, Vec<SweepCurve>) = spec
-        .configurations
-        .iter()
-        .partition(|c| continued(spec, **c));
-    let source = SOURCE;
-    let (a, b) = rayon::join(
-        || {
-            let s = SweepSpec {
-                configurations: &warm,
-                ..*spec
-            };
-            if warm.is_empty() {
-                Ok(Vec::new())
-            } else {
-                continued_with_progress(&s, source)
-            }
-        },
-        || {
-            let s = SweepSpec {
-                configurations: &cold,
-                ..*spec
-            };
-            if cold.is_empty() {
-                Ok(Vec::new())
-            } else {
-                run_with_progress(&s, source, &[])
-            }
-        },
-    );
-    let mut all: Vec<Curve> = a?.into_iter().chain(b?).collect();
-    let mut ordered = Vec::with_capacity(all.len());
-    for c in spec.configurations {
-        if let Some(i) = all.iter().position(|k| k.configuration == *c) {
-            ordered.push(all.swap_remove(i));
-        }
-    }
-    Ok(ordered)
-}
-
-/// Frequencies added around each curve's peak.
-pub const PEAK_REFINEMENT_POINTS: usize = 12;
-
-/// Adds [`PEAK_REFINEMENT_POINTS`] frequencies around each curve's largest T,
-/// log-spaced strictly between the grid neighbours of that point, so the peak is
-/// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
-/// The curves are refined in parallel, under one progress bar (a continued curve's
-/// refinement is a chain).
-fn refine_peaks(base: &Parameters, curves: Vec<Curve>) -> anyhow::Result<Vec<Curve>> {
-    let omegas: Vec<Vec<f64>> = curves.iter().map(refinement_omegas).collect();
-    let configurations: Vec<SweepCurve> = curves.iter().map(|c| c.configuration).collect();
-    let all = SweepSpec {
-        base,
-        open_diameter_m: DEFAULT_OPEN_DIAMETER_M,
-        configurations: &configurations,
+    };
+    let curves = with_progress(&spec, 1, SOURCE, &[], thesis_figures::sweep_figures)?;
+    // The bar's length: the points the refinement adds.
+    let refinement = SweepSpec {
         omegas_rad_s: &[0.0; PEAK_REFINEMENT_POINTS],
+        ..spec
     };
-    with_progress(&all, 1, SOURCE, &[], |_, progress| {
-        curves
-            .into_par_iter()
-            .zip(omegas)
-            .map(|(mut curve, omegas)| {
-                if omegas.is_empty() {
-                    return Ok(curve);
-                }
-                let spec = SweepSpec {
-                    configurations: &[curve.configuration],
-                    omegas_rad_s: &omegas,
-                    ..all
-                };
-                let extra = if continued(&spec, curve.configuration) {
-                    sweep_continued(&spec, Direction::Down, progress)?
-                } else {
-                    sweep(&spec, progress)?
-                };
-                curve
-                    .points
-                    .extend(extra.into_iter().flat_map(|c| c.points));
-                curve
-                    .points
-                    .sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
-                Ok(curve)
-            })
-            .collect()
+    with_progress(&refinement, 1, SOURCE, &[], |_, progress| {
+        thesis_figures::refine_peaks(&spec, curves, progress)
     })
-}
-
-/// The frequencies [`refine_peaks`] adds to a curve: [`PEAK_REFINEMENT_POINTS`]
-/// log-spaced strictly between the grid neighbours of its largest T (none if it has
-/// no finite T).
-fn refinement_omegas(curve: &Curve) -> Vec<f64> {
-    let pts = &curve.points;
-    let Some(i) = (0..pts.len())
-        .filter(|&i| pts[i].transmissibility.is_finite())
-        .max_by(|&a, &b| pts[a].transmissibility.total_cmp(&pts[b].transmissibility))
-    else {
-        return Vec::new();
-    };
-    let lo = pts[i.saturating_sub(1)].omega_rad_s;
-    let hi = pts[(i + 1).min(pts.len() - 1)].omega_rad_s;
-    if hi <= lo || hi.is_nan() || lo.is_nan() {
-        return Vec::new();
-    }
-    let n = PEAK_REFINEMENT_POINTS;
-    (1..=n)
-        .map(|k| lo * (hi / lo).powf(k as f64 / (n + 1) as f64))
-        .collect()
-}
-
-/// Law 1's second peak: the largest T among points whose body moves at about half
-/// the driving frequency; `(ω, ratio)`. Falls back to 12.5 rad/s if there is none.
-fn law1_second_peak(curves: &[Curve]) -> (f64, Option<f64>) {
-    curves
-        .iter()
-        .find(|c| c.configuration == SweepCurve::from(Configuration::Law1))
-        .and_then(|c| {
-            c.points
-                .iter()
-                .filter(|p| p.dominant_ratio.is_some_and(|r| (r - 0.5).abs() < 0.05))
-                .max_by(|a, b| a.transmissibility.total_cmp(&b.transmissibility))
-                .map(|p| (p.omega_rad_s, p.dominant_ratio))
-        })
-        .unwrap_or((12.5, None))
 }
 
 /// How the runs were integrated and measured, in words.

@@ -1,8 +1,12 @@
 //! `airspring impulse`: a free response, its log decrement, the linear prediction.
 
 use airspring::analysis::impulse::{
-    analyse_free_response, simulate_impulse, Excitation, FreeResponse, ImpulseOptions,
-    LinearPrediction, DEFAULT_IMPULSE_VELOCITY_M_S,
+    analyse_free_response, check_free_decay, simulate_impulse, Excitation, FreeResponse,
+    ImpulseOptions, LinearPrediction, DEFAULT_IMPULSE_VELOCITY_M_S,
+};
+use airspring::error::{
+    ImpulseError, DISPLACEMENT_REQUIREMENT, DURATION_REQUIREMENT, NOT_FREE_REQUIREMENT,
+    VELOCITY_REQUIREMENT,
 };
 use airspring::io::{csv::CsvOutput, Exporter};
 use airspring::Error;
@@ -21,9 +25,19 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
         omega: None,
         integrator: a.integrator,
     })?;
-    if a.cycles == 0 {
-        return Err(bad("--cycles 0: at least one cycle is needed"));
-    }
+    let excitation = match (a.velocity, a.displacement) {
+        (Some(v), _) => Excitation::Velocity(v),
+        (None, Some(x)) => Excitation::Displacement(x),
+        (None, None) => Excitation::Velocity(DEFAULT_IMPULSE_VELOCITY_M_S),
+    };
+    let opts = ImpulseOptions {
+        excitation,
+        duration_s: a.duration,
+        cycles: a.cycles,
+    };
+    // The library's refusals, named by the flags, before any file is touched.
+    opts.check()
+        .map_err(|e| bad(refusal(&e, &scenario.source, a)))?;
     if a.out.is_some() && a.recording.is_some() {
         return Err(bad(
             "--out writes the simulated response; with --recording nothing is simulated",
@@ -31,50 +45,12 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
     }
     if a.recording.is_none() {
         // A free decay: a load step forces it, and the levelling valve adds air.
-        let p = &scenario.params;
-        let changing = if p.vehicle.has_load_step() {
-            Some(format!("vehicle.load_step_kg = {}", p.vehicle.load_step_kg))
-        } else {
-            p.levelling
-                .enabled
-                .then(|| "levelling.enabled = true".to_string())
-        };
-        if let Some(key) = changing {
-            return Err(bad(format!(
-                "{}: {key}: the impulse test measures a free decay, which a load step or the levelling valve would disturb; turn it off",
-                scenario.source
-            )));
-        }
+        check_free_decay(&scenario.params).map_err(|e| bad(refusal(&e, &scenario.source, a)))?;
     }
     let mut files = Files::new();
     files.input_opt("PATH", a.path.as_ref())?;
     files.input_opt("--recording", a.recording.as_ref())?;
     let csv = files.output_opt("--out", a.out.as_ref())?;
-    let excitation = match (a.velocity, a.displacement) {
-        (Some(v), _) => {
-            if !v.is_finite() || v == 0.0 {
-                return Err(bad(format!(
-                    "--velocity {v}: the initial velocity must be a non-zero number (m/s)"
-                )));
-            }
-            Excitation::Velocity(v)
-        }
-        (None, Some(x)) => {
-            if !x.is_finite() || x == 0.0 {
-                return Err(bad(format!(
-                    "--displacement {x}: the initial displacement must be a non-zero number (m)"
-                )));
-            }
-            Excitation::Displacement(x)
-        }
-        (None, None) => Excitation::Velocity(DEFAULT_IMPULSE_VELOCITY_M_S),
-    };
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(bad(format!(
-            "--duration {}: the duration must be a number > 0 (s)",
-            a.duration
-        )));
-    }
     let prediction = LinearPrediction::of(&scenario.params);
     let (response, source) = match &a.recording {
         Some(path) => {
@@ -84,11 +60,6 @@ pub fn run(a: &ImpulseArgs) -> anyhow::Result<()> {
             (r, format!("recording {}", path.display()))
         }
         None => {
-            let opts = ImpulseOptions {
-                excitation,
-                duration_s: a.duration,
-                cycles: a.cycles,
-            };
             let report = simulate_impulse(&scenario.params, &opts)
                 .map_err(|e| impulse_error(e, &scenario.source, a))?;
             if let Some(t) = report.stroke_exceeded_at_s {
@@ -147,6 +118,13 @@ fn impulse_error(e: Error, source: &crate::input::Source, a: &ImpulseArgs) -> an
                 .collect();
             bad(named.join("\n"))
         }
+        Error::Impulse(
+            e @ (ImpulseError::NoCycles
+            | ImpulseError::Velocity(_)
+            | ImpulseError::Displacement(_)
+            | ImpulseError::Duration(_)
+            | ImpulseError::NotFree(_)),
+        ) => bad(refusal(&e, source, a)),
         Error::Impulse(e) => {
             let f = a
                 .velocity
@@ -156,6 +134,19 @@ fn impulse_error(e: Error, source: &crate::input::Source, a: &ImpulseArgs) -> an
             bad(format!("{f}: {e}"))
         }
         other => anyhow::Error::new(other),
+    }
+}
+
+/// A refusal of the library's impulse checks as the user typed it: the flag and its
+/// value, or the scenario's source and its key.
+fn refusal(e: &ImpulseError, source: &crate::input::Source, a: &ImpulseArgs) -> String {
+    match e {
+        ImpulseError::NoCycles => format!("--cycles {}: at least one cycle is needed", a.cycles),
+        ImpulseError::Velocity(v) => format!("--velocity {v}: {VELOCITY_REQUIREMENT}"),
+        ImpulseError::Displacement(x) => format!("--displacement {x}: {DISPLACEMENT_REQUIREMENT}"),
+        ImpulseError::Duration(d) => format!("--duration {d}: {DURATION_REQUIREMENT}"),
+        ImpulseError::NotFree(s) => format!("{source}: {s}: {NOT_FREE_REQUIREMENT}"),
+        other => format!("{source}: {other}"),
     }
 }
 

@@ -2,19 +2,21 @@
 //! scenario or several configurations side by side, as CSV and a plot.
 
 use airspring::analysis::continuation::{
-    hysteresis_bands, sweep_continued, sweep_directions, Direction, HysteresisBand,
+    check_integrator, check_warm_start, hysteresis_bands, sweep_directions, Direction,
+    HysteresisBand,
 };
 use airspring::analysis::summary::{Band, CurveSummary, SubharmonicBand};
 use airspring::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint, SweepSpec,
-    DEFAULT_OPEN_DIAMETER_M,
+    check_configurations, sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError,
+    SweepPoint, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
+use airspring::error::WarmStartError;
 use airspring::io::sweep_csv;
 use airspring::params::{Configuration, IntegratorKind};
 use airspring::units::M_PER_IN;
 
 use crate::cli::{ScenarioArgs, SweepArgs};
-use crate::input::{self, bad};
+use crate::input::{self, bad, Source};
 use crate::output::{self, note, Files};
 use crate::plot::{self, FrequencyPlot, Role, Series};
 
@@ -26,12 +28,7 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         _ => vec![Direction::Up, Direction::Down],
     };
     if let (Some(d), Some(i)) = (&a.continuation, a.integrator) {
-        if i != IntegratorKind::Adaptive {
-            return Err(bad(format!(
-                "--continuation {d}: a warm start needs the adaptive integrator, not --integrator {}",
-                i.name()
-            )));
-        }
+        check_integrator(i).map_err(|e| warm_start_error(&e, d, None))?;
     }
     let mut scenario = input::load(&ScenarioArgs {
         path: a.path.clone(),
@@ -40,28 +37,14 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         omega: None,
         integrator: a.integrator,
     })?;
-    if let (Some(d), true) = (&a.continuation, !directions.is_empty()) {
-        // The next frequency starts from the last one's state: a state that has
-        // taken on levelling air or a load step's sag is not where a run starts.
-        let p = &scenario.params;
-        let aperiodic = if p.levelling.enabled {
-            Some("levelling.enabled = true".to_string())
-        } else if p.vehicle.has_load_step() {
-            Some(format!("vehicle.load_step_kg = {}", p.vehicle.load_step_kg))
-        } else {
-            None
-        };
-        if let Some(key) = aperiodic {
-            return Err(bad(format!(
-                "--continuation {d}: {}: {key}: a warm start carries the state from one frequency to the next, and levelling or a load step changes the car during a run; sweep without --continuation",
-                scenario.source
-            )));
-        }
-    }
     if !directions.is_empty() {
         // A warm start is adaptive (the fixed-step drivers start from rest).
         scenario.params.solver.integrator = IntegratorKind::Adaptive;
         scenario.params.solver.pressure_lag = None;
+    }
+    if let (Some(d), true) = (&a.continuation, !directions.is_empty()) {
+        check_warm_start(&scenario.params)
+            .map_err(|e| warm_start_error(&e, d, Some(&scenario.source)))?;
     }
     let mut slowest = scenario.params;
     slowest.terrain.omega_rad_s = a.from;
@@ -80,21 +63,18 @@ pub fn run(a: &SweepArgs) -> anyhow::Result<()> {
         plot::format_of("--plot", p)?;
     }
     let plot_out = files.output_opt("--plot", a.plot.as_ref())?;
-    if let Some(c) = a
-        .configs
-        .iter()
-        .enumerate()
-        .find_map(|(i, c)| a.configs[..i].contains(c).then_some(c))
-    {
-        return Err(bad(format!(
-            "--config {c} is given twice: each configuration is one curve"
-        )));
-    }
     let configurations: Vec<SweepCurve> = if a.configs.is_empty() {
         vec![SweepCurve::Scenario]
     } else {
         a.configs.iter().map(|&c| c.into()).collect()
     };
+    if let Err(SweepError::Duplicate { configuration }) =
+        check_configurations(&configurations, &scenario.params)
+    {
+        return Err(bad(format!(
+            "--config {configuration} is given twice: each configuration is one curve"
+        )));
+    }
     let open_diameter_m = match a.orifice_in {
         Some(d) => d * M_PER_IN,
         None if scenario.params.orifice.open_diameter_m > 0.0 => {
@@ -226,6 +206,20 @@ fn hysteresis_text(h: &[(String, Vec<HysteresisBand>)]) -> String {
     s
 }
 
+/// A refused warm start as the user typed it: `--continuation` and the flag or the
+/// scenario's key behind the refusal.
+fn warm_start_error(e: &WarmStartError, direction: &str, source: Option<&Source>) -> anyhow::Error {
+    match (e, source) {
+        (WarmStartError::NotAdaptive { integrator }, _) => bad(format!(
+            "--continuation {direction}: a warm start needs the adaptive integrator, not --integrator {integrator}"
+        )),
+        (e, Some(source)) => bad(format!(
+            "--continuation {direction}: {source}: {e}; sweep without --continuation"
+        )),
+        (e, None) => bad(format!("--continuation {direction}: {e}")),
+    }
+}
+
 /// A grid error as the user typed it: the flag and the value.
 fn grid_error(e: &SweepError) -> anyhow::Error {
     match e {
@@ -284,19 +278,14 @@ pub fn sweep_error(e: SweepError, source: &str, ends: &[(&str, f64)]) -> anyhow:
                 .map_or(String::new(), |(f, w)| format!("{f} {w}: "));
             bad(format!("{flag}{source}: {e}"))
         }
-        SweepError::Grid { .. } | SweepError::Parameters { .. } | SweepError::NoConfiguration => {
-            bad(format!("{source}: {e}"))
-        }
+        SweepError::Grid { .. }
+        | SweepError::Parameters { .. }
+        | SweepError::NoConfiguration
+        | SweepError::Duplicate { .. }
+        | SweepError::NotSine { .. }
+        | SweepError::WarmStart(_) => bad(format!("{source}: {e}")),
         SweepError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
     }
-}
-
-/// [`run_with_progress`] as a continuation down in frequency
-/// ([`airspring::analysis::continuation`]), for `figures`.
-pub fn continued_with_progress(spec: &SweepSpec<'_>, source: &str) -> anyhow::Result<Vec<Curve>> {
-    with_progress(spec, 1, source, &[], |s, p| {
-        sweep_continued(s, Direction::Down, p)
-    })
 }
 
 /// What a configuration's line is in a plot whose subject is `subject`: the

@@ -23,12 +23,14 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::changing::changing_setting;
 use super::sweep::{
     reference_point, run_point_warm, Curve, Plan, PointRun, SweepError, SweepPlan, SweepPoint,
     SweepSpec,
 };
+use crate::error::WarmStartError;
 use crate::measure::SteadyState;
-use crate::params::Parameters;
+use crate::params::{IntegratorKind, Parameters};
 use crate::physics::State;
 
 /// Which way a continuation sweep runs through the frequencies.
@@ -51,6 +53,29 @@ impl Direction {
     }
 }
 
+/// Whether `p` can be swept as a continuation: adaptive (the fixed-step
+/// integrators start from rest) and with a car that does not change during a run
+/// (a state that has taken on levelling air or a load step's sag is not where a
+/// run starts).
+pub fn check_warm_start(p: &Parameters) -> Result<(), WarmStartError> {
+    check_integrator(p.solver.integrator)?;
+    match changing_setting(p) {
+        Some(s) => Err(WarmStartError::Changing(s)),
+        None => Ok(()),
+    }
+}
+
+/// Whether `integrator` can warm-start a run: the adaptive one only.
+pub fn check_integrator(integrator: IntegratorKind) -> Result<(), WarmStartError> {
+    if integrator == IntegratorKind::Adaptive {
+        Ok(())
+    } else {
+        Err(WarmStartError::NotAdaptive {
+            integrator: integrator.name(),
+        })
+    }
+}
+
 /// Runs a sweep as a continuation in `direction` for each configuration: the points
 /// come back in `spec.omegas_rad_s` order, each computed from the steady state of the
 /// one before it in the direction (the first from rest). `progress` is called once
@@ -65,12 +90,14 @@ pub fn sweep_continued(
 }
 
 /// [`sweep_continued`] in several directions at once (every chain in parallel):
-/// one list of curves per direction, in the order given.
+/// one list of curves per direction, in the order given. Refused unless
+/// [`check_warm_start`] passes.
 pub fn sweep_directions(
     spec: &SweepSpec<'_>,
     directions: &[Direction],
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Vec<Curve>>, SweepError> {
+    check_warm_start(spec.base)?;
     let plans = SweepPlan::new(spec)?.plans;
     let w = spec.omegas_rad_s;
     let mut up: Vec<usize> = (0..w.len()).collect();

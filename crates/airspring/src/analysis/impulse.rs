@@ -38,6 +38,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
+use crate::analysis::changing::changing_setting;
 use crate::error::ImpulseError;
 use crate::params::Parameters;
 use crate::physics::LinearSpring;
@@ -84,6 +85,38 @@ impl Default for ImpulseOptions {
             duration_s: 4.0,
             cycles: 3,
         }
+    }
+}
+
+impl ImpulseOptions {
+    /// Whether the options can make a test: at least one cycle, a non-zero finite
+    /// excitation, a duration > 0.
+    pub fn check(&self) -> Result<(), ImpulseError> {
+        if self.cycles == 0 {
+            return Err(ImpulseError::NoCycles);
+        }
+        match self.excitation {
+            Excitation::Velocity(v) if !v.is_finite() || v == 0.0 => {
+                return Err(ImpulseError::Velocity(v))
+            }
+            Excitation::Displacement(x) if !x.is_finite() || x == 0.0 => {
+                return Err(ImpulseError::Displacement(x))
+            }
+            _ => {}
+        }
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+            return Err(ImpulseError::Duration(self.duration_s));
+        }
+        Ok(())
+    }
+}
+
+/// Whether `p` can ring freely: no load step, no levelling valve (either forces the
+/// decay or adds air to it).
+pub fn check_free_decay(p: &Parameters) -> Result<(), ImpulseError> {
+    match changing_setting(p) {
+        Some(s) => Err(ImpulseError::NotFree(s)),
+        None => Ok(()),
     }
 }
 
@@ -186,23 +219,12 @@ pub fn simulate_impulse(
     params: &Parameters,
     opts: &ImpulseOptions,
 ) -> crate::Result<ImpulseReport> {
-    let (v, x) = match opts.excitation {
-        Excitation::Velocity(v) => (v, 0.0),
-        Excitation::Displacement(x) => (0.0, x),
+    opts.check()?;
+    check_free_decay(params)?;
+    let v = match opts.excitation {
+        Excitation::Velocity(v) => v,
+        Excitation::Displacement(_) => 0.0,
     };
-    if !(v.is_finite() && x.is_finite()) || (v == 0.0 && x == 0.0) {
-        return Err(ImpulseError::BadExcitation(format!(
-            "the impulse needs a non-zero finite initial velocity or displacement (got velocity {v} m/s, displacement {x} m)"
-        ))
-        .into());
-    }
-    if !(opts.duration_s.is_finite() && opts.duration_s > 0.0) {
-        return Err(ImpulseError::BadExcitation(format!(
-            "the impulse duration must be > 0 s (got {} s)",
-            opts.duration_s
-        ))
-        .into());
-    }
     let p = impulse_parameters(params, opts);
     // Before anything is allocated: the counts are bounded by validation.
     p.validate()?;

@@ -8,6 +8,7 @@
 
 pub mod accumulator;
 pub mod bench;
+pub mod changing;
 pub mod continuation;
 pub mod fit;
 pub mod fit_points;
@@ -22,3 +23,4 @@ pub mod stiffness;
 pub mod study;
 pub mod summary;
 pub mod sweep;
+pub mod thesis_figures;

@@ -28,7 +28,7 @@ use crate::measure::spectrum::{
 };
 use crate::measure::transmissibility::Window;
 use crate::measure::SteadyState;
-use crate::params::{Configuration, Parameters};
+use crate::params::{Configuration, Parameters, TerrainKind};
 use crate::physics::State;
 use crate::run::{simulate_from, Needs, Recorder, RunOptions, Sample};
 use crate::units::M_PER_IN;
@@ -320,6 +320,24 @@ pub enum SweepError {
     /// Nothing to sweep.
     #[error("no configuration to sweep")]
     NoConfiguration,
+    /// A configuration given twice.
+    #[error("configuration `{configuration}` is given twice: each configuration is one curve")]
+    Duplicate {
+        /// The configuration's label.
+        configuration: String,
+    },
+    /// A base whose road is not the sine: a transmissibility is the steady response
+    /// to a sine, which any other input has none of.
+    #[error(
+        "terrain.kind = {kind}: a transmissibility needs the sine drive (terrain.kind = \"sine\")"
+    )]
+    NotSine {
+        /// The road's name.
+        kind: &'static str,
+    },
+    /// A continuation (warm start) that cannot be.
+    #[error(transparent)]
+    WarmStart(#[from] crate::error::WarmStartError),
     /// A configuration's parameters are invalid.
     #[error("configuration `{configuration}`: {error}")]
     Parameters {
@@ -602,6 +620,35 @@ pub fn check_band(p: &Parameters, omegas_rad_s: &[f64]) -> Result<(), (f64, Inva
     Ok(())
 }
 
+/// Whether `p` drives with the sine, which a transmissibility needs (a road, a bump
+/// or a chirp has no steady response to measure).
+pub fn check_sine_drive(p: &Parameters) -> Result<(), SweepError> {
+    if p.terrain.kind == TerrainKind::Sine {
+        Ok(())
+    } else {
+        Err(SweepError::NotSine {
+            kind: p.terrain.kind.name(),
+        })
+    }
+}
+
+/// Whether every configuration is given once: each is one curve.
+pub fn check_configurations(
+    configurations: &[SweepCurve],
+    base: &Parameters,
+) -> Result<(), SweepError> {
+    match configurations
+        .iter()
+        .enumerate()
+        .find(|(i, c)| configurations[..*i].contains(c))
+    {
+        Some((_, c)) => Err(SweepError::Duplicate {
+            configuration: c.label(base),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// A validated sweep, cut into its independent runs (a configuration at a driving
 /// frequency each): for a caller that schedules the runs itself (in chunks that it
 /// can interrupt, or elsewhere) and gathers them with [`SweepPlan::assemble`].
@@ -620,6 +667,8 @@ impl<'a> SweepPlan<'a> {
         if spec.configurations.is_empty() {
             return Err(SweepError::NoConfiguration);
         }
+        check_configurations(spec.configurations, spec.base)?;
+        check_sine_drive(spec.base)?;
         if let Some(&w) = spec
             .omegas_rad_s
             .iter()

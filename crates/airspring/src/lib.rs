@@ -61,6 +61,7 @@ pub mod model;
 pub mod params;
 pub mod physics;
 pub mod run;
+pub mod table;
 pub mod units;
 
 pub use error::{Error, Result};

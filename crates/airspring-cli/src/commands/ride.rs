@@ -2,11 +2,12 @@
 //! tire load, as a table, JSON, CSV and plots; `--speeds` sweeps the speed.
 
 use airspring::analysis::road_ride::{
-    response_undefined, ride, ride_response, ride_speeds, speed_grid, Ride, RideError,
+    response_undefined, ride, ride_response, ride_speeds, ride_table, speed_grid, Ride, RideError,
     RideResponse, RideSpec, RIDE_OUTPUT_INTERVAL_S,
 };
 use airspring::analysis::sweep::{SweepCurve, DEFAULT_OPEN_DIAMETER_M};
 use airspring::params::{Configuration, TerrainKind, TireContact};
+use airspring::table::{Cell, ResultTable};
 use airspring::units::M_PER_IN;
 use serde_json::{json, Value};
 use std::io::{self, Write};
@@ -17,7 +18,7 @@ use crate::input::{self, bad};
 use crate::output::{self, note, Files};
 use crate::road_args;
 
-use airspring::io::ride_csv::{COLUMNS, RESPONSE_COLUMNS};
+use airspring::io::ride_csv::RESPONSE_COLUMNS;
 
 /// `FROM:TO:N` speeds, evenly spaced, both ends included.
 fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
@@ -175,10 +176,11 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         Vec::new()
     };
     // Every number of the reports finite before any of them is written.
-    for r in &all {
+    let table = ride_table(&all, p.run.start_time_s);
+    for (i, r) in all.iter().enumerate() {
         finite::all(
             &format!("{} at {} m/s", r.label, r.speed_m_s),
-            report_numbers(r, &p),
+            report_numbers(&table, i, r),
         )?;
     }
     if samples_out.is_some() {
@@ -204,9 +206,7 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         }
     }
     if let Some(o) = &out {
-        o.write(&format!("CSV, {} rows", all.len()), |w| {
-            write_csv(&all, &p, w)
-        })?;
+        o.write(&format!("CSV, {} rows", all.len()), |w| table.write_csv(w))?;
     }
     if let (Some(o), Some(r)) = (&samples_out, all.first()) {
         o.write(
@@ -240,7 +240,8 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     if a.json {
         let objects: Vec<Value> = all
             .iter()
-            .map(|r| to_json(r, &road, distance, &p))
+            .enumerate()
+            .map(|(i, r)| to_json(&table, i, r, &road, distance, &p))
             .collect();
         let v = if objects.len() == 1 {
             objects.into_iter().next().unwrap_or(Value::Null)
@@ -259,7 +260,7 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))?;
     } else {
-        output::stdout(|w| print_table(w, &source, &road, &all, bilateral(&p)))?;
+        output::stdout(|w| print_table(w, &source, &road, &table, &all, bilateral(&p)))?;
     }
     if bilateral(&p) {
         for r in all.iter().filter(|r| r.metrics.liftoff_fraction > 0.0) {
@@ -279,28 +280,25 @@ pub fn run(a: &RideArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The numbers of a ride's reports (JSON, CSV, table), by their JSON names.
-fn report_numbers(r: &Ride, p: &airspring::Parameters) -> Vec<(&'static str, f64)> {
+/// The numbers of a ride's reports (JSON, CSV, table), by their JSON names: its
+/// row of the ride table (`row` of `table`), then the report's own.
+fn report_numbers(table: &ResultTable, row: usize, r: &Ride) -> Vec<(&'static str, f64)> {
     let m = &r.metrics;
     let c = &m.comfort;
-    let mut v = vec![
-        ("speed_m_s", r.speed_m_s),
-        ("body_accel_rms_m_s2", c.body_accel_rms_m_s2),
-        ("body_accel_wk_rms_m_s2", c.body_accel_wk_rms_m_s2),
-        ("vdv_wk_m_s1_75", c.vdv_wk_m_s1_75),
-        ("crest_factor", c.crest_factor),
-        ("mtvv_wk_m_s2", c.mtvv_wk_m_s2),
-        ("travel_rms_m", m.travel_rms_m),
-        ("travel_min_m", m.travel_min_m),
-        ("travel_max_m", m.travel_max_m),
-        ("tire_force_dynamic_rms_n", m.tire_force_dynamic_rms_n),
-        ("tire_load_ratio_rms", m.tire_load_ratio_rms),
-        ("liftoff_fraction", m.liftoff_fraction),
-        ("duration_s", duration_s(r, p)),
+    let mut v: Vec<(&'static str, f64)> = table
+        .columns
+        .iter()
+        .zip(&table.rows[row])
+        .filter_map(|(col, cell)| match cell {
+            Cell::Real(x) => Some((col.name, *x)),
+            _ => None,
+        })
+        .collect();
+    v.extend([
         ("settle_time_s", m.settle_time_s),
         ("metrics_window_s", c.duration_s),
         ("sample_rate_hz", c.sample_rate_hz),
-    ];
+    ]);
     if let Some(l) = r.report.air_ledger {
         v.extend([
             ("air_added_kg", l.air_added_kg),
@@ -325,80 +323,68 @@ fn sample_numbers(s: &airspring::analysis::ride::RideSample) -> [(&'static str, 
 }
 
 fn duration_s(r: &Ride, p: &airspring::Parameters) -> f64 {
-    r.report.end_time_s - p.run.start_time_s
+    r.duration_s(p.run.start_time_s)
 }
 
-fn to_json(r: &Ride, road: &str, distance: Option<f64>, p: &airspring::Parameters) -> Value {
+/// A ride's JSON object: its row of the ride table, with what the report adds
+/// after the columns it belongs beside.
+fn to_json(
+    table: &ResultTable,
+    row: usize,
+    r: &Ride,
+    road: &str,
+    distance: Option<f64>,
+    p: &airspring::Parameters,
+) -> Value {
     let m = &r.metrics;
     let c = &m.comfort;
-    json!({
-        "configuration": r.label,
-        "road": road,
-        "speed_m_s": r.speed_m_s,
-        // The distance ridden (a chirp and a sine are inputs in time: none).
-        "distance_m": distance.or_else(|| {
-            (!matches!(p.terrain.kind, TerrainKind::Chirp | TerrainKind::Sine))
-                .then(|| r.speed_m_s * duration_s(r, p))
-        }),
-        "seed": p.terrain.seed,
-        "tire_contact": p.vehicle.tire_contact.name(),
-        "body_accel_rms_m_s2": c.body_accel_rms_m_s2,
-        "body_accel_wk_rms_m_s2": c.body_accel_wk_rms_m_s2,
-        "vdv_wk_m_s1_75": c.vdv_wk_m_s1_75,
-        "crest_factor": c.crest_factor,
-        "mtvv_wk_m_s2": c.mtvv_wk_m_s2,
-        "travel_rms_m": m.travel_rms_m,
-        "travel_min_m": m.travel_min_m,
-        "travel_max_m": m.travel_max_m,
-        "stroke_limit_contacts": m.stroke_limit_contacts,
-        "tire_force_dynamic_rms_n": m.tire_force_dynamic_rms_n,
-        "tire_load_ratio_rms": m.tire_load_ratio_rms,
-        "liftoff_fraction": m.liftoff_fraction,
-        "duration_s": duration_s(r, p),
-        "settle_time_s": m.settle_time_s,
-        "metrics_window_s": c.duration_s,
-        "sample_rate_hz": c.sample_rate_hz,
-        "rhs_evaluations": r.rhs_evaluations,
-        "events": r.events,
-        "event_counts": r.report.events,
-        "air_added_kg": r.report.air_ledger.map(|l| l.air_added_kg),
-        "air_vented_kg": r.report.air_ledger.map(|l| l.air_vented_kg),
-        "air_balance_relative": r.report.air_ledger.map(|l| l.air_balance_relative),
-        "integrator": p.solver.integrator.name(),
-    })
-}
-
-fn write_csv(
-    rides: &[&Ride],
-    p: &airspring::Parameters,
-    w: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    let mut out = csv::Writer::from_writer(w);
-    out.write_record(COLUMNS)?;
-    for r in rides {
-        let m = &r.metrics;
-        let c = &m.comfort;
-        out.write_record([
-            r.label.clone(),
-            r.speed_m_s.to_string(),
-            c.body_accel_rms_m_s2.to_string(),
-            c.body_accel_wk_rms_m_s2.to_string(),
-            c.vdv_wk_m_s1_75.to_string(),
-            c.crest_factor.to_string(),
-            c.mtvv_wk_m_s2.to_string(),
-            m.travel_rms_m.to_string(),
-            m.travel_min_m.to_string(),
-            m.travel_max_m.to_string(),
-            m.stroke_limit_contacts.to_string(),
-            m.tire_force_dynamic_rms_n.to_string(),
-            m.tire_load_ratio_rms.to_string(),
-            m.liftoff_fraction.to_string(),
-            duration_s(r, p).to_string(),
-            r.rhs_evaluations.to_string(),
-            r.events.to_string(),
-        ])?;
+    let mut o = serde_json::Map::new();
+    for (col, cell) in table.columns.iter().zip(&table.rows[row]) {
+        o.insert(col.name.to_string(), json!(cell));
+        let after: Vec<(&str, Value)> = match col.name {
+            "configuration" => vec![("road", json!(road))],
+            "speed_m_s" => vec![
+                // The distance ridden (a chirp and a sine are inputs in time: none).
+                (
+                    "distance_m",
+                    json!(distance.or_else(|| {
+                        (!matches!(p.terrain.kind, TerrainKind::Chirp | TerrainKind::Sine))
+                            .then(|| r.speed_m_s * duration_s(r, p))
+                    })),
+                ),
+                ("seed", json!(p.terrain.seed)),
+                ("tire_contact", json!(p.vehicle.tire_contact.name())),
+            ],
+            "duration_s" => vec![
+                ("settle_time_s", json!(m.settle_time_s)),
+                ("metrics_window_s", json!(c.duration_s)),
+                ("sample_rate_hz", json!(c.sample_rate_hz)),
+            ],
+            _ => Vec::new(),
+        };
+        for (k, v) in after {
+            o.insert(k.to_string(), v);
+        }
     }
-    out.flush()
+    for (k, v) in [
+        ("event_counts", json!(r.report.events)),
+        (
+            "air_added_kg",
+            json!(r.report.air_ledger.map(|l| l.air_added_kg)),
+        ),
+        (
+            "air_vented_kg",
+            json!(r.report.air_ledger.map(|l| l.air_vented_kg)),
+        ),
+        (
+            "air_balance_relative",
+            json!(r.report.air_ledger.map(|l| l.air_balance_relative)),
+        ),
+        ("integrator", json!(p.solver.integrator.name())),
+    ] {
+        o.insert(k.to_string(), v);
+    }
+    Value::Object(o)
 }
 
 /// Whether the tire pulls as well as pushes (Eq. 19 as the thesis has it): its
@@ -411,6 +397,7 @@ fn print_table(
     w: &mut dyn Write,
     source: &str,
     road: &str,
+    table: &ResultTable,
     rides: &[&Ride],
     bilateral: bool,
 ) -> io::Result<()> {
@@ -425,19 +412,23 @@ fn print_table(
         "tire load rms/static",
         if bilateral { "tire pulls" } else { "lift-off" },
     ];
-    let rows: Vec<[String; 8]> = rides
-        .iter()
-        .map(|r| {
-            let m = &r.metrics;
+    let n = |i: usize, name: &str| table.number(i, name).unwrap_or(f64::NAN);
+    let rows: Vec<[String; 8]> = (0..table.rows.len())
+        .map(|i| {
             [
-                r.label.clone(),
-                format!("{:.1}", r.speed_m_s),
-                format!("{:.4}", m.comfort.body_accel_wk_rms_m_s2),
-                format!("{:.4}", m.comfort.vdv_wk_m_s1_75),
-                format!("{:.2}", m.travel_rms_m * 1e3),
-                format!("{:.2}", m.travel_max_m.max(-m.travel_min_m) * 1e3),
-                format!("{:.4}", m.tire_load_ratio_rms),
-                format!("{:.2}%", m.liftoff_fraction * 100.0),
+                table
+                    .get(i, "configuration")
+                    .map_or(String::new(), Cell::csv),
+                format!("{:.1}", n(i, "speed_m_s")),
+                format!("{:.4}", n(i, "body_accel_wk_rms_m_s2")),
+                format!("{:.4}", n(i, "vdv_wk_m_s1_75")),
+                format!("{:.2}", n(i, "travel_rms_m") * 1e3),
+                format!(
+                    "{:.2}",
+                    n(i, "travel_max_m").max(-n(i, "travel_min_m")) * 1e3
+                ),
+                format!("{:.4}", n(i, "tire_load_ratio_rms")),
+                format!("{:.2}%", n(i, "liftoff_fraction") * 100.0),
             ]
         })
         .collect();

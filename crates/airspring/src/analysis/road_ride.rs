@@ -20,6 +20,7 @@ use crate::measure::welch::{self, ResponsePoint};
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
 use crate::run::{simulate_with, RunReport};
+use crate::table::{Cell, Column, ResultTable};
 
 /// Output interval of a ride's samples: 1 kHz, ten times the top of Wk's band.
 pub const RIDE_OUTPUT_INTERVAL_S: f64 = 1e-3;
@@ -120,12 +121,144 @@ pub enum RideError {
 }
 
 impl Ride {
+    /// The time the ride ran (s), from the run's start `start_time_s`.
+    pub fn duration_s(&self, start_time_s: f64) -> f64 {
+        self.report.end_time_s - start_time_s
+    }
+
     /// The samples after the settle time: what the metrics and the response see.
     pub fn settled_samples(&self) -> &[RideSample] {
         let first = self
             .samples
             .partition_point(|s| s.t_s < self.metrics.settle_time_s);
         &self.samples[first..]
+    }
+}
+
+/// A column of the ride table and its value of a ride (whose run started at the
+/// time given, s).
+type RideColumn = (Column, fn(&Ride, f64) -> Cell);
+
+const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
+    Column { name, unit, doc }
+}
+
+/// The ride table's columns (`airspring ride --out`, its JSON, Python's `ride`):
+/// one row per configuration and speed, units in every name. The one place a ride
+/// metric is declared as a column.
+pub const RIDE_COLUMNS: [RideColumn; 17] = [
+    (
+        col("configuration", "", "the configuration's label"),
+        |r, _| Cell::Text(r.label.clone()),
+    ),
+    (
+        col("speed_m_s", "m/s", "vehicle speed (0 for inputs in time)"),
+        |r, _| Cell::Real(r.speed_m_s),
+    ),
+    (
+        col(
+            "body_accel_rms_m_s2",
+            "m/s²",
+            "rms body acceleration, unweighted",
+        ),
+        |r, _| Cell::Real(r.metrics.comfort.body_accel_rms_m_s2),
+    ),
+    (
+        col(
+            "body_accel_wk_rms_m_s2",
+            "m/s²",
+            "rms body acceleration, Wk-weighted (ISO 2631-1)",
+        ),
+        |r, _| Cell::Real(r.metrics.comfort.body_accel_wk_rms_m_s2),
+    ),
+    (
+        col(
+            "vdv_wk_m_s1_75",
+            "m/s^1.75",
+            "vibration dose value, Wk-weighted",
+        ),
+        |r, _| Cell::Real(r.metrics.comfort.vdv_wk_m_s1_75),
+    ),
+    (
+        col(
+            "crest_factor",
+            "",
+            "peak over rms of the weighted acceleration",
+        ),
+        |r, _| Cell::Real(r.metrics.comfort.crest_factor),
+    ),
+    (
+        col(
+            "mtvv_wk_m_s2",
+            "m/s²",
+            "maximum transient vibration value (1 s running rms)",
+        ),
+        |r, _| Cell::Real(r.metrics.comfort.mtvv_wk_m_s2),
+    ),
+    (col("travel_rms_m", "m", "rms suspension travel"), |r, _| {
+        Cell::Real(r.metrics.travel_rms_m)
+    }),
+    (
+        col("travel_min_m", "m", "lowest travel (compression negative)"),
+        |r, _| Cell::Real(r.metrics.travel_min_m),
+    ),
+    (col("travel_max_m", "m", "highest travel"), |r, _| {
+        Cell::Real(r.metrics.travel_max_m)
+    }),
+    (
+        col(
+            "stroke_limit_contacts",
+            "",
+            "entries beyond either end of the stroke",
+        ),
+        |r, _| Cell::Count(r.metrics.stroke_limit_contacts),
+    ),
+    (
+        col("tire_force_dynamic_rms_n", "N", "rms dynamic tire force"),
+        |r, _| Cell::Real(r.metrics.tire_force_dynamic_rms_n),
+    ),
+    (
+        col(
+            "tire_load_ratio_rms",
+            "",
+            "rms dynamic tire force over the static load",
+        ),
+        |r, _| Cell::Real(r.metrics.tire_load_ratio_rms),
+    ),
+    (
+        col(
+            "liftoff_fraction",
+            "",
+            "share of the time the tire is off the road",
+        ),
+        |r, _| Cell::Real(r.metrics.liftoff_fraction),
+    ),
+    (col("duration_s", "s", "time ridden"), |r, start| {
+        Cell::Real(r.duration_s(start))
+    }),
+    (
+        col("rhs_evaluations", "", "right-hand-side evaluations"),
+        |r, _| Cell::Count(r.rhs_evaluations),
+    ),
+    (col("events", "", "located events (adaptive)"), |r, _| {
+        Cell::Count(r.events)
+    }),
+];
+
+/// The ride table of `rides` ([`RIDE_COLUMNS`]), whose runs started at
+/// `start_time_s` (`run.start_time_s`).
+pub fn ride_table(rides: &[&Ride], start_time_s: f64) -> ResultTable {
+    ResultTable {
+        columns: RIDE_COLUMNS.iter().map(|(c, _)| *c).collect(),
+        rows: rides
+            .iter()
+            .map(|r| {
+                RIDE_COLUMNS
+                    .iter()
+                    .map(|(_, f)| f(r, start_time_s))
+                    .collect()
+            })
+            .collect(),
     }
 }
 
@@ -456,4 +589,15 @@ pub fn ride_response(r: &Ride) -> Option<RideResponse> {
         body_tire,
         segment_len,
     })
+}
+
+#[cfg(test)]
+mod table_tests {
+    use super::*;
+
+    #[test]
+    fn the_ride_table_has_the_csv_columns() {
+        let names: Vec<&str> = RIDE_COLUMNS.iter().map(|(c, _)| c.name).collect();
+        assert_eq!(names, crate::io::ride_csv::COLUMNS);
+    }
 }

@@ -23,4 +23,5 @@ pub mod stiffness;
 pub mod study;
 pub mod summary;
 pub mod sweep;
+pub mod sweep_grid;
 pub mod thesis_figures;

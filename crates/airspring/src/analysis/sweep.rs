@@ -4,9 +4,9 @@
 //! Each point is an independent run ([`simulate`]) of the base parameters with
 //! the configuration's law and orifice and the point's driving frequency; its
 //! transmissibility and response frequencies are the thesis measurement's
-//! ([`crate::analysis::measurement`]), and its dominant response frequency is the
+//! ([`crate::measure::transmissibility`]), and its dominant response frequency is the
 //! peak of the sprung mass's spectrum after the settle time
-//! ([`crate::analysis::spectrum`]). The mechanical reference is the analytic
+//! ([`crate::measure::spectrum`]). The mechanical reference is the analytic
 //! curve of [`MechanicalReference`].
 //!
 //! Points are computed with rayon and collected in input order. No point depends
@@ -14,18 +14,20 @@
 //! threads.
 
 use std::f64::consts::TAU;
-use std::fmt;
 
 use rayon::prelude::*;
 use serde::Serialize;
 
+pub use crate::analysis::sweep_grid::{FrequencyGrid, GridField, Spacing, SweepError};
+pub use crate::measure::settled::{
+    SettledSprung, MAX_HARMONIC, MAX_SUBHARMONIC_ORDER, MIN_SETTLED_S,
+};
+
 use crate::analysis::reference::MechanicalReference;
 use crate::analysis::summary::{summarize_response, CurveSummary};
 use crate::error::InvalidParameters;
-use crate::limits::MAX_GRID_POINTS;
-use crate::measure::spectrum::{
-    dominant_frequency_in_band_hz, dominant_harmonic_hz, dominant_ratio,
-};
+use crate::measure::settled::dominant_response_hz;
+use crate::measure::spectrum::{dominant_harmonic_hz, dominant_ratio};
 use crate::measure::transmissibility::Window;
 use crate::measure::SteadyState;
 use crate::params::{Configuration, Parameters, TerrainKind};
@@ -37,136 +39,6 @@ use crate::units::M_PER_IN;
 /// otherwise: 0.5 in, the diameter of the law-2 golden run
 /// (`tests/data/golden/law2-orifice0.5in-omega6.*`).
 pub const DEFAULT_OPEN_DIAMETER_M: f64 = 0.5 * M_PER_IN;
-
-/// How the grid's points are spaced.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Spacing {
-    /// Evenly in ω.
-    Linear,
-    /// Evenly in ln ω.
-    Log,
-}
-
-/// Which value of a grid is bad.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GridField {
-    /// The lowest driving frequency.
-    From,
-    /// The highest driving frequency.
-    To,
-    /// The number of points.
-    Points,
-}
-
-impl fmt::Display for GridField {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            GridField::From => "from_rad_s",
-            GridField::To => "to_rad_s",
-            GridField::Points => "points",
-        })
-    }
-}
-
-/// A grid of driving frequencies (rad/s).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct FrequencyGrid {
-    /// Lowest driving frequency (rad/s).
-    pub from_rad_s: f64,
-    /// Highest driving frequency (rad/s).
-    pub to_rad_s: f64,
-    /// Number of points, both ends included.
-    pub points: usize,
-    /// Linear or logarithmic.
-    pub spacing: Spacing,
-}
-
-impl FrequencyGrid {
-    /// A validated grid: `0 < from`, both finite; `to > from` with `points ≥ 2`,
-    /// or `to = from` with `points = 1`.
-    pub fn new(
-        from_rad_s: f64,
-        to_rad_s: f64,
-        points: usize,
-        spacing: Spacing,
-    ) -> Result<Self, SweepError> {
-        let bad = |field, value: f64, requirement: &str| SweepError::Grid {
-            field,
-            value,
-            requirement: requirement.to_string(),
-        };
-        if !(from_rad_s.is_finite() && from_rad_s > 0.0) {
-            return Err(bad(
-                GridField::From,
-                from_rad_s,
-                "the lowest driving frequency must be a number > 0 (rad/s)",
-            ));
-        }
-        if !to_rad_s.is_finite() || to_rad_s < from_rad_s {
-            return Err(bad(
-                GridField::To,
-                to_rad_s,
-                &format!("the highest driving frequency must be a number ≥ the lowest, {from_rad_s} rad/s"),
-            ));
-        }
-        if points == 0 {
-            return Err(bad(
-                GridField::Points,
-                0.0,
-                "a sweep needs at least 1 point",
-            ));
-        }
-        if points > MAX_GRID_POINTS {
-            return Err(bad(
-                GridField::Points,
-                points as f64,
-                &format!("at most {MAX_GRID_POINTS} points a curve"),
-            ));
-        }
-        if points == 1 && to_rad_s != from_rad_s {
-            return Err(bad(
-                GridField::Points,
-                1.0,
-                "one point needs the lowest and highest frequencies equal; give at least 2 points",
-            ));
-        }
-        if points > 1 && to_rad_s == from_rad_s {
-            return Err(bad(
-                GridField::To,
-                to_rad_s,
-                &format!("{points} points need a highest frequency above the lowest"),
-            ));
-        }
-        Ok(Self {
-            from_rad_s,
-            to_rad_s,
-            points,
-            spacing,
-        })
-    }
-
-    /// The driving frequencies (rad/s), increasing; the ends are exactly `from` and `to`.
-    pub fn omegas_rad_s(&self) -> Vec<f64> {
-        let n = self.points;
-        if n == 1 {
-            return vec![self.from_rad_s];
-        }
-        let (a, b) = (self.from_rad_s, self.to_rad_s);
-        (0..n)
-            .map(|i| {
-                if i == n - 1 {
-                    return b;
-                }
-                let s = i as f64 / (n - 1) as f64;
-                match self.spacing {
-                    Spacing::Linear => a + (b - a) * s,
-                    Spacing::Log => a * (b / a).powf(s),
-                }
-            })
-            .collect()
-    }
-}
 
 /// One curve of a sweep: the scenario as given, or a named configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -304,70 +176,6 @@ impl Curve {
     }
 }
 
-/// A sweep that cannot run.
-#[derive(Debug, thiserror::Error)]
-pub enum SweepError {
-    /// A bad grid value.
-    #[error("{field} = {value}: {requirement}")]
-    Grid {
-        /// Which value.
-        field: GridField,
-        /// What it was.
-        value: f64,
-        /// What it must be.
-        requirement: String,
-    },
-    /// Nothing to sweep.
-    #[error("no configuration to sweep")]
-    NoConfiguration,
-    /// A configuration given twice.
-    #[error("configuration `{configuration}` is given twice: each configuration is one curve")]
-    Duplicate {
-        /// The configuration's label.
-        configuration: String,
-    },
-    /// A base whose road is not the sine: a transmissibility is the steady response
-    /// to a sine, which any other input has none of.
-    #[error(
-        "terrain.kind = {kind}: a transmissibility needs the sine drive (terrain.kind = \"sine\")"
-    )]
-    NotSine {
-        /// The road's name.
-        kind: &'static str,
-    },
-    /// A continuation (warm start) that cannot be.
-    #[error(transparent)]
-    WarmStart(#[from] crate::error::WarmStartError),
-    /// A configuration's parameters are invalid.
-    #[error("configuration `{configuration}`: {error}")]
-    Parameters {
-        /// The configuration's label.
-        configuration: String,
-        /// What validation found.
-        error: InvalidParameters,
-    },
-    /// A point's parameters cannot be run or measured.
-    #[error("configuration `{configuration}` at ω = {omega_rad_s} rad/s: {error}")]
-    Point {
-        /// The configuration's label.
-        configuration: String,
-        /// The driving frequency of the point (rad/s).
-        omega_rad_s: f64,
-        /// What validation found.
-        error: InvalidParameters,
-    },
-    /// A run failed.
-    #[error("configuration `{configuration}` at ω = {omega_rad_s} rad/s: {error}")]
-    Run {
-        /// The configuration's label.
-        configuration: String,
-        /// The driving frequency of the failed run (rad/s).
-        omega_rad_s: f64,
-        /// Why it failed.
-        error: Box<crate::Error>,
-    },
-}
-
 /// What to sweep.
 #[derive(Debug, Clone, Copy)]
 pub struct SweepSpec<'a> {
@@ -382,45 +190,6 @@ pub struct SweepSpec<'a> {
     pub omegas_rad_s: &'a [f64],
 }
 
-/// Records the sprung mass's displacement, for the spectrum of its settled part.
-#[derive(Debug, Clone, Default)]
-pub struct SettledSprung {
-    /// The settled part starts here, if the run goes on at least [`MIN_SETTLED_S`] past it.
-    pub settle_time_s: f64,
-    /// Their times (s).
-    pub times_s: Vec<f64>,
-    /// Sprung-mass displacements (m).
-    pub sprung_displacement_m: Vec<f64>,
-}
-
-/// The shortest settled window the settle time may leave for the spectrum (s).
-pub const MIN_SETTLED_S: f64 = 2.0;
-
-impl SettledSprung {
-    /// Times and displacements of the settled part: after the settle time, or — when
-    /// a run stopped early because it was already periodic (adaptive steady-state
-    /// stop) — its second half.
-    pub fn settled(&self) -> (&[f64], &[f64]) {
-        let end = self.times_s.last().copied().unwrap_or(0.0);
-        let start = if end >= self.settle_time_s + MIN_SETTLED_S {
-            self.settle_time_s
-        } else {
-            end / 2.0
-        };
-        let i = self.times_s.partition_point(|&t| t <= start);
-        (&self.times_s[i..], &self.sprung_displacement_m[i..])
-    }
-}
-
-impl SettledSprung {
-    /// Times and displacements in `[from_s, to_s)`.
-    pub fn between(&self, from_s: f64, to_s: f64) -> (&[f64], &[f64]) {
-        let i = self.times_s.partition_point(|&t| t < from_s - 1e-9);
-        let j = self.times_s.partition_point(|&t| t < to_s - 1e-9);
-        (&self.times_s[i..j], &self.sprung_displacement_m[i..j])
-    }
-}
-
 impl Recorder for SettledSprung {
     fn record(&mut self, sample: &Sample) {
         self.times_s.push(sample.t_s);
@@ -431,39 +200,6 @@ impl Recorder for SettledSprung {
     fn needs(&self) -> Needs {
         Needs::State
     }
-}
-
-/// Subharmonic orders looked for: the dominant frequency is searched from
-/// `f/MAX_SUBHARMONIC_ORDER` up to `MAX_HARMONIC · f` of the driving frequency f.
-pub const MAX_SUBHARMONIC_ORDER: f64 = 8.0;
-/// See [`MAX_SUBHARMONIC_ORDER`].
-pub const MAX_HARMONIC: f64 = 3.0;
-
-/// The dominant frequency of the settled sprung-mass response. The spectrum is
-/// searched between `f/8` and `3f` (slow drift of a barely moving body at high driving
-/// frequency is not a subharmonic), and only when the window holds at least four
-/// driving periods; a shorter window (slow driving) cannot resolve its own peak, and
-/// the zero-crossing frequency stands in.
-fn dominant_response_hz(
-    times_s: &[f64],
-    sprung_m: &[f64],
-    omega_rad_s: f64,
-    zero_crossing_hz: Option<f64>,
-) -> Option<f64> {
-    let f = omega_rad_s / TAU;
-    let span_s = match (times_s.first(), times_s.last()) {
-        (Some(a), Some(b)) => b - a,
-        _ => 0.0,
-    };
-    if span_s * f < 4.0 {
-        return zero_crossing_hz;
-    }
-    dominant_frequency_in_band_hz(
-        times_s,
-        sprung_m,
-        f / MAX_SUBHARMONIC_ORDER,
-        MAX_HARMONIC * f,
-    )
 }
 
 /// One run at one driving frequency.

@@ -5,11 +5,13 @@
 //! - [`steady_state`]: the steady cycle of a periodic response, on exact extremes;
 //! - [`crossings`]: response frequencies from located upward zero crossings;
 //! - [`spectrum`]: the dominant frequency of a sampled signal;
+//! - [`settled`]: a sweep point's settled sprung response and its dominant frequency;
 //! - [`welch`]: Welch spectra, H1 frequency responses and coherence (rustfft).
 //! - [`iso2631`]: the ISO 2631-1 Wk weighting's magnitude.
 
 pub mod crossings;
 pub mod iso2631;
+pub mod settled;
 pub mod spectrum;
 pub mod steady_state;
 pub mod transmissibility;

@@ -2,8 +2,10 @@
 
 The Rust library ``airspring`` (a sprung mass on an air spring switched onto an
 accumulator through a controlled orifice, a tire mass on a tire spring and
-damper, a sine terrain, control laws; the thesis model reproduced exactly, with
-better numerics as options) for notebooks: SI throughout, the unit in every name.
+damper, driven by a road (the thesis's sine, a chirp, a bump or step, an ISO 8608
+random road or a measured profile), control laws; the thesis model reproduced
+exactly, with better numerics as options) for notebooks: SI throughout, the unit
+in every name.
 
 >>> import airspring
 >>> p = airspring.Parameters.thesis()
@@ -16,8 +18,21 @@ Parameter studies, here or on a Dask cluster: :mod:`airspring.study`.
 """
 
 from . import study
+from ._errors import (
+    AirspringError,
+    ArgumentTypeError,
+    InputError,
+    InternalError,
+    InvalidParametersError,
+    MissingFileError,
+    NotAFileError,
+    ParameterProblem,
+    ReadOnlyAttributeError,
+    SimulationError,
+    UnknownParameterError,
+)
 from ._native import NativeParameters as _NativeParameters  # noqa: F401
-from ._parameters import Parameters, Section, UnknownParameterError, key_doc, keys
+from ._parameters import Parameters, Section, key_doc, keys
 from ._run import (
     CONFIGURATIONS,
     FIT_PARAMETERS,
@@ -33,7 +48,6 @@ from ._run import (
     FitResult,
     OptimizeResult,
     ParetoResult,
-    SimulationError,
     SimulationResult,
     describe,
     fit,
@@ -48,6 +62,15 @@ from ._run import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "AirspringError",
+    "ArgumentTypeError",
+    "InputError",
+    "InternalError",
+    "InvalidParametersError",
+    "MissingFileError",
+    "NotAFileError",
+    "ParameterProblem",
+    "ReadOnlyAttributeError",
     "CONFIGURATIONS",
     "FIT_PARAMETERS",
     "INTEGRATORS",

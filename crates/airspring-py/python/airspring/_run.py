@@ -3,13 +3,15 @@ results as numpy arrays and pandas DataFrames."""
 
 from __future__ import annotations
 
+import dataclasses
 import os
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, ClassVar, Sequence
 
 import numpy as np
 import pandas as pd
 
 from . import _native
+from ._errors import ArgumentTypeError, InputError, SimulationError, with_source
 from ._parameters import Parameters, _flag, _is_number, _number, _read_text, _scalar, _whole
 
 _NAMES = _native.names()
@@ -28,7 +30,6 @@ RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
 _STIFFNESS_EXTRA = ("gas_work_per_cycle_j", "stored_energy_change_j", "mean_force_n", "cycles", "steady")
 
-SimulationError = _native.SimulationError
 
 
 def describe(what: str) -> dict[str, str]:
@@ -36,7 +37,7 @@ def describe(what: str) -> dict[str, str]:
     ``"metrics"`` (a study's run metrics) or ``"objectives"`` (a design study's)
     (the library's lists of names)."""
     if what not in ("laws", "integrators", "configurations", "metrics", "objectives"):
-        raise ValueError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
+        raise InputError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
     return dict(_NAMES[what])
 
 
@@ -44,7 +45,7 @@ def _params(params: Any, what: str = "params") -> Parameters:
     if params is None:
         return Parameters.thesis()
     if not isinstance(params, Parameters):
-        raise TypeError(f"{what}: expected airspring.Parameters, not {type(params).__name__} ({params!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected airspring.Parameters, not {type(params).__name__} ({params!r:.80})")
     return params
 
 
@@ -52,9 +53,9 @@ def _name(value: Any, what: str, known: Sequence[str]) -> str | None:
     if value is None:
         return None
     if not isinstance(value, str):
-        raise TypeError(f"{what}: expected a name (one of {', '.join(known)}), not {type(value).__name__} ({value!r})")
+        raise ArgumentTypeError(f"{what}: expected a name (one of {', '.join(known)}), not {type(value).__name__} ({value!r})")
     if value not in known:
-        raise ValueError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
+        raise InputError(f"{what} = {value!r}: unknown (known: {', '.join(known)})")
     return value
 
 
@@ -67,14 +68,16 @@ def _progress_callback(progress: bool, total: int | None, unit: str, desc: str) 
     state = {"n": 0}
 
     def update(done: int) -> None:
-        bar.update(done - state["n"])
-        state["n"] = done
+        # The count first: a Ctrl-C raised inside the bar leaves it right.
+        step, state["n"] = done - state["n"], done
+        bar.update(step)
 
     return update, bar
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class SimulationResult:
-    """One run's report, with the fields ``airspring simulate --json`` names
+    """One run's report (a frozen dataclass), with the fields ``airspring simulate --json`` names
     (``terrain``, ``transmissibility``, ``transmissibility_maxmin``,
     ``transmissibility_body_road``, ``sprung_response_hz``,
     ``tire_response_hz``, ``sprung_amplitude_m``, ``tire_amplitude_m``,
@@ -120,43 +123,12 @@ class SimulationResult:
     parameters: Parameters
     history: dict[str, np.ndarray] | None
 
-    FIELDS: tuple[str, ...] = (
-        "terrain",
-        "transmissibility",
-        "transmissibility_maxmin",
-        "transmissibility_body_road",
-        "sprung_response_hz",
-        "tire_response_hz",
-        "sprung_amplitude_m",
-        "tire_amplitude_m",
-        "measurement_window",
-        "air_mass_drift_rel",
-        "stroke_exceeded",
-        "stroke_exceeded_at_s",
-        "steps",
-        "rhs_evaluations",
-        "events",
-        "event_counts",
-        "cycles",
-        "steady_state",
-        "subharmonic",
-        "end_time_s",
-        "source",
-        "law",
-        "integrator",
-        "pressure_lag",
-        "levelling",
-        "air_added_kg",
-        "air_vented_kg",
-        "air_balance_relative",
-        "parameters",
-    )
+    #: The report's fields, in ``simulate --json``'s order (all but ``history``).
+    FIELDS: ClassVar[tuple[str, ...]]
 
-    def __init__(self, fields: dict[str, Any], history: dict[str, np.ndarray] | None, parameters: Parameters) -> None:
-        self.__dict__.update(fields)
-        self.source = parameters.source
-        self.parameters = parameters
-        self.history = history
+    @classmethod
+    def _of(cls, fields: dict[str, Any], history: dict[str, np.ndarray] | None, parameters: Parameters) -> SimulationResult:
+        return cls(**fields, source=parameters.source, parameters=parameters, history=history)
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as ``simulate --json`` prints them (``parameters`` as
@@ -170,7 +142,7 @@ class SimulationResult:
     def to_pandas(self) -> pd.DataFrame:
         """The time history, a row per output time (``simulate(..., record=True)``)."""
         if self.history is None:
-            raise ValueError("this run was not recorded: simulate(..., record=True) keeps its time history")
+            raise InputError("this run was not recorded: simulate(..., record=True) keeps its time history")
         return pd.DataFrame(self.history)
 
     def __repr__(self) -> str:
@@ -178,6 +150,9 @@ class SimulationResult:
         head = f"T = {t:.6g}" if t is not None else f"{self.terrain} road"
         rows = "" if self.history is None else f", {len(self.history['t_s'])} samples"
         return f"<airspring.SimulationResult: {head}, law {self.law}, {self.integrator} integrator, {self.steps} steps{rows}>"
+
+
+SimulationResult.FIELDS = tuple(f.name for f in dataclasses.fields(SimulationResult) if f.name != "history")
 
 
 def simulate(
@@ -195,7 +170,8 @@ def simulate(
     chooses its pressure lag). ``record=True`` keeps the time history at the
     output times (``run.output_interval_s``). The run releases the GIL.
 
-    Raises ``ValueError`` for parameters that cannot run or be measured,
+    Raises ``airspring.InvalidParametersError`` (a ``ValueError``; ``.problems``
+    names each key) for parameters that cannot run or be measured,
     ``airspring.SimulationError`` for a run that fails (non-finite, step collapse).
     """
     p = _params(params)
@@ -204,12 +180,12 @@ def simulate(
     record = _flag(record, "record")
     try:
         fields, columns, ran = _native.simulate(p._native, law, integrator, record)
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
+    except InputError as e:
+        raise with_source(e, p.source) from None
     history = None
     if columns is not None:
         history = {name: np.frombuffer(columns[name], dtype="<f8") for name in RUN_COLUMNS + LEVELLING_COLUMNS if name in columns}
-    return SimulationResult(fields, history, Parameters._wrap(ran, p.source))
+    return SimulationResult._of(fields, history, Parameters._wrap(ran, p.source))
 
 
 def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool = False) -> np.ndarray:
@@ -218,18 +194,18 @@ def frequency_grid(from_rad_s: float, to_rad_s: float, points: int, *, log: bool
     lo, hi = _number(from_rad_s, "from_rad_s", "rad/s"), _number(to_rad_s, "to_rad_s", "rad/s")
     points = _whole(points, "points")
     if points < 0:
-        raise ValueError(f"points = {points}: must be at least 1")
+        raise InputError(f"points = {points}: must be at least 1")
     return np.array(_native.frequency_grid(lo, hi, points, _flag(log, "log")))
 
 
 def _omegas(omegas: Any, what: str = "omegas_rad_s", unit: str = "rad/s") -> list[float]:
     if isinstance(omegas, (str, bytes)) or not hasattr(omegas, "__len__") or (isinstance(omegas, np.ndarray) and omegas.ndim == 0):
-        raise TypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
+        raise ArgumentTypeError(f"{what}: expected a sequence of numbers ({unit}), not {type(omegas).__name__} ({omegas!r:.80})")
     out = []
     for i, w in enumerate(omegas):
         x = _scalar(w, f"{what}[{i}]")
         if not _is_number(x):
-            raise TypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
+            raise ArgumentTypeError(f"{what}[{i}] = {w!r}: expected a number ({unit}), not {type(w).__name__}")
         out.append(float(x))
     return out
 
@@ -279,8 +255,8 @@ def _call(p: Parameters, bar: tuple[bool, int | None, str, str], f: Callable[...
     callback, b = _progress_callback(*bar)
     try:
         return f(p._native, *args, callback)
-    except ValueError as e:
-        raise ValueError(f"{p.source}: {e}") from None
+    except InputError as e:
+        raise with_source(e, p.source) from None
     finally:
         if b is not None:
             b.close()
@@ -378,8 +354,9 @@ def stiffness(
     return _frame(columns, STIFFNESS_COLUMNS + _STIFFNESS_EXTRA)
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class FitResult:
-    """A finished fit: ``parameters`` (fit names) with their config ``keys`` and SI
+    """A finished fit (a frozen dataclass): ``parameters`` (fit names) with their config ``keys`` and SI
     ``units``; ``fitted``, ``start``, ``std_error`` (None where the data do not
     determine it), ``bounds`` (SI), ``correlation`` (matrix or None),
     ``start_residual_rms`` and ``residual_rms`` (RMS of the relative residuals),
@@ -405,11 +382,12 @@ class FitResult:
     fitted_parameters: Parameters
     residuals: pd.DataFrame
 
-    def __init__(self, fields: dict[str, Any], source: str) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any], source: str) -> FitResult:
         fields = dict(fields)
         fields["fitted_parameters"] = Parameters._wrap(fields["fitted_parameters"], f"fit of {source}")
         fields["residuals"] = pd.DataFrame(fields["residuals"], columns=["row", "quantity", "measured", "simulated", "relative"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def values(self) -> dict[str, float]:
         """``{fit name: fitted value (SI)}``."""
@@ -452,16 +430,16 @@ def fit(
     for name, pair in (bounds or {}).items():
         _name(name, "bounds", FIT_PARAMETERS)
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            raise TypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
+            raise ArgumentTypeError(f"bounds[{name!r}]: expected (lo, hi), not {pair!r}")
         lo, hi = (_number(v, f"bounds[{name!r}]") for v in pair)
         b.append((name, lo, hi))
     max_iterations = None if max_iterations is None else _whole(max_iterations, "max_iterations")
     restarts = None if restarts is None else _whole(restarts, "restarts")
     for what, v in (("max_iterations", max_iterations), ("restarts", restarts)):
         if v is not None and v < 0:
-            raise ValueError(f"{what} = {v}: must be ≥ 0")
+            raise InputError(f"{what} = {v}: must be ≥ 0")
     bar = (_flag(progress, "progress"), None, "evaluation", "fit")
-    return FitResult(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
+    return FitResult._of(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
 
 
 
@@ -469,8 +447,9 @@ def _samples_frame(d: dict[str, Any]) -> pd.DataFrame:
     return _frame(d, list(d))
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class OptimizeResult:
-    """A finished design study (``airspring optimize --json``'s fields): ``best``
+    """A finished design study (a frozen dataclass; ``airspring optimize --json``'s fields): ``best``
     (``{variable: value}`` in the variable's unit), ``objective`` (its value there),
     ``metric``, ``metrics`` (mean, max and Wk-weighted transmissibility there),
     ``feasible``, ``flat_range`` (``{variable: (lo, hi)}`` within 0.1 % of the best),
@@ -491,19 +470,21 @@ class OptimizeResult:
     best_parameters: Parameters
     samples: pd.DataFrame
 
-    def __init__(self, fields: dict[str, Any], source: str) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any], source: str) -> OptimizeResult:
         fields = dict(fields)
         fields["best_parameters"] = Parameters._wrap(fields["best_parameters"], f"optimum of {source}")
         fields["samples"] = _samples_frame(fields["samples"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def __repr__(self) -> str:
         best = ", ".join(f"{k} = {v:.6g} {u}" for (k, v), u in zip(self.best.items(), self.units))
         return f"<airspring.OptimizeResult: {best}; {self.metric} {self.objective:.6g} ({self.evaluations} designs)>"
 
 
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class ParetoResult:
-    """A finished two-metric study: ``metrics`` (the pair, both minimised),
+    """A finished two-metric study (a frozen dataclass): ``metrics`` (the pair, both minimised),
     ``front`` (the non-dominated feasible designs, rows of ``samples``, by the first
     metric), ``samples``, ``evaluations``, ``runs``, ``variables``, ``units``."""
 
@@ -515,10 +496,11 @@ class ParetoResult:
     variables: list[str]
     units: list[str]
 
-    def __init__(self, fields: dict[str, Any]) -> None:
+    @classmethod
+    def _of(cls, fields: dict[str, Any]) -> ParetoResult:
         fields = dict(fields)
         fields["samples"] = _samples_frame(fields["samples"])
-        self.__dict__.update(fields)
+        return cls(**fields)
 
     def front_frame(self) -> pd.DataFrame:
         """The front's designs, in its order."""
@@ -555,35 +537,35 @@ def optimize(
     """
     p = _params(params)
     if not isinstance(vary, dict) or not vary:
-        raise TypeError(f"vary: expected a non-empty dict {{name: (lo, hi)}}, not {vary!r:.80}")
+        raise ArgumentTypeError(f"vary: expected a non-empty dict {{name: (lo, hi)}}, not {vary!r:.80}")
     variables = []
     for name, pair in vary.items():
         if not isinstance(name, str):
-            raise TypeError(f"vary: {name!r} is not a parameter name")
+            raise ArgumentTypeError(f"vary: {name!r} is not a parameter name")
         if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            raise TypeError(f"vary[{name!r}]: expected (lo, hi), not {pair!r}")
+            raise ArgumentTypeError(f"vary[{name!r}]: expected (lo, hi), not {pair!r}")
         lo, hi = (_real(v, f"vary[{name!r}]") for v in pair)
         variables.append((name, lo, hi))
     if pareto is not None:
         if not (isinstance(pareto, (tuple, list)) and len(pareto) == 2 and all(isinstance(m, str) for m in pareto)):
-            raise TypeError(f"pareto: expected two metric names, not {pareto!r}")
+            raise ArgumentTypeError(f"pareto: expected two metric names, not {pareto!r}")
         objective = None
         pareto = (pareto[0], pareto[1])
     elif objective is not None and not isinstance(objective, str):
-        raise TypeError(f"objective: expected a metric name ({', '.join(OBJECTIVES)}), not {objective!r}")
+        raise ArgumentTypeError(f"objective: expected a metric name ({', '.join(OBJECTIVES)}), not {objective!r}")
     if isinstance(constraints, str):
         constraints = [constraints]
     constraints = list(constraints)
     for c in constraints:
         if not isinstance(c, str):
-            raise TypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
+            raise ArgumentTypeError(f"constraints: {c!r} is not 'METRIC<=VALUE'")
     omegas = None if omegas_rad_s is None else _omegas(omegas_rad_s)
     samples = None if samples is None else _whole(samples, "samples")
     if samples is not None and samples < 2:
-        raise ValueError(f"samples = {samples}: the global stage needs at least 2 points")
+        raise InputError(f"samples = {samples}: the global stage needs at least 2 points")
     integrator = _name(integrator, "integrator", INTEGRATORS)
     bar = (_flag(progress, "progress"), None, "design", "optimize")
     fields = _call(p, bar, _native.optimize, variables, objective, pareto, omegas, constraints, samples, integrator)
     if pareto is not None:
-        return ParetoResult(fields)
-    return OptimizeResult(fields, p.source)
+        return ParetoResult._of(fields)
+    return OptimizeResult._of(fields, p.source)

@@ -1,7 +1,7 @@
 //! Transmissibility sweeps: many runs of one vehicle over a grid of driving
 //! frequencies, for several configurations side by side, in parallel.
 //!
-//! Each point is an independent run ([`simulate`]) of the base parameters with
+//! Each point is an independent run ([`crate::run::simulate_from`]) of the base parameters with
 //! the configuration's law and orifice and the point's driving frequency; its
 //! transmissibility and response frequencies are the thesis measurement's
 //! ([`crate::measure::transmissibility`]), and its dominant response frequency is the

@@ -20,6 +20,7 @@ mod impulse;
 mod measure;
 mod optimize;
 mod optimize_plot;
+mod optimize_report;
 
 use crate::cli::{Cli, Command};
 

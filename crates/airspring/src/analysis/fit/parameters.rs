@@ -5,7 +5,7 @@
 //! key without the section (`spring_damping_n_s_m`), or with it
 //! (`vehicle.spring_damping_n_s_m`); the short names the fit used first (`cs`,
 //! `accumulator_volume`, …) are accepted as aliases. The names live in one table
-//! ([`TABLE`]), to be replaced by the key registry's entries.
+//! (`TABLE`), to be replaced by the key registry's entries.
 
 use serde::Serialize;
 

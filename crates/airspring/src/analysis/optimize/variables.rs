@@ -40,7 +40,7 @@ pub fn variable_names() -> String {
 impl Variable {
     /// The variable a name gives, with bounds `[lo, hi]` in its unit. Checks the name
     /// and that the bounds are finite with `lo < hi` (not yet the parameter's valid
-    /// range: see [`OptimizeProblem::new`]).
+    /// range: see [`OptimizeProblem::new`](crate::analysis::optimize::OptimizeProblem::new)).
     pub fn new(name: &str, lo: f64, hi: f64) -> Result<Self, OptimizeError> {
         let (key, si_per_unit, unit) = match ALIASES.iter().find(|a| a.0 == name) {
             Some(&(_, key, factor, unit)) => (

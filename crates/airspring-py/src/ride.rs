@@ -2,8 +2,8 @@
 
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
-use airspring::io::ride_csv;
 use airspring::params::{Configuration, IntegratorKind};
+use airspring::table::Cell;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -138,53 +138,37 @@ pub(crate) fn ride<'py>(
             e => InputError::new_err(e.to_string()),
         })?);
     }
+    // The columns are the library's ride table (`road_ride::RIDE_COLUMNS`, the
+    // CLI's CSV): a new metric reaches Python with no edit here.
+    let refs: Vec<&road_ride::Ride> = rows.iter().collect();
+    let table = road_ride::ride_table(&refs, p.run.start_time_s);
     let d = PyDict::new(py);
-    let labels: Vec<&str> = rows.iter().map(|r| r.label.as_str()).collect();
-    d.set_item(ride_csv::COLUMNS[0], labels)?;
-    let number = |f: &dyn Fn(&road_ride::Ride) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
-    let start = p.run.start_time_s;
-    let reals: [(&str, Vec<f64>); 12] = [
-        ("speed_m_s", number(&|r| r.speed_m_s)),
-        (
-            "body_accel_rms_m_s2",
-            number(&|r| r.metrics.comfort.body_accel_rms_m_s2),
-        ),
-        (
-            "body_accel_wk_rms_m_s2",
-            number(&|r| r.metrics.comfort.body_accel_wk_rms_m_s2),
-        ),
-        (
-            "vdv_wk_m_s1_75",
-            number(&|r| r.metrics.comfort.vdv_wk_m_s1_75),
-        ),
-        ("crest_factor", number(&|r| r.metrics.comfort.crest_factor)),
-        ("mtvv_wk_m_s2", number(&|r| r.metrics.comfort.mtvv_wk_m_s2)),
-        ("travel_rms_m", number(&|r| r.metrics.travel_rms_m)),
-        ("travel_min_m", number(&|r| r.metrics.travel_min_m)),
-        ("travel_max_m", number(&|r| r.metrics.travel_max_m)),
-        (
-            "tire_force_dynamic_rms_n",
-            number(&|r| r.metrics.tire_force_dynamic_rms_n),
-        ),
-        (
-            "tire_load_ratio_rms",
-            number(&|r| r.metrics.tire_load_ratio_rms),
-        ),
-        ("liftoff_fraction", number(&|r| r.metrics.liftoff_fraction)),
-    ];
-    for (name, v) in &reals {
-        d.set_item(*name, f64_bytes(py, v)?)?;
+    for (j, column) in table.columns.iter().enumerate() {
+        let cells = table.rows.iter().map(|r| &r[j]);
+        // Each column holds one kind of cell (its declaration's).
+        match table.rows.first().map(|r| &r[j]) {
+            Some(Cell::Text(_)) => {
+                d.set_item(column.name, cells.map(Cell::csv).collect::<Vec<_>>())?
+            }
+            Some(Cell::Count(_)) => d.set_item(
+                column.name,
+                cells
+                    .map(|c| match c {
+                        Cell::Count(n) => *n,
+                        _ => 0,
+                    })
+                    .collect::<Vec<u64>>(),
+            )?,
+            _ => d.set_item(
+                column.name,
+                f64_bytes(
+                    py,
+                    &cells
+                        .map(|c| c.number().unwrap_or(f64::NAN))
+                        .collect::<Vec<f64>>(),
+                )?,
+            )?,
+        }
     }
-    d.set_item(
-        "duration_s",
-        f64_bytes(py, &number(&|r| r.report.end_time_s - start))?,
-    )?;
-    let counts = |f: &dyn Fn(&road_ride::Ride) -> u64| rows.iter().map(f).collect::<Vec<u64>>();
-    d.set_item(
-        "stroke_limit_contacts",
-        counts(&|r| r.metrics.stroke_limit_contacts),
-    )?;
-    d.set_item("rhs_evaluations", counts(&|r| r.rhs_evaluations))?;
-    d.set_item("events", counts(&|r| r.events))?;
     Ok(d)
 }

@@ -29,7 +29,7 @@ use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, S
 use crate::error::{SimError, TerrainError};
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
-use crate::model::corner::CornerElements;
+use crate::model::corner::{CarParts, CornerElements};
 use crate::params::Parameters;
 use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
@@ -74,16 +74,9 @@ impl StagewiseCar<AnyLaw, AnyTerrain, AnyFlow> {
     /// The system a parameter set describes: its terrain, law, flow law, dead band
     /// and pressure lag.
     pub fn of(params: &Parameters) -> Result<Self, TerrainError> {
-        let terrain = AnyTerrain::of(params)?;
-        Ok(Self::new(
-            QuarterCar::new(params),
-            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-            terrain,
-            AnyFlow::new(params),
-            DeadBand::new(params.orifice.dead_band),
-            params.solver.uses_pressure_lag(),
-        )
-        .with_elements(params))
+        let q = CarParts::of(params)?;
+        let lag = params.solver.uses_pressure_lag();
+        Ok(Self::new(q.car, q.law, q.terrain, q.flow, q.dead_band, lag).with_elements(params))
     }
 }
 

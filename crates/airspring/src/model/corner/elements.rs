@@ -115,3 +115,29 @@ impl CornerElements {
         Some(car.air_ledger(l, self.levelling_state.loaded, y))
     }
 }
+
+/// What every quarter car of a parameter set is made of, chosen once for both car
+/// models (the stage-by-stage and the switched): the model's constants, its law,
+/// road, flow law and dead band.
+pub(crate) struct CarParts {
+    pub(crate) car: QuarterCar,
+    pub(crate) law: crate::control::AnyLaw,
+    pub(crate) terrain: crate::excitation::AnyTerrain,
+    pub(crate) flow: crate::physics::AnyFlow,
+    pub(crate) dead_band: crate::physics::DeadBand,
+}
+
+impl CarParts {
+    /// The parts `params` names; the law sees the road's driving frequency.
+    pub(crate) fn of(params: &Parameters) -> Result<Self, crate::error::TerrainError> {
+        use crate::excitation::Terrain as _;
+        let terrain = crate::excitation::AnyTerrain::of(params)?;
+        Ok(Self {
+            car: QuarterCar::new(params),
+            law: crate::control::AnyLaw::of(params, terrain.driving_frequency_rad_s()),
+            terrain,
+            flow: crate::physics::AnyFlow::new(params),
+            dead_band: crate::physics::DeadBand::new(params.orifice.dead_band),
+        })
+    }
+}

@@ -20,6 +20,7 @@
 
 mod elements;
 
+pub(crate) use elements::CarParts;
 pub use elements::CornerElements;
 
 use crate::params::Parameters;

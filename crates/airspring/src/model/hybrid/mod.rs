@@ -85,7 +85,7 @@ use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
-use crate::model::corner::CornerElements;
+use crate::model::corner::{CarParts, CornerElements};
 use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
 use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
@@ -264,15 +264,8 @@ pub struct HybridCar<C, T, F> {
 impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
     /// The system a parameter set describes: its terrain, law, flow law and dead band.
     pub fn of(params: &Parameters) -> Result<Self, TerrainError> {
-        let terrain = AnyTerrain::of(params)?;
-        Ok(Self::new(
-            QuarterCar::new(params),
-            AnyLaw::of(params, terrain.driving_frequency_rad_s()),
-            terrain,
-            AnyFlow::new(params),
-            DeadBand::new(params.orifice.dead_band),
-        )
-        .with_elements(params))
+        let q = CarParts::of(params)?;
+        Ok(Self::new(q.car, q.law, q.terrain, q.flow, q.dead_band).with_elements(params))
     }
 }
 

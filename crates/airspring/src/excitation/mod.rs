@@ -18,6 +18,7 @@ mod flat;
 pub mod iso8608;
 pub mod profile;
 mod sine;
+pub mod two_track;
 
 pub use bump::{BumpRoad, StepRoad};
 pub use chirp::ChirpTerrain;
@@ -25,6 +26,7 @@ pub use flat::FlatTerrain;
 pub use iso8608::{Iso8608Spec, RandomRoad};
 pub use profile::{Profile, ProfileRoad};
 pub use sine::SineTerrain;
+pub use two_track::{IdenticalTracks, Track, TwoTrackTerrain};
 
 use serde::{Deserialize, Serialize};
 

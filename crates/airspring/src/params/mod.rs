@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod body;
 pub mod dotted;
 pub mod names;
 #[cfg(test)]
@@ -21,6 +22,7 @@ use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
+pub use body::{AntiRollBarParams, Axle, BodyParams, CornerPosition, Side, VehicleKind};
 pub use dotted::{KeyError, KeyValue};
 pub use names::{
     Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,

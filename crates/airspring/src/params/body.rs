@@ -1,0 +1,253 @@
+//! The whole vehicle's body and layout (issue 21; MODEL.md "Vehicle"): which car
+//! is built from the corners, the rigid body's mass and inertias, the axles'
+//! positions and tracks, and the anti-roll bars.
+//!
+//! These are plain data. [`crate::params::Parameters`] carries them once the
+//! vehicle's configuration is read; the corners' own parameters are the
+//! top-level tables with `[corner.*]` overrides.
+
+use serde::{Deserialize, Serialize};
+
+/// Which vehicle the corners are assembled into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum VehicleKind {
+    /// One corner, its share of the body and its wheel: the thesis's rig (default).
+    #[default]
+    Quarter,
+    /// Front and rear corners: heave and pitch of the body, two wheels.
+    HalfPitch,
+    /// Left and right corners: heave and roll of the body, two wheels.
+    HalfRoll,
+    /// Four corners: heave, pitch and roll of the body and four wheels (7 DOF).
+    Full,
+}
+
+impl VehicleKind {
+    /// Every kind, in the order `--help` lists them.
+    pub const ALL: [VehicleKind; 4] = [
+        VehicleKind::Quarter,
+        VehicleKind::HalfPitch,
+        VehicleKind::HalfRoll,
+        VehicleKind::Full,
+    ];
+
+    /// Its configuration name.
+    pub fn name(self) -> &'static str {
+        match self {
+            VehicleKind::Quarter => "quarter",
+            VehicleKind::HalfPitch => "half-pitch",
+            VehicleKind::HalfRoll => "half-roll",
+            VehicleKind::Full => "full",
+        }
+    }
+
+    /// The corners it has, in the order results list them.
+    pub fn corners(self) -> &'static [CornerPosition] {
+        use CornerPosition::*;
+        match self {
+            VehicleKind::Quarter => &[Single],
+            VehicleKind::HalfPitch => &[Front, Rear],
+            VehicleKind::HalfRoll => &[Left, Right],
+            VehicleKind::Full => &[FrontLeft, FrontRight, RearLeft, RearRight],
+        }
+    }
+}
+
+/// Where a corner sits on the vehicle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CornerPosition {
+    /// The quarter car's one corner.
+    Single,
+    /// The half-pitch car's front corner.
+    Front,
+    /// The half-pitch car's rear corner.
+    Rear,
+    /// The half-roll car's left corner.
+    Left,
+    /// The half-roll car's right corner.
+    Right,
+    /// The full car's front left corner.
+    FrontLeft,
+    /// The full car's front right corner.
+    FrontRight,
+    /// The full car's rear left corner.
+    RearLeft,
+    /// The full car's rear right corner.
+    RearRight,
+}
+
+/// Which axle a corner is on (the half-roll car's corners are on one axle, its
+/// "front": its track is `track_front_m`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axle {
+    /// Front (and the quarter and half-roll cars' one axle).
+    Front,
+    /// Rear.
+    Rear,
+}
+
+/// Which side of the car a corner is on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// Left (y > 0: the body's y axis points left, ISO 8855).
+    Left,
+    /// Right.
+    Right,
+    /// On the centre line (the quarter and half-pitch cars' corners).
+    Centre,
+}
+
+impl CornerPosition {
+    /// Its name in configuration tables (`[corner.front_left.*]`) and results.
+    pub fn name(self) -> &'static str {
+        match self {
+            CornerPosition::Single => "single",
+            CornerPosition::Front => "front",
+            CornerPosition::Rear => "rear",
+            CornerPosition::Left => "left",
+            CornerPosition::Right => "right",
+            CornerPosition::FrontLeft => "front_left",
+            CornerPosition::FrontRight => "front_right",
+            CornerPosition::RearLeft => "rear_left",
+            CornerPosition::RearRight => "rear_right",
+        }
+    }
+
+    /// Its axle.
+    pub fn axle(self) -> Axle {
+        match self {
+            CornerPosition::Rear | CornerPosition::RearLeft | CornerPosition::RearRight => {
+                Axle::Rear
+            }
+            _ => Axle::Front,
+        }
+    }
+
+    /// Its side.
+    pub fn side(self) -> Side {
+        match self {
+            CornerPosition::Left | CornerPosition::FrontLeft | CornerPosition::RearLeft => {
+                Side::Left
+            }
+            CornerPosition::Right | CornerPosition::FrontRight | CornerPosition::RearRight => {
+                Side::Right
+            }
+            _ => Side::Centre,
+        }
+    }
+}
+
+/// The rigid body (`[body]`). Small angles: pitch and roll enter linearly, which is
+/// what ride models do (MODEL.md "Vehicle").
+///
+/// The defaults are the thesis corner four times over: the body's mass is four
+/// thesis sprung masses, its inertias are those of four point masses at the
+/// corners (`I_pitch = M·a·b`, `I_roll = M·(t/2)²`), so the default full car is
+/// four uncoupled thesis quarter cars; the lengths are round figures of a compact
+/// car (2.5 m wheelbase, 1.5 m track, 0.5 m CG height), to be replaced by the
+/// user's own.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BodyParams {
+    /// The body's (sprung) mass M (kg).
+    pub mass_kg: f64,
+    /// Its moment of inertia about the lateral axis through the CG (kg·m²).
+    pub pitch_inertia_kg_m2: f64,
+    /// Its moment of inertia about the longitudinal axis through the CG (kg·m²).
+    pub roll_inertia_kg_m2: f64,
+    /// CG to the front axle, a (m).
+    pub cg_to_front_axle_m: f64,
+    /// CG to the rear axle, b (m).
+    pub cg_to_rear_axle_m: f64,
+    /// Front track t_f (m): the left and right springs' lateral distance.
+    pub track_front_m: f64,
+    /// Rear track t_r (m).
+    pub track_rear_m: f64,
+    /// CG height above the ground (m): for load transfer and the seat point.
+    pub cg_height_m: f64,
+}
+
+impl BodyParams {
+    /// The body whose corners each carry `corner_sprung_mass_kg` and are uncoupled.
+    pub fn of_corner_mass(corner_sprung_mass_kg: f64) -> Self {
+        let (a, b, t) = (
+            DEFAULT_HALF_WHEELBASE_M,
+            DEFAULT_HALF_WHEELBASE_M,
+            DEFAULT_TRACK_M,
+        );
+        let m = 4.0 * corner_sprung_mass_kg;
+        Self {
+            mass_kg: m,
+            pitch_inertia_kg_m2: m * a * b,
+            roll_inertia_kg_m2: m * (t / 2.0) * (t / 2.0),
+            cg_to_front_axle_m: a,
+            cg_to_rear_axle_m: b,
+            track_front_m: t,
+            track_rear_m: t,
+            cg_height_m: DEFAULT_CG_HEIGHT_M,
+        }
+    }
+
+    /// The wheelbase L = a + b (m).
+    pub fn wheelbase_m(&self) -> f64 {
+        self.cg_to_front_axle_m + self.cg_to_rear_axle_m
+    }
+}
+
+/// Half the default wheelbase (m): a 2.5 m wheelbase, the CG midway.
+pub const DEFAULT_HALF_WHEELBASE_M: f64 = 1.25;
+/// The default track (m).
+pub const DEFAULT_TRACK_M: f64 = 1.5;
+/// The default CG height (m).
+pub const DEFAULT_CG_HEIGHT_M: f64 = 0.5;
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        Self::of_corner_mass(crate::params::VehicleParams::default().sprung_mass_kg)
+    }
+}
+
+/// The anti-roll bars (`[anti_roll_bar]`): roll stiffness per axle, as a torque on
+/// the body per radian of the axle's roll relative to it (N·m/rad; 0: none, the
+/// default). A bar of stiffness k_φ between wheels a track t apart acts as a
+/// spring k_φ/t² between them (MODEL.md "Vehicle").
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AntiRollBarParams {
+    /// Front bar (N·m/rad).
+    pub front_n_m_rad: f64,
+    /// Rear bar (N·m/rad).
+    pub rear_n_m_rad: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_body_is_four_uncoupled_thesis_corners() {
+        let b = BodyParams::default();
+        let m = crate::params::VehicleParams::default().sprung_mass_kg;
+        assert_eq!(b.mass_kg, 4.0 * m);
+        // The uncoupling conditions of MODEL.md "Vehicle".
+        assert_eq!(
+            b.pitch_inertia_kg_m2,
+            b.mass_kg * b.cg_to_front_axle_m * b.cg_to_rear_axle_m
+        );
+        assert_eq!(
+            b.roll_inertia_kg_m2,
+            b.mass_kg * (b.track_front_m / 2.0).powi(2)
+        );
+    }
+
+    #[test]
+    fn corners_know_their_axle_and_side() {
+        assert_eq!(VehicleKind::Full.corners().len(), 4);
+        assert_eq!(CornerPosition::RearLeft.axle(), Axle::Rear);
+        assert_eq!(CornerPosition::RearLeft.side(), Side::Left);
+        assert_eq!(CornerPosition::Left.axle(), Axle::Front);
+        assert_eq!(CornerPosition::Front.side(), Side::Centre);
+    }
+}

@@ -222,6 +222,74 @@ pub struct AntiRollBarParams {
     pub rear_n_m_rad: f64,
 }
 
+/// A vehicle as its parts: which kind, the body, the bars and each corner's own
+/// parameters (the top-level tables with that corner's `[corner.*]` overrides
+/// applied), in [`VehicleKind::corners`] order. The road, run and solver tables are
+/// the vehicle's: every corner's copy holds the same.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleLayout {
+    /// Which vehicle.
+    pub kind: VehicleKind,
+    /// The rigid body.
+    pub body: BodyParams,
+    /// The anti-roll bars.
+    pub anti_roll_bar: AntiRollBarParams,
+    /// Each corner with its parameters.
+    pub corners: Vec<(CornerPosition, crate::params::Parameters)>,
+}
+
+impl VehicleLayout {
+    /// Every corner the same (`p`), on the body `body` with no bars.
+    pub fn uniform(kind: VehicleKind, body: BodyParams, p: &crate::params::Parameters) -> Self {
+        Self {
+            kind,
+            body,
+            anti_roll_bar: AntiRollBarParams::default(),
+            corners: kind.corners().iter().map(|&c| (c, *p)).collect(),
+        }
+    }
+
+    /// The position of a corner relative to the CG (x forward, y left; m; ISO 8855).
+    pub fn corner_xy_m(&self, position: CornerPosition) -> (f64, f64) {
+        let b = &self.body;
+        let x = match position.axle() {
+            Axle::Front => b.cg_to_front_axle_m,
+            Axle::Rear => -b.cg_to_rear_axle_m,
+        };
+        let x = if matches!(
+            position,
+            CornerPosition::Single | CornerPosition::Left | CornerPosition::Right
+        ) {
+            0.0
+        } else {
+            x
+        };
+        let half_track = match position.axle() {
+            Axle::Front => b.track_front_m / 2.0,
+            Axle::Rear => b.track_rear_m / 2.0,
+        };
+        let y = match position.side() {
+            Side::Left => half_track,
+            Side::Right => -half_track,
+            Side::Centre => 0.0,
+        };
+        (x, y)
+    }
+}
+
+/// A mechanical coordinate of a vehicle model, for naming its modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coordinate {
+    /// Body heave at the CG (m, up).
+    Heave,
+    /// Body pitch (rad, nose down positive: ISO 8855, y to the left).
+    Pitch,
+    /// Body roll (rad, left side up positive: ISO 8855, x forward).
+    Roll,
+    /// A wheel's vertical displacement (m, up).
+    Wheel(CornerPosition),
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,5 +317,19 @@ mod tests {
         assert_eq!(CornerPosition::RearLeft.side(), Side::Left);
         assert_eq!(CornerPosition::Left.axle(), Axle::Front);
         assert_eq!(CornerPosition::Front.side(), Side::Centre);
+    }
+
+    #[test]
+    fn corners_sit_where_iso_8855_puts_them() {
+        let v = VehicleLayout::uniform(
+            VehicleKind::Full,
+            BodyParams::default(),
+            &crate::params::Parameters::thesis(),
+        );
+        let (a, b, t) = (1.25, 1.25, 1.5);
+        assert_eq!(v.corner_xy_m(CornerPosition::FrontLeft), (a, t / 2.0));
+        assert_eq!(v.corner_xy_m(CornerPosition::RearRight), (-b, -t / 2.0));
+        assert_eq!(v.corner_xy_m(CornerPosition::Left), (0.0, t / 2.0));
+        assert_eq!(v.corner_xy_m(CornerPosition::Rear), (-b, 0.0));
     }
 }

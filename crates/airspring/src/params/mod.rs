@@ -22,7 +22,10 @@ use crate::units::{
     ft_to_m, in_to_m, KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT,
     NS_M_PER_LBFS_FT, PA_PER_PSF,
 };
-pub use body::{AntiRollBarParams, Axle, BodyParams, CornerPosition, Side, VehicleKind};
+pub use body::{
+    AntiRollBarParams, Axle, BodyParams, Coordinate, CornerPosition, Side, VehicleKind,
+    VehicleLayout,
+};
 pub use dotted::{KeyError, KeyValue};
 pub use names::{
     Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,

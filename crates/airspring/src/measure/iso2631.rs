@@ -67,7 +67,7 @@ struct AnalogSection {
 const TRANSITION_PREWARP_HZ: f64 = 50.0;
 
 /// The frequency weightings of ISO 2631-1:1997 that a seated person in a vehicle
-/// needs (§6.4, Tables 1–2): which one an axis takes is [`ComfortAxis::weighting`].
+/// needs (§6.4): which one an axis takes is [`ComfortAxis::weighting`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Weighting {
     /// Vertical (z) on the seat surface and every axis at the feet.
@@ -517,9 +517,9 @@ pub fn table_departure(sample_rate_hz: f64) -> f64 {
     Weighting::Wk.table_departure(sample_rate_hz)
 }
 
-/// A seated person's measuring axes for comfort (ISO 2631-1:1997 §8.2.2 and
-/// Tables 1–2; Figure 1 for the axes): where, which way, which
-/// weighting, and the multiplying factor k of the point vibration total value.
+/// A seated person's measuring axes for comfort (ISO 2631-1:1997 §8.2): where,
+/// which way, which weighting, and the multiplying factor k of the point
+/// vibration total value.
 ///
 /// | axis | weighting | k |
 /// |---|---|---|
@@ -616,7 +616,7 @@ impl ComfortAxis {
         )
     }
 
-    /// The multiplying factor k for comfort (§8.2.2): 1 for a translation, m/rad
+    /// The multiplying factor k for comfort (§8.2): 1 for a translation, m/rad
     /// for a rotation (so that k·a_w is in m/s²).
     pub const fn factor(self) -> f64 {
         match self {
@@ -644,7 +644,7 @@ pub struct AxisVibration {
 }
 
 /// The weighted axes measured at one point (or at several: seat surface, back,
-/// feet), combined as ISO 2631-1:1997 §6.5 and §8.2.3 do:
+/// feet), combined as ISO 2631-1:1997 §6.5 and §8.2 do:
 /// `a_v = sqrt(Σ k_i² a_wi²)`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PointVibration {

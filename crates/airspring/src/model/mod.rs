@@ -8,7 +8,8 @@
 //!   system of the law's modes, for the adaptive driver;
 //! - [`rig`]: the spring alone, driven in displacement on a test rig;
 //! - [`corner`]: the air-spring corner the network car and the rig are built from,
-//!   and the discrete elements (memory, valve, levelling) of the two-volume cars.
+//!   and the discrete elements (memory, valve, levelling) of the two-volume cars;
+//! - [`vehicle`]: half and full cars, a rigid body on several corners.
 //!
 //! [`HybridSystem`] is what the adaptive driver needs of a switched system.
 
@@ -18,6 +19,7 @@ pub mod network;
 pub mod rig;
 pub mod saltation;
 pub mod stagewise;
+pub mod vehicle;
 
 pub use hybrid::HybridCar;
 pub use network::NetworkCar;

@@ -4,7 +4,8 @@
 //! - [`checks`]: what both drivers check after every step;
 //! - [`fixed_step`]: the thesis's predictor–corrector or RK4 over the
 //!   [`StagewiseCar`], measured by the listing's `compt`;
-//! - [`adaptive`]: Dormand–Prince over the [`HybridCar`] with located events.
+//! - [`adaptive`]: Dormand–Prince over the [`HybridCar`] with located events;
+//! - [`vehicle`]: Dormand–Prince over the half and full cars' [`crate::model::vehicle::VehicleCar`].
 //!
 //! [`simulate_with`] runs any control law, terrain and flow law under the
 //! integrator a parameter set names; [`simulate`] is it with the law, terrain and
@@ -15,6 +16,7 @@ pub mod checks;
 pub mod fixed_step;
 pub mod record;
 pub mod variational;
+pub mod vehicle;
 
 pub use adaptive::{AdaptiveRun, AdaptiveSettings};
 pub use fixed_step::FixedStepRun;

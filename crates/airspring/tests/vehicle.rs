@@ -352,3 +352,49 @@ fn what_a_vehicle_cannot_run_is_refused_by_key_and_corner() {
     let text = check_layout(&layout).unwrap_err().to_string();
     assert!(text.contains("vehicle.kind = \"full\""), "{text}");
 }
+
+#[test]
+fn the_state_matrix_holds_each_closed_spring_s_stiffness() {
+    // Closed orifices: each spring's stiffness n·p·slope·A/V at its static pressure;
+    // the body's heave and pitch rows are their sums over the corners.
+    let body = coupled_body();
+    let layout = VehicleLayout::uniform(VehicleKind::Full, body, &corner());
+    let mut car = VehicleCar::new(
+        &layout,
+        IdenticalTracks(FlatTerrain),
+        |p| AnyLaw::of(p, None),
+        AnyFlow::new,
+    )
+    .unwrap();
+    let y0 = car.initial_state();
+    car.set_orifices(false, &y0);
+    let (j, coordinates) = car.state_matrix(&y0).unwrap();
+    let n = coordinates.len();
+    assert_eq!(n, 7);
+    let index =
+        |c: airspring::params::Coordinate| coordinates.iter().find(|(k, _)| *k == c).unwrap().1;
+    let (heave, pitch) = (
+        index(airspring::params::Coordinate::Heave),
+        index(airspring::params::Coordinate::Pitch),
+    );
+    let k = |c: &airspring::model::vehicle::VehicleCorner<AnyLaw, AnyFlow>| {
+        let air = &c.corner.air;
+        let v = air.spring.volume_m3(air.spring.design_height_m);
+        air.spring.linear_stiffness_n_m(air.static_pressure_pa, v)
+    };
+    let k_heave: f64 = car.corners.iter().map(k).sum();
+    let k_pitch: f64 = car.corners.iter().map(|c| k(c) * c.x_m * c.x_m).sum();
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let heave_row = j[(n + heave, heave)];
+    assert!(
+        rel(heave_row, -k_heave / body.mass_kg) < 1e-6,
+        "{heave_row}"
+    );
+    let pitch_row = j[(n + pitch, pitch)];
+    assert!(
+        rel(pitch_row, -k_pitch / body.pitch_inertia_kg_m2) < 1e-6,
+        "{pitch_row}"
+    );
+    // A displacement's rate is its velocity.
+    assert!(rel(j[(heave, n + heave)], 1.0) < 1e-9);
+}

@@ -89,6 +89,9 @@ pub struct VehicleRun<C, T, F> {
     fastest: Rate,
     max_steps: u64,
     road_amplitude_m: Option<f64>,
+    /// Whether the road has a driving frequency: only then are the corners' extremes
+    /// and crossings measured (as the quarter car's driver measures them).
+    periodic: bool,
 }
 
 impl<C: ControlLaw, T: TwoTrackTerrain, F: FlowModel> VehicleRun<C, T, F> {
@@ -123,7 +126,13 @@ impl<C: ControlLaw, T: TwoTrackTerrain, F: FlowModel> VehicleRun<C, T, F> {
             fastest: fastest_rate(p),
             max_steps: settings.max_steps,
             road_amplitude_m: settings.road_amplitude_m,
+            periodic: false,
         };
+        run.periodic = run
+            .car
+            .terrain
+            .driving_frequency_rad_s()
+            .is_some_and(|w| w > 0.0);
         run.refresh_sides();
         Ok(run)
     }
@@ -385,7 +394,12 @@ impl<C: ControlLaw, T: TwoTrackTerrain, F: FlowModel> VehicleRun<C, T, F> {
         let dense = &self.integrator;
         let at = |t: f64, i: usize| dense.interpolate_component(t, i);
         let dt = (t1 - t0) / SUB as f64;
-        for (k, c) in self.car.corners.iter().enumerate() {
+        let corners = if self.periodic {
+            self.car.corners.as_slice()
+        } else {
+            &[]
+        };
+        for (k, c) in corners.iter().enumerate() {
             let (x, y) = (c.x_m, c.y_m);
             let body = |t: f64| at(t, HEAVE) - x * at(t, PITCH) + y * at(t, ROLL);
             let body_v = |t: f64| at(t, HEAVE_RATE) - x * at(t, PITCH_RATE) + y * at(t, ROLL_RATE);
@@ -484,11 +498,7 @@ impl<C: ControlLaw, T: TwoTrackTerrain, F: FlowModel> VehicleRun<C, T, F> {
         while !self.step(recorder)? {}
         let y = self.y;
         self.check_air(&y);
-        let periodic = self
-            .car
-            .terrain
-            .driving_frequency_rad_s()
-            .is_some_and(|w| w > 0.0);
+        let periodic = self.periodic;
         Ok(VehicleReport {
             kind: self.car.kind,
             corners: self

@@ -131,6 +131,41 @@ pub(crate) fn check_step_budget(
     Ok(())
 }
 
+/// The first time found strictly past the sign change of `g` between `t_lo` (where
+/// it is on `side`; its value there `g_lo`) and `t_hi` (`g_hi`, on the other side),
+/// located to [`EVENT_TOLERANCE_S`]: where a driver switches the mode.
+pub(crate) fn far_side_of_sign_change(
+    mut g: impl FnMut(f64) -> f64,
+    t_lo: f64,
+    g_lo: f64,
+    side: bool,
+    t_hi: f64,
+    g_hi: f64,
+) -> f64 {
+    // Keep the bracket's start on the expected side (round-off at a restart).
+    let g_lo = if (g_lo > 0.0) == side {
+        g_lo
+    } else if side {
+        f64::MIN_POSITIVE
+    } else {
+        0.0
+    };
+    let b = locate_sign_change(&mut g, t_lo, g_lo, t_hi, g_hi, EVENT_TOLERANCE_S);
+    // The far side strictly past the root: `g = 0` counts as non-positive for the
+    // function, but a product law's test (x·y > 0) at a factor of exactly 0 still
+    // sees the side it came from and would not switch — the event would be lost
+    // (skyhook on the pipe, 4 rad/s, atol 1e-10).
+    let mut after_s = b.after_s;
+    if g(after_s) == 0.0 {
+        let mut dt = EVENT_TOLERANCE_S;
+        while after_s + dt < t_hi && g(after_s + dt) == 0.0 {
+            dt *= 2.0;
+        }
+        after_s = (after_s + dt).min(t_hi);
+    }
+    after_s
+}
+
 /// The slots the steady state's state test compares ([`STATE_TESTED`]).
 fn core_state(y: &State) -> [f64; STATE_TESTED] {
     let mut c = [0.0; STATE_TESTED];
@@ -368,34 +403,8 @@ impl<S: HybridSystem> AdaptiveRun<S> {
                 {
                     continue;
                 }
-                // Keep the bracket's start on the expected side (round-off at a restart).
-                let g_lo = if (g_prev[i] > 0.0) == side {
-                    g_prev[i]
-                } else if side {
-                    f64::MIN_POSITIVE
-                } else {
-                    0.0
-                };
-                let b = locate_sign_change(
-                    |t| self.g_at(t, i),
-                    t_lo,
-                    g_lo,
-                    tc,
-                    gc[i],
-                    EVENT_TOLERANCE_S,
-                );
-                // The far side strictly past the root: `g = 0` counts as non-positive
-                // for the function, but a product law's test (x·y > 0) at a factor of
-                // exactly 0 still sees the side it came from and would not switch —
-                // the event would be lost (skyhook on the pipe, 4 rad/s, atol 1e-10).
-                let mut after_s = b.after_s;
-                if self.g_at(after_s, i) == 0.0 {
-                    let mut dt = EVENT_TOLERANCE_S;
-                    while after_s + dt < tc && self.g_at(after_s + dt, i) == 0.0 {
-                        dt *= 2.0;
-                    }
-                    after_s = (after_s + dt).min(tc);
-                }
+                let after_s =
+                    far_side_of_sign_change(|t| self.g_at(t, i), t_lo, g_prev[i], side, tc, gc[i]);
                 match best {
                     Some((tb, _)) if tb <= after_s => {}
                     _ => best = Some((after_s, i)),

@@ -15,7 +15,10 @@ pub use report::{
 
 use report::{BodyWatch, CornerWatch};
 
-use super::adaptive::{check_step_budget, name_the_cause, AIR_CHECK_INTERVAL_S, EVENT_TOLERANCE_S};
+use super::adaptive::{
+    check_step_budget, far_side_of_sign_change, name_the_cause, AIR_CHECK_INTERVAL_S,
+    EVENT_TOLERANCE_S,
+};
 use crate::control::{AnyLaw, ControlLaw};
 use crate::error::SimError;
 use crate::excitation::{AnyTerrain, IdenticalTracks, Terrain, TwoTrackTerrain};
@@ -235,25 +238,8 @@ impl<C: ControlLaw, T: TwoTrackTerrain, F: FlowModel> VehicleRun<C, T, F> {
                 if (gc[i] > 0.0) == side {
                     continue;
                 }
-                let g_lo = if (g_start[i] > 0.0) == side {
-                    g_start[i]
-                } else if side {
-                    f64::MIN_POSITIVE
-                } else {
-                    0.0
-                };
-                let b =
-                    locate_sign_change(|t| self.g_at(t, i), t0, g_lo, tc, gc[i], EVENT_TOLERANCE_S);
-                // Strictly past the root, as the quarter car's driver takes it (a
-                // product law at a factor of exactly 0 still sees the side it left).
-                let mut after_s = b.after_s;
-                if self.g_at(after_s, i) == 0.0 {
-                    let mut dt = EVENT_TOLERANCE_S;
-                    while after_s + dt < tc && self.g_at(after_s + dt, i) == 0.0 {
-                        dt *= 2.0;
-                    }
-                    after_s = (after_s + dt).min(tc);
-                }
+                let after_s =
+                    far_side_of_sign_change(|t| self.g_at(t, i), t0, g_start[i], side, tc, gc[i]);
                 match best {
                     Some((tb, _)) if tb <= after_s => {}
                     _ => best = Some((after_s, i)),

@@ -76,6 +76,20 @@ fn quarter_car(p: &Parameters, law: AnyLaw) -> (RunReport, Vec<Sample>) {
     (report, samples)
 }
 
+/// The quarter car of `p` on the two volumes (no dead band: the network's physics)
+/// with its elements: the accelerometer law's filter, which the network car has not.
+fn quarter_car_with_filter(p: &Parameters) -> (RunReport, Vec<Sample>) {
+    let system = airspring::run::hybrid_system(p).unwrap();
+    let mut settings = AdaptiveSettings::of(p);
+    settings.steady_state_tolerance = 0.0;
+    let mut samples = Vec::new();
+    let report = AdaptiveRun::start(p, system, settings)
+        .unwrap()
+        .run(&mut samples)
+        .unwrap();
+    (report, samples)
+}
+
 fn law(kind: LawKind, p: &Parameters) -> AnyLaw {
     match kind {
         // "Closed": the orifice shut for the whole run.
@@ -208,7 +222,13 @@ fn assert_decoupled(kind: VehicleKind, law_kind: LawKind) {
         if kind == VehicleKind::HalfRoll {
             q.vehicle.sprung_mass_kg = body.mass_kg * 0.5;
         }
-        let (quarter, samples) = quarter_car(&q, law(law_kind, &q));
+        let (quarter, samples) = if law_kind == LawKind::ApproachAccel {
+            let mut q = q;
+            q.control.law = law_kind;
+            quarter_car_with_filter(&q)
+        } else {
+            quarter_car(&q, law(law_kind, &q))
+        };
         let (qm, vm) = (
             quarter.measurement.unwrap(),
             vehicle.corners[k].measurement.unwrap(),
@@ -267,6 +287,8 @@ fn a_decoupled_full_car_is_four_quarter_cars() {
     for law_kind in [LawKind::Passive, LawKind::Approach, LawKind::Skyhook] {
         assert_decoupled(VehicleKind::Full, law_kind);
     }
+    // Each corner's accelerometer filter reads its own body point.
+    assert_decoupled(VehicleKind::Full, LawKind::ApproachAccel);
 }
 
 #[test]

@@ -292,7 +292,29 @@ fn fit_takes_the_keys_optimise_uses_and_the_short_aliases() {
     fit_fails(
         &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
         &["--params", "cs,damping"],
-        "known: spring_damping_n_s_m (cs), accumulator_volume_m3 (accumulator_volume), dead_band,",
+        "known: tire_frequency_rad_s (tire_frequency), tire_damping_ratio, spring_damping_n_s_m (cs), accumulator_volume_m3 (accumulator_volume), discharge_coefficient, dead_band,",
+    );
+    // A key optimise varies that no fit adjusts is no fit name.
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
+        &["--params", "cs,sprung_mass_kg"],
+        "unknown fit parameter `sprung_mass_kg`",
+    );
+    // Bounds meet the registry's range and, for a rule kept in code, validation.
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
+        &["--bounds", "dead_band=0.01:1.5"],
+        "orifice.dead_band must lie in [0, 1)",
+    );
+    fit_fails(
+        &format!("{HEADER}passive,0,4,1.2\npassive,0,6,1.5\n"),
+        &[
+            "--params",
+            "cs,polytropic_exponent",
+            "--bounds",
+            "polytropic_exponent=0.5:1.4",
+        ],
+        "gas.polytropic_exponent = 0.5",
     );
     // The default flow model has no pipe: its diameter moves no residual.
     airspring()

@@ -157,6 +157,12 @@ fn a_pareto_front_is_printed_and_plotted() {
 fn bad_input_exits_2_names_the_value_and_writes_nothing() {
     let cases: &[(&[&str], &str)] = &[
         (&["--vary", "cutoff=2:50"], "unknown parameter `cutoff`"),
+        // The registry's aliases name a key here as in fit (`cs`), and list themselves.
+        (
+            &["--vary", "cs=-1:900"],
+            "vehicle.spring_damping_n_s_m = -1: must be ≥ 0",
+        ),
+        (&["--vary", "cutoff=2:50"], "spring_damping_n_s_m (cs)"),
         (&["--vary", "cutoff_rad_s=50:2"], "--vary cutoff_rad_s=50:2"),
         (&["--vary", "cutoff_rad_s=9:9"], "LO < HI"),
         (

@@ -35,12 +35,10 @@ pub(crate) fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         .collect();
     d.set_item("metric_kinds", kinds)?;
     // The names fit reports, then the short aliases it also takes.
-    let fit: Vec<(&str, &str)> = FitParameter::ALL
-        .iter()
+    let fit: Vec<(&str, &str)> = FitParameter::all()
         .map(|p| (p.name(), p.key()))
         .chain(
-            FitParameter::ALL
-                .iter()
+            FitParameter::all()
                 .filter(|p| p.alias() != p.name())
                 .map(|p| (p.alias(), p.key())),
         )

@@ -26,9 +26,15 @@ fn noise(seed: u64) -> impl FnMut() -> f64 {
 
 fn main() -> Result<(), airspring::Error> {
     let mut p = Parameters::thesis();
-    FitParameter::Cs.set(&mut p, 14.0 * NS_M_PER_LBFS_FT);
-    FitParameter::AccumulatorVolume.set(&mut p, 0.05 * M3_PER_FT3);
-    FitParameter::DeadBand.set(&mut p, 0.02);
+    FitParameter::from_name("cs")
+        .unwrap()
+        .set(&mut p, 14.0 * NS_M_PER_LBFS_FT);
+    FitParameter::from_name("accumulator_volume")
+        .unwrap()
+        .set(&mut p, 0.05 * M3_PER_FT3);
+    FitParameter::from_name("dead_band")
+        .unwrap()
+        .set(&mut p, 0.02);
     let omegas: Vec<f64> = (0..15).map(|i| 3.0 + i as f64).collect();
     let mut normal = noise(0x5EED_0004);
     println!("law,orifice_in,omega_rad_s,transmissibility");

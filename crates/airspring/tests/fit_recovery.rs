@@ -76,9 +76,15 @@ fn base() -> Parameters {
 )]
 fn recovers_damping_accumulator_and_dead_band_within_their_standard_errors() {
     let truth = [
-        (FitParameter::Cs, 14.0 * NS_M_PER_LBFS_FT),
-        (FitParameter::AccumulatorVolume, 0.05 * M3_PER_FT3),
-        (FitParameter::DeadBand, 0.02),
+        (
+            FitParameter::from_name("cs").unwrap(),
+            14.0 * NS_M_PER_LBFS_FT,
+        ),
+        (
+            FitParameter::from_name("accumulator_volume").unwrap(),
+            0.05 * M3_PER_FT3,
+        ),
+        (FitParameter::from_name("dead_band").unwrap(), 0.02),
     ];
     let mut true_params = base();
     for (p, v) in truth {
@@ -185,7 +191,7 @@ fn impulse_results_alone_determine_the_damping() {
     let problem = FitProblem::new(
         Parameters::thesis(),
         data,
-        vec![FitParameter::Cs],
+        vec![FitParameter::from_name("cs").unwrap()],
         &[],
         FitOptions::default(),
     )
@@ -194,7 +200,9 @@ fn impulse_results_alone_determine_the_damping() {
     let err = (result.fitted[0] - cs) / cs;
     eprintln!(
         "impulse-only fit: cs = {:.4} lbf·s/ft ({:+.3}%), rms {:.2e}",
-        FitParameter::Cs.to_thesis(result.fitted[0]),
+        FitParameter::from_name("cs")
+            .unwrap()
+            .to_thesis(result.fitted[0]),
         100.0 * err,
         result.residual_rms
     );
@@ -219,8 +227,12 @@ fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
     base.orifice.dead_band = 0.0;
     base.orifice.open_diameter_m = 0.5 * M_PER_IN;
     let mut truth = base;
-    FitParameter::PipeDiameter.set(&mut truth, 0.004);
-    FitParameter::PolytropicExponent.set(&mut truth, 1.2);
+    FitParameter::from_name("pipe_diameter")
+        .unwrap()
+        .set(&mut truth, 0.004);
+    FitParameter::from_name("polytropic_exponent")
+        .unwrap()
+        .set(&mut truth, 1.2);
     let settings = StiffnessSettings::new(0.001);
     let mut n = noise(7);
     let points: Vec<DataPoint> = [0.05, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0]
@@ -247,7 +259,10 @@ fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
     let problem = FitProblem::new(
         base,
         FitData { points },
-        vec![FitParameter::PipeDiameter, FitParameter::PolytropicExponent],
+        vec![
+            FitParameter::from_name("pipe_diameter").unwrap(),
+            FitParameter::from_name("polytropic_exponent").unwrap(),
+        ],
         &[],
         // From the defaults alone Nelder–Mead settles in a second basin (d ≈ 22 mm,
         // n ≈ 1.29, residual RMS 0.68): the bore's misfit has two over 1–50 mm.
@@ -272,8 +287,8 @@ fn recovers_a_pipe_diameter_and_polytropic_exponent_from_dynamic_stiffness() {
     assert_recovered(
         &r,
         &[
-            (FitParameter::PipeDiameter, 0.004),
-            (FitParameter::PolytropicExponent, 1.2),
+            (FitParameter::from_name("pipe_diameter").unwrap(), 0.004),
+            (FitParameter::from_name("polytropic_exponent").unwrap(), 1.2),
         ],
         10.0 * 0.005,
     );

@@ -175,6 +175,21 @@ impl FitProblem {
                 .into());
             }
             check_bounds(*p, *lo, *hi)?;
+            // The rules kept in code (a polytropic exponent within [1, γ]), with the base.
+            for v in [*lo, *hi] {
+                let mut q = base;
+                p.set(&mut q, v);
+                let Err(e) = q.validate() else { continue };
+                if let Some(problem) = e.problems.iter().find(|q| q.key == p.key()) {
+                    return Err(FitError::BadBounds {
+                        name: p.name().to_string(),
+                        lo: *lo,
+                        hi: *hi,
+                        reason: problem.to_string(),
+                    }
+                    .into());
+                }
+            }
         }
         let bounds: Vec<(f64, f64)> = parameters
             .iter()
@@ -544,7 +559,7 @@ mod tests {
     fn a_stopped_fit_ends_at_once() {
         let problem = problem(
             "law,orifice_in,omega_rad_s,transmissibility\npassive,0,4,1.2\npassive,0,8,2.0\n",
-            vec![FitParameter::Cs],
+            vec![FitParameter::from_name("cs").unwrap()],
         );
         let evaluations = AtomicU64::new(0);
         let out = fit_until(
@@ -568,7 +583,10 @@ mod tests {
     fn a_parameter_the_data_do_not_see_is_named_instead_of_a_standard_error() {
         let problem = problem(
             "law,orifice_in,omega_rad_s,transmissibility\npassive,0,4,1.2\npassive,0,6,1.5\npassive,0,8,2.0\n",
-            vec![FitParameter::Cs, FitParameter::PipeDiameter],
+            vec![
+                FitParameter::from_name("cs").unwrap(),
+                FitParameter::from_name("pipe_diameter").unwrap(),
+            ],
         );
         let r = fit(&problem, &mut |_| {}).unwrap();
         assert_eq!(r.std_error, [None, None]);

@@ -1,263 +1,134 @@
-//! The parameters a fit can adjust: their names, units and default bounds, and
-//! the parsing of `--params` and `--bounds`.
+//! The parameters a fit can adjust: the key registry's fittable keys
+//! ([`crate::params::registry::fittable`]), their default bounds, and the parsing
+//! of `--params` and `--bounds`.
 //!
 //! A parameter is named as `airspring optimize --vary` names it: by its config
 //! key without the section (`spring_damping_n_s_m`), or with it
-//! (`vehicle.spring_damping_n_s_m`); the short names the fit used first (`cs`,
-//! `accumulator_volume`, …) are accepted as aliases. The names live in one table
-//! (`TABLE`), to be replaced by the key registry's entries.
-
-use serde::Serialize;
+//! (`vehicle.spring_damping_n_s_m`), or by one of the registry's aliases (`cs`,
+//! `accumulator_volume`, …: the short names the fit used first).
 
 use crate::error::FitError;
+use crate::params::registry::{self, KeySpec};
 use crate::params::Parameters;
-use crate::units::{M3_PER_FT3, M_PER_IN, NS_M_PER_LBFS_FT};
+use crate::units::{M3_PER_FT3, NS_M_PER_LBFS_FT};
 
-/// A parameter the fit can adjust.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FitParameter {
-    /// `vehicle.spring_damping_n_s_m`, the spring's viscous loss c_s.
-    Cs,
-    /// `air_spring.accumulator_volume_m3`.
-    AccumulatorVolume,
-    /// `orifice.dead_band`.
-    DeadBand,
-    /// `orifice.discharge_coefficient`.
-    DischargeCoefficient,
-    /// `vehicle.tire_frequency_rad_s`.
-    TireFrequency,
-    /// `vehicle.tire_damping_ratio`.
-    TireDampingRatio,
-    /// `pipe.inner_diameter_m`.
-    PipeDiameter,
-    /// `gas.heat_time_constant_s`.
-    HeatTimeConstant,
-    /// `gas.polytropic_exponent`.
-    PolytropicExponent,
+/// A parameter the fit can adjust: a fittable key of the registry.
+#[derive(Debug, Clone, Copy)]
+pub struct FitParameter {
+    spec: &'static KeySpec,
 }
 
-/// One fittable parameter: its config key, its short alias, units, default
-/// bounds and how it is read and written.
-struct Entry {
-    param: FitParameter,
-    /// `section.key`.
-    key: &'static str,
-    alias: &'static str,
-    si_unit: &'static str,
-    thesis_unit: &'static str,
-    si_per_thesis: f64,
-    /// Wide, physical ranges around the thesis's values (SI).
-    bounds: (f64, f64),
-    get: fn(&Parameters) -> f64,
-    set: fn(&mut Parameters, f64),
+impl PartialEq for FitParameter {
+    fn eq(&self, other: &Self) -> bool {
+        self.spec.dotted_key == other.spec.dotted_key
+    }
 }
 
-/// Every fittable parameter, in the order `--params` lists them.
-const TABLE: [Entry; 9] = [
-    Entry {
-        param: FitParameter::Cs,
-        key: "vehicle.spring_damping_n_s_m",
-        alias: "cs",
-        si_unit: "N·s/m",
-        thesis_unit: "lbf·s/ft",
-        si_per_thesis: NS_M_PER_LBFS_FT,
+impl Eq for FitParameter {}
+
+impl std::hash::Hash for FitParameter {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.spec.dotted_key.hash(state);
+    }
+}
+
+/// The default search box of a fittable key (SI): wide, physical ranges around
+/// the thesis's values. A fit's own choice, not the key's valid range.
+fn default_bounds_of(dotted_key: &str) -> Option<(f64, f64)> {
+    Some(match dotted_key {
         // Thesis: 9–16 lbf·s/ft.
-        bounds: (1.0 * NS_M_PER_LBFS_FT, 60.0 * NS_M_PER_LBFS_FT),
-        get: |p| p.vehicle.spring_damping_n_s_m,
-        set: |p, v| p.vehicle.spring_damping_n_s_m = v,
-    },
-    Entry {
-        param: FitParameter::AccumulatorVolume,
-        key: "air_spring.accumulator_volume_m3",
-        alias: "accumulator_volume",
-        si_unit: "m³",
-        thesis_unit: "ft³",
-        si_per_thesis: M3_PER_FT3,
+        "vehicle.spring_damping_n_s_m" => (1.0 * NS_M_PER_LBFS_FT, 60.0 * NS_M_PER_LBFS_FT),
         // Thesis: 0.08 ft³ measured, tuned lower (.055).
-        bounds: (0.005 * M3_PER_FT3, 0.5 * M3_PER_FT3),
-        get: |p| p.air_spring.accumulator_volume_m3,
-        set: |p, v| p.air_spring.accumulator_volume_m3 = v,
-    },
-    Entry {
-        param: FitParameter::DeadBand,
-        key: "orifice.dead_band",
-        alias: "dead_band",
-        si_unit: "1",
-        thesis_unit: "1",
-        si_per_thesis: 1.0,
+        "air_spring.accumulator_volume_m3" => (0.005 * M3_PER_FT3, 0.5 * M3_PER_FT3),
         // Below about 3e-4 the adaptive run's sliding treatment needs many events per
         // cycle (issue 5 note); a band of 0 is the thesis formula's 0/0.
-        bounds: (1e-3, 0.1),
-        get: |p| p.orifice.dead_band,
-        set: |p, v| p.orifice.dead_band = v,
-    },
-    Entry {
-        param: FitParameter::DischargeCoefficient,
-        key: "orifice.discharge_coefficient",
-        alias: "discharge_coefficient",
-        si_unit: "1",
-        thesis_unit: "1",
-        si_per_thesis: 1.0,
-        bounds: (0.05, 1.0),
-        get: |p| p.orifice.discharge_coefficient,
-        set: |p, v| p.orifice.discharge_coefficient = v,
-    },
-    Entry {
-        param: FitParameter::TireFrequency,
-        key: "vehicle.tire_frequency_rad_s",
-        alias: "tire_frequency",
-        si_unit: "rad/s",
-        thesis_unit: "rad/s",
-        si_per_thesis: 1.0,
-        bounds: (10.0, 300.0),
-        get: |p| p.vehicle.tire_frequency_rad_s,
-        set: |p, v| p.vehicle.tire_frequency_rad_s = v,
-    },
-    Entry {
-        param: FitParameter::TireDampingRatio,
-        key: "vehicle.tire_damping_ratio",
-        alias: "tire_damping_ratio",
-        si_unit: "1",
-        thesis_unit: "1",
-        si_per_thesis: 1.0,
-        bounds: (0.0, 1.0),
-        get: |p| p.vehicle.tire_damping_ratio,
-        set: |p, v| p.vehicle.tire_damping_ratio = v,
-    },
-    Entry {
-        param: FitParameter::PipeDiameter,
-        key: "pipe.inner_diameter_m",
-        alias: "pipe_diameter",
-        si_unit: "m",
-        thesis_unit: "in",
-        si_per_thesis: M_PER_IN,
+        "orifice.dead_band" => (1e-3, 0.1),
+        "orifice.discharge_coefficient" => (0.05, 1.0),
+        "vehicle.tire_frequency_rad_s" => (10.0, 300.0),
+        "vehicle.tire_damping_ratio" => (0.0, 1.0),
         // 1 mm (a capillary) to 2 in (a duct).
-        bounds: (1e-3, 0.05),
-        get: |p| p.pipe.inner_diameter_m,
-        set: |p, v| p.pipe.inner_diameter_m = v,
-    },
-    Entry {
-        param: FitParameter::HeatTimeConstant,
-        key: "gas.heat_time_constant_s",
-        alias: "heat_time_constant",
-        si_unit: "s",
-        thesis_unit: "s",
-        si_per_thesis: 1.0,
+        "pipe.inner_diameter_m" => (1e-3, 0.05),
         // 0.05 s (nearly isothermal at a suspension's frequencies) to 100 s (adiabatic).
-        bounds: (0.05, 100.0),
-        get: |p| p.gas.heat_time_constant_s,
-        set: |p, v| p.gas.heat_time_constant_s = v,
-    },
-    Entry {
-        param: FitParameter::PolytropicExponent,
-        key: "gas.polytropic_exponent",
-        alias: "polytropic_exponent",
-        si_unit: "1",
-        thesis_unit: "1",
-        si_per_thesis: 1.0,
+        "gas.heat_time_constant_s" => (0.05, 100.0),
         // Isothermal to isentropic (for γ = 1.4, the thesis's).
-        bounds: (1.0, 1.4),
-        get: Parameters::polytropic_exponent,
-        set: |p, v| p.gas.polytropic_exponent = Some(v),
-    },
-];
-
-// Each variant's entry is the one at its index, checked when compiling.
-const _: () = {
-    let mut i = 0;
-    while i < TABLE.len() {
-        assert!(
-            TABLE[i].param as usize == i,
-            "TABLE is in declaration order"
-        );
-        i += 1;
-    }
-};
+        "gas.polytropic_exponent" => (1.0, 1.4),
+        _ => return None,
+    })
+}
 
 impl FitParameter {
-    /// All of them, in the order `--params` lists them.
-    pub const ALL: [FitParameter; 9] = {
-        let mut all = [FitParameter::Cs; 9];
-        let mut i = 0;
-        while i < TABLE.len() {
-            all[i] = TABLE[i].param;
-            i += 1;
-        }
-        all
-    };
+    /// All of them, in config order (the registry's).
+    pub fn all() -> impl Iterator<Item = FitParameter> {
+        registry::fittable().map(|spec| FitParameter { spec })
+    }
 
-    fn entry(self) -> &'static Entry {
-        &TABLE[self as usize]
+    /// The registry's entry.
+    pub fn spec(self) -> &'static KeySpec {
+        self.spec
     }
 
     /// The name reports use: the config key without its section, as `optimize
     /// --vary` names it (`spring_damping_n_s_m`).
     pub fn name(self) -> &'static str {
-        let key = self.entry().key;
-        key.split_once('.').map_or(key, |(_, name)| name)
+        self.spec.key
     }
 
-    /// The short name accepted besides [`Self::name`] (`cs`).
+    /// The short name accepted besides [`Self::name`] (`cs`; the name itself
+    /// when the registry gives the key no alias).
     pub fn alias(self) -> &'static str {
-        self.entry().alias
+        self.spec.short_name()
     }
 
-    /// The parameter a name gives: [`Self::name`], [`Self::key`] or [`Self::alias`].
+    /// The parameter a name gives: [`Self::name`], [`Self::key`] or an alias in
+    /// the key's SI unit.
     pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL
-            .into_iter()
-            .find(|p| name == p.name() || name == p.key() || name == p.alias())
+        registry::resolve_in(name, |k| k.fittable)
+            .ok()
+            .filter(|r| r.si_per_unit == 1.0)
+            .map(|r| FitParameter { spec: r.spec })
     }
 
     /// All names with their aliases, for messages and help.
     pub fn known_names() -> String {
-        Self::ALL
-            .map(|p| match p.alias() {
-                a if a == p.name() => a.to_string(),
-                a => format!("{} ({a})", p.name()),
-            })
-            .join(", ")
+        registry::names_with_aliases(registry::fittable())
     }
 
     /// The config key it sets (`vehicle.spring_damping_n_s_m`).
+    // The dotted key, which configs and reports call the key; the field is `name`.
+    #[allow(clippy::misnamed_getters)]
     pub fn key(self) -> &'static str {
-        self.entry().key
+        self.spec.dotted_key
     }
 
     /// The SI unit (`1` for a ratio).
     pub fn si_unit(self) -> &'static str {
-        self.entry().si_unit
+        self.spec.si_unit
     }
 
     /// The thesis's unit.
     pub fn thesis_unit(self) -> &'static str {
-        self.entry().thesis_unit
+        self.spec.thesis_unit
     }
 
     /// A value in SI converted to the thesis's unit.
     pub fn to_thesis(self, si: f64) -> f64 {
-        let factor = self.entry().si_per_thesis;
-        if factor == 1.0 {
-            si
-        } else {
-            si / factor
-        }
+        self.spec.to_thesis(si)
     }
 
-    /// Its value in a parameter set (SI).
+    /// Its value in a parameter set (SI; an unset polytropic exponent is γ).
     pub fn get(self, p: &Parameters) -> f64 {
-        (self.entry().get)(p)
+        self.spec.get(p)
     }
 
     /// Sets its value in a parameter set (SI).
     pub fn set(self, p: &mut Parameters, v: f64) {
-        (self.entry().set)(p, v)
+        self.spec.set(p, v)
     }
 
     /// Default bounds (SI): wide, physical ranges around the thesis's values.
     pub fn default_bounds(self) -> (f64, f64) {
-        self.entry().bounds
+        default_bounds_of(self.spec.dotted_key)
+            .expect("every fittable key has default bounds (checked by a test)")
     }
 }
 
@@ -312,7 +183,10 @@ pub fn parse_bounds(spec: &str) -> Result<(FitParameter, f64, f64), FitError> {
     Ok((p, lo, hi))
 }
 
-/// Checks bounds against what the parameter can physically be.
+/// Checks bounds against what the parameter can physically be: finite, ordered,
+/// above 0 for a scale searched in its logarithm, and within the key's sign and
+/// range in the registry (rules kept in code are checked with the base
+/// parameters by [`super::FitProblem::new`]).
 pub(super) fn check_bounds(p: FitParameter, lo: f64, hi: f64) -> Result<(), FitError> {
     let bad = |reason: &str| FitError::BadBounds {
         name: p.name().to_string(),
@@ -326,24 +200,19 @@ pub(super) fn check_bounds(p: FitParameter, lo: f64, hi: f64) -> Result<(), FitE
     if lo >= hi {
         return Err(bad("the lower bound must be below the upper (LO < HI)"));
     }
-    let (dlo, _) = p.default_bounds();
-    if lo < 0.0 || (dlo > 0.0 && lo <= 0.0) {
-        return Err(bad(if dlo > 0.0 {
-            "this parameter must stay > 0"
-        } else {
-            "this parameter must stay ≥ 0"
-        }));
+    let spec = p.spec;
+    if p.default_bounds().0 > 0.0 && lo <= 0.0 {
+        return Err(bad("this parameter must stay > 0"));
     }
-    match p {
-        FitParameter::DeadBand if hi >= 1.0 => Err(bad("the dead band must stay < 1")),
-        FitParameter::DischargeCoefficient if hi > 1.0 => {
-            Err(bad("the discharge coefficient must stay ≤ 1"))
-        }
-        FitParameter::PolytropicExponent if lo < 1.0 => {
-            Err(bad("the polytropic exponent must stay ≥ 1 (isothermal)"))
-        }
-        _ => Ok(()),
+    if !(spec.sign_admits(lo) && spec.sign_admits(hi)) {
+        let need = spec.sign_requirement().unwrap_or_default();
+        return Err(bad(&format!("{} {need}", spec.dotted_key)));
     }
+    if spec.range.is_some_and(|r| !(r.admits(lo) && r.admits(hi))) {
+        let need = spec.range_requirement().unwrap_or_default();
+        return Err(bad(&format!("{} {need}", spec.dotted_key)));
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -351,10 +220,14 @@ mod tests {
     use super::*;
     use crate::params::numeric_key;
 
+    fn named(name: &str) -> FitParameter {
+        FitParameter::from_name(name).unwrap()
+    }
+
     #[test]
     fn names_keys_and_aliases_round_trip_and_unknown_names_are_listed() {
-        for (i, p) in FitParameter::ALL.into_iter().enumerate() {
-            assert_eq!(p as usize, i);
+        assert_eq!(FitParameter::all().count(), 9);
+        for p in FitParameter::all() {
             for name in [p.name(), p.key(), p.alias()] {
                 assert_eq!(FitParameter::from_name(name), Some(p), "{name}");
             }
@@ -363,25 +236,35 @@ mod tests {
                 assert_eq!(k.dotted(), p.key());
                 assert_eq!((k.si_unit, k.thesis_unit), (p.si_unit(), p.thesis_unit()));
             }
-            // Every key writes its own field.
+            // Every key writes its own field, and its default bounds are admitted.
+            let (lo, hi) = p.default_bounds();
+            check_bounds(p, lo, hi).unwrap();
             let mut params = Parameters::thesis();
-            let v = 0.5 * (p.default_bounds().0 + p.default_bounds().1);
+            let v = 0.5 * (lo + hi);
             p.set(&mut params, v);
             assert_eq!(p.get(&params), v, "{}", p.key());
         }
+        // An unset polytropic exponent reads as γ, the value the run uses.
+        let n = named("polytropic_exponent");
+        let p = Parameters::thesis();
+        assert_eq!(p.gas.polytropic_exponent, None);
+        assert_eq!(n.get(&p), p.air_spring.heat_capacity_ratio);
         assert_eq!(
             parse_parameter_list("cs, accumulator_volume_m3,orifice.dead_band").unwrap(),
-            [
-                FitParameter::Cs,
-                FitParameter::AccumulatorVolume,
-                FitParameter::DeadBand
-            ]
+            [named("cs"), named("accumulator_volume"), named("dead_band")]
         );
-        let e = parse_parameter_list("cs,volume").unwrap_err().to_string();
-        assert!(
-            e.contains("`volume`") && e.contains("accumulator_volume_m3 (accumulator_volume)"),
-            "{e}"
-        );
+        // Optimise's keys that no fit adjusts, and its aliases in other units, are no fit names.
+        for name in ["sprung_mass_kg", "orifice_in", "volume"] {
+            let e = parse_parameter_list(&format!("cs,{name}"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("`{name}`"))
+                    && e.contains("accumulator_volume_m3 (accumulator_volume)")
+                    && e.contains("spring_damping_n_s_m (cs)"),
+                "{e}"
+            );
+        }
         for twice in ["cs,cs", "cs,spring_damping_n_s_m"] {
             let e = parse_parameter_list(twice).unwrap_err().to_string();
             assert!(e.contains("twice"), "{e}");
@@ -394,7 +277,7 @@ mod tests {
         for spec in ["dead_band=0.01:0.05", "orifice.dead_band=0.01:0.05"] {
             assert_eq!(
                 parse_bounds(spec).unwrap(),
-                (FitParameter::DeadBand, 0.01, 0.05)
+                (named("dead_band"), 0.01, 0.05)
             );
         }
         for (spec, want) in [
@@ -402,7 +285,12 @@ mod tests {
             ("dead_band=0.05:0.05", "LO < HI"),
             ("cs=0:100", "must stay > 0"),
             ("spring_damping_n_s_m=0:100", "must stay > 0"),
-            ("dead_band=0.01:1.5", "< 1"),
+            ("dead_band=0.01:1.5", "orifice.dead_band must lie in [0, 1)"),
+            ("discharge_coefficient=0.5:1.5", "must lie in (0, 1]"),
+            (
+                "tire_damping_ratio=-1:0.5",
+                "vehicle.tire_damping_ratio must be ≥ 0",
+            ),
             ("dead_band=0:0.05", "must stay > 0"),
             ("nope=1:2", "unknown fit parameter `nope`"),
             ("cs=1", "NAME=LO:HI"),

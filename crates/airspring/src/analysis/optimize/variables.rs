@@ -1,15 +1,20 @@
-//! What a study varies and what it keeps within limits: [`Variable`] (a parameter
-//! by its TOML key or an alias in another unit, with bounds) and [`Constraint`]
-//! (`METRIC<=VALUE`).
+//! What a study varies and what it keeps within limits: [`Variable`] (an
+//! optimisable key of the registry by its TOML key or one of its aliases, `cs`,
+//! `orifice_in` in inches, with bounds) and [`Constraint`] (`METRIC<=VALUE`).
 
 use serde::Serialize;
 
 use crate::error::OptimizeError;
-use crate::params::{numeric_key, Metric, Named, NumericKey, Parameters, NUMERIC_KEYS};
-use crate::units::M_PER_IN;
+use crate::params::registry::{self, KeySpec};
+use crate::params::{Metric, Named, NumericKey, Parameters};
 
-/// Names for a parameter in another unit than its key's: `(name, key, SI per unit, unit)`.
-const ALIASES: &[(&str, &str, f64, &str)] = &[("orifice_in", "open_diameter_m", M_PER_IN, "in")];
+/// The key the band objectives sweep, which no study varies by name.
+const SWEPT: &str = "terrain.omega_rad_s";
+
+/// Whether a study may vary a key by name.
+fn variable(k: &KeySpec) -> bool {
+    k.optimisable
+}
 
 /// One varied parameter, with its bounds in the unit its name carries.
 #[derive(Debug, Clone)]
@@ -28,13 +33,7 @@ pub struct Variable {
 
 /// All names a variable may take, for messages.
 pub fn variable_names() -> String {
-    NUMERIC_KEYS
-        .iter()
-        .filter(|k| k.key != "omega_rad_s")
-        .map(|k| k.key)
-        .chain(ALIASES.iter().map(|a| a.0))
-        .collect::<Vec<_>>()
-        .join(", ")
+    registry::names_with_aliases(registry::optimisable().filter(|k| k.dotted_key != SWEPT))
 }
 
 impl Variable {
@@ -42,21 +41,13 @@ impl Variable {
     /// and that the bounds are finite with `lo < hi` (not yet the parameter's valid
     /// range: see [`super::OptimizeProblem::new`]).
     pub fn new(name: &str, lo: f64, hi: f64) -> Result<Self, OptimizeError> {
-        let (key, si_per_unit, unit) = match ALIASES.iter().find(|a| a.0 == name) {
-            Some(&(_, key, factor, unit)) => (
-                numeric_key(key).expect("an alias names a key"),
-                factor,
-                unit,
-            ),
-            None => {
-                let key = numeric_key(name).ok_or_else(|| OptimizeError::UnknownParameter {
-                    name: name.to_string(),
-                    known: variable_names(),
-                })?;
-                (key, 1.0, key.si_unit)
-            }
-        };
-        if key.key == "omega_rad_s" {
+        let resolved =
+            registry::resolve_in(name, variable).map_err(|_| OptimizeError::UnknownParameter {
+                name: name.to_string(),
+                known: variable_names(),
+            })?;
+        let (key, si_per_unit, unit) = (resolved.spec, resolved.si_per_unit, resolved.unit);
+        if key.dotted_key == SWEPT {
             return Err(OptimizeError::SweptParameter {
                 name: name.to_string(),
             });
@@ -210,6 +201,20 @@ mod tests {
 
     #[test]
     fn variables_are_named_and_ranged() {
+        // The registry's aliases name the same key as its field.
+        let cs = Variable::parse("cs=100:900").unwrap();
+        assert_eq!(
+            (cs.key().dotted_key, cs.unit),
+            ("vehicle.spring_damping_n_s_m", "N·s/m")
+        );
+        let delay = Variable::parse("delay_s=0:0.1").unwrap();
+        assert_eq!(delay.key().dotted_key, "valve.delay_s");
+        let e = Variable::parse("nope=1:2").unwrap_err().to_string();
+        assert!(
+            e.contains("spring_damping_n_s_m (cs)") && e.contains("open_diameter_m (orifice_in)"),
+            "{e}"
+        );
+        assert!(!e.contains("omega_rad_s"), "{e}");
         let v = Variable::parse("orifice_in=0.1:1").unwrap();
         assert_eq!((v.key().key, v.unit), ("open_diameter_m", "in"));
         let mut p = Parameters::thesis();

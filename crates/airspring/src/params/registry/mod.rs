@@ -142,6 +142,8 @@ pub struct KeySpec {
     /// Its short names.
     pub aliases: &'static [Alias],
     access: Access,
+    /// The value an optional number takes when unset (another key's, computed).
+    unset: Option<fn(&Parameters) -> f64>,
 }
 
 /// The one key that [`NUMERIC_KEYS`] and `optimize` named `NumericKey`.
@@ -173,6 +175,7 @@ impl KeySpec {
             fittable: false,
             aliases: &[],
             access,
+            unset: None,
         }
     }
 
@@ -250,6 +253,13 @@ impl KeySpec {
         self
     }
 
+    /// What an optional number is when left unset, so that studies read and vary
+    /// the value a run uses.
+    const fn unset_is(mut self, value: fn(&Parameters) -> f64) -> Self {
+        self.unset = Some(value);
+        self
+    }
+
     /// How the value is held.
     pub fn access(&self) -> Access {
         self.access
@@ -265,9 +275,12 @@ impl KeySpec {
         }
     }
 
-    /// Its value in a parameter set (SI); NaN for a key that holds no number.
+    /// Its value in a parameter set (SI), an unset optional number's being the
+    /// one it stands for ([`Self::unset_is`]); NaN for a key that holds no number.
     pub fn get(&self, p: &Parameters) -> f64 {
-        self.number(p).unwrap_or(f64::NAN)
+        self.number(p)
+            .or_else(|| self.unset.map(|value| value(p)))
+            .unwrap_or(f64::NAN)
     }
 
     /// Sets its value (SI); a key that holds no number is left as it is (every
@@ -481,15 +494,22 @@ pub struct UnknownName {
 /// field alone when no other section has a field of that name
 /// (`spring_damping_n_s_m`), or an alias (`cs`, `orifice_in`).
 pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
+    resolve_in(name, |_| true)
+}
+
+/// [`resolve`] among the keys `admit` lets through (a study's: [`optimisable`],
+/// [`fittable`]): a field alone need be unique among those only.
+pub fn resolve_in(name: &str, admit: impl Fn(&KeySpec) -> bool) -> Result<Resolved, UnknownName> {
     let plain = |spec: &'static KeySpec| Resolved {
         spec,
         unit: spec.si_unit,
         si_per_unit: 1.0,
     };
-    if let Some(k) = spec(name) {
+    let keys = || KEYS.iter().filter(|k| admit(k));
+    if let Some(k) = keys().find(|k| k.dotted_key == name) {
         return Ok(plain(k));
     }
-    for k in KEYS {
+    for k in keys() {
         if let Some(a) = k.aliases.iter().find(|a| a.name == name) {
             let unit = if a.unit.is_empty() { k.si_unit } else { a.unit };
             return Ok(Resolved {
@@ -499,7 +519,7 @@ pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
             });
         }
     }
-    let same: Vec<&'static KeySpec> = KEYS.iter().filter(|k| k.key == name).collect();
+    let same: Vec<&'static KeySpec> = keys().filter(|k| k.key == name).collect();
     match same.as_slice() {
         [k] => Ok(plain(k)),
         [] => Err(UnknownName {
@@ -517,6 +537,25 @@ pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
             ),
         }),
     }
+}
+
+/// The names a study takes for its keys, for messages: each key's field, then
+/// its aliases in brackets (`spring_damping_n_s_m (cs)`).
+pub fn names_with_aliases<'a>(keys: impl Iterator<Item = &'a KeySpec>) -> String {
+    keys.map(|k| match k.aliases {
+        [] => k.key.to_string(),
+        aliases => format!(
+            "{} ({})",
+            k.key,
+            aliases
+                .iter()
+                .map(|a| a.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    })
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 /// The keys with a number of their own in a parameter set: the studies' numeric

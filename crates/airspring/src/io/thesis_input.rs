@@ -5,147 +5,147 @@
 //! Units are the thesis's: ft, slug, lbf, s; diameters and the design height in
 //! inches. The reader converts to SI at once.
 
+use std::sync::LazyLock;
+
 use crate::error::{ThesisInputError, ThesisInputProblem};
+use crate::params::registry::{self, KeySpec};
 use crate::params::IntegratorKind;
 use crate::params::Parameters;
-use crate::units::{KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT, M_PER_IN, NS_M_PER_LBFS_FT};
 
-/// One item of the layout: a value (name, meaning, SI factor) or a separator.
+/// One item of the layout: a field or a separator.
 #[derive(Debug, Clone, Copy)]
 enum Item {
-    Value(&'static str, &'static str),
+    /// A field that sets a config key: its name, what it is, the key. Its unit and
+    /// the factor to SI are the key's thesis unit in the registry.
+    Key(&'static str, &'static str, &'static str),
+    /// A field no key takes one to one: its name and meaning (with its unit).
+    Other(&'static str, &'static str),
     Separator,
 }
-use Item::{Separator as SEP, Value as V};
+use Item::{Key as K, Other as O, Separator as SEP};
 
-/// The listing's `read` order.
+/// The listing's `read` order, the file's format.
 const LAYOUT: [Item; 38] = [
-    V("n", "number of equations, must be 5"),
-    V("endno", "number of steps (0 = use h and endva)"),
-    V("h", "step size (s)"),
-    V("endva", "end time (s)"),
-    V("x", "start time (s)"),
-    V("xout", "output interval (s)"),
+    O("n", "number of equations, must be 5"),
+    O("endno", "number of steps (0 = use h and endva)"),
+    K("h", "step size", "run.step_s"),
+    K("endva", "end time", "run.duration_s"),
+    K("x", "start time", "run.start_time_s"),
+    K("xout", "output interval", "run.output_interval_s"),
     SEP,
-    V("ms", "sprung mass (slug)"),
-    V("mt", "tire mass (slug)"),
+    K("ms", "sprung mass", "vehicle.sprung_mass_kg"),
+    K("mt", "tire mass", "vehicle.tire_mass_kg"),
     SEP,
-    V("xs", "initial sprung displacement (ft)"),
-    V("vs", "initial sprung velocity (ft/s)"),
-    V("xt", "initial tire displacement (ft)"),
-    V("vt", "initial tire velocity (ft/s)"),
+    K(
+        "xs",
+        "initial sprung displacement",
+        "run.initial_sprung_displacement_m",
+    ),
+    K(
+        "vs",
+        "initial sprung velocity",
+        "run.initial_sprung_velocity_m_s",
+    ),
+    K(
+        "xt",
+        "initial tire displacement",
+        "run.initial_tire_displacement_m",
+    ),
+    K(
+        "vt",
+        "initial tire velocity",
+        "run.initial_tire_velocity_m_s",
+    ),
     SEP,
-    V("tw", "terrain frequency (rad/s)"),
-    V("ta", "terrain amplitude (ft)"),
+    K("tw", "terrain frequency", "terrain.omega_rad_s"),
+    K("ta", "terrain amplitude", "terrain.amplitude_m"),
     SEP,
-    V("wt", "tire natural frequency (rad/s)"),
-    V("zt", "tire damping ratio"),
-    V("cs", "air spring damping (lbf·s/ft)"),
-    V("slope", "volume law slope (ft³/ft)"),
-    V("yint", "volume law intercept (ft³)"),
+    K(
+        "wt",
+        "tire natural frequency",
+        "vehicle.tire_frequency_rad_s",
+    ),
+    K("zt", "tire damping ratio", "vehicle.tire_damping_ratio"),
+    K("cs", "air spring damping", "vehicle.spring_damping_n_s_m"),
+    K("slope", "volume law slope", "air_spring.volume_slope_m2"),
+    K(
+        "yint",
+        "volume law intercept",
+        "air_spring.volume_intercept_m3",
+    ),
     SEP,
-    V("bo", "big orifice diameter (in)"),
-    V("lo", "little orifice diameter (in, unused)"),
+    K("bo", "big orifice diameter", "orifice.open_diameter_m"),
+    O("lo", "little orifice diameter (in, unused)"),
     SEP,
-    V("pd", "piston diameter (in)"),
-    V("ud", "upstream diameter (in)"),
+    K("pd", "piston diameter", "air_spring.piston_diameter_m"),
+    K("ud", "upstream diameter", "orifice.upstream_diameter_m"),
     SEP,
-    V("sd", "spring diameter (in, unused)"),
-    V("dh", "design height (in)"),
-    V("av", "accumulator volume (ft³)"),
-    V("dc", "discharge coefficient"),
-    V("temp", "temperature (°R, unused)"),
-    V("gamma", "specific heat ratio"),
-    V("sac", "specific air constant (unused)"),
-    V("g", "gravity (ft/s²)"),
+    O("sd", "spring diameter (in, unused)"),
+    K("dh", "design height", "air_spring.design_height_m"),
+    K(
+        "av",
+        "accumulator volume",
+        "air_spring.accumulator_volume_m3",
+    ),
+    K(
+        "dc",
+        "discharge coefficient",
+        "orifice.discharge_coefficient",
+    ),
+    O("temp", "temperature (°R, unused)"),
+    K(
+        "gamma",
+        "specific heat ratio",
+        "air_spring.heat_capacity_ratio",
+    ),
+    O("sac", "specific air constant (unused)"),
+    K("g", "gravity", "vehicle.gravity_m_s2"),
 ];
 
-/// The fields that map one-to-one onto an SI parameter: thesis name and the factor
-/// from thesis units to SI. (`h`, `endva`, `x`, `endno` set the time span; `n`, `lo`,
-/// `sd`, `temp`, `sac` are read but unused, as in the listing.)
-const CONVERTED: [(&str, f64); 22] = [
-    ("xout", 1.0),
-    ("ms", KG_PER_SLUG),
-    ("mt", KG_PER_SLUG),
-    ("xs", M_PER_FT),
-    ("vs", M_PER_FT),
-    ("xt", M_PER_FT),
-    ("vt", M_PER_FT),
-    ("tw", 1.0),
-    ("ta", M_PER_FT),
-    ("wt", 1.0),
-    ("zt", 1.0),
-    ("cs", NS_M_PER_LBFS_FT),
-    ("slope", M2_PER_FT2),
-    ("yint", M3_PER_FT3),
-    ("bo", M_PER_IN),
-    ("pd", M_PER_IN),
-    ("ud", M_PER_IN),
-    ("dh", M_PER_IN),
-    ("av", M3_PER_FT3),
-    ("dc", 1.0),
-    ("gamma", 1.0),
-    ("g", M_PER_FT),
-];
+/// The fields that set the time span (`endno` with them): not one to one.
+const TIME_SPAN: [&str; 3] = ["h", "x", "endva"];
 
-/// The SI parameter a thesis field sets.
-fn si_field<'a>(p: &'a mut Parameters, name: &str) -> &'a mut f64 {
-    match name {
-        "xout" => &mut p.run.output_interval_s,
-        "ms" => &mut p.vehicle.sprung_mass_kg,
-        "mt" => &mut p.vehicle.tire_mass_kg,
-        "xs" => &mut p.run.initial_sprung_displacement_m,
-        "vs" => &mut p.run.initial_sprung_velocity_m_s,
-        "xt" => &mut p.run.initial_tire_displacement_m,
-        "vt" => &mut p.run.initial_tire_velocity_m_s,
-        "tw" => &mut p.terrain.omega_rad_s,
-        "ta" => &mut p.terrain.amplitude_m,
-        "wt" => &mut p.vehicle.tire_frequency_rad_s,
-        "zt" => &mut p.vehicle.tire_damping_ratio,
-        "cs" => &mut p.vehicle.spring_damping_n_s_m,
-        "slope" => &mut p.air_spring.volume_slope_m2,
-        "yint" => &mut p.air_spring.volume_intercept_m3,
-        "bo" => &mut p.orifice.open_diameter_m,
-        "pd" => &mut p.air_spring.piston_diameter_m,
-        "ud" => &mut p.orifice.upstream_diameter_m,
-        "dh" => &mut p.air_spring.design_height_m,
-        "av" => &mut p.air_spring.accumulator_volume_m3,
-        "dc" => &mut p.orifice.discharge_coefficient,
-        "gamma" => &mut p.air_spring.heat_capacity_ratio,
-        "g" => &mut p.vehicle.gravity_m_s2,
-        other => unreachable!("no SI field for thesis field {other}"),
-    }
+/// The registry's entry of a field's key.
+fn spec_of(key: &str) -> &'static KeySpec {
+    registry::spec(key).expect("a thesis field's key is in the registry (checked by a test)")
 }
 
-/// The config key each thesis field sets ([`si_field`], and the time span's `h`,
-/// `x`, `endva`), for messages that name what a thesis file's user typed.
-const FIELD_KEYS: [(&str, &str); 25] = [
-    ("h", "run.step_s"),
-    ("x", "run.start_time_s"),
-    ("endva", "run.duration_s"),
-    ("xout", "run.output_interval_s"),
-    ("ms", "vehicle.sprung_mass_kg"),
-    ("mt", "vehicle.tire_mass_kg"),
-    ("xs", "run.initial_sprung_displacement_m"),
-    ("vs", "run.initial_sprung_velocity_m_s"),
-    ("xt", "run.initial_tire_displacement_m"),
-    ("vt", "run.initial_tire_velocity_m_s"),
-    ("tw", "terrain.omega_rad_s"),
-    ("ta", "terrain.amplitude_m"),
-    ("wt", "vehicle.tire_frequency_rad_s"),
-    ("zt", "vehicle.tire_damping_ratio"),
-    ("cs", "vehicle.spring_damping_n_s_m"),
-    ("slope", "air_spring.volume_slope_m2"),
-    ("yint", "air_spring.volume_intercept_m3"),
-    ("bo", "orifice.open_diameter_m"),
-    ("pd", "air_spring.piston_diameter_m"),
-    ("ud", "orifice.upstream_diameter_m"),
-    ("dh", "air_spring.design_height_m"),
-    ("av", "air_spring.accumulator_volume_m3"),
-    ("dc", "orifice.discharge_coefficient"),
-    ("gamma", "air_spring.heat_capacity_ratio"),
-    ("g", "vehicle.gravity_m_s2"),
-];
+/// The fields that map one-to-one onto an SI parameter, with the key's entry.
+/// (`h`, `endva`, `x`, `endno` set the time span; `n`, `lo`, `sd`, `temp`, `sac`
+/// are read but unused, as in the listing.)
+fn converted() -> impl Iterator<Item = (&'static str, &'static KeySpec)> {
+    LAYOUT.iter().filter_map(|it| match *it {
+        Item::Key(name, _, key) if !TIME_SPAN.contains(&name) => Some((name, spec_of(key))),
+        _ => None,
+    })
+}
+
+/// Each field's meaning as the file's comments and messages give it: a keyed
+/// field's with the key's thesis unit (`sprung mass (slug)`; none for a ratio).
+static MEANINGS: LazyLock<Vec<(&'static str, String)>> = LazyLock::new(|| {
+    LAYOUT
+        .iter()
+        .filter_map(|it| match *it {
+            Item::Key(name, what, key) => Some((
+                name,
+                match spec_of(key).thesis_unit {
+                    "1" | "" => what.to_string(),
+                    unit => format!("{what} ({unit})"),
+                },
+            )),
+            Item::Other(name, meaning) => Some((name, meaning.to_string())),
+            Item::Separator => None,
+        })
+        .collect()
+});
+
+/// What a field means ([`MEANINGS`]).
+fn meaning(name: &str) -> &'static str {
+    MEANINGS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map_or("", |(_, m)| m.as_str())
+}
 
 /// The raw values of a thesis input file, in thesis units, by name, with the
 /// line each came from.
@@ -160,13 +160,12 @@ impl ThesisInput {
     /// meaning and its 1-based line (`("ta", "terrain amplitude (ft)", 17)` for
     /// `terrain.amplitude_m`), if a field sets that key.
     pub fn source_of(&self, key: &str) -> Option<(&'static str, &'static str, usize)> {
-        let name = FIELD_KEYS.iter().find(|(_, k)| *k == key)?.0;
-        let line = self.lines.iter().find(|(n, _)| *n == name)?.1;
-        let meaning = LAYOUT.iter().find_map(|it| match it {
-            Item::Value(n, m) if *n == name => Some(*m),
+        let name = LAYOUT.iter().find_map(|it| match *it {
+            Item::Key(name, _, k) if k == key => Some(name),
             _ => None,
         })?;
-        Some((name, meaning, line))
+        let line = self.lines.iter().find(|(n, _)| *n == name)?.1;
+        Some((name, meaning(name), line))
     }
 
     /// The value of a field by its thesis name (`ms`, `tw`, …).
@@ -194,8 +193,8 @@ impl ThesisInput {
         };
         p.run.start_time_s = x0;
         p.run.duration_s = endva - x0;
-        for (name, factor) in CONVERTED {
-            *si_field(&mut p, name) = v(name) * factor;
+        for (name, spec) in converted() {
+            spec.set(&mut p, v(name) * spec.si_per_thesis);
         }
         p.solver.integrator = IntegratorKind::Thesis;
         p.solver.pressure_lag = Some(true);
@@ -271,7 +270,7 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
     let mut value_lines = Vec::with_capacity(31);
     for item in LAYOUT {
         let (field, meaning) = match item {
-            Item::Value(f, m) => (f, m),
+            Item::Key(f, ..) | Item::Other(f, _) => (f, meaning(f)),
             Item::Separator => ("********", "separator line"),
         };
         let Some((i, line)) = lines.next() else {
@@ -296,7 +295,7 @@ pub fn parse(text: &str) -> Result<ThesisInput, ThesisInputError> {
                     return Err(bad(ThesisInputProblem::NotASeparator));
                 }
             }
-            Item::Value(..) => {
+            Item::Key(..) | Item::Other(..) => {
                 let mut tokens = line.split_whitespace();
                 let tok = tokens
                     .next()
@@ -352,19 +351,18 @@ pub fn write(p: &Parameters) -> String {
             "temp" => 520.0,
             "sac" => 1716.0,
             _ => {
-                let (_, factor) = CONVERTED
-                    .iter()
+                let (_, spec) = converted()
                     .find(|(n, _)| *n == name)
                     .expect("a converted field");
-                let mut q = *p;
-                *si_field(&mut q, name) / factor
+                spec.to_thesis(spec.get(p))
             }
         }
     };
     for item in LAYOUT {
         match item {
             Item::Separator => out.push_str("**********\n"),
-            Item::Value(name, meaning) => {
+            Item::Key(name, ..) | Item::Other(name, _) => {
+                let meaning = meaning(name);
                 let num = if name == "n" {
                     "5".to_string()
                 } else {
@@ -391,29 +389,41 @@ mod tests {
 
     #[test]
     fn each_field_names_the_key_it_sets() {
-        // Setting a field through `si_field` changes exactly the value its key names.
-        for (name, key) in FIELD_KEYS
+        // Every keyed field's key is a number of the registry, each key once.
+        let mut keys: Vec<&str> = LAYOUT
             .iter()
-            .filter(|(n, _)| !["h", "x", "endva"].contains(n))
-        {
-            let mut p = Parameters::thesis();
-            *si_field(&mut p, name) = 1234.5;
-            let named: Vec<_> = p
-                .named_values()
-                .into_iter()
-                .filter(|(_, v)| *v == 1234.5)
-                .collect();
-            let all_keys: Vec<&str> = p.named_values().iter().map(|(k, _)| *k).collect();
-            if all_keys.contains(key) {
-                assert_eq!(named, vec![(*key, 1234.5)], "{name}");
-            } else {
-                // The initial velocities are validated apart from named_values.
-                assert!(key.ends_with("velocity_m_s"), "{name} → {key}");
-            }
+            .filter_map(|it| match *it {
+                Item::Key(_, _, key) => Some(key),
+                _ => None,
+            })
+            .collect();
+        for key in &keys {
+            assert!(
+                spec_of(key).number(&Parameters::thesis()).is_some(),
+                "{key}"
+            );
+        }
+        let n = keys.len();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), n, "a key set by two fields");
+        // The units come from the registry's thesis units.
+        for (name, want) in [
+            ("h", "step size (s)"),
+            ("ms", "sprung mass (slug)"),
+            ("vs", "initial sprung velocity (ft/s)"),
+            ("zt", "tire damping ratio"),
+            ("cs", "air spring damping (lbf·s/ft)"),
+            ("slope", "volume law slope (ft³/ft)"),
+            ("bo", "big orifice diameter (in)"),
+            ("g", "gravity (ft/s²)"),
+            ("sd", "spring diameter (in, unused)"),
+        ] {
+            assert_eq!(meaning(name), want);
         }
         let input = parse(crate::io::THESIS_INPUT).unwrap();
-        let (name, _, line) = input.source_of("terrain.amplitude_m").unwrap();
-        assert_eq!(name, "ta");
+        let (name, meaning, line) = input.source_of("terrain.amplitude_m").unwrap();
+        assert_eq!((name, meaning), ("ta", "terrain amplitude (ft)"));
         let text_line = crate::io::THESIS_INPUT.lines().nth(line - 1).unwrap();
         assert!(text_line.contains("0.0416667"), "{text_line}");
     }

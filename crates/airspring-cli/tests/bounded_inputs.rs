@@ -4,24 +4,20 @@
 //! exists, not after minutes of running — and what is reported says which window
 //! it was measured over.
 
-use std::path::Path;
 use std::time::Duration;
 
 use assert_cmd::Command;
 use predicates::prelude::*;
 
+mod common;
+use common::{refused_naming, refused_writing_nothing};
+
 fn airspring() -> Command {
-    let mut c = Command::cargo_bin("airspring").unwrap();
+    let mut c = common::airspring();
     // A watchdog, not a measurement: a refusal that regressed into a long run fails
     // the test instead of holding CI.
     c.timeout(Duration::from_secs(60));
     c
-}
-
-fn config(dir: &Path, text: &str) -> String {
-    let p = dir.join("c.toml");
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
 }
 
 /// `simulate CONFIG --out run.csv` is refused with exit 2, naming every `needle`,
@@ -30,7 +26,7 @@ fn config(dir: &Path, text: &str) -> String {
 /// built) and no row reached stdout or the file, so no step was taken.
 fn refused(text: &str, needles: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
-    let c = config(dir.path(), text);
+    let c = common::write(dir.path(), "c.toml", text);
     let out = dir.path().join("run.csv");
     let mut a = airspring()
         .args(["simulate", &c, "--out", out.to_str().unwrap()])
@@ -54,13 +50,12 @@ fn counts_past_their_limits_are_refused_before_anything_is_allocated() {
         "[run]\nduration_s = 1e9\n[solver]\nsteady_state_tolerance = 0\n",
         &["run.duration_s", "1e6"],
     );
-    airspring()
-        .args(["figures", "--points", "1000000000"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--points"));
-    airspring()
-        .args([
+    refused_naming(
+        airspring().args(["figures", "--points", "1000000000"]),
+        &["--points"],
+    );
+    refused_naming(
+        airspring().args([
             "sweep",
             "--from",
             "2",
@@ -68,15 +63,13 @@ fn counts_past_their_limits_are_refused_before_anything_is_allocated() {
             "50",
             "--points",
             "1000000000",
-        ])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("points"));
-    airspring()
-        .args(["impulse", "--duration", "1e9"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--duration"));
+        ]),
+        &["points"],
+    );
+    refused_naming(
+        airspring().args(["impulse", "--duration", "1e9"]),
+        &["--duration"],
+    );
 }
 
 #[test]
@@ -115,12 +108,10 @@ fn causes_are_named_instead_of_a_collapsed_step() {
         "[run]\nstart_time_s = 1e300\n",
         &["run.start_time_s = 1e300"],
     );
-    airspring()
-        .args(["impulse", "--velocity", "1e9"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--velocity 1000000000"))
-        .stderr(predicate::str::contains("must lie in [-100, 100] m/s"));
+    refused_naming(
+        airspring().args(["impulse", "--velocity", "1e9"]),
+        &["--velocity 1000000000", "must lie in [-100, 100] m/s"],
+    );
     airspring()
         .args(["impulse", "--duration", "1e-9"])
         .assert()
@@ -128,11 +119,10 @@ fn causes_are_named_instead_of_a_collapsed_step() {
         .stderr(predicate::str::contains("--duration"))
         .stderr(predicate::str::contains("run.duration_s").not());
     // Refused before the first run, naming the flag (it used to fail mid-sweep).
-    airspring()
-        .args(["sweep", "--from", "2", "--to", "1e6", "--points", "3"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--to 1000000"));
+    refused_naming(
+        airspring().args(["sweep", "--from", "2", "--to", "1e6", "--points", "3"]),
+        &["--to 1000000"],
+    );
 }
 
 #[test]
@@ -143,17 +133,14 @@ fn what_cannot_be_measured_is_refused() {
         &["terrain.amplitude_m = 0", "still terrain"],
     );
     refused("[solver]\natol = 9.0\n", &["solver.atol = 9"]);
-    airspring()
-        .args(["simulate", "--omega", "1e-6"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("terrain.omega_rad_s"))
-        .stderr(predicate::str::contains("one period"));
-    airspring()
-        .args(["sweep", "--from", "1e-6", "--to", "1e-5", "--points", "3"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--from"));
+    refused_naming(
+        airspring().args(["simulate", "--omega", "1e-6"]),
+        &["terrain.omega_rad_s", "one period"],
+    );
+    refused_naming(
+        airspring().args(["sweep", "--from", "1e-6", "--to", "1e-5", "--points", "3"]),
+        &["--from"],
+    );
 }
 
 #[test]
@@ -161,7 +148,7 @@ fn the_warning_of_a_late_settle_time_matches_what_is_measured() {
     // Adaptive, settle time past the end: the closed spring at 4 rad/s becomes
     // periodic, so its steady cycle is measured — and no warning claims T = 0.
     let dir = tempfile::tempdir().unwrap();
-    let c = config(dir.path(), "[run]\nsettle_time_s = 20\n");
+    let c = common::write(dir.path(), "c.toml", "[run]\nsettle_time_s = 20\n");
     let out = airspring()
         .args(["simulate", &c, "--json"])
         .assert()
@@ -203,33 +190,30 @@ fn an_unsteady_run_says_its_transmissibility_depends_on_the_window() {
 
 #[test]
 fn impulse_refuses_what_it_would_ignore_and_starts_inside_the_stroke() {
-    airspring()
-        .args(["impulse", "--displacement", "1"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--displacement 1"))
-        .stderr(predicate::str::contains("stroke"));
+    refused_naming(
+        airspring().args(["impulse", "--displacement", "1"]),
+        &["--displacement 1", "stroke"],
+    );
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("r.csv");
     std::fs::write(&rec, "time_s,sprung_abs_m,relative_m\n0,0,0\n").unwrap();
-    airspring()
-        .args(["impulse", "--law", "approach", "--recording"])
-        .arg(&rec)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--law"));
+    refused_naming(
+        airspring()
+            .args(["impulse", "--law", "approach", "--recording"])
+            .arg(&rec),
+        &["--law"],
+    );
 }
 
 #[test]
 fn a_configuration_given_twice_is_refused() {
-    airspring()
-        .args([
+    refused_naming(
+        airspring().args([
             "sweep", "--from", "2", "--to", "10", "--points", "3", "--config", "closed",
             "--config", "closed",
-        ])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("--config closed is given twice"));
+        ]),
+        &["--config closed is given twice"],
+    );
 }
 
 /// A thesis input file with a still terrain (`ta = 0`) or none at all (`tw = 0`):
@@ -287,17 +271,7 @@ fn a_recording_with_an_impossible_sample_is_refused_naming_it() {
 /// `airspring ARGS` in a fresh folder: refused with exit 2, the stderr naming every
 /// `needle`, and nothing written there.
 fn refused_args(args: &[&str], needles: &[&str]) {
-    let dir = tempfile::tempdir().unwrap();
-    let mut a = airspring()
-        .current_dir(dir.path())
-        .args(args)
-        .assert()
-        .code(2);
-    for n in needles {
-        a = a.stderr(predicate::str::contains(*n));
-    }
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
-    assert!(left.is_empty(), "{args:?} wrote {left:?}");
+    refused_writing_nothing(airspring().args(args), needles);
 }
 
 #[test]
@@ -429,7 +403,7 @@ fn a_stiff_rig_is_refused_naming_the_fastest_rate() {
         ),
     ] {
         let dir = tempfile::tempdir().unwrap();
-        let c = config(dir.path(), text);
+        let c = common::write(dir.path(), "c.toml", text);
         let out = dir.path().join("k.csv");
         airspring()
             .args(["stiffness", &c, "--amplitude", "0.005", "--from", "1", "--to", "1"])
@@ -571,19 +545,17 @@ fn fit_iterations_meet_the_library_limit() {
     }
     assert!(!out.exists());
     // The fit's global stage meets the search's limit, as optimize --samples does.
-    airspring()
-        .args(["fit", data.to_str().unwrap(), "--params", "cs"])
-        .args([
-            "--global-samples",
-            "1000001",
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains(
-            "--global-samples 1000001: must lie in 0 … 1000000",
-        ));
+    refused_naming(
+        airspring()
+            .args(["fit", data.to_str().unwrap(), "--params", "cs"])
+            .args([
+                "--global-samples",
+                "1000001",
+                "--out",
+                out.to_str().unwrap(),
+            ]),
+        &["--global-samples 1000001: must lie in 0 … 1000000"],
+    );
     assert!(!out.exists());
 }
 
@@ -594,21 +566,20 @@ fn fit_iterations_meet_the_library_limit() {
 fn every_speed_of_a_sweep_is_checked_before_the_first_ride() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s.csv");
-    airspring()
-        .args([
-            "ride",
-            "--road",
-            "iso8608:C",
-            "--speeds",
-            "100:200:3",
-            "--distance",
-            "200",
-        ])
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(2)
-        .stderr(predicates::str::contains("--speeds 100:200:3"))
-        .stderr(predicates::str::contains("150 m/s"));
+    refused_naming(
+        airspring()
+            .args([
+                "ride",
+                "--road",
+                "iso8608:C",
+                "--speeds",
+                "100:200:3",
+                "--distance",
+                "200",
+            ])
+            .arg("--out")
+            .arg(&out),
+        &["--speeds 100:200:3", "150 m/s"],
+    );
     assert!(!out.exists());
 }

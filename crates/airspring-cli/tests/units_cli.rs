@@ -5,19 +5,16 @@
 use predicates::prelude::*;
 
 mod common;
-use common::airspring;
+use common::{airspring, refused_naming, refused_writing_nothing, stdout_of};
 
 #[test]
 fn orifice_mm_is_orifice_in_in_si_to_the_bit() {
     let run = |flag: &str, value: &str| {
-        airspring()
-            .args(["simulate", "--law", "approach", "--omega", "6", "--json"])
-            .args([flag, value])
-            .assert()
-            .success()
-            .get_output()
-            .stdout
-            .clone()
+        stdout_of(
+            airspring()
+                .args(["simulate", "--law", "approach", "--omega", "6", "--json"])
+                .args([flag, value]),
+        )
     };
     assert_eq!(run("--orifice-mm", "12.7"), run("--orifice-in", "0.5"));
 }
@@ -67,14 +64,10 @@ fn orifice_mm_is_accepted_wherever_orifice_in_is() {
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     for cmd in ORIFICE_COMMANDS {
-        airspring()
-            .args(*cmd)
-            .args(["--orifice-mm", "-1"])
-            .assert()
-            .code(2)
-            .stderr(predicate::str::contains(
-                "--orifice-mm -1: the orifice diameter must be a number ≥ 0 (mm)",
-            ));
+        refused_naming(
+            airspring().args(*cmd).args(["--orifice-mm", "-1"]),
+            &["--orifice-mm -1: the orifice diameter must be a number ≥ 0 (mm)"],
+        );
     }
 }
 
@@ -84,36 +77,21 @@ fn orifice_mm_is_accepted_wherever_orifice_in_is() {
 /// the orifice+pipe element, listed after the flags the scenario was changed with).
 #[test]
 fn orifice_refusals_name_the_flag_given() {
-    let dir = tempfile::tempdir().unwrap();
     for cmd in ORIFICE_COMMANDS {
         for (flag, value) in [("--orifice-mm", "1000"), ("--orifice-in", "40")] {
-            let out = airspring()
-                .current_dir(dir.path())
-                .args(*cmd)
-                .args([flag, value])
-                .assert()
-                .code(2)
-                .get_output()
-                .stderr
-                .clone();
-            let err = String::from_utf8(out).unwrap();
+            let err = refused_writing_nothing(
+                airspring().args(*cmd).args([flag, value]),
+                &[&format!("{flag} {value}"), "orifice.upstream_diameter_m"],
+            );
             let other = if flag == "--orifice-mm" {
                 "--orifice-in"
             } else {
                 "--orifice-mm"
             };
-            assert!(
-                err.contains(&format!("{flag} {value}"))
-                    && err.contains("orifice.upstream_diameter_m")
-                    && !err.contains(other),
-                "{cmd:?} {flag} {value}: {err}"
-            );
+            assert!(!err.contains(other), "{cmd:?} {flag} {value}: {err}");
         }
     }
-    assert!(
-        std::fs::read_dir(dir.path()).unwrap().next().is_none(),
-        "a refused command wrote into its folder"
-    );
+    let dir = tempfile::tempdir().unwrap();
     let config = common::write(
         dir.path(),
         "pipe.toml",
@@ -132,37 +110,19 @@ fn orifice_refusals_name_the_flag_given() {
 
 #[test]
 fn orifice_mm_and_orifice_in_together_are_refused() {
-    airspring()
-        .args(["simulate", "--orifice-mm", "12.7", "--orifice-in", "0.5"])
-        .assert()
-        .code(2)
-        .stderr(
-            predicate::str::contains("--orifice-mm").and(predicate::str::contains("--orifice-in")),
+    for cmd in [&["simulate"][..], &["sweep", "--points", "2"]] {
+        refused_naming(
+            airspring()
+                .args(cmd)
+                .args(["--orifice-mm", "12.7", "--orifice-in", "0.5"]),
+            &["--orifice-mm", "--orifice-in"],
         );
-    airspring()
-        .args([
-            "sweep",
-            "--points",
-            "2",
-            "--orifice-mm",
-            "12.7",
-            "--orifice-in",
-            "0.5",
-        ])
-        .assert()
-        .code(2);
+    }
 }
 
 #[test]
 fn sweep_without_from_to_runs_the_band_optimize_defaults_to() {
-    let out = airspring()
-        .args(["sweep", "--points", "2"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let text = String::from_utf8(out).unwrap();
+    let text = stdout_of(airspring().args(["sweep", "--points", "2"]));
     let omegas: Vec<f64> = text
         .lines()
         .skip(1)
@@ -208,8 +168,7 @@ fn stiffness_prints_a_table_with_units_also_with_out() {
         if with_out {
             cmd.arg("--out").arg(&csv);
         }
-        let out = cmd.assert().success().get_output().stdout.clone();
-        let text = String::from_utf8(out).unwrap();
+        let text = stdout_of(&mut cmd);
         let mut lines = text.lines();
         assert!(
             lines.next().unwrap().starts_with("dynamic stiffness: "),
@@ -240,25 +199,12 @@ fn stiffness_prints_a_table_with_units_also_with_out() {
 #[test]
 fn fit_correlation_heads_carry_the_whole_parameter_names() {
     let dir = tempfile::tempdir().unwrap();
-    // The embedded vehicle's own passive curve with the 0.5 in orifice.
-    let data = common::write(
-        dir.path(),
-        "data.csv",
-        "law,orifice_in,omega_rad_s,transmissibility\n\
-         passive,0.5,6,1.9419140217234707\n\
-         passive,0.5,9,0.8850581608730632\n\
-         passive,0.5,11,0.5741844476517176\n\
-         passive,0.5,14,0.3564210439042536\n",
+    let data = common::passive_fit_data(dir.path(), 4);
+    let text = stdout_of(
+        airspring()
+            .args(["fit", &data, "--params", "cs,accumulator_volume"])
+            .args(["--max-iterations", "2"]),
     );
-    let out = airspring()
-        .args(["fit", &data, "--params", "cs,accumulator_volume"])
-        .args(["--max-iterations", "2"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let text = String::from_utf8(out).unwrap();
     let head = text
         .lines()
         .skip_while(|l| !l.contains("correlation"))
@@ -275,23 +221,19 @@ fn fit_correlation_heads_carry_the_whole_parameter_names() {
 #[test]
 fn study_table_is_aligned_and_explains_only_a_printed_star() {
     let dir = tempfile::tempdir().unwrap();
-    let out = airspring()
-        .args([
-            "study",
-            "accumulator",
-            "--volumes",
-            "2",
-            "--points",
-            "8",
-            "--out",
-        ])
-        .arg(dir.path().join("study"))
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let text = String::from_utf8(out).unwrap();
+    let text = stdout_of(
+        airspring()
+            .args([
+                "study",
+                "accumulator",
+                "--volumes",
+                "2",
+                "--points",
+                "8",
+                "--out",
+            ])
+            .arg(dir.path().join("study")),
+    );
     let lines: Vec<&str> = text.lines().collect();
     assert!(
         lines[0].starts_with("V_a/V_s") && lines[0].contains("linear (Hz)"),
@@ -313,13 +255,7 @@ fn study_table_is_aligned_and_explains_only_a_printed_star() {
 #[test]
 fn fit_plot_is_in_si_and_hz() {
     let dir = tempfile::tempdir().unwrap();
-    let data = common::write(
-        dir.path(),
-        "data.csv",
-        "law,orifice_in,omega_rad_s,transmissibility\n\
-         passive,0.5,6,1.9419140217234707\n\
-         passive,0.5,9,0.8850581608730632\n",
-    );
+    let data = common::passive_fit_data(dir.path(), 2);
     let svg = dir.path().join("fit.svg");
     airspring()
         .args([

@@ -14,11 +14,12 @@ fn init_documents_every_key_of_the_registry() {
     airspring().arg("init").arg(&path).assert().success();
     let text = std::fs::read_to_string(&path).unwrap();
     for k in airspring::params::registry::KEYS {
-        assert!(
-            text.contains(&format!("# {}\n", k.doc)),
-            "{} undocumented",
-            k.dotted_key
-        );
+        let doc: String = k
+            .documentation()
+            .lines()
+            .map(|l| format!("# {l}\n"))
+            .collect();
+        assert!(text.contains(&doc), "{} undocumented", k.dotted_key);
         assert!(
             text.contains(&format!("\n{} = ", k.key))
                 || text.contains(&format!("\n# {} = ", k.key)),
@@ -26,6 +27,50 @@ fn init_documents_every_key_of_the_registry() {
             k.dotted_key
         );
     }
+}
+
+#[test]
+fn init_lists_every_name_a_name_key_takes() {
+    use airspring::params::{
+        CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind,
+        Named, RoadClass, SweepKind, TerrainKind, TireContact,
+    };
+    let dir = TempDir::new().unwrap();
+    let path = dir.path().join("init.toml");
+    airspring().arg("init").arg(&path).assert().success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    /// Every name of the list, with its description, in the comment above the key.
+    fn listed<T: Named>(text: &str, key: &str) {
+        let (section, field) = key.split_once('.').unwrap();
+        let before = text
+            .split(&format!("\n[{section}]\n"))
+            .nth(1)
+            .and_then(|rest| rest.split(&format!("\n{field} = ")).next())
+            .unwrap_or_else(|| panic!("no [{section}] {field} in {text}"));
+        // The comment lines right above the key.
+        let mut lines: Vec<&str> = before
+            .lines()
+            .rev()
+            .take_while(|l| l.starts_with('#'))
+            .collect();
+        lines.reverse();
+        let comment = lines.join("\n") + "\n";
+        for v in T::ALL {
+            let line = format!("#   \"{}\": {}\n", v.name(), v.description());
+            assert!(comment.contains(&line), "{key}: init lacks {line}");
+        }
+    }
+    // Generated from the lists: a choice added to one is documented at once.
+    listed::<LawKind>(&text, "control.law");
+    listed::<CutoffSource>(&text, "control.cutoff_source");
+    listed::<TerrainKind>(&text, "terrain.kind");
+    listed::<RoadClass>(&text, "terrain.road_class");
+    listed::<Interpolation>(&text, "terrain.interpolation");
+    listed::<SweepKind>(&text, "terrain.sweep");
+    listed::<IntegratorKind>(&text, "solver.integrator");
+    listed::<FlowModelKind>(&text, "solver.flow_model");
+    listed::<HeatTransferKind>(&text, "gas.heat_transfer");
+    listed::<TireContact>(&text, "vehicle.tire_contact");
 }
 
 /// `--help` of a command, as text.

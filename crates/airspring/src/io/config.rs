@@ -11,13 +11,14 @@ use crate::params::IntegratorKind;
 use crate::params::Parameters;
 use crate::params::{KeyError, KeyValue};
 
-/// Every key with the one-line documentation that `airspring init` writes above
-/// it: `(section, key, doc)`, from the key registry ([`crate::params::registry`]).
-pub static KEY_DOCS: std::sync::LazyLock<Vec<(&str, &str, &str)>> =
+/// Every key with the documentation that `airspring init` writes above it:
+/// `(section, key, doc)`, from the key registry ([`crate::params::registry`]); a
+/// name key's lists its choices from the lists of names, a line each.
+pub static KEY_DOCS: std::sync::LazyLock<Vec<(&str, &str, String)>> =
     std::sync::LazyLock::new(|| {
         crate::params::registry::KEYS
             .iter()
-            .map(|k| (k.section, k.key, k.doc))
+            .map(|k| (k.section, k.key, k.documentation()))
             .collect()
     });
 
@@ -144,7 +145,9 @@ pub fn to_commented_toml(p: &Parameters) -> String {
             let mark = if value.contains_key(*sec) { "" } else { "# " };
             out.push_str(&format!("\n{mark}[{sec}]\n"));
         }
-        out.push_str(&format!("# {doc}\n"));
+        for line in doc.lines() {
+            out.push_str(&format!("# {line}\n"));
+        }
         match value.get(*sec).and_then(|t| t.get(*key)) {
             Some(v) => out.push_str(&format!("{key} = {v}\n")),
             None => {

@@ -12,6 +12,7 @@
 //! Rules between keys (ratios, time scales, the air network's needs) stay as code
 //! in `validate/`.
 
+use super::names::Named;
 use super::Parameters;
 
 /// How a key's value is held in a parameter set.
@@ -144,6 +145,13 @@ pub struct KeySpec {
     access: Access,
     /// The value an optional number takes when unset (another key's, computed).
     unset: Option<fn(&Parameters) -> f64>,
+    /// A name's list ([`super::names`]): `(name, description)` of each choice.
+    names: Option<fn() -> Vec<(&'static str, &'static str)>>,
+}
+
+/// `(name, description)` of every variant of a list of names.
+fn name_list<T: Named>() -> Vec<(&'static str, &'static str)> {
+    T::ALL.iter().map(|v| (v.name(), v.description())).collect()
 }
 
 /// The one key that [`NUMERIC_KEYS`] and `optimize` named `NumericKey`.
@@ -176,6 +184,7 @@ impl KeySpec {
             aliases: &[],
             access,
             unset: None,
+            names: None,
         }
     }
 
@@ -258,6 +267,29 @@ impl KeySpec {
     const fn unset_is(mut self, value: fn(&Parameters) -> f64) -> Self {
         self.unset = Some(value);
         self
+    }
+
+    /// The list a name key takes its value from, so that its documentation lists
+    /// every choice ([`Self::documentation`]).
+    const fn names<T: Named>(mut self) -> Self {
+        self.names = Some(name_list::<T>);
+        self
+    }
+
+    /// The choices of a name key, `(name, description)`, from its list of names.
+    pub fn choices(&self) -> Option<Vec<(&'static str, &'static str)>> {
+        self.names.map(|list| list())
+    }
+
+    /// What `airspring init` writes above the key: its doc, then for a name key
+    /// one line per choice (`  "passive": Orifice fixed at …`), from the list of
+    /// names, so that a new choice cannot be left out.
+    pub fn documentation(&self) -> String {
+        let mut out = self.doc.to_string();
+        for (name, description) in self.choices().unwrap_or_default() {
+            out.push_str(&format!("\n  \"{name}\": {description}"));
+        }
+        out
     }
 
     /// How the value is held.

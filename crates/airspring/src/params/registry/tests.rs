@@ -236,16 +236,21 @@ fn a_value_beyond_its_range_is_refused_naming_the_key_and_the_range() {
 fn the_docs_of_named_keys_list_every_name_of_their_list() {
     use crate::params::names::{
         CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind,
-        Named, SweepKind, TerrainKind, TireContact,
+        Named, RoadClass, SweepKind, TerrainKind, TireContact,
     };
     fn all<T: Named>(key: &str) {
-        let doc = spec(key).unwrap().doc;
+        let k = spec(key).unwrap();
+        let choices = k.choices().expect("a name key lists its choices");
+        let names: Vec<&str> = T::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(
+            choices.iter().map(|c| c.0).collect::<Vec<_>>(),
+            names,
+            "{key}"
+        );
+        let doc = k.documentation();
         for v in T::ALL {
-            let quoted = format!("\"{}\"", v.name());
-            assert!(
-                doc.contains(&quoted),
-                "{key}'s doc does not name {quoted}: {doc}"
-            );
+            let line = format!("\n  \"{}\": {}", v.name(), v.description());
+            assert!(doc.contains(&line), "{key}'s doc lacks {line}: {doc}");
         }
     }
     all::<LawKind>("control.law");
@@ -257,4 +262,7 @@ fn the_docs_of_named_keys_list_every_name_of_their_list() {
     all::<FlowModelKind>("solver.flow_model");
     all::<HeatTransferKind>("gas.heat_transfer");
     all::<TireContact>("vehicle.tire_contact");
+    all::<RoadClass>("terrain.road_class");
+    // Only the name keys list choices.
+    assert_eq!(KEYS.iter().filter(|k| k.choices().is_some()).count(), 10);
 }

@@ -29,7 +29,9 @@ class VehicleSection(Section):
     gravity_m_s2: float
     """Acceleration of gravity. Thesis g = 32.17 ft/s^2."""
     tire_contact: str
-    """"bilateral" (the thesis: the tire spring and damper pull as well as push) or "unilateral" (the tire leaves the road when its contact force would turn negative)."""
+    """How the tire touches the road:
+  "bilateral": The tire spring and damper pull as well as push (the thesis's Eq. 19).
+  "unilateral": The tire can only push: it leaves the road when the contact force would turn negative."""
     load_step_kg: float
     """Load put on the sprung mass at load_step_time_s (kg; negative: taken off; the sprung mass must stay > 0). 0 = no step (the thesis's)."""
     load_step_time_s: float
@@ -72,7 +74,14 @@ class OrificeSection(Section):
 class TerrainSection(Section):
     """The `[terrain]` keys."""
     kind: str
-    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine), "flat" (level ground for run.duration_s)."""
+    """Road input:
+  "sine": The bench's offset cam, z = a sin(w t) (the thesis's only input).
+  "iso8608": A random road of ISO 8608 class A-H (or an explicit Gd(n0) and waviness) at a speed.
+  "profile": A measured longitudinal profile from a CSV file (distance_m,height_m or _mm) at a speed.
+  "bump": An isolated half-cosine bump (or, with a negative height, a pothole) at a speed.
+  "step": A step up (or down) of the road at a speed.
+  "chirp": A swept sine from f1 to f2 over a duration, linear or logarithmic.
+  "flat": Level ground, z = 0, for run.duration_s: a free response."""
     omega_rad_s: float
     """Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."""
     amplitude_m: float
@@ -82,7 +91,15 @@ class TerrainSection(Section):
     length_m: float
     """Length of the generated iso8608 road (harmonic spacing 1/length; it repeats after it)."""
     road_class: str
-    """ISO 8608 class "A" ... "H": Gd(n0) = 16e-6 m^3 (A) times 4 per class (C = 256e-6)."""
+    """ISO 8608 class, by its centre Gd(n0) (times 4 per class):
+  "A": Gd(n0) = 16e-6 m^3 (very good).
+  "B": Gd(n0) = 64e-6 m^3 (good).
+  "C": Gd(n0) = 256e-6 m^3 (average).
+  "D": Gd(n0) = 1024e-6 m^3 (poor).
+  "E": Gd(n0) = 4096e-6 m^3 (very poor).
+  "F": Gd(n0) = 16384e-6 m^3.
+  "G": Gd(n0) = 65536e-6 m^3.
+  "H": Gd(n0) = 262144e-6 m^3."""
     gd_n0_m3: float
     """An explicit Gd(n0) at n0 = 0.1 cycles/m in m^3 instead of the class's; 0 = the class's."""
     waviness: float
@@ -96,7 +113,9 @@ class TerrainSection(Section):
     profile_file: str
     """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile"."""
     interpolation: str
-    """Between profile points: "linear" (kinks met exactly) or "monotone-cubic" (Fritsch-Carlson, C1)."""
+    """Between profile points:
+  "linear": Straight lines between the points; every point is a kink the adaptive driver meets exactly.
+  "monotone-cubic": Fritsch-Carlson monotone cubic: C1, no overshoot between the points."""
     height_m: float
     """Height of the bump (negative: a pothole) or of the step."""
     bump_length_m: float
@@ -110,7 +129,9 @@ class TerrainSection(Section):
     sweep_duration_s: float
     """Time over which the chirp sweeps from f1 to f2; a ride on a chirp lasts this long."""
     sweep: str
-    """Chirp sweep: "linear" or "log" (equal time per octave)."""
+    """Chirp sweep:
+  "linear": The frequency rises linearly in time.
+  "log": The frequency rises exponentially in time (equal time per octave)."""
 
 class RunSection(Section):
     """The `[run]` keys."""
@@ -138,7 +159,16 @@ class RunSection(Section):
 class ControlSection(Section):
     """The `[control]` keys."""
     law: str
-    """Orifice control: "passive", "position" (law 1), "approach" (law 2), "approach-cutoff", "approach-relative" (law 2 on the height sensor x_s - x_t), "skyhook", "groundhook", "hybrid-hook", "approach-accel" (law 2 on the band-pass-integrated body acceleration)."""
+    """Orifice control:
+  "passive": Orifice fixed at its open diameter (0 = the non-accumulated spring).
+  "position": Law 1: closed above equilibrium (x_s > 0), open below.
+  "approach": Law 2: closed moving away from equilibrium (x_s v_s > 0), open coming back.
+  "approach-cutoff": Law 2 below the cut-off frequency (control.cutoff_rad_s, 9.5 rad/s), passive-open above; on a road the body's frequency, estimated from its zero crossings, decides.
+  "approach-relative": Law 2 on the height sensor: closed when (x_s - x_t)(v_s - v_t) > 0, the spring moving away from its design height.
+  "skyhook": On-off skyhook (Karnopp 1974): closed (stiff) when v_s (v_s - v_t) > 0, open otherwise.
+  "groundhook": On-off groundhook: closed when v_t (v_s - v_t) < 0, open otherwise.
+  "hybrid-hook": Hybrid of skyhook and groundhook: closed when (a v_s - (1 - a) v_t)(v_s - v_t) > 0, a = control.hybrid_weight.
+  "approach-accel": Law 2 on an accelerometer: body acceleration integrated through a band-pass filter (control.accel_filter_rad_s) into estimates of x_s and v_s; closed when their product is > 0."""
     cutoff_rad_s: float
     """Above this driving frequency approach-cutoff stays open. Thesis: 1.5 Hz, about 9.5 rad/s."""
     hybrid_weight: float
@@ -150,18 +180,28 @@ class ControlSection(Section):
     min_dwell_s: float
     """Least time (s) the orifice stays open or closed after a switch; the law's comparators keep tracking, and at the end the orifice follows them. 0 = none."""
     cutoff_source: str
-    """What decides approach-cutoff against control.cutoff_rad_s: "fixed" (the default: a periodic input's fixed driving frequency, once per run, the thesis's proposal; on a road, which has none, the online estimate) or "online" (the body's frequency estimated from its upward zero crossings, on every input)."""
+    """What decides approach-cutoff against control.cutoff_rad_s (default fixed):
+  "fixed": The fixed driving frequency of a periodic input, decided once per run (the thesis's proposal); on a road, the online estimate.
+  "online": The body's frequency estimated online from its upward zero crossings, on every input."""
     accel_filter_rad_s: float
     """Corner w_f (rad/s) of approach-accel's band-pass integration of the body acceleration: velocity s/(s + w_f)^2, displacement s/(s + w_f)^3 of it. Default 0.5."""
 
 class SolverSection(Section):
     """The `[solver]` keys."""
     integrator: str
-    """"adaptive" (Dormand-Prince 5(4), located switching events, exact sliding on the dead band, stop at steady state; the default when a TOML config omits this key), "thesis" (Runge-Kutta-Gill start, the listing's predictor-corrector; the default for thesis input files and the embedded vehicle) or "rk4"."""
+    """How the equations are integrated (default adaptive when a TOML config omits this key; thesis for thesis input files and the embedded vehicle):
+  "thesis": The thesis program's: Runge-Kutta-Gill start, then its predictor-corrector at a fixed step.
+  "rk4": Classic fourth-order Runge-Kutta at the fixed step.
+  "adaptive": Dormand-Prince 5(4) with located switching events and exact sliding; stops at steady state."""
     pressure_lag: bool | None
     """Force from the previous evaluation's pressure, as the thesis program. Unset: on with the thesis integrator only."""
     flow_model: str
-    """"thesis" (the listing's formula), "compressible" (isentropic nozzle, absolute pressures, choked), "iso6358" ([iso6358] C, b, m), "pipe" ([pipe]: friction, minor losses, the air column's inertance as a state) or "orifice+pipe" (the orifice in series with the pipe). pipe and orifice+pipe need the adaptive integrator and orifice.dead_band = 0; the control law opens and closes every one."""
+    """Flow law of the air path (pipe and orifice+pipe need the adaptive integrator and orifice.dead_band = 0; the control law opens and closes every one):
+  "thesis": The thesis formula with its dead band (MODEL.md Eqs. 20-25).
+  "compressible": Compressible isentropic nozzle flow on absolute pressures, choked below the critical ratio.
+  "iso6358": ISO 6358-3:2014 flow: sonic conductance C, critical pressure ratio b, subsonic index m, temperature-corrected.
+  "pipe": A pipe (`[pipe]` length, bore, roughness): Reynolds-number friction, minor losses, the air column's inertance as a state.
+  "orifice+pipe": The orifice (orifice.open_diameter_m, discharge coefficient) in series with the pipe, both in the column's momentum balance."""
     rtol: float
     """Relative tolerance of the adaptive integrator."""
     atol: float
@@ -180,7 +220,10 @@ class GasSection(Section):
     gas_constant_j_kg_k: float
     """Specific gas constant of air, p = rho R T. 287.05 J/(kg K). The air is an ideal gas: real-gas effects are out of scope."""
     heat_transfer: str
-    """"none" (the polytropic law), "time-constant" or "film": gas temperatures of spring and accumulator as states, Newton cooling to the wall (needs the adaptive integrator and orifice.dead_band = 0)."""
+    """Heat exchange of the gas with the walls (time-constant and film need the adaptive integrator and orifice.dead_band = 0):
+  "none": None: each volume follows the polytropic law p = p0 (rho/rho0)^n (n = gas.polytropic_exponent; gamma, isentropic, by default).
+  "time-constant": Newton cooling with a time constant: dT/dt gains (T_wall - T)/tau (gas.heat_time_constant_s); gas temperatures are states.
+  "film": Newton cooling with a film coefficient and wall areas: Q = h A (T_wall - T); gas temperatures are states."""
     heat_time_constant_s: float
     """Thermal time constant tau of time-constant cooling: dT/dt gains (T_wall - T)/tau. 3 s (illustrative)."""
     film_coefficient_w_m2_k: float

@@ -126,7 +126,8 @@ pub struct KeySpec {
     pub thesis_unit: &'static str,
     /// SI units per thesis unit.
     pub si_per_thesis: f64,
-    /// The one-line documentation `airspring init` writes above it.
+    /// Its one-line documentation; a name key's choices follow it in
+    /// [`Self::documentation`], which `airspring init` writes above the key.
     pub doc: &'static str,
     /// Its sign (for a number).
     pub sign: Sign,
@@ -146,11 +147,14 @@ pub struct KeySpec {
     /// The value an optional number takes when unset (another key's, computed).
     unset: Option<fn(&Parameters) -> f64>,
     /// A name's list ([`super::names`]): `(name, description)` of each choice.
-    names: Option<fn() -> Vec<(&'static str, &'static str)>>,
+    names: Option<fn() -> Choices>,
 }
 
+/// A name key's choices: `(name, description)` of each.
+pub type Choices = Vec<(&'static str, &'static str)>;
+
 /// `(name, description)` of every variant of a list of names.
-fn name_list<T: Named>() -> Vec<(&'static str, &'static str)> {
+fn name_list<T: Named>() -> Choices {
     T::ALL.iter().map(|v| (v.name(), v.description())).collect()
 }
 
@@ -277,7 +281,7 @@ impl KeySpec {
     }
 
     /// The choices of a name key, `(name, description)`, from its list of names.
-    pub fn choices(&self) -> Option<Vec<(&'static str, &'static str)>> {
+    pub fn choices(&self) -> Option<Choices> {
         self.names.map(|list| list())
     }
 

@@ -9,11 +9,22 @@ use crate::errors::{library_error, value_error, InputError, InternalError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
 
+/// Refuses a count outside its library limits, named as the keyword gives it.
+fn within(what: &str, value: u64, min: u64, max: u64) -> PyResult<()> {
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(InputError::new_err(format!(
+            "{what} = {value}: must lie in {min} … {max}"
+        )))
+    }
+}
+
 /// A fit of `parameters` to measured points (`data`: the text of a fit-data CSV).
 /// Returns the result's fields as a dict (`fitted_parameters` a NativeParameters,
 /// `residuals` a list of dicts).
 #[pyfunction]
-#[pyo3(signature = (params, data, parameters, bounds=None, max_iterations=None, restarts=None, progress=None))]
+#[pyo3(signature = (params, data, parameters, bounds=None, max_iterations=None, restarts=None, global_samples=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn fit_data<'py>(
     py: Python<'py>,
@@ -23,6 +34,7 @@ pub(crate) fn fit_data<'py>(
     bounds: Option<Vec<(String, f64, f64)>>,
     max_iterations: Option<u64>,
     restarts: Option<u32>,
+    global_samples: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let data = FitData::parse(data).map_err(value_error)?;
@@ -34,22 +46,22 @@ pub(crate) fn fit_data<'py>(
     }
     let mut options = FitOptions::default();
     if let Some(m) = max_iterations {
-        if m == 0 || m > airspring::limits::MAX_ITERATIONS {
-            return Err(InputError::new_err(format!(
-                "max_iterations = {m}: must lie in 1 … {}",
-                airspring::limits::MAX_ITERATIONS
-            )));
-        }
+        within("max_iterations", m, 1, airspring::limits::MAX_ITERATIONS)?;
         options.max_iterations = m;
     }
     if let Some(r) = restarts {
-        if r > airspring::limits::MAX_FIT_RESTARTS {
-            return Err(InputError::new_err(format!(
-                "restarts = {r}: at most {}",
-                airspring::limits::MAX_FIT_RESTARTS
-            )));
-        }
+        within(
+            "restarts",
+            r.into(),
+            0,
+            airspring::limits::MAX_FIT_RESTARTS.into(),
+        )?;
         options.restarts = r;
+    }
+    if let Some(n) = global_samples {
+        let max = airspring::limits::MAX_SEARCH_SAMPLES as u64;
+        within("global_samples", n as u64, 0, max)?;
+        options.global_samples = n;
     }
     let problem = FitProblem::new(params.p, data, fitted, &b, options).map_err(library_error)?;
     let result = interruptible(py, None, progress.as_ref(), |c| {

@@ -4,6 +4,7 @@ refused with the value named (never an interpreter crash)."""
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import os
 import pickle
@@ -240,6 +241,25 @@ def test_fit_recovers_the_damping_its_data_were_made_with_as_the_cli_does(cli, t
         r.fitted = []  # type: ignore[misc]
     # A fit-data file reads as the DataFrame does.
     assert airspring.fit(None, FIT_POINTS, ["cs"], max_iterations=5, restarts=0).evaluations > 0
+
+
+def test_fit_takes_global_samples_as_the_cli_does(cli, tmp_path):
+    # Data with two basins' worth of doubt; the points are counted, not timed.
+    data = pd.DataFrame({"law": "passive", "orifice_in": 0.0, "omega_rad_s": [4.0, 6.0, 8.0], "transmissibility": [1.2, 1.5, 2.0]})
+    base = Parameters.from_toml("")
+    r = airspring.fit(base, data, ["cs"], max_iterations=3, global_samples=5)
+    plain = airspring.fit(base, data, ["cs"], max_iterations=3)
+    assert r.evaluations >= 5 and r.evaluations != plain.evaluations
+    # The command line's --global-samples: the same search, evaluation for evaluation.
+    data.to_csv(tmp_path / "points.csv", index=False)
+    (tmp_path / "base.toml").write_text("[solver]\nintegrator = \"adaptive\"\n")
+    out = run_cli(cli, "fit", tmp_path / "points.csv", tmp_path / "base.toml", "--params", "cs", "--max-iterations", "3", "--global-samples", "5", "--json")
+    cli_fit = json.loads(out.stdout)
+    assert cli_fit["evaluations"] == r.evaluations
+    assert cli_fit["fitted"]["spring_damping_n_s_m"] == r.values()["spring_damping_n_s_m"]
+    for bad, match in ((-1, "global_samples = -1"), (10**7, "global_samples = 10000000"), (1.5, "global_samples")):
+        with pytest.raises((ValueError, TypeError), match=match):
+            airspring.fit(base, data, ["cs"], global_samples=bad)
 
 
 def test_bad_fits_are_refused(tmp_path):

@@ -69,7 +69,7 @@ def evaluate_cases(params: NativeParameters, keys: list[str], columns: list[list
     (an unknown key or metric, ragged columns).
     """
 
-def fit_data(params: NativeParameters, data: str, parameters: list[str], bounds: list[tuple[str, float, float]] | None = None, max_iterations: int | None = None, restarts: int | None = None, progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+def fit_data(params: NativeParameters, data: str, parameters: list[str], bounds: list[tuple[str, float, float]] | None = None, max_iterations: int | None = None, restarts: int | None = None, global_samples: int | None = None, progress: Callable[[int], None] | None = None) -> dict[str, Any]:
     """A fit of `parameters` to measured points (`data`: the text of a fit-data CSV).
     Returns the result's fields as a dict (`fitted_parameters` a NativeParameters,
     `residuals` a list of dicts).

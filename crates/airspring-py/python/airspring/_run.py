@@ -407,6 +407,7 @@ def fit(
     bounds: dict[str, tuple[float, float]] | None = None,
     max_iterations: int | None = None,
     restarts: int | None = None,
+    global_samples: int | None = None,
     progress: bool = False,
 ) -> FitResult:
     """Fits parameters to measured transmissibilities and impulse results, as
@@ -417,7 +418,10 @@ def fit(
     ``orifice_in``, ``omega_rad_s``, ``transmissibility``; see ``io/fit_data.rs``).
     ``parameters``: fit names from ``airspring.FIT_PARAMETERS`` (``"cs"``,
     ``"accumulator_volume"``, ``"dead_band"``, …); ``bounds``: ``{name: (lo, hi)}`` in
-    SI. Runs with the GIL released; Ctrl-C interrupts it.
+    SI. ``global_samples``: Latin-hypercube points in the bounds tried beside the
+    start before the local search (``airspring fit --global-samples``; 0, the
+    default, starts from ``params`` alone). Runs with the GIL released; Ctrl-C
+    interrupts it.
     """
     p = _params(params)
     if isinstance(data, pd.DataFrame):
@@ -436,11 +440,13 @@ def fit(
         b.append((name, lo, hi))
     max_iterations = None if max_iterations is None else _whole(max_iterations, "max_iterations")
     restarts = None if restarts is None else _whole(restarts, "restarts")
-    for what, v in (("max_iterations", max_iterations), ("restarts", restarts)):
+    global_samples = None if global_samples is None else _whole(global_samples, "global_samples")
+    for what, v in (("max_iterations", max_iterations), ("restarts", restarts), ("global_samples", global_samples)):
         if v is not None and v < 0:
             raise InputError(f"{what} = {v}: must be ≥ 0")
     bar = (_flag(progress, "progress"), None, "evaluation", "fit")
-    return FitResult._of(_call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts), p.source)
+    result = _call(p, bar, _native.fit_data, text, names, b, max_iterations, restarts, global_samples)
+    return FitResult._of(result, p.source)
 
 
 

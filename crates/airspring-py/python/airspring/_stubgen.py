@@ -132,6 +132,7 @@ NATIVE_TYPES: dict[str, str] = {
     "bounds": "list[tuple[str, float, float]]",
     "max_iterations": "int",
     "restarts": "int",
+    "global_samples": "int",
     "n": "int",
     "speeds_m_s": "list[float]",
     "distance_m": "float",

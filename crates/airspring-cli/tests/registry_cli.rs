@@ -102,3 +102,14 @@ fn help_texts_list_every_name_from_the_one_list() {
         assert!(text.contains(k.name()), "road --help lacks {k}");
     }
 }
+
+#[test]
+fn fit_help_lists_every_fit_name_and_alias_from_the_registry() {
+    let text = help("fit");
+    for p in airspring::analysis::fit::FitParameter::all() {
+        assert!(text.contains(p.name()), "fit --help lacks {}", p.name());
+        for a in p.spec().aliases {
+            assert!(text.contains(a.name), "fit --help lacks {}", a.name);
+        }
+    }
+}

@@ -255,12 +255,8 @@ pub struct FitArgs {
     /// thesis vehicle if absent. Its values are the starting point.
     pub path: Option<PathBuf>,
     /// Parameters to fit, comma-separated, by their config key as `optimize --vary`
-    /// names them (with or without the section), or by the short alias in brackets:
-    /// spring_damping_n_s_m (cs), accumulator_volume_m3 (accumulator_volume),
-    /// dead_band, discharge_coefficient, tire_frequency_rad_s (tire_frequency),
-    /// tire_damping_ratio, inner_diameter_m (pipe_diameter), heat_time_constant_s
-    /// (heat_time_constant), polytropic_exponent. Reports use the key.
-    #[arg(long, value_name = "NAMES", required = true)]
+    /// names them (with or without the section), or by an alias (`cs`).
+    #[arg(long, value_name = "NAMES", required = true, long_help = fit_params_help())]
     pub params: String,
     /// Bounds of a fitted parameter in SI, NAME=LO:HI (repeatable; NAME as in --params).
     #[arg(long, value_name = "NAME=LO:HI", allow_hyphen_values = true)]
@@ -283,4 +279,14 @@ pub struct FitArgs {
     /// data's noise: a pipe diameter fitted from dynamic stiffness needs it.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub global_samples: usize,
+}
+
+/// `fit --help`'s list of the fit names, from the key registry's fittable keys.
+fn fit_params_help() -> String {
+    format!(
+        "Parameters to fit, comma-separated, by their config key as `optimize --vary` names \
+         them (with or without the section), or by the short alias in brackets: {}. Reports \
+         use the key.",
+        airspring::analysis::fit::FitParameter::known_names()
+    )
 }

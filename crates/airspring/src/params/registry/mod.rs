@@ -12,6 +12,7 @@
 //! Rules between keys (ratios, time scales, the air network's needs) stay as code
 //! in `validate/`.
 
+use super::names::Named;
 use super::Parameters;
 
 /// How a key's value is held in a parameter set.
@@ -125,7 +126,8 @@ pub struct KeySpec {
     pub thesis_unit: &'static str,
     /// SI units per thesis unit.
     pub si_per_thesis: f64,
-    /// The one-line documentation `airspring init` writes above it.
+    /// Its one-line documentation; a name key's choices follow it in
+    /// [`Self::documentation`], which `airspring init` writes above the key.
     pub doc: &'static str,
     /// Its sign (for a number).
     pub sign: Sign,
@@ -142,6 +144,18 @@ pub struct KeySpec {
     /// Its short names.
     pub aliases: &'static [Alias],
     access: Access,
+    /// The value an optional number takes when unset (another key's, computed).
+    unset: Option<fn(&Parameters) -> f64>,
+    /// A name's list ([`super::names`]): `(name, description)` of each choice.
+    names: Option<fn() -> Choices>,
+}
+
+/// A name key's choices: `(name, description)` of each.
+pub type Choices = Vec<(&'static str, &'static str)>;
+
+/// `(name, description)` of every variant of a list of names.
+fn name_list<T: Named>() -> Choices {
+    T::ALL.iter().map(|v| (v.name(), v.description())).collect()
 }
 
 /// The one key that [`NUMERIC_KEYS`] and `optimize` named `NumericKey`.
@@ -173,6 +187,8 @@ impl KeySpec {
             fittable: false,
             aliases: &[],
             access,
+            unset: None,
+            names: None,
         }
     }
 
@@ -250,6 +266,36 @@ impl KeySpec {
         self
     }
 
+    /// What an optional number is when left unset, so that studies read and vary
+    /// the value a run uses.
+    const fn unset_is(mut self, value: fn(&Parameters) -> f64) -> Self {
+        self.unset = Some(value);
+        self
+    }
+
+    /// The list a name key takes its value from, so that its documentation lists
+    /// every choice ([`Self::documentation`]).
+    const fn names<T: Named>(mut self) -> Self {
+        self.names = Some(name_list::<T>);
+        self
+    }
+
+    /// The choices of a name key, `(name, description)`, from its list of names.
+    pub fn choices(&self) -> Option<Choices> {
+        self.names.map(|list| list())
+    }
+
+    /// What `airspring init` writes above the key: its doc, then for a name key
+    /// one line per choice (`  "passive": Orifice fixed at …`), from the list of
+    /// names, so that a new choice cannot be left out.
+    pub fn documentation(&self) -> String {
+        let mut out = self.doc.to_string();
+        for (name, description) in self.choices().unwrap_or_default() {
+            out.push_str(&format!("\n  \"{name}\": {description}"));
+        }
+        out
+    }
+
     /// How the value is held.
     pub fn access(&self) -> Access {
         self.access
@@ -265,9 +311,12 @@ impl KeySpec {
         }
     }
 
-    /// Its value in a parameter set (SI); NaN for a key that holds no number.
+    /// Its value in a parameter set (SI), an unset optional number's being the
+    /// one it stands for ([`Self::unset_is`]); NaN for a key that holds no number.
     pub fn get(&self, p: &Parameters) -> f64 {
-        self.number(p).unwrap_or(f64::NAN)
+        self.number(p)
+            .or_else(|| self.unset.map(|value| value(p)))
+            .unwrap_or(f64::NAN)
     }
 
     /// Sets its value (SI); a key that holds no number is left as it is (every
@@ -481,15 +530,22 @@ pub struct UnknownName {
 /// field alone when no other section has a field of that name
 /// (`spring_damping_n_s_m`), or an alias (`cs`, `orifice_in`).
 pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
+    resolve_in(name, |_| true)
+}
+
+/// [`resolve`] among the keys `admit` lets through (a study's: [`optimisable`],
+/// [`fittable`]): a field alone need be unique among those only.
+pub fn resolve_in(name: &str, admit: impl Fn(&KeySpec) -> bool) -> Result<Resolved, UnknownName> {
     let plain = |spec: &'static KeySpec| Resolved {
         spec,
         unit: spec.si_unit,
         si_per_unit: 1.0,
     };
-    if let Some(k) = spec(name) {
+    let keys = || KEYS.iter().filter(|k| admit(k));
+    if let Some(k) = keys().find(|k| k.dotted_key == name) {
         return Ok(plain(k));
     }
-    for k in KEYS {
+    for k in keys() {
         if let Some(a) = k.aliases.iter().find(|a| a.name == name) {
             let unit = if a.unit.is_empty() { k.si_unit } else { a.unit };
             return Ok(Resolved {
@@ -499,7 +555,7 @@ pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
             });
         }
     }
-    let same: Vec<&'static KeySpec> = KEYS.iter().filter(|k| k.key == name).collect();
+    let same: Vec<&'static KeySpec> = keys().filter(|k| k.key == name).collect();
     match same.as_slice() {
         [k] => Ok(plain(k)),
         [] => Err(UnknownName {
@@ -517,6 +573,25 @@ pub fn resolve(name: &str) -> Result<Resolved, UnknownName> {
             ),
         }),
     }
+}
+
+/// The names a study takes for its keys, for messages: each key's field, then
+/// its aliases in brackets (`spring_damping_n_s_m (cs)`).
+pub fn names_with_aliases<'a>(keys: impl Iterator<Item = &'a KeySpec>) -> String {
+    keys.map(|k| match k.aliases {
+        [] => k.key.to_string(),
+        aliases => format!(
+            "{} ({})",
+            k.key,
+            aliases
+                .iter()
+                .map(|a| a.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    })
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 /// The keys with a number of their own in a parameter set: the studies' numeric

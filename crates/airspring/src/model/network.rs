@@ -16,13 +16,14 @@ use crate::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use crate::error::SimError;
 use crate::excitation::Terrain;
 use crate::integrators::{OdeSystem, StepControl};
-use crate::model::corner::{Corner, CornerInput};
+use crate::model::corner::{quarter_car_rates, Corner, CornerInput};
 use crate::model::hybrid::{Switched, MAX_EVENTS};
 use crate::model::HybridSystem;
 use crate::params::Parameters;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, StopContact, STATE_CAPACITY,
+    Contact, Evaluation, FlowModel, QuarterCar, State, StateLayout, StateVector, StopContact,
+    STATE_CAPACITY,
 };
 
 /// Model + control law + terrain on the air network.
@@ -165,30 +166,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for NetworkCar<C, T, 
             stops: self.contact,
         };
         let corner = self.corner.evaluate(y, &input, out).map_err(|e| e.at(t))?;
-        let air = corner.air;
-        self.car.mechanics(&y.0, road, corner.force_n, &mut out.0);
-        for (quantity, value) in [
-            ("sprung-mass acceleration (m/s²)", out.sprung_velocity_m_s()),
-            ("tire-mass acceleration (m/s²)", out.tire_velocity_m_s()),
-        ] {
-            if !value.is_finite() {
-                return Err(SimError::NonFinite {
-                    time_s: t,
-                    quantity,
-                    value,
-                });
-            }
-        }
-        Ok(Evaluation {
-            spring_pressure_pa: air.spring_pressure_pa,
-            accumulator_pressure_pa: air.accumulator_pressure_pa,
-            mass_flow_kg_s: air.mass_flow_kg_s,
-            height_m: h,
-            orifice_diameter_m: self.diameter_m,
-            orifice_command_diameter_m: self.diameter_m,
-            z_m: road.z_m,
-            tire_force_n: self.car.contact_force_n(y, road),
-        })
+        // The network's car keeps the tire on the road (validation asks for bilateral).
+        quarter_car_rates(&self.car, y, road, &input, &corner, Contact::Touching, out)
+            .map_err(|e| e.at(t))
     }
 
     fn outside_stroke(&self, y: &State) -> bool {

@@ -29,26 +29,28 @@ use crate::control::{AccelFilter, AnyLaw, ControlInput, ControlLaw, LawMemory, S
 use crate::error::{SimError, TerrainError};
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::OdeSystem;
-use crate::model::corner::{CarParts, CornerElements};
+use crate::model::corner::{
+    quarter_car_input, quarter_car_rates, CarParts, CornerElements, TwoVolumeCorner,
+};
 use crate::params::Parameters;
-use crate::physics::quarter_car::AccumulatorMemo;
 use crate::physics::{
-    AirLedger, AnyFlow, Banded, DeadBand, Evaluation, FlowModel, ForcePressure, Levelling,
+    AirLedger, AnyFlow, Banded, Contact, DeadBand, Evaluation, FlowModel, ForcePressure, Levelling,
     LevellingReading, LevellingState, QuarterCar, State, StateLayout, StateVector, Valve,
     ValveState, STATE_CAPACITY,
 };
 
-/// Model + control law + terrain + flow law behind its dead band, evaluated stage by stage.
+/// Corner (the two volumes, the flow law behind its dead band) + body + wheel, with
+/// control law and terrain, evaluated stage by stage.
 #[derive(Debug, Clone)]
 pub struct StagewiseCar<C, T, F> {
-    /// The model's constants.
+    /// The masses' constants (and the air the corner was built from).
     pub car: QuarterCar,
+    /// Spring and accumulator, the flow law behind the dead band between them.
+    pub corner: TwoVolumeCorner<Banded<F>>,
     /// The orifice control law.
     pub control: C,
     /// The road.
     pub terrain: T,
-    /// The flow law behind the dead band.
-    pub flow: Banded<F>,
     /// The state's slots.
     pub layout: StateLayout,
     /// In thesis mode, the spring pressure left by the previous evaluation, which
@@ -61,8 +63,6 @@ pub struct StagewiseCar<C, T, F> {
     /// The terrain at the last evaluated time: the predictor–corrector evaluates
     /// twice at each step's end, so the second `sin_cos` is saved.
     road_cache: (f64, RoadInput),
-    /// The accumulator pressure of the last evaluation (see [`AccumulatorMemo`]).
-    accumulator: AccumulatorMemo,
     /// The accelerometer's filter, for a law on its estimates.
     pub sensor: Option<AccelFilter>,
     /// The law's memory, the valve, the levelling loop (the load flag is decided
@@ -97,15 +97,14 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             .map(|w| AccelFilter::after_core(w, &mut layout));
         Self {
             lagged_pressure_pa: pressure_lag.then_some(car.static_pressure_pa),
+            corner: TwoVolumeCorner::of_car(&car, dead_band.in_front_of(flow)),
             car,
             control,
             terrain,
-            flow: dead_band.in_front_of(flow),
             layout,
             last: Evaluation::default(),
             evaluations: 0,
             road_cache: (f64::NAN, RoadInput::default()),
-            accumulator: AccumulatorMemo::new(),
             sensor,
             elements: CornerElements::default(),
         }
@@ -141,7 +140,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
     /// The levelling valve's row at `y` (with levelling).
     pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
         self.elements.levelling_reading(
-            &self.car.spring,
+            &self.corner.air.spring,
             self.car.height_m(y),
             y.spring_air_kg(),
             y,
@@ -150,17 +149,22 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
 
     /// The air added and vented and the balance at `y` (with levelling).
     pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
-        self.elements.air_ledger(&self.car, y)
+        self.elements
+            .air_ledger(&self.corner.air, self.car.height_m(y), y)
     }
 
     /// The relative change of the total air `m₀ + added − vented`, from the gas law.
     pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
+        let h = self.car.height_m(y);
         match &self.elements.levelling {
-            None => self.car.air_mass_drift_rel(y),
-            Some(l) => self
-                .car
-                .levelled(l, self.elements.levelling_state.loaded, y)
-                .air_mass_drift_rel(y),
+            None => self.corner.air.air_mass_drift_rel(y, h),
+            Some(l) => {
+                let (_, extra_air_kg) = l.adjustments(self.elements.levelling_state.loaded, y);
+                self.corner
+                    .air
+                    .with_extra_air(extra_air_kg)
+                    .air_mass_drift_rel(y, h)
+            }
         }
     }
 
@@ -271,9 +275,8 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         if let Some(l) = &self.elements.levelling {
             return self.evaluate_levelled(l, t, road, y, d, force, dydt);
         }
-        let r = self
-            .car
-            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
+        let flow = &self.corner.air.flow;
+        let r = Self::rates(&self.car, &self.corner, flow, road, y, d, force, dydt)
             .map_err(|e| e.at(t));
         if self.elements.valve.is_none() && self.sensor.is_none() {
             // The thesis's path: the evaluation as the two volumes give it.
@@ -296,12 +299,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
         force: ForcePressure,
         dydt: &mut State,
     ) -> Result<Evaluation, SimError> {
-        let car = self.car.levelled(l, l.loaded_at(t), y);
-        let ev = car
-            .derivatives_memo(&self.flow, y, road, d, force, dydt, &self.accumulator)
-            .map_err(|e| e.at(t))?;
+        let adjustments = l.adjustments(l.loaded_at(t), y);
+        let car = self.car.adjusted(adjustments);
+        let corner = self.corner.with_extra_air(adjustments.1);
+        let flow = &self.corner.air.flow;
+        let ev = Self::rates(&car, &corner, flow, road, y, d, force, dydt).map_err(|e| e.at(t))?;
         let ev = self.with_extras(ev, y, dydt);
-        let rho_s = y.spring_air_kg() / car.spring.volume_m3(ev.height_m);
+        let rho_s = y.spring_air_kg() / corner.air.spring.volume_m3(ev.height_m);
         l.add_flows(
             self.elements.levelling_state.valve,
             ev.spring_pressure_pa,
@@ -310,6 +314,25 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> StagewiseCar<C, T, F> {
             dydt,
         );
         Ok(ev)
+    }
+
+    /// Corner + body + wheel at `y`: the corner's air through its flow law opened to
+    /// `d`, its force at `force`'s pressure, the masses under it.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the car, its corner and those of an evaluation
+    fn rates<A>(
+        car: &QuarterCar,
+        corner: &TwoVolumeCorner<A>,
+        flow: &Banded<F>,
+        road: RoadInput,
+        y: &State,
+        d: f64,
+        force: ForcePressure,
+        dydt: &mut State,
+    ) -> Result<Evaluation, crate::physics::quarter_car::EvalError> {
+        let input = quarter_car_input(car, y, d);
+        let c = corner.evaluate_through(flow, y, &input, force, dydt)?;
+        quarter_car_rates(car, y, road, &input, &c, Contact::Road, dydt)
     }
 
     /// An evaluation with the valve's command recorded and the filter's rates written.

@@ -17,6 +17,7 @@ pub mod spring_table;
 pub mod state;
 pub mod stops;
 pub mod time_scales;
+pub mod two_volume;
 pub mod valve;
 
 pub use air_path::{Column, ColumnLoss, OrificePipe, Pipe};
@@ -33,4 +34,5 @@ pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};
 pub use stops::{StopContact, Stops};
+pub use two_volume::{AccumulatorMemo, TwoVolume};
 pub use valve::{Valve, ValveState};

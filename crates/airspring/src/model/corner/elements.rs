@@ -8,7 +8,7 @@ use crate::control::{ControlInput, ControlLaw, LawMemory, SwitchingOptions};
 use crate::params::Parameters;
 use crate::physics::{
     AirLedger, AirSpring, Levelling, LevellingReading, LevellingState, QuarterCar, State,
-    StateLayout, Valve, ValveState,
+    StateLayout, TwoVolume, Valve, ValveState,
 };
 
 /// Memory, valve and levelling of one corner, with their discrete states.
@@ -109,10 +109,23 @@ impl CornerElements {
         Some(l.reading(&self.levelling_state, y, ps, rho_s))
     }
 
-    /// The air added and vented and the balance at `y` of `car` (with levelling).
-    pub fn air_ledger(&self, car: &QuarterCar, y: &State) -> Option<AirLedger> {
+    /// The air a levelling valve added and vented by `y` and the balance
+    /// `|m − m₀ − added + vented| / m₀`, `m` recomputed from the two pressures of
+    /// `air` at height `height_m` through the gas law and `m₀` its static air
+    /// (MODEL.md "Levelling").
+    pub fn air_ledger<F>(&self, air: &TwoVolume<F>, height_m: f64, y: &State) -> Option<AirLedger> {
         let l = self.levelling_valve()?;
-        Some(car.air_ledger(l, self.levelling_state.loaded, y))
+        let (added, vented) = l.ledger_kg(y);
+        let (_, extra_air_kg) = l.adjustments(self.levelling_state.loaded, y);
+        let m = air
+            .with_extra_air(extra_air_kg)
+            .air_mass_from_pressures(y, height_m);
+        let m0 = air.total_air_kg;
+        Some(AirLedger {
+            air_added_kg: added,
+            air_vented_kg: vented,
+            air_balance_relative: (m - m0 - added + vented).abs() / m0,
+        })
     }
 }
 

@@ -19,9 +19,12 @@
 //! are the corner's [`CornerElements`], assembled once for both of them.
 
 mod elements;
+mod two_volume;
 
 pub(crate) use elements::CarParts;
 pub use elements::CornerElements;
+pub use two_volume::TwoVolumeCorner;
+pub(crate) use two_volume::{quarter_car_input, quarter_car_rates};
 
 use crate::params::Parameters;
 use crate::physics::quarter_car::EvalError;
@@ -70,13 +73,117 @@ pub enum SharedAccumulatorError {
     Thermal,
 }
 
-/// The air-spring corner: the air network and the stops.
+/// What a corner's air is: given the ports, the rates of its slots and the force
+/// its gas puts on the body (gauge pressure × area; the corner adds the stops').
+/// The air network and the thesis's two volumes are its two kinds; a trait, not an
+/// enum, so that each car's inner loop is compiled for its own air with no dispatch.
+pub trait CornerAir {
+    /// The rates of its slots at `y` (into `out`), its pressures and flow, and the
+    /// gas's force on the body (N, up).
+    fn evaluate_air(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError>;
+}
+
+impl<F: FlowModel> CornerAir for AirNetwork<F> {
+    #[inline]
+    fn evaluate_air(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.rates(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            out,
+        )?;
+        Ok(network_output(self, air))
+    }
+}
+
+/// The network's rates with its gas's force on the body.
+#[inline(always)]
+fn network_output<F>(air: &AirNetwork<F>, rates: AirRates) -> CornerOutput {
+    CornerOutput {
+        force_n: (rates.spring_pressure_pa - air.spring.ambient_pressure_pa) * rates.area_m2,
+        air: rates,
+    }
+}
+
+/// The air-spring corner: its air (`A`: the air network, or the thesis's two
+/// volumes) and the stops.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Corner<F> {
+pub struct AirCorner<A> {
     /// Spring, path and accumulator (or the path to a shared one).
-    pub air: AirNetwork<F>,
+    pub air: A,
     /// Bump and rebound stops.
     pub stops: Stops,
+}
+
+/// The corner on the air network (the network car, the rig, shared accumulators).
+pub type Corner<F> = AirCorner<AirNetwork<F>>;
+
+impl<A: CornerAir> AirCorner<A> {
+    /// The rates of its slots at `y` (into `out`) and what it gives the assembly.
+    #[inline]
+    pub fn evaluate(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let gas = self.air.evaluate_air(y, input, out)?;
+        Ok(self.with_stops(input, gas))
+    }
+}
+
+impl<A> AirCorner<A> {
+    /// The gas's output with the stops' force at `input` added.
+    #[inline(always)]
+    fn with_stops(&self, input: &CornerInput, gas: CornerOutput) -> CornerOutput {
+        CornerOutput {
+            force_n: gas.force_n + self.stops.force_n(input.height_m, input.stops),
+            air: gas.air,
+        }
+    }
+
+    /// Which stops touch at height `h` (m).
+    #[inline]
+    pub fn stops_at(&self, height_m: f64) -> StopContact {
+        self.stops.contact_at(height_m)
+    }
+
+    /// Its switching functions at height `h` into `g`; returns how many.
+    #[inline]
+    pub fn switching(&self, height_m: f64, g: &mut [f64]) -> usize {
+        self.stops.switching(height_m, g)
+    }
+
+    /// Which event function `k` of [`Self::switching`] is.
+    #[inline]
+    pub fn event(&self, k: usize) -> CornerEvent {
+        if k == 0 && self.stops.bump.is_some() {
+            CornerEvent::BumpStop
+        } else {
+            CornerEvent::ReboundStop
+        }
+    }
+
+    /// Switches the stops' contact at its event (the located point may lie a rounding
+    /// error short of the root, so the function's sign does not decide).
+    #[inline]
+    pub fn switch(&self, contact: &mut StopContact, event: CornerEvent) {
+        match event {
+            CornerEvent::BumpStop => contact.bump = !contact.bump,
+            CornerEvent::ReboundStop => contact.rebound = !contact.rebound,
+        }
+    }
 }
 
 impl<F: FlowModel> Corner<F> {
@@ -110,35 +217,6 @@ impl<F: FlowModel> Corner<F> {
         })
     }
 
-    /// The force of the air at `rates` and of the stops at `input` (N, up on the body).
-    #[inline(always)]
-    fn force_n(&self, input: &CornerInput, rates: &AirRates) -> f64 {
-        let p0 = self.air.spring.ambient_pressure_pa;
-        (rates.spring_pressure_pa - p0) * rates.area_m2
-            + self.stops.force_n(input.height_m, input.stops)
-    }
-
-    /// The rates of its slots at `y` (into `out`) and what it gives the assembly.
-    #[inline]
-    pub fn evaluate(
-        &self,
-        y: &State,
-        input: &CornerInput,
-        out: &mut State,
-    ) -> Result<CornerOutput, EvalError> {
-        let air = self.air.rates(
-            y,
-            input.height_m,
-            input.height_rate_m_s,
-            input.diameter_m,
-            out,
-        )?;
-        Ok(CornerOutput {
-            force_n: self.force_n(input, &air),
-            air,
-        })
-    }
-
     /// [`Self::evaluate`] on a shared accumulator holding `air_kg` at `pressure_pa`
     /// and `density_kg_m3` (the assembly's state).
     #[inline]
@@ -157,42 +235,7 @@ impl<F: FlowModel> Corner<F> {
             (air_kg, pressure_pa, density_kg_m3),
             out,
         )?;
-        Ok(CornerOutput {
-            force_n: self.force_n(input, &air),
-            air,
-        })
-    }
-
-    /// Which stops touch at height `h` (m).
-    #[inline]
-    pub fn stops_at(&self, height_m: f64) -> StopContact {
-        self.stops.contact_at(height_m)
-    }
-
-    /// Its switching functions at height `h` into `g`; returns how many.
-    #[inline]
-    pub fn switching(&self, height_m: f64, g: &mut [f64]) -> usize {
-        self.stops.switching(height_m, g)
-    }
-
-    /// Which event function `k` of [`Self::switching`] is.
-    #[inline]
-    pub fn event(&self, k: usize) -> CornerEvent {
-        if k == 0 && self.stops.bump.is_some() {
-            CornerEvent::BumpStop
-        } else {
-            CornerEvent::ReboundStop
-        }
-    }
-
-    /// Switches the stops' contact at its event (the located point may lie a rounding
-    /// error short of the root, so the function's sign does not decide).
-    #[inline]
-    pub fn switch(&self, contact: &mut StopContact, event: CornerEvent) {
-        match event {
-            CornerEvent::BumpStop => contact.bump = !contact.bump,
-            CornerEvent::ReboundStop => contact.rebound = !contact.rebound,
-        }
+        Ok(self.with_stops(input, network_output(&self.air, air)))
     }
 
     /// A closed path holds no moving column (at the closing event).

@@ -144,7 +144,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             control.rtol * (g[n_law].abs() + g[n_law + 1].abs())
         } else {
             let m = y.spring_air_kg();
-            let m_a = self.car_at(y).total_air_kg - m;
+            let m_a = self.corner_at(y).air.total_air_kg - m;
             let tol_kg = control.atol + control.rtol * m;
             MARGIN_FRACTION * tol_kg * self.car.spring.exponent * (1.0 / m + 1.0 / m_a)
         }

@@ -85,11 +85,13 @@ use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
-use crate::model::corner::{CarParts, CornerElements};
+use crate::model::corner::{
+    quarter_car_input, quarter_car_rates, CarParts, CornerElements, TwoVolumeCorner,
+};
 use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
 use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
-use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
+use crate::physics::quarter_car::{Contact, EvalError};
 use crate::physics::{
     AirLedger, AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure,
     Levelling, LevellingReading, LevellingState, OrificeState, QuarterCar, State, StateLayout,
@@ -227,11 +229,13 @@ impl<F: FlowModel> FlowModel for FastFlow<F> {
     }
 }
 
-/// The quarter car with its mode: model, control law, terrain, flow law.
+/// The quarter car with its mode: corner + body + wheel, control law, terrain, flow law.
 #[derive(Debug, Clone)]
 pub struct HybridCar<C, T, F> {
-    /// The model's constants.
+    /// The masses' constants (and the air the corner was built from).
     pub car: QuarterCar,
+    /// Spring and accumulator; the mode passes the flow law between them.
+    pub corner: TwoVolumeCorner<()>,
     /// The control law.
     pub control: C,
     /// The road.
@@ -253,7 +257,6 @@ pub struct HybridCar<C, T, F> {
     q_edge: [f64; 2],
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
-    memo: AccumulatorMemo,
     /// The accelerometer's filter, for a law on its estimates.
     pub sensor: Option<AccelFilter>,
     /// The law's memory, the valve, the levelling loop (started at
@@ -279,6 +282,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             .accelerometer_filter_rad_s()
             .map(|w| AccelFilter::after_core(w, &mut layout));
         Self {
+            corner: TwoVolumeCorner::of_car(&car, ()),
             car,
             control,
             terrain,
@@ -296,7 +300,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             touching: true,
             breakpoint_s: f64::INFINITY,
             evaluations: 0,
-            memo: AccumulatorMemo::new(),
             sensor,
             elements: CornerElements::default(),
         }
@@ -347,6 +350,19 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
+    /// The corner as it is at `y`: with levelling, its total air of the moment; else
+    /// the corner itself, borrowed.
+    #[inline(always)]
+    pub fn corner_at(&self, y: &State) -> Cow<'_, TwoVolumeCorner<()>> {
+        match &self.elements.levelling {
+            None => Cow::Borrowed(&self.corner),
+            Some(l) => {
+                let (_, extra_air_kg) = l.adjustments(self.elements.levelling_state.loaded, y);
+                Cow::Owned(self.corner.with_extra_air(extra_air_kg))
+            }
+        }
+    }
+
     /// The levelling valve's row at `y` (with levelling; the spring's air on an edge
     /// is the edge's).
     pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
@@ -358,14 +374,15 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             Some(sigma) => self.edge_rates(sigma, y).0,
             None => y.spring_air_kg(),
         };
-        let car = self.car_at(y);
+        let corner = self.corner_at(y);
         self.elements
-            .levelling_reading(&car.spring, car.height_m(y), m, y)
+            .levelling_reading(&corner.air.spring, self.car.height_m(y), m, y)
     }
 
     /// The air added and vented and the balance at `y` (with levelling).
     pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
-        self.elements.air_ledger(&self.car, y)
+        self.elements
+            .air_ledger(&self.corner.air, self.car.height_m(y), y)
     }
 
     /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.

@@ -7,19 +7,20 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// The right-hand side in the current mode, without counting it.
     pub fn evaluate(&self, t: f64, y: &State, out: &mut State) -> Result<Evaluation, SimError> {
         let road = self.road_at(t);
-        let d = self.opening_m(t);
-        let f = ForcePressure::Current;
         let c = self.contact();
         let car = self.car_at(y);
         let car = car.as_ref();
+        let corner = self.corner_at(y);
+        let corner = corner.as_ref();
+        let input = quarter_car_input(car, y, self.opening_m(t));
         // The spring's air the evaluation sees: the state's, or on an edge the edge's.
         let mut spring_air_kg = y.spring_air_kg();
         let r = match self.mode.flow {
             FlowMode::Closed | FlowMode::Band => {
-                car.derivatives_in_contact(&NoFlow, y, road, d, f, c, out, &self.memo)
+                Self::rates_through(car, corner, &NoFlow, y, road, &input, c, out)
             }
             FlowMode::Inflow | FlowMode::Outflow | FlowMode::Free => {
-                car.derivatives_in_contact(&self.flow, y, road, d, f, c, out, &self.memo)
+                Self::rates_through(car, corner, &self.flow, y, road, &input, c, out)
             }
             FlowMode::SlideUpper | FlowMode::SlideLower => {
                 let sigma = self.mode.flow.sigma().unwrap_or(1.0);
@@ -27,26 +28,18 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
                 spring_air_kg = m;
                 let mut ye = *y;
                 ye.set_spring_air_kg(m);
-                car.derivatives_in_contact(
-                    &NoFlow,
-                    &ye,
-                    road,
-                    d,
-                    f,
-                    c,
-                    out,
-                    &AccumulatorMemo::new(),
+                Self::rates_through(car, corner, &NoFlow, &ye, road, &input, c, out).map(
+                    |mut ev| {
+                        out.set_spring_air_kg(orifice);
+                        ev.mass_flow_kg_s = orifice;
+                        ev
+                    },
                 )
-                .map(|mut ev| {
-                    out.set_spring_air_kg(orifice);
-                    ev.mass_flow_kg_s = orifice;
-                    ev
-                })
             }
         };
         let mut ev = r.map_err(|e| e.at(t))?;
         if let Some(l) = &self.elements.levelling {
-            self.add_levelling(l, car, spring_air_kg, y, &ev, out);
+            self.add_levelling(l, &corner.air.spring, spring_air_kg, y, &ev, out);
         }
         if self.elements.valve.is_some() {
             ev.orifice_command_diameter_m = self.mode.diameter_m;
@@ -58,6 +51,24 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         Ok(ev)
     }
 
+    /// Corner + body + wheel at `y`: the corner's air through the mode's `flow`, the
+    /// masses under its force.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the car, its corner, the flow and an evaluation's
+    fn rates_through<G: FlowModel>(
+        car: &QuarterCar,
+        corner: &TwoVolumeCorner<()>,
+        flow: &G,
+        y: &State,
+        road: RoadInput,
+        input: &crate::model::corner::CornerInput,
+        contact: Contact,
+        out: &mut State,
+    ) -> Result<Evaluation, EvalError> {
+        let k = corner.evaluate_through(flow, y, input, ForcePressure::Current, out)?;
+        quarter_car_rates(car, y, road, input, &k, contact, out)
+    }
+
     /// The levelling valve's flows on top of the orifice's in an evaluation of the
     /// spring holding `spring_air_kg` (on an edge the edge's air, and the spring's
     /// rate is then the edge's own, `dm/dt`). Out of the thesis's path.
@@ -65,13 +76,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     pub(super) fn add_levelling(
         &self,
         l: &Levelling,
-        car: &QuarterCar,
+        spring: &crate::physics::AirSpring,
         spring_air_kg: f64,
         y: &State,
         ev: &Evaluation,
         out: &mut State,
     ) {
-        let rho_s = spring_air_kg / car.spring.volume_m3(ev.height_m);
+        let rho_s = spring_air_kg / spring.volume_m3(ev.height_m);
         l.add_flows(
             self.elements.levelling_state.valve,
             ev.spring_pressure_pa,
@@ -167,7 +178,9 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridSystem for HybridCar<C, T, F
     }
 
     fn air_mass_drift_rel(&self, y: &State) -> f64 {
-        self.car_at(y).air_mass_drift_rel(y)
+        self.corner_at(y)
+            .air
+            .air_mass_drift_rel(y, self.car.height_m(y))
     }
 
     fn air_ledger(&self, y: &State) -> Option<AirLedger> {

@@ -8,7 +8,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// `u = 1 − p_s/p_a` of a state.
     #[inline]
     pub fn pressure_offset(&self, y: &State) -> f64 {
-        let (ps, pa, ..) = self.car_at(y).pressures(y);
+        let (ps, pa, ..) = self.corner_at(y).air.pressures(y, self.car.height_m(y));
         DeadBand::offset(ps, pa)
     }
 
@@ -38,7 +38,11 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             .filter(|l| l.slots.is_some())
         {
             None => {
-                let (m, mdot) = self.car_at(y).air_at_density_ratio(q, y);
+                let (m, mdot) = self.corner_at(y).air.air_at_density_ratio(
+                    q,
+                    self.car.height_m(y),
+                    y.sprung_velocity_m_s() - y.tire_velocity_m_s(),
+                );
                 (m, mdot, mdot)
             }
             Some(l) => self.edge_rates_levelled(l, q, y),
@@ -48,19 +52,22 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
     /// [`Self::edge_rates`] with the levelling valve's flow (out of the thesis's path).
     #[inline(never)]
     pub(super) fn edge_rates_levelled(&self, l: &Levelling, q: f64, y: &State) -> (f64, f64, f64) {
-        let car = self.car_at(y);
-        let (m, mdot) = car.air_at_density_ratio(q, y);
-        let v = car.spring.volume_m3(car.height_m(y));
+        let corner = self.corner_at(y);
+        let air = &corner.air;
+        let h = self.car.height_m(y);
+        let (m, mdot) =
+            air.air_at_density_ratio(q, h, y.sprung_velocity_m_s() - y.tire_velocity_m_s());
+        let v = air.spring.volume_m3(h);
         let rho_s = m / v;
         let net = {
             let (sup, exh) = l.flows_kg_s(
                 self.elements.levelling_state.valve,
-                car.spring.pressure_pa(rho_s),
+                air.spring.pressure_pa(rho_s),
                 rho_s,
             );
             sup - exh
         };
-        let va = car.spring.accumulator_volume_m3;
+        let va = air.spring.accumulator_volume_m3;
         let den = va + q * v;
         (m, mdot + q * v / den * net, mdot - va / den * net)
     }
@@ -70,7 +77,10 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         let (m, _) = self.edge_air(sigma, y);
         let mut ye = *y;
         ye.set_spring_air_kg(m);
-        let (ps, pa, rho_s, rho_a, _) = self.car_at(&ye).pressures(&ye);
+        let (ps, pa, rho_s, rho_a) = self
+            .corner_at(&ye)
+            .air
+            .pressures(&ye, self.car.height_m(&ye));
         self.flow
             .mass_flow_kg_s(&OrificeState {
                 spring_pressure_pa: ps,

@@ -9,11 +9,11 @@ use std::f64::consts::TAU;
 use airspring::analysis::stiffness::{rig_flow, stiffness_at, StiffnessSettings};
 use airspring::error::SimError;
 use airspring::integrators::{Integrator, OdeSystem, Rk4};
-use airspring::model::corner::{Corner, CornerInput};
+use airspring::model::corner::{Corner, CornerInput, CornerOutput, SharedAccumulator};
 use airspring::model::rig::SpringRig;
 use airspring::params::{FlowModelKind, HeatTransferKind, IntegratorKind, LawKind, Parameters};
 use airspring::physics::{
-    AnyFlow, Banded, SpringGeometry, State, StateLayout, StateVector, STATE_CAPACITY,
+    AccumulatorGas, AirRates, AnyFlow, Banded, State, StateLayout, StateVector, STATE_CAPACITY,
 };
 use airspring::run::{simulate, NoRecording, RunReport};
 use airspring::units::M_PER_IN;
@@ -173,42 +173,37 @@ fn the_rig_from_the_corner_is_the_rig_bit_for_bit() {
     eprintln!("{}", seen.join("\n"));
 }
 
-/// Two corners on one accumulator through their pipes, each driven in displacement
-/// `h_i(t) = H − X_i sin(ωt)`: the assembly holds the shared accumulator's air,
-/// `m_a = M − m_1 − m_2`, so air is conserved by construction; the check below
-/// recomputes it from the pressures.
-struct TwoCorners {
-    corners: [Corner<Banded<AnyFlow>>; 2],
+/// Corners on one accumulator through their pipes, each driven in displacement
+/// `h_i(t) = H − X_i sin(ωt)`: the assembly ([`SharedAccumulator`]) holds the shared
+/// accumulator's air, `m_a = M − Σ m_i`, so air is conserved by construction; the
+/// checks below recompute it from the pressures.
+struct OnOneAccumulator<const N: usize> {
+    corners: [Corner<Banded<AnyFlow>>; N],
+    accumulator: SharedAccumulator,
     layout: StateLayout,
-    accumulator_volume_m3: f64,
-    total_air_kg: f64,
     static_height_m: f64,
-    amplitude_m: [f64; 2],
+    amplitude_m: [f64; N],
     omega_rad_s: f64,
     diameter_m: f64,
 }
 
-impl TwoCorners {
-    /// Both corners of `p` on an accumulator of `accumulator_volume_m3`, charged at
+type TwoCorners = OnOneAccumulator<2>;
+
+impl<const N: usize> OnOneAccumulator<N> {
+    /// The corners of `p` on an accumulator of `accumulator_volume_m3`, charged at
     /// their static pressure.
-    fn new(p: &Parameters, accumulator_volume_m3: f64, amplitude_m: [f64; 2], omega: f64) -> Self {
+    fn new(p: &Parameters, accumulator_volume_m3: f64, amplitude_m: [f64; N], omega: f64) -> Self {
         let mut layout = StateLayout::empty();
         let weight = p.vehicle.sprung_mass_kg * p.vehicle.gravity_m_s2;
-        let mut corner =
-            || Corner::on_shared_accumulator(p, rig_flow(p), weight, &mut layout).unwrap();
-        let corners = [corner(), corner()];
-        let a = &corners[0].air;
-        let density = a.spring.density_kg_m3(a.static_pressure_pa);
-        let total_air_kg = corners
-            .iter()
-            .map(|c| c.air.static_spring_air_kg())
-            .sum::<f64>()
-            + density * accumulator_volume_m3;
+        let corners = std::array::from_fn(|_| {
+            Corner::on_shared_accumulator(p, rig_flow(p), weight, &mut layout).unwrap()
+        });
+        let accumulator =
+            SharedAccumulator::new(&corners, accumulator_volume_m3, &mut layout).unwrap();
         Self {
             corners,
+            accumulator,
             layout,
-            accumulator_volume_m3,
-            total_air_kg,
             static_height_m: p.air_spring.design_height_m,
             amplitude_m,
             omega_rad_s: omega,
@@ -216,24 +211,17 @@ impl TwoCorners {
         }
     }
 
+    fn total_air_kg(&self) -> f64 {
+        self.accumulator.total_air_kg
+    }
+
     fn initial_state(&self) -> State {
         let mut y = State::default();
         for c in &self.corners {
             c.air.set_static_air(&mut y);
         }
+        self.accumulator.set_static_air(&mut y);
         y
-    }
-
-    /// The shared accumulator's air, pressure and density at `y`.
-    fn accumulator(&self, y: &State) -> (f64, f64, f64) {
-        let air = self.total_air_kg
-            - self
-                .corners
-                .iter()
-                .map(|c| y.slot(c.air.air_slot()))
-                .sum::<f64>();
-        let rho = air / self.accumulator_volume_m3;
-        (air, self.corners[0].air.spring.pressure_pa(rho), rho)
     }
 
     fn input(&self, i: usize, t: f64) -> CornerInput {
@@ -247,38 +235,34 @@ impl TwoCorners {
         }
     }
 
-    /// The rates into `out` and each corner's force (N).
-    fn evaluate(&self, t: f64, y: &State, out: &mut State) -> [f64; 2] {
-        let acc = self.accumulator(y);
-        let mut force = [0.0; 2];
-        for (i, c) in self.corners.iter().enumerate() {
-            force[i] = c
-                .evaluate_on_accumulator(y, &self.input(i, t), acc, out)
-                .unwrap()
-                .force_n;
-        }
-        force
+    /// The rates into `out`, each corner's output and the accumulator's gas.
+    fn outputs(&self, t: f64, y: &State, out: &mut State) -> ([CornerOutput; N], AccumulatorGas) {
+        let inputs: [CornerInput; N] = std::array::from_fn(|i| self.input(i, t));
+        let mut outputs = [CornerOutput {
+            force_n: 0.0,
+            air: AirRates::default(),
+        }; N];
+        let gas = self
+            .accumulator
+            .evaluate(&self.corners, &inputs, y, out, &mut outputs)
+            .unwrap();
+        (outputs, gas)
     }
 
-    /// Σ ρ(p_i) V_i + ρ(p_a) V_a: the total air recomputed from the pressures.
+    /// The rates into `out` and each corner's force (N).
+    fn evaluate(&self, t: f64, y: &State, out: &mut State) -> [f64; N] {
+        self.outputs(t, y, out).0.map(|o| o.force_n)
+    }
+
+    /// The total air recomputed from the pressures (and temperatures).
     fn air_from_pressures(&self, t: f64, y: &State) -> f64 {
-        let mut out = State::default();
-        let (_, pa, _) = self.accumulator(y);
-        let s = &self.corners[0].air.spring;
-        let mut m = s.density_kg_m3(pa) * self.accumulator_volume_m3;
-        for (i, c) in self.corners.iter().enumerate() {
-            let h = self.input(i, t).height_m;
-            let acc = self.accumulator(y);
-            let r = c
-                .evaluate_on_accumulator(y, &self.input(i, t), acc, &mut out)
-                .unwrap();
-            m += s.density_kg_m3(r.air.spring_pressure_pa) * c.air.geometry.shape(h).volume_m3;
-        }
-        m
+        let heights: [f64; N] = std::array::from_fn(|i| self.input(i, t).height_m);
+        self.accumulator
+            .air_mass_from_pressures(&self.corners, &heights, y)
     }
 }
 
-impl OdeSystem<STATE_CAPACITY> for TwoCorners {
+impl<const N: usize> OdeSystem<STATE_CAPACITY> for OnOneAccumulator<N> {
     fn rhs(&mut self, t: f64, y: &StateVector, dydt: &mut StateVector) -> Result<(), SimError> {
         let mut out = State::default();
         self.evaluate(t, &State(*y), &mut out);
@@ -351,7 +335,7 @@ fn two_corners_moved_differently_conserve_the_air_of_the_network() {
     let p = piped();
     let va = 2.0 * p.air_spring.accumulator_volume_m3;
     let mut pair = TwoCorners::new(&p, va, [0.01, -0.006], 2.0 * TAU);
-    let total = pair.total_air_kg;
+    let total = pair.total_air_kg();
     let mut y = pair.initial_state();
     let mut moved = 0.0_f64;
     drive(&mut pair, &mut y, 0.5, 400, 3, |sys, t, y| {
@@ -410,4 +394,126 @@ fn two_identical_corners_moved_alike_are_each_one_corner_on_half_the_accumulator
         worst < 1e-10,
         "pair vs rig on half the accumulator: {worst:e}"
     );
+}
+
+/// [`piped`] with a thermal gas: Newton cooling with time constant `tau_s`
+/// (∞: adiabatic).
+fn piped_thermal(tau_s: f64) -> Parameters {
+    let mut p = piped();
+    p.gas.heat_transfer = HeatTransferKind::TimeConstant;
+    p.gas.heat_time_constant_s = tau_s;
+    p
+}
+
+#[test]
+fn two_thermal_corners_on_one_accumulator_conserve_its_air() {
+    // Opposite motions push warm air from one spring through the accumulator into
+    // the other; the total recomputed from p V/(R T) of the three volumes holds.
+    let p = piped_thermal(3.0);
+    let va = 2.0 * p.air_spring.accumulator_volume_m3;
+    let mut pair = TwoCorners::new(&p, va, [0.01, -0.006], 2.0 * TAU);
+    assert_eq!(
+        pair.dimension(),
+        7,
+        "air, temperature, pipe flow of each corner; the accumulator's temperature"
+    );
+    let total = pair.total_air_kg();
+    let mut y = pair.initial_state();
+    let (mut worst, mut moved) = (0.0_f64, 0.0_f64);
+    let slot = pair.accumulator.temperature_slot().unwrap();
+    let wall = p.gas.wall_temperature_k;
+    let mut warmed = 0.0_f64;
+    drive(&mut pair, &mut y, 0.5, 400, 3, |sys, t, y| {
+        worst = worst.max((sys.air_from_pressures(t, y) / total - 1.0).abs());
+        moved = moved.max(y.slot(sys.corners[0].air.column_slot().unwrap()).abs());
+        warmed = warmed.max((y.slot(slot) - wall).abs());
+    });
+    assert!(worst < 1e-9, "air drift {worst:e}");
+    assert!(moved > 1e-4, "air flowed: {moved} kg/s");
+    assert!(
+        warmed > 0.01,
+        "the accumulator's gas changed temperature: {warmed} K"
+    );
+}
+
+#[test]
+fn an_adiabatic_shared_accumulator_expands_on_the_isentrope() {
+    // Both springs opened alike (in phase) draw air out of the accumulator: while
+    // every flow leaves it, its gas expands isentropically, T_a/T_0 = (p_a/p_0)^((γ−1)/γ),
+    // and the three volumes' energy Σ m c_v T changes only by the springs' work.
+    let p = piped_thermal(f64::INFINITY);
+    let va = 2.0 * p.air_spring.accumulator_volume_m3;
+    let omega = 1.5 * TAU;
+    let mut pair = TwoCorners::new(&p, va, [-0.01, -0.01], omega);
+    let mut y = pair.initial_state();
+    let (_, gas0) = pair.outputs(0.0, &y, &mut State::default());
+    let (t0, p0) = (gas0.temperature_k, gas0.pressure_pa);
+    let g = p.air_spring.heat_capacity_ratio;
+    let (mut checked, mut leaving, mut worst) = (0, true, 0.0_f64);
+    let mut cooled = 0.0_f64;
+    drive(&mut pair, &mut y, TAU / omega, 2000, 1, |sys, t, y| {
+        let flows = sys
+            .corners
+            .each_ref()
+            .map(|c| y.slot(c.air.column_slot().unwrap()));
+        leaving &= flows.iter().all(|&q| q > 0.0);
+        if leaving {
+            let (_, gas) = sys.outputs(t, y, &mut State::default());
+            let isentrope = t0 * (gas.pressure_pa / p0).powf((g - 1.0) / g);
+            worst = worst.max((gas.temperature_k / isentrope - 1.0).abs());
+            cooled = cooled.max(t0 - gas.temperature_k);
+            checked += 1;
+        }
+    });
+    assert!(
+        checked > 100,
+        "{checked} steps with air leaving the accumulator"
+    );
+    assert!(cooled > 0.1, "the accumulator's gas cooled by {cooled} K");
+    assert!(worst < 1e-9, "off the isentrope by {worst:e}");
+}
+
+#[test]
+fn one_thermal_corner_on_a_shared_accumulator_is_the_corner_on_its_own() {
+    // The assembly of one corner holds the same air, pressures and temperatures as
+    // the rig's corner on its own accumulator: the balance summed over one corner
+    // is the single corner's, step by step.
+    let mut p = piped_thermal(3.0);
+    p.gas.heat_transfer = HeatTransferKind::Film;
+    let (x, omega) = (0.008, 1.5 * TAU);
+    let mut one = OnOneAccumulator::new(&p, p.air_spring.accumulator_volume_m3, [x], omega);
+    let h = p.air_spring.design_height_m;
+    let mut rig = SpringRig::new(&p, rig_flow(&p), h, x, omega, p.orifice.open_diameter_m).unwrap();
+    let period = TAU / omega;
+    let (steps, cycles) = (400, 2);
+    let c = &one.corners[0].air;
+    let shared_slots = [
+        c.air_slot(),
+        c.temperature_slot().unwrap(),
+        one.accumulator.temperature_slot().unwrap(),
+        c.column_slot().unwrap(),
+    ];
+    let r = &rig.corner.air;
+    let ts = r.temperature_slot().unwrap();
+    let own_slots = [r.air_slot(), ts, ts + 1, r.column_slot().unwrap()];
+    let mut shared = Vec::new();
+    let mut y = one.initial_state();
+    drive(&mut one, &mut y, period, steps, cycles, |sys, t, y| {
+        let [f] = sys.evaluate(t, y, &mut State::default());
+        shared.push((f, shared_slots.map(|i| y.slot(i))));
+    });
+    let mut yr = rig.initial_state();
+    let (mut k, mut worst) = (0, 0.0_f64);
+    drive(&mut rig, &mut yr, period, steps, cycles, |rig, t, yr| {
+        let (_, f) = rig.evaluate(t, yr, &mut State::default()).unwrap();
+        let (fs, vs) = shared[k];
+        worst = worst.max((fs / f - 1.0).abs());
+        for (a, i) in vs.iter().zip(own_slots) {
+            let b = yr.slot(i);
+            worst = worst.max((a - b).abs() / b.abs().max(f64::MIN_POSITIVE));
+        }
+        k += 1;
+    });
+    assert_eq!(k, shared.len());
+    assert!(worst < 1e-12, "shared vs own accumulator: {worst:e}");
 }

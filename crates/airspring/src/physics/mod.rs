@@ -29,7 +29,7 @@ pub use flow::{
 pub use geometry::{Geometry, Shape, SpringGeometry};
 pub use heat::HeatExchange;
 pub use levelling::{AirLedger, Levelling, LevellingReading, LevellingState, ValvePosition};
-pub use network::{AirNetwork, AirRates, NetworkGas, NetworkPath};
+pub use network::{AccumulatorGas, AirNetwork, AirRates, NetworkGas, NetworkPath};
 pub use quarter_car::{Contact, Evaluation, ForcePressure, QuarterCar};
 pub use spring_table::SpringTable;
 pub use state::{State, StateLayout, StateVector, CORE_DIM, STATE_CAPACITY};

@@ -77,6 +77,10 @@ pub struct AirRates {
     pub accumulator_heat_w: f64,
     /// The spring's effective area at this height (m²): force = gauge pressure × it.
     pub area_m2: f64,
+    /// On a shared thermal accumulator, the energy the flow brings its gas beyond
+    /// what it takes away at the gas's temperature, `−q (c_p T_up − c_v T_a)` (W): the
+    /// corner's term of the assembly's energy balance. 0 on its own accumulator.
+    pub accumulator_energy_w: f64,
 }
 
 /// Spring, accumulator and the air path between them.
@@ -97,6 +101,9 @@ pub struct AirNetwork<F> {
     /// The slot of the spring's air: the core's, or one allocated for a corner of
     /// several ([`Self::allocate`]).
     air_slot: usize,
+    /// A corner of several on one accumulator: a thermal gas has the spring's
+    /// temperature slot only (the accumulator's is the assembly's).
+    shared: bool,
     /// Air in spring and accumulator together (kg).
     pub total_air_kg: f64,
     /// Static absolute pressure (Pa).
@@ -108,7 +115,7 @@ impl<F: FlowModel> AirNetwork<F> {
     /// The network a parameter set names, charged to carry `sprung_weight_n` at the
     /// design height; `flow` is its restriction if the path is algebraic.
     pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
-        Self::build(p, flow, sprung_weight_n, StateLayout::core(), AIR)
+        Self::build(p, flow, sprung_weight_n, StateLayout::core(), AIR, false)
     }
 
     /// [`Self::new`] with its slots (the spring's air first) allocated from `layout`,
@@ -120,7 +127,7 @@ impl<F: FlowModel> AirNetwork<F> {
         layout: &mut StateLayout,
     ) -> Result<Self, LayoutFull> {
         let air_slot = layout.allocate(&["spring air mass (kg)"])?;
-        let network = Self::build(p, flow, sprung_weight_n, *layout, air_slot)?;
+        let network = Self::build(p, flow, sprung_weight_n, *layout, air_slot, true)?;
         *layout = network.layout;
         Ok(network)
     }
@@ -131,6 +138,7 @@ impl<F: FlowModel> AirNetwork<F> {
         sprung_weight_n: f64,
         mut layout: StateLayout,
         air_slot: usize,
+        shared: bool,
     ) -> Result<Self, LayoutFull> {
         let spring = AirSpring::new(p);
         let geometry = Geometry::of(p);
@@ -150,6 +158,9 @@ impl<F: FlowModel> AirNetwork<F> {
         };
         let temperature_slot = match gas {
             NetworkGas::Polytropic => None,
+            NetworkGas::Thermal(_) if shared => {
+                Some(layout.allocate(&["spring gas temperature (K)"])?)
+            }
             NetworkGas::Thermal(_) => Some(layout.allocate(&[
                 "spring gas temperature (K)",
                 "accumulator gas temperature (K)",
@@ -179,6 +190,7 @@ impl<F: FlowModel> AirNetwork<F> {
             temperature_slot,
             column_slot,
             air_slot,
+            shared,
             total_air_kg: static_spring_air_kg + density * spring.accumulator_volume_m3,
             static_pressure_pa: pressure,
             static_spring_air_kg,
@@ -191,7 +203,9 @@ impl<F: FlowModel> AirNetwork<F> {
         y.set_slot(self.air_slot, self.static_spring_air_kg);
         if let (Some(i), NetworkGas::Thermal(t)) = (self.temperature_slot, self.gas) {
             y.set_slot(i, t.wall_k);
-            y.set_slot(i + 1, t.wall_k);
+            if !self.shared {
+                y.set_slot(i + 1, t.wall_k);
+            }
         }
         if let Some(i) = self.column_slot {
             y.set_slot(i, 0.0);
@@ -213,7 +227,8 @@ impl<F: FlowModel> AirNetwork<F> {
         self.column_slot
     }
 
-    /// The slot of the spring's gas temperature (the accumulator's is next), if thermal.
+    /// The slot of the spring's gas temperature (on its own accumulator the
+    /// accumulator's is next), if thermal.
     pub fn temperature_slot(&self) -> Option<usize> {
         self.temperature_slot
     }
@@ -273,14 +288,15 @@ impl<F: FlowModel> AirNetwork<F> {
             pa,
             rho_s,
             rho_a,
+            shared_temperature_k: None,
         };
         self.rates_between(y, height_m, height_rate_m_s, diameter_m, sides, out)
     }
 
     /// [`Self::rates`] of a spring on an accumulator that is not its own (a corner of
     /// several on one accumulator): its air `accumulator_air_kg` at `(p_a, ρ_a)` comes
-    /// from the assembly. Polytropic gas only (a thermal network's accumulator
-    /// temperature is the network's own state).
+    /// from the assembly (a thermal gas's temperature then from `p_a/(ρ_a R)`; see
+    /// [`Self::rates_on_shared`] for the assembly's own temperature).
     #[inline]
     #[allow(clippy::too_many_arguments)] // those of `rates` and the accumulator's three
     pub fn rates_on_accumulator(
@@ -292,16 +308,48 @@ impl<F: FlowModel> AirNetwork<F> {
         (accumulator_air_kg, pa, rho_a): (f64, f64, f64),
         out: &mut State,
     ) -> Result<AirRates, EvalError> {
+        let temperature_k = match self.gas {
+            NetworkGas::Thermal(t) => pa / (rho_a * t.r),
+            NetworkGas::Polytropic => f64::NAN,
+        };
+        let gas = AccumulatorGas {
+            air_kg: accumulator_air_kg,
+            pressure_pa: pa,
+            density_kg_m3: rho_a,
+            temperature_k,
+        };
+        self.rates_on_shared(y, height_m, height_rate_m_s, diameter_m, &gas, out)
+    }
+
+    /// [`Self::rates`] of a spring on a shared accumulator whose state `gas` the
+    /// assembly holds: writes the spring's slots only; with a thermal gas the flow's
+    /// energy for the accumulator's balance is [`AirRates::accumulator_energy_w`]
+    /// (the assembly adds the accumulator's heat).
+    #[inline]
+    pub fn rates_on_shared(
+        &self,
+        y: &State,
+        height_m: f64,
+        height_rate_m_s: f64,
+        diameter_m: f64,
+        gas: &AccumulatorGas,
+        out: &mut State,
+    ) -> Result<AirRates, EvalError> {
         let m_s = y.0[self.air_slot];
-        check_air(m_s, accumulator_air_kg)?;
+        check_air(m_s, gas.air_kg)?;
         let rho_s = m_s / self.geometry.shape(height_m).volume_m3;
+        let ps = match (self.gas, self.temperature_slot) {
+            (NetworkGas::Thermal(t), Some(i)) => rho_s * t.r * y.0[i],
+            _ => self.spring.pressure_pa(rho_s),
+        };
         let sides = Sides {
             m_s,
-            m_a: accumulator_air_kg,
-            ps: self.spring.pressure_pa(rho_s),
-            pa,
+            m_a: gas.air_kg,
+            ps,
+            pa: gas.pressure_pa,
             rho_s,
-            rho_a,
+            rho_a: gas.density_kg_m3,
+            shared_temperature_k: Some(gas.temperature_k),
         };
         self.rates_between(y, height_m, height_rate_m_s, diameter_m, sides, out)
     }
@@ -321,6 +369,7 @@ impl<F: FlowModel> AirNetwork<F> {
             pa,
             rho_s,
             rho_a,
+            shared_temperature_k,
         }: Sides,
         out: &mut State,
     ) -> Result<AirRates, EvalError> {
@@ -356,17 +405,23 @@ impl<F: FlowModel> AirNetwork<F> {
         let shape = self.geometry.shape(height_m);
         rates.area_m2 = shape.area_m2;
         if let (NetworkGas::Thermal(t), Some(i)) = (self.gas, self.temperature_slot) {
-            let (ts, ta) = (y.0[i], y.0[i + 1]);
+            let ts = y.0[i];
+            let ta = shared_temperature_k.unwrap_or_else(|| y.0[i + 1]);
             let dv_dt = shape.volume_slope_m2 * height_rate_m_s;
             let t_up = if q > 0.0 { ta } else { ts };
             let qs = t.heat.heat_in_w(Volume::Spring, m_s, t.cv, ts, t.wall_k);
-            let qa = t
-                .heat
-                .heat_in_w(Volume::Accumulator, m_a, t.cv, ta, t.wall_k);
             out.0[i] = (q * (t.cp * t_up - t.cv * ts) - ps * dv_dt + qs) / (m_s * t.cv);
-            out.0[i + 1] = (-q * (t.cp * t_up - t.cv * ta) + qa) / (m_a * t.cv);
+            let into_accumulator_w = -q * (t.cp * t_up - t.cv * ta);
+            if shared_temperature_k.is_some() {
+                rates.accumulator_energy_w = into_accumulator_w;
+            } else {
+                let qa = t
+                    .heat
+                    .heat_in_w(Volume::Accumulator, m_a, t.cv, ta, t.wall_k);
+                out.0[i + 1] = (into_accumulator_w + qa) / (m_a * t.cv);
+                rates.accumulator_heat_w = qa;
+            }
             rates.spring_heat_w = qs;
-            rates.accumulator_heat_w = qa;
         }
         for (quantity, value) in [("spring pressure (Pa)", ps), ("air mass flow (kg/s)", q)] {
             if !value.is_finite() {
@@ -422,6 +477,21 @@ struct Sides {
     pa: f64,
     rho_s: f64,
     rho_a: f64,
+    /// A shared accumulator's gas temperature (the assembly's); `None`: its own slot.
+    shared_temperature_k: Option<f64>,
+}
+
+/// A shared accumulator's gas at one evaluation: the assembly's state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AccumulatorGas {
+    /// Its air (kg).
+    pub air_kg: f64,
+    /// Absolute pressure (Pa).
+    pub pressure_pa: f64,
+    /// Density (kg/m³).
+    pub density_kg_m3: f64,
+    /// Gas temperature (K; a polytropic gas has none and ignores it).
+    pub temperature_k: f64,
 }
 
 /// Both air masses positive and not NaN.

@@ -14,15 +14,19 @@
 //! Built from it: the quarter car on the air network ([`crate::model::NetworkCar`]
 //! = corner + body + wheel), the stiffness rig ([`crate::model::rig::SpringRig`] =
 //! corner driven in displacement), and corners sharing one accumulator
-//! ([`Corner::on_shared_accumulator`], [`Corner::evaluate_on_accumulator`]). The
-//! law's memory, the valve and the levelling loop that the two-volume cars carry
-//! are the corner's [`CornerElements`], assembled once for both of them.
+//! ([`Corner::on_shared_accumulator`], [`SharedAccumulator`]); and, with the
+//! thesis's two volumes as its air ([`TwoVolumeCorner`]), the stage-wise and the
+//! switched car. The air is a [`CornerAir`]. The law's memory, the valve and the
+//! levelling loop that the two-volume cars carry are the corner's
+//! [`CornerElements`], assembled once for both of them.
 
 mod elements;
+mod shared;
 mod two_volume;
 
 pub(crate) use elements::CarParts;
 pub use elements::CornerElements;
+pub use shared::SharedAccumulator;
 pub use two_volume::TwoVolumeCorner;
 pub(crate) use two_volume::{quarter_car_input, quarter_car_rates};
 
@@ -30,7 +34,7 @@ use crate::params::Parameters;
 use crate::physics::quarter_car::EvalError;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    AirNetwork, AirRates, FlowModel, NetworkGas, State, StateLayout, StopContact, Stops,
+    AccumulatorGas, AirNetwork, AirRates, FlowModel, State, StateLayout, StopContact, Stops,
 };
 
 /// What an assembly gives the corner at one evaluation.
@@ -64,13 +68,13 @@ pub enum CornerEvent {
     ReboundStop,
 }
 
-/// A corner that cannot share an accumulator.
+/// A corner or accumulator that cannot be shared.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SharedAccumulatorError {
     /// Its state did not fit.
     Layout(LayoutFull),
-    /// A thermal gas: the accumulator's temperature would be each corner's own state.
-    Thermal,
+    /// An accumulator shared by no corner.
+    NoCorners,
 }
 
 /// What a corner's air is: given the ports, the rates of its slots and the force
@@ -196,10 +200,10 @@ impl<F: FlowModel> Corner<F> {
         })
     }
 
-    /// A corner of several on one accumulator: its slots (the spring's air first)
-    /// allocated from `layout`, charged to carry `sprung_weight_n` at the design
-    /// height. Its own accumulator's constants are unused; the assembly holds the
-    /// shared one. Polytropic gas only.
+    /// A corner of several on one accumulator: its slots (the spring's air first;
+    /// with a thermal gas, its spring's temperature) allocated from `layout`, charged
+    /// to carry `sprung_weight_n` at the design height. Its own accumulator's
+    /// constants are unused; the assembly holds the shared one ([`SharedAccumulator`]).
     pub fn on_shared_accumulator(
         p: &Parameters,
         flow: F,
@@ -208,9 +212,6 @@ impl<F: FlowModel> Corner<F> {
     ) -> Result<Self, SharedAccumulatorError> {
         let air = AirNetwork::allocate(p, flow, sprung_weight_n, layout)
             .map_err(SharedAccumulatorError::Layout)?;
-        if matches!(air.gas, NetworkGas::Thermal(_)) {
-            return Err(SharedAccumulatorError::Thermal);
-        }
         Ok(Self {
             air,
             stops: Stops::of(p),
@@ -233,6 +234,28 @@ impl<F: FlowModel> Corner<F> {
             input.height_rate_m_s,
             input.diameter_m,
             (air_kg, pressure_pa, density_kg_m3),
+            out,
+        )?;
+        Ok(self.with_stops(input, network_output(&self.air, air)))
+    }
+
+    /// [`Self::evaluate`] on a shared accumulator whose gas the assembly holds
+    /// ([`SharedAccumulator::gas`]); with a thermal gas, its output's
+    /// `air.accumulator_energy_w` is its term of the accumulator's energy balance.
+    #[inline]
+    pub fn evaluate_on_shared(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        gas: &AccumulatorGas,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.air.rates_on_shared(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            gas,
             out,
         )?;
         Ok(self.with_stops(input, network_output(&self.air, air)))

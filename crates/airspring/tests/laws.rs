@@ -11,7 +11,7 @@ use airspring::control::{
     AnyLaw, ControlInput, ControlLaw, SwitchingOptions, SwitchingQuantity, MAX_SWITCHING_FUNCTIONS,
 };
 use airspring::excitation::FlatTerrain;
-use airspring::model::HybridCar;
+use airspring::model::{HybridCar, HybridSystem};
 use airspring::params::{IntegratorKind, LawKind};
 use airspring::physics::{AnyFlow, DeadBand, QuarterCar, State};
 use airspring::run::{

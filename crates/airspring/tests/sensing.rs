@@ -5,6 +5,7 @@
 //! estimates' phase lead `3 atan(ω_f/ω)` and gain error vanish).
 
 use airspring::control::{ControlInput, ControlLaw};
+use airspring::model::HybridSystem;
 use airspring::params::{IntegratorKind, LawKind};
 use airspring::physics::State;
 use airspring::run::{hybrid_system, simulate, AdaptiveRun, AdaptiveSettings, NoRecording};

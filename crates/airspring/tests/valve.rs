@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use airspring::control::{ControlInput, ControlLaw, MAX_SWITCHING_FUNCTIONS};
 use airspring::excitation::FlatTerrain;
-use airspring::model::HybridCar;
+use airspring::model::{HybridCar, HybridSystem};
 use airspring::params::{IntegratorKind, LawKind};
 use airspring::physics::{AnyFlow, DeadBand, QuarterCar, State, Valve};
 use airspring::run::{hybrid_system, AdaptiveRun, AdaptiveSettings, NoRecording, StepOutcome};

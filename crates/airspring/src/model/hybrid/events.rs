@@ -23,7 +23,7 @@ pub enum HybridEvent {
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
-    /// The control law's part of [`Self::switching`]: its switching functions (or,
+    /// The control law's part of [`HybridSystem::switching`]: its switching functions (or,
     /// with memory, its memory's event functions) at `(t, y)` and their sides; returns
     /// how many. Cheap: no pressures, no flow.
     #[inline]
@@ -54,159 +54,13 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// The switching functions of the current mode at `(t, y)`, and the side
-    /// (`g > 0`) each is on while the mode holds (`None`: the side at the step start).
-    /// Returns `(n_fixed, n)`: the first `n_fixed` are the law's, then with a
-    /// unilateral tire its contact force, then with a valve on its way `t − t_next` of
-    /// the valve (none needs a margin); the flow's follow up to `n`.
-    pub fn switching(
-        &self,
-        t: f64,
-        y: &State,
-        g: &mut [f64; MAX_EVENTS],
-        side: &mut [Option<bool>; MAX_EVENTS],
-    ) -> Result<(usize, usize), SimError> {
-        let n_law = self.law_functions(t, y, g, side);
-        let band = self.dead_band;
-        let mut n = n_law;
-        if self.unilateral() {
-            g[n] = self.car.contact_force_n(y, self.road_at(t));
-            side[n] = Some(self.touching);
-            n += 1;
-        }
-        if let Some(tn) = self.valve_change_s() {
-            g[n] = t - tn;
-            side[n] = Some(false);
-            n += 1;
-        }
-        if let Some(l) = &self.elements.levelling {
-            n += l.functions(
-                &self.elements.levelling_state,
-                t,
-                y,
-                &mut g[n..],
-                &mut side[n..],
-            );
-        }
-        let n_fixed = n;
-        let mut push = |v: f64, s: bool, n: &mut usize| {
-            g[*n] = v;
-            side[*n] = Some(s);
-            *n += 1;
-        };
-        match self.mode.flow {
-            FlowMode::Closed | FlowMode::Free => {}
-            FlowMode::Band => {
-                let u = self.pressure_offset(y);
-                push(band.edge_function(1.0, u), false, &mut n);
-                push(band.edge_function(-1.0, u), true, &mut n);
-            }
-            FlowMode::Inflow => push(
-                band.edge_function(1.0, self.pressure_offset(y)),
-                true,
-                &mut n,
-            ),
-            FlowMode::Outflow => push(
-                band.edge_function(-1.0, self.pressure_offset(y)),
-                false,
-                &mut n,
-            ),
-            FlowMode::SlideUpper | FlowMode::SlideLower => {
-                let sigma = self.mode.flow.sigma().unwrap_or(1.0);
-                let (_, _, mdot) = self.edge_rates(sigma, y);
-                let edge = self.edge_flow(sigma, t, y).map_err(|e| e.at(t))?;
-                push(sigma * mdot, true, &mut n);
-                push(edge.abs() - sigma * mdot, true, &mut n);
-            }
-        }
-        Ok((n_fixed, n))
-    }
-
-    /// How far past zero a flow function must be for its sign change to count, given
-    /// the integrator's tolerances. Just outside an edge the free flow is stiff
-    /// (`ṁ ∝ sqrt(Δp)` grows fast with `u`), so after leaving sliding into free flow
-    /// the motion hugs the edge within the integration error, and without a margin of
-    /// that size `u − band` would flicker across zero, an event each time. The margin
-    /// is the tolerance on the air mass carried to `u`, `|∂u/∂m| ≈ γ (1/m + 1/m_a)`.
-    /// A real crossing passes it a moment later and is then located where `g` is
-    /// zero, so it costs no accuracy. The law's functions need none.
-    pub fn margin(
-        &self,
-        index: usize,
-        n_law: usize,
-        g: &[f64; MAX_EVENTS],
-        y: &State,
-        control: &StepControl,
-    ) -> f64 {
-        if index < n_law {
-            0.0
-        } else if self.mode.flow.sigma().is_some() {
-            control.rtol * (g[n_law].abs() + g[n_law + 1].abs())
-        } else {
-            let m = y.spring_air_kg();
-            let m_a = self.corner_at(y).air.total_air_kg - m;
-            let tol_kg = control.atol + control.rtol * m;
-            MARGIN_FRACTION * tol_kg * self.car.spring.exponent * (1.0 / m + 1.0 / m_a)
-        }
-    }
-
     /// When the valve's motion next changes on its own, if there is a valve.
     #[inline]
     pub(super) fn valve_change_s(&self) -> Option<f64> {
         self.elements.valve.as_ref().and_then(|v| v.next_change_s())
     }
 
-    /// Chooses the mode at the start of a run (and starts the law's memory and the
-    /// valve, at rest at the law's command).
-    pub fn choose_initial_mode(&mut self, t: f64, y: &State) {
-        self.touching = true;
-        self.recheck_contact(t, y);
-        let input = self.input(t, y);
-        let d = self.elements.start(&self.control, &input, t, y);
-        self.mode = if d > 0.0 {
-            Mode {
-                diameter_m: d,
-                flow: self.open_regime(y),
-            }
-        } else {
-            Mode {
-                diameter_m: 0.0,
-                flow: FlowMode::Closed,
-            }
-        };
-    }
-
-    /// Switches the mode at an event, on the far side `(t, y)` of the crossing of
-    /// function `index` (the first `n_fixed` are the fixed block, [`Self::event_of`]),
-    /// and says what the switch was. Puts a state entering or leaving sliding exactly on the edge.
-    pub fn switch_at_event(
-        &mut self,
-        t: f64,
-        y: &mut State,
-        index: usize,
-        n_fixed: usize,
-    ) -> Result<Switched, SimError> {
-        match self.event_of(t, y, index, n_fixed) {
-            HybridEvent::Levelling(k) => Ok(self.levelling_event(t, k)),
-            HybridEvent::Valve => Ok(self.valve_event(t, y)),
-            HybridEvent::Contact => {
-                // The contact force changed sign: the orifice and the flow stay as they are.
-                self.touching = !self.touching;
-                Ok(Switched {
-                    contact: Some(if self.touching {
-                        ContactEvent::TouchDown
-                    } else {
-                        ContactEvent::LiftOff
-                    }),
-                    ..Switched::default()
-                })
-            }
-            HybridEvent::Law(k) => self.mode_event(t, y, Some(k), false),
-            HybridEvent::Flow { second } => self.mode_event(t, y, None, second),
-        }
-    }
-
-    /// Which event function `index` of [`Self::switching`] is at `(t, y)` (the first
+    /// Which event function `index` of [`HybridSystem::switching`] is at `(t, y)` (the first
     /// `n_fixed` are the law's, the contact's, the valve's and the levelling loop's,
     /// in that order; the flow's follow).
     pub fn event_of(&self, t: f64, y: &State, index: usize, n_fixed: usize) -> HybridEvent {
@@ -231,7 +85,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
 
     /// A function of the mode crossed: the law's function `law`, or (`None`) the
     /// flow's (the second of the mode's two if `second`).
-    fn mode_event(
+    pub(super) fn mode_event(
         &mut self,
         t: f64,
         y: &mut State,

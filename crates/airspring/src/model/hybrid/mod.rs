@@ -108,7 +108,7 @@ pub use events::HybridEvent;
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
 /// The share of the integration tolerance by which a dead-band function must cross
-/// zero to count (see [`HybridCar::margin`]).
+/// zero to count (see [`HybridSystem::margin`]).
 const MARGIN_FRACTION: f64 = 1.0;
 
 /// The most switching functions the system has at once (the law and its memory,
@@ -260,7 +260,7 @@ pub struct HybridCar<C, T, F> {
     /// The accelerometer's filter, for a law on its estimates.
     pub sensor: Option<AccelFilter>,
     /// The law's memory, the valve, the levelling loop (started at
-    /// [`Self::choose_initial_mode`]).
+    /// [`HybridSystem::choose_initial_mode`]).
     elements: CornerElements,
 }
 
@@ -273,7 +273,7 @@ impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
-    /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
+    /// The system; its mode is chosen at the first [`HybridSystem::choose_initial_mode`].
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
         // ρ_s/ρ_a at a pressure ratio, through the gas law p ∝ ρ^n.
         let g = car.spring.exponent;
@@ -363,28 +363,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// The levelling valve's row at `y` (with levelling; the spring's air on an edge
-    /// is the edge's).
-    pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
-        self.elements
-            .levelling
-            .as_ref()
-            .filter(|l| l.slots.is_some())?;
-        let m = match self.mode.flow.sigma() {
-            Some(sigma) => self.edge_rates(sigma, y).0,
-            None => y.spring_air_kg(),
-        };
-        let corner = self.corner_at(y);
-        self.elements
-            .levelling_reading(&corner.air.spring, self.car.height_m(y), m, y)
-    }
-
-    /// The air added and vented and the balance at `y` (with levelling).
-    pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
-        self.elements
-            .air_ledger(&self.corner.air, self.car.height_m(y), y)
-    }
-
     /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.
     #[inline]
     pub fn input(&self, t: f64, y: &State) -> ControlInput {
@@ -398,12 +376,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             Some(v) => v.diameter_m(t),
             None => self.mode.diameter_m,
         }
-    }
-
-    /// Whether the tire can leave the road.
-    #[inline]
-    pub fn unilateral(&self) -> bool {
-        self.car.tire_contact == TireContact::Unilateral
     }
 
     /// The road at `t` as the current step sees it (its left limit at a breakpoint
@@ -425,22 +397,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             (true, true) => Contact::Touching,
             (true, false) => Contact::Airborne,
         }
-    }
-
-    /// Decides the contact anew at `(t, y)` (the start of a run, the far side of a
-    /// breakpoint); says how it changed.
-    pub fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
-        if !self.unilateral() {
-            return None;
-        }
-        let touching = self.car.contact_force_n(y, self.road_at(t)) > 0.0;
-        let changed = touching != self.touching;
-        self.touching = touching;
-        changed.then_some(if touching {
-            ContactEvent::TouchDown
-        } else {
-            ContactEvent::LiftOff
-        })
     }
 
     /// The system with the law run under hysteresis bands and a dwell time (none:

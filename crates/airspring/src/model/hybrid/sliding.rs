@@ -108,12 +108,4 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             BandSide::Outflow => FlowMode::Outflow,
         }
     }
-
-    /// After an accepted step in sliding, the state's air back on the edge (it
-    /// already is, to the step's error: the derivative is the edge's own).
-    pub fn project(&self, y: &mut State) {
-        if let Some(sigma) = self.mode.flow.sigma() {
-            y.set_spring_air_kg(self.edge_air(sigma, y).0);
-        }
-    }
 }

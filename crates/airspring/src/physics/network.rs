@@ -2,7 +2,7 @@
 //! by an air path, with the gas law and heat exchange chosen once at
 //! construction. It carries the elements with states of their own — the gas
 //! temperatures, a pipe's flow — that the thesis's two-volume model
-//! ([`crate::physics::QuarterCar`]) has not; with none of them it is the same
+//! ([`crate::physics::TwoVolume`]) has not; with none of them it is the same
 //! physics (tested equal to round-off), so the studies that drive the spring
 //! alone (dynamic stiffness) use it for every element.
 //!

@@ -26,7 +26,6 @@ use crate::physics::air_spring::AirSpring;
 use crate::physics::flow::FlowError;
 use crate::physics::levelling::Levelling;
 use crate::physics::state::{State, StateVector, VS, VT, XS, XT};
-use crate::physics::two_volume::TwoVolume;
 
 /// Which spring pressure the force uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -282,17 +281,5 @@ impl QuarterCar {
         car.sprung_mass_kg += extra_mass_kg;
         car.total_air_kg += extra_air_kg;
         car
-    }
-
-    /// The car's two volumes with `flow` between them (MODEL.md Eqs. 20–25): the air
-    /// of its corner.
-    pub fn two_volume<F>(&self, flow: F) -> TwoVolume<F> {
-        TwoVolume::new(self.spring, self.total_air_kg, flow)
-    }
-
-    /// The relative change of the total air, recomputed from the two pressures
-    /// ([`TwoVolume::air_mass_drift_rel`]).
-    pub fn air_mass_drift_rel(&self, y: &State) -> f64 {
-        self.two_volume(()).air_mass_drift_rel(y, self.height_m(y))
     }
 }

@@ -13,7 +13,7 @@ use std::cell::Cell;
 use super::air_spring::AirSpring;
 use super::flow::{FlowModel, OrificeState};
 use super::network::AirRates;
-use super::quarter_car::EvalError;
+use super::quarter_car::{EvalError, QuarterCar};
 use super::state::{State, AIR};
 
 /// A one-entry memo of the accumulator pressure `p_a(ρ_a)`: the accumulator's air
@@ -69,6 +69,11 @@ impl<F> TwoVolume<F> {
             flow,
             memo: AccumulatorMemo::new(),
         }
+    }
+
+    /// The two volumes of `car` (its spring, its total air) with `flow` between them.
+    pub fn of_car(car: &QuarterCar, flow: F) -> Self {
+        Self::new(car.spring, car.total_air_kg, flow)
     }
 
     /// These volumes with `extra_air_kg` more air in total (levelling's added less

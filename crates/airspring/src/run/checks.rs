@@ -75,7 +75,8 @@ pub struct AirDrift {
 impl AirDrift {
     /// Looks at the state.
     pub fn observe(&mut self, car: &QuarterCar, y: &State) {
-        self.observe_drift(car.air_mass_drift_rel(y));
+        let air = crate::physics::TwoVolume::of_car(car, ());
+        self.observe_drift(air.air_mass_drift_rel(y, car.height_m(y)));
     }
 
     /// Notes a relative drift.

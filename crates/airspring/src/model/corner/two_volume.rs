@@ -51,7 +51,7 @@ impl<F> TwoVolumeCorner<F> {
     /// with stops runs on the air network; `()`: a car whose modes pass the flow law).
     pub fn of_car(car: &QuarterCar, flow: F) -> Self {
         Self {
-            air: car.two_volume(flow),
+            air: TwoVolume::of_car(car, flow),
             stops: Stops {
                 bump: None,
                 rebound: None,

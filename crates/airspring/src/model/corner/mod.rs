@@ -14,20 +14,27 @@
 //! Built from it: the quarter car on the air network ([`crate::model::NetworkCar`]
 //! = corner + body + wheel), the stiffness rig ([`crate::model::rig::SpringRig`] =
 //! corner driven in displacement), and corners sharing one accumulator
-//! ([`Corner::on_shared_accumulator`], [`Corner::evaluate_on_accumulator`]). The
-//! law's memory, the valve and the levelling loop that the two-volume cars carry
-//! are the corner's [`CornerElements`], assembled once for both of them.
+//! ([`Corner::on_shared_accumulator`], [`SharedAccumulator`]); and, with the
+//! thesis's two volumes as its air ([`TwoVolumeCorner`]), the stage-wise and the
+//! switched car. The air is a [`CornerAir`]. The law's memory, the valve and the
+//! levelling loop that the two-volume cars carry are the corner's
+//! [`CornerElements`], assembled once for both of them.
 
 mod elements;
+mod shared;
+mod two_volume;
 
 pub(crate) use elements::CarParts;
 pub use elements::CornerElements;
+pub use shared::SharedAccumulator;
+pub use two_volume::TwoVolumeCorner;
+pub(crate) use two_volume::{quarter_car_input, quarter_car_rates};
 
 use crate::params::Parameters;
 use crate::physics::quarter_car::EvalError;
 use crate::physics::state::LayoutFull;
 use crate::physics::{
-    AirNetwork, AirRates, FlowModel, NetworkGas, State, StateLayout, StopContact, Stops,
+    AccumulatorGas, AirNetwork, AirRates, FlowModel, State, StateLayout, StopContact, Stops,
 };
 
 /// What an assembly gives the corner at one evaluation.
@@ -61,63 +68,72 @@ pub enum CornerEvent {
     ReboundStop,
 }
 
-/// A corner that cannot share an accumulator.
+/// A corner or accumulator that cannot be shared.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SharedAccumulatorError {
     /// Its state did not fit.
     Layout(LayoutFull),
-    /// A thermal gas: the accumulator's temperature would be each corner's own state.
-    Thermal,
+    /// An accumulator shared by no corner.
+    NoCorners,
 }
 
-/// The air-spring corner: the air network and the stops.
+/// What a corner's air is: given the ports, the rates of its slots and the force
+/// its gas puts on the body (gauge pressure × area; the corner adds the stops').
+/// The air network and the thesis's two volumes are its two kinds; a trait, not an
+/// enum, so that each car's inner loop is compiled for its own air with no dispatch.
+pub trait CornerAir {
+    /// The rates of its slots at `y` (into `out`), its pressures and flow, and the
+    /// gas's force on the body (N, up).
+    fn evaluate_air(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError>;
+}
+
+impl<F: FlowModel> CornerAir for AirNetwork<F> {
+    #[inline]
+    fn evaluate_air(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.rates(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            out,
+        )?;
+        Ok(network_output(self, air))
+    }
+}
+
+/// The network's rates with its gas's force on the body.
+#[inline(always)]
+fn network_output<F>(air: &AirNetwork<F>, rates: AirRates) -> CornerOutput {
+    CornerOutput {
+        force_n: (rates.spring_pressure_pa - air.spring.ambient_pressure_pa) * rates.area_m2,
+        air: rates,
+    }
+}
+
+/// The air-spring corner: its air (`A`: the air network, or the thesis's two
+/// volumes) and the stops.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Corner<F> {
+pub struct AirCorner<A> {
     /// Spring, path and accumulator (or the path to a shared one).
-    pub air: AirNetwork<F>,
+    pub air: A,
     /// Bump and rebound stops.
     pub stops: Stops,
 }
 
-impl<F: FlowModel> Corner<F> {
-    /// The corner of `p` on its own accumulator, charged to carry `sprung_weight_n` at
-    /// the design height; its slots after the core five.
-    pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
-        Ok(Self {
-            air: AirNetwork::new(p, flow, sprung_weight_n)?,
-            stops: Stops::of(p),
-        })
-    }
+/// The corner on the air network (the network car, the rig, shared accumulators).
+pub type Corner<F> = AirCorner<AirNetwork<F>>;
 
-    /// A corner of several on one accumulator: its slots (the spring's air first)
-    /// allocated from `layout`, charged to carry `sprung_weight_n` at the design
-    /// height. Its own accumulator's constants are unused; the assembly holds the
-    /// shared one. Polytropic gas only.
-    pub fn on_shared_accumulator(
-        p: &Parameters,
-        flow: F,
-        sprung_weight_n: f64,
-        layout: &mut StateLayout,
-    ) -> Result<Self, SharedAccumulatorError> {
-        let air = AirNetwork::allocate(p, flow, sprung_weight_n, layout)
-            .map_err(SharedAccumulatorError::Layout)?;
-        if matches!(air.gas, NetworkGas::Thermal(_)) {
-            return Err(SharedAccumulatorError::Thermal);
-        }
-        Ok(Self {
-            air,
-            stops: Stops::of(p),
-        })
-    }
-
-    /// The force of the air at `rates` and of the stops at `input` (N, up on the body).
-    #[inline(always)]
-    fn force_n(&self, input: &CornerInput, rates: &AirRates) -> f64 {
-        let p0 = self.air.spring.ambient_pressure_pa;
-        (rates.spring_pressure_pa - p0) * rates.area_m2
-            + self.stops.force_n(input.height_m, input.stops)
-    }
-
+impl<A: CornerAir> AirCorner<A> {
     /// The rates of its slots at `y` (into `out`) and what it gives the assembly.
     #[inline]
     pub fn evaluate(
@@ -126,41 +142,19 @@ impl<F: FlowModel> Corner<F> {
         input: &CornerInput,
         out: &mut State,
     ) -> Result<CornerOutput, EvalError> {
-        let air = self.air.rates(
-            y,
-            input.height_m,
-            input.height_rate_m_s,
-            input.diameter_m,
-            out,
-        )?;
-        Ok(CornerOutput {
-            force_n: self.force_n(input, &air),
-            air,
-        })
+        let gas = self.air.evaluate_air(y, input, out)?;
+        Ok(self.with_stops(input, gas))
     }
+}
 
-    /// [`Self::evaluate`] on a shared accumulator holding `air_kg` at `pressure_pa`
-    /// and `density_kg_m3` (the assembly's state).
-    #[inline]
-    pub fn evaluate_on_accumulator(
-        &self,
-        y: &State,
-        input: &CornerInput,
-        (air_kg, pressure_pa, density_kg_m3): (f64, f64, f64),
-        out: &mut State,
-    ) -> Result<CornerOutput, EvalError> {
-        let air = self.air.rates_on_accumulator(
-            y,
-            input.height_m,
-            input.height_rate_m_s,
-            input.diameter_m,
-            (air_kg, pressure_pa, density_kg_m3),
-            out,
-        )?;
-        Ok(CornerOutput {
-            force_n: self.force_n(input, &air),
-            air,
-        })
+impl<A> AirCorner<A> {
+    /// The gas's output with the stops' force at `input` added.
+    #[inline(always)]
+    fn with_stops(&self, input: &CornerInput, gas: CornerOutput) -> CornerOutput {
+        CornerOutput {
+            force_n: gas.force_n + self.stops.force_n(input.height_m, input.stops),
+            air: gas.air,
+        }
     }
 
     /// Which stops touch at height `h` (m).
@@ -193,6 +187,78 @@ impl<F: FlowModel> Corner<F> {
             CornerEvent::BumpStop => contact.bump = !contact.bump,
             CornerEvent::ReboundStop => contact.rebound = !contact.rebound,
         }
+    }
+}
+
+impl<F: FlowModel> Corner<F> {
+    /// The corner of `p` on its own accumulator, charged to carry `sprung_weight_n` at
+    /// the design height; its slots after the core five.
+    pub fn new(p: &Parameters, flow: F, sprung_weight_n: f64) -> Result<Self, LayoutFull> {
+        Ok(Self {
+            air: AirNetwork::new(p, flow, sprung_weight_n)?,
+            stops: Stops::of(p),
+        })
+    }
+
+    /// A corner of several on one accumulator: its slots (the spring's air first;
+    /// with a thermal gas, its spring's temperature) allocated from `layout`, charged
+    /// to carry `sprung_weight_n` at the design height. Its own accumulator's
+    /// constants are unused; the assembly holds the shared one ([`SharedAccumulator`]).
+    pub fn on_shared_accumulator(
+        p: &Parameters,
+        flow: F,
+        sprung_weight_n: f64,
+        layout: &mut StateLayout,
+    ) -> Result<Self, SharedAccumulatorError> {
+        let air = AirNetwork::allocate(p, flow, sprung_weight_n, layout)
+            .map_err(SharedAccumulatorError::Layout)?;
+        Ok(Self {
+            air,
+            stops: Stops::of(p),
+        })
+    }
+
+    /// [`Self::evaluate`] on a shared accumulator holding `air_kg` at `pressure_pa`
+    /// and `density_kg_m3` (the assembly's state).
+    #[inline]
+    pub fn evaluate_on_accumulator(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        (air_kg, pressure_pa, density_kg_m3): (f64, f64, f64),
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.air.rates_on_accumulator(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            (air_kg, pressure_pa, density_kg_m3),
+            out,
+        )?;
+        Ok(self.with_stops(input, network_output(&self.air, air)))
+    }
+
+    /// [`Self::evaluate`] on a shared accumulator whose gas the assembly holds
+    /// ([`SharedAccumulator::gas`]); with a thermal gas, its output's
+    /// `air.accumulator_energy_w` is its term of the accumulator's energy balance.
+    #[inline]
+    pub fn evaluate_on_shared(
+        &self,
+        y: &State,
+        input: &CornerInput,
+        gas: &AccumulatorGas,
+        out: &mut State,
+    ) -> Result<CornerOutput, EvalError> {
+        let air = self.air.rates_on_shared(
+            y,
+            input.height_m,
+            input.height_rate_m_s,
+            input.diameter_m,
+            gas,
+            out,
+        )?;
+        Ok(self.with_stops(input, network_output(&self.air, air)))
     }
 
     /// A closed path holds no moving column (at the closing event).

@@ -85,11 +85,13 @@ use crate::error::SimError;
 use crate::error::TerrainError;
 use crate::excitation::{AnyTerrain, RoadInput, Terrain};
 use crate::integrators::{OdeSystem, StepControl};
-use crate::model::corner::{CarParts, CornerElements};
+use crate::model::corner::{
+    quarter_car_input, quarter_car_rates, CarParts, CornerElements, TwoVolumeCorner,
+};
 use crate::model::HybridSystem;
 use crate::params::{Parameters, TireContact};
 use crate::physics::levelling::{LevellingEvent, MAX_LEVELLING_FUNCTIONS};
-use crate::physics::quarter_car::{AccumulatorMemo, Contact, EvalError};
+use crate::physics::quarter_car::{Contact, EvalError};
 use crate::physics::{
     AirLedger, AnyFlow, BandSide, DeadBand, Evaluation, FlowError, FlowModel, ForcePressure,
     Levelling, LevellingReading, LevellingState, OrificeState, QuarterCar, State, StateLayout,
@@ -106,7 +108,7 @@ pub use events::HybridEvent;
 pub const EVENT_TOLERANCE_S: f64 = 1e-12;
 
 /// The share of the integration tolerance by which a dead-band function must cross
-/// zero to count (see [`HybridCar::margin`]).
+/// zero to count (see [`HybridSystem::margin`]).
 const MARGIN_FRACTION: f64 = 1.0;
 
 /// The most switching functions the system has at once (the law and its memory,
@@ -227,11 +229,13 @@ impl<F: FlowModel> FlowModel for FastFlow<F> {
     }
 }
 
-/// The quarter car with its mode: model, control law, terrain, flow law.
+/// The quarter car with its mode: corner + body + wheel, control law, terrain, flow law.
 #[derive(Debug, Clone)]
 pub struct HybridCar<C, T, F> {
-    /// The model's constants.
+    /// The masses' constants (and the air the corner was built from).
     pub car: QuarterCar,
+    /// Spring and accumulator; the mode passes the flow law between them.
+    pub corner: TwoVolumeCorner<()>,
     /// The control law.
     pub control: C,
     /// The road.
@@ -253,11 +257,10 @@ pub struct HybridCar<C, T, F> {
     q_edge: [f64; 2],
     /// Right-hand-side evaluations so far.
     pub evaluations: u64,
-    memo: AccumulatorMemo,
     /// The accelerometer's filter, for a law on its estimates.
     pub sensor: Option<AccelFilter>,
     /// The law's memory, the valve, the levelling loop (started at
-    /// [`Self::choose_initial_mode`]).
+    /// [`HybridSystem::choose_initial_mode`]).
     elements: CornerElements,
 }
 
@@ -270,7 +273,7 @@ impl HybridCar<AnyLaw, AnyTerrain, AnyFlow> {
 }
 
 impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
-    /// The system; its mode is chosen at the first [`Self::choose_initial_mode`].
+    /// The system; its mode is chosen at the first [`HybridSystem::choose_initial_mode`].
     pub fn new(car: QuarterCar, control: C, terrain: T, flow: F, dead_band: DeadBand) -> Self {
         // ρ_s/ρ_a at a pressure ratio, through the gas law p ∝ ρ^n.
         let g = car.spring.exponent;
@@ -279,6 +282,7 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             .accelerometer_filter_rad_s()
             .map(|w| AccelFilter::after_core(w, &mut layout));
         Self {
+            corner: TwoVolumeCorner::of_car(&car, ()),
             car,
             control,
             terrain,
@@ -296,7 +300,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             touching: true,
             breakpoint_s: f64::INFINITY,
             evaluations: 0,
-            memo: AccumulatorMemo::new(),
             sensor,
             elements: CornerElements::default(),
         }
@@ -347,25 +350,17 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
         }
     }
 
-    /// The levelling valve's row at `y` (with levelling; the spring's air on an edge
-    /// is the edge's).
-    pub fn levelling_reading(&self, y: &State) -> Option<LevellingReading> {
-        self.elements
-            .levelling
-            .as_ref()
-            .filter(|l| l.slots.is_some())?;
-        let m = match self.mode.flow.sigma() {
-            Some(sigma) => self.edge_rates(sigma, y).0,
-            None => y.spring_air_kg(),
-        };
-        let car = self.car_at(y);
-        self.elements
-            .levelling_reading(&car.spring, car.height_m(y), m, y)
-    }
-
-    /// The air added and vented and the balance at `y` (with levelling).
-    pub fn air_ledger(&self, y: &State) -> Option<AirLedger> {
-        self.elements.air_ledger(&self.car, y)
+    /// The corner as it is at `y`: with levelling, its total air of the moment; else
+    /// the corner itself, borrowed.
+    #[inline(always)]
+    pub fn corner_at(&self, y: &State) -> Cow<'_, TwoVolumeCorner<()>> {
+        match &self.elements.levelling {
+            None => Cow::Borrowed(&self.corner),
+            Some(l) => {
+                let (_, extra_air_kg) = l.adjustments(self.elements.levelling_state.loaded, y);
+                Cow::Owned(self.corner.with_extra_air(extra_air_kg))
+            }
+        }
     }
 
     /// What the law sees of `(t, y)`: the state and, with an accelerometer, its estimates.
@@ -381,12 +376,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             Some(v) => v.diameter_m(t),
             None => self.mode.diameter_m,
         }
-    }
-
-    /// Whether the tire can leave the road.
-    #[inline]
-    pub fn unilateral(&self) -> bool {
-        self.car.tire_contact == TireContact::Unilateral
     }
 
     /// The road at `t` as the current step sees it (its left limit at a breakpoint
@@ -408,22 +397,6 @@ impl<C: ControlLaw, T: Terrain, F: FlowModel> HybridCar<C, T, F> {
             (true, true) => Contact::Touching,
             (true, false) => Contact::Airborne,
         }
-    }
-
-    /// Decides the contact anew at `(t, y)` (the start of a run, the far side of a
-    /// breakpoint); says how it changed.
-    pub fn recheck_contact(&mut self, t: f64, y: &State) -> Option<ContactEvent> {
-        if !self.unilateral() {
-            return None;
-        }
-        let touching = self.car.contact_force_n(y, self.road_at(t)) > 0.0;
-        let changed = touching != self.touching;
-        self.touching = touching;
-        changed.then_some(if touching {
-            ContactEvent::TouchDown
-        } else {
-            ContactEvent::LiftOff
-        })
     }
 
     /// The system with the law run under hysteresis bands and a dwell time (none:

@@ -33,8 +33,9 @@ fn map_numbers(p: &Parameters, f: &mut dyn FnMut(f64, usize) -> f64) -> Paramete
 /// The parameters' numbers: every f64 field (the walk test counts them; 12 of
 /// them the road's keys, 4 the laws' weight, bands and dwell, 20 the air path's:
 /// gas 7, pipe 4, ISO 6358 3, stops 6; the accelerometer filter's corner and the
-/// valve's 4; the load step's 2 and the levelling valve's 6).
-const NUMBERS: usize = 85;
+/// valve's 4; the load step's 2 and the levelling valve's 6; the vehicle's body 8
+/// and anti-roll bars 2).
+const NUMBERS: usize = 95;
 
 fn choices() -> impl Strategy<Value = (LawKind, IntegratorKind, FlowModelKind, Option<bool>)> {
     (

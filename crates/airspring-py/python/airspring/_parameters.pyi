@@ -34,6 +34,8 @@ class VehicleSection(Section):
     """Load put on the sprung mass at load_step_time_s (kg; negative: taken off; the sprung mass must stay > 0). 0 = no step (the thesis's)."""
     load_step_time_s: float
     """When the load step happens (s, >= 0). Default 1 s."""
+    kind: str
+    """Which vehicle the corners make (MODEL.md "Vehicle"): "quarter" (the thesis's one corner, the default), "half-pitch" (front and rear: heave and pitch), "half-roll" (left and right: heave and roll) or "full" (four corners: heave, pitch, roll, four wheels). The top-level tables are every corner's; [corner.front.<table>] / [corner.rear.<table>] override per axle, [corner.front_left.<table>] etc. per corner."""
 
 class AirSpringSection(Section):
     """The `[air_spring]` keys."""
@@ -264,6 +266,32 @@ class SpringTableSection(Section):
     effective_area_m2: Any
     """Effective area at each height (m^2, > 0)."""
 
+class BodySection(Section):
+    """The `[body]` keys."""
+    mass_kg: float
+    """Half and full cars: the body's (sprung) mass M. Default: four thesis sprung masses."""
+    pitch_inertia_kg_m2: float
+    """The body's moment of inertia about the lateral axis through the CG. Default M a b (the corners uncoupled in pitch)."""
+    roll_inertia_kg_m2: float
+    """The body's moment of inertia about the longitudinal axis through the CG. Default M (t/2)^2 (the corners uncoupled in roll)."""
+    cg_to_front_axle_m: float
+    """CG to the front axle, a (m). Default 1.25."""
+    cg_to_rear_axle_m: float
+    """CG to the rear axle, b (m). Default 1.25."""
+    track_front_m: float
+    """Front track t_f: the lateral distance of the left and right springs (and of the road's two tracks). Default 1.5."""
+    track_rear_m: float
+    """Rear track t_r. Default 1.5."""
+    cg_height_m: float
+    """CG height above the ground, for load transfer and the seat point. Default 0.5."""
+
+class AntiRollBarSection(Section):
+    """The `[anti_roll_bar]` keys."""
+    front_n_m_rad: float
+    """Front anti-roll bar: torque on the body per radian of the axle's roll relative to it (a spring k/t^2 between the wheels). 0 = none."""
+    rear_n_m_rad: float
+    """Rear anti-roll bar (N m/rad). 0 = none."""
+
 class Parameters:
     """The physical and run parameters of a simulation, all SI, the unit in every key."""
 
@@ -282,6 +310,8 @@ class Parameters:
     valve: ValveSection
     levelling: LevellingSection
     spring_table: SpringTableSection
+    body: BodySection
+    anti_roll_bar: AntiRollBarSection
 
     def __init__(self) -> None: ...
     @classmethod

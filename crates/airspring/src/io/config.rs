@@ -44,7 +44,9 @@ pub fn parse_at(text: &str, base: Option<&Path>) -> Result<Parameters, ConfigErr
     // From the text (its errors name the line), unless a spring table's CSV was read in.
     let raw = table.clone();
     let typed = |e: toml::de::Error| wrong_type(text, &raw, &e).unwrap_or_else(|| err(e));
-    let mut p: Parameters = if inline_spring_table(&mut table, base)? {
+    let top = inline_spring_table(&mut table, base, "spring_table")?;
+    let corners = inline_corner_spring_tables(&mut table, base)?;
+    let mut p: Parameters = if top || corners {
         table.try_into().map_err(typed)?
     } else {
         toml::from_str(text).map_err(typed)?
@@ -87,7 +89,11 @@ fn wrong_type(text: &str, table: &toml::Table, e: &toml::de::Error) -> Option<Co
 
 /// Replaces `[spring_table] csv = "file"` by the file's three columns; says
 /// whether it did.
-fn inline_spring_table(table: &mut toml::Table, base: Option<&Path>) -> Result<bool, ConfigError> {
+fn inline_spring_table(
+    table: &mut toml::Table,
+    base: Option<&Path>,
+    at: &str,
+) -> Result<bool, ConfigError> {
     let Some(st) = table.get_mut("spring_table").and_then(|v| v.as_table_mut()) else {
         return Ok(false);
     };
@@ -95,30 +101,45 @@ fn inline_spring_table(table: &mut toml::Table, base: Option<&Path>) -> Result<b
         return Ok(false);
     };
     let name = csv.as_str().ok_or_else(|| ConfigError {
-        message: format!("spring_table.csv = {csv}: must be a file name (a string)"),
+        message: format!("{at}.csv = {csv}: must be a file name (a string)"),
     })?;
     if !st.is_empty() {
         return Err(ConfigError {
-            message: "spring_table: give either csv or the columns inline, not both".into(),
+            message: format!("{at}: give either csv or the columns inline, not both"),
         });
     }
     let path = base.map_or_else(|| Path::new(name).to_path_buf(), |b| b.join(name));
     let text = std::fs::read_to_string(&path).map_err(|e| ConfigError {
-        message: format!(
-            "spring_table.csv = \"{name}\": cannot read {}: {e}",
-            path.display()
-        ),
+        message: format!("{at}.csv = \"{name}\": cannot read {}: {e}", path.display()),
     })?;
     let rows: SpringTableRows = spring_table::parse(&text)
         .map_err(|e| ConfigError {
-            message: format!("spring_table.csv = \"{name}\" ({}): {e}", path.display()),
+            message: format!("{at}.csv = \"{name}\" ({}): {e}", path.display()),
         })?
         .into();
     let value = toml::Value::try_from(rows).map_err(|e| ConfigError {
-        message: format!("spring_table.csv = \"{name}\": {e}"),
+        message: format!("{at}.csv = \"{name}\": {e}"),
     })?;
     table.insert("spring_table".into(), value);
     Ok(true)
+}
+
+/// [`inline_spring_table`] for each `[corner.<scope>.spring_table] csv = "file"`.
+fn inline_corner_spring_tables(
+    table: &mut toml::Table,
+    base: Option<&Path>,
+) -> Result<bool, ConfigError> {
+    let Some(corner) = table.get_mut("corner").and_then(|v| v.as_table_mut()) else {
+        return Ok(false);
+    };
+    let mut any = false;
+    for (scope, tables) in corner.iter_mut() {
+        if let Some(tables) = tables.as_table_mut() {
+            let at = format!("corner.{scope}.spring_table");
+            any |= inline_spring_table(tables, base, &at)?;
+        }
+    }
+    Ok(any)
 }
 
 /// The parameters a TOML config without any key gives: the thesis vehicle with the
@@ -159,6 +180,14 @@ pub fn to_commented_toml(p: &Parameters) -> String {
                 out.push_str(&format!("# {key} = {example}\n"))
             }
         }
+    }
+    if !p.corner.is_empty() {
+        let mut corner = toml::Table::new();
+        corner.insert("corner".into(), toml::Value::Table(p.corner.table()));
+        out.push_str(
+            "\n# The corners' own tables, over the top-level ones (MODEL.md \"Vehicle\").\n",
+        );
+        out.push_str(&toml::to_string(&corner).expect("overrides serialise"));
     }
     out
 }

@@ -179,6 +179,14 @@ impl Parameters {
     /// The value of a dotted key (`orifice.open_diameter_m`); [`KeyValue::Unset`] for an
     /// optional key left to its default.
     pub fn get_key(&self, key: &str) -> Result<KeyValue, KeyError> {
+        if let Some((scope, section, field)) = split_corner(key)? {
+            // An override's own value; unset when the scope does not override it.
+            return Ok(self
+                .corner
+                .value(scope, section, field)
+                .and_then(KeyValue::from_toml)
+                .unwrap_or(KeyValue::Unset));
+        }
         let (section, field) = split(key)?;
         let table = self.table();
         Ok(table
@@ -262,6 +270,9 @@ impl Parameters {
 /// Puts a value into the table at a key, checking its kind against the value
 /// already there (a number, a flag or a name keeps its kind).
 fn put(table: &mut toml::Table, key: &str, value: &KeyValue) -> Result<(), KeyError> {
+    if let Some((scope, section, field)) = split_corner(key)? {
+        return put_corner(table, key, (scope, section, field), value);
+    }
     let (section, field) = split(key)?;
     let section_table = table
         .entry(section)
@@ -311,6 +322,98 @@ fn put(table: &mut toml::Table, key: &str, value: &KeyValue) -> Result<(), KeyEr
             }
             section_table.remove(field);
         }
+    }
+    Ok(())
+}
+
+/// `corner.<scope>.<section>.<field>` as its scope and corner key; `None` for a
+/// key that does not start with `corner.`.
+fn split_corner(key: &str) -> Result<Option<(&'static str, &'static str, &'static str)>, KeyError> {
+    let Some(rest) = key.strip_prefix("corner.") else {
+        return Ok(None);
+    };
+    let unknown = |hint: String| KeyError::Unknown {
+        key: key.to_string(),
+        hint,
+    };
+    let (scope, inner) = rest.split_once('.').unwrap_or((rest, ""));
+    let Some(scope) = super::corner::SCOPES.iter().find(|s| **s == scope) else {
+        return Err(unknown(format!(
+            " (`corner.<scope>.<table>.<key>`: the scopes are {})",
+            super::corner::SCOPES.join(", ")
+        )));
+    };
+    let (section, field) = split(inner).map_err(|e| match e {
+        KeyError::Unknown { hint, .. } => unknown(hint),
+        e => e,
+    })?;
+    if !super::corner::is_corner_key(section, field) {
+        return Err(unknown(format!(
+            " ({section}.{field} is the vehicle's, not a corner's: a corner takes {} and vehicle.{{{}}})",
+            super::corner::CORNER_TABLES.join(", "),
+            super::corner::CORNER_VEHICLE_KEYS.join(", ")
+        )));
+    }
+    Ok(Some((scope, section, field)))
+}
+
+/// Puts an override into `corner.<scope>`, its kind checked against the top-level
+/// key's; unset removes it (the corner then takes its axle's or the top level's).
+fn put_corner(
+    table: &mut toml::Table,
+    key: &str,
+    (scope, section, field): (&str, &str, &str),
+    value: &KeyValue,
+) -> Result<(), KeyError> {
+    let inner = format!("{section}.{field}");
+    let mut probe = table.clone();
+    if *value != KeyValue::Unset {
+        put(&mut probe, &inner, value).map_err(|e| match e {
+            KeyError::WrongType {
+                value, expected, ..
+            } => KeyError::WrongType {
+                key: key.to_string(),
+                value,
+                expected,
+            },
+            e => e,
+        })?;
+    }
+    let new = probe
+        .get(section)
+        .and_then(|t| t.get(field))
+        .filter(|_| *value != KeyValue::Unset)
+        .cloned();
+    let corner = table
+        .entry("corner")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let Some(corner) = corner.as_table_mut() else {
+        return Ok(());
+    };
+    let tables = corner
+        .entry(scope)
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let Some(tables) = tables.as_table_mut() else {
+        return Ok(());
+    };
+    let fields = tables
+        .entry(section)
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    if let Some(fields) = fields.as_table_mut() {
+        match new {
+            Some(v) => {
+                fields.insert(field.to_string(), v);
+            }
+            None => {
+                fields.remove(field);
+            }
+        }
+    }
+    // An emptied table leaves no trace.
+    tables.retain(|_, t| t.as_table().map_or(true, |t| !t.is_empty()));
+    corner.retain(|_, t| t.as_table().map_or(true, |t| !t.is_empty()));
+    if corner.is_empty() {
+        table.remove("corner");
     }
     Ok(())
 }

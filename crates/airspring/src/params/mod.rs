@@ -9,6 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 pub mod body;
+pub mod corner;
 pub mod dotted;
 pub mod names;
 #[cfg(test)]
@@ -26,6 +27,7 @@ pub use body::{
     AntiRollBarParams, Axle, BodyParams, Coordinate, CornerPosition, Side, VehicleKind,
     VehicleLayout,
 };
+pub use corner::CornerOverrides;
 pub use dotted::{KeyError, KeyValue};
 pub use names::{
     Configuration, CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation,
@@ -63,6 +65,9 @@ pub struct VehicleParams {
     /// When the load step happens (s, ≥ 0). 1 s: after the start, before the
     /// levelling valve's six-second delay would end.
     pub load_step_time_s: f64,
+    /// Which vehicle the corners make (MODEL.md "Vehicle"): `quarter` (the
+    /// thesis's, the default), `half-pitch`, `half-roll` or `full`.
+    pub kind: VehicleKind,
 }
 
 impl Default for VehicleParams {
@@ -77,6 +82,7 @@ impl Default for VehicleParams {
             tire_contact: TireContact::Bilateral,
             load_step_kg: 0.0,
             load_step_time_s: DEFAULT_LOAD_STEP_TIME_S,
+            kind: VehicleKind::Quarter,
         }
     }
 }
@@ -616,6 +622,14 @@ pub struct Parameters {
     /// the config) or the three columns inline.
     #[serde(skip_serializing_if = "SpringTable::is_empty")]
     pub spring_table: SpringTable,
+    /// The rigid body of a half or full car (`vehicle.kind`; unused by the quarter car).
+    pub body: BodyParams,
+    /// The anti-roll bars of a half-roll or full car.
+    pub anti_roll_bar: AntiRollBarParams,
+    /// The corners' own tables, `[corner.<axle or corner>.<table>]`, over the
+    /// top-level ones (see [`corner`]).
+    #[serde(skip_serializing_if = "CornerOverrides::is_empty")]
+    pub corner: CornerOverrides,
 }
 
 impl Parameters {

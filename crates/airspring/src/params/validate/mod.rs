@@ -32,8 +32,15 @@ pub const MIN_RTOL: f64 = 1e-13;
 pub const MAX_ATOL: f64 = 1e-5;
 
 impl Parameters {
-    /// Checks the whole set and names every bad value (not just the first).
+    /// Checks the whole set and names every bad value (not just the first); a half
+    /// or full car's corners too, each with its overrides (`params::corner`).
     pub fn validate(&self) -> Result<(), InvalidParameters> {
+        self.validate_set(true)
+    }
+
+    /// [`Parameters::validate`]; without the corners (`vehicle = false`) for one
+    /// corner's own set.
+    pub(crate) fn validate_set(&self, vehicle: bool) -> Result<(), InvalidParameters> {
         let mut problems = Vec::new();
         let mut bad = |key: &'static str, value: f64, requirement: &str| {
             // A name or a flag is shown as the config writes it, not as a number.
@@ -183,6 +190,10 @@ impl Parameters {
                 let requirement = k.range_requirement().unwrap_or_default();
                 problems.push(Problem::number(k.dotted_key, value, requirement));
             }
+        }
+        if vehicle && self.is_vehicle() {
+            let corners = self.vehicle_problems(&problems);
+            problems.extend(corners);
         }
         if problems.is_empty() {
             Ok(())

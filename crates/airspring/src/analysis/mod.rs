@@ -14,6 +14,7 @@ pub mod fit;
 pub mod fit_points;
 pub mod impulse;
 pub mod linear_ride;
+pub mod modes;
 pub mod optimize;
 pub mod orbits;
 pub mod reference;

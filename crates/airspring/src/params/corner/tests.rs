@@ -282,3 +282,13 @@ fn the_quarter_cars_parameters_are_unchanged_by_the_vehicles_keys() {
     assert!(!toml::Table::try_from(p).unwrap().contains_key("corner"));
     assert_eq!(p.corner_parameters(CornerPosition::Single), p);
 }
+
+#[test]
+fn the_kind_key_documents_every_kind() {
+    let doc = crate::params::registry::spec("vehicle.kind").unwrap().doc;
+    for k in VehicleKind::ALL {
+        assert!(doc.contains(&format!("\"{}\"", k.name())), "{doc}");
+        let p = parse(&format!("[vehicle]\nkind = \"{}\"\n", k.name())).unwrap();
+        assert_eq!(p.vehicle.kind, k);
+    }
+}

@@ -254,6 +254,18 @@ fn a_decoupled_full_car_is_three_quarter_cars_and_a_warp() {
     }
 }
 
+/// `modes` of the undamped car, checked against its eigenproblem to 1e-9.
+fn undamped_modes_match_the_eigenproblem(car: &Car) -> Vec<Mode> {
+    let (a, slots) = car.state_matrix(false);
+    let modes = modes(&a, &slots, &car.body).unwrap();
+    let expected = car.undamped_hz();
+    assert_eq!(modes.len(), expected.len());
+    for (m, f) in modes.iter().zip(&expected) {
+        assert!(close(m.frequency_hz, *f, 1e-9), "{m:?} against {f}");
+    }
+    modes
+}
+
 #[test]
 fn a_half_pitch_car_has_bounce_pitch_and_two_wheel_hops() {
     let full = coupled_full_car();
@@ -267,13 +279,7 @@ fn a_half_pitch_car_has_bounce_pitch_and_two_wheel_hops() {
         corners: vec![(50e3, 0.0, 400e3, 80.0), (60e3, 0.0, 440e3, 100.0)],
         bars_n_m_rad: (0.0, 0.0),
     };
-    let (a, slots) = car.state_matrix(false);
-    let modes = modes(&a, &slots, &car.body).unwrap();
-    let expected = car.undamped_hz();
-    assert_eq!(modes.len(), 4);
-    for (m, f) in modes.iter().zip(&expected) {
-        assert!(close(m.frequency_hz, *f, 1e-9), "{m:?} against {f}");
-    }
+    let modes = undamped_modes_match_the_eigenproblem(&car);
     let mut body: Vec<&str> = modes[..2].iter().map(|m| m.name.as_str()).collect();
     body.sort_unstable();
     assert_eq!(body, ["bounce", "pitch"], "{modes:#?}");
@@ -295,13 +301,7 @@ fn a_half_roll_car_has_bounce_roll_and_wheel_hop_and_tramp() {
         corners: vec![(50e3, 0.0, 400e3, 80.0), (50e3, 0.0, 400e3, 80.0)],
         bars_n_m_rad: (20e3, 0.0),
     };
-    let (a, slots) = car.state_matrix(false);
-    let modes = modes(&a, &slots, &car.body).unwrap();
-    let expected = car.undamped_hz();
-    assert_eq!(modes.len(), 4);
-    for (m, f) in modes.iter().zip(&expected) {
-        assert!(close(m.frequency_hz, *f, 1e-9), "{m:?} against {f}");
-    }
+    let modes = undamped_modes_match_the_eigenproblem(&car);
     let names: Vec<&str> = modes.iter().map(|m| m.name.as_str()).collect();
     assert!(
         names.contains(&"bounce") && names.contains(&"roll"),

@@ -32,9 +32,12 @@ fn stiffness_csv_has_the_promised_columns_and_the_closed_spring_its_linearisatio
         .success();
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
+    let header = "frequency_hz,amplitude_m,stiffness_n_m,loss_angle_deg,energy_per_cycle_j";
+    assert_eq!(lines.next().unwrap(), header);
+    // The library's stiffness table, whose columns Python's DataFrame starts with.
     assert_eq!(
-        lines.next().unwrap(),
-        "frequency_hz,amplitude_m,stiffness_n_m,loss_angle_deg,energy_per_cycle_j"
+        airspring::table::names_of(&airspring::io::stiffness_csv::STIFFNESS_COLUMNS).join(","),
+        header
     );
     // MODEL.md "Air spring": k = γ p̄ A_p A_v / V(h_d), the thesis's linearisation.
     let p = Parameters::thesis();

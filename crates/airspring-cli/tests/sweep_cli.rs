@@ -31,6 +31,11 @@ fn sweep_csv_has_units_in_its_header_and_a_configuration_column() {
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(HEADER));
+    // The header is the library's sweep table, the one list Python's DataFrame has.
+    assert_eq!(
+        airspring::table::names_of(&airspring::io::sweep_csv::SWEEP_COLUMNS).join(","),
+        HEADER
+    );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 6);
     let configs: Vec<&str> = rows.iter().map(|r| r[0]).collect();

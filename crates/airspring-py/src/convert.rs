@@ -2,6 +2,7 @@
 //! Python objects, f64 columns as bytes numpy reads without a copy, names.
 
 use airspring::params::{KeyValue, Named};
+use airspring::table::{Cell, ResultTable};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyByteArray, PyDict, PyFloat, PyInt, PyList, PyString};
 use pyo3::IntoPyObjectExt;
@@ -79,6 +80,49 @@ pub(crate) fn f64_bytes<'py>(py: Python<'py>, values: &[f64]) -> PyResult<Bound<
         }
         Ok(())
     })
+}
+
+/// A library result table as `{column: values}` in its column order: numbers as
+/// f64 bytes (NaN for an empty cell), counts as ints, flags as bools, names as
+/// str. A column's kind is its first filled cell's (a column of none: numbers).
+pub(crate) fn table_dict<'py>(
+    py: Python<'py>,
+    table: &ResultTable,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (j, column) in table.columns.iter().enumerate() {
+        let cells = || table.rows.iter().map(move |r| &r[j]);
+        match cells().find(|c| !matches!(c, Cell::Empty)) {
+            Some(Cell::Text(_)) => {
+                d.set_item(column.name, cells().map(Cell::csv).collect::<Vec<_>>())?
+            }
+            Some(Cell::Count(_)) => d.set_item(
+                column.name,
+                cells()
+                    .map(|c| match c {
+                        Cell::Count(n) => *n,
+                        _ => 0,
+                    })
+                    .collect::<Vec<u64>>(),
+            )?,
+            Some(Cell::Flag(_)) => d.set_item(
+                column.name,
+                cells()
+                    .map(|c| matches!(c, Cell::Flag(true)))
+                    .collect::<Vec<bool>>(),
+            )?,
+            _ => d.set_item(
+                column.name,
+                f64_bytes(
+                    py,
+                    &cells()
+                        .map(|c| c.number().unwrap_or(f64::NAN))
+                        .collect::<Vec<f64>>(),
+                )?,
+            )?,
+        }
+    }
+    Ok(d)
 }
 
 pub(crate) fn named<T: Named>(name: &str, what: &str) -> PyResult<T> {

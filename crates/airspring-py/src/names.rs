@@ -1,9 +1,11 @@
 //! The lists of names (laws, integrators, configurations, metrics, columns).
 
 use airspring::analysis::fit::FitParameter;
+use airspring::analysis::road_ride::RIDE_COLUMNS;
 use airspring::analysis::study::{MetricKind, RunMetric};
-use airspring::io::{csv as run_csv, ride_csv, stiffness_csv, sweep_csv};
+use airspring::io::{csv as run_csv, stiffness_csv, sweep_csv};
 use airspring::params::{Configuration, IntegratorKind, LawKind, Metric, Named};
+use airspring::table::names_of;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -48,8 +50,16 @@ pub(crate) fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("fit_parameters", fit)?;
     d.set_item("run_columns", run_csv::COLUMNS.to_vec())?;
     d.set_item("levelling_columns", run_csv::LEVELLING_COLUMNS.to_vec())?;
-    d.set_item("sweep_columns", sweep_csv::COLUMNS.to_vec())?;
-    d.set_item("ride_columns", ride_csv::COLUMNS.to_vec())?;
-    d.set_item("stiffness_columns", stiffness_csv::COLUMNS.to_vec())?;
+    // The library's result tables' columns.
+    d.set_item("sweep_columns", names_of(&sweep_csv::SWEEP_COLUMNS))?;
+    d.set_item("ride_columns", names_of(&RIDE_COLUMNS))?;
+    d.set_item(
+        "stiffness_columns",
+        names_of(&stiffness_csv::STIFFNESS_COLUMNS),
+    )?;
+    d.set_item(
+        "stiffness_detail_columns",
+        names_of(&stiffness_csv::STIFFNESS_DETAIL_COLUMNS),
+    )?;
     Ok(d)
 }

@@ -3,11 +3,10 @@
 use airspring::analysis::road_ride::{self, RideError, RideSpec};
 use airspring::analysis::sweep::SweepCurve;
 use airspring::params::{Configuration, IntegratorKind};
-use airspring::table::Cell;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{f64_bytes, named};
+use crate::convert::{named, table_dict};
 use crate::errors::{invalid_parameters, invalid_parameters_with, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
@@ -141,34 +140,5 @@ pub(crate) fn ride<'py>(
     // The columns are the library's ride table (`road_ride::RIDE_COLUMNS`, the
     // CLI's CSV): a new metric reaches Python with no edit here.
     let refs: Vec<&road_ride::Ride> = rows.iter().collect();
-    let table = road_ride::ride_table(&refs, p.run.start_time_s);
-    let d = PyDict::new(py);
-    for (j, column) in table.columns.iter().enumerate() {
-        let cells = table.rows.iter().map(|r| &r[j]);
-        // Each column holds one kind of cell (its declaration's).
-        match table.rows.first().map(|r| &r[j]) {
-            Some(Cell::Text(_)) => {
-                d.set_item(column.name, cells.map(Cell::csv).collect::<Vec<_>>())?
-            }
-            Some(Cell::Count(_)) => d.set_item(
-                column.name,
-                cells
-                    .map(|c| match c {
-                        Cell::Count(n) => *n,
-                        _ => 0,
-                    })
-                    .collect::<Vec<u64>>(),
-            )?,
-            _ => d.set_item(
-                column.name,
-                f64_bytes(
-                    py,
-                    &cells
-                        .map(|c| c.number().unwrap_or(f64::NAN))
-                        .collect::<Vec<f64>>(),
-                )?,
-            )?,
-        }
-    }
-    Ok(d)
+    table_dict(py, &road_ride::ride_table(&refs, p.run.start_time_s))
 }

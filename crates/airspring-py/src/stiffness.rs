@@ -1,15 +1,16 @@
 //! The dynamic stiffness on a displacement-driven rig (`airspring stiffness`).
 
 use airspring::analysis::stiffness::{
-    check_frequencies, check_setup, stiffness_at_until, StiffnessPoint, StiffnessSettings,
+    check_frequencies, check_setup, stiffness_at_until, StiffnessSettings,
 };
 use airspring::analysis::sweep::DEFAULT_OPEN_DIAMETER_M;
+use airspring::io::stiffness_csv;
 use airspring::params::{IntegratorKind, LawKind};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use crate::convert::{f64_bytes, named};
+use crate::convert::{named, table_dict};
 use crate::errors::{invalid_parameters, value_error, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
@@ -74,29 +75,6 @@ pub(crate) fn stiffness<'py>(
         airspring::Error::Stiffness(e) => value_error(e),
         e => SimulationError::new_err(e.to_string()),
     })?;
-    let d = PyDict::new(py);
-    let col = |f: fn(&StiffnessPoint) -> f64| points.iter().map(f).collect::<Vec<f64>>();
-    type Field = fn(&StiffnessPoint) -> f64;
-    let reals: [(&str, Field); 8] = [
-        ("frequency_hz", |p| p.frequency_hz),
-        ("amplitude_m", |p| p.amplitude_m),
-        ("stiffness_n_m", |p| p.stiffness_n_m),
-        ("loss_angle_deg", |p| p.loss_angle_deg),
-        ("energy_per_cycle_j", |p| p.energy_per_cycle_j),
-        ("gas_work_per_cycle_j", |p| p.gas_work_per_cycle_j),
-        ("stored_energy_change_j", |p| p.stored_energy_change_j),
-        ("mean_force_n", |p| p.mean_force_n),
-    ];
-    for (name, f) in reals {
-        d.set_item(name, f64_bytes(py, &col(f))?)?;
-    }
-    d.set_item(
-        "cycles",
-        points.iter().map(|p| p.cycles).collect::<Vec<_>>(),
-    )?;
-    d.set_item(
-        "steady",
-        points.iter().map(|p| p.steady).collect::<Vec<_>>(),
-    )?;
-    Ok(d)
+    // The library's stiffness table, the CSV's columns then the others.
+    table_dict(py, &stiffness_csv::stiffness_table_detailed(&points))
 }

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use crate::convert::{f64_bytes, named};
+use crate::convert::{named, table_dict};
 use crate::errors::{invalid_parameters_with, value_error, InputError, SimulationError};
 use crate::interrupt::interruptible;
 use crate::parameters::NativeParameters;
@@ -75,32 +75,8 @@ pub(crate) fn sweep<'py>(
     let curves = plan
         .assemble(results)
         .map_err(|e| SimulationError::new_err(e.to_string()))?;
-    let d = PyDict::new(py);
-    let labels: Vec<&str> = curves
-        .iter()
-        .flat_map(|c| c.points.iter().map(|_| c.label.as_str()))
-        .collect();
-    d.set_item(sweep_csv::COLUMNS[0], labels)?;
-    let rows: Vec<_> = curves
-        .iter()
-        .flat_map(|c| c.points.iter().map(sweep_csv::numbers))
-        .collect();
-    for (j, name) in sweep_csv::COLUMNS[1..sweep_csv::COLUMNS.len() - 1]
-        .iter()
-        .enumerate()
-    {
-        let column: Vec<f64> = rows
-            .iter()
-            .map(|r| r[j].filter(|v| v.is_finite()).unwrap_or(f64::NAN))
-            .collect();
-        d.set_item(name, f64_bytes(py, &column)?)?;
-    }
-    let flags: Vec<bool> = curves
-        .iter()
-        .flat_map(|c| c.points.iter().map(|p| p.stroke_exceeded))
-        .collect();
-    d.set_item(sweep_csv::COLUMNS[sweep_csv::COLUMNS.len() - 1], flags)?;
-    Ok(d)
+    // The library's sweep table (`sweep --out`'s columns).
+    table_dict(py, &sweep_csv::sweep_table(&curves))
 }
 
 pub(crate) fn curves(configurations: Option<Vec<String>>) -> PyResult<Vec<SweepCurve>> {

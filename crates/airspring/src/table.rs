@@ -28,6 +28,11 @@ pub enum Cell {
     Real(f64),
     /// A count.
     Count(u64),
+    /// A yes or no (`true`/`false`).
+    Flag(bool),
+    /// A number that does not exist (no zero crossing, no spectrum): an empty CSV
+    /// cell, JSON's null, NaN in a DataFrame; never NaN in a file.
+    Empty,
 }
 
 impl Cell {
@@ -37,17 +42,36 @@ impl Cell {
             Cell::Text(s) => s.clone(),
             Cell::Real(v) => v.to_string(),
             Cell::Count(n) => n.to_string(),
+            Cell::Flag(b) => b.to_string(),
+            Cell::Empty => String::new(),
         }
     }
 
-    /// The number in the cell (a count as a number); `None` for text.
+    /// The number in the cell (a count as a number); `None` for text, a flag or
+    /// none.
     pub fn number(&self) -> Option<f64> {
         match self {
-            Cell::Text(_) => None,
+            Cell::Text(_) | Cell::Flag(_) | Cell::Empty => None,
             Cell::Real(v) => Some(*v),
             Cell::Count(n) => Some(*n as f64),
         }
     }
+
+    /// A number that may not exist: [`Cell::Empty`] for none or a non-finite one.
+    pub fn real_or_empty(v: Option<f64>) -> Cell {
+        match v {
+            Some(v) if v.is_finite() => Cell::Real(v),
+            _ => Cell::Empty,
+        }
+    }
+}
+
+/// A column of a table of results of type `R` (one row each) and its cell of one.
+pub type ColumnOf<R> = (Column, fn(&R) -> Cell);
+
+/// The names of a table's declared columns, in order.
+pub fn names_of<F>(columns: &[(Column, F)]) -> Vec<&'static str> {
+    columns.iter().map(|(c, _)| c.name).collect()
 }
 
 /// A table of results: columns and rows, every row a cell a column.
@@ -60,6 +84,17 @@ pub struct ResultTable {
 }
 
 impl ResultTable {
+    /// The table of `rows` in `columns` (each column's cell of each row).
+    pub fn of<'a, R: 'a>(columns: &[ColumnOf<R>], rows: impl IntoIterator<Item = &'a R>) -> Self {
+        ResultTable {
+            columns: columns.iter().map(|(c, _)| *c).collect(),
+            rows: rows
+                .into_iter()
+                .map(|r| columns.iter().map(|(_, f)| f(r)).collect())
+                .collect(),
+        }
+    }
+
     /// The column names, in order.
     pub fn names(&self) -> Vec<&'static str> {
         self.columns.iter().map(|c| c.name).collect()
@@ -135,5 +170,25 @@ mod tests {
         t.write_csv(&mut out).unwrap();
         assert_eq!(String::from_utf8(out).unwrap(), "label,x_m,n\na,0.5,3\n");
         assert_eq!(serde_json::to_string(&t.rows[0]).unwrap(), r#"["a",0.5,3]"#);
+    }
+
+    #[test]
+    fn a_missing_number_is_an_empty_cell_and_null_never_nan() {
+        let cells = [
+            Cell::real_or_empty(None),
+            Cell::real_or_empty(Some(f64::NAN)),
+            Cell::real_or_empty(Some(2.0)),
+            Cell::Flag(true),
+        ];
+        let csv: Vec<String> = cells.iter().map(Cell::csv).collect();
+        assert_eq!(csv, ["", "", "2", "true"]);
+        assert_eq!(
+            cells.iter().map(Cell::number).collect::<Vec<_>>(),
+            [None, None, Some(2.0), None]
+        );
+        assert_eq!(
+            serde_json::to_string(&cells).unwrap(),
+            "[null,null,2.0,true]"
+        );
     }
 }

@@ -8,6 +8,7 @@ use airspring::analysis::stiffness::{
     StiffnessSettings,
 };
 use airspring::io::stiffness_csv;
+use airspring::table::{Cell, ResultTable};
 use airspring::units::M_PER_IN;
 use airspring::Error;
 use serde_json::json;
@@ -141,13 +142,18 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             "frequency f (Hz), log scale",
         )?;
     }
+    let table = stiffness_csv::stiffness_table(&points);
     if a.json {
-        let col = |f: fn(&StiffnessPoint) -> f64| points.iter().map(f).collect::<Vec<_>>();
-        let v = json!({
-            "frequency_hz": col(|p| p.frequency_hz),
-            "stiffness_n_m": col(|p| p.stiffness_n_m),
-            "loss_angle_deg": col(|p| p.loss_angle_deg),
-            "energy_per_cycle_j": col(|p| p.energy_per_cycle_j),
+        // The CSV's columns as arrays, then the curve's settings; the amplitude is
+        // one for the curve, so it is a setting, not an array.
+        let mut o = serde_json::Map::new();
+        for (j, c) in table.columns.iter().enumerate() {
+            if c.name != "amplitude_m" {
+                let cells: Vec<&Cell> = table.rows.iter().map(|r| &r[j]).collect();
+                o.insert(c.name.to_string(), json!(cells));
+            }
+        }
+        let settings = json!({
             "amplitude_m": a.amplitude,
             "static_height_m": height,
             "flow_model": p.solver.flow_model.name(),
@@ -155,20 +161,24 @@ pub fn run(a: &StiffnessArgs) -> anyhow::Result<()> {
             "open_diameter_m": p.orifice.open_diameter_m,
             "viscous_damping": "excluded: the car's c_s acts on the masses, not in the rig's force",
         });
+        if let serde_json::Value::Object(s) = settings {
+            o.extend(s);
+        }
+        let v = serde_json::Value::Object(o);
         crate::finite::json(&v, &[])?;
         let text = serde_json::to_string_pretty(&v)?;
         output::stdout(|w| writeln!(w, "{text}"))
     } else {
         // A person reads this; the CSV (full precision) goes to --out.
-        let text = table(&points, &p, a.amplitude, height, &scenario.source);
+        let text = text_table(&table, &p, a.amplitude, height, &scenario.source);
         output::stdout(|w| write!(w, "{text}"))
     }
 }
 
-/// The points as an aligned table with units in the heads, as `ride` prints; a
-/// loss angle above 90° is starred and explained below.
-fn table(
-    points: &[StiffnessPoint],
+/// The points (the stiffness table) as an aligned table with units in the heads,
+/// as `ride` prints; a loss angle above 90° is starred and explained below.
+fn text_table(
+    table: &ResultTable,
     p: &airspring::Parameters,
     amplitude_m: f64,
     height_m: f64,
@@ -182,30 +192,33 @@ fn table(
     ]
     .map(String::from);
     let mut past_resonance = false;
-    let rows: Vec<Vec<String>> = points
-        .iter()
-        .map(|pt| {
-            let star = if pt.loss_angle_deg > 90.0 {
+    let rows: Vec<Vec<String>> = (0..table.rows.len())
+        .map(|i| {
+            let n = |name: &str| table.number(i, name).unwrap_or(f64::NAN);
+            let (frequency_hz, stiffness_n_m) = (n("frequency_hz"), n("stiffness_n_m"));
+            let (loss_angle_deg, energy_per_cycle_j) =
+                (n("loss_angle_deg"), n("energy_per_cycle_j"));
+            let star = if loss_angle_deg > 90.0 {
                 past_resonance = true;
                 "*"
             } else {
                 " "
             };
             // Rounding noise of a lossless spring reads as 0, not -0.00 or -4.7e-16.
-            let scale_j = std::f64::consts::PI * amplitude_m * amplitude_m * pt.stiffness_n_m;
-            let energy_j = if pt.energy_per_cycle_j.abs() < 1e-9 * scale_j.abs() {
+            let scale_j = std::f64::consts::PI * amplitude_m * amplitude_m * stiffness_n_m;
+            let energy_j = if energy_per_cycle_j.abs() < 1e-9 * scale_j.abs() {
                 0.0
             } else {
-                pt.energy_per_cycle_j
+                energy_per_cycle_j
             };
-            let loss_deg = if pt.loss_angle_deg.abs() < 0.005 {
+            let loss_deg = if loss_angle_deg.abs() < 0.005 {
                 0.0
             } else {
-                pt.loss_angle_deg
+                loss_angle_deg
             };
             vec![
-                significant(pt.frequency_hz, 4),
-                format!("{:.0}", pt.stiffness_n_m),
+                significant(frequency_hz, 4),
+                format!("{stiffness_n_m:.0}"),
                 format!("{loss_deg:.2}{star}"),
                 significant(energy_j, 4),
             ]

@@ -28,7 +28,8 @@ LEVELLING_COLUMNS: tuple[str, ...] = tuple(_NAMES["levelling_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
 RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
-_STIFFNESS_EXTRA = ("gas_work_per_cycle_j", "stored_energy_change_j", "mean_force_n", "cycles", "steady")
+#: What ``stiffness()`` adds after ``STIFFNESS_COLUMNS`` (the library's table).
+_STIFFNESS_EXTRA: tuple[str, ...] = tuple(_NAMES["stiffness_detail_columns"])
 
 
 

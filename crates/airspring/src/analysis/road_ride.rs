@@ -592,8 +592,14 @@ mod table_tests {
     use super::*;
 
     #[test]
-    fn the_ride_table_has_the_csv_columns() {
-        let names: Vec<&str> = RIDE_COLUMNS.iter().map(|(c, _)| c.name).collect();
-        assert_eq!(names, crate::io::ride_csv::COLUMNS);
+    fn the_ride_table_keeps_the_csv_header() {
+        // `ride --out`'s header, which scripts read by name and position.
+        assert_eq!(
+            crate::table::names_of(&RIDE_COLUMNS).join(","),
+            "configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75,\
+             crest_factor,mtvv_wk_m_s2,travel_rms_m,travel_min_m,travel_max_m,\
+             stroke_limit_contacts,tire_force_dynamic_rms_n,tire_load_ratio_rms,\
+             liftoff_fraction,duration_s,rhs_evaluations,events"
+        );
     }
 }

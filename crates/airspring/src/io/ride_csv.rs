@@ -1,27 +1,6 @@
-//! The columns of a ride's metrics as CSV (`airspring ride --out`): one row per
-//! configuration and speed, units in every name (ISO 2631-1 comfort, travel, tire
-//! load; [`crate::analysis::ride::RideMetrics`]).
-
-/// The columns, in order.
-pub const COLUMNS: [&str; 17] = [
-    "configuration",
-    "speed_m_s",
-    "body_accel_rms_m_s2",
-    "body_accel_wk_rms_m_s2",
-    "vdv_wk_m_s1_75",
-    "crest_factor",
-    "mtvv_wk_m_s2",
-    "travel_rms_m",
-    "travel_min_m",
-    "travel_max_m",
-    "stroke_limit_contacts",
-    "tire_force_dynamic_rms_n",
-    "tire_load_ratio_rms",
-    "liftoff_fraction",
-    "duration_s",
-    "rhs_evaluations",
-    "events",
-];
+//! The columns of a ride's frequency response as CSV (`airspring ride
+//! --response`). The ride's metrics (`ride --out`) are the library's ride table,
+//! [`crate::analysis::road_ride::RIDE_COLUMNS`].
 
 /// The columns of a ride's frequency response (`airspring ride --response`;
 /// [`crate::analysis::road_ride::RideResponse`]): one row per configuration, speed

@@ -15,6 +15,7 @@
 
 mod convert;
 mod errors;
+mod figures;
 mod fit;
 mod interrupt;
 mod names;
@@ -41,6 +42,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize::optimize, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::frequency_grid, m)?)?;
     m.add_function(wrap_pyfunction!(stiffness::stiffness, m)?)?;
+    m.add_function(wrap_pyfunction!(figures::figures, m)?)?;
     m.add(
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),

@@ -18,6 +18,11 @@ pub struct Column {
     pub doc: &'static str,
 }
 
+/// A column (for declaring a table as a `const`).
+pub const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
+    Column { name, unit, doc }
+}
+
 /// One value of a row.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]

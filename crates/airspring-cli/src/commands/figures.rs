@@ -10,39 +10,23 @@ use airspring::analysis::sweep::{
     Curve, FrequencyGrid, SweepCurve, SweepError, SweepPlan, SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use airspring::analysis::thesis_figures::{
-    self, findings, history_parameters, law1_second_peak, BodyFrequency, CONTINUED,
-    PEAK_REFINEMENT_POINTS, SAMPLE_HZ,
+    self, findings, history_parameters, BodyFrequency, FrequencyFigure, HistoryFigure, Quantity,
+    CONTINUED, HISTORY_FIGURES, PEAK_REFINEMENT_POINTS,
 };
 use airspring::io::{csv::CsvOutput, sweep_csv, Exporter};
-use airspring::params::{Configuration, IntegratorKind};
+use airspring::params::IntegratorKind;
 use airspring::run::{simulate, Sample};
 use airspring::units::M_PER_IN;
 use airspring::Parameters;
 
 use super::sweep::{
-    point_warnings, series_of, summary_cells, summary_table, sweep_error, transmissibility_series,
-    with_progress, SUMMARY_HEADS,
+    point_warnings, series_of, summary_cells, summary_table, sweep_error, with_progress,
+    SUMMARY_HEADS,
 };
 use crate::cli::FiguresArgs;
 use crate::input::bad;
 use crate::output::{self, Files, Folder};
 use crate::plot::{self, FrequencyPlot, Role, Series, TimePlot};
-
-struct Figure {
-    stem: &'static str,
-    title: String,
-    configurations: Vec<Configuration>,
-    /// The configuration the figure is about, drawn as its subject.
-    subject: Option<Configuration>,
-    quantity: Quantity,
-    about: &'static str,
-}
-
-#[derive(Clone, Copy, PartialEq)]
-enum Quantity {
-    Transmissibility,
-    DominantRatio,
-}
 
 pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     let grid = thesis_figures::grid(a.points).map_err(|e| match e {
@@ -60,78 +44,10 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
         configurations: &configurations,
         omegas_rad_s: &omegas,
     };
-    let d_in = DEFAULT_OPEN_DIAMETER_M / M_PER_IN;
-    let figures = [
-        Figure {
-            stem: "fig13-16-accumulated-vs-closed",
-            title: format!(
-                "Figs. 13/16: accumulated ({d_in} in orifice) vs non-accumulated spring"
-            ),
-            configurations: vec![Configuration::Closed, Configuration::Accumulated],
-            subject: None,
-            quantity: Quantity::Transmissibility,
-            about: "transmissibility, accumulated vs non-accumulated (Figs. 13/16)",
-        },
-        Figure {
-            stem: "fig18-law1",
-            title: "Fig. 18: control law 1 (closed above equilibrium) vs passive".into(),
-            configurations: vec![
-                Configuration::Law1,
-                Configuration::Closed,
-                Configuration::Accumulated,
-            ],
-            subject: Some(Configuration::Law1),
-            quantity: Quantity::Transmissibility,
-            about: "law 1 against both passive cases (Fig. 18)",
-        },
-        Figure {
-            stem: "fig18-law1-dominant-ratio",
-            title: "Law 1: dominant response frequency / driving frequency".into(),
-            configurations: vec![Configuration::Law1, Configuration::Closed],
-            subject: Some(Configuration::Law1),
-            quantity: Quantity::DominantRatio,
-            about: "law 1's subharmonics: dominant_ratio against frequency",
-        },
-        Figure {
-            stem: "fig22-law2",
-            title: "Fig. 22: control law 2 (closed moving away from equilibrium) vs passive".into(),
-            configurations: vec![
-                Configuration::Law2,
-                Configuration::Closed,
-                Configuration::Accumulated,
-            ],
-            subject: Some(Configuration::Law2),
-            quantity: Quantity::Transmissibility,
-            about: "law 2 against both passive cases (Fig. 22)",
-        },
-        Figure {
-            stem: "law2-cutoff",
-            title: format!(
-                "Conclusions: law 2 with control cut off above {} rad/s (1.5 Hz)",
-                base.control.cutoff_rad_s
-            ),
-            configurations: vec![
-                Configuration::Law2Cutoff,
-                Configuration::Law2,
-                Configuration::Closed,
-                Configuration::Accumulated,
-            ],
-            subject: Some(Configuration::Law2Cutoff),
-            quantity: Quantity::Transmissibility,
-            about: "law 2 with the cut-off, the conclusions' proposal",
-        },
-        Figure {
-            stem: "fig23-air-vs-mechanical",
-            title: "Fig. 23: air spring vs mechanical spring and dashpot".into(),
-            configurations: vec![Configuration::Closed, Configuration::Mechanical],
-            subject: None,
-            quantity: Quantity::Transmissibility,
-            about: "the closed air spring against the linear reference (Fig. 23)",
-        },
-    ];
+    let figures = thesis_figures::frequency_figures(&base);
     // Bad input (a FIFO, a link, a read-only file, two names for one file) before
     // the sweep.
-    let outs = Files::new().folder("--out", &a.out, &file_names(&figures))?;
+    let outs = Files::new().folder("--out", &a.out, &thesis_figures::file_names(&figures))?;
     // Every configuration checked before anything runs or is written: the files of
     // one side are written while the other side still runs.
     SweepPlan::new(&spec).map_err(|e| sweep_error(e, SOURCE, &[]))?;
@@ -144,24 +60,19 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     // rest (law 1), which take the most. Law 1's figures and its time history, at a
     // frequency its curve picks, follow once both are done.
     let (near, from_rest) = thesis_figures::partition(&spec);
-    let sample_omega = TAU * SAMPLE_HZ;
-    let closed_history = History {
-        stem: HISTORY_STEMS[0],
-        heading: "Figs. 11/12: non-accumulated spring",
-        configuration: Configuration::Closed,
-        omega_rad_s: sample_omega,
-        about: "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string(),
-    };
+    // The sample case's frequency is known before any curve.
+    let [closed_history, law1_history] = HISTORY_FIGURES;
+    let closed_omega = closed_history.omega_rad_s(&[]);
     let (near_side, rest_side) = rayon::join(
         || -> anyhow::Result<(Vec<Curve>, String)> {
             let (curves, line) = rayon::join(
                 || swept_and_refined(&spec, &near),
-                || run_history(&base, &closed_history, &outs),
+                || run_history(&base, &closed_history, closed_omega, &outs),
             );
             let curves = curves?;
             figures
                 .par_iter()
-                .filter(|f| covered(f, &curves))
+                .filter(|f| f.covered_by(&curves))
                 .try_for_each(|f| draw_figure(f, &curves, &outs))?;
             Ok((curves, line?))
         },
@@ -169,28 +80,18 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
     );
     let (near_curves, closed_line) = near_side?;
     let from_rest_curves = rest_side?;
-    let drawn_before: Vec<bool> = figures.iter().map(|f| covered(f, &near_curves)).collect();
+    let drawn_before: Vec<bool> = figures.iter().map(|f| f.covered_by(&near_curves)).collect();
     // The curves in the configurations' order.
     let curves = thesis_figures::in_order(
         near_curves.into_iter().chain(from_rest_curves).collect(),
         &configurations,
     );
 
-    let (law1_omega, _) = law1_second_peak(&curves);
-    let law1_history = History {
-        stem: HISTORY_STEMS[1],
-        heading: "Figs. 19/20: law 1",
-        configuration: Configuration::Law1,
-        omega_rad_s: law1_omega,
-        about: format!(
-            "law 1 at its second peak, {:.3} Hz (Figs. 19/20)",
-            law1_omega / TAU
-        ),
-    };
+    let law1_omega = law1_history.omega_rad_s(&curves);
     let file = |name: &str| outs.file(name);
     let (rest, law1_line) = rayon::join(
         || -> anyhow::Result<()> {
-            file("transmissibility.csv")?.write(
+            file(thesis_figures::CURVES_FILE)?.write(
                 &format!("every curve's points, CSV, {} rows", rows(&curves)),
                 |w| sweep_csv::write(&curves, w),
             )?;
@@ -200,13 +101,14 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
                 .filter(|(_, done)| !**done)
                 .try_for_each(|(f, _)| draw_figure(f, &curves, &outs))
         },
-        || run_history(&base, &law1_history, &outs),
+        || run_history(&base, &law1_history, law1_omega, &outs),
     );
     rest?;
     let history_lines = [closed_line, law1_line?];
 
     let md = summary_markdown(&base, &grid, &curves, &history_lines);
-    file("summary.md")?.write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
+    file(thesis_figures::SUMMARY_FILE)?
+        .write("the summary, Markdown", |w| w.write_all(md.as_bytes()))?;
 
     for w in point_warnings(&curves) {
         eprintln!("warning: {SOURCE}: {w}");
@@ -218,68 +120,40 @@ pub fn run(a: &FiguresArgs) -> anyhow::Result<()> {
 /// Where the figures' configurations come from, for the messages.
 const SOURCE: &str = "the embedded thesis vehicle";
 
-/// Whether every configuration of `fig` is among `curves`.
-fn covered(fig: &Figure, curves: &[Curve]) -> bool {
-    fig.configurations.iter().all(|c| {
-        curves
-            .iter()
-            .any(|k| k.configuration == SweepCurve::from(*c))
-    })
-}
-
 /// A figure's CSV, PNG and SVG from the curves.
-fn draw_figure(fig: &Figure, curves: &[Curve], outs: &Folder) -> anyhow::Result<()> {
+fn draw_figure(fig: &FrequencyFigure, curves: &[Curve], outs: &Folder) -> anyhow::Result<()> {
     let file = |name: &str| outs.file(name);
-    let chosen: Vec<Curve> = fig
-        .configurations
-        .iter()
-        .filter_map(|c| {
-            curves
-                .iter()
-                .find(|k| k.configuration == SweepCurve::from(*c))
-                .cloned()
-        })
-        .collect();
+    let chosen = fig.curves(curves);
     file(&format!("{}.csv", fig.stem))?.write(
         &format!("{}: the data, CSV, {} rows", fig.about, rows(&chosen)),
         |w| sweep_csv::write(&chosen, w),
     )?;
-    let series = match fig.quantity {
-        Quantity::Transmissibility => transmissibility_series(&chosen, fig.subject),
-        Quantity::DominantRatio => series_of(&chosen, fig.subject, |p| p.dominant_ratio),
-    };
-    let y_desc = match fig.quantity {
-        Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
-        Quantity::DominantRatio => "dominant response / driving frequency (–)",
-    };
+    let quantity = fig.quantity;
+    let series = series_of(&chosen, fig.subject, |p| quantity.of(p));
     ["png", "svg"].par_iter().try_for_each(|ext| {
         plot::frequency_plot(
             file(&format!("{}.{ext}", fig.stem))?,
             fig.about,
             &FrequencyPlot {
                 title: &fig.title,
-                y_desc,
+                y_desc: quantity.axis(),
                 reference_y: Some(1.0),
                 series: &series,
-                legend_lower_left: fig.quantity == Quantity::DominantRatio,
+                legend_lower_left: quantity == Quantity::DominantRatio,
             },
         )
     })
 }
 
-/// A time history `figures` draws: a whole 12 s run of one configuration.
-struct History {
-    stem: &'static str,
-    heading: &'static str,
-    configuration: Configuration,
-    omega_rad_s: f64,
-    about: String,
-}
-
 /// Runs a time history and writes its CSV, PNG and SVG; its line for the summary.
-fn run_history(base: &Parameters, h: &History, outs: &Folder) -> anyhow::Result<String> {
+fn run_history(
+    base: &Parameters,
+    h: &HistoryFigure,
+    omega: f64,
+    outs: &Folder,
+) -> anyhow::Result<String> {
     let file = |name: &str| outs.file(name);
-    let (stem, about, omega) = (h.stem, &h.about, h.omega_rad_s);
+    let (stem, about) = (h.stem, &h.about(Some(omega)));
     let p = history_parameters(base, h.configuration, DEFAULT_OPEN_DIAMETER_M, omega)
         .expect("a simulated configuration");
     let mut samples: Vec<Sample> = Vec::new();
@@ -345,24 +219,6 @@ fn run_history(base: &Parameters, h: &History, outs: &Folder) -> anyhow::Result<
         "- `{stem}`: {about}; T = {t:.4}; sprung-mass response {}",
         body.describe(4)
     ))
-}
-
-/// The stems of the time histories.
-const HISTORY_STEMS: [&str; 2] = [
-    "fig11-12-time-history-1.3hz",
-    "fig19-20-law1-high-frequency",
-];
-
-/// Every file `figures` writes into its folder.
-fn file_names(figures: &[Figure]) -> Vec<String> {
-    let mut names = vec!["transmissibility.csv".to_string()];
-    for stem in figures.iter().map(|f| f.stem).chain(HISTORY_STEMS) {
-        for ext in ["csv", "png", "svg"] {
-            names.push(format!("{stem}.{ext}"));
-        }
-    }
-    names.push("summary.md".to_string());
-    names
 }
 
 /// The rows of the curves' CSV.

@@ -99,3 +99,9 @@ def stiffness(params: NativeParameters, frequencies_hz: list[float], amplitude_m
     `{column: values}`, the columns of `stiffness --out` then the other fields of
     each point.
     """
+
+def figures() -> list[dict[str, Any]]:
+    """The figures `airspring figures` draws, in its order: `[{stem, kind, title,
+    about, configurations, subject, quantity, drive, files}]` (`kind`:
+    `"frequency"` or `"time-history"`).
+    """

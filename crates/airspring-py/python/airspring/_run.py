@@ -42,6 +42,37 @@ def describe(what: str) -> dict[str, str]:
     return dict(_NAMES[what])
 
 
+@dataclasses.dataclass(frozen=True)
+class Figure:
+    """One of the thesis's figures ``airspring figures`` draws (a frozen dataclass; the
+    library's catalogue): ``stem`` (its files' name), ``kind`` (``"frequency"``: curves
+    against driving frequency; ``"time-history"``: one 12 s run), ``title``, ``about``,
+    ``configurations`` (the curves, ``airspring.CONFIGURATIONS`` names), ``subject``
+    (the one it is about, or None), ``quantity`` (the ``SWEEP_COLUMNS`` column a
+    frequency figure draws), ``drive`` (where a time history is driven) and ``files``
+    (what ``figures --out`` writes for it)."""
+
+    stem: str
+    kind: str
+    title: str
+    about: str
+    configurations: tuple[str, ...]
+    subject: str | None
+    quantity: str | None
+    drive: str | None
+    files: tuple[str, ...]
+
+
+def figures() -> tuple[Figure, ...]:
+    """The figures ``airspring figures`` draws, in its order: a frequency figure's data
+    are the rows of :func:`sweep` of the thesis vehicle whose ``configuration`` is one
+    of its ``configurations``, its ``quantity`` against ``frequency_hz``."""
+    return tuple(
+        Figure(**{**f, "configurations": tuple(f["configurations"]), "files": tuple(f["files"])})
+        for f in _native.figures()
+    )
+
+
 def _params(params: Any, what: str = "params") -> Parameters:
     if params is None:
         return Parameters.thesis()

@@ -167,6 +167,7 @@ NATIVE_RETURNS: dict[str, str] = {
     "optimize": "dict[str, Any]",
     "frequency_grid": "list[float]",
     "stiffness": "dict[str, Any]",
+    "figures": "list[dict[str, Any]]",
     "NativeParameters.thesis": "NativeParameters",
     "NativeParameters.from_toml": "NativeParameters",
     "NativeParameters.from_thesis_input": "NativeParameters",

@@ -20,7 +20,7 @@ use crate::measure::welch::{self, ResponsePoint};
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
 use crate::run::{simulate_with, RunReport};
-use crate::table::{Cell, Column, ResultTable};
+use crate::table::{col, Cell, Column, ResultTable};
 
 /// Output interval of a ride's samples: 1 kHz, ten times the top of Wk's band.
 pub const RIDE_OUTPUT_INTERVAL_S: f64 = 1e-3;
@@ -138,10 +138,6 @@ impl Ride {
 /// A column of the ride table and its value of a ride (whose run started at the
 /// time given, s).
 type RideColumn = (Column, fn(&Ride, f64) -> Cell);
-
-const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
-    Column { name, unit, doc }
-}
 
 /// The ride table's columns (`airspring ride --out`, its JSON, Python's `ride`):
 /// one row per configuration and speed, units in every name. The one place a ride

@@ -1,8 +1,10 @@
 //! The analysis behind the thesis's figures (`airspring figures`), on the embedded
 //! thesis vehicle: which curves are swept as a continuation and which from rest,
 //! the refinement of each curve around its peak, law 1's second peak, the thesis's
-//! findings checked on the curves, and a time history's body frequency. Drawing
-//! and files are the caller's; this is what any front end (CLI, Python) shares.
+//! findings checked on the curves, a time history's body frequency, and the
+//! catalogue of the figures (which exist, their titles and files, what each
+//! draws: [`frequency_figures`], [`HISTORY_FIGURES`], [`file_names`]). Drawing and
+//! writing are the caller's; this is what any front end (CLI, Python) shares.
 
 use std::f64::consts::TAU;
 use std::fmt;
@@ -11,11 +13,13 @@ use rayon::prelude::*;
 
 use crate::analysis::continuation::{sweep_continued, Direction};
 use crate::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepSpec,
+    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint, SweepSpec,
+    DEFAULT_OPEN_DIAMETER_M,
 };
 use crate::measure::spectrum::dominant_frequency_hz;
 use crate::params::{Configuration, IntegratorKind, Parameters};
 use crate::run::Sample;
+use crate::units::M_PER_IN;
 
 /// The sweep's range (rad/s): below the accumulated resonance (~6 rad/s) to well
 /// above the closed one (~10 rad/s) and law 1's subharmonic branches.
@@ -419,4 +423,234 @@ impl BodyFrequency {
             )
         )
     }
+}
+
+/// What a frequency figure draws against the driving frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// The thesis's reported transmissibility.
+    Transmissibility,
+    /// The body's dominant response frequency over the driving frequency.
+    DominantRatio,
+}
+
+impl Quantity {
+    /// Its column of the sweep table.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Transmissibility => "transmissibility",
+            Quantity::DominantRatio => "dominant_ratio",
+        }
+    }
+
+    /// Its axis, in words.
+    pub fn axis(self) -> &'static str {
+        match self {
+            Quantity::Transmissibility => "transmissibility T = x_s / x_t amplitude (–)",
+            Quantity::DominantRatio => "dominant response / driving frequency (–)",
+        }
+    }
+
+    /// Its value at a point (none where the point has none).
+    pub fn of(self, p: &SweepPoint) -> Option<f64> {
+        match self {
+            Quantity::Transmissibility => Some(p.transmissibility),
+            Quantity::DominantRatio => p.dominant_ratio,
+        }
+    }
+}
+
+/// One of the figures against frequency: which curves, what of them, its files'
+/// stem (`STEM.csv`, `.png`, `.svg`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyFigure {
+    /// The files' stem.
+    pub stem: &'static str,
+    /// The plot's title.
+    pub title: String,
+    /// Its curves, in the legend's order.
+    pub configurations: Vec<Configuration>,
+    /// The configuration it is about, drawn as its subject.
+    pub subject: Option<Configuration>,
+    /// What it draws.
+    pub quantity: Quantity,
+    /// One line on what it shows.
+    pub about: &'static str,
+}
+
+impl FrequencyFigure {
+    /// Whether every configuration of the figure is among `curves`.
+    pub fn covered_by(&self, curves: &[Curve]) -> bool {
+        self.configurations.iter().all(|c| {
+            curves
+                .iter()
+                .any(|k| k.configuration == SweepCurve::from(*c))
+        })
+    }
+
+    /// The figure's curves among `curves`, in its order.
+    pub fn curves(&self, curves: &[Curve]) -> Vec<Curve> {
+        self.configurations
+            .iter()
+            .filter_map(|c| {
+                curves
+                    .iter()
+                    .find(|k| k.configuration == SweepCurve::from(*c))
+                    .cloned()
+            })
+            .collect()
+    }
+}
+
+/// The figures against frequency, on `base` ([`base_parameters`]; the cut-off's
+/// title names its frequency).
+pub fn frequency_figures(base: &Parameters) -> Vec<FrequencyFigure> {
+    use Configuration::{Accumulated, Closed, Law1, Law2, Law2Cutoff, Mechanical};
+    let d_in = DEFAULT_OPEN_DIAMETER_M / M_PER_IN;
+    let figure =
+        |stem, title: String, configurations: &[Configuration], subject, quantity, about| {
+            FrequencyFigure {
+                stem,
+                title,
+                configurations: configurations.to_vec(),
+                subject,
+                quantity,
+                about,
+            }
+        };
+    vec![
+        figure(
+            "fig13-16-accumulated-vs-closed",
+            format!("Figs. 13/16: accumulated ({d_in} in orifice) vs non-accumulated spring"),
+            &[Closed, Accumulated],
+            None,
+            Quantity::Transmissibility,
+            "transmissibility, accumulated vs non-accumulated (Figs. 13/16)",
+        ),
+        figure(
+            "fig18-law1",
+            "Fig. 18: control law 1 (closed above equilibrium) vs passive".into(),
+            &[Law1, Closed, Accumulated],
+            Some(Law1),
+            Quantity::Transmissibility,
+            "law 1 against both passive cases (Fig. 18)",
+        ),
+        figure(
+            "fig18-law1-dominant-ratio",
+            "Law 1: dominant response frequency / driving frequency".into(),
+            &[Law1, Closed],
+            Some(Law1),
+            Quantity::DominantRatio,
+            "law 1's subharmonics: dominant_ratio against frequency",
+        ),
+        figure(
+            "fig22-law2",
+            "Fig. 22: control law 2 (closed moving away from equilibrium) vs passive".into(),
+            &[Law2, Closed, Accumulated],
+            Some(Law2),
+            Quantity::Transmissibility,
+            "law 2 against both passive cases (Fig. 22)",
+        ),
+        figure(
+            "law2-cutoff",
+            format!(
+                "Conclusions: law 2 with control cut off above {} rad/s (1.5 Hz)",
+                base.control.cutoff_rad_s
+            ),
+            &[Law2Cutoff, Law2, Closed, Accumulated],
+            Some(Law2Cutoff),
+            Quantity::Transmissibility,
+            "law 2 with the cut-off, the conclusions' proposal",
+        ),
+        figure(
+            "fig23-air-vs-mechanical",
+            "Fig. 23: air spring vs mechanical spring and dashpot".into(),
+            &[Closed, Mechanical],
+            None,
+            Quantity::Transmissibility,
+            "the closed air spring against the linear reference (Fig. 23)",
+        ),
+    ]
+}
+
+/// Where a time history is driven.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drive {
+    /// At the thesis's sample case, [`SAMPLE_HZ`].
+    SampleHz,
+    /// At law 1's second peak on its curve ([`law1_second_peak`]).
+    Law1SecondPeak,
+}
+
+/// A time history the figures draw: a whole 12 s run of one configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HistoryFigure {
+    /// The files' stem (`STEM.csv`, `.png`, `.svg`).
+    pub stem: &'static str,
+    /// The plot's heading (its title adds the frequency and T).
+    pub heading: &'static str,
+    /// The configuration run.
+    pub configuration: Configuration,
+    /// Where it is driven.
+    pub drive: Drive,
+}
+
+/// The time histories: the non-accumulated spring at 1.3 Hz (Figs. 11/12), law 1
+/// at its second peak (Figs. 19/20).
+pub const HISTORY_FIGURES: [HistoryFigure; 2] = [
+    HistoryFigure {
+        stem: "fig11-12-time-history-1.3hz",
+        heading: "Figs. 11/12: non-accumulated spring",
+        configuration: Configuration::Closed,
+        drive: Drive::SampleHz,
+    },
+    HistoryFigure {
+        stem: "fig19-20-law1-high-frequency",
+        heading: "Figs. 19/20: law 1",
+        configuration: Configuration::Law1,
+        drive: Drive::Law1SecondPeak,
+    },
+];
+
+impl HistoryFigure {
+    /// Its driving frequency (rad/s): law 1's second peak is on `curves`; the sample
+    /// case needs none.
+    pub fn omega_rad_s(&self, curves: &[Curve]) -> f64 {
+        match self.drive {
+            Drive::SampleHz => TAU * SAMPLE_HZ,
+            Drive::Law1SecondPeak => law1_second_peak(curves).0,
+        }
+    }
+
+    /// One line on what it shows, driven at `omega_rad_s` (`None`: not yet known).
+    pub fn about(&self, omega_rad_s: Option<f64>) -> String {
+        match (self.drive, omega_rad_s) {
+            (Drive::SampleHz, _) => {
+                "x_s, x_t and z of the non-accumulated spring at 1.3 Hz (Figs. 11/12)".to_string()
+            }
+            (Drive::Law1SecondPeak, Some(w)) => {
+                format!("law 1 at its second peak, {:.3} Hz (Figs. 19/20)", w / TAU)
+            }
+            (Drive::Law1SecondPeak, None) => "law 1 at its second peak (Figs. 19/20)".to_string(),
+        }
+    }
+}
+
+/// The CSV of every curve the figures sweep.
+pub const CURVES_FILE: &str = "transmissibility.csv";
+/// The figures' summary, Markdown.
+pub const SUMMARY_FILE: &str = "summary.md";
+
+/// Every file the figures write: [`CURVES_FILE`], each figure's and time history's
+/// CSV, PNG and SVG, [`SUMMARY_FILE`].
+pub fn file_names(figures: &[FrequencyFigure]) -> Vec<String> {
+    let mut names = vec![CURVES_FILE.to_string()];
+    let stems = figures.iter().map(|f| f.stem);
+    for stem in stems.chain(HISTORY_FIGURES.iter().map(|h| h.stem)) {
+        for ext in ["csv", "png", "svg"] {
+            names.push(format!("{stem}.{ext}"));
+        }
+    }
+    names.push(SUMMARY_FILE.to_string());
+    names
 }

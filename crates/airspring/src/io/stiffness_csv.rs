@@ -5,11 +5,7 @@
 use std::io::Write;
 
 use crate::analysis::stiffness::StiffnessPoint;
-use crate::table::{Cell, Column, ColumnOf, ResultTable};
-
-const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
-    Column { name, unit, doc }
-}
+use crate::table::{col, Cell, ColumnOf, ResultTable};
 
 /// The columns of `stiffness --out`, in order.
 pub const STIFFNESS_COLUMNS: [ColumnOf<StiffnessPoint>; 5] = [

@@ -7,14 +7,10 @@
 use std::io::Write;
 
 use crate::analysis::sweep::{Curve, SweepPoint};
-use crate::table::{Cell, Column, ResultTable};
+use crate::table::{col, Cell, Column, ResultTable};
 
 /// A column of the sweep table and its value at a curve's point.
 pub type SweepColumn = (Column, fn(&Curve, &SweepPoint) -> Cell);
-
-const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
-    Column { name, unit, doc }
-}
 
 /// The sweep table's columns: the one place a sweep's output is declared.
 pub const SWEEP_COLUMNS: [SweepColumn; 11] = [

@@ -3,7 +3,7 @@
 use airspring::analysis::thesis_figures::{
     self, frequency_figures, Drive, HISTORY_FIGURES, SAMPLE_HZ,
 };
-use airspring::params::{IntegratorKind, Named};
+use airspring::params::IntegratorKind;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 

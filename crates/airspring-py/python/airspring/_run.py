@@ -28,7 +28,8 @@ LEVELLING_COLUMNS: tuple[str, ...] = tuple(_NAMES["levelling_columns"])
 SWEEP_COLUMNS: tuple[str, ...] = tuple(_NAMES["sweep_columns"])
 RIDE_COLUMNS: tuple[str, ...] = tuple(_NAMES["ride_columns"])
 STIFFNESS_COLUMNS: tuple[str, ...] = tuple(_NAMES["stiffness_columns"])
-_STIFFNESS_EXTRA = ("gas_work_per_cycle_j", "stored_energy_change_j", "mean_force_n", "cycles", "steady")
+#: What ``stiffness()`` adds after ``STIFFNESS_COLUMNS`` (the library's table).
+_STIFFNESS_EXTRA: tuple[str, ...] = tuple(_NAMES["stiffness_detail_columns"])
 
 
 
@@ -39,6 +40,37 @@ def describe(what: str) -> dict[str, str]:
     if what not in ("laws", "integrators", "configurations", "metrics", "objectives"):
         raise InputError(f"describe({what!r}): expected 'laws', 'integrators', 'configurations', 'metrics' or 'objectives'")
     return dict(_NAMES[what])
+
+
+@dataclasses.dataclass(frozen=True)
+class Figure:
+    """One of the thesis's figures ``airspring figures`` draws (a frozen dataclass; the
+    library's catalogue): ``stem`` (its files' name), ``kind`` (``"frequency"``: curves
+    against driving frequency; ``"time-history"``: one 12 s run), ``title``, ``about``,
+    ``configurations`` (the curves, ``airspring.CONFIGURATIONS`` names), ``subject``
+    (the one it is about, or None), ``quantity`` (the ``SWEEP_COLUMNS`` column a
+    frequency figure draws), ``drive`` (where a time history is driven) and ``files``
+    (what ``figures --out`` writes for it)."""
+
+    stem: str
+    kind: str
+    title: str
+    about: str
+    configurations: tuple[str, ...]
+    subject: str | None
+    quantity: str | None
+    drive: str | None
+    files: tuple[str, ...]
+
+
+def figures() -> tuple[Figure, ...]:
+    """The figures ``airspring figures`` draws, in its order: a frequency figure's data
+    are the rows of :func:`sweep` of the thesis vehicle whose ``configuration`` is one
+    of its ``configurations``, its ``quantity`` against ``frequency_hz``."""
+    return tuple(
+        Figure(**{**f, "configurations": tuple(f["configurations"]), "files": tuple(f["files"])})
+        for f in _native.figures()
+    )
 
 
 def _params(params: Any, what: str = "params") -> Parameters:

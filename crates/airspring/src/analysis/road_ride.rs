@@ -20,7 +20,7 @@ use crate::measure::welch::{self, ResponsePoint};
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
 use crate::run::{simulate_with, RunReport};
-use crate::table::{Cell, Column, ResultTable};
+use crate::table::{col, Cell, Column, ResultTable};
 
 /// Output interval of a ride's samples: 1 kHz, ten times the top of Wk's band.
 pub const RIDE_OUTPUT_INTERVAL_S: f64 = 1e-3;
@@ -138,10 +138,6 @@ impl Ride {
 /// A column of the ride table and its value of a ride (whose run started at the
 /// time given, s).
 type RideColumn = (Column, fn(&Ride, f64) -> Cell);
-
-const fn col(name: &'static str, unit: &'static str, doc: &'static str) -> Column {
-    Column { name, unit, doc }
-}
 
 /// The ride table's columns (`airspring ride --out`, its JSON, Python's `ride`):
 /// one row per configuration and speed, units in every name. The one place a ride
@@ -592,8 +588,14 @@ mod table_tests {
     use super::*;
 
     #[test]
-    fn the_ride_table_has_the_csv_columns() {
-        let names: Vec<&str> = RIDE_COLUMNS.iter().map(|(c, _)| c.name).collect();
-        assert_eq!(names, crate::io::ride_csv::COLUMNS);
+    fn the_ride_table_keeps_the_csv_header() {
+        // `ride --out`'s header, which scripts read by name and position.
+        assert_eq!(
+            crate::table::names_of(&RIDE_COLUMNS).join(","),
+            "configuration,speed_m_s,body_accel_rms_m_s2,body_accel_wk_rms_m_s2,vdv_wk_m_s1_75,\
+             crest_factor,mtvv_wk_m_s2,travel_rms_m,travel_min_m,travel_max_m,\
+             stroke_limit_contacts,tire_force_dynamic_rms_n,tire_load_ratio_rms,\
+             liftoff_fraction,duration_s,rhs_evaluations,events"
+        );
     }
 }

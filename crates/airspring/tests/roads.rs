@@ -2,6 +2,8 @@
 //! independent reference: ISO 8608's Gd(n), linear random-vibration theory, the
 //! ISO 2631-1 table of Wk, closed forms, convergence.
 
+mod common;
+
 use std::f64::consts::TAU;
 
 use airspring::analysis::linear_ride::LinearQuarterCar;
@@ -58,25 +60,13 @@ fn the_generated_road_lies_on_gd_in_every_octave_and_its_rms_is_the_integral() {
         .records()
         .map(|r| r.unwrap()[column].parse().unwrap())
         .collect();
-    let (n, g) = welch::psd(&z, 1.0 / dx, (2000.0 / dx) as usize).unwrap();
-    let dn = n[1] - n[0];
-    let mut lo = 0.011;
     let mut worst: f64 = 0.0;
-    while lo * 2.0 <= 2.83 + 1e-9 {
-        let hi = lo * 2.0;
-        let measured: f64 = n
-            .iter()
-            .zip(&g)
-            .filter(|(f, _)| **f >= lo && **f < hi)
-            .map(|(_, p)| p * dn)
-            .sum();
-        let expected = spec.band_variance_m2(lo, hi);
+    for (lo, hi, measured, expected) in common::octaves_against_gd(&z, dx, 2000.0, &spec) {
         let rel = measured / expected - 1.0;
         println!(
             "octave {lo:.4}–{hi:.4} cycles/m: {measured:.4e} vs ∫Gd {expected:.4e} m² ({rel:+.3})"
         );
         worst = worst.max(rel.abs());
-        lo = hi;
     }
     assert!(worst < 0.15, "an octave is {worst} off Gd");
     let rms = (z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64).sqrt();

@@ -72,7 +72,7 @@ class OrificeSection(Section):
 class TerrainSection(Section):
     """The `[terrain]` keys."""
     kind: str
-    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine), "flat" (level ground for run.duration_s)."""
+    """Road input: "sine" (the thesis's cam, z = a sin(w t)), "iso8608" (random road of a class), "profile" (measured, from profile_file), "bump" (half-cosine bump or pothole), "step", "chirp" (swept sine), "flat" (level ground for run.duration_s), "twist" (opposite sines left and right: warp)."""
     omega_rad_s: float
     """Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."""
     amplitude_m: float
@@ -94,7 +94,7 @@ class TerrainSection(Section):
     seed: float
     """Seed of the random phases (ChaCha8): one seed, one road, on every machine."""
     profile_file: str
-    """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile"."""
+    """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile". Two tracks: left_height_m and right_height_m (or _mm) in place of height_m."""
     interpolation: str
     """Between profile points: "linear" (kinks met exactly) or "monotone-cubic" (Fritsch-Carlson, C1)."""
     height_m: float
@@ -111,6 +111,10 @@ class TerrainSection(Section):
     """Time over which the chirp sweeps from f1 to f2; a ride on a chirp lasts this long."""
     sweep: str
     """Chirp sweep: "linear" or "log" (equal time per octave)."""
+    tracks: str
+    """Two tracks of an iso8608 road: "correlated" (one isotropic surface, coherence 1 at long wavelengths, 0 at short) or "identical" (both the single-track road). A quarter car runs on the left track."""
+    side: str
+    """Tracks a bump or step lies on: "both", "left" or "right" (the other level). A quarter car runs on the left track."""
 
 class RunSection(Section):
     """The `[run]` keys."""

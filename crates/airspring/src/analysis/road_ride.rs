@@ -17,6 +17,7 @@ use crate::error::{Error, TerrainError};
 use crate::excitation::{AnyTerrain, Profile, Terrain};
 use crate::limits::{MAX_RIDE_SPEEDS, MAX_RIDE_STUDY_ROWS};
 use crate::measure::welch::{self, ResponsePoint};
+use crate::params::names::RoadSide;
 use crate::params::{IntegratorKind, Parameters, TerrainKind};
 use crate::physics::AnyFlow;
 use crate::run::{simulate_with, RunReport};
@@ -536,7 +537,13 @@ pub fn response_undefined(p: &Parameters, profile: Option<&Profile>) -> Option<S
     };
     match t.kind {
         TerrainKind::Flat => Some("a flat road has no height to respond to".to_string()),
-        TerrainKind::Sine | TerrainKind::Chirp => zero("terrain.amplitude_m", t.amplitude_m),
+        TerrainKind::Sine | TerrainKind::Chirp | TerrainKind::Twist => {
+            zero("terrain.amplitude_m", t.amplitude_m)
+        }
+        TerrainKind::Bump | TerrainKind::Step if t.side == RoadSide::Right => Some(format!(
+            "terrain.side = \"right\": the {} is on the right track, and a quarter car runs on the left, which is level",
+            t.kind
+        )),
         TerrainKind::Bump | TerrainKind::Step => zero("terrain.height_m", t.height_m),
         TerrainKind::Iso8608 => zero("terrain.gd_n0_m3", t.gd_n0_used_m3()),
         TerrainKind::Profile => profile.and_then(|pr| {

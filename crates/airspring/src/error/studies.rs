@@ -195,4 +195,12 @@ pub enum TerrainError {
         /// The value.
         value: f64,
     },
+    /// The distance between a two-track road's tracks is not a width.
+    #[error("the two tracks' distance {track_m} m (the vehicle's front track) must be a finite number >= 0 and at most {max_m} m")]
+    TrackWidth {
+        /// The distance asked for (m).
+        track_m: f64,
+        /// The widest road ([`crate::excitation::two_track::MAX_TRACK_M`], m).
+        max_m: f64,
+    },
 }

@@ -28,6 +28,13 @@
 //! error `≈ (2π Δx n)⁴/384` — below 1e-4 at the band's top with `Δx ≤ 1/(16 n2)`.
 //! The grid is synthesised with rustfft's scalar planner, whose arithmetic does not
 //! depend on the processor's vector instructions. The road repeats after L.
+//!
+//! **Two tracks** (MODEL.md "Two-track roads"): the left track is the road above;
+//! the right, `track_m` away on the same isotropic surface, has the same
+//! amplitudes and the phases `φ_k ± arccos ρ(n_k)` (signs from the seed's second
+//! ChaCha8 stream), [`isotropic_correlation`] being the surface's real
+//! cross-spectrum over its PSD: each track's PSD is Gd(n), and their
+//! cross-spectrum's real part is ρ Gd(n) harmonic by harmonic.
 
 use std::f64::consts::TAU;
 use std::sync::Arc;
@@ -74,6 +81,26 @@ impl Iso8608Spec {
         }
     }
 
+    /// The harmonics of the right track, `track_m` to the right of the left one
+    /// ([`Self::harmonics`]): the same `n_k` and `A_k`, the phases `φ_k + s_k
+    /// arccos ρ(n_k)` with `s_k = ±1` drawn from the seed's second stream, so
+    /// that the cross-spectrum's real part is `ρ(n_k) A_k²/2` and the imaginary
+    /// part, `±sqrt(1 − ρ²) A_k²/2`, averages out over a band.
+    pub fn right_harmonics(&self, track_m: f64) -> Vec<(f64, f64, f64)> {
+        let mut signs = ChaCha8Rng::seed_from_u64(self.seed);
+        signs.set_stream(1);
+        self.harmonics()
+            .into_iter()
+            .map(|(n, a, phase)| {
+                let shift = isotropic_correlation(self.waviness, n, track_m)
+                    .clamp(-1.0, 1.0)
+                    .acos();
+                let sign = if signs.gen::<bool>() { 1.0 } else { -1.0 };
+                (n, a, phase + sign * shift)
+            })
+            .collect()
+    }
+
     /// The harmonics `(n_k, A_k, φ_k)` of the road, in increasing n.
     pub fn harmonics(&self) -> Vec<(f64, f64, f64)> {
         let l = self.length_m;
@@ -90,6 +117,84 @@ impl Iso8608Spec {
             })
             .collect()
     }
+}
+
+/// The coherence function of two parallel tracks `track_m` apart on a
+/// homogeneous isotropic surface whose tracks have the PSD `Gd(n) ∝ n^−w`
+/// (Dodds & Robson 1973, J. Sound Vib. 31(2)): the real cross-spectrum over the
+/// PSD,
+///
+/// ```text
+/// ρ(n) = 2/Γ(ν) (x/2)^ν K_ν(x),     x = 2π n track_m,   ν = w/2
+/// ```
+///
+/// (`2π n B K₁(2π n B)` for w = 2, `exp(−2π n B)` for w = 1), from the surface's
+/// 2-D spectrum `∝ |κ|^−(w+1)` and Basset's integral (DLMF 10.32.11). 1 at long
+/// wavelengths, → 0 at short; the squared coherence is `ρ²`. w = 0 is the limit
+/// ν → 0: independent tracks.
+pub fn isotropic_correlation(waviness: f64, n_cycles_m: f64, track_m: f64) -> f64 {
+    let nu = 0.5 * waviness;
+    let x = TAU * n_cycles_m * track_m.abs();
+    if x == 0.0 {
+        return 1.0;
+    }
+    if nu <= 0.0 || x > 700.0 {
+        return 0.0;
+    }
+    2.0 * scaled_bessel_k(nu, x) / gamma(nu)
+}
+
+/// `(x/2)^ν K_ν(x)` for `ν > 0, x > 0`, from `K_ν(x) = ∫₀^∞ e^(−x cosh t) cosh(νt) dt`
+/// by the trapezoid rule: the integrand is analytic in the strip |Im t| < π/2 and
+/// falls off doubly exponentially, so a step of 0.05 leaves an error far below
+/// round-off (the tests check K₁, K₂, K_½ to 1e-13).
+fn scaled_bessel_k(nu: f64, x: f64) -> f64 {
+    const H: f64 = 0.05;
+    let log_scale = nu * (0.5 * x).ln();
+    let log_term = |t: f64| -> f64 {
+        // ln(e^(−x cosh t) cosh(νt) (x/2)^ν), cosh(νt) as e^(νt)(1 + e^(−2νt))/2.
+        -x * t.cosh() + nu * t + (0.5 * (1.0 + (-2.0 * nu * t).exp())).ln() + log_scale
+    };
+    let mut sum = 0.5 * log_term(0.0).exp();
+    let mut peak = log_term(0.0);
+    for k in 1..100_000 {
+        let t = k as f64 * H;
+        let l = log_term(t);
+        peak = peak.max(l);
+        sum += l.exp();
+        // Past the peak and 40 e-folds below it: the rest adds < 1e-17.
+        if x * t.sinh() > nu && l < peak - 40.0 {
+            break;
+        }
+    }
+    sum * H
+}
+
+/// Γ(z) for z > 0 (Lanczos, g = 7, 9 terms: relative error ~1e-15).
+fn gamma(z: f64) -> f64 {
+    const G: f64 = 7.0;
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if z < 0.5 {
+        // Reflection: Γ(z) Γ(1 − z) = π / sin(πz).
+        return std::f64::consts::PI / ((std::f64::consts::PI * z).sin() * gamma(1.0 - z));
+    }
+    let z = z - 1.0;
+    let mut a = C[0];
+    let t = z + G + 0.5;
+    for (i, c) in C.iter().enumerate().skip(1) {
+        a += c / (z + i as f64);
+    }
+    (TAU).sqrt() * t.powf(z + 0.5) * (-t).exp() * a
 }
 
 /// A road known on a periodic grid by its heights and slopes, interpolated by
@@ -146,6 +251,11 @@ pub fn grid_nodes(length_m: f64, n2_cycles_m: f64) -> f64 {
 /// The grid of a road: heights and slopes at `M` nodes over one length, by one
 /// inverse FFT of the harmonics (see the module documentation).
 pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
+    synthesise_harmonics(spec, &spec.harmonics())
+}
+
+/// The grid of `harmonics` on the road of `spec` (its length and band).
+fn synthesise_harmonics(spec: &Iso8608Spec, harmonics: &[(f64, f64, f64)]) -> HermiteGrid {
     let l = spec.length_m;
     let n2 = spec.band_cycles_m.1;
     let m = (grid_nodes(l, n2).ceil() as usize)
@@ -157,7 +267,7 @@ pub fn synthesise(spec: &Iso8608Spec) -> HermiteGrid {
     // Z + i D gives z in its real part and dz/dx in its imaginary part.
     let mut spectrum = vec![Complex64::new(0.0, 0.0); m];
     let i = Complex64::new(0.0, 1.0);
-    for (n, a, phi) in spec.harmonics() {
+    for &(n, a, phi) in harmonics {
         let k = (n * l).round() as usize;
         if k == 0 || 2 * k >= m {
             continue;
@@ -191,6 +301,16 @@ impl RandomRoad {
     pub fn new(spec: Iso8608Spec, speed_m_s: f64) -> Self {
         Self {
             grid: Arc::new(synthesise(&spec)),
+            spec,
+            speed_m_s,
+        }
+    }
+
+    /// The right track of the road of `spec`, `track_m` to the right of its left
+    /// track ([`Self::new`]), to be driven at `speed_m_s`.
+    pub fn right_track(spec: Iso8608Spec, track_m: f64, speed_m_s: f64) -> Self {
+        Self {
+            grid: Arc::new(synthesise_harmonics(&spec, &spec.right_harmonics(track_m))),
             spec,
             speed_m_s,
         }
@@ -252,6 +372,47 @@ mod tests {
         }
         // Hermite error bound (2π Δx n2)⁴/384 ≈ 6e-5 of the top harmonic's amplitude.
         assert!(worst < 1e-4, "height error {worst} of the rms");
+    }
+
+    #[test]
+    fn the_coherence_is_the_closed_forms_of_k_nu() {
+        // K₁(1) = 0.601907230197235, K₂(1) = 1.624838898635177 (Abramowitz &
+        // Stegun Table 9.8); K_½(x) = sqrt(π/2x) e^(−x) makes w = 1 exp(−x).
+        let b = 1.0 / TAU; // x = n
+        assert!((isotropic_correlation(2.0, 1.0, b) - 0.601_907_230_197_235).abs() < 1e-13);
+        let k2 = 1.624_838_898_635_177;
+        assert!((isotropic_correlation(4.0, 1.0, b) - 0.5 * k2).abs() < 1e-13);
+        for x in [1e-4, 0.01, 0.3, 2.0, 10.0, 40.0] {
+            let r = isotropic_correlation(1.0, x, b);
+            assert!((r - (-x).exp()).abs() < 1e-13, "w = 1, x = {x}: {r}");
+        }
+        // 1 at long wavelengths, 0 at short, and monotone between.
+        let mut last = 1.0;
+        for k in 0..200 {
+            let n = 1e-4 * 1.07f64.powi(k);
+            let r = isotropic_correlation(2.0, n, 1.5);
+            assert!(r <= last + 1e-15 && r >= 0.0, "{n}: {r}");
+            last = r;
+        }
+        assert!(isotropic_correlation(2.0, 1e-4, 1.5) > 0.999);
+        assert!(isotropic_correlation(2.0, 2.83, 1.5) < 1e-9);
+        assert_eq!(isotropic_correlation(2.0, 1.0, 0.0), 1.0);
+        assert_eq!(isotropic_correlation(0.0, 1.0, 1.5), 0.0);
+    }
+
+    #[test]
+    fn the_right_track_keeps_the_amplitudes_and_shifts_the_phases_by_arccos_rho() {
+        let s = spec();
+        let (left, right) = (s.harmonics(), s.right_harmonics(1.5));
+        assert_eq!(left.len(), right.len());
+        let mut signs = [0, 0];
+        for (&(n, a, p), &(nr, ar, pr)) in left.iter().zip(&right) {
+            assert_eq!((n, a), (nr, ar));
+            let rho = isotropic_correlation(2.0, n, 1.5);
+            assert!(((pr - p).cos() - rho).abs() < 1e-12);
+            signs[usize::from(pr > p)] += 1;
+        }
+        assert!(signs[0] > 100 && signs[1] > 100, "{signs:?}");
     }
 
     #[test]

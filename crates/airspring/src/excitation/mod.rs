@@ -8,8 +8,11 @@
 //! - [`chirp`]: a linear or logarithmic swept sine;
 //! - [`FlatTerrain`]: level ground.
 //!
+//! - [`SineTerrain`] twice, opposite: the `twist` input of two tracks.
+//!
 //! [`AnyTerrain`] is the registry: the input a parameter set names
-//! ([`crate::params::TerrainKind`]).
+//! ([`crate::params::TerrainKind`]), on one track; [`AnyTwoTrack`] the same
+//! input on two tracks (MODEL.md "Two-track roads").
 
 pub mod bounds;
 pub mod bump;
@@ -26,11 +29,12 @@ pub use flat::FlatTerrain;
 pub use iso8608::{Iso8608Spec, RandomRoad};
 pub use profile::{Profile, ProfileRoad};
 pub use sine::SineTerrain;
-pub use two_track::{IdenticalTracks, Track, TwoTrackTerrain};
+pub use two_track::{AnyTwoTrack, IdenticalTracks, Track, TwoTrackTerrain};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::TerrainError;
+use crate::params::names::{RoadSide, TrackLayout};
 use crate::params::{Parameters, TerrainKind};
 
 /// Terrain height and its rate at one instant.
@@ -114,30 +118,62 @@ impl AnyTerrain {
         Self::with_profile(params, None)
     }
 
-    /// The terrain of a parameter set, with the points of its profile if it names one.
+    /// The terrain of a parameter set, with the points of its profile if it names
+    /// one: the left track of its two-track road ([`AnyTwoTrack`]), the one a
+    /// quarter car runs on.
     pub fn with_profile(
         params: &Parameters,
         profile: Option<&Profile>,
     ) -> Result<Self, TerrainError> {
+        Self::of_track(params, profile, Track::Left, 0.0)
+    }
+
+    /// One track of the road of a parameter set; the right one `track_m` to the
+    /// right of the left (only a correlated random road needs the distance).
+    fn of_track(
+        params: &Parameters,
+        profile: Option<&Profile>,
+        track: Track,
+        track_m: f64,
+    ) -> Result<Self, TerrainError> {
         let t = &params.terrain;
         let v = t.speed_m_s;
+        // A one-sided bump or step: the other track is level.
+        let on_track = match (t.side, track) {
+            (RoadSide::Both, _)
+            | (RoadSide::Left, Track::Left)
+            | (RoadSide::Right, Track::Right) => 1.0,
+            _ => 0.0,
+        };
         Ok(match t.kind {
             TerrainKind::Sine => AnyTerrain::Sine(SineTerrain {
                 amplitude_m: t.amplitude_m,
                 omega_rad_s: t.omega_rad_s,
             }),
-            TerrainKind::Iso8608 => AnyTerrain::Iso8608(RandomRoad::new(
-                Iso8608Spec {
+            TerrainKind::Twist => AnyTerrain::Sine(SineTerrain {
+                amplitude_m: match track {
+                    Track::Left => t.amplitude_m,
+                    Track::Right => -t.amplitude_m,
+                },
+                omega_rad_s: t.omega_rad_s,
+            }),
+            TerrainKind::Iso8608 => {
+                let spec = Iso8608Spec {
                     gd_n0_m3: t.gd_n0_used_m3(),
                     waviness: t.waviness,
                     band_cycles_m: (t.min_frequency_cycles_m, t.max_frequency_cycles_m),
                     length_m: t.length_m,
                     seed: t.seed,
-                },
-                v,
-            )),
+                };
+                AnyTerrain::Iso8608(match (track, t.tracks) {
+                    (Track::Right, TrackLayout::Correlated) => {
+                        RandomRoad::right_track(spec, track_m, v)
+                    }
+                    _ => RandomRoad::new(spec, v),
+                })
+            }
             TerrainKind::Profile => match profile {
-                Some(p) => AnyTerrain::Profile(ProfileRoad::new(p, t.interpolation, v)),
+                Some(p) => AnyTerrain::Profile(ProfileRoad::of_track(p, track, t.interpolation, v)),
                 None => {
                     return Err(TerrainError::ProfileNotLoaded {
                         file: t.profile_file.as_str().to_string(),
@@ -145,13 +181,13 @@ impl AnyTerrain {
                 }
             },
             TerrainKind::Bump => AnyTerrain::Bump(BumpRoad {
-                height_m: t.height_m,
+                height_m: on_track * t.height_m,
                 length_m: t.bump_length_m,
                 start_m: t.start_distance_m,
                 speed_m_s: v,
             }),
             TerrainKind::Step => AnyTerrain::Step(StepRoad {
-                height_m: t.height_m,
+                height_m: on_track * t.height_m,
                 start_m: t.start_distance_m,
                 speed_m_s: v,
             }),
@@ -175,6 +211,49 @@ impl AnyTerrain {
             AnyTerrain::Step(r) => Some(r.speed_m_s),
             AnyTerrain::Sine(_) | AnyTerrain::Chirp(_) | AnyTerrain::Flat(_) => None,
         }
+    }
+}
+
+impl AnyTwoTrack {
+    /// The two-track road of a parameter set, its tracks `track_m` apart (a
+    /// profile road needs its points: see [`Self::with_profile`]).
+    pub fn of(params: &Parameters, track_m: f64) -> Result<Self, TerrainError> {
+        Self::with_profile(params, None, track_m)
+    }
+
+    /// The two-track road of a parameter set, with the points of its profile if it
+    /// names one. Its left track is [`AnyTerrain::with_profile`]'s road, bit for
+    /// bit. Identical tracks ([`AnyTwoTrack::Identical`]) for the inputs in time,
+    /// `tracks = "identical"`, a one-track profile and a bump or step across the
+    /// road; two of their own otherwise.
+    pub fn with_profile(
+        params: &Parameters,
+        profile: Option<&Profile>,
+        track_m: f64,
+    ) -> Result<Self, TerrainError> {
+        if !(track_m.is_finite() && (0.0..=two_track::MAX_TRACK_M).contains(&track_m)) {
+            return Err(TerrainError::TrackWidth {
+                track_m,
+                max_m: two_track::MAX_TRACK_M,
+            });
+        }
+        let t = &params.terrain;
+        let identical = match t.kind {
+            TerrainKind::Sine | TerrainKind::Chirp | TerrainKind::Flat => true,
+            TerrainKind::Twist => false,
+            TerrainKind::Iso8608 => t.tracks == TrackLayout::Identical,
+            TerrainKind::Profile => !profile.is_some_and(Profile::has_two_tracks),
+            TerrainKind::Bump | TerrainKind::Step => t.side == RoadSide::Both,
+        };
+        let left = AnyTerrain::of_track(params, profile, Track::Left, track_m)?;
+        Ok(if identical {
+            AnyTwoTrack::Identical(IdenticalTracks(left))
+        } else {
+            AnyTwoTrack::Pair {
+                right: AnyTerrain::of_track(params, profile, Track::Right, track_m)?,
+                left,
+            }
+        })
     }
 }
 

@@ -16,7 +16,7 @@
 use std::sync::Arc;
 
 use super::bounds::{MAX_ROAD_HEIGHT_M, MAX_ROAD_SLOPE};
-use super::{hermite, RoadInput, Terrain};
+use super::{hermite, RoadInput, Terrain, Track};
 use crate::error::TerrainError;
 use crate::params::Interpolation;
 
@@ -25,6 +25,8 @@ use crate::params::Interpolation;
 pub struct Profile {
     distance_m: Vec<f64>,
     height_m: Vec<f64>,
+    /// The right track's heights, when the profile has two tracks.
+    right_height_m: Option<Vec<f64>>,
 }
 
 impl Profile {
@@ -73,7 +75,33 @@ impl Profile {
         Ok(Self {
             distance_m: distance_m[..n].to_vec(),
             height_m: height_m[..n].to_vec(),
+            right_height_m: None,
         })
+    }
+
+    /// A profile of two tracks on the same distances (each checked as [`Self::new`]).
+    pub fn two_track(
+        distance_m: Vec<f64>,
+        left_height_m: Vec<f64>,
+        right_height_m: Vec<f64>,
+    ) -> Result<Self, TerrainError> {
+        let right = Self::new(distance_m.clone(), right_height_m)?;
+        let mut p = Self::new(distance_m, left_height_m)?;
+        p.right_height_m = Some(right.height_m);
+        Ok(p)
+    }
+
+    /// Whether the profile has a right track of its own.
+    pub fn has_two_tracks(&self) -> bool {
+        self.right_height_m.is_some()
+    }
+
+    /// The heights of `track` (m): one profile of one track gives both.
+    pub fn track_height_m(&self, track: Track) -> &[f64] {
+        match (track, &self.right_height_m) {
+            (Track::Right, Some(r)) => r,
+            _ => &self.height_m,
+        }
     }
 
     /// Distances (m).
@@ -81,7 +109,7 @@ impl Profile {
         &self.distance_m
     }
 
-    /// Heights (m).
+    /// Heights (m); of the left track when the profile has two.
     pub fn height_m(&self) -> &[f64] {
         &self.height_m
     }
@@ -134,10 +162,21 @@ pub struct ProfileRoad {
 }
 
 impl ProfileRoad {
-    /// The profile driven at `speed_m_s` (> 0).
+    /// The profile driven at `speed_m_s` (> 0): its left track (a profile of
+    /// one track has only that).
     pub fn new(profile: &Profile, interpolation: Interpolation, speed_m_s: f64) -> Self {
+        Self::of_track(profile, Track::Left, interpolation, speed_m_s)
+    }
+
+    /// One track of the profile driven at `speed_m_s` (> 0).
+    pub fn of_track(
+        profile: &Profile,
+        track: Track,
+        interpolation: Interpolation,
+        speed_m_s: f64,
+    ) -> Self {
         let x = profile.distance_m();
-        let z = profile.height_m();
+        let z = profile.track_height_m(track);
         let slopes = match interpolation {
             Interpolation::Linear => Vec::new(),
             Interpolation::MonotoneCubic => monotone_slopes(x, z),

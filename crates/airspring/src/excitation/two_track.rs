@@ -6,7 +6,7 @@
 //! Any single-track [`Terrain`] is a two-track road with both tracks the same
 //! ([`IdenticalTracks`]): a symmetric car on it sees no roll input.
 
-use super::{RoadInput, Terrain};
+use super::{AnyTerrain, RoadInput, Terrain};
 use crate::params::Side;
 
 /// Which track.
@@ -72,6 +72,72 @@ impl<T: Terrain> TwoTrackTerrain for IdenticalTracks<T> {
 
     fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
         self.0.next_breakpoint_s(t_s)
+    }
+}
+
+/// The widest distance between two tracks (m): a wide truck's is some 2.5 m.
+pub const MAX_TRACK_M: f64 = 10.0;
+
+/// The two-track road a parameter set names (built by `AnyTwoTrack::of`, beside
+/// [`super::AnyTerrain`]).
+#[derive(Debug, Clone)]
+pub enum AnyTwoTrack {
+    /// One road on both tracks.
+    Identical(IdenticalTracks<AnyTerrain>),
+    /// Two tracks of their own.
+    Pair {
+        /// The left track: the single-track road of the same parameters.
+        left: AnyTerrain,
+        /// The right track.
+        right: AnyTerrain,
+    },
+}
+
+impl AnyTwoTrack {
+    /// Whether both tracks are the same road.
+    pub fn is_identical(&self) -> bool {
+        matches!(self, AnyTwoTrack::Identical(_))
+    }
+
+    /// The road of `track`, as a single-track terrain.
+    pub fn road_of(&self, track: Track) -> &AnyTerrain {
+        match (self, track) {
+            (AnyTwoTrack::Identical(t), _) => &t.0,
+            (AnyTwoTrack::Pair { left, .. }, Track::Left) => left,
+            (AnyTwoTrack::Pair { right, .. }, Track::Right) => right,
+        }
+    }
+
+    /// The vehicle speed of a road driven along its length (`None` for inputs in time).
+    pub fn speed_m_s(&self) -> Option<f64> {
+        self.road_of(Track::Left).speed_m_s()
+    }
+}
+
+impl TwoTrackTerrain for AnyTwoTrack {
+    #[inline]
+    fn track(&self, track: Track, t_s: f64) -> RoadInput {
+        self.road_of(track).road(t_s)
+    }
+
+    #[inline]
+    fn track_left_limit(&self, track: Track, t_s: f64) -> RoadInput {
+        self.road_of(track).road_left(t_s)
+    }
+
+    fn driving_frequency_rad_s(&self) -> Option<f64> {
+        self.road_of(Track::Left).driving_frequency_rad_s()
+    }
+
+    fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
+        let left = self.road_of(Track::Left).next_breakpoint_s(t_s);
+        match self {
+            AnyTwoTrack::Identical(_) => left,
+            AnyTwoTrack::Pair { right, .. } => match (left, right.next_breakpoint_s(t_s)) {
+                (Some(a), Some(b)) => Some(a.min(b)),
+                (a, b) => a.or(b),
+            },
+        }
     }
 }
 

@@ -7,13 +7,19 @@
 //! iso8608:C                              a class letter, A–H
 //! iso8608:gd=256e-6,w=2                  an explicit Gd(n0) (m³) and waviness
 //! iso8608:C,band=0.011:2.83              the band (cycles/m), also --band
+//! iso8608:C,tracks=identical             both tracks the single-track road (default correlated)
 //! profile:road.csv                       a profile CSV (add ,cubic for monotone-cubic)
 //! bump:height=0.05,length=0.5            a half-cosine bump (negative height: pothole); at=DIST_m
-//! step:height=0.02                       a step; at=DIST_m
+//! bump:height=0.05,side=left             on one track only (side=left|right|both)
+//! step:height=0.02                       a step; at=DIST_m, side=left|right|both
 //! chirp:f1=0.5,f2=20,duration=60,log     a swept sine (linear by default); amplitude=A_m
+//! twist:amplitude=0.01,omega=6           opposite sines left and right (warp)
 //! flat                                   level ground for run.duration_s
 //! ```
+//!
+//! A quarter car runs on the left track of a two-track SPEC.
 
+use crate::params::names::{RoadSide, TrackLayout};
 use crate::params::FilePath;
 use crate::params::{Interpolation, Named, RoadClass, SweepKind, TerrainKind, TerrainParams};
 
@@ -28,16 +34,36 @@ pub struct RoadSpecError {
 }
 
 /// The settings each kind takes, for messages.
-fn keys_of(kind: TerrainKind) -> &'static str {
+pub fn keys_of(kind: TerrainKind) -> &'static str {
     match kind {
         TerrainKind::Sine => "amplitude=M, omega=RAD_S",
-        TerrainKind::Iso8608 => "a class letter A-H, gd=M3, w=W, band=N1:N2",
+        TerrainKind::Iso8608 => {
+            "a class letter A-H, gd=M3, w=W, band=N1:N2, tracks=correlated|identical"
+        }
         TerrainKind::Profile => "the CSV path first, then linear or cubic",
-        TerrainKind::Bump => "height=M, length=M, at=M",
-        TerrainKind::Step => "height=M, at=M",
+        TerrainKind::Bump => "height=M, length=M, at=M, side=both|left|right",
+        TerrainKind::Step => "height=M, at=M, side=both|left|right",
         TerrainKind::Chirp => "f1=HZ, f2=HZ, duration=S, amplitude=M, linear or log",
         TerrainKind::Flat => "nothing (level ground)",
+        TerrainKind::Twist => "amplitude=M, omega=RAD_S",
     }
+}
+
+/// Every road kind with its description and settings, one a line, for help texts
+/// (from the name list: a kind added there is listed here).
+pub fn kinds_help() -> String {
+    TerrainKind::ALL
+        .iter()
+        .map(|k| {
+            format!(
+                "  {}: {} Settings: {}.",
+                k.name(),
+                k.description(),
+                keys_of(*k)
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The SPEC setting of a `[terrain]` key (`terrain.end_frequency_hz` → `f2`), for
@@ -55,6 +81,8 @@ pub fn field_of(key: &str) -> Option<&'static str> {
         "terrain.start_frequency_hz" => "f1",
         "terrain.end_frequency_hz" => "f2",
         "terrain.sweep_duration_s" => "duration",
+        "terrain.tracks" => "tracks",
+        "terrain.side" => "side",
         _ => return None,
     })
 }
@@ -132,10 +160,25 @@ pub fn apply(spec: &str, terrain: &mut TerrainParams) -> Result<(), RoadSpecErro
             (_, Some((key, value))) => {
                 let (key, value) = (key.trim(), value.trim());
                 match (kind, key) {
-                    (TerrainKind::Sine | TerrainKind::Chirp, "amplitude") => {
+                    (TerrainKind::Sine | TerrainKind::Chirp | TerrainKind::Twist, "amplitude") => {
                         terrain.amplitude_m = number(key, value)?
                     }
-                    (TerrainKind::Sine, "omega") => terrain.omega_rad_s = number(key, value)?,
+                    (TerrainKind::Sine | TerrainKind::Twist, "omega") => {
+                        terrain.omega_rad_s = number(key, value)?
+                    }
+                    (TerrainKind::Iso8608, "tracks") => {
+                        terrain.tracks = TrackLayout::from_name(value).ok_or_else(|| {
+                            err(format!(
+                                "tracks={value}: the tracks are {}",
+                                TrackLayout::names()
+                            ))
+                        })?
+                    }
+                    (TerrainKind::Bump | TerrainKind::Step, "side") => {
+                        terrain.side = RoadSide::from_name(value).ok_or_else(|| {
+                            err(format!("side={value}: the side is {}", RoadSide::names()))
+                        })?
+                    }
                     (TerrainKind::Iso8608, "gd") => terrain.gd_n0_m3 = number(key, value)?,
                     (TerrainKind::Iso8608, "w") => terrain.waviness = number(key, value)?,
                     (TerrainKind::Iso8608, "band") => {
@@ -218,6 +261,25 @@ mod tests {
     }
 
     #[test]
+    fn the_two_track_settings_parse() {
+        let i = parsed("iso8608:C,tracks=identical");
+        assert_eq!(i.tracks, TrackLayout::Identical);
+        assert_eq!(parsed("iso8608:C").tracks, TrackLayout::Correlated);
+        let b = parsed("bump:height=0.05,side=left");
+        assert_eq!((b.kind, b.side), (TerrainKind::Bump, RoadSide::Left));
+        assert_eq!(parsed("step:side=right").side, RoadSide::Right);
+        let t = parsed("twist:amplitude=0.01,omega=6");
+        assert_eq!(
+            (t.kind, t.amplitude_m, t.omega_rad_s),
+            (TerrainKind::Twist, 0.01, 6.0)
+        );
+        let help = kinds_help();
+        for k in TerrainKind::ALL {
+            assert!(help.contains(&format!("  {}: ", k.name())), "{k}");
+        }
+    }
+
+    #[test]
     fn a_key_is_found_as_typed_in_its_spec() {
         let spec = "chirp:amplitude=1, f2 =1e308,duration=10";
         assert_eq!(
@@ -237,6 +299,16 @@ mod tests {
             ("bump:height=x", "height=x"),
             ("chirp:f3=2", "`f3` is not a setting of chirp"),
             ("profile:", "needs its CSV file"),
+            (
+                "iso8608:C,tracks=twin",
+                "tracks=twin: the tracks are correlated, identical",
+            ),
+            (
+                "bump:side=middle",
+                "side=middle: the side is both, left, right",
+            ),
+            ("sine:side=left", "`side` is not a setting of sine"),
+            ("twist:f1=2", "`f1` is not a setting of twist"),
         ] {
             let e = apply(spec, &mut t).unwrap_err().to_string();
             assert!(e.contains(says), "{spec}: {e}");

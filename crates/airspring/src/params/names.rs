@@ -200,6 +200,30 @@ named! {
         Chirp = "chirp",
         /// Level ground, z = 0, for run.duration_s: a free response.
         Flat = "flat",
+        /// Opposite sines on the two tracks, z = +a sin(w t) left and -a sin(w t) right: a warp input (a quarter car, on the left track, sees the sine).
+        Twist = "twist",
+    }
+}
+
+named! {
+    /// How the two tracks of a random road relate (`terrain.tracks`, `tracks=` of an iso8608 SPEC).
+    pub enum TrackLayout: "track layout" {
+        /// Two tracks of one isotropic surface, track_m apart: coherent at long wavelengths, independent at short ones (MODEL.md "Two-track roads").
+        Correlated = "correlated",
+        /// Both tracks the single-track road of the seed: no roll input for a symmetric car.
+        Identical = "identical",
+    }
+}
+
+named! {
+    /// Which tracks a bump or a step lies on (`terrain.side`, `side=` of a bump or step SPEC).
+    pub enum RoadSide: "road side" {
+        /// Across the road: both tracks.
+        Both = "both",
+        /// The left track only (the right is level).
+        Left = "left",
+        /// The right track only (the left is level).
+        Right = "right",
     }
 }
 
@@ -326,6 +350,8 @@ default_variant! {
     SweepKind => Linear,
     TireContact => Bilateral,
     CutoffSource => Fixed,
+    TrackLayout => Correlated,
+    RoadSide => Both,
 }
 
 impl TerrainKind {
@@ -425,6 +451,8 @@ mod tests {
         check::<TireContact>();
         check::<Metric>();
         check::<CutoffSource>();
+        check::<TrackLayout>();
+        check::<RoadSide>();
     }
 
     #[test]

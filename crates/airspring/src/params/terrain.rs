@@ -10,7 +10,7 @@ use std::sync::{Mutex, OnceLock};
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use super::names::{Interpolation, RoadClass, SweepKind, TerrainKind};
+use super::names::{Interpolation, RoadClass, RoadSide, SweepKind, TerrainKind, TrackLayout};
 use crate::units::ft_to_m;
 
 /// A file named by a parameter set (a measured profile), kept as an interned
@@ -109,6 +109,12 @@ pub struct TerrainParams {
     pub sweep_duration_s: f64,
     /// `linear` or `log` sweep.
     pub sweep: SweepKind,
+    /// How an iso8608 road's two tracks relate: `correlated` (an isotropic
+    /// surface, MODEL.md "Two-track roads") or `identical`. A quarter car runs on
+    /// the left track, which is the single-track road either way.
+    pub tracks: TrackLayout,
+    /// Which tracks a bump or a step lies on: `both`, `left` or `right`.
+    pub side: RoadSide,
 }
 
 impl Default for TerrainParams {
@@ -134,6 +140,8 @@ impl Default for TerrainParams {
             end_frequency_hz: 20.0,
             sweep_duration_s: 60.0,
             sweep: SweepKind::Linear,
+            tracks: TrackLayout::Correlated,
+            side: RoadSide::Both,
         }
     }
 }
@@ -171,6 +179,12 @@ impl TerrainParams {
         match self.kind {
             TerrainKind::Sine => format!(
                 "driving {:.3} rad/s ({:.3} Hz)",
+                self.omega_rad_s,
+                self.omega_rad_s / std::f64::consts::TAU
+            ),
+            TerrainKind::Twist => format!(
+                "twisting ±{} m at {:.3} rad/s ({:.3} Hz)",
+                self.amplitude_m,
                 self.omega_rad_s,
                 self.omega_rad_s / std::f64::consts::TAU
             ),

@@ -58,3 +58,32 @@ pub fn closed_linear_transmissibility(p: &Parameters, omega_rad_s: f64) -> f64 {
 pub fn rel(a: f64, b: f64, tol: f64) -> bool {
     approx::relative_eq!(a, b, epsilon = 0.0, max_relative = tol)
 }
+
+/// A sampled road's variance octave by octave against `∫ Gd dn` of `spec`, from
+/// the band's bottom up: `(lo, hi, measured, expected)` for each octave, the
+/// measured one a Welch PSD (`welch::psd`, segments of `segment_m`) of heights
+/// `z` every `dx_m` summed over the octave's bins.
+pub fn octaves_against_gd(
+    z: &[f64],
+    dx_m: f64,
+    segment_m: f64,
+    spec: &airspring::excitation::Iso8608Spec,
+) -> Vec<(f64, f64, f64, f64)> {
+    let (n, g) = airspring::measure::welch::psd(z, 1.0 / dx_m, (segment_m / dx_m) as usize)
+        .expect("enough samples");
+    let dn = n[1] - n[0];
+    let (mut lo, top) = spec.band_cycles_m;
+    let mut out = Vec::new();
+    while lo * 2.0 <= top + 1e-9 {
+        let hi = lo * 2.0;
+        let measured: f64 = n
+            .iter()
+            .zip(&g)
+            .filter(|(f, _)| **f >= lo && **f < hi)
+            .map(|(_, p)| p * dn)
+            .sum();
+        out.push((lo, hi, measured, spec.band_variance_m2(lo, hi)));
+        lo = hi;
+    }
+    out
+}

@@ -2,7 +2,7 @@
 //! applied to a scenario's parameters, each bad value named with its flag (exit 2).
 
 use airspring::error::{InvalidParameters, Shown};
-use airspring::excitation::{AnyTerrain, Profile};
+use airspring::excitation::{AnyTerrain, AnyTwoTrack, Profile};
 use airspring::io::{road, road_spec};
 use airspring::params::{IntegratorKind, TerrainKind};
 use airspring::Parameters;
@@ -133,8 +133,9 @@ fn named_as_typed(e: &InvalidParameters, changes: &[String]) -> String {
 /// speed), as `ride` takes it: `--distance` if given, else a random road's own
 /// `length_m`; a chirp lasts its sweep; otherwise `run.duration_s` stays.
 pub fn set_duration(p: &mut Parameters, distance_m: Option<f64>) {
-    // The sine keeps its run's duration: a distance means nothing to the bench's cam.
-    if p.terrain.kind == TerrainKind::Sine {
+    // The sine (and the twist, two of them) keeps its run's duration: a distance
+    // means nothing to the bench's cam.
+    if matches!(p.terrain.kind, TerrainKind::Sine | TerrainKind::Twist) {
         return;
     }
     if let Some(d) = p.terrain.ride_duration_s(distance_m) {
@@ -173,6 +174,12 @@ pub fn register_profile(files: &mut Files, p: &Parameters) -> anyhow::Result<()>
 pub fn terrain(p: &Parameters) -> anyhow::Result<AnyTerrain> {
     let prof = profile(p)?;
     AnyTerrain::with_profile(p, prof.as_ref()).map_err(|e| bad(e.to_string()))
+}
+
+/// The two-track road of the parameters, its tracks `track_m` apart (reading a profile).
+pub fn two_track(p: &Parameters, track_m: f64) -> anyhow::Result<AnyTwoTrack> {
+    let prof = profile(p)?;
+    AnyTwoTrack::with_profile(p, prof.as_ref(), track_m).map_err(|e| bad(e.to_string()))
 }
 
 /// Rides and roads default to the adaptive integrator.

@@ -31,10 +31,13 @@ fn road_writes_the_road_as_the_tire_sees_it_and_one_seed_is_one_road() {
         std::fs::read_to_string(dir.path().join(name)).unwrap()
     };
     let a = write("a.csv", "1");
+    // Both tracks (issue 21): the left is the single-track road of the seed.
     assert!(
-        a.starts_with("time_s,distance_m,height_m,velocity_m_s\n"),
+        a.starts_with(
+            "time_s,distance_m,left_height_m,right_height_m,left_velocity_m_s,right_velocity_m_s\n"
+        ),
         "{}",
-        &a[..80]
+        &a[..100]
     );
     assert_eq!(a, write("b.csv", "1"));
     assert_ne!(a, write("c.csv", "2"));

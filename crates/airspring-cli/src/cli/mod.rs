@@ -135,12 +135,14 @@ pub enum Command {
     /// Show convergence: transmissibility against tolerance (adaptive) and step
     /// (thesis, RK4) for each law, against a tight-tolerance reference.
     Converge(ConvergeArgs),
-    /// Write a road as the tire sees it: time_s,distance_m,height_m,velocity_m_s.
+    /// Write a road as the tires see it: time_s,distance_m,height_m,velocity_m_s,
+    /// or both tracks (left_height_m,right_height_m,…) when they differ.
     ///
     /// SPEC is a road input (see `airspring ride --help`): iso8608:C,
-    /// iso8608:gd=256e-6,w=2, profile:road.csv, bump:height=0.05,length=0.5,
-    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60,log, or sine. One seed
-    /// gives one road on every machine.
+    /// iso8608:C,tracks=identical, iso8608:gd=256e-6,w=2, profile:road.csv,
+    /// bump:height=0.05,length=0.5,side=left, step:height=0.02,
+    /// chirp:f1=0.5,f2=20,duration=60,log, twist:amplitude=0.01,omega=6, or sine.
+    /// One seed gives one road on every machine.
     #[command(after_long_help = "Examples:\n  \
         airspring road iso8608:C --speed 20 --distance 2000 --seed 1 --out road.csv\n  \
         airspring road bump:height=0.05,length=0.5 --speed 10 --distance 20")]
@@ -153,7 +155,10 @@ pub enum Command {
     /// (distance_m,height_m or height_mm; add ,cubic for monotone-cubic),
     /// bump:height=0.05,length=0.5 (half-cosine; negative height: pothole; at=M),
     /// step:height=0.02 (at=M), chirp:f1=0.5,f2=20,duration=60,log (amplitude=M),
-    /// sine. Without --config the scenario runs as given (PATH, --law); each
+    /// twist:amplitude=0.01,omega=6, sine. Roads have two tracks
+    /// (iso8608:C,tracks=identical, bump:…,side=left|right|both, a profile's
+    /// left_height_m,right_height_m; `airspring road --help`); a quarter car runs on
+    /// the left track. Without --config the scenario runs as given (PATH, --law); each
     /// --config adds one configuration (its names: see --config), all on the same
     /// road, in parallel. Rides run the adaptive
     /// integrator unless --integrator says otherwise. Metrics are taken after

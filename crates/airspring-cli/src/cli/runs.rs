@@ -8,17 +8,29 @@ use clap::Args;
 
 use super::{named, OrificeArgs, RoadArgs, RoadSettings, ScenarioArgs};
 
+/// The long help of a road SPEC: every kind from the library's list, with its settings.
+fn road_spec_help() -> String {
+    format!(
+        "The road input, KIND[:SETTINGS], one of:\n{}\n\nEvery road has two tracks, --track apart. A quarter car runs on the left track. The CSV has one height_m column when both tracks are the same road (the inputs in time, iso8608 with tracks=identical, a profile of one height column, a bump or step with side=both) and left_height_m,right_height_m (and their velocities) otherwise.",
+        airspring::io::road_spec::kinds_help()
+    )
+}
+
 /// `airspring road`.
 #[derive(Debug, Args)]
 pub struct RoadCommandArgs {
-    /// The road input.
-    #[arg(value_name = "SPEC")]
+    /// The road input, KIND[:SETTINGS] (see --help for every kind).
+    #[arg(value_name = "SPEC", long_help = road_spec_help())]
     pub spec: String,
     #[command(flatten)]
     pub settings: RoadSettings,
     /// Time between rows (s); default 0.01 m of road at the speed (1 ms for a chirp or sine).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub interval: Option<f64>,
+    /// Distance between the left and right tracks (m); default 1.5, the default
+    /// body's front track. Only a correlated iso8608 road's right track depends on it.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub track: Option<f64>,
     /// Write the CSV here (default: stdout).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,

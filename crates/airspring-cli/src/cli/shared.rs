@@ -32,8 +32,9 @@ pub struct RoadSettings {
 #[derive(Debug, Clone, Args)]
 pub struct RoadArgs {
     /// The road input: iso8608:C, profile:road.csv, bump:height=0.05,length=0.5,
-    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60 or sine (every option:
-    /// `airspring road --help`); default the scenario's own (the thesis's sine).
+    /// step:height=0.02, chirp:f1=0.5,f2=20,duration=60, twist:amplitude=0.01,omega=6
+    /// or sine (every option: `airspring road --help`); default the scenario's own
+    /// (the thesis's sine). A quarter car runs on the left track of a two-track road.
     #[arg(long, value_name = "SPEC")]
     pub road: Option<String>,
     #[command(flatten)]

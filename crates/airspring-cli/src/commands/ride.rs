@@ -341,8 +341,11 @@ fn to_json(
                 (
                     "distance_m",
                     json!(distance.or_else(|| {
-                        (!matches!(p.terrain.kind, TerrainKind::Chirp | TerrainKind::Sine))
-                            .then(|| r.speed_m_s * duration_s(r, p))
+                        (!matches!(
+                            p.terrain.kind,
+                            TerrainKind::Chirp | TerrainKind::Sine | TerrainKind::Twist
+                        ))
+                        .then(|| r.speed_m_s * duration_s(r, p))
                     })),
                 ),
                 ("seed", json!(p.terrain.seed)),

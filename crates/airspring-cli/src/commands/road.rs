@@ -1,8 +1,9 @@
-//! `airspring road`: a road written as the tire sees it.
+//! `airspring road`: a road written as the tires see it, both tracks (one
+//! `height_m` column when they are the same road).
 
 use airspring::error::Shown;
-use airspring::excitation::Terrain;
-use airspring::io::road::write_road;
+use airspring::excitation::{Track, TwoTrackTerrain};
+use airspring::io::road::write_two_track_road;
 use airspring::limits::MAX_TIME_S;
 use airspring::params::TerrainKind;
 use airspring::Parameters;
@@ -56,7 +57,10 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
                 typed("terrain.start_distance_m", t.start_distance_m, "m")
             ),
         ),
-        (TerrainKind::Profile | TerrainKind::Sine | TerrainKind::Flat, None) => {
+        (
+            TerrainKind::Profile | TerrainKind::Sine | TerrainKind::Flat | TerrainKind::Twist,
+            None,
+        ) => {
             return Err(bad(format!(
                 "SPEC {}: give --distance (m) to say how much of the road to write",
                 a.spec
@@ -103,13 +107,19 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
     let mut files = Files::new();
     road_args::register_profile(&mut files, &p)?;
     let out = files.output_opt("--out", a.out.as_ref())?;
-    let terrain = road_args::terrain(&p)?;
-    // Every number of the road finite before any of it is written (write_road's rows).
+    let track_m = a.track.unwrap_or(airspring::params::body::DEFAULT_TRACK_M);
+    let terrain = road_args::two_track(&p, track_m).map_err(|e| match a.track {
+        Some(t) => bad(format!("--track {}: {e}", Shown(t))),
+        None => e,
+    })?;
+    // Every number of the road finite before any of it is written (the writer's rows).
     for k in 0..=(duration / interval).round() as u64 {
         let t = k as f64 * interval;
-        let r = terrain.road(t);
-        finite::check(format_args!("height_m at t = {t} s"), r.z_m)?;
-        finite::check(format_args!("velocity_m_s at t = {t} s"), r.zdot_m_s)?;
+        for (track, side) in [(Track::Left, "left"), (Track::Right, "right")] {
+            let r = terrain.track(track, t);
+            finite::check(format_args!("{side}_height_m at t = {t} s"), r.z_m)?;
+            finite::check(format_args!("{side}_velocity_m_s at t = {t} s"), r.zdot_m_s)?;
+        }
     }
     match &out {
         Some(o) => o.write(
@@ -117,8 +127,8 @@ pub fn run(a: &RoadCommandArgs) -> anyhow::Result<()> {
                 "CSV, {} rows: {duration} s every {interval} s",
                 rows.round() as u64 + 1
             ),
-            |w| write_road(&terrain, duration, interval, w),
+            |w| write_two_track_road(&terrain, duration, interval, w),
         ),
-        None => output::stdout(|w| write_road(&terrain, duration, interval, w)),
+        None => output::stdout(|w| write_two_track_road(&terrain, duration, interval, w)),
     }
 }

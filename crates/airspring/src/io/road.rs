@@ -9,10 +9,12 @@
 //! 0.25,0.0012
 //! ```
 //!
-//! `height_mm` instead of `height_m` works too; distances must increase. The
-//! road written by [`write_road`] has the columns
+//! `height_mm` instead of `height_m` works too; distances must increase. A profile
+//! of two tracks has `left_height_m,right_height_m` (or `_mm`) in place of
+//! `height_m`. The road written by [`write_road`] has the columns
 //! `time_s,distance_m,height_m,velocity_m_s` (velocity: the road's vertical rate
-//! under the tire, `ż = v dz/dx`).
+//! under the tire, `ż = v dz/dx`); [`write_two_track_road`] writes those when both
+//! tracks are one road, else a height and a velocity for each track.
 
 use std::path::Path;
 

@@ -146,24 +146,29 @@ pub fn isotropic_correlation(waviness: f64, n_cycles_m: f64, track_m: f64) -> f6
 
 /// `(x/2)^ν K_ν(x)` for `ν > 0, x > 0`, from `K_ν(x) = ∫₀^∞ e^(−x cosh t) cosh(νt) dt`
 /// by the trapezoid rule: the integrand is analytic in the strip |Im t| < π/2 and
-/// falls off doubly exponentially, so a step of 0.05 leaves an error far below
-/// round-off (the tests check K₁, K₂, K_½ to 1e-13).
+/// falls off doubly exponentially, so a step of 0.1 leaves an error far below
+/// round-off (the tests check K₁, K₂, K_½ to 1e-13). In log space (no overflow
+/// for small x), with `e^t` and `e^(−2νt)` by recurrence: one `exp` a node, so the
+/// thousands of harmonics of a road cost milliseconds.
 fn scaled_bessel_k(nu: f64, x: f64) -> f64 {
-    const H: f64 = 0.05;
+    const H: f64 = 0.1;
     let log_scale = nu * (0.5 * x).ln();
-    let log_term = |t: f64| -> f64 {
-        // ln(e^(−x cosh t) cosh(νt) (x/2)^ν), cosh(νt) as e^(νt)(1 + e^(−2νt))/2.
-        -x * t.cosh() + nu * t + (0.5 * (1.0 + (-2.0 * nu * t).exp())).ln() + log_scale
-    };
-    let mut sum = 0.5 * log_term(0.0).exp();
-    let mut peak = log_term(0.0);
+    let (step_up, step_down) = (H.exp(), (-2.0 * nu * H).exp());
+    // e^t and e^(−2νt) at t = 0.
+    let (mut e_t, mut e_2nu) = (1.0_f64, 1.0_f64);
+    // e^(−x cosh t) cosh(νt) (x/2)^ν = e^E (1 + e^(−2νt))/2, E = −x cosh t + νt + ln (x/2)^ν.
+    let exponent = |t: f64, e_t: f64| -> f64 { -0.5 * x * (e_t + 1.0 / e_t) + nu * t + log_scale };
+    let first = exponent(0.0, 1.0);
+    let (mut sum, mut peak) = (0.5 * first.exp(), first);
     for k in 1..100_000 {
         let t = k as f64 * H;
-        let l = log_term(t);
-        peak = peak.max(l);
-        sum += l.exp();
-        // Past the peak and 40 e-folds below it: the rest adds < 1e-17.
-        if x * t.sinh() > nu && l < peak - 40.0 {
+        e_t *= step_up;
+        e_2nu *= step_down;
+        let e = exponent(t, e_t);
+        peak = peak.max(e);
+        sum += e.exp() * 0.5 * (1.0 + e_2nu);
+        // Past the peak (x sinh t > ν) and 40 e-folds below it: the rest adds < 1e-17.
+        if 0.5 * x * (e_t - 1.0 / e_t) > nu && e < peak - 40.0 {
             break;
         }
     }

@@ -140,24 +140,24 @@ pub fn parse_profile(text: &str) -> Result<Profile, DataError> {
 /// The terrain of `params`, reading its profile file if it names one (relative
 /// paths from the working directory).
 pub fn load_terrain(params: &Parameters) -> Result<AnyTerrain, Error> {
-    let profile = match params.terrain.kind {
+    let profile = named_profile(params)?;
+    Ok(AnyTerrain::with_profile(params, profile.as_ref())?)
+}
+
+/// The profile `params` names, read, if its road is one.
+fn named_profile(params: &Parameters) -> Result<Option<Profile>, Error> {
+    Ok(match params.terrain.kind {
         TerrainKind::Profile => Some(read_profile(Path::new(
             params.terrain.profile_file.as_str(),
         ))?),
         _ => None,
-    };
-    Ok(AnyTerrain::with_profile(params, profile.as_ref())?)
+    })
 }
 
 /// The two-track road of `params`, its tracks `track_m` apart, reading its
 /// profile file if it names one.
 pub fn load_two_track(params: &Parameters, track_m: f64) -> Result<AnyTwoTrack, Error> {
-    let profile = match params.terrain.kind {
-        TerrainKind::Profile => Some(read_profile(Path::new(
-            params.terrain.profile_file.as_str(),
-        ))?),
-        _ => None,
-    };
+    let profile = named_profile(params)?;
     Ok(AnyTwoTrack::with_profile(
         params,
         profile.as_ref(),

@@ -5,7 +5,7 @@ use super::{alias, Access, Alias, KeySpec};
 use crate::limits::MAX_TIME_S;
 use crate::params::names::{
     CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind,
-    RoadClass, SweepKind, TerrainKind, TireContact,
+    RoadClass, RoadSide, SweepKind, TerrainKind, TireContact, TrackLayout,
 };
 use crate::units::{
     KG_M3_PER_SLUG_FT3, KG_PER_SLUG, M2_PER_FT2, M3_PER_FT3, M_PER_FT, M_PER_IN, NS_M_PER_LBFS_FT,
@@ -50,7 +50,7 @@ pub const KEYS: &[KeySpec] = &[
     number!(terrain.min_frequency_cycles_m, "cycles/m", "Lower end of the generated band (cycles/m). ISO 8608: 0.011.").positive(),
     number!(terrain.max_frequency_cycles_m, "cycles/m", "Upper end of the generated band (cycles/m), above the lower. ISO 8608: 2.83."),
     other!(terrain.seed, "Seed of the random phases (ChaCha8): one seed, one road, on every machine."),
-    other!(terrain.profile_file, "Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = \"profile\"."),
+    other!(terrain.profile_file, "Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = \"profile\". Two tracks: left_height_m and right_height_m (or _mm) in place of height_m."),
     other!(terrain.interpolation, "Between profile points:").names::<Interpolation>(),
     number!(terrain.height_m, "m", "Height of the bump (negative: a pothole) or of the step."),
     number!(terrain.bump_length_m, "m", "Length of the bump along the road (> 0).").positive(),
@@ -59,6 +59,8 @@ pub const KEYS: &[KeySpec] = &[
     number!(terrain.end_frequency_hz, "Hz", "Chirp end frequency f2 (Hz, above f1)."),
     number!(terrain.sweep_duration_s, "s", "Time over which the chirp sweeps from f1 to f2; a ride on a chirp lasts this long.").positive(),
     other!(terrain.sweep, "Chirp sweep:").names::<SweepKind>(),
+    other!(terrain.tracks, "Two tracks of an iso8608 road (a quarter car runs on the left track):").names::<TrackLayout>(),
+    other!(terrain.side, "Tracks a bump or step lies on, the other level (a quarter car runs on the left track):").names::<RoadSide>(),
     number!(run.step_s, "s", "Fixed step of the fixed-step integrators. Thesis h = 0.0002 s.").positive().optimisable(),
     number!(run.start_time_s, "s", "Start time. Thesis x = 0.").range(-MAX_TIME_S, MAX_TIME_S, "the run ends by the longest run's time").optimisable(),
     number!(run.duration_s, "s", "Length of the run (for the adaptive integrator a cap: it stops earlier at steady state). Thesis endva = 12 s.").positive().optimisable(),

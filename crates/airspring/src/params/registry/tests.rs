@@ -236,7 +236,7 @@ fn a_value_beyond_its_range_is_refused_naming_the_key_and_the_range() {
 fn the_docs_of_named_keys_list_every_name_of_their_list() {
     use crate::params::names::{
         CutoffSource, FlowModelKind, HeatTransferKind, IntegratorKind, Interpolation, LawKind,
-        Named, RoadClass, SweepKind, TerrainKind, TireContact,
+        Named, RoadClass, RoadSide, SweepKind, TerrainKind, TireContact, TrackLayout,
     };
     fn all<T: Named>(key: &str) {
         let k = spec(key).unwrap();
@@ -263,6 +263,8 @@ fn the_docs_of_named_keys_list_every_name_of_their_list() {
     all::<HeatTransferKind>("gas.heat_transfer");
     all::<TireContact>("vehicle.tire_contact");
     all::<RoadClass>("terrain.road_class");
+    all::<TrackLayout>("terrain.tracks");
+    all::<RoadSide>("terrain.side");
     // Only the name keys list choices.
-    assert_eq!(KEYS.iter().filter(|k| k.choices().is_some()).count(), 10);
+    assert_eq!(KEYS.iter().filter(|k| k.choices().is_some()).count(), 12);
 }

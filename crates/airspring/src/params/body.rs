@@ -290,6 +290,53 @@ pub enum Coordinate {
     Wheel(CornerPosition),
 }
 
+// The names of corner scopes and tables (`[corner.<scope>.<table>]`), here with the
+// vehicle's vocabulary so that both the config reader (`corner`) and the dotted keys
+// (`dotted`) take them from below.
+
+/// The tables a corner may override whole or key by key.
+pub const CORNER_TABLES: [&str; 10] = [
+    "air_spring",
+    "orifice",
+    "control",
+    "pipe",
+    "gas",
+    "iso6358",
+    "stops",
+    "valve",
+    "levelling",
+    "spring_table",
+];
+
+/// The keys of `[vehicle]` that are a corner's (its wheel and its spring's loss);
+/// the others (the kind, the sprung mass, gravity, the load step) are the vehicle's.
+pub const CORNER_VEHICLE_KEYS: [&str; 5] = [
+    "tire_mass_kg",
+    "tire_frequency_rad_s",
+    "tire_damping_ratio",
+    "spring_damping_n_s_m",
+    "tire_contact",
+];
+
+/// Every scope name `[corner.<scope>.*]` takes (which ones a vehicle has:
+/// `corner::scopes_of`).
+pub const SCOPES: [&str; 8] = [
+    "front",
+    "rear",
+    "left",
+    "right",
+    "front_left",
+    "front_right",
+    "rear_left",
+    "rear_right",
+];
+
+/// Whether `section.field` may be overridden per corner.
+pub fn is_corner_key(section: &str, field: &str) -> bool {
+    CORNER_TABLES.contains(&section)
+        || (section == "vehicle" && CORNER_VEHICLE_KEYS.contains(&field))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,48 +11,12 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+pub use super::body::{is_corner_key, CORNER_TABLES, CORNER_VEHICLE_KEYS, SCOPES};
 use super::body::{Axle, CornerPosition, VehicleKind, VehicleLayout};
 use super::dotted::KeyValue;
 use super::spring_table::SpringTable;
 use super::Parameters;
 use crate::error::{InvalidParameters, Problem};
-
-/// The tables a corner may override whole or key by key.
-pub const CORNER_TABLES: [&str; 10] = [
-    "air_spring",
-    "orifice",
-    "control",
-    "pipe",
-    "gas",
-    "iso6358",
-    "stops",
-    "valve",
-    "levelling",
-    "spring_table",
-];
-
-/// The keys of `[vehicle]` that are a corner's (its wheel and its spring's loss);
-/// the others (the kind, the sprung mass, gravity, the load step) are the vehicle's.
-pub const CORNER_VEHICLE_KEYS: [&str; 5] = [
-    "tire_mass_kg",
-    "tire_frequency_rad_s",
-    "tire_damping_ratio",
-    "spring_damping_n_s_m",
-    "tire_contact",
-];
-
-/// Every scope name `[corner.<scope>.*]` takes (which ones a vehicle has:
-/// [`scopes_of`]).
-pub const SCOPES: [&str; 8] = [
-    "front",
-    "rear",
-    "left",
-    "right",
-    "front_left",
-    "front_right",
-    "rear_left",
-    "rear_right",
-];
 
 /// The scopes that apply to a corner of a vehicle, least specific first (the later
 /// one wins): a full car's axle then its corner; a half car's corner; none for the
@@ -69,12 +33,6 @@ pub fn scopes_of(kind: VehicleKind, position: CornerPosition) -> Vec<&'static st
             vec![axle, position.name()]
         }
     }
-}
-
-/// Whether `section.field` may be overridden per corner.
-pub fn is_corner_key(section: &str, field: &str) -> bool {
-    CORNER_TABLES.contains(&section)
-        || (section == "vehicle" && CORNER_VEHICLE_KEYS.contains(&field))
 }
 
 /// The overrides: `scope → table → key → value`, as the config writes them.

@@ -337,21 +337,21 @@ fn split_corner(key: &str) -> Result<Option<(&'static str, &'static str, &'stati
         hint,
     };
     let (scope, inner) = rest.split_once('.').unwrap_or((rest, ""));
-    let Some(scope) = super::corner::SCOPES.iter().find(|s| **s == scope) else {
+    let Some(scope) = super::body::SCOPES.iter().find(|s| **s == scope) else {
         return Err(unknown(format!(
             " (`corner.<scope>.<table>.<key>`: the scopes are {})",
-            super::corner::SCOPES.join(", ")
+            super::body::SCOPES.join(", ")
         )));
     };
     let (section, field) = split(inner).map_err(|e| match e {
         KeyError::Unknown { hint, .. } => unknown(hint),
         e => e,
     })?;
-    if !super::corner::is_corner_key(section, field) {
+    if !super::body::is_corner_key(section, field) {
         return Err(unknown(format!(
             " ({section}.{field} is the vehicle's, not a corner's: a corner takes {} and vehicle.{{{}}})",
-            super::corner::CORNER_TABLES.join(", "),
-            super::corner::CORNER_VEHICLE_KEYS.join(", ")
+            super::body::CORNER_TABLES.join(", "),
+            super::body::CORNER_VEHICLE_KEYS.join(", ")
         )));
     }
     Ok(Some((scope, section, field)))

@@ -42,22 +42,21 @@ fn init_documents_the_vehicle_tables_and_its_config_reads_back_with_overrides() 
     ] {
         assert!(text.contains(needle), "init lacks {needle}");
     }
-    // The written config, made a full car with a per-axle override, loads (a
-    // refusal would exit 2 before the run; the run itself is the vehicle model's).
+    // The written config, made a full car with a per-axle override (and without the
+    // thesis's dead band, which the vehicle refuses), loads and runs as the vehicle.
     let dir = TempDir::new().unwrap();
-    let car = text.replace("kind = \"quarter\"", "kind = \"full\"")
+    let car = text
+        .replace("kind = \"quarter\"", "kind = \"full\"")
+        .replace("dead_band = 0.015", "dead_band = 0.0")
         + "\n[corner.rear.air_spring]\naccumulator_volume_m3 = 0.003\n";
     let path = write(dir.path(), "car.toml", &car);
     let o = airspring()
         .args(["simulate", &path, "--json"])
         .output()
         .unwrap();
-    assert_ne!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["vehicle"], "full");
 }
 
 #[test]

@@ -5,6 +5,7 @@ mod figures;
 mod init;
 mod orbits;
 mod simulate;
+mod simulate_vehicle;
 mod stiffness;
 mod study;
 mod sweep;

@@ -6,6 +6,7 @@ use airspring::io::{csv::RunCsv, thesis_output::ThesisOutput, Stream};
 use airspring::measure::Window;
 use airspring::params::IntegratorKind;
 use airspring::params::TerrainKind;
+use airspring::params::VehicleKind;
 use airspring::physics::AnyFlow;
 use airspring::run::{simulate_with, RunReport, Sample};
 use airspring::units::M_PER_IN;
@@ -26,6 +27,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     road_args::validate(&scenario.params, &scenario.source.to_string(), &changes)?;
     if scenario.params.terrain.kind == TerrainKind::Sine {
         scenario.require_measurable()?;
+    }
+    if scenario.params.vehicle.kind != VehicleKind::Quarter {
+        return super::simulate_vehicle::run(a, &scenario);
     }
     let mut files = Files::new();
     files.input_opt("PATH", a.scenario.path.as_ref())?;

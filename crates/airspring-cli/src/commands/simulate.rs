@@ -106,18 +106,30 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         );
     }
     let json = to_json(&scenario, &report);
-    // The report's numbers (the parameters were validated) are finite or absent on
-    // purpose, whichever way it is printed.
+    print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
+        print_table(w, &scenario, &report)
+    })
+}
+
+/// Prints a run's report as `json` (`--json`) or as `table`, once its numbers are
+/// known finite or absent (`optional`) on purpose, whichever way it is printed
+/// (the parameters were validated).
+pub(super) fn print_report(
+    json: &serde_json::Value,
+    optional: &[&str],
+    as_json: bool,
+    table: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> anyhow::Result<()> {
     let mut numbers = json.clone();
     if let Some(o) = numbers.as_object_mut() {
         o.remove("parameters");
     }
-    crate::finite::json(&numbers, OPTIONAL_FIELDS)?;
-    if a.json {
-        let text = serde_json::to_string_pretty(&json)?;
+    crate::finite::json(&numbers, optional)?;
+    if as_json {
+        let text = serde_json::to_string_pretty(json)?;
         output::stdout(|w| writeln!(w, "{text}"))
     } else {
-        output::stdout(|w| print_table(w, &scenario, &report))
+        output::stdout(table)
     }
 }
 

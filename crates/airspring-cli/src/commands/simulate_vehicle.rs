@@ -13,7 +13,7 @@ use std::io::{self, Write};
 
 use crate::cli::SimulateArgs;
 use crate::input::{bad, Scenario};
-use crate::output::{self, Files};
+use crate::output::Files;
 use crate::road_args;
 
 /// The body's CSV columns, before the corners'.
@@ -110,17 +110,9 @@ pub fn run(a: &SimulateArgs, scenario: &Scenario) -> anyhow::Result<()> {
         f.commit(&format!("CSV, {n} rows"))?;
     }
     let json = to_json(scenario, &report);
-    let mut numbers = json.clone();
-    if let Some(o) = numbers.as_object_mut() {
-        o.remove("parameters");
-    }
-    crate::finite::json(&numbers, OPTIONAL_FIELDS)?;
-    if a.json {
-        let text = serde_json::to_string_pretty(&json)?;
-        output::stdout(|w| writeln!(w, "{text}"))
-    } else {
-        output::stdout(|w| print_table(w, scenario, &report))
-    }
+    super::simulate::print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
+        print_table(w, scenario, &report)
+    })
 }
 
 /// Streams the rows to `--out` as they come; the first write error is kept (the

@@ -2,10 +2,12 @@
 
 use clap::{Parser, Subcommand};
 
+mod modes;
 mod runs;
 mod shared;
 mod studies;
 
+pub use modes::{ModesArgs, OrificeState};
 pub use runs::{
     ComfortArgs, ConvergeArgs, ImpulseArgs, InitArgs, MeasureArgs, RideArgs, RoadCommandArgs,
     SimulateArgs,
@@ -257,4 +259,21 @@ pub enum Command {
         airspring orbits --law position --from 12 --to 14.4 --points 7 --json\n  \
         airspring orbits my.toml --law approach --from 4 --to 12 --points 17")]
     Orbits(OrbitsArgs),
+    /// The vibration modes of the config's vehicle (quarter, half or full car),
+    /// linearised at its static equilibrium with every orifice closed (default) or
+    /// open.
+    ///
+    /// The state matrix A (ẋ = A x, by central differences of the model at rest on
+    /// a level road) has a complex pair λ, λ̄ per mode: its frequency is |λ|/2π
+    /// (Hz), its damping ratio −Re λ/|λ|, and its shape the eigenvector on heave,
+    /// pitch, roll (rad) and the wheels, the largest 1. Modes are named by the
+    /// coordinate that moves most: bounce, pitch, roll, warp, the wheel hops
+    /// (MODEL.md "Modal analysis"). A quarter car's body is its corner's sprung
+    /// mass (vehicle.sprung_mass_kg): its bounce and wheel hop. The vehicle runs on
+    /// the air network: orifice.dead_band = 0 and solver.integrator = "adaptive"
+    /// (others are refused, naming the key).
+    #[command(after_long_help = "Examples:\n  \
+        airspring modes examples/data/full-car.toml --json\n  \
+        airspring modes examples/data/full-car.toml --orifice open --out modes.csv")]
+    Modes(ModesArgs),
 }

@@ -18,6 +18,7 @@ mod fit;
 mod fit_plot;
 mod impulse;
 mod measure;
+mod modes;
 mod optimize;
 mod optimize_plot;
 mod optimize_report;
@@ -42,6 +43,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Comfort(a) => comfort::run(&a),
         Command::Optimize(a) => optimize::run(&a),
         Command::Orbits(a) => orbits::run(&a),
+        Command::Modes(a) => modes::run(&a),
     }
 }
 

@@ -130,10 +130,10 @@ fn the_figures_grid_needs_two_points_and_refines_strictly_inside_the_peak() {
         configurations: &curves,
         omegas_rad_s: &omegas,
     };
-    let swept = thesis_figures::sweep_figures(&s, &|| {}).unwrap();
+    let swept = thesis_figures::sweep_figures(&s, &|| {}, &|| false).unwrap();
     let extra = thesis_figures::refinement_omegas(&swept[0]);
     assert_eq!(extra.len(), thesis_figures::PEAK_REFINEMENT_POINTS);
-    let refined = thesis_figures::refine_peaks(&s, swept, &|| {}).unwrap();
+    let refined = thesis_figures::refine_peaks(&s, swept, &|| {}, &|| false).unwrap();
     let w: Vec<f64> = refined[0].points.iter().map(|p| p.omega_rad_s).collect();
     assert_eq!(w.len(), 5 + thesis_figures::PEAK_REFINEMENT_POINTS);
     assert!(w.windows(2).all(|p| p[0] < p[1]), "{w:?}");

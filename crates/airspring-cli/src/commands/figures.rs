@@ -240,14 +240,17 @@ fn swept_and_refined(
         configurations,
         ..*spec
     };
-    let curves = with_progress(&spec, 1, SOURCE, &[], thesis_figures::sweep_figures)?;
+    // The CLI is never stopped midway (Ctrl-C ends the process).
+    let curves = with_progress(&spec, 1, SOURCE, &[], |spec, progress| {
+        thesis_figures::sweep_figures(spec, progress, &|| false)
+    })?;
     // The bar's length: the points the refinement adds.
     let refinement = SweepSpec {
         omegas_rad_s: &[0.0; PEAK_REFINEMENT_POINTS],
         ..spec
     };
     with_progress(&refinement, 1, SOURCE, &[], |_, progress| {
-        thesis_figures::refine_peaks(&spec, curves, progress)
+        thesis_figures::refine_peaks(&spec, curves, progress, &|| false)
     })
 }
 

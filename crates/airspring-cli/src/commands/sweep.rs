@@ -283,7 +283,7 @@ pub fn sweep_error(e: SweepError, source: &str, ends: &[(&str, f64)]) -> anyhow:
         | SweepError::Duplicate { .. }
         | SweepError::NotSine { .. }
         | SweepError::WarmStart(_) => bad(format!("{source}: {e}")),
-        SweepError::Run { .. } => anyhow::anyhow!("{source}: {e}"),
+        SweepError::Run { .. } | SweepError::Stopped => anyhow::anyhow!("{source}: {e}"),
     }
 }
 

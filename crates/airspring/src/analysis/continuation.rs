@@ -85,7 +85,17 @@ pub fn sweep_continued(
     direction: Direction,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Curve>, SweepError> {
-    let mut curves = sweep_directions(spec, &[direction], progress)?;
+    sweep_continued_until(spec, direction, progress, &|| false)
+}
+
+/// [`sweep_continued`] that checks `stopped` before each run ([`sweep_directions_until`]).
+pub fn sweep_continued_until(
+    spec: &SweepSpec<'_>,
+    direction: Direction,
+    progress: &(dyn Fn() + Sync),
+    stopped: &(dyn Fn() -> bool + Sync),
+) -> Result<Vec<Curve>, SweepError> {
+    let mut curves = sweep_directions_until(spec, &[direction], progress, stopped)?;
     Ok(curves.pop().unwrap_or_default())
 }
 
@@ -96,6 +106,17 @@ pub fn sweep_directions(
     spec: &SweepSpec<'_>,
     directions: &[Direction],
     progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<Curve>>, SweepError> {
+    sweep_directions_until(spec, directions, progress, &|| false)
+}
+
+/// [`sweep_directions`] that checks `stopped` before each run: once it says stop,
+/// every chain ends before its next run ([`SweepError::Stopped`]).
+pub fn sweep_directions_until(
+    spec: &SweepSpec<'_>,
+    directions: &[Direction],
+    progress: &(dyn Fn() + Sync),
+    stopped: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Vec<Curve>>, SweepError> {
     check_warm_start(spec.base)?;
     let plans = SweepPlan::new(spec)?.plans;
@@ -117,6 +138,9 @@ pub fn sweep_directions(
             let mut points: Vec<Option<SweepPoint>> = vec![None; w.len()];
             let mut predictor = Predictor::default();
             for i in order {
+                if stopped() {
+                    return Err(SweepError::Stopped);
+                }
                 let point = match plan {
                     Plan::Run(p) => {
                         let run = predictor.run(p, w[i]).map_err(|error| SweepError::Run {

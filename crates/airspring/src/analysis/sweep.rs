@@ -329,17 +329,30 @@ pub fn reference_point(reference: &MechanicalReference, omega_rad_s: f64) -> Swe
 /// rest alone — half of law 1's 200 runs in `figures`. A run is ≥ 0.1 ms; a task
 /// costs microseconds.
 pub fn sweep(spec: &SweepSpec<'_>, progress: &(dyn Fn() + Sync)) -> Result<Vec<Curve>, SweepError> {
+    sweep_until(spec, progress, &|| false)
+}
+
+/// [`sweep`] that checks `stopped` before each run and skips the runs not begun
+/// once it says stop ([`SweepError::Stopped`]): for a caller that can be interrupted.
+pub fn sweep_until(
+    spec: &SweepSpec<'_>,
+    progress: &(dyn Fn() + Sync),
+    stopped: &(dyn Fn() -> bool + Sync),
+) -> Result<Vec<Curve>, SweepError> {
     let plan = SweepPlan::new(spec)?;
-    let results: Vec<crate::Result<SweepPoint>> = (0..plan.len())
+    let results: Option<Vec<crate::Result<SweepPoint>>> = (0..plan.len())
         .into_par_iter()
         .with_max_len(1)
         .map(|i| {
+            if stopped() {
+                return None;
+            }
             let r = plan.run_job(i);
             progress();
-            r
+            Some(r)
         })
         .collect();
-    plan.assemble(results)
+    plan.assemble(results.ok_or(SweepError::Stopped)?)
 }
 
 /// Whether a transmissibility can be measured from `p` at every driving frequency

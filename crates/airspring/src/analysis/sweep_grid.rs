@@ -200,4 +200,7 @@ pub enum SweepError {
         /// Why it failed.
         error: Box<crate::Error>,
     },
+    /// The caller's stop check said stop: the runs not begun were skipped.
+    #[error("the sweep was stopped")]
+    Stopped,
 }

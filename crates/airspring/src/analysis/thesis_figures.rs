@@ -11,10 +11,10 @@ use std::fmt;
 
 use rayon::prelude::*;
 
-use crate::analysis::continuation::{sweep_continued, Direction};
+use crate::analysis::continuation::{sweep_continued_until, Direction};
 use crate::analysis::sweep::{
-    sweep, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint, SweepSpec,
-    DEFAULT_OPEN_DIAMETER_M,
+    sweep_until, Curve, FrequencyGrid, GridField, Spacing, SweepCurve, SweepError, SweepPoint,
+    SweepSpec, DEFAULT_OPEN_DIAMETER_M,
 };
 use crate::measure::spectrum::dominant_frequency_hz;
 use crate::params::{Configuration, IntegratorKind, Parameters};
@@ -108,10 +108,12 @@ pub fn partition(spec: &SweepSpec<'_>) -> (Vec<SweepCurve>, Vec<SweepCurve>) {
 
 /// The figures' sweeps: the [`CONTINUED`] curves down in frequency as a
 /// continuation, the others from rest, both at once; the curves in the spec's
-/// order. `progress` is called once per point.
+/// order. `progress` is called once per point; `stopped` is checked before each run
+/// (once it says stop, the runs not begun are skipped: [`SweepError::Stopped`]).
 pub fn sweep_figures(
     spec: &SweepSpec<'_>,
     progress: &(dyn Fn() + Sync),
+    stopped: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Curve>, SweepError> {
     let (warm, cold): (Vec<SweepCurve>, Vec<SweepCurve>) = spec
         .configurations
@@ -126,7 +128,7 @@ pub fn sweep_figures(
             if warm.is_empty() {
                 Ok(Vec::new())
             } else {
-                sweep_continued(&s, Direction::Down, progress)
+                sweep_continued_until(&s, Direction::Down, progress, stopped)
             }
         },
         || {
@@ -137,7 +139,7 @@ pub fn sweep_figures(
             if cold.is_empty() {
                 Ok(Vec::new())
             } else {
-                sweep(&s, progress)
+                sweep_until(&s, progress, stopped)
             }
         },
     );
@@ -161,11 +163,12 @@ pub fn in_order(mut curves: Vec<Curve>, configurations: &[SweepCurve]) -> Vec<Cu
 /// drawn (and located by the summary) smoothly; the points stay sorted by frequency.
 /// The curves are refined in parallel (a continued curve's refinement is a chain),
 /// with `spec`'s vehicle and open diameter; `progress` is called once per point
-/// added (at most [`PEAK_REFINEMENT_POINTS`] a curve).
+/// added (at most [`PEAK_REFINEMENT_POINTS`] a curve); `stopped` as in [`sweep_figures`].
 pub fn refine_peaks(
     spec: &SweepSpec<'_>,
     curves: Vec<Curve>,
     progress: &(dyn Fn() + Sync),
+    stopped: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Curve>, SweepError> {
     let omegas: Vec<Vec<f64>> = curves.iter().map(refinement_omegas).collect();
     curves
@@ -181,9 +184,9 @@ pub fn refine_peaks(
                 ..*spec
             };
             let extra = if continued(&one, curve.configuration) {
-                sweep_continued(&one, Direction::Down, progress)?
+                sweep_continued_until(&one, Direction::Down, progress, stopped)?
             } else {
-                sweep(&one, progress)?
+                sweep_until(&one, progress, stopped)?
             };
             curve
                 .points

@@ -43,6 +43,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::frequency_grid, m)?)?;
     m.add_function(wrap_pyfunction!(stiffness::stiffness, m)?)?;
     m.add_function(wrap_pyfunction!(figures::figures, m)?)?;
+    m.add_function(wrap_pyfunction!(figures::figure_curves, m)?)?;
     m.add(
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),

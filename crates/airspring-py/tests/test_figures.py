@@ -6,6 +6,9 @@ from __future__ import annotations
 import csv
 import dataclasses
 import pathlib
+import signal
+import subprocess
+import sys
 
 import pytest
 
@@ -44,3 +47,66 @@ def test_a_figure_is_frozen():
     f = airspring.figures()[0]
     with pytest.raises(dataclasses.FrozenInstanceError):
         f.stem = "other"  # type: ignore[misc]
+
+
+def test_the_curves_are_the_clis(cli, tmp_path: pathlib.Path):
+    # The figures' curves from Python: the rows of the CLI's transmissibility.csv,
+    # the same numbers, and the summary's findings.
+    frame, findings = airspring.figure_curves(points=4)
+    run_cli(cli, "figures", "--points", "4", "--out", tmp_path / "figs")
+    with open(tmp_path / "figs" / "transmissibility.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert list(frame.columns) == list(rows[0].keys())
+    assert len(frame) == len(rows)
+    for got, want in zip(frame.to_dict("records"), rows):
+        for k, v in want.items():
+            g = got[k]
+            if isinstance(g, str):
+                assert g == v, (k, g, v)
+            elif isinstance(g, (bool,)) or k == "stroke_exceeded":
+                assert str(g).lower() == v.lower(), (k, g, v)
+            elif v == "":
+                assert g != g, (k, g)  # NaN for an empty cell
+            else:
+                assert g == float(v), (k, g, v)
+    summary = (tmp_path / "figs" / "summary.md").read_text()
+    assert findings and all(f in summary for f in findings)
+
+
+def test_bad_points_are_refused():
+    with pytest.raises(airspring.InputError, match="points = 1"):
+        airspring.figure_curves(points=1)
+    with pytest.raises(airspring.InputError, match="integrator"):
+        airspring.figure_curves(points=4, integrator="euler")
+
+
+SLOW_FIGURES = """
+import sys
+import airspring
+print("started", flush=True)
+try:
+    airspring.figure_curves(points=400)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    sys.exit(3)
+print("finished", flush=True)
+"""
+
+
+def test_ctrl_c_stops_the_figures():
+    # The sweeps check the stop before each run: Ctrl-C ends the call long before
+    # the 400-point figures would.
+    proc = subprocess.Popen([sys.executable, "-c", SLOW_FIGURES], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout.readline().strip() == "started"
+        try:
+            proc.wait(timeout=1.0)  # under way (the figures take far longer)
+        except subprocess.TimeoutExpired:
+            pass
+        proc.send_signal(signal.SIGINT)
+        # A safety bound far below the figures' own run, not a timing assertion.
+        out, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 3, (out, err)
+    assert "interrupted" in out and "finished" not in out

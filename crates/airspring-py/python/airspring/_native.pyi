@@ -105,3 +105,9 @@ def figures() -> list[dict[str, Any]]:
     about, configurations, subject, quantity, drive, files}]` (`kind`:
     `"frequency"` or `"time-history"`).
     """
+
+def figure_curves(points: int, integrator: str | None = None, progress: Callable[[int], None] | None = None) -> dict[str, Any]:
+    """The curves `airspring figures --points --integrator` computes (swept, the warm
+    and cold sides at once, peaks refined), in its order: `{"curves": {column:
+    values} of `transmissibility.csv`, "findings": [sentence]}`.
+    """

@@ -73,6 +73,23 @@ def figures() -> tuple[Figure, ...]:
     )
 
 
+def figure_curves(points: int = 100, integrator: str | None = None, *, progress: bool = False) -> tuple[pd.DataFrame, tuple[str, ...]]:
+    """The curves of ``airspring figures --points --integrator`` as it computes them
+    (the thesis vehicle's configurations swept, peaks refined): the rows of its
+    ``transmissibility.csv`` (the columns of :func:`sweep`) and the findings of its
+    summary. Runs in parallel with the GIL released; Ctrl-C interrupts it."""
+    if isinstance(points, bool) or not isinstance(points, int):
+        raise ArgumentTypeError(f"points: expected an int, not {type(points).__name__} ({points!r:.80})")
+    integrator = _name(integrator, "integrator", INTEGRATORS)
+    callback, b = _progress_callback(_flag(progress, "progress"), None, "run", "figures")
+    try:
+        out = _native.figure_curves(points, integrator, callback)
+    finally:
+        if b is not None:
+            b.close()
+    return _frame(out["curves"], SWEEP_COLUMNS), tuple(out["findings"])
+
+
 def _params(params: Any, what: str = "params") -> Parameters:
     if params is None:
         return Parameters.thesis()

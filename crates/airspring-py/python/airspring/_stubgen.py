@@ -169,6 +169,7 @@ NATIVE_RETURNS: dict[str, str] = {
     "frequency_grid": "list[float]",
     "stiffness": "dict[str, Any]",
     "figures": "list[dict[str, Any]]",
+    "figure_curves": "dict[str, Any]",
     "NativeParameters.thesis": "NativeParameters",
     "NativeParameters.from_toml": "NativeParameters",
     "NativeParameters.from_thesis_input": "NativeParameters",

@@ -141,3 +141,29 @@ fn the_figures_grid_needs_two_points_and_refines_strictly_inside_the_peak() {
     let (near, from_rest) = thesis_figures::partition(&s);
     assert_eq!((near.len(), from_rest.len()), (1, 0));
 }
+
+#[test]
+fn a_stopped_figure_sweep_runs_nothing() {
+    // Both sides (continued, from rest) and the refinement check the stop before
+    // each run: stopped from the start, not one run is made.
+    let grid = thesis_figures::grid(6).unwrap();
+    let omegas = grid.omegas_rad_s();
+    let base = thesis_figures::base_parameters(IntegratorKind::Adaptive);
+    let curves = thesis_figures::configurations();
+    let s = SweepSpec {
+        base: &base,
+        open_diameter_m: airspring::analysis::sweep::DEFAULT_OPEN_DIAMETER_M,
+        configurations: &curves,
+        omegas_rad_s: &omegas,
+    };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let tick = || {
+        done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    };
+    let e = thesis_figures::sweep_figures(&s, &tick, &|| true).unwrap_err();
+    assert!(matches!(e, SweepError::Stopped), "{e}");
+    let swept = thesis_figures::sweep_figures(&s, &|| {}, &|| false).unwrap();
+    let e = thesis_figures::refine_peaks(&s, swept, &tick, &|| true).unwrap_err();
+    assert!(matches!(e, SweepError::Stopped), "{e}");
+    assert_eq!(done.load(std::sync::atomic::Ordering::Relaxed), 0);
+}

@@ -130,14 +130,40 @@ fn the_figures_grid_needs_two_points_and_refines_strictly_inside_the_peak() {
         configurations: &curves,
         omegas_rad_s: &omegas,
     };
-    let swept = thesis_figures::sweep_figures(&s, &|| {}).unwrap();
+    let swept = thesis_figures::sweep_figures(&s, &|| {}, &|| false).unwrap();
     let extra = thesis_figures::refinement_omegas(&swept[0]);
     assert_eq!(extra.len(), thesis_figures::PEAK_REFINEMENT_POINTS);
-    let refined = thesis_figures::refine_peaks(&s, swept, &|| {}).unwrap();
+    let refined = thesis_figures::refine_peaks(&s, swept, &|| {}, &|| false).unwrap();
     let w: Vec<f64> = refined[0].points.iter().map(|p| p.omega_rad_s).collect();
     assert_eq!(w.len(), 5 + thesis_figures::PEAK_REFINEMENT_POINTS);
     assert!(w.windows(2).all(|p| p[0] < p[1]), "{w:?}");
     // The reference runs from rest nowhere: it is no run.
     let (near, from_rest) = thesis_figures::partition(&s);
     assert_eq!((near.len(), from_rest.len()), (1, 0));
+}
+
+#[test]
+fn a_stopped_figure_sweep_runs_nothing() {
+    // Both sides (continued, from rest) and the refinement check the stop before
+    // each run: stopped from the start, not one run is made.
+    let grid = thesis_figures::grid(6).unwrap();
+    let omegas = grid.omegas_rad_s();
+    let base = thesis_figures::base_parameters(IntegratorKind::Adaptive);
+    let curves = thesis_figures::configurations();
+    let s = SweepSpec {
+        base: &base,
+        open_diameter_m: airspring::analysis::sweep::DEFAULT_OPEN_DIAMETER_M,
+        configurations: &curves,
+        omegas_rad_s: &omegas,
+    };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let tick = || {
+        done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    };
+    let e = thesis_figures::sweep_figures(&s, &tick, &|| true).unwrap_err();
+    assert!(matches!(e, SweepError::Stopped), "{e}");
+    let swept = thesis_figures::sweep_figures(&s, &|| {}, &|| false).unwrap();
+    let e = thesis_figures::refine_peaks(&s, swept, &tick, &|| true).unwrap_err();
+    assert!(matches!(e, SweepError::Stopped), "{e}");
+    assert_eq!(done.load(std::sync::atomic::Ordering::Relaxed), 0);
 }

@@ -157,3 +157,41 @@ fn what_the_vehicle_refuses_is_named_and_nothing_is_written() {
         &["body.roll_inertia_kg_m2 = 0"],
     );
 }
+
+#[test]
+fn an_open_orifice_is_linearised_on_a_pipe_and_refused_on_a_square_root_restriction() {
+    // The thesis flow goes as √Δp: no finite slope at rest, so no linearisation.
+    refused_naming(
+        airspring().args(["modes", FULL_CAR, "--orifice", "open"]),
+        &[
+            "--orifice open",
+            "solver.flow_model = \"thesis\"",
+            "front_left",
+        ],
+    );
+    // A pipe's laminar friction has one: the open spring sees the accumulator's volume
+    // too, so the body's bounce falls below the closed spring's.
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(
+        dir.path(),
+        "pipe.toml",
+        "[vehicle]\nkind = \"full\"\n[orifice]\ndead_band = 0.0\n[solver]\nintegrator = \"adaptive\"\nflow_model = \"pipe\"\n",
+    );
+    let bounce = |orifice: &str| {
+        let v = json_of(airspring().args(["modes", &path, "--orifice", orifice, "--json"]));
+        v["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["name"] == "bounce")
+            .unwrap_or_else(|| panic!("no bounce in {v:#}"))["frequency_hz"]
+            .as_f64()
+            .unwrap()
+    };
+    let (closed, open) = (bounce("closed"), bounce("open"));
+    assert!(
+        (closed - closed_bounce_hz()).abs() <= 1e-3 * closed,
+        "{closed}"
+    );
+    assert!(open < 0.8 * closed, "open {open} Hz, closed {closed} Hz");
+}

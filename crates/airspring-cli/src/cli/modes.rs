@@ -10,7 +10,9 @@ pub enum OrificeState {
     /// Every orifice closed: each spring on its own volume.
     #[default]
     Closed,
-    /// Every orifice open at its open diameter (0.5 in where the config's is 0).
+    /// Every orifice open at its open diameter (0.5 in where the config's is 0); only on a
+    /// pipe flow model: a restriction's √Δp flow has no finite slope at rest, so no
+    /// linearisation.
     Open,
 }
 

@@ -4,7 +4,7 @@ use airspring::analysis::modes::{mode_table, modes, Mode};
 use airspring::control::AnyLaw;
 use airspring::excitation::{FlatTerrain, IdenticalTracks};
 use airspring::model::vehicle::VehicleCar;
-use airspring::params::{Coordinate, VehicleKind};
+use airspring::params::{Coordinate, FlowModelKind, VehicleKind};
 use airspring::physics::AnyFlow;
 use airspring::units::M_PER_IN;
 use serde_json::json;
@@ -29,6 +29,22 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
     if layout.kind == VehicleKind::Quarter {
         // The quarter car carries its corner's sprung mass, not the four-corner body.
         layout.body.mass_kg = layout.corners[0].1.vehicle.sprung_mass_kg;
+    }
+    if a.orifice == OrificeState::Open {
+        // A restriction's flow goes as √Δp (thesis, compressible, ISO 6358): its slope at
+        // Δp = 0 is unbounded, so the open spring has no small-signal linearisation
+        // (its response depends on the amplitude). A pipe's laminar friction has a
+        // finite slope there.
+        for (position, p) in &layout.corners {
+            let kind = p.solver.flow_model;
+            if !matches!(kind, FlowModelKind::Pipe | FlowModelKind::OrificePipe) {
+                return Err(bad(format!(
+                    "--orifice open: {source}: corner {}: solver.flow_model = \"{}\" is a restriction whose flow goes as the square root of the pressure difference, with no finite slope at rest, so the open spring has no linearisation (its modes depend on the amplitude); use --orifice closed, a \"pipe\" or \"orifice+pipe\" flow model, or `sweep`/`simulate` at the amplitude of interest",
+                    position.name(),
+                    kind.name()
+                )));
+            }
+        }
     }
     for (_, p) in &mut layout.corners {
         // The static equilibrium, whatever the run starts from.

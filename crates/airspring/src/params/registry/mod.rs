@@ -312,7 +312,7 @@ impl KeySpec {
     }
 
     /// Its value in a parameter set (SI), an unset optional number's being the
-    /// one it stands for ([`Self::unset_is`]); NaN for a key that holds no number.
+    /// one it stands for (its `unset_is` accessor); NaN for a key that holds no number.
     pub fn get(&self, p: &Parameters) -> f64 {
         self.number(p)
             .or_else(|| self.unset.map(|value| value(p)))

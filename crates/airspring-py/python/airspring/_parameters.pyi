@@ -83,7 +83,8 @@ class TerrainSection(Section):
   "bump": An isolated half-cosine bump (or, with a negative height, a pothole) at a speed.
   "step": A step up (or down) of the road at a speed.
   "chirp": A swept sine from f1 to f2 over a duration, linear or logarithmic.
-  "flat": Level ground, z = 0, for run.duration_s: a free response."""
+  "flat": Level ground, z = 0, for run.duration_s: a free response.
+  "twist": Opposite sines on the two tracks, z = +a sin(w t) left and -a sin(w t) right: a warp input (a quarter car, on the left track, sees the sine)."""
     omega_rad_s: float
     """Driving frequency of the sine terrain z = a sin(w t). Thesis tw = 4 rad/s."""
     amplitude_m: float
@@ -113,7 +114,7 @@ class TerrainSection(Section):
     seed: float
     """Seed of the random phases (ChaCha8): one seed, one road, on every machine."""
     profile_file: str
-    """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile"."""
+    """Profile CSV with distance_m and height_m (or height_mm) columns, distance increasing; for kind = "profile". Two tracks: left_height_m and right_height_m (or _mm) in place of height_m."""
     interpolation: str
     """Between profile points:
   "linear": Straight lines between the points; every point is a kink the adaptive driver meets exactly.
@@ -134,6 +135,15 @@ class TerrainSection(Section):
     """Chirp sweep:
   "linear": The frequency rises linearly in time.
   "log": The frequency rises exponentially in time (equal time per octave)."""
+    tracks: str
+    """Two tracks of an iso8608 road (a quarter car runs on the left track):
+  "correlated": Two tracks of one isotropic surface, track_m apart: coherent at long wavelengths, independent at short ones (MODEL.md "Two-track roads").
+  "identical": Both tracks the single-track road of the seed: no roll input for a symmetric car."""
+    side: str
+    """Tracks a bump or step lies on, the other level (a quarter car runs on the left track):
+  "both": Across the road: both tracks.
+  "left": The left track only (the right is level).
+  "right": The right track only (the left is level)."""
 
 class RunSection(Section):
     """The `[run]` keys."""

@@ -85,7 +85,7 @@ import sys
 import airspring
 print("started", flush=True)
 try:
-    airspring.figure_curves(points=400)
+    airspring.figure_curves(points=400, integrator="thesis")
 except KeyboardInterrupt:
     print("interrupted", flush=True)
     sys.exit(3)
@@ -95,7 +95,8 @@ print("finished", flush=True)
 
 def test_ctrl_c_stops_the_figures():
     # The sweeps check the stop before each run: Ctrl-C ends the call long before
-    # the 400-point figures would.
+    # the 400-point figures would. On the thesis's fixed-step integrator (each point
+    # 12 s at 0.2 ms): the adaptive 400-point figures finish in under a second.
     proc = subprocess.Popen([sys.executable, "-c", SLOW_FIGURES], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         assert proc.stdout.readline().strip() == "started"

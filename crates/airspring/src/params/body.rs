@@ -144,8 +144,8 @@ impl CornerPosition {
 ///
 /// The defaults are the thesis corner four times over: the body's mass is four
 /// thesis sprung masses, its inertias are those of four point masses at the
-/// corners (`I_pitch = M·a·b`, `I_roll = M·(t/2)²`), so the default full car is
-/// four uncoupled thesis quarter cars; the lengths are round figures of a compact
+/// corners (`I_pitch = M·a·b`, `I_roll = M·(t/2)²`), so on inputs without warp
+/// (identical tracks) the default full car is four uncoupled thesis quarter cars; the lengths are round figures of a compact
 /// car (2.5 m wheelbase, 1.5 m track, 0.5 m CG height), to be replaced by the
 /// user's own.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -671,3 +671,25 @@ impl Stdout {
             .map_err(|e| anyhow!("cannot write to stdout: {e}"))
     }
 }
+
+/// Prints a run's report as `json` (`--json`) or as `table`, once its numbers are
+/// known finite or absent (`optional`) on purpose, whichever way it is printed
+/// (the parameters were validated).
+pub fn print_report(
+    json: &serde_json::Value,
+    optional: &[&str],
+    as_json: bool,
+    table: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> anyhow::Result<()> {
+    let mut numbers = json.clone();
+    if let Some(o) = numbers.as_object_mut() {
+        o.remove("parameters");
+    }
+    crate::finite::json(&numbers, optional)?;
+    if as_json {
+        let text = serde_json::to_string_pretty(json)?;
+        stdout(|w| writeln!(w, "{text}"))
+    } else {
+        stdout(table)
+    }
+}

@@ -106,31 +106,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         );
     }
     let json = to_json(&scenario, &report);
-    print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
+    output::print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
         print_table(w, &scenario, &report)
     })
-}
-
-/// Prints a run's report as `json` (`--json`) or as `table`, once its numbers are
-/// known finite or absent (`optional`) on purpose, whichever way it is printed
-/// (the parameters were validated).
-pub(super) fn print_report(
-    json: &serde_json::Value,
-    optional: &[&str],
-    as_json: bool,
-    table: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> anyhow::Result<()> {
-    let mut numbers = json.clone();
-    if let Some(o) = numbers.as_object_mut() {
-        o.remove("parameters");
-    }
-    crate::finite::json(&numbers, optional)?;
-    if as_json {
-        let text = serde_json::to_string_pretty(json)?;
-        output::stdout(|w| writeln!(w, "{text}"))
-    } else {
-        output::stdout(table)
-    }
 }
 
 /// The time history as a person looks at it: the displacements (mm) and, with

@@ -110,7 +110,7 @@ pub fn run(a: &SimulateArgs, scenario: &Scenario) -> anyhow::Result<()> {
         f.commit(&format!("CSV, {n} rows"))?;
     }
     let json = to_json(scenario, &report);
-    super::simulate::print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
+    crate::output::print_report(&json, OPTIONAL_FIELDS, a.json, |w| {
         print_table(w, scenario, &report)
     })
 }
